@@ -1,0 +1,104 @@
+//! The command line (clap): commands, flags and their help.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+/// Persistent surveillance by a UAV swarm under an alterable artificial potential
+/// field, streamed to the Rerun viewer.
+#[derive(Debug, Parser)]
+#[command(name = "surveil", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run one scenario; by default the paper's two-obstacle layout, 6 UAVs,
+    /// composite scheme, writing `surveil.rrd`.
+    Run(RunArgs),
+    /// List the built-in scenarios, or print one as TOML with --dump.
+    Scenarios {
+        /// Print this built-in scenario as TOML, ready to edit.
+        #[arg(long, value_name = "NAME")]
+        dump: Option<String>,
+    },
+    /// Check scenario files: prints each problem, exits 1 if any file is invalid.
+    Validate {
+        /// Scenario files (or built-in names).
+        #[arg(required = true, value_name = "FILE")]
+        files: Vec<String>,
+    },
+}
+
+/// `on` or `off`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Switch {
+    On,
+    Off,
+}
+
+/// Flags that override a scenario's values.
+#[derive(Debug, Clone, Args, Default)]
+pub struct Overrides {
+    /// Scheme: fixed, to-and-fro, quarter or composite.
+    #[arg(long)]
+    pub scheme: Option<String>,
+    /// Number of UAVs.
+    #[arg(long, value_name = "N")]
+    pub uavs: Option<u32>,
+    /// Downward sensor radius Rc, metres.
+    #[arg(long, value_name = "M")]
+    pub rc: Option<f64>,
+    /// Cruise speed, m/s (schedule intervals scale with it unless the scenario sets them).
+    #[arg(long, value_name = "M_PER_S")]
+    pub speed: Option<f64>,
+    /// Simulated time, seconds.
+    #[arg(long, value_name = "S")]
+    pub duration: Option<f64>,
+    /// Seed of the run's RNG.
+    #[arg(long, value_name = "N")]
+    pub seed: Option<u64>,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct RunArgs {
+    /// A scenario file, or the name of a built-in scenario (see `surveil scenarios`).
+    #[arg(value_name = "SCENARIO")]
+    pub scenario: Option<String>,
+    #[command(flatten)]
+    pub overrides: Overrides,
+    /// Write the recording to this .rrd file (the default, as surveil.rrd, when no other sink is given).
+    #[arg(long, value_name = "FILE.rrd")]
+    pub save: Option<PathBuf>,
+    /// Start the Rerun viewer and stream to it live.
+    #[arg(long)]
+    pub spawn: bool,
+    /// Stream to a running viewer [default URL: rerun+http://127.0.0.1:9876/proxy].
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = surveil::run::DEFAULT_CONNECT_URL)]
+    pub connect: Option<String>,
+    /// No recording at all: simulate and report only.
+    #[arg(long, conflicts_with_all = ["save", "spawn", "connect"])]
+    pub no_viz: bool,
+    /// Write the run's metrics as JSON.
+    #[arg(long, value_name = "FILE.json")]
+    pub metrics: Option<PathBuf>,
+    /// Write the time series as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    pub timeseries: Option<PathBuf>,
+    /// Sim seconds between logged frames (the physics step never changes).
+    #[arg(long, value_name = "SECONDS", default_value_t = 2.0)]
+    pub log_every: f64,
+    /// Sim seconds between coverage/age heatmaps.
+    #[arg(long, value_name = "SECONDS", default_value_t = 30.0)]
+    pub heatmap_every: f64,
+    /// Seconds of trail drawn behind each UAV (the full path is logged at the end).
+    #[arg(long, value_name = "SECONDS", default_value_t = 300.0)]
+    pub trail_window: f64,
+    /// Draw the force arrows of every field.
+    #[arg(long, value_enum, default_value_t = Switch::On)]
+    pub forces: Switch,
+    /// No progress bar and no summary table.
+    #[arg(long, short)]
+    pub quiet: bool,
+}

@@ -1,0 +1,255 @@
+//! The commands: resolve the scenario, run, write the outputs, print the summary.
+
+use crate::cli::{Overrides, RunArgs, Switch};
+use crate::output::{check_writable, write_atomic};
+use anyhow::{Context, Result, bail};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+use surveil::metrics::{Summary, TimeSample};
+use surveil::run::{RunOptions, Sinks};
+use surveil::scenario::builtin;
+use surveil::viz::VizOptions;
+use surveil::{Scenario, ScenarioFile};
+
+/// Exit code of a run stopped by Ctrl-C.
+pub const EXIT_INTERRUPTED: i32 = 130;
+
+/// Reads a scenario file or a built-in scenario's file form.
+pub fn load_file(name: &str) -> Result<(ScenarioFile, String)> {
+    let path = Path::new(name);
+    if path.is_file() {
+        let bytes = std::fs::read(path).with_context(|| format!("cannot read {name}"))?;
+        let text = String::from_utf8(bytes)
+            .map_err(|_| anyhow::anyhow!("{name}: not a text file (not UTF-8)"))?;
+        return Ok((ScenarioFile::from_toml(&text, name)?, name.to_string()));
+    }
+    if builtin::text(name).is_some() {
+        return Ok((builtin::file(name)?, name.to_string()));
+    }
+    if name.ends_with(".toml") || name.contains('/') {
+        bail!("{name}: no such file");
+    }
+    bail!(
+        "no scenario file or built-in scenario named `{name}` (built-in: {})",
+        builtin::names()
+    )
+}
+
+/// Applies the command-line overrides to a scenario file.
+pub fn apply(file: &mut ScenarioFile, o: &Overrides) {
+    if let Some(s) = &o.scheme {
+        file.scheme = s.clone();
+    }
+    if let Some(n) = o.uavs {
+        file.swarm.uavs = n;
+    }
+    if let Some(rc) = o.rc {
+        file.sensing.rc_m = rc;
+    }
+    if let Some(v) = o.speed {
+        file.swarm.speed_mps = v;
+    }
+    if let Some(d) = o.duration {
+        file.duration_s = d;
+    }
+    if let Some(s) = o.seed {
+        file.seed = s;
+    }
+}
+
+/// Loads, overrides and validates.
+pub fn load_scenario(name: Option<&str>, o: &Overrides) -> Result<Scenario> {
+    let (mut file, source) = load_file(name.unwrap_or(builtin::DEFAULT))?;
+    apply(&mut file, o);
+    Ok(Scenario::from_file(&file, &source)?)
+}
+
+fn positive(flag: &str, v: f64) -> Result<f64> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        bail!("{flag} must be a positive number of seconds, got {v}")
+    }
+}
+
+/// `surveil run`.
+pub fn run(args: &RunArgs, stop: &AtomicBool) -> Result<i32> {
+    let sc = load_scenario(args.scenario.as_deref(), &args.overrides)?;
+    let viz = VizOptions {
+        log_every: positive("--log-every", args.log_every)?,
+        heatmap_every: positive("--heatmap-every", args.heatmap_every)?,
+        trail_window: positive("--trail-window", args.trail_window)?,
+        forces: args.forces == Switch::On,
+    };
+    let mut sinks = Sinks {
+        save: args.save.clone(),
+        spawn: args.spawn,
+        connect: args.connect.clone(),
+    };
+    let defaulted = !args.no_viz && !sinks.any();
+    if defaulted {
+        sinks.save = Some(PathBuf::from("surveil.rrd"));
+    }
+    for path in [&args.metrics, &args.timeseries, &sinks.save]
+        .into_iter()
+        .flatten()
+    {
+        check_writable(path)?;
+    }
+    let rec = if args.no_viz {
+        None
+    } else {
+        Some(surveil::run::open_stream("surveil", &sinks)?)
+    };
+    let opts = RunOptions {
+        viz,
+        progress: !args.quiet,
+    };
+    let out = surveil::run::run(&sc, rec, &opts, stop)?;
+    if let Some(path) = &args.metrics {
+        write_atomic(path, &(out.summary.to_json() + "\n"))?;
+    }
+    if let Some(path) = &args.timeseries {
+        write_atomic(path, &csv(&out.samples))?;
+    }
+    if !args.quiet {
+        print_summary(&out.summary);
+    }
+    if let Some(path) = &sinks.save {
+        eprintln!(
+            "recording written to {}{}; open it with `rerun {}` (pip install rerun-sdk==0.36.3)",
+            path.display(),
+            if defaulted {
+                " (the default; --save FILE.rrd to choose, --no-viz for none)"
+            } else {
+                ""
+            },
+            path.display()
+        );
+    }
+    if out.summary.interrupted {
+        eprintln!(
+            "interrupted at t = {:.1} s; the outputs hold the run so far",
+            out.summary.duration_s
+        );
+        return Ok(EXIT_INTERRUPTED);
+    }
+    Ok(0)
+}
+
+/// The time series as CSV text.
+pub fn csv(samples: &[TimeSample]) -> String {
+    let mut s = String::from(TimeSample::CSV_HEADER);
+    s.push('\n');
+    for row in samples {
+        s.push_str(&row.csv_row());
+        s.push('\n');
+    }
+    s
+}
+
+fn opt(v: Option<f64>, unit: &str) -> String {
+    v.map_or("—".into(), |v| format!("{v:.1} {unit}"))
+}
+
+/// The short summary table on stdout.
+pub fn print_summary(s: &Summary) {
+    let sum = |v: &[u32]| v.iter().sum::<u32>() as f64 / v.len().max(1) as f64;
+    println!(
+        "{} · {} · {} UAVs · {:.0} s · seed {}",
+        s.scenario, s.scheme, s.uavs, s.duration_s, s.seed
+    );
+    let rows = [
+        ("coverage", format!("{:.1} %", 100.0 * s.coverage_final)),
+        ("time to 90 %", opt(s.time_to_90_s, "s")),
+        (
+            "sensed area (mean)",
+            format!("{:.0} m²", s.sensed_area_mean_m2),
+        ),
+        ("mean age (end)", format!("{:.0} s", s.age_mean_s)),
+        (
+            "revisit gap max / p95",
+            format!(
+                "{:.0} s / {:.0} s",
+                s.revisit_gap_max_s, s.revisit_gap_p95_s
+            ),
+        ),
+        (
+            "turns per UAV ~90° / ~180°",
+            format!(
+                "{:.1} / {:.1}",
+                sum(&s.turns_90_per_uav),
+                sum(&s.turns_180_per_uav)
+            ),
+        ),
+        ("min separation", opt(s.min_separation_m, "m")),
+        ("min clearance", opt(s.min_clearance_m, "m")),
+        (
+            "collisions / incursions",
+            format!("{} / {}", s.collisions, s.incursions),
+        ),
+        (
+            "max turn-rate ratio",
+            format!("{:.3}", s.max_turn_rate_ratio),
+        ),
+        (
+            "speed",
+            format!(
+                "{:.2} M UAV-steps/s ({:.2} s wall)",
+                s.uav_steps_per_s / 1e6,
+                s.wall_time_s
+            ),
+        ),
+    ];
+    for (k, v) in rows {
+        println!("  {k:<28} {v}");
+    }
+}
+
+/// `surveil scenarios`.
+pub fn scenarios(dump: Option<&str>) -> Result<i32> {
+    match dump {
+        Some(name) => {
+            let text = builtin::text(name).ok_or_else(|| {
+                anyhow::anyhow!(
+                    "no built-in scenario named `{name}` (built-in: {})",
+                    builtin::names()
+                )
+            })?;
+            print!("{text}");
+        }
+        None => {
+            for (name, _) in builtin::BUILTIN {
+                let sc = builtin::scenario(name)?;
+                println!(
+                    "{name:<24} {} UAVs, {} obstacles, {}: {}",
+                    sc.uavs,
+                    sc.world.obstacles.len(),
+                    sc.scheme,
+                    sc.description
+                );
+            }
+        }
+    }
+    Ok(0)
+}
+
+/// `surveil validate`.
+pub fn validate(files: &[String]) -> Result<i32> {
+    let mut bad = 0;
+    for f in files {
+        match load_scenario(Some(f), &Overrides::default()) {
+            Ok(sc) => println!(
+                "{f}: ok ({}, {} UAVs, {} obstacles)",
+                sc.name,
+                sc.uavs,
+                sc.world.obstacles.len()
+            ),
+            Err(e) => {
+                bad += 1;
+                eprintln!("{e:#}");
+            }
+        }
+    }
+    Ok(if bad > 0 { 1 } else { 0 })
+}

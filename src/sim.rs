@@ -1,0 +1,534 @@
+//! [`Simulation`]: owns the swarm, the schedule, the sensors and the metrics;
+//! `step()` advances one h, `frame()` takes the snapshot the viewer draws,
+//! `summary()` reports the run.
+
+use crate::coverage::{AgeStats, CoverageGrid};
+use crate::metrics::safety::SafetyEvent;
+use crate::metrics::{SafetyMonitor, Summary, TimeSample, TurnCounter};
+use crate::scenario::Scenario;
+use crate::swarm::dynamics::{Rk4Scratch, rk4_step};
+use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields};
+use crate::swarm::schedule::{Schedule, Switch};
+use crate::swarm::sensing::Sensed;
+use crate::swarm::{UavState, initial_states, wrap_angle};
+use crate::world::Side;
+use glam::DVec2;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use std::collections::BTreeMap;
+
+/// What happened, for the event log.
+#[derive(Debug, Clone, PartialEq)]
+pub enum EventKind {
+    /// The goal switched to another side.
+    SchemeSwitch(Switch),
+    /// Two UAVs came within d_collide.
+    Collision {
+        /// First UAV.
+        a: usize,
+        /// Second UAV.
+        b: usize,
+        /// Their distance, m.
+        distance: f64,
+    },
+    /// A UAV entered an obstacle.
+    Incursion {
+        /// The UAV.
+        uav: usize,
+        /// The obstacle's index.
+        obstacle: usize,
+    },
+}
+
+impl EventKind {
+    /// Short kind name, as counted in the metrics JSON's `events`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            EventKind::SchemeSwitch(_) => "scheme_switch",
+            EventKind::Collision { .. } => "collision",
+            EventKind::Incursion { .. } => "incursion",
+        }
+    }
+}
+
+/// An event with its time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Event {
+    /// Simulated time, s.
+    pub t: f64,
+    /// Step number.
+    pub step: u64,
+    /// What happened.
+    pub kind: EventKind,
+}
+
+/// The coverage grid as it stands, for the heatmaps.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridSnapshot {
+    /// Columns.
+    pub nx: usize,
+    /// Rows (row 0 at y = 0).
+    pub ny: usize,
+    /// Cell side, m.
+    pub cell: f64,
+    /// Age of each cell, s, row-major from y = 0; NaN for blocked cells. A cell
+    /// never seen has age t.
+    pub ages: Vec<f32>,
+    /// Whether each cell has been seen at least once.
+    pub seen: Vec<bool>,
+}
+
+/// The nearest obstacle point of one UAV.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Nearest {
+    /// Obstacle index.
+    pub obstacle: usize,
+    /// Nearest boundary point.
+    pub point: DVec2,
+    /// Signed clearance, m.
+    pub clearance: f64,
+}
+
+/// A plain snapshot of the simulation, everything the viewer draws.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    /// Simulated time, s.
+    pub t: f64,
+    /// Step number.
+    pub step: u64,
+    /// UAV states.
+    pub states: Vec<UavState>,
+    /// Each field's vector per UAV, as the next step's first stage sees them.
+    pub forces: Vec<Forces>,
+    /// Current goal point.
+    pub goal: DVec2,
+    /// Current target side.
+    pub target_side: Side,
+    /// Obstacles sensed by each UAV.
+    pub sensed: Vec<Vec<usize>>,
+    /// Each UAV's nearest obstacle within the sensing range.
+    pub nearest: Vec<Option<Nearest>>,
+    /// Events since the previous frame.
+    pub events: Vec<Event>,
+    /// Cumulative coverage.
+    pub coverage: f64,
+    /// Real-time sensed area of the last step, m².
+    pub sensed_area: f64,
+    /// Mean cell age, s.
+    pub age_mean: f64,
+    /// Current minimum separation, m (∞ with one UAV).
+    pub separation: f64,
+    /// Current minimum clearance, m (∞ with no obstacle).
+    pub clearance: f64,
+    /// The coverage grid, when asked for.
+    pub grid: Option<GridSnapshot>,
+}
+
+/// Options that change what a simulation keeps, not what it computes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimOptions {
+    /// Keep the coverage grid and its metrics (off only for benchmarks of the dynamics).
+    pub coverage: bool,
+}
+
+impl Default for SimOptions {
+    fn default() -> Self {
+        Self { coverage: true }
+    }
+}
+
+/// A running simulation of one scenario.
+pub struct Simulation {
+    sc: Scenario,
+    states: Vec<UavState>,
+    step: u64,
+    total_steps: u64,
+    rng: ChaCha8Rng,
+    schedule: Schedule,
+    sensed: Sensed,
+    coverage: Option<CoverageGrid>,
+    turns: Vec<TurnCounter>,
+    safety: SafetyMonitor,
+    scratch: Rk4Scratch,
+    forces: Vec<Forces>,
+    prev: Vec<UavState>,
+    pos_buf: Vec<DVec2>,
+    saturated: Vec<bool>,
+    switches: Vec<Switch>,
+    safety_events: Vec<SafetyEvent>,
+    events: Vec<Event>,
+    events_sent: usize,
+    sensed_area_sum: f64,
+    age_mean_sum: f64,
+    time_to_90: Option<f64>,
+    sample_steps: u64,
+    samples: Vec<TimeSample>,
+}
+
+impl Simulation {
+    /// A simulation at t = 0 with every UAV at its start, coverage on.
+    pub fn new(scenario: &Scenario) -> Self {
+        Self::with_options(scenario, SimOptions::default())
+    }
+
+    /// A simulation with explicit [`SimOptions`].
+    pub fn with_options(scenario: &Scenario, opts: SimOptions) -> Self {
+        let sc = scenario.clone();
+        let mut rng = ChaCha8Rng::seed_from_u64(sc.seed);
+        let schedule = Schedule::new(
+            sc.scheme,
+            &sc.schedule,
+            sc.world.roi,
+            sc.world.entry,
+            &mut rng,
+        );
+        let states = initial_states(&sc);
+        let n = states.len();
+        let mut events = Vec::new();
+        events.push(Event {
+            t: 0.0,
+            step: 0,
+            kind: EventKind::SchemeSwitch(Switch {
+                t: 0.0,
+                leg: 0,
+                side: schedule.side(),
+                goal: schedule.goal(),
+                on_arrival: false,
+            }),
+        });
+        Self {
+            total_steps: sc.steps(),
+            sample_steps: ((sc.metrics.sample_every / sc.dt).round() as u64).max(1),
+            coverage: opts.coverage.then(|| CoverageGrid::new(&sc.world)),
+            turns: vec![TurnCounter::default(); n],
+            safety: SafetyMonitor::new(n, sc.metrics.collide_distance),
+            scratch: Rk4Scratch::default(),
+            forces: vec![Forces::default(); n],
+            prev: states.clone(),
+            pos_buf: Vec::with_capacity(n),
+            saturated: vec![false; n],
+            sensed: Sensed::default(),
+            switches: Vec::new(),
+            safety_events: Vec::new(),
+            events,
+            events_sent: 0,
+            sensed_area_sum: 0.0,
+            age_mean_sum: 0.0,
+            time_to_90: None,
+            samples: Vec::new(),
+            states,
+            step: 0,
+            rng,
+            schedule,
+            sc,
+        }
+    }
+
+    /// The scenario being run.
+    pub fn scenario(&self) -> &Scenario {
+        &self.sc
+    }
+    /// Current time, s.
+    pub fn time(&self) -> f64 {
+        self.step as f64 * self.sc.dt
+    }
+    /// Steps taken.
+    pub fn step_count(&self) -> u64 {
+        self.step
+    }
+    /// Steps in the whole run.
+    pub fn total_steps(&self) -> u64 {
+        self.total_steps
+    }
+    /// Whether the run has reached its duration.
+    pub fn finished(&self) -> bool {
+        self.step >= self.total_steps
+    }
+    /// UAV states.
+    pub fn states(&self) -> &[UavState] {
+        &self.states
+    }
+    /// The coverage grid (if kept).
+    pub fn coverage(&self) -> Option<&CoverageGrid> {
+        self.coverage.as_ref()
+    }
+    /// The schedule.
+    pub fn schedule(&self) -> &Schedule {
+        &self.schedule
+    }
+    /// Every event so far.
+    pub fn events(&self) -> &[Event] {
+        &self.events
+    }
+    /// Time-series samples so far (every `metrics.sample_every_s`, and the end).
+    pub fn samples(&self) -> &[TimeSample] {
+        &self.samples
+    }
+
+    fn centroid(&self) -> DVec2 {
+        self.states.iter().map(UavState::pos).sum::<DVec2>() / self.states.len() as f64
+    }
+
+    /// Advances the swarm by one step h: schedule, sensing, joint RK4, metrics.
+    pub fn step(&mut self) {
+        let sc = &self.sc;
+        let h = sc.dt;
+        let t0 = self.time();
+        self.switches.clear();
+        let centroid = self.centroid();
+        self.schedule
+            .update(t0, centroid, &mut self.rng, &mut self.switches);
+        for sw in &self.switches {
+            self.events.push(Event {
+                t: sw.t,
+                step: self.step,
+                kind: EventKind::SchemeSwitch(*sw),
+            });
+        }
+        self.sensed
+            .update(&self.states, &sc.world.obstacles, &sc.sensing);
+        self.prev.copy_from_slice(&self.states);
+
+        let goal = self.schedule.goal();
+        let (world, fields, sensing, sensed) = (&sc.world, &sc.fields, &sc.sensing, &self.sensed);
+        let forces = &mut self.forces;
+        let safety = &mut self.safety;
+        let saturated = &mut self.saturated;
+        rk4_step(
+            &mut self.states,
+            h,
+            &sc.dynamics,
+            &mut self.scratch,
+            |positions, _, out| {
+                swarm_fields(positions, fields, forces);
+                for (i, f) in forces.iter_mut().enumerate() {
+                    let p = positions[i];
+                    f.goal = goal_field(p, goal, fields.goal_gain);
+                    let ids = sensed.of(i);
+                    f.obstacle = if ids.is_empty() {
+                        DVec2::ZERO
+                    } else {
+                        obstacle_field(
+                            p,
+                            ids.iter().map(|&k| &world.obstacles[k]),
+                            fields,
+                            sensing.obstacle_range,
+                        )
+                    };
+                    out[i] = f.total();
+                }
+            },
+            |stage, i, info| {
+                safety.observe_stage(info.turn_ratio);
+                if stage == 0 {
+                    saturated[i] = info.saturated;
+                }
+            },
+        );
+        self.step += 1;
+        let step = self.step;
+
+        let dynp = &sc.dynamics;
+        for i in 0..self.states.len() {
+            let dtheta = wrap_angle(self.states[i].theta - self.prev[i].theta);
+            let v0 = self.prev[i].v.clamp(dynp.min_speed, dynp.max_speed);
+            let limit = dynp.max_turn_rate(v0);
+            self.turns[i].observe(dtheta, limit, h);
+            self.safety
+                .observe_uav_step(self.saturated[i], (dtheta / h).abs() / limit);
+        }
+        self.safety_events.clear();
+        self.safety
+            .observe_positions(&self.states, &sc.world, &mut self.safety_events);
+        let t = self.time();
+        for e in &self.safety_events {
+            let kind = match *e {
+                SafetyEvent::Collision { a, b, distance } => {
+                    EventKind::Collision { a, b, distance }
+                }
+                SafetyEvent::Incursion { uav, obstacle } => EventKind::Incursion { uav, obstacle },
+            };
+            self.events.push(Event { t, step, kind });
+        }
+
+        if let Some(grid) = &mut self.coverage {
+            self.pos_buf.clear();
+            self.pos_buf.extend(self.states.iter().map(UavState::pos));
+            grid.stamp(step as u32, &self.pos_buf, sc.sensing.rc);
+            self.sensed_area_sum += grid.sensed_area();
+            self.age_mean_sum += grid.mean_age(step as u32, h);
+            if self.time_to_90.is_none() && grid.coverage() >= 0.9 {
+                self.time_to_90 = Some(t);
+            }
+        }
+        if step % self.sample_steps == 0 || step == self.total_steps {
+            self.samples.push(self.sample());
+        }
+    }
+
+    fn scratch_positions(&self) -> Vec<DVec2> {
+        self.states.iter().map(UavState::pos).collect()
+    }
+
+    fn age_stats(&self) -> AgeStats {
+        self.coverage.as_ref().map_or_else(AgeStats::default, |g| {
+            g.age_stats(self.step as u32, self.sc.dt, self.sc.metrics.age_threshold)
+        })
+    }
+
+    fn clearance_now(&self) -> f64 {
+        self.states
+            .iter()
+            .map(|s| self.sc.world.clearance(s.pos()))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    fn sample(&self) -> TimeSample {
+        let ages = self.age_stats();
+        let grid = self.coverage.as_ref();
+        TimeSample {
+            t_s: self.time(),
+            coverage: grid.map_or(0.0, CoverageGrid::coverage),
+            sensed_area_m2: grid.map_or(0.0, CoverageGrid::sensed_area),
+            age_mean_s: ages.mean,
+            age_max_s: ages.max,
+            min_separation_m: self.safety.separation_now,
+            min_clearance_m: self.clearance_now(),
+        }
+    }
+
+    /// Runs to the end of the scenario's duration.
+    pub fn run_to_end(&mut self) {
+        while !self.finished() {
+            self.step();
+        }
+    }
+
+    /// The snapshot of the current moment; `with_grid` adds the coverage grid.
+    /// Takes the events since the previous frame.
+    pub fn frame(&mut self, with_grid: bool) -> Frame {
+        let sc = &self.sc;
+        let mut sensed = Sensed::default();
+        sensed.update(&self.states, &sc.world.obstacles, &sc.sensing);
+        let positions = self.scratch_positions();
+        let mut forces = vec![Forces::default(); positions.len()];
+        swarm_fields(&positions, &sc.fields, &mut forces);
+        let goal = self.schedule.goal();
+        let mut nearest = Vec::with_capacity(positions.len());
+        for (i, f) in forces.iter_mut().enumerate() {
+            let p = positions[i];
+            f.goal = goal_field(p, goal, sc.fields.goal_gain);
+            f.obstacle = obstacle_field(
+                p,
+                sensed.of(i).iter().map(|&k| &sc.world.obstacles[k]),
+                &sc.fields,
+                sc.sensing.obstacle_range,
+            );
+            let near = sc
+                .world
+                .obstacles
+                .iter()
+                .enumerate()
+                .filter(|(_, o)| o.distance_lower_bound(p) < sc.sensing.obstacle_range)
+                .map(|(k, o)| (k, o.signed_distance(p)))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .filter(|(_, d)| *d < sc.sensing.obstacle_range)
+                .map(|(k, d)| Nearest {
+                    obstacle: k,
+                    point: sc.world.obstacles[k].nearest_boundary_point(p),
+                    clearance: d,
+                });
+            nearest.push(near);
+        }
+        let grid = if with_grid {
+            self.coverage.as_ref().map(|g| GridSnapshot {
+                nx: g.nx(),
+                ny: g.ny(),
+                cell: g.cell(),
+                ages: g.ages(self.step as u32, sc.dt),
+                seen: g
+                    .last_seen()
+                    .iter()
+                    .map(|&l| l != 0 && l != u32::MAX)
+                    .collect(),
+            })
+        } else {
+            None
+        };
+        let cov = self.coverage.as_ref();
+        let frame = Frame {
+            t: self.time(),
+            step: self.step,
+            states: self.states.clone(),
+            forces,
+            goal,
+            target_side: self.schedule.side(),
+            sensed: (0..positions.len())
+                .map(|i| sensed.of(i).to_vec())
+                .collect(),
+            nearest,
+            events: self.events[self.events_sent..].to_vec(),
+            coverage: cov.map_or(0.0, CoverageGrid::coverage),
+            sensed_area: cov.map_or(0.0, CoverageGrid::sensed_area),
+            age_mean: cov.map_or(0.0, |g| g.mean_age(self.step as u32, sc.dt)),
+            separation: self.safety.separation_now,
+            clearance: self.clearance_now(),
+            grid,
+        };
+        self.events_sent = self.events.len();
+        frame
+    }
+
+    /// The run's summary so far; `wall_time_s` is the wall-clock time the
+    /// caller measured for the steps taken.
+    pub fn summary(&self, wall_time_s: f64) -> Summary {
+        let sc = &self.sc;
+        let mut turns = self.turns.clone();
+        turns.iter_mut().for_each(TurnCounter::finish);
+        let steps = self.step.max(1) as f64;
+        let ages = self.age_stats();
+        let grid = self.coverage.as_ref();
+        let mut events = BTreeMap::new();
+        for e in &self.events {
+            *events.entry(e.kind.name().to_string()).or_insert(0) += 1;
+        }
+        let uav_steps = (self.step * self.states.len() as u64) as f64;
+        let finite = |v: f64| v.is_finite().then_some(v);
+        Summary {
+            scenario: sc.name.clone(),
+            scheme: sc.scheme.name().into(),
+            uavs: sc.uavs,
+            seed: sc.seed,
+            duration_s: self.time(),
+            dt_s: sc.dt,
+            rc_m: sc.sensing.rc,
+            speed_mps: sc.dynamics.cruise_speed,
+            coverage_final: grid.map_or(0.0, CoverageGrid::coverage),
+            time_to_90_s: self.time_to_90,
+            sensed_area_mean_m2: self.sensed_area_sum / steps,
+            age_mean_s: ages.mean,
+            age_max_s: ages.max,
+            age_mean_time_avg_s: self.age_mean_sum / steps,
+            age_old_fraction: ages.old_fraction,
+            revisit_gap_max_s: grid.map_or(0.0, |g| g.gap_max(sc.dt)),
+            revisit_gap_p95_s: grid.map_or(0.0, |g| g.gap_p95(sc.dt)),
+            turns_90_per_uav: turns.iter().map(|c| c.turns_90).collect(),
+            turns_180_per_uav: turns.iter().map(|c| c.turns_180).collect(),
+            min_separation_m: finite(self.safety.min_separation),
+            min_clearance_m: finite(self.safety.min_clearance),
+            collisions: self.safety.collisions,
+            incursions: self.safety.incursions,
+            bank_saturation_fraction: self.safety.saturation_fraction(),
+            max_turn_rate_ratio: self.safety.max_turn_rate_ratio,
+            max_step_turn_ratio: self.safety.max_step_turn_ratio,
+            events,
+            wall_time_s,
+            uav_steps_per_s: if wall_time_s > 0.0 {
+                uav_steps / wall_time_s
+            } else {
+                0.0
+            },
+            interrupted: !self.finished(),
+        }
+    }
+}

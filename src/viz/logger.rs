@@ -1,0 +1,423 @@
+//! [`Logger`]: turns [`Frame`]s into Rerun archetypes under the layout of [`super::layout`].
+
+use super::colors::{self, Rgba};
+use super::layout::{Paths, SIM_TIME, STEP};
+use super::trails::Trails;
+use crate::scenario::{ObstacleSensing, Scenario};
+use crate::sim::{EventKind, Frame, GridSnapshot};
+use crate::swarm::fields::Forces;
+use crate::world::{Roi, Side};
+use glam::DVec2;
+use rerun::RecordingStream;
+
+/// A failure to log.
+#[derive(Debug, thiserror::Error)]
+pub enum VizError {
+    /// Rerun refused the data or the sink.
+    #[error("rerun: {0}")]
+    Rerun(#[from] rerun::RecordingStreamError),
+}
+
+/// What is drawn, and how often.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VizOptions {
+    /// Sim seconds between frames.
+    pub log_every: f64,
+    /// Sim seconds between heatmaps (rounded to whole frames).
+    pub heatmap_every: f64,
+    /// Seconds of trail re-logged each frame.
+    pub trail_window: f64,
+    /// Draw the force arrows.
+    pub forces: bool,
+}
+
+impl Default for VizOptions {
+    fn default() -> Self {
+        Self {
+            log_every: 2.0,
+            heatmap_every: 30.0,
+            trail_window: 300.0,
+            forces: true,
+        }
+    }
+}
+
+/// Logs one simulation's frames into a recording, under one root.
+pub struct Logger {
+    rec: RecordingStream,
+    p: Paths,
+    opts: VizOptions,
+    trails: Trails,
+    roi: Roi,
+    obstacles: Vec<Vec<[f32; 2]>>,
+    obstacle_names: Vec<String>,
+    rc: f32,
+    range: f64,
+    half_angle: f64,
+    omni: bool,
+    age_full: f32,
+    /// Metres of arrow per m/s² of field.
+    force_scale: f32,
+    last_goal: Option<(Side, DVec2)>,
+    last_sensed: Option<Vec<usize>>,
+}
+
+fn f2(p: DVec2) -> [f32; 2] {
+    [p.x as f32, p.y as f32]
+}
+
+fn closed(v: &[[f32; 2]]) -> Vec<[f32; 2]> {
+    let mut s = v.to_vec();
+    if let Some(first) = v.first() {
+        s.push(*first);
+    }
+    s
+}
+
+impl Logger {
+    /// Arrow length (m) per unit of field (m/s²): the goal arrow (k_a) is 4 % of the ROI's larger side.
+    pub fn force_scale(sc: &Scenario) -> f32 {
+        (0.04 * sc.world.roi.width.max(sc.world.roi.height) / sc.fields.goal_gain) as f32
+    }
+
+    /// A logger under `root` (`""` for a single run); logs the static scene.
+    pub fn new(
+        rec: RecordingStream,
+        root: &str,
+        sc: &Scenario,
+        opts: VizOptions,
+    ) -> Result<Self, VizError> {
+        let obstacles = sc
+            .world
+            .obstacles
+            .iter()
+            .map(|o| o.vertices.iter().map(|v| f2(*v)).collect())
+            .collect();
+        let logger = Self {
+            rec,
+            p: Paths::new(root),
+            opts,
+            trails: Trails::new(sc.uavs, opts.trail_window),
+            roi: sc.world.roi,
+            obstacles,
+            obstacle_names: sc.world.obstacles.iter().map(|o| o.name.clone()).collect(),
+            rc: sc.sensing.rc as f32,
+            range: sc.sensing.obstacle_range,
+            half_angle: sc.sensing.half_angle,
+            omni: sc.sensing.mode == ObstacleSensing::Omni,
+            age_full: sc.metrics.age_threshold as f32,
+            force_scale: Self::force_scale(sc),
+            last_goal: None,
+            last_sensed: None,
+        };
+        logger.log_static(sc)?;
+        Ok(logger)
+    }
+
+    /// The recording stream.
+    pub fn stream(&self) -> &RecordingStream {
+        &self.rec
+    }
+
+    fn log_static(&self, sc: &Scenario) -> Result<(), VizError> {
+        let (rec, p) = (&self.rec, &self.p);
+        rec.log_static(p.world(), &rerun::Transform3D::from_scale([1.0, -1.0, 1.0]))?;
+        let (w, h) = (self.roi.width as f32, self.roi.height as f32);
+        rec.log_static(
+            p.at("world/roi"),
+            &rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
+                .with_colors([colors::ROI])
+                .with_radii([rerun::Radius::new_ui_points(1.0)])
+                .with_labels([format!("ROI {w} m × {h} m")])
+                .with_draw_order(10.0),
+        )?;
+        rec.log_static(
+            p.at("world/obstacles"),
+            &rerun::LineStrips2D::new(self.obstacles.iter().map(|o| closed(o)))
+                .with_colors([colors::OBSTACLE])
+                .with_radii([rerun::Radius::new_ui_points(2.0)])
+                .with_labels(self.obstacle_names.iter().cloned())
+                .with_draw_order(20.0),
+        )?;
+        let cell = sc.world.cell as f32;
+        for name in ["world/coverage", "world/age"] {
+            rec.log_static(
+                p.at(name),
+                &rerun::Transform3D::from_scale([cell, cell, 1.0]),
+            )?;
+        }
+        let doc = format!(
+            "Force arrows: {:.1} m of arrow per m/s² of field (the goal arrow, k_a = {} m/s², is {:.0} m). \
+             Goal yellow, obstacle green, collision blue, formation pink, total white.",
+            self.force_scale,
+            sc.fields.goal_gain,
+            self.force_scale as f64 * sc.fields.goal_gain
+        );
+        rec.log_static(p.at("world/forces"), &rerun::TextDocument::new(doc))?;
+        let series = [
+            ("metrics/coverage", "coverage (fraction)"),
+            ("metrics/sensed_area_m2", "real-time sensed area (m²)"),
+            ("metrics/age_mean_s", "mean cell age (s)"),
+            ("metrics/separation_m", "min separation (m)"),
+            ("metrics/clearance_m", "min obstacle clearance (m)"),
+        ];
+        for (path, name) in series {
+            rec.log_static(p.at(path), &rerun::SeriesLines::new().with_names([name]))?;
+        }
+        Ok(())
+    }
+
+    fn set_time(&self, t: f64, step: u64) {
+        self.rec.set_duration_secs(SIM_TIME, t);
+        self.rec.set_time_sequence(STEP, step as i64);
+    }
+
+    /// Logs one frame.
+    pub fn log_frame(&mut self, f: &Frame) -> Result<(), VizError> {
+        self.log_events(f)?;
+        self.set_time(f.t, f.step);
+        let (rec, p) = (&self.rec, &self.p);
+        let pos: Vec<[f32; 2]> = f.states.iter().map(|s| f2(s.pos())).collect();
+        let uav_colors: Vec<Rgba> = (0..pos.len()).map(colors::uav).collect();
+        rec.log(
+            p.at("world/uavs"),
+            &rerun::Points2D::new(pos.iter().copied())
+                .with_colors(uav_colors.iter().copied())
+                .with_radii([rerun::Radius::new_ui_points(5.0)])
+                .with_labels((0..pos.len()).map(|i| format!("UAV {i}")))
+                .with_draw_order(40.0),
+        )?;
+        self.trails.push(f.t, pos.iter().copied());
+        rec.log(
+            p.at("world/paths"),
+            &rerun::LineStrips2D::new(self.trails.recent())
+                .with_colors(uav_colors.iter().copied())
+                .with_radii([rerun::Radius::new_ui_points(1.0)])
+                .with_draw_order(30.0),
+        )?;
+        rec.log(
+            p.at("world/sensing/disks"),
+            &rerun::Ellipses2D::from_centers_and_half_sizes(
+                pos.iter().copied(),
+                [[self.rc, self.rc]],
+            )
+            .with_colors(uav_colors.iter().map(|c| [c[0], c[1], c[2], 160]))
+            .with_line_radii([rerun::Radius::new_ui_points(0.75)])
+            .with_draw_order(35.0),
+        )?;
+        let sectors = f.states.iter().map(|s| self.sector(s.pos(), s.theta));
+        let sector_colors = f.sensed.iter().map(|ids| {
+            if ids.is_empty() {
+                colors::SECTOR_IDLE
+            } else {
+                colors::SECTOR_ACTIVE
+            }
+        });
+        rec.log(
+            p.at("world/sensing/sectors"),
+            &rerun::LineStrips2D::new(sectors)
+                .with_colors(sector_colors)
+                .with_radii([rerun::Radius::new_ui_points(0.75)])
+                .with_draw_order(34.0),
+        )?;
+        self.log_sensed(f)?;
+        if self.opts.forces {
+            self.log_forces(&pos, &f.forces)?;
+        }
+        self.log_goal(f)?;
+        self.log_metrics(f)?;
+        if let Some(grid) = &f.grid {
+            self.log_grid(grid)?;
+        }
+        Ok(())
+    }
+
+    fn sector(&self, apex: DVec2, heading: f64) -> Vec<[f32; 2]> {
+        let (half, segs) = if self.omni {
+            (std::f64::consts::PI, 48)
+        } else {
+            (self.half_angle, 16)
+        };
+        let mut v = Vec::with_capacity(segs + 3);
+        if !self.omni {
+            v.push(f2(apex));
+        }
+        for k in 0..=segs {
+            let a = heading - half + 2.0 * half * k as f64 / segs as f64;
+            v.push(f2(apex + self.range * DVec2::from_angle(a)));
+        }
+        if !self.omni {
+            v.push(f2(apex));
+        }
+        v
+    }
+
+    fn log_sensed(&mut self, f: &Frame) -> Result<(), VizError> {
+        let mut ids: Vec<usize> = f.sensed.iter().flatten().copied().collect();
+        ids.sort_unstable();
+        ids.dedup();
+        if self.last_sensed.as_ref() == Some(&ids) {
+            return Ok(());
+        }
+        self.rec.log(
+            self.p.at("world/sensing/sensed_obstacles"),
+            &rerun::LineStrips2D::new(ids.iter().map(|&k| closed(&self.obstacles[k])))
+                .with_colors([colors::SENSED])
+                .with_radii([rerun::Radius::new_ui_points(4.0)])
+                .with_draw_order(21.0),
+        )?;
+        self.last_sensed = Some(ids);
+        Ok(())
+    }
+
+    fn log_forces(&self, pos: &[[f32; 2]], forces: &[Forces]) -> Result<(), VizError> {
+        let s = self.force_scale;
+        let kinds: [(&str, Rgba, fn(&Forces) -> DVec2); 5] = [
+            ("world/forces/goal", colors::GOAL, |f| f.goal),
+            ("world/forces/obstacle", colors::OBSTACLE_FIELD, |f| {
+                f.obstacle
+            }),
+            ("world/forces/collision", colors::COLLISION, |f| f.collision),
+            ("world/forces/formation", colors::FORMATION, |f| f.formation),
+            ("world/forces/total", colors::TOTAL, Forces::total),
+        ];
+        for (path, color, get) in kinds {
+            let vectors = forces.iter().map(|f| {
+                let v = get(f);
+                [v.x as f32 * s, v.y as f32 * s]
+            });
+            self.rec.log(
+                self.p.at(path),
+                &rerun::Arrows2D::from_vectors(vectors)
+                    .with_origins(pos.iter().copied())
+                    .with_colors([color])
+                    .with_radii([rerun::Radius::new_ui_points(1.0)])
+                    .with_draw_order(45.0),
+            )?;
+        }
+        Ok(())
+    }
+
+    fn log_goal(&mut self, f: &Frame) -> Result<(), VizError> {
+        if self.last_goal == Some((f.target_side, f.goal)) {
+            return Ok(());
+        }
+        self.last_goal = Some((f.target_side, f.goal));
+        let (a, b) = self.roi.side_ends(f.target_side);
+        self.rec.log(
+            self.p.at("world/goal"),
+            &rerun::Points2D::new([f2(f.goal)])
+                .with_colors([colors::GOAL])
+                .with_radii([rerun::Radius::new_ui_points(9.0)])
+                .with_labels([format!("goal ({})", f.target_side)])
+                .with_draw_order(50.0),
+        )?;
+        self.rec.log(
+            self.p.at("world/goal/side"),
+            &rerun::LineStrips2D::new([[f2(a), f2(b)]])
+                .with_colors([[255, 215, 0, 200]])
+                .with_radii([rerun::Radius::new_ui_points(5.0)])
+                .with_draw_order(15.0),
+        )?;
+        Ok(())
+    }
+
+    fn log_metrics(&self, f: &Frame) -> Result<(), VizError> {
+        let values = [
+            ("metrics/coverage", f.coverage),
+            ("metrics/sensed_area_m2", f.sensed_area),
+            ("metrics/age_mean_s", f.age_mean),
+            ("metrics/separation_m", f.separation),
+            ("metrics/clearance_m", f.clearance),
+        ];
+        for (path, v) in values {
+            if v.is_finite() {
+                self.rec.log(self.p.at(path), &rerun::Scalars::single(v))?;
+            }
+        }
+        Ok(())
+    }
+
+    fn log_events(&self, f: &Frame) -> Result<(), VizError> {
+        for e in &f.events {
+            let (level, text) = match &e.kind {
+                EventKind::SchemeSwitch(sw) => (
+                    rerun::TextLogLevel::INFO,
+                    format!(
+                        "t = {:.1} s: goal → {} side at ({:.0}, {:.0}) (leg {}{})",
+                        sw.t,
+                        sw.side,
+                        sw.goal.x,
+                        sw.goal.y,
+                        sw.leg,
+                        if sw.on_arrival { ", on arrival" } else { "" }
+                    ),
+                ),
+                EventKind::Collision { a, b, distance } => (
+                    rerun::TextLogLevel::ERROR,
+                    format!(
+                        "t = {:.1} s: collision: UAV {a} and UAV {b} {distance:.2} m apart",
+                        e.t
+                    ),
+                ),
+                EventKind::Incursion { uav, obstacle } => (
+                    rerun::TextLogLevel::ERROR,
+                    format!(
+                        "t = {:.1} s: incursion: UAV {uav} inside `{}`",
+                        e.t,
+                        self.obstacle_names
+                            .get(*obstacle)
+                            .map_or("?", String::as_str)
+                    ),
+                ),
+            };
+            self.set_time(e.t, e.step);
+            self.rec.log(
+                self.p.at("events"),
+                &rerun::TextLog::new(text).with_level(level),
+            )?;
+        }
+        Ok(())
+    }
+
+    fn log_grid(&self, g: &GridSnapshot) -> Result<(), VizError> {
+        let (w, h) = (g.nx as u32, g.ny as u32);
+        let mut age = Vec::with_capacity(g.ages.len() * 4);
+        let mut cov = Vec::with_capacity(g.ages.len() * 4);
+        for (a, seen) in g.ages.iter().zip(&g.seen) {
+            age.extend_from_slice(&colors::age(*a, self.age_full));
+            let c = if *seen || a.is_nan() {
+                [0, 0, 0, 0]
+            } else {
+                colors::UNSEEN
+            };
+            cov.extend_from_slice(&c);
+        }
+        self.rec.log(
+            self.p.at("world/age"),
+            &rerun::Image::from_rgba32(age, [w, h]).with_draw_order(-20.0),
+        )?;
+        self.rec.log(
+            self.p.at("world/coverage"),
+            &rerun::Image::from_rgba32(cov, [w, h]).with_draw_order(-10.0),
+        )?;
+        Ok(())
+    }
+
+    /// Logs the end of the run: the full paths.
+    pub fn finish(&mut self, last: &Frame) -> Result<(), VizError> {
+        self.set_time(last.t, last.step);
+        let n = self.trails.full().len();
+        self.rec.log(
+            self.p.at("world/paths/full"),
+            &rerun::LineStrips2D::new(self.trails.full().iter().cloned())
+                .with_colors((0..n).map(|i| {
+                    let c = colors::uav(i);
+                    [c[0], c[1], c[2], 150]
+                }))
+                .with_radii([rerun::Radius::new_ui_points(0.75)])
+                .with_draw_order(29.0),
+        )?;
+        Ok(())
+    }
+}

@@ -1,0 +1,468 @@
+//! The world: the region of interest with its named sides, and obstacles as
+//! parry2d polygons (convex pieces for the fields, the outline for clearance).
+
+use glam::DVec2;
+use parry2d_f64::query::PointQuery;
+use parry2d_f64::shape::{ConvexPolygon, Polyline, TriMesh};
+use parry2d_f64::transformation::{convex_polygons_intersection_points, hertel_mehlhorn};
+use std::fmt;
+use std::str::FromStr;
+
+/// A side of the ROI. Counter-clockwise order: south, east, north, west.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Side {
+    /// y = 0.
+    South,
+    /// x = W.
+    East,
+    /// y = H.
+    North,
+    /// x = 0.
+    West,
+}
+
+impl Side {
+    /// All four, counter-clockwise from south.
+    pub const ALL: [Side; 4] = [Side::South, Side::East, Side::North, Side::West];
+
+    /// The next side counter-clockwise (west → south).
+    pub fn ccw_next(self) -> Side {
+        match self {
+            Side::South => Side::East,
+            Side::East => Side::North,
+            Side::North => Side::West,
+            Side::West => Side::South,
+        }
+    }
+
+    /// The side across the ROI.
+    pub fn opposite(self) -> Side {
+        self.ccw_next().ccw_next()
+    }
+
+    /// Name as in scenario files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Side::South => "south",
+            Side::East => "east",
+            Side::North => "north",
+            Side::West => "west",
+        }
+    }
+
+    /// Unit normal pointing into the ROI.
+    pub fn inward(self) -> DVec2 {
+        match self {
+            Side::South => DVec2::Y,
+            Side::East => -DVec2::X,
+            Side::North => -DVec2::Y,
+            Side::West => DVec2::X,
+        }
+    }
+}
+
+impl fmt::Display for Side {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Side {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Side::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| format!("unknown side `{s}` (expected south, east, north or west)"))
+    }
+}
+
+/// The region of interest `[0, width] × [0, height]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Roi {
+    /// W, m.
+    pub width: f64,
+    /// H, m.
+    pub height: f64,
+}
+
+impl Roi {
+    /// The side's two ends, in counter-clockwise order around the ROI.
+    pub fn side_ends(&self, side: Side) -> (DVec2, DVec2) {
+        let (w, h) = (self.width, self.height);
+        match side {
+            Side::South => (DVec2::new(0.0, 0.0), DVec2::new(w, 0.0)),
+            Side::East => (DVec2::new(w, 0.0), DVec2::new(w, h)),
+            Side::North => (DVec2::new(w, h), DVec2::new(0.0, h)),
+            Side::West => (DVec2::new(0.0, h), DVec2::new(0.0, 0.0)),
+        }
+    }
+
+    /// The point a fraction `s ∈ [0, 1]` along the side (counter-clockwise).
+    pub fn point_on_side(&self, side: Side, s: f64) -> DVec2 {
+        let (a, b) = self.side_ends(side);
+        a.lerp(b, s)
+    }
+
+    /// The side's midpoint.
+    pub fn midpoint(&self, side: Side) -> DVec2 {
+        self.point_on_side(side, 0.5)
+    }
+
+    /// Distance from `p` to the line of the side (positive inside the ROI).
+    pub fn distance_to_side(&self, side: Side, p: DVec2) -> f64 {
+        match side {
+            Side::South => p.y,
+            Side::East => self.width - p.x,
+            Side::North => self.height - p.y,
+            Side::West => p.x,
+        }
+    }
+
+    /// Whether `p` lies in the closed rectangle.
+    pub fn contains(&self, p: DVec2) -> bool {
+        p.x >= 0.0 && p.y >= 0.0 && p.x <= self.width && p.y <= self.height
+    }
+}
+
+/// Why a polygon cannot be an obstacle.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PolygonError {
+    /// Fewer than three vertices.
+    #[error("a polygon needs at least 3 vertices, this one has {0}")]
+    TooFewVertices(usize),
+    /// A coordinate is NaN or infinite.
+    #[error("vertex {0} is not a finite number")]
+    NotFinite(usize),
+    /// Two consecutive vertices coincide.
+    #[error("vertices {0} and {1} are the same point")]
+    RepeatedVertex(usize, usize),
+    /// Zero area.
+    #[error("the polygon has zero area")]
+    ZeroArea,
+    /// Two edges cross.
+    #[error("edges {0} and {1} cross: the polygon must be simple")]
+    SelfIntersecting(usize, usize),
+    /// The triangulation failed (should not happen for a simple polygon).
+    #[error("the polygon could not be decomposed into convex pieces")]
+    Decomposition,
+}
+
+/// An obstacle: a simple polygon (convex or not).
+#[derive(Debug, Clone)]
+pub struct Obstacle {
+    /// Name from the scenario.
+    pub name: String,
+    /// Vertices, counter-clockwise.
+    pub vertices: Vec<DVec2>,
+    /// Convex decomposition (one piece for a convex polygon); the obstacle field acts per piece.
+    pub pieces: Vec<ConvexPolygon>,
+    outline: Polyline,
+    /// Centre of the bounding circle (vertex mean).
+    pub centre: DVec2,
+    /// Radius of the bounding circle about `centre`.
+    pub radius: f64,
+}
+
+/// Twice the signed area (positive when counter-clockwise).
+fn twice_area(v: &[DVec2]) -> f64 {
+    (0..v.len())
+        .map(|i| v[i].perp_dot(v[(i + 1) % v.len()]))
+        .sum()
+}
+
+fn segments_cross(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
+    let o = |p: DVec2, q: DVec2, r: DVec2| (q - p).perp_dot(r - p);
+    let (d1, d2, d3, d4) = (o(c, d, a), o(c, d, b), o(a, b, c), o(a, b, d));
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return true;
+    }
+    let on = |p: DVec2, q: DVec2, r: DVec2, o: f64| {
+        o == 0.0
+            && r.x >= p.x.min(q.x)
+            && r.x <= p.x.max(q.x)
+            && r.y >= p.y.min(q.y)
+            && r.y <= p.y.max(q.y)
+    };
+    on(c, d, a, d1) || on(c, d, b, d2) || on(a, b, c, d3) || on(a, b, d, d4)
+}
+
+impl Obstacle {
+    /// Checks a simple polygon (either orientation) and decomposes it into convex pieces.
+    pub fn new(name: impl Into<String>, vertices: &[[f64; 2]]) -> Result<Self, PolygonError> {
+        let n = vertices.len();
+        if n < 3 {
+            return Err(PolygonError::TooFewVertices(n));
+        }
+        let mut v: Vec<DVec2> = Vec::with_capacity(n);
+        for (i, p) in vertices.iter().enumerate() {
+            if !p[0].is_finite() || !p[1].is_finite() {
+                return Err(PolygonError::NotFinite(i));
+            }
+            v.push(DVec2::new(p[0], p[1]));
+        }
+        for i in 0..n {
+            let j = (i + 1) % n;
+            if v[i].distance(v[j]) < 1e-9 {
+                return Err(PolygonError::RepeatedVertex(i, j));
+            }
+        }
+        for i in 0..n {
+            for j in i + 1..n {
+                // Adjacent edges share a vertex; only non-adjacent ones may not touch.
+                if j == i + 1 || (i == 0 && j == n - 1) {
+                    continue;
+                }
+                if segments_cross(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n]) {
+                    return Err(PolygonError::SelfIntersecting(i, j));
+                }
+            }
+        }
+        let area2 = twice_area(&v);
+        let scale = v.iter().map(|p| p.length_squared()).fold(1.0, f64::max);
+        if area2.abs() <= 1e-12 * scale {
+            return Err(PolygonError::ZeroArea);
+        }
+        if area2 < 0.0 {
+            v.reverse();
+        }
+        let pieces = Self::decompose(&v)?;
+        let indices: Vec<[u32; 2]> = (0..n as u32).map(|i| [i, (i + 1) % n as u32]).collect();
+        let outline = Polyline::new(v.clone(), Some(indices));
+        let centre = v.iter().copied().sum::<DVec2>() / n as f64;
+        let radius = v.iter().map(|p| p.distance(centre)).fold(0.0, f64::max);
+        Ok(Self {
+            name: name.into(),
+            vertices: v,
+            pieces,
+            outline,
+            centre,
+            radius,
+        })
+    }
+
+    fn decompose(v: &[DVec2]) -> Result<Vec<ConvexPolygon>, PolygonError> {
+        if let Some(convex) = ConvexPolygon::from_convex_polyline(v.to_vec())
+            && convex.points().len() == v.len()
+            && is_convex(v)
+        {
+            return Ok(vec![convex]);
+        }
+        let mesh = TriMesh::from_polygon(v.to_vec()).ok_or(PolygonError::Decomposition)?;
+        hertel_mehlhorn(mesh.vertices(), mesh.indices())
+            .into_iter()
+            .map(|piece| {
+                ConvexPolygon::from_convex_polyline(piece).ok_or(PolygonError::Decomposition)
+            })
+            .collect()
+    }
+
+    /// Whether `p` is inside the polygon (boundary included).
+    pub fn contains(&self, p: DVec2) -> bool {
+        if p.distance_squared(self.centre) > self.radius * self.radius {
+            return false;
+        }
+        self.pieces.iter().any(|c| c.contains_local_point(p))
+    }
+
+    /// Distance from `p` to the polygon's boundary, negative inside.
+    pub fn signed_distance(&self, p: DVec2) -> f64 {
+        let d = self.outline.distance_to_local_point(p, false);
+        if self.contains(p) { -d } else { d }
+    }
+
+    /// The nearest point of the polygon's boundary to `p`.
+    pub fn nearest_boundary_point(&self, p: DVec2) -> DVec2 {
+        self.outline.project_local_point(p, false).point
+    }
+
+    /// A lower bound of the distance from `p` to the polygon (bounding circle).
+    #[inline]
+    pub fn distance_lower_bound(&self, p: DVec2) -> f64 {
+        p.distance(self.centre) - self.radius
+    }
+
+    /// Whether the polygon meets the disk of radius `r` about `apex`.
+    pub fn intersects_disk(&self, apex: DVec2, r: f64) -> bool {
+        self.distance_lower_bound(apex) <= r
+            && self
+                .pieces
+                .iter()
+                .any(|c| c.distance_to_local_point(apex, true) <= r)
+    }
+
+    /// Whether the polygon meets the sector of radius `r` and half angle
+    /// `half_angle` (≤ π) about `heading`, with its apex at `apex`.
+    ///
+    /// Exact: the sector is split into wedges of at most 60°, each enclosed by a
+    /// triangle; a piece meets the sector when its intersection with a wedge
+    /// triangle comes within `r` of the apex.
+    pub fn intersects_sector(&self, apex: DVec2, heading: f64, r: f64, half_angle: f64) -> bool {
+        if !self.intersects_disk(apex, r) {
+            return false;
+        }
+        let wedges = ((2.0 * half_angle) / (std::f64::consts::PI / 3.0))
+            .ceil()
+            .max(1.0) as usize;
+        let step = 2.0 * half_angle / wedges as f64;
+        let reach = r / (step / 2.0).cos() * 1.001;
+        let mut clipped = Vec::new();
+        for k in 0..wedges {
+            let a0 = heading - half_angle + step * k as f64;
+            let tri = [
+                apex,
+                apex + reach * DVec2::from_angle(a0),
+                apex + reach * DVec2::from_angle(a0 + step),
+            ];
+            for piece in &self.pieces {
+                if piece.contains_local_point(apex) {
+                    return true;
+                }
+                clipped.clear();
+                convex_polygons_intersection_points(&tri, piece.points(), &mut clipped);
+                if clipped.len() >= 3 {
+                    if let Some(q) = ConvexPolygon::from_convex_polyline(clipped.clone()) {
+                        if q.distance_to_local_point(apex, true) <= r {
+                            return true;
+                        }
+                    }
+                } else if clipped.iter().any(|p| p.distance(apex) <= r) {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+}
+
+/// Whether a counter-clockwise polygon is convex (no reflex vertex).
+fn is_convex(v: &[DVec2]) -> bool {
+    let n = v.len();
+    (0..n).all(|i| {
+        let (a, b, c) = (v[i], v[(i + 1) % n], v[(i + 2) % n]);
+        (b - a).perp_dot(c - b) >= 0.0
+    })
+}
+
+/// ROI, entry side and obstacles.
+#[derive(Debug, Clone)]
+pub struct World {
+    /// The rectangle.
+    pub roi: Roi,
+    /// Where the UAVs start (side *a*).
+    pub entry: Side,
+    /// Coverage cell side, m.
+    pub cell: f64,
+    /// Obstacles, in file order.
+    pub obstacles: Vec<Obstacle>,
+}
+
+impl World {
+    /// Signed clearance of `p` from the nearest obstacle (`f64::INFINITY` with none).
+    pub fn clearance(&self, p: DVec2) -> f64 {
+        self.obstacles
+            .iter()
+            .map(|o| o.signed_distance(p))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The obstacle (index) whose polygon contains `p`, if any.
+    pub fn obstacle_containing(&self, p: DVec2) -> Option<usize> {
+        self.obstacles.iter().position(|o| o.contains(p))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn l_shape() -> Obstacle {
+        Obstacle::new(
+            "L",
+            &[
+                [900.0, 900.0],
+                [1100.0, 900.0],
+                [1100.0, 980.0],
+                [980.0, 980.0],
+                [980.0, 1100.0],
+                [900.0, 1100.0],
+            ],
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn sides_go_counter_clockwise() {
+        assert_eq!(Side::West.ccw_next(), Side::South);
+        assert_eq!(Side::West.opposite(), Side::East);
+        let roi = Roi {
+            width: 2000.0,
+            height: 1000.0,
+        };
+        assert_eq!(roi.midpoint(Side::North), DVec2::new(1000.0, 1000.0));
+        assert_eq!(roi.point_on_side(Side::West, 1.0), DVec2::new(0.0, 0.0));
+        assert_eq!(
+            roi.distance_to_side(Side::East, DVec2::new(1500.0, 3.0)),
+            500.0
+        );
+    }
+
+    #[test]
+    fn l_shape_is_split_into_convex_pieces_and_queried_exactly() {
+        let l = l_shape();
+        assert!(l.pieces.len() >= 2);
+        let area: f64 = l.pieces.iter().map(|c| twice_area(c.points()) / 2.0).sum();
+        assert!((area - (200.0 * 80.0 + 80.0 * 120.0)).abs() < 1e-6);
+        assert!(l.contains(DVec2::new(950.0, 1050.0)));
+        assert!(!l.contains(DVec2::new(1050.0, 1050.0)), "the notch is free");
+        assert!((l.signed_distance(DVec2::new(1050.0, 1050.0)) - 70.0).abs() < 1e-9);
+        assert!((l.signed_distance(DVec2::new(940.0, 1000.0)) + 40.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn bad_polygons_are_rejected() {
+        assert_eq!(
+            Obstacle::new("a", &[[0.0, 0.0], [1.0, 0.0]]).unwrap_err(),
+            PolygonError::TooFewVertices(2)
+        );
+        assert_eq!(
+            Obstacle::new("a", &[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]).unwrap_err(),
+            PolygonError::ZeroArea
+        );
+        assert!(matches!(
+            Obstacle::new("bowtie", &[[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]]).unwrap_err(),
+            PolygonError::SelfIntersecting(..)
+        ));
+        // Clockwise input is accepted and reversed.
+        let cw = Obstacle::new("cw", &[[0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 0.0]]).unwrap();
+        assert!(twice_area(&cw.vertices) > 0.0);
+    }
+
+    #[test]
+    fn sector_sees_ahead_not_behind_nor_beyond_range() {
+        let sq = Obstacle::new(
+            "sq",
+            &[[100.0, -10.0], [120.0, -10.0], [120.0, 10.0], [100.0, 10.0]],
+        )
+        .unwrap();
+        let half = 60f64.to_radians();
+        assert!(sq.intersects_sector(DVec2::ZERO, 0.0, 150.0, half));
+        assert!(!sq.intersects_sector(DVec2::ZERO, std::f64::consts::PI, 150.0, half));
+        assert!(!sq.intersects_sector(DVec2::ZERO, 0.0, 99.0, half));
+        // 80° to the left of the heading: outside a 60° half angle, inside a 90° one.
+        let side = Obstacle::new(
+            "s",
+            &[[-5.0, 90.0], [30.0, 90.0], [30.0, 100.0], [-5.0, 100.0]],
+        )
+        .unwrap();
+        assert!(!side.intersects_sector(DVec2::ZERO, 0.0, 150.0, half));
+        assert!(side.intersects_sector(DVec2::ZERO, 0.0, 150.0, 90f64.to_radians()));
+        // Corner of the arc: a polygon just beyond the arc along the sector's edge ray.
+        let far = Obstacle::new("f", &[[0.0, 0.0], [1.0, 0.0], [0.5, 1.0]]).unwrap();
+        let apex = DVec2::new(-151.0 * half.cos(), -151.0 * half.sin());
+        assert!(!far.intersects_sector(apex, half, 150.0, 0.01));
+        assert!(far.intersects_sector(apex, half, 152.0, 0.01));
+    }
+}

@@ -1,0 +1,184 @@
+//! The command line, end to end: `run --no-viz` with its outputs, `scenarios`, `validate`.
+
+mod common;
+
+use std::process::Command;
+
+fn surveil(args: &[&str], dir: &std::path::Path) -> std::process::Output {
+    Command::new(common::bin())
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the binary runs")
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("surveil-cli-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn run_no_viz_writes_metrics_json_and_timeseries_csv() {
+    let dir = tmp("run");
+    let out = surveil(
+        &[
+            "run",
+            "--no-viz",
+            "--duration",
+            "300",
+            "--uavs",
+            "3",
+            "--seed",
+            "4",
+            "--metrics",
+            "m.json",
+            "--timeseries",
+            "t.csv",
+        ],
+        &dir,
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    for row in [
+        "coverage",
+        "sensed area",
+        "time to 90 %",
+        "turns per UAV",
+        "min separation",
+        "collisions",
+    ] {
+        assert!(stdout.contains(row), "summary lacks {row}: {stdout}");
+    }
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();
+    let keys = [
+        "scenario",
+        "scheme",
+        "uavs",
+        "seed",
+        "duration_s",
+        "dt_s",
+        "rc_m",
+        "speed_mps",
+        "coverage_final",
+        "time_to_90_s",
+        "sensed_area_mean_m2",
+        "age_mean_s",
+        "age_max_s",
+        "revisit_gap_max_s",
+        "revisit_gap_p95_s",
+        "turns_90_per_uav",
+        "turns_180_per_uav",
+        "min_separation_m",
+        "min_clearance_m",
+        "collisions",
+        "incursions",
+        "bank_saturation_fraction",
+        "max_turn_rate_ratio",
+        "wall_time_s",
+        "uav_steps_per_s",
+    ];
+    for k in keys {
+        assert!(m.get(k).is_some(), "metrics lack {k}");
+    }
+    assert_eq!(m["scenario"], "paper-two-obstacles");
+    assert_eq!(m["scheme"], "composite");
+    assert_eq!(m["uavs"], 3);
+    assert_eq!(m["seed"], 4);
+    assert_eq!(m["duration_s"].as_f64().unwrap(), 300.0);
+    assert!(m["time_to_90_s"].is_null(), "300 s cannot reach 90 %");
+    assert_eq!(m["turns_90_per_uav"].as_array().unwrap().len(), 3);
+    let cov = m["coverage_final"].as_f64().unwrap();
+    assert!(cov > 0.05 && cov < 0.9, "{cov}");
+    assert!(m["uav_steps_per_s"].as_f64().unwrap() > 0.0);
+    assert_eq!(m["interrupted"], false);
+
+    let csv = std::fs::read_to_string(dir.join("t.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "t_s,coverage,sensed_area_m2,age_mean_s,age_max_s,min_separation_m,min_clearance_m"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 30, "a row every 10 s");
+    assert_eq!(rows.last().unwrap()[0], 300.0);
+    assert!((rows.last().unwrap()[1] - cov).abs() < 1e-12);
+    assert!(
+        rows.windows(2).all(|w| w[1][1] >= w[0][1]),
+        "coverage never falls"
+    );
+    assert!(
+        !dir.join("surveil.rrd").exists(),
+        "--no-viz writes no recording"
+    );
+}
+
+#[test]
+fn scenarios_lists_and_dumps_the_builtins() {
+    let dir = tmp("scenarios");
+    let out = surveil(&["scenarios"], &dir);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success());
+    assert!(text.contains("paper-two-obstacles") && text.contains("paper-five-obstacles"));
+    let out = surveil(&["scenarios", "--dump", "paper-five-obstacles"], &dir);
+    assert!(out.status.success());
+    std::fs::write(dir.join("five.toml"), &out.stdout).unwrap();
+    let out = surveil(&["validate", "five.toml"], &dir);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = surveil(&["scenarios", "--dump", "nope"], &dir);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("paper-two-obstacles"));
+}
+
+#[test]
+fn validate_names_the_file_and_key_and_exits_1() {
+    let dir = tmp("validate");
+    std::fs::write(
+        dir.join("bad.toml"),
+        "name = \"x\"\n[swarm]\nspeed_mps = -3.0\n",
+    )
+    .unwrap();
+    std::fs::write(dir.join("typo.toml"), "name = \"x\"\n[swarm]\nuavz = 3\n").unwrap();
+    let out = surveil(
+        &["validate", "bad.toml", "typo.toml", "paper-two-obstacles"],
+        &dir,
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("bad.toml: `swarm.speed_mps`: must be greater than 0"),
+        "{err}"
+    );
+    assert!(err.contains("typo.toml") && err.contains("uavz"), "{err}");
+    assert!(String::from_utf8_lossy(&out.stdout).contains("paper-two-obstacles: ok"));
+    let out = surveil(&["run", "--no-viz", "missing.toml"], &dir);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("missing.toml: no such file"));
+}
+
+#[test]
+fn unwritable_outputs_fail_before_the_simulation() {
+    let dir = tmp("unwritable");
+    let out = surveil(
+        &["run", "--no-viz", "--metrics", "no/such/dir/m.json"],
+        &dir,
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("cannot write no/such/dir/m.json"), "{err}");
+    assert!(
+        !String::from_utf8_lossy(&out.stdout).contains("coverage"),
+        "no simulation ran"
+    );
+}

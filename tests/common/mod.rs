@@ -1,0 +1,22 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use surveil::scenario::builtin;
+use surveil::{Scenario, ScenarioFile};
+
+/// A built-in scenario's file form with a few values changed.
+pub fn file(name: &str, edit: impl FnOnce(&mut ScenarioFile)) -> ScenarioFile {
+    let mut f = builtin::file(name).unwrap_or_else(|e| panic!("{e}"));
+    edit(&mut f);
+    f
+}
+
+/// A built-in scenario with a few values changed, validated.
+pub fn scenario(name: &str, edit: impl FnOnce(&mut ScenarioFile)) -> Scenario {
+    Scenario::from_file(&file(name, edit), name).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The path of the built binary.
+pub fn bin() -> std::path::PathBuf {
+    std::path::PathBuf::from(env!("CARGO_BIN_EXE_surveil"))
+}

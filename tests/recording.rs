@@ -1,0 +1,234 @@
+//! The Rerun recording: every entity of the layout with its archetype and frame
+//! count (memory sink), a saved `.rrd` decoded with rerun's own decoder, Ctrl-C
+//! during a run, and `--connect` to a dead port.
+
+mod common;
+
+use rerun::external::re_log_encoding::DecoderApp;
+use rerun::log::{Chunk, LogMsg};
+use std::collections::BTreeMap;
+use std::process::{Command, Stdio};
+use std::sync::atomic::AtomicBool;
+use std::time::{Duration, Instant};
+use surveil::run::{RunOptions, run};
+use surveil::viz::{VizOptions, layout::ENTITIES};
+
+/// entity path → (archetype names seen, rows on timelines)
+type Inventory = BTreeMap<String, (Vec<String>, usize)>;
+
+fn inventory(msgs: impl IntoIterator<Item = LogMsg>) -> Inventory {
+    let mut inv = Inventory::new();
+    for msg in msgs {
+        let LogMsg::ArrowMsg(store, arrow) = &msg else {
+            continue;
+        };
+        if store.is_blueprint() {
+            continue;
+        }
+        let chunk = Chunk::from_arrow_msg(arrow).expect("chunk decodes");
+        let path = chunk
+            .entity_path()
+            .to_string()
+            .trim_start_matches('/')
+            .to_string();
+        let entry = inv.entry(path).or_default();
+        for d in chunk.component_descriptors() {
+            if let Some(a) = d.archetype {
+                let name = a.short_name().to_string();
+                if !entry.0.contains(&name) {
+                    entry.0.push(name);
+                }
+            }
+        }
+        if !chunk.is_static() {
+            entry.1 += chunk.num_rows();
+        }
+    }
+    inv
+}
+
+fn short_run() -> surveil::Scenario {
+    common::scenario("paper-five-obstacles", |f| f.duration_s = 120.0)
+}
+
+fn check_layout(inv: &Inventory) {
+    for (path, archetype) in ENTITIES {
+        let (archetypes, _) = inv
+            .get(*path)
+            .unwrap_or_else(|| panic!("{path} was not logged; got {:?}", inv.keys()));
+        assert!(
+            archetypes.iter().any(|a| a == archetype),
+            "{path}: {archetypes:?}, expected {archetype}"
+        );
+    }
+}
+
+#[test]
+fn memory_sink_holds_every_entity_with_the_expected_frames() {
+    let sc = short_run();
+    let (rec, storage) = rerun::RecordingStreamBuilder::new("surveil-test")
+        .memory()
+        .unwrap();
+    let opts = RunOptions {
+        viz: VizOptions::default(),
+        progress: false,
+    };
+    let out = run(&sc, Some(rec.clone()), &opts, &AtomicBool::new(false)).unwrap();
+    assert!(!out.summary.interrupted);
+    let msgs = storage.take();
+    assert!(!msgs.is_empty(), "the memory sink holds the recording");
+    let inv = inventory(msgs);
+    check_layout(&inv);
+    // 120 s at a frame every 2 s: t = 0, 2, …, 118, and the final frame at 120.
+    let frames = 61;
+    for path in [
+        "world/uavs",
+        "world/paths",
+        "world/sensing/disks",
+        "world/sensing/sectors",
+        "world/forces/total",
+        "metrics/coverage",
+    ] {
+        assert_eq!(inv[path].1, frames, "{path}");
+    }
+    // Heatmaps every 30 s: t = 0, 30, 60, 90 and the final frame.
+    assert_eq!(inv["world/age"].1, 5);
+    assert_eq!(
+        inv["world/paths/full"].1, 1,
+        "the full path once, at the end"
+    );
+    assert!(inv["events"].1 >= 1, "the first goal at least");
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("surveil-rec-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn decode(path: &std::path::Path) -> Inventory {
+    let file = std::fs::File::open(path).unwrap();
+    let msgs = DecoderApp::decode_lazy(std::io::BufReader::new(file))
+        .map(|m| m.expect("the .rrd decodes"));
+    inventory(msgs)
+}
+
+#[test]
+fn saved_rrd_decodes_with_the_same_entities() {
+    let dir = tmp("save");
+    let out = Command::new(common::bin())
+        .args([
+            "run",
+            "paper-five-obstacles",
+            "--duration",
+            "120",
+            "--save",
+            "x.rrd",
+            "--quiet",
+        ])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let inv = decode(&dir.join("x.rrd"));
+    check_layout(&inv);
+    assert_eq!(inv["world/uavs"].1, 61);
+}
+
+#[test]
+fn default_run_saves_surveil_rrd_and_says_how_to_open_it() {
+    let dir = tmp("default");
+    let out = Command::new(common::bin())
+        .args(["run", "--duration", "20", "--quiet"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("rerun surveil.rrd"));
+    check_layout(&decode(&dir.join("surveil.rrd")));
+}
+
+#[test]
+fn ctrl_c_finalises_the_recording_and_the_metrics_and_exits_130() {
+    let dir = tmp("sigint");
+    let mut child = Command::new(common::bin())
+        .args([
+            "run",
+            "--duration",
+            "100000",
+            "--uavs",
+            "6",
+            "--save",
+            "i.rrd",
+            "--metrics",
+            "m.json",
+            "--quiet",
+        ])
+        .current_dir(&dir)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1500));
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let sent = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        assert!(
+            sent.elapsed() < Duration::from_secs(10),
+            "did not stop within 10 s of SIGINT"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    assert_eq!(status.code(), Some(130));
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();
+    assert_eq!(m["interrupted"], true);
+    let t = m["duration_s"].as_f64().unwrap();
+    assert!(t > 0.0 && t < 100000.0, "{t}");
+    let inv = decode(&dir.join("i.rrd"));
+    check_layout(&inv);
+}
+
+#[test]
+fn connect_to_a_dead_port_fails_within_five_seconds() {
+    let port = {
+        let l = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+        l.local_addr().unwrap().port()
+    };
+    let dir = tmp("connect");
+    let started = Instant::now();
+    let out = Command::new(common::bin())
+        .args([
+            "run",
+            "--duration",
+            "10",
+            "--connect",
+            &format!("rerun+http://127.0.0.1:{port}/proxy"),
+        ])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        started.elapsed() < Duration::from_secs(6),
+        "took {:?}",
+        started.elapsed()
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("no Rerun viewer answers at"), "{err}");
+}
