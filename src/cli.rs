@@ -16,7 +16,7 @@ pub struct Cli {
 pub enum Command {
     /// Run one scenario; by default the paper's two-obstacle layout, 6 UAVs,
     /// composite scheme, writing `surveil.rrd`.
-    Run(RunArgs),
+    Run(Box<RunArgs>),
     /// List the built-in scenarios, or print one as TOML with --dump.
     Scenarios {
         /// Print this built-in scenario as TOML, ready to edit.

@@ -168,7 +168,7 @@ pub fn run(
     let started = Instant::now();
     let mut shown = false;
     let mut tick = |sim: &Simulation| {
-        if sim.step_count() % 500 == 0 {
+        if sim.step_count().is_multiple_of(500) {
             if opts.progress && !shown && started.elapsed() > Duration::from_secs(2) {
                 pb.set_draw_target(ProgressDrawTarget::stderr());
                 shown = true;
@@ -190,9 +190,7 @@ pub fn run(
         });
     };
 
-    layout::run_blueprint(&format!("{} · {}", sc.name, sc.scheme))
-        .send(&rec, rerun::blueprint::BlueprintActivation::default())
-        .map_err(VizError::from)?;
+    layout::send_run_blueprint(&rec, sc).map_err(VizError::from)?;
     let mut logger = Logger::new(rec.clone(), "", sc, opts.viz)?;
     let frame_steps = ((opts.viz.log_every / sc.dt).round() as u64).max(1);
     let grid_frames = ((opts.viz.heatmap_every / opts.viz.log_every).round() as u64).max(1);
@@ -202,7 +200,7 @@ pub fn run(
         let sim_thread = s.spawn(move || {
             let mut frames = 0u64;
             let send = |sim: &mut Simulation, frames: &mut u64, last: bool| {
-                let grid = last || *frames % grid_frames == 0;
+                let grid = last || (*frames).is_multiple_of(grid_frames);
                 *frames += 1;
                 tx.send(sim.frame(grid)).is_ok()
             };
@@ -210,7 +208,7 @@ pub fn run(
             while open && !sim.finished() && !stop.load(Ordering::Relaxed) {
                 sim.step();
                 tick(&sim);
-                if sim.step_count() % frame_steps == 0 && !sim.finished() {
+                if sim.step_count().is_multiple_of(frame_steps) && !sim.finished() {
                     open = send(&mut sim, &mut frames, false);
                 }
             }

@@ -184,8 +184,7 @@ impl Simulation {
         );
         let states = initial_states(&sc);
         let n = states.len();
-        let mut events = Vec::new();
-        events.push(Event {
+        let events = vec![Event {
             t: 0.0,
             step: 0,
             kind: EventKind::SchemeSwitch(Switch {
@@ -195,7 +194,7 @@ impl Simulation {
                 goal: schedule.goal(),
                 on_arrival: false,
             }),
-        });
+        }];
         Self {
             total_steps: sc.steps(),
             sample_steps: ((sc.metrics.sample_every / sc.dt).round() as u64).max(1),
@@ -361,7 +360,7 @@ impl Simulation {
                 self.time_to_90 = Some(t);
             }
         }
-        if step % self.sample_steps == 0 || step == self.total_steps {
+        if step.is_multiple_of(self.sample_steps) || step == self.total_steps {
             self.samples.push(self.sample());
         }
     }

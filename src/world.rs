@@ -323,10 +323,10 @@ impl Obstacle {
                 clipped.clear();
                 convex_polygons_intersection_points(&tri, piece.points(), &mut clipped);
                 if clipped.len() >= 3 {
-                    if let Some(q) = ConvexPolygon::from_convex_polyline(clipped.clone()) {
-                        if q.distance_to_local_point(apex, true) <= r {
-                            return true;
-                        }
+                    if let Some(q) = ConvexPolygon::from_convex_polyline(clipped.clone())
+                        && q.distance_to_local_point(apex, true) <= r
+                    {
+                        return true;
                     }
                 } else if clipped.iter().any(|p| p.distance(apex) <= r) {
                     return true;

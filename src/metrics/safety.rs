@@ -101,8 +101,8 @@ impl SafetyMonitor {
         self.colliding_next.clear();
         for a in 0..n {
             let pa = states[a].pos();
-            for b in a + 1..n {
-                let d2 = pa.distance_squared(states[b].pos());
+            for (b, sb) in states.iter().enumerate().skip(a + 1) {
+                let d2 = pa.distance_squared(sb.pos());
                 min_d2 = min_d2.min(d2);
                 if d2 < d2c {
                     self.colliding_next.push((a, b));

@@ -88,11 +88,11 @@ pub fn rk4_step(
     scratch.positions.resize(n, DVec2::ZERO);
     scratch.fields.resize(n, DVec2::ZERO);
     const W: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
-    for stage in 0..4 {
+    for (stage, w) in W.iter().enumerate() {
         if stage > 0 {
-            let (prev, w) = (stage - 1, W[stage]);
-            for i in 0..n {
-                scratch.stage[i] = states[i].add_scaled(&scratch.k[prev][i], h * w);
+            let prev = stage - 1;
+            for (i, s) in states.iter().enumerate() {
+                scratch.stage[i] = s.add_scaled(&scratch.k[prev][i], h * w);
             }
         }
         for i in 0..n {

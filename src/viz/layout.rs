@@ -4,10 +4,8 @@
 //! `compare`). The world is drawn with +y up: the 2D view's origin is `/`, and
 //! `<root>world` carries a Transform3D that flips y (rerun's 2D views put +y down).
 
-use rerun::blueprint::{
-    Blueprint, ContainerLike, Horizontal, Spatial2DView, TextLogView, TimePanel, TimeSeriesView,
-    Vertical,
-};
+use super::blueprint::{self, Node};
+use crate::scenario::Scenario;
 
 /// Timeline of simulated seconds.
 pub const SIM_TIME: &str = "sim_time";
@@ -70,47 +68,43 @@ pub const ENTITIES: &[(&str, &str)] = &[
     ("events", "TextLog"),
 ];
 
-fn plots(p: &Paths) -> Vec<ContainerLike> {
+/// The plots and the event log of one run, over `[0, t_end]`.
+fn plots(p: &Paths, t_end: f64) -> Vec<Node> {
+    let one = |path: &str| vec![p.at(path)];
     vec![
-        TimeSeriesView::new("Coverage")
-            .with_origin(p.at("metrics/coverage"))
-            .into(),
-        TimeSeriesView::new("Sensed area (m²)")
-            .with_origin(p.at("metrics/sensed_area_m2"))
-            .into(),
-        TimeSeriesView::new("Mean age (s)")
-            .with_origin(p.at("metrics/age_mean_s"))
-            .into(),
-        TimeSeriesView::new("Separation & clearance (m)")
-            .with_contents([p.at("metrics/separation_m"), p.at("metrics/clearance_m")])
-            .into(),
-        TextLogView::new("Events")
-            .with_origin(p.at("events"))
-            .into(),
+        Node::time_series("Coverage", one("metrics/coverage"), t_end),
+        Node::time_series("Sensed area (m²)", one("metrics/sensed_area_m2"), t_end),
+        Node::time_series("Mean age (s)", one("metrics/age_mean_s"), t_end),
+        Node::time_series(
+            "Separation & clearance (m)",
+            vec![p.at("metrics/separation_m"), p.at("metrics/clearance_m")],
+            t_end,
+        ),
+        Node::text_log("Events", one("events")),
     ]
 }
 
-fn world_view(name: &str, p: &Paths) -> Spatial2DView {
-    Spatial2DView::new(name)
-        .with_origin("/")
-        .with_contents([format!("{}/**", p.world())])
+/// A 2D view of one world, framed on its ROI (the world is drawn y-flipped, so
+/// the view's y range is `[-H, 0]` with a margin).
+pub fn world_view(name: &str, p: &Paths, sc: &Scenario) -> Node {
+    let (w, h) = (sc.world.roi.width, sc.world.roi.height);
+    let m = 0.04 * w.max(h);
+    Node::spatial2d(
+        name,
+        vec![format!("{}/**", p.world())],
+        [[-m, w + m], [-h - m, m]],
+    )
 }
 
 /// The `run` blueprint: the world large on the left, the plots and the event log
 /// on the right, the time panel on `sim_time`, following the latest data.
-pub fn run_blueprint(title: &str) -> Blueprint {
+pub fn send_run_blueprint(
+    rec: &rerun::RecordingStream,
+    sc: &Scenario,
+) -> Result<(), rerun::RecordingStreamError> {
     let p = Paths::new("");
-    let right = Vertical::new(plots(&p)).with_row_shares([1.0, 1.0, 1.0, 1.0, 1.2]);
-    let root = Horizontal::new([world_view(title, &p).into(), right.into()])
-        .with_column_shares([2.2, 1.0]);
-    Blueprint::new(root)
-        .with_auto_views(false)
-        .with_time_panel(following())
-}
-
-/// The time panel on `sim_time`, following: a recording opens at its end.
-pub fn following() -> TimePanel {
-    TimePanel::new()
-        .with_timeline(SIM_TIME)
-        .with_play_state(rerun::blueprint::components::PlayState::Following)
+    let title = format!("{} · {} · {} UAVs", sc.name, sc.scheme, sc.uavs);
+    let right = Node::vertical(plots(&p, sc.duration), vec![1.0, 1.0, 1.0, 1.0, 1.3]);
+    let root = Node::horizontal(vec![world_view(&title, &p, sc), right], vec![2.0, 1.0]);
+    blueprint::send(rec, &root, SIM_TIME)
 }

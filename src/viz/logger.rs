@@ -128,7 +128,6 @@ impl Logger {
             &rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
                 .with_colors([colors::ROI])
                 .with_radii([rerun::Radius::new_ui_points(1.0)])
-                .with_labels([format!("ROI {w} m × {h} m")])
                 .with_draw_order(10.0),
         )?;
         rec.log_static(
@@ -272,7 +271,8 @@ impl Logger {
 
     fn log_forces(&self, pos: &[[f32; 2]], forces: &[Forces]) -> Result<(), VizError> {
         let s = self.force_scale;
-        let kinds: [(&str, Rgba, fn(&Forces) -> DVec2); 5] = [
+        type Pick = fn(&Forces) -> DVec2;
+        let kinds: [(&str, Rgba, Pick); 5] = [
             ("world/forces/goal", colors::GOAL, |f| f.goal),
             ("world/forces/obstacle", colors::OBSTACLE_FIELD, |f| {
                 f.obstacle
@@ -413,7 +413,7 @@ impl Logger {
             &rerun::LineStrips2D::new(self.trails.full().iter().cloned())
                 .with_colors((0..n).map(|i| {
                     let c = colors::uav(i);
-                    [c[0], c[1], c[2], 150]
+                    [c[0], c[1], c[2], 90]
                 }))
                 .with_radii([rerun::Radius::new_ui_points(0.75)])
                 .with_draw_order(29.0),

@@ -1,6 +1,7 @@
-//! The Rerun edge: entity layout and blueprint ([`layout`]), colours
+//! The Rerun edge: entity layout ([`layout`]), blueprints ([`blueprint`]), colours
 //! ([`colors`]), trails ([`trails`]) and the frame logger ([`logger`]).
 
+pub mod blueprint;
 pub mod colors;
 pub mod layout;
 pub mod logger;
