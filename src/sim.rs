@@ -355,7 +355,7 @@ impl Simulation {
             self.pos_buf.extend(self.states.iter().map(UavState::pos));
             grid.stamp(step as u32, &self.pos_buf, sc.sensing.rc);
             self.sensed_area_sum += grid.sensed_area();
-            self.age_mean_sum += grid.mean_age(step as u32, h);
+            self.age_mean_sum += grid.mean_age(h);
             if self.time_to_90.is_none() && grid.coverage() >= 0.9 {
                 self.time_to_90 = Some(t);
             }
@@ -371,7 +371,7 @@ impl Simulation {
 
     fn age_stats(&self) -> AgeStats {
         self.coverage.as_ref().map_or_else(AgeStats::default, |g| {
-            g.age_stats(self.step as u32, self.sc.dt, self.sc.metrics.age_threshold)
+            g.age_stats(self.sc.dt, self.sc.metrics.age_threshold)
         })
     }
 
@@ -444,12 +444,8 @@ impl Simulation {
                 nx: g.nx(),
                 ny: g.ny(),
                 cell: g.cell(),
-                ages: g.ages(self.step as u32, sc.dt),
-                seen: g
-                    .last_seen()
-                    .iter()
-                    .map(|&l| l != 0 && l != u32::MAX)
-                    .collect(),
+                ages: g.ages(sc.dt),
+                seen: (0..g.nx() * g.ny()).map(|idx| g.was_seen(idx)).collect(),
             })
         } else {
             None
@@ -469,7 +465,7 @@ impl Simulation {
             events: self.events[self.events_sent..].to_vec(),
             coverage: cov.map_or(0.0, CoverageGrid::coverage),
             sensed_area: cov.map_or(0.0, CoverageGrid::sensed_area),
-            age_mean: cov.map_or(0.0, |g| g.mean_age(self.step as u32, sc.dt)),
+            age_mean: cov.map_or(0.0, |g| g.mean_age(sc.dt)),
             separation: self.safety.separation_now,
             clearance: self.clearance_now(),
             grid,

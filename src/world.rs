@@ -303,6 +303,27 @@ impl Obstacle {
         if !self.intersects_disk(apex, r) {
             return false;
         }
+        let dir = DVec2::from_angle(heading);
+        let cos_half = half_angle.cos();
+        let in_sector = |v: DVec2| {
+            let d = v - apex;
+            let len = d.length();
+            len <= r && (len == 0.0 || d.dot(dir) >= cos_half * len)
+        };
+        // Quick accept: a vertex inside the sector.
+        if self.vertices.iter().any(|&v| in_sector(v)) {
+            return true;
+        }
+        // Quick reject: the bounding circle lies wholly outside the wedge's angles.
+        let to_c = self.centre - apex;
+        let dc = to_c.length();
+        if dc > self.radius && half_angle < std::f64::consts::PI {
+            let off = to_c.y.atan2(to_c.x) - heading;
+            let off = crate::swarm::wrap_angle(off).abs();
+            if off - (self.radius / dc).asin() > half_angle {
+                return false;
+            }
+        }
         let wedges = ((2.0 * half_angle) / (std::f64::consts::PI / 3.0))
             .ceil()
             .max(1.0) as usize;

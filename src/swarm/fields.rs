@@ -143,13 +143,16 @@ pub fn swarm_fields(positions: &[DVec2], k: &FieldParams, out: &mut [Forces]) {
         for j in i + 1..n {
             let pj = positions[j];
             let d2 = pi.distance_squared(pj);
-            if d2 < r_safe2 {
-                let c = collision_pair(pi, pj, k);
+            if d2 < r_safe2 && d2 > 1e-18 {
+                // collision_pair with d computed once: B (1/d − 1/R_safe) / d³ · (p_i − p_j)
+                let d = d2.sqrt();
+                let c = (pi - pj) * (k.collision_gain * (1.0 / d - 1.0 / k.safe_radius) / (d2 * d));
                 out[i].collision += c;
                 out[j].collision -= c;
-            }
-            if d2 > r_f2 {
-                let f = formation_pair(pi, pj, k);
+            } else if d2 > r_f2 {
+                // formation_pair: k_f (d − R_f) (p_j − p_i) / d
+                let d = d2.sqrt();
+                let f = (pj - pi) * (k.formation_gain * (d - k.formation_radius) / d);
                 out[i].formation += f;
                 out[j].formation -= f;
             }

@@ -1,0 +1,503 @@
+//! The coverage grid (MODEL.md §5): which cells the downward sensors have seen,
+//! when, and the metrics that follow (cumulative coverage, real-time sensed
+//! area, age map, revisit gaps).
+//!
+//! Time is kept in steps (1, 2, …). Each cell counts the disks it lies in now
+//! (`inside`); a cell outside every disk keeps the last step it was seen
+//! (`last_seen`, 0 = never, i.e. "seen at t = 0" for the age map). Stamping a
+//! step visits only the cells a disk newly enters or leaves (row-span
+//! differences, see [`spans`]), so its cost follows the disk's perimeter, not
+//! its area; the tests check it against a full scan of every disk.
+
+pub mod spans;
+
+use crate::world::World;
+use glam::DVec2;
+use spans::DiskSpans;
+
+/// `last_seen` value of a blocked cell (or one whose centre is outside the ROI).
+const BLOCKED: u32 = u32::MAX;
+
+/// Age statistics of the surveyable cells at one moment.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AgeStats {
+    /// Mean age, s.
+    pub mean: f64,
+    /// Max age, s.
+    pub max: f64,
+    /// Fraction of cells older than τ_age.
+    pub old_fraction: f64,
+}
+
+/// The grid of square cells over the ROI.
+#[derive(Debug, Clone)]
+pub struct CoverageGrid {
+    nx: usize,
+    ny: usize,
+    cell: f64,
+    last_seen: Vec<u32>,
+    inside: Vec<u16>,
+    surveyable: usize,
+    covered: usize,
+    /// Cells inside at least one disk now.
+    inside_now: usize,
+    /// Σ last_seen over the surveyable cells outside every disk.
+    sum_outside: u64,
+    /// Histogram of revisit gaps, in steps.
+    gaps: Vec<u64>,
+    gap_count: u64,
+    /// Each disk's cells at the last stamp, and the new ones being computed.
+    disks: Vec<DiskSpans>,
+    next: Vec<DiskSpans>,
+    last_step: u32,
+}
+
+impl CoverageGrid {
+    /// A grid of `world.cell` cells over the ROI; cells whose centre lies inside an
+    /// obstacle, or beyond the ROI's edge, are blocked.
+    pub fn new(world: &World) -> Self {
+        let cell = world.cell;
+        let nx = (world.roi.width / cell - 1e-9).ceil().max(1.0) as usize;
+        let ny = (world.roi.height / cell - 1e-9).ceil().max(1.0) as usize;
+        let mut last_seen = vec![0u32; nx * ny];
+        let mut surveyable = 0;
+        for j in 0..ny {
+            for i in 0..nx {
+                let c = DVec2::new((i as f64 + 0.5) * cell, (j as f64 + 0.5) * cell);
+                if !world.roi.contains(c) || world.obstacle_containing(c).is_some() {
+                    last_seen[j * nx + i] = BLOCKED;
+                } else {
+                    surveyable += 1;
+                }
+            }
+        }
+        Self {
+            nx,
+            ny,
+            cell,
+            inside: vec![0; nx * ny],
+            last_seen,
+            surveyable,
+            covered: 0,
+            inside_now: 0,
+            sum_outside: 0,
+            gaps: Vec::new(),
+            gap_count: 0,
+            disks: Vec::new(),
+            next: Vec::new(),
+            last_step: 0,
+        }
+    }
+
+    /// Columns.
+    pub fn nx(&self) -> usize {
+        self.nx
+    }
+    /// Rows (row 0 at y = 0).
+    pub fn ny(&self) -> usize {
+        self.ny
+    }
+    /// Cell side, m.
+    pub fn cell(&self) -> f64 {
+        self.cell
+    }
+    /// Number of surveyable (not blocked) cells.
+    pub fn surveyable(&self) -> usize {
+        self.surveyable
+    }
+    /// Whether cell `(i, j)` is blocked.
+    pub fn is_blocked(&self, i: usize, j: usize) -> bool {
+        self.last_seen[j * self.nx + i] == BLOCKED
+    }
+    /// Whether cell `idx` (row-major from y = 0) has ever been seen.
+    pub fn was_seen(&self, idx: usize) -> bool {
+        let l = self.last_seen[idx];
+        l != BLOCKED && (l != 0 || self.inside[idx] > 0)
+    }
+    /// Age of cell `idx` at the last stamped step, in steps (`None` if blocked).
+    #[inline]
+    pub fn age_steps(&self, idx: usize) -> Option<u32> {
+        let l = self.last_seen[idx];
+        if l == BLOCKED {
+            None
+        } else if self.inside[idx] > 0 {
+            Some(0)
+        } else {
+            Some(self.last_step.saturating_sub(l))
+        }
+    }
+
+    /// Stamps the disks of radius `rc` about `positions` as seen at `step`
+    /// (greater than the previous stamp's): every cell whose centre is within
+    /// `rc`. Disk `k` is compared with disk `k` of the previous stamp, and only
+    /// the cells it entered or left are touched.
+    pub fn stamp(&mut self, step: u32, positions: &[DVec2], rc: f64) {
+        debug_assert!(step > self.last_step);
+        let prev_step = self.last_step;
+        let mut next = std::mem::take(&mut self.next);
+        next.resize_with(positions.len(), DiskSpans::default);
+        for (spans, p) in next.iter_mut().zip(positions) {
+            spans.compute(*p, rc, self.cell, self.nx, self.ny);
+        }
+        self.disks
+            .resize_with(positions.len().max(self.disks.len()), DiskSpans::default);
+        next.resize_with(self.disks.len(), DiskSpans::default);
+        let nx = self.nx as i64;
+        // Entries first, then exits, so a cell handed from one disk to another
+        // in the same step stays seen.
+        let old_disks = std::mem::take(&mut self.disks);
+        for (new, old) in next.iter().zip(&old_disks) {
+            new.for_each_not_in(old, |j, i| self.enter((j * nx + i) as usize, step));
+        }
+        for (new, old) in next.iter().zip(&old_disks) {
+            old.for_each_not_in(new, |j, i| self.leave((j * nx + i) as usize, prev_step));
+        }
+        next.truncate(positions.len());
+        self.disks = next;
+        self.next = old_disks;
+        self.last_step = step;
+    }
+
+    #[inline]
+    fn enter(&mut self, idx: usize, step: u32) {
+        let last = self.last_seen[idx];
+        if last == BLOCKED {
+            return;
+        }
+        let n = &mut self.inside[idx];
+        *n += 1;
+        if *n > 1 {
+            return;
+        }
+        // A new visit begins.
+        self.inside_now += 1;
+        self.sum_outside -= u64::from(last);
+        if last == 0 {
+            self.covered += 1;
+        } else {
+            let gap = (step - last) as usize;
+            if self.gaps.len() <= gap {
+                self.gaps.resize(gap + 1, 0);
+            }
+            self.gaps[gap] += 1;
+            self.gap_count += 1;
+        }
+    }
+
+    #[inline]
+    fn leave(&mut self, idx: usize, prev_step: u32) {
+        if self.last_seen[idx] == BLOCKED {
+            return;
+        }
+        let n = &mut self.inside[idx];
+        *n -= 1;
+        if *n == 0 {
+            // The visit ended: last seen at the previous stamp.
+            self.inside_now -= 1;
+            self.last_seen[idx] = prev_step;
+            self.sum_outside += u64::from(prev_step);
+        }
+    }
+
+    /// Cells seen in the last stamped step.
+    pub fn seen_now(&self) -> usize {
+        self.inside_now
+    }
+    /// Real-time sensed area of the last stamped step, m².
+    pub fn sensed_area(&self) -> f64 {
+        self.inside_now as f64 * self.cell * self.cell
+    }
+    /// Cumulative coverage C(t): seen-at-least-once / surveyable.
+    pub fn coverage(&self) -> f64 {
+        if self.surveyable == 0 {
+            0.0
+        } else {
+            self.covered as f64 / self.surveyable as f64
+        }
+    }
+    /// Mean age at the last stamped step, s (O(1)).
+    pub fn mean_age(&self, dt: f64) -> f64 {
+        if self.surveyable == 0 {
+            return 0.0;
+        }
+        let step = u64::from(self.last_step);
+        let sum_last = self.sum_outside + self.inside_now as u64 * step;
+        (step as f64 - sum_last as f64 / self.surveyable as f64) * dt
+    }
+
+    /// Mean, max and stale fraction at the last stamped step (a full scan of the grid).
+    pub fn age_stats(&self, dt: f64, age_threshold: f64) -> AgeStats {
+        if self.surveyable == 0 {
+            return AgeStats::default();
+        }
+        let threshold_steps = (age_threshold / dt).round() as u64;
+        let step = self.last_step;
+        let (mut max, mut old) = (0u32, 0usize);
+        // Branch-light, so that the scan vectorises: it runs at every sample.
+        for (&l, &n) in self.last_seen.iter().zip(&self.inside) {
+            let surveyable = l != BLOCKED;
+            let age = if n > 0 || !surveyable {
+                0
+            } else {
+                step - l.min(step)
+            };
+            max = max.max(age);
+            old += usize::from(surveyable && u64::from(age) > threshold_steps);
+        }
+        AgeStats {
+            mean: self.mean_age(dt),
+            max: f64::from(max) * dt,
+            old_fraction: old as f64 / self.surveyable as f64,
+        }
+    }
+
+    /// Ages of every cell at the last stamped step, s, row-major from y = 0 (NaN for blocked cells).
+    pub fn ages(&self, dt: f64) -> Vec<f32> {
+        (0..self.last_seen.len())
+            .map(|idx| {
+                self.age_steps(idx)
+                    .map_or(f32::NAN, |a| (f64::from(a) * dt) as f32)
+            })
+            .collect()
+    }
+
+    /// Largest revisit gap so far, s (0 with none).
+    pub fn gap_max(&self, dt: f64) -> f64 {
+        self.gaps
+            .iter()
+            .rposition(|&n| n > 0)
+            .map_or(0.0, |g| g as f64 * dt)
+    }
+
+    /// 95th percentile (nearest rank) of the revisit gaps, s (0 with none).
+    pub fn gap_p95(&self, dt: f64) -> f64 {
+        if self.gap_count == 0 {
+            return 0.0;
+        }
+        let rank = ((0.95 * self.gap_count as f64).ceil() as u64).max(1);
+        let mut acc = 0;
+        for (g, &n) in self.gaps.iter().enumerate() {
+            acc += n;
+            if acc >= rank {
+                return g as f64 * dt;
+            }
+        }
+        0.0
+    }
+
+    /// Number of revisit gaps recorded.
+    pub fn gap_count(&self) -> u64 {
+        self.gap_count
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::{Obstacle, Roi, Side};
+
+    fn world(obstacles: Vec<Obstacle>) -> World {
+        World {
+            roi: Roi {
+                width: 1000.0,
+                height: 1000.0,
+            },
+            entry: Side::West,
+            cell: 10.0,
+            obstacles,
+        }
+    }
+
+    #[test]
+    fn one_disk_stamps_pi_rc_squared() {
+        for rc in [70.0, 100.0] {
+            let mut g = CoverageGrid::new(&world(vec![]));
+            g.stamp(1, &[DVec2::new(503.0, 497.0)], rc);
+            let area = g.sensed_area();
+            let exact = std::f64::consts::PI * rc * rc;
+            assert!(
+                (area - exact).abs() / exact < 0.02,
+                "Rc {rc}: {area} vs {exact}"
+            );
+            assert_eq!(g.coverage(), g.seen_now() as f64 / 10_000.0);
+        }
+    }
+
+    #[test]
+    fn disk_outside_the_roi_counts_only_its_inside_part() {
+        let mut g = CoverageGrid::new(&world(vec![]));
+        g.stamp(1, &[DVec2::new(0.0, 500.0)], 70.0);
+        let half = std::f64::consts::PI * 70.0 * 70.0 / 2.0;
+        assert!((g.sensed_area() - half).abs() / half < 0.04);
+        g.stamp(2, &[DVec2::new(-500.0, -500.0)], 70.0);
+        assert_eq!(g.seen_now(), 0);
+    }
+
+    #[test]
+    fn blocked_cells_never_count() {
+        let sq = Obstacle::new(
+            "sq",
+            &[
+                [400.0, 400.0],
+                [600.0, 400.0],
+                [600.0, 600.0],
+                [400.0, 600.0],
+            ],
+        )
+        .unwrap();
+        let mut g = CoverageGrid::new(&world(vec![sq]));
+        assert_eq!(g.surveyable(), 10_000 - 400);
+        // A disk wholly inside the obstacle sees nothing.
+        g.stamp(1, &[DVec2::new(500.0, 500.0)], 70.0);
+        assert_eq!(g.seen_now(), 0);
+        assert_eq!(g.coverage(), 0.0);
+        // Covering everything gives exactly 100 %.
+        let all: Vec<DVec2> = (0..10)
+            .flat_map(|i| {
+                (0..10).map(move |j| DVec2::new(50.0 + 100.0 * i as f64, 50.0 + 100.0 * j as f64))
+            })
+            .collect();
+        g.stamp(2, &all, 75.0);
+        assert_eq!(g.coverage(), 1.0);
+        assert_eq!(g.seen_now(), 9600);
+    }
+
+    /// The model's definition, cell by cell: a full scan of every disk each step.
+    struct Reference {
+        last_seen: Vec<u32>,
+        seen_prev: Vec<bool>,
+        gaps: Vec<u32>,
+    }
+
+    impl Reference {
+        fn stamp(&mut self, g: &CoverageGrid, step: u32, positions: &[DVec2], rc: f64) -> usize {
+            let mut seen = vec![false; self.last_seen.len()];
+            for j in 0..g.ny() {
+                for i in 0..g.nx() {
+                    let c = DVec2::new((i as f64 + 0.5) * g.cell(), (j as f64 + 0.5) * g.cell());
+                    let idx = j * g.nx() + i;
+                    if !g.is_blocked(i, j) && positions.iter().any(|p| p.distance(c) <= rc) {
+                        seen[idx] = true;
+                    }
+                }
+            }
+            for idx in 0..seen.len() {
+                if seen[idx] {
+                    if !self.seen_prev[idx] && self.last_seen[idx] > 0 {
+                        self.gaps.push(step - self.last_seen[idx]);
+                    }
+                    self.last_seen[idx] = step;
+                }
+            }
+            self.seen_prev = seen;
+            self.seen_prev.iter().filter(|&&s| s).count()
+        }
+    }
+
+    #[test]
+    fn incremental_stamping_matches_a_full_scan() {
+        use rand::{Rng, SeedableRng};
+        let sq = Obstacle::new(
+            "sq",
+            &[
+                [400.0, 400.0],
+                [600.0, 400.0],
+                [600.0, 600.0],
+                [400.0, 600.0],
+            ],
+        )
+        .unwrap();
+        let w = world(vec![sq]);
+        let mut g = CoverageGrid::new(&w);
+        let n = g.nx() * g.ny();
+        let mut r = Reference {
+            last_seen: vec![0; n],
+            seen_prev: vec![false; n],
+            gaps: Vec::new(),
+        };
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        // Five disks on random walks, some leaving the ROI, with jumps now and then.
+        let mut pos: Vec<DVec2> = (0..5)
+            .map(|_| DVec2::new(rng.random_range(0.0..1000.0), rng.random_range(0.0..1000.0)))
+            .collect();
+        let dt = 0.1;
+        for step in 1..=600u32 {
+            for p in pos.iter_mut() {
+                let jump = if rng.random_bool(0.01) { 300.0 } else { 4.0 };
+                *p += DVec2::new(rng.random_range(-jump..jump), rng.random_range(-jump..jump));
+                *p = p.clamp(DVec2::splat(-100.0), DVec2::splat(1100.0));
+            }
+            g.stamp(step, &pos, 55.0);
+            let seen = r.stamp(&g, step, &pos, 55.0);
+            assert_eq!(g.seen_now(), seen, "step {step}");
+            if step % 50 == 0 {
+                for idx in 0..n {
+                    let expected = if r.seen_prev[idx] {
+                        0
+                    } else {
+                        step - r.last_seen[idx]
+                    };
+                    let (i, j) = (idx % g.nx(), idx / g.nx());
+                    if g.is_blocked(i, j) {
+                        assert_eq!(g.age_steps(idx), None);
+                    } else {
+                        assert_eq!(
+                            g.age_steps(idx),
+                            Some(expected),
+                            "cell {idx} at step {step}"
+                        );
+                        assert_eq!(g.was_seen(idx), r.last_seen[idx] > 0);
+                    }
+                }
+                let mean = (0..n)
+                    .filter(|&idx| g.age_steps(idx).is_some())
+                    .map(|idx| f64::from(g.age_steps(idx).unwrap_or(0)) * dt)
+                    .sum::<f64>()
+                    / g.surveyable() as f64;
+                assert!((g.mean_age(dt) - mean).abs() < 1e-9);
+            }
+        }
+        assert_eq!(g.gap_count(), r.gaps.len() as u64);
+        let max = r.gaps.iter().max().copied().unwrap_or(0);
+        assert!((g.gap_max(dt) - f64::from(max) * dt).abs() < 1e-12);
+        let mut sorted = r.gaps.clone();
+        sorted.sort_unstable();
+        let rank = (0.95 * sorted.len() as f64).ceil() as usize;
+        assert!((g.gap_p95(dt) - f64::from(sorted[rank - 1]) * dt).abs() < 1e-12);
+        let seen_cells = r.last_seen.iter().filter(|&&l| l > 0).count();
+        assert_eq!(g.coverage(), seen_cells as f64 / g.surveyable() as f64);
+    }
+
+    #[test]
+    fn age_map_and_revisit_gaps_on_a_two_visit_trace() {
+        let mut g = CoverageGrid::new(&world(vec![]));
+        let here = [DVec2::new(505.0, 505.0)];
+        let away = [DVec2::new(-900.0, -900.0)];
+        let dt = 0.5;
+        // Visit 1: steps 1–3; away 4–9; visit 2: steps 10–11; away after.
+        for step in 1..=14u32 {
+            let p: &[DVec2] = if (1..=3).contains(&step) || (10..=11).contains(&step) {
+                &here
+            } else {
+                &away
+            };
+            g.stamp(step, p, 12.0);
+        }
+        // The disk of 12 m covers the cell of (505, 505) and its 4 neighbours: 5 cells.
+        let cells = 5.0;
+        assert_eq!(g.coverage(), cells / 10_000.0);
+        // One gap per cell, from step 3 to step 10: 7 steps = 3.5 s.
+        assert_eq!(g.gap_count(), 5);
+        assert_eq!(g.gap_max(dt), 3.5);
+        assert_eq!(g.gap_p95(dt), 3.5);
+        // At step 14 those cells are 3 steps old (1.5 s), the others 14 steps (7 s).
+        let ages = g.ages(dt);
+        assert_eq!(ages[50 * 100 + 50], 1.5);
+        assert_eq!(ages[0], 7.0);
+        let stats = g.age_stats(dt, 5.0);
+        let mean = (cells * 1.5 + (10_000.0 - cells) * 7.0) / 10_000.0;
+        assert!((stats.mean - mean).abs() < 1e-12);
+        assert_eq!(stats.max, 7.0);
+        assert_eq!(stats.old_fraction, (10_000.0 - cells) / 10_000.0);
+    }
+}
