@@ -25,7 +25,7 @@ fn main() {
     let mut frames: Vec<Frame> = vec![sim.frame(true)];
     while !sim.finished() {
         sim.step();
-        if sim.step_count() % frame_steps == 0 || sim.finished() {
+        if sim.step_count().is_multiple_of(frame_steps) || sim.finished() {
             let grid = sim.finished() || (frames.len() as u64).is_multiple_of(grid_frames);
             frames.push(sim.frame(grid));
         }

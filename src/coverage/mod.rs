@@ -381,8 +381,8 @@ mod tests {
                     }
                 }
             }
-            for idx in 0..seen.len() {
-                if seen[idx] {
+            for (idx, &now) in seen.iter().enumerate() {
+                if now {
                     if !self.seen_prev[idx] && self.last_seen[idx] > 0 {
                         self.gaps.push(step - self.last_seen[idx]);
                     }
