@@ -45,7 +45,7 @@ fn main() {
             },
         )
         .expect("sink");
-        layout::send_run_blueprint(&rec, &sc).expect("blueprint");
+        layout::send_run_blueprint(&rec, &sc, None).expect("blueprint");
         let mut logger = Logger::new(rec.clone(), "", &sc, viz).expect("logger");
         for f in &frames {
             logger.log_frame(f).expect("log");

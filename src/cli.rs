@@ -98,6 +98,10 @@ pub struct RunArgs {
     /// Draw the force arrows of every field.
     #[arg(long, value_enum, default_value_t = Switch::On)]
     pub forces: Switch,
+    /// Follow one UAV: plot its speed, bank angle, turn radius, each field's
+    /// magnitude and its clearance, and ring it in the 2D view.
+    #[arg(long, value_name = "ID")]
+    pub focus: Option<usize>,
     /// No progress bar and no summary table.
     #[arg(long, short)]
     pub quiet: bool,

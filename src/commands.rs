@@ -80,7 +80,13 @@ pub fn run(args: &RunArgs, stop: &AtomicBool) -> Result<i32> {
         heatmap_every: positive("--heatmap-every", args.heatmap_every)?,
         trail_window: positive("--trail-window", args.trail_window)?,
         forces: args.forces == Switch::On,
+        focus: args.focus,
     };
+    if let Some(k) = args.focus
+        && k >= sc.uavs
+    {
+        bail!("--focus {k}: the scenario has UAVs 0 to {}", sc.uavs - 1);
+    }
     let mut sinks = Sinks {
         save: args.save.clone(),
         spawn: args.spawn,

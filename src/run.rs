@@ -190,7 +190,7 @@ pub fn run(
         });
     };
 
-    layout::send_run_blueprint(&rec, sc).map_err(VizError::from)?;
+    layout::send_run_blueprint(&rec, sc, opts.viz.focus).map_err(VizError::from)?;
     let mut logger = Logger::new(rec.clone(), "", sc, opts.viz)?;
     let frame_steps = ((opts.viz.log_every / sc.dt).round() as u64).max(1);
     let grid_frames = ((opts.viz.heatmap_every / opts.viz.log_every).round() as u64).max(1);

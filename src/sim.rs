@@ -3,6 +3,7 @@
 //! `summary()` reports the run.
 
 use crate::coverage::{AgeStats, CoverageGrid};
+use crate::metrics::events::{DebugEvent, DebugMonitor};
 use crate::metrics::safety::SafetyEvent;
 use crate::metrics::{SafetyMonitor, Summary, TimeSample, TurnCounter};
 use crate::scenario::Scenario;
@@ -31,6 +32,36 @@ pub enum EventKind {
         /// Their distance, m.
         distance: f64,
     },
+    /// Two UAVs came within the near-miss distance.
+    NearMiss {
+        /// First UAV.
+        a: usize,
+        /// Second UAV.
+        b: usize,
+        /// Their distance, m.
+        distance: f64,
+    },
+    /// A UAV made too little net progress over the stuck window.
+    Stuck {
+        /// The UAV.
+        uav: usize,
+        /// Net progress over the window, m.
+        progress: f64,
+    },
+    /// A stuck UAV got free.
+    Escape {
+        /// The UAV.
+        uav: usize,
+        /// How long it was stuck, s.
+        after: f64,
+    },
+    /// A UAV's bank command flipped side repeatedly.
+    Oscillation {
+        /// The UAV.
+        uav: usize,
+        /// Flips within the window.
+        flips: usize,
+    },
     /// A UAV entered an obstacle.
     Incursion {
         /// The UAV.
@@ -46,6 +77,10 @@ impl EventKind {
         match self {
             EventKind::SchemeSwitch(_) => "scheme_switch",
             EventKind::Collision { .. } => "collision",
+            EventKind::NearMiss { .. } => "near_miss",
+            EventKind::Stuck { .. } => "stuck",
+            EventKind::Escape { .. } => "escape",
+            EventKind::Oscillation { .. } => "oscillation",
             EventKind::Incursion { .. } => "incursion",
         }
     }
@@ -60,6 +95,8 @@ pub struct Event {
     pub step: u64,
     /// What happened.
     pub kind: EventKind,
+    /// Where (the UAV, or the midpoint of the two), for the event markers.
+    pub at: Option<DVec2>,
 }
 
 /// The coverage grid as it stands, for the heatmaps.
@@ -100,6 +137,8 @@ pub struct Frame {
     pub states: Vec<UavState>,
     /// Each field's vector per UAV, as the next step's first stage sees them.
     pub forces: Vec<Forces>,
+    /// Each UAV's bank command γ (rad, left positive) under those forces.
+    pub bank: Vec<f64>,
     /// Current goal point.
     pub goal: DVec2,
     /// Current target side.
@@ -154,6 +193,9 @@ pub struct Simulation {
     prev: Vec<UavState>,
     pos_buf: Vec<DVec2>,
     saturated: Vec<bool>,
+    bank: Vec<f64>,
+    debug: DebugMonitor,
+    debug_events: Vec<DebugEvent>,
     switches: Vec<Switch>,
     safety_events: Vec<SafetyEvent>,
     events: Vec<Event>,
@@ -187,6 +229,7 @@ impl Simulation {
         let events = vec![Event {
             t: 0.0,
             step: 0,
+            at: Some(schedule.goal()),
             kind: EventKind::SchemeSwitch(Switch {
                 t: 0.0,
                 leg: 0,
@@ -200,12 +243,15 @@ impl Simulation {
             sample_steps: ((sc.metrics.sample_every / sc.dt).round() as u64).max(1),
             coverage: opts.coverage.then(|| CoverageGrid::new(&sc.world)),
             turns: vec![TurnCounter::default(); n],
-            safety: SafetyMonitor::new(n, sc.metrics.collide_distance),
+            safety: SafetyMonitor::new(n, sc.metrics.collide_distance, sc.events.near_miss),
             scratch: Rk4Scratch::default(),
             forces: vec![Forces::default(); n],
             prev: states.clone(),
             pos_buf: Vec::with_capacity(n),
             saturated: vec![false; n],
+            bank: vec![0.0; n],
+            debug: DebugMonitor::new(n, sc.events),
+            debug_events: Vec::new(),
             sensed: Sensed::default(),
             switches: Vec::new(),
             safety_events: Vec::new(),
@@ -282,6 +328,7 @@ impl Simulation {
                 t: sw.t,
                 step: self.step,
                 kind: EventKind::SchemeSwitch(*sw),
+                at: Some(sw.goal),
             });
         }
         self.sensed
@@ -293,6 +340,8 @@ impl Simulation {
         let forces = &mut self.forces;
         let safety = &mut self.safety;
         let saturated = &mut self.saturated;
+        let bank = &mut self.bank;
+        let tan_max = sc.dynamics.tan_bank_max;
         rk4_step(
             &mut self.states,
             h,
@@ -321,6 +370,7 @@ impl Simulation {
                 safety.observe_stage(info.turn_ratio);
                 if stage == 0 {
                     saturated[i] = info.saturated;
+                    bank[i] = info.tan_bank / tan_max;
                 }
             },
         );
@@ -340,19 +390,50 @@ impl Simulation {
         self.safety
             .observe_positions(&self.states, &sc.world, &mut self.safety_events);
         let t = self.time();
+        let pos = |i: usize| self.states[i].pos();
         for e in &self.safety_events {
-            let kind = match *e {
-                SafetyEvent::Collision { a, b, distance } => {
-                    EventKind::Collision { a, b, distance }
+            let (kind, at) = match *e {
+                SafetyEvent::Collision { a, b, distance } => (
+                    EventKind::Collision { a, b, distance },
+                    pos(a).midpoint(pos(b)),
+                ),
+                SafetyEvent::NearMiss { a, b, distance } => (
+                    EventKind::NearMiss { a, b, distance },
+                    pos(a).midpoint(pos(b)),
+                ),
+                SafetyEvent::Incursion { uav, obstacle } => {
+                    (EventKind::Incursion { uav, obstacle }, pos(uav))
                 }
-                SafetyEvent::Incursion { uav, obstacle } => EventKind::Incursion { uav, obstacle },
             };
-            self.events.push(Event { t, step, kind });
+            self.events.push(Event {
+                t,
+                step,
+                kind,
+                at: Some(at),
+            });
+        }
+        self.pos_buf.clear();
+        self.pos_buf.extend(self.states.iter().map(UavState::pos));
+        self.debug_events.clear();
+        self.debug
+            .observe(t, &self.pos_buf, &self.bank, &mut self.debug_events);
+        for e in &self.debug_events {
+            let (kind, uav) = match *e {
+                DebugEvent::Stuck { uav, progress } => (EventKind::Stuck { uav, progress }, uav),
+                DebugEvent::Escape { uav, after } => (EventKind::Escape { uav, after }, uav),
+                DebugEvent::Oscillation { uav, flips } => {
+                    (EventKind::Oscillation { uav, flips }, uav)
+                }
+            };
+            self.events.push(Event {
+                t,
+                step,
+                kind,
+                at: Some(self.pos_buf[uav]),
+            });
         }
 
         if let Some(grid) = &mut self.coverage {
-            self.pos_buf.clear();
-            self.pos_buf.extend(self.states.iter().map(UavState::pos));
             grid.stamp(step as u32, &self.pos_buf, sc.sensing.rc);
             self.sensed_area_sum += grid.sensed_area();
             self.age_mean_sum += grid.mean_age(h);
@@ -439,6 +520,17 @@ impl Simulation {
                 });
             nearest.push(near);
         }
+        let bank = self
+            .states
+            .iter()
+            .zip(&forces)
+            .map(|(s, f)| {
+                crate::swarm::dynamics::derivative(s, f.total(), &sc.dynamics)
+                    .1
+                    .tan_bank
+                    .atan()
+            })
+            .collect();
         let grid = if with_grid {
             self.coverage.as_ref().map(|g| GridSnapshot {
                 nx: g.nx(),
@@ -456,6 +548,7 @@ impl Simulation {
             step: self.step,
             states: self.states.clone(),
             forces,
+            bank,
             goal,
             target_side: self.schedule.side(),
             sensed: (0..positions.len())

@@ -232,3 +232,49 @@ fn connect_to_a_dead_port_fails_within_five_seconds() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("no Rerun viewer answers at"), "{err}");
 }
+
+#[test]
+fn focus_logs_one_uavs_series_and_ring() {
+    let sc = common::scenario("debug-u-trap", |f| f.duration_s = 60.0);
+    let (rec, storage) = rerun::RecordingStreamBuilder::new("surveil-test")
+        .memory()
+        .unwrap();
+    let viz = VizOptions {
+        focus: Some(0),
+        ..VizOptions::default()
+    };
+    let opts = RunOptions {
+        viz,
+        progress: false,
+    };
+    run(&sc, Some(rec), &opts, &AtomicBool::new(false)).unwrap();
+    let inv = inventory(storage.take());
+    for path in [
+        "focus/speed_mps",
+        "focus/bank_deg",
+        "focus/field/goal",
+        "focus/field/obstacle",
+        "focus/field/collision",
+        "focus/field/formation",
+        "focus/field/total",
+    ] {
+        assert_eq!(inv.get(path).map(|e| e.1), Some(31), "{path}");
+    }
+    assert!(inv["world/focus"].0.contains(&"Ellipses2D".to_string()));
+    assert!(
+        inv.contains_key("focus/clearance_m"),
+        "the U is within sensing range"
+    );
+}
+
+#[test]
+fn focus_on_a_missing_uav_is_an_error() {
+    let out = Command::new(common::bin())
+        .args(["run", "debug-u-trap", "--focus", "3", "--no-viz"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("--focus 3: the scenario has UAVs 0 to 0")
+    );
+}

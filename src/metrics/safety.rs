@@ -17,6 +17,15 @@ pub enum SafetyEvent {
         /// Their distance, m.
         distance: f64,
     },
+    /// UAVs `a < b` came within the near-miss distance (an entry into that state).
+    NearMiss {
+        /// First UAV.
+        a: usize,
+        /// Second UAV.
+        b: usize,
+        /// Their distance, m.
+        distance: f64,
+    },
     /// UAV `uav` entered obstacle `obstacle`.
     Incursion {
         /// The UAV.
@@ -30,8 +39,11 @@ pub enum SafetyEvent {
 #[derive(Debug, Clone)]
 pub struct SafetyMonitor {
     collide_distance: f64,
+    near_miss_distance: f64,
     colliding: Vec<(usize, usize)>,
     colliding_next: Vec<(usize, usize)>,
+    near: Vec<(usize, usize)>,
+    near_next: Vec<(usize, usize)>,
     inside: Vec<Option<usize>>,
     /// Smallest UAV–UAV distance seen, m (∞ with one UAV).
     pub min_separation: f64,
@@ -55,11 +67,14 @@ pub struct SafetyMonitor {
 
 impl SafetyMonitor {
     /// A monitor for `n` UAVs.
-    pub fn new(n: usize, collide_distance: f64) -> Self {
+    pub fn new(n: usize, collide_distance: f64, near_miss_distance: f64) -> Self {
         Self {
             collide_distance,
+            near_miss_distance,
             colliding: Vec::new(),
             colliding_next: Vec::new(),
+            near: Vec::new(),
+            near_next: Vec::new(),
             inside: vec![None; n],
             min_separation: f64::INFINITY,
             separation_now: f64::INFINITY,
@@ -97,13 +112,25 @@ impl SafetyMonitor {
     ) {
         let n = states.len();
         let d2c = self.collide_distance * self.collide_distance;
+        let d2n = self.near_miss_distance * self.near_miss_distance;
         let mut min_d2 = f64::INFINITY;
         self.colliding_next.clear();
+        self.near_next.clear();
         for a in 0..n {
             let pa = states[a].pos();
             for (b, sb) in states.iter().enumerate().skip(a + 1) {
                 let d2 = pa.distance_squared(sb.pos());
                 min_d2 = min_d2.min(d2);
+                if d2 < d2n {
+                    self.near_next.push((a, b));
+                    if !self.near.contains(&(a, b)) {
+                        events.push(SafetyEvent::NearMiss {
+                            a,
+                            b,
+                            distance: d2.sqrt(),
+                        });
+                    }
+                }
                 if d2 < d2c {
                     self.colliding_next.push((a, b));
                     if !self.colliding.contains(&(a, b)) {
@@ -118,6 +145,7 @@ impl SafetyMonitor {
             }
         }
         std::mem::swap(&mut self.colliding, &mut self.colliding_next);
+        std::mem::swap(&mut self.near, &mut self.near_next);
         self.separation_now = min_d2.sqrt();
         self.min_separation = self.min_separation.min(self.separation_now);
 

@@ -5,16 +5,20 @@ use super::{Scenario, ScenarioError, ScenarioFile};
 /// Name of the default scenario.
 pub const DEFAULT: &str = "paper-two-obstacles";
 
+macro_rules! builtin {
+    ($($name:literal),* $(,)?) => {
+        &[$(($name, include_str!(concat!("../../scenarios/", $name, ".toml")))),*]
+    };
+}
+
 /// (name, TOML text) of every built-in scenario.
-pub const BUILTIN: &[(&str, &str)] = &[
-    (
-        "paper-two-obstacles",
-        include_str!("../../scenarios/paper-two-obstacles.toml"),
-    ),
-    (
-        "paper-five-obstacles",
-        include_str!("../../scenarios/paper-five-obstacles.toml"),
-    ),
+pub const BUILTIN: &[(&str, &str)] = builtin![
+    "paper-two-obstacles",
+    "paper-five-obstacles",
+    "debug-narrow-gap",
+    "debug-u-trap",
+    "debug-head-on",
+    "debug-dense",
 ];
 
 /// The TOML text of a built-in scenario.

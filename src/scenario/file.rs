@@ -44,9 +44,43 @@ pub struct ScenarioFile {
     /// Thresholds of the coverage and safety metrics.
     #[serde(default)]
     pub metrics: MetricsFile,
+    /// Thresholds of the debugging events.
+    #[serde(default)]
+    pub events: EventsFile,
     /// Obstacles: simple polygons.
     #[serde(default)]
     pub obstacles: Vec<ObstacleFile>,
+}
+
+/// `[events]`: when the event log reports a near miss, a stuck UAV or an oscillating one.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct EventsFile {
+    /// A near miss: separation below this (default R_safe / 2).
+    pub near_miss_m: Option<f64>,
+    /// Stuck: less net progress than `stuck_progress_m` over this window.
+    pub stuck_window_s: f64,
+    /// See `stuck_window_s`.
+    pub stuck_progress_m: f64,
+    /// Oscillation: at least `oscillation_flips` sign flips of the bank command within this window.
+    pub oscillation_window_s: f64,
+    /// See `oscillation_window_s`.
+    pub oscillation_flips: u32,
+    /// Bank commands below this fraction of γ_max do not count as a side (noise around 0).
+    pub oscillation_min_bank_fraction: f64,
+}
+
+impl Default for EventsFile {
+    fn default() -> Self {
+        Self {
+            near_miss_m: None,
+            stuck_window_s: 60.0,
+            stuck_progress_m: 150.0,
+            oscillation_window_s: 30.0,
+            oscillation_flips: 4,
+            oscillation_min_bank_fraction: 0.3,
+        }
+    }
 }
 
 /// `[roi]`: the rectangle `[0, width] × [0, height]`.
@@ -89,6 +123,9 @@ pub struct SwarmFile {
     pub spacing_m: Option<f64>,
     /// Distance of the initial line inside the entry side.
     pub inset_m: f64,
+    /// Explicit starts `[x_m, y_m, heading_deg]`, one per UAV, instead of the
+    /// line abreast (`uavs` is then their number).
+    pub starts: Option<Vec<[f64; 3]>>,
 }
 
 impl Default for SwarmFile {
@@ -101,6 +138,7 @@ impl Default for SwarmFile {
             gravity_mps2: 9.81,
             spacing_m: None,
             inset_m: 10.0,
+            starts: None,
         }
     }
 }
@@ -184,6 +222,8 @@ pub struct ScheduleFile {
     pub switch_on_arrival: bool,
     /// Distance to the target side that counts as arrival.
     pub arrive_distance_m: Option<f64>,
+    /// Goal point `[x_m, y_m]` of the `fixed` scheme (default: the opposite side's midpoint).
+    pub fixed_goal: Option<[f64; 2]>,
 }
 
 /// `[metrics]`: thresholds of MODEL.md §5.

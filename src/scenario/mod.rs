@@ -152,6 +152,8 @@ pub struct ScheduleParams {
     pub switch_on_arrival: bool,
     /// m.
     pub arrive_distance: f64,
+    /// Goal of the fixed scheme (`None`: the opposite side's midpoint).
+    pub fixed_goal: Option<[f64; 2]>,
 }
 
 /// Thresholds of the metrics (MODEL.md §5).
@@ -163,6 +165,23 @@ pub struct MetricParams {
     pub collide_distance: f64,
     /// Interval of the time-series samples, s.
     pub sample_every: f64,
+}
+
+/// Thresholds of the debugging events (issue-level detail in [`crate::metrics::events`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EventParams {
+    /// Near-miss separation, m.
+    pub near_miss: f64,
+    /// Stuck window, s.
+    pub stuck_window: f64,
+    /// Least net progress over the window, m.
+    pub stuck_progress: f64,
+    /// Oscillation window, s.
+    pub oscillation_window: f64,
+    /// Bank sign flips within the window that make an oscillation.
+    pub oscillation_flips: u32,
+    /// Smallest |tan γ| / tan γ_max that counts as banking to a side.
+    pub oscillation_min_bank: f64,
 }
 
 /// A checked scenario: every value finite and in range, obstacles decomposed,
@@ -188,6 +207,8 @@ pub struct Scenario {
     pub uavs: usize,
     /// Spacing of the initial line abreast, m.
     pub spacing: f64,
+    /// Explicit starts `(x, y, heading rad)`, replacing the line abreast.
+    pub starts: Option<Vec<[f64; 3]>>,
     /// Inset of the initial line from the entry side, m.
     pub inset: f64,
     /// Dynamics.
@@ -200,6 +221,8 @@ pub struct Scenario {
     pub schedule: ScheduleParams,
     /// Metrics thresholds.
     pub metrics: MetricParams,
+    /// Event thresholds.
+    pub events: EventParams,
 }
 
 /// Why a scenario was rejected: where, which key, what is wrong.

@@ -8,8 +8,8 @@
 
 use super::file::ScenarioFile;
 use super::{
-    DynamicsParams, FieldParams, MAX_CELLS, MAX_UAVS, MetricParams, ObstacleSensing, Scenario,
-    ScenarioError, ScheduleParams, Scheme, SensingParams,
+    DynamicsParams, EventParams, FieldParams, MAX_CELLS, MAX_UAVS, MetricParams, ObstacleSensing,
+    Scenario, ScenarioError, ScheduleParams, Scheme, SensingParams,
 };
 use crate::swarm::initial_states;
 use crate::world::{Obstacle, Roi, Side, World};
@@ -211,6 +211,14 @@ pub(super) fn validate(f: &ScenarioFile, source: &str) -> Result<Scenario, Scena
             Some(v) => c.positive("schedule.arrive_distance_m", v)?,
             None => 100.0,
         },
+        fixed_goal: match sc.fixed_goal {
+            Some([x, y]) => {
+                c.finite("schedule.fixed_goal", x)?;
+                c.finite("schedule.fixed_goal", y)?;
+                Some([x, y])
+            }
+            None => None,
+        },
     };
 
     let m = &f.metrics;
@@ -218,6 +226,31 @@ pub(super) fn validate(f: &ScenarioFile, source: &str) -> Result<Scenario, Scena
         age_threshold: c.positive("metrics.age_threshold_s", m.age_threshold_s)?,
         collide_distance: c.positive("metrics.collide_distance_m", m.collide_distance_m)?,
         sample_every: c.positive("metrics.sample_every_s", m.sample_every_s)?,
+    };
+
+    let e = &f.events;
+    let events = EventParams {
+        near_miss: match e.near_miss_m {
+            Some(v) => c.positive("events.near_miss_m", v)?,
+            None => fields.safe_radius / 2.0,
+        },
+        stuck_window: c.positive("events.stuck_window_s", e.stuck_window_s)?,
+        stuck_progress: c.positive("events.stuck_progress_m", e.stuck_progress_m)?,
+        oscillation_window: c.positive("events.oscillation_window_s", e.oscillation_window_s)?,
+        oscillation_flips: if e.oscillation_flips >= 2 {
+            e.oscillation_flips
+        } else {
+            return Err(c.err(
+                "events.oscillation_flips",
+                format!("must be at least 2, got {}", e.oscillation_flips),
+            ));
+        },
+        oscillation_min_bank: c.in_range(
+            "events.oscillation_min_bank_fraction",
+            e.oscillation_min_bank_fraction,
+            0.0,
+            1.0,
+        )?,
     };
 
     let mut obstacles = Vec::with_capacity(f.obstacles.len());
@@ -233,6 +266,28 @@ pub(super) fn validate(f: &ScenarioFile, source: &str) -> Result<Scenario, Scena
         obstacles.push(obstacle);
     }
 
+    let starts = match &s.starts {
+        Some(list) => {
+            if list.is_empty() || list.len() > MAX_UAVS {
+                return Err(c.err(
+                    "swarm.starts",
+                    format!("needs 1 to {MAX_UAVS} starts, got {}", list.len()),
+                ));
+            }
+            let mut out = Vec::with_capacity(list.len());
+            for (i, [x, y, h]) in list.iter().enumerate() {
+                let key = format!("swarm.starts[{i}]");
+                out.push([
+                    c.finite(&key, *x)?,
+                    c.finite(&key, *y)?,
+                    c.finite(&key, *h)?.to_radians(),
+                ]);
+            }
+            Some(out)
+        }
+        None => None,
+    };
+    let uavs = starts.as_ref().map_or(uavs, Vec::len);
     let spacing = match s.spacing_m {
         Some(v) => c.positive("swarm.spacing_m", v)?,
         None => fields.safe_radius,
@@ -254,12 +309,14 @@ pub(super) fn validate(f: &ScenarioFile, source: &str) -> Result<Scenario, Scena
         world,
         uavs,
         spacing,
+        starts,
         inset,
         dynamics,
         sensing,
         fields,
         schedule,
         metrics,
+        events,
     };
     check_start(&scenario, &c)?;
     Ok(scenario)
@@ -270,6 +327,15 @@ fn check_start(s: &Scenario, c: &Check) -> Result<(), ScenarioError> {
     let roi = s.world.roi;
     for (i, u) in starts.iter().enumerate() {
         let p = u.pos();
+        if !roi.contains(p) && s.starts.is_some() {
+            return Err(c.err(
+                "swarm.starts",
+                format!(
+                    "UAV {i} starts at ({:.1}, {:.1}), outside the ROI",
+                    p.x, p.y
+                ),
+            ));
+        }
         if !roi.contains(p) {
             return Err(c.err(
                 "swarm.uavs",
@@ -294,7 +360,21 @@ fn check_start(s: &Scenario, c: &Check) -> Result<(), ScenarioError> {
             }
         }
     }
-    if s.uavs > 1 && s.spacing <= s.metrics.collide_distance {
+    for (i, a) in starts.iter().enumerate() {
+        for (j, b) in starts.iter().enumerate().skip(i + 1) {
+            if a.pos().distance(b.pos()) <= s.metrics.collide_distance {
+                return Err(c.err(
+                    "swarm.starts",
+                    format!(
+                        "UAVs {i} and {j} start {:.1} m apart, within the collision distance {} m",
+                        a.pos().distance(b.pos()),
+                        s.metrics.collide_distance
+                    ),
+                ));
+            }
+        }
+    }
+    if s.starts.is_none() && s.uavs > 1 && s.spacing <= s.metrics.collide_distance {
         return Err(c.err(
             "swarm.spacing_m",
             format!(

@@ -45,8 +45,19 @@ impl UavState {
 /// The initial line abreast (MODEL.md §7): centred on the entry side's midpoint,
 /// `inset` inside the ROI, `spacing` apart along the side, UAV 0 at the end that
 /// meets the next side counter-clockwise (the south end of the west side), all at
-/// cruise speed heading straight in.
+/// cruise speed heading straight in; or the scenario's explicit `starts`.
 pub fn initial_states(s: &Scenario) -> Vec<UavState> {
+    if let Some(starts) = &s.starts {
+        return starts
+            .iter()
+            .map(|&[x, y, theta]| UavState {
+                v: s.dynamics.cruise_speed,
+                theta,
+                x,
+                y,
+            })
+            .collect();
+    }
     let roi = s.world.roi;
     let side = s.world.entry;
     let (a, b) = roi.side_ends(side);

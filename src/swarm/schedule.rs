@@ -39,6 +39,7 @@ pub struct Schedule {
     leg: usize,
     leg_start: f64,
     goal: DVec2,
+    fixed_goal: Option<[f64; 2]>,
 }
 
 impl Schedule {
@@ -87,6 +88,11 @@ impl Schedule {
             leg: 0,
             leg_start: 0.0,
             goal: DVec2::ZERO,
+            fixed_goal: if scheme == Scheme::Fixed {
+                p.fixed_goal
+            } else {
+                None
+            },
         };
         s.goal = s.draw_goal(rng);
         s
@@ -98,6 +104,9 @@ impl Schedule {
 
     fn draw_goal(&self, rng: &mut impl Rng) -> DVec2 {
         let side = self.current().side;
+        if let Some([x, y]) = self.fixed_goal {
+            return DVec2::new(x, y);
+        }
         if self.random_goals {
             self.roi.point_on_side(side, rng.random::<f64>())
         } else {
@@ -171,6 +180,7 @@ mod tests {
             composite: [130.0, 130.0, 130.0, 130.0, 185.0, 185.0],
             switch_on_arrival: false,
             arrive_distance: 100.0,
+            fixed_goal: None,
         }
     }
     const ROI: Roi = Roi {

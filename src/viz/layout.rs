@@ -53,6 +53,7 @@ pub const ENTITIES: &[(&str, &str)] = &[
     ("world/sensing/disks", "Ellipses2D"),
     ("world/sensing/sectors", "LineStrips2D"),
     ("world/sensing/sensed_obstacles", "LineStrips2D"),
+    ("world/sensing/nearest", "LineStrips2D"),
     ("world/forces/goal", "Arrows2D"),
     ("world/forces/obstacle", "Arrows2D"),
     ("world/forces/collision", "Arrows2D"),
@@ -60,6 +61,7 @@ pub const ENTITIES: &[(&str, &str)] = &[
     ("world/forces/total", "Arrows2D"),
     ("world/goal", "Points2D"),
     ("world/goal/side", "LineStrips2D"),
+    ("world/events", "Points2D"),
     ("metrics/coverage", "Scalars"),
     ("metrics/sensed_area_m2", "Scalars"),
     ("metrics/age_mean_s", "Scalars"),
@@ -98,13 +100,35 @@ pub fn world_view(name: &str, p: &Paths, sc: &Scenario) -> Node {
 
 /// The `run` blueprint: the world large on the left, the plots and the event log
 /// on the right, the time panel on `sim_time`, following the latest data.
+///
+/// With `focus`, a third column plots that UAV's speed, bank angle, turn
+/// radius, field magnitudes and clearance.
 pub fn send_run_blueprint(
     rec: &rerun::RecordingStream,
     sc: &Scenario,
+    focus: Option<usize>,
 ) -> Result<(), rerun::RecordingStreamError> {
     let p = Paths::new("");
     let title = format!("{} · {} · {} UAVs", sc.name, sc.scheme, sc.uavs);
     let right = Node::vertical(plots(&p, sc.duration), vec![1.0, 1.0, 1.0, 1.0, 1.3]);
-    let root = Node::horizontal(vec![world_view(&title, &p, sc), right], vec![2.0, 1.0]);
-    blueprint::send(rec, &root, SIM_TIME)
+    let mut columns = vec![world_view(&title, &p, sc), right];
+    let mut shares = vec![2.0, 1.0];
+    if let Some(k) = focus {
+        let t = sc.duration;
+        let plot = |title: &str, path: &str| {
+            Node::time_series(&format!("UAV {k}: {title}"), vec![p.at(path)], t)
+        };
+        columns.push(Node::vertical(
+            vec![
+                plot("speed (m/s)", "focus/speed_mps"),
+                plot("bank (°)", "focus/bank_deg"),
+                plot("turn radius (m)", "focus/turn_radius_m"),
+                plot("fields (m/s²)", "focus/field/**"),
+                plot("clearance (m)", "focus/clearance_m"),
+            ],
+            Vec::new(),
+        ));
+        shares = vec![1.8, 1.0, 1.0];
+    }
+    blueprint::send(rec, &Node::horizontal(columns, shares), SIM_TIME)
 }

@@ -1,10 +1,11 @@
 //! [`Logger`]: turns [`Frame`]s into Rerun archetypes under the layout of [`super::layout`].
 
 use super::colors::{self, Rgba};
+use super::events;
 use super::layout::{Paths, SIM_TIME, STEP};
 use super::trails::Trails;
 use crate::scenario::{ObstacleSensing, Scenario};
-use crate::sim::{EventKind, Frame, GridSnapshot};
+use crate::sim::{Frame, GridSnapshot};
 use crate::swarm::fields::Forces;
 use crate::world::{Roi, Side};
 use glam::DVec2;
@@ -29,6 +30,8 @@ pub struct VizOptions {
     pub trail_window: f64,
     /// Draw the force arrows.
     pub forces: bool,
+    /// Log this UAV's speed, bank, turn radius, field magnitudes and clearance as time series.
+    pub focus: Option<usize>,
 }
 
 impl Default for VizOptions {
@@ -38,6 +41,7 @@ impl Default for VizOptions {
             heatmap_every: 30.0,
             trail_window: 300.0,
             forces: true,
+            focus: None,
         }
     }
 }
@@ -56,6 +60,7 @@ pub struct Logger {
     half_angle: f64,
     omni: bool,
     age_full: f32,
+    gravity: f64,
     /// Metres of arrow per m/s² of field.
     force_scale: f32,
     last_goal: Option<(Side, DVec2)>,
@@ -106,6 +111,7 @@ impl Logger {
             half_angle: sc.sensing.half_angle,
             omni: sc.sensing.mode == ObstacleSensing::Omni,
             age_full: sc.metrics.age_threshold as f32,
+            gravity: sc.dynamics.gravity,
             force_scale: Self::force_scale(sc),
             last_goal: None,
             last_sensed: None,
@@ -162,6 +168,31 @@ impl Logger {
         ];
         for (path, name) in series {
             rec.log_static(p.at(path), &rerun::SeriesLines::new().with_names([name]))?;
+        }
+        if self.opts.focus.is_some() {
+            let focus = [
+                ("focus/speed_mps", "speed (m/s)", colors::TOTAL),
+                ("focus/bank_deg", "bank angle (°, left +)", colors::TOTAL),
+                ("focus/turn_radius_m", "turn radius (m)", colors::TOTAL),
+                (
+                    "focus/clearance_m",
+                    "obstacle clearance (m)",
+                    colors::SENSED,
+                ),
+                ("focus/field/goal", "goal", colors::GOAL),
+                ("focus/field/obstacle", "obstacle", colors::OBSTACLE_FIELD),
+                ("focus/field/collision", "collision", colors::COLLISION),
+                ("focus/field/formation", "formation", colors::FORMATION),
+                ("focus/field/total", "total", colors::TOTAL),
+            ];
+            for (path, name, color) in focus {
+                rec.log_static(
+                    p.at(path),
+                    &rerun::SeriesLines::new()
+                        .with_names([name])
+                        .with_colors([color]),
+                )?;
+            }
         }
         Ok(())
     }
@@ -220,11 +251,15 @@ impl Logger {
                 .with_draw_order(34.0),
         )?;
         self.log_sensed(f)?;
+        self.log_nearest(f)?;
         if self.opts.forces {
             self.log_forces(&pos, &f.forces)?;
         }
         self.log_goal(f)?;
         self.log_metrics(f)?;
+        if let Some(k) = self.opts.focus {
+            self.log_focus(f, k)?;
+        }
         if let Some(grid) = &f.grid {
             self.log_grid(grid)?;
         }
@@ -270,31 +305,75 @@ impl Logger {
     }
 
     fn log_forces(&self, pos: &[[f32; 2]], forces: &[Forces]) -> Result<(), VizError> {
-        let s = self.force_scale;
-        type Pick = fn(&Forces) -> DVec2;
-        let kinds: [(&str, Rgba, Pick); 5] = [
-            ("world/forces/goal", colors::GOAL, |f| f.goal),
-            ("world/forces/obstacle", colors::OBSTACLE_FIELD, |f| {
-                f.obstacle
-            }),
-            ("world/forces/collision", colors::COLLISION, |f| f.collision),
-            ("world/forces/formation", colors::FORMATION, |f| f.formation),
-            ("world/forces/total", colors::TOTAL, Forces::total),
-        ];
-        for (path, color, get) in kinds {
-            let vectors = forces.iter().map(|f| {
-                let v = get(f);
-                [v.x as f32 * s, v.y as f32 * s]
-            });
+        let arrows = super::forces::arrows(forces, self.force_scale);
+        for ((path, color, _), vectors) in super::forces::KINDS.iter().zip(arrows) {
             self.rec.log(
                 self.p.at(path),
                 &rerun::Arrows2D::from_vectors(vectors)
                     .with_origins(pos.iter().copied())
-                    .with_colors([color])
+                    .with_colors([*color])
                     .with_radii([rerun::Radius::new_ui_points(1.0)])
                     .with_draw_order(45.0),
             )?;
         }
+        Ok(())
+    }
+
+    fn log_focus(&self, f: &Frame, k: usize) -> Result<(), VizError> {
+        let (Some(s), Some(forces), Some(bank)) = (f.states.get(k), f.forces.get(k), f.bank.get(k))
+        else {
+            return Ok(());
+        };
+        let (rec, p) = (&self.rec, &self.p);
+        rec.log(
+            p.at("world/focus"),
+            &rerun::Ellipses2D::from_centers_and_half_sizes(
+                [f2(s.pos())],
+                [[self.rc * 0.35, self.rc * 0.35]],
+            )
+            .with_colors([[255, 255, 255, 255]])
+            .with_line_radii([rerun::Radius::new_ui_points(2.5)])
+            .with_labels([format!("focus: UAV {k}")])
+            .with_draw_order(55.0),
+        )?;
+        let mut series = vec![
+            ("focus/speed_mps", s.v),
+            ("focus/bank_deg", bank.to_degrees()),
+            ("focus/field/goal", forces.goal.length()),
+            ("focus/field/obstacle", forces.obstacle.length()),
+            ("focus/field/collision", forces.collision.length()),
+            ("focus/field/formation", forces.formation.length()),
+            ("focus/field/total", forces.total().length()),
+        ];
+        // Straight flight has no turn radius: leave a gap in the plot.
+        let tan = bank.tan().abs();
+        if tan > 1e-3 {
+            series.push(("focus/turn_radius_m", s.v * s.v / (self.gravity * tan)));
+        }
+        if let Some(n) = f.nearest.get(k).copied().flatten() {
+            series.push(("focus/clearance_m", n.clearance));
+        }
+        for (path, v) in series {
+            rec.log(p.at(path), &rerun::Scalars::single(v))?;
+        }
+        Ok(())
+    }
+
+    fn log_nearest(&self, f: &Frame) -> Result<(), VizError> {
+        let near: Vec<_> = f
+            .states
+            .iter()
+            .zip(&f.nearest)
+            .filter_map(|(s, n)| n.map(|n| (s.pos(), n)))
+            .collect();
+        self.rec.log(
+            self.p.at("world/sensing/nearest"),
+            &rerun::LineStrips2D::new(near.iter().map(|(p, n)| [f2(*p), f2(n.point)]))
+                .with_colors([colors::SENSED])
+                .with_radii([rerun::Radius::new_ui_points(0.75)])
+                .with_labels(near.iter().map(|(_, n)| format!("{:.0} m", n.clearance)))
+                .with_draw_order(36.0),
+        )?;
         Ok(())
     }
 
@@ -303,18 +382,30 @@ impl Logger {
             return Ok(());
         }
         self.last_goal = Some((f.target_side, f.goal));
-        let (a, b) = self.roi.side_ends(f.target_side);
+        // The target side is highlighted when the goal lies on it (not for a fixed goal inside the ROI).
+        let on_side = self.roi.distance_to_side(f.target_side, f.goal).abs() < 1e-6;
+        let label = if on_side {
+            format!("goal ({})", f.target_side)
+        } else {
+            "goal".to_string()
+        };
         self.rec.log(
             self.p.at("world/goal"),
             &rerun::Points2D::new([f2(f.goal)])
                 .with_colors([colors::GOAL])
                 .with_radii([rerun::Radius::new_ui_points(9.0)])
-                .with_labels([format!("goal ({})", f.target_side)])
+                .with_labels([label])
                 .with_draw_order(50.0),
         )?;
+        let side: Vec<[[f32; 2]; 2]> = if on_side {
+            let (a, b) = self.roi.side_ends(f.target_side);
+            vec![[f2(a), f2(b)]]
+        } else {
+            Vec::new()
+        };
         self.rec.log(
             self.p.at("world/goal/side"),
-            &rerun::LineStrips2D::new([[f2(a), f2(b)]])
+            &rerun::LineStrips2D::new(side)
                 .with_colors([[255, 215, 0, 200]])
                 .with_radii([rerun::Radius::new_ui_points(5.0)])
                 .with_draw_order(15.0),
@@ -340,42 +431,22 @@ impl Logger {
 
     fn log_events(&self, f: &Frame) -> Result<(), VizError> {
         for e in &f.events {
-            let (level, text) = match &e.kind {
-                EventKind::SchemeSwitch(sw) => (
-                    rerun::TextLogLevel::INFO,
-                    format!(
-                        "t = {:.1} s: goal → {} side at ({:.0}, {:.0}) (leg {}{})",
-                        sw.t,
-                        sw.side,
-                        sw.goal.x,
-                        sw.goal.y,
-                        sw.leg,
-                        if sw.on_arrival { ", on arrival" } else { "" }
-                    ),
-                ),
-                EventKind::Collision { a, b, distance } => (
-                    rerun::TextLogLevel::ERROR,
-                    format!(
-                        "t = {:.1} s: collision: UAV {a} and UAV {b} {distance:.2} m apart",
-                        e.t
-                    ),
-                ),
-                EventKind::Incursion { uav, obstacle } => (
-                    rerun::TextLogLevel::ERROR,
-                    format!(
-                        "t = {:.1} s: incursion: UAV {uav} inside `{}`",
-                        e.t,
-                        self.obstacle_names
-                            .get(*obstacle)
-                            .map_or("?", String::as_str)
-                    ),
-                ),
-            };
+            let (level, text) = events::describe(e, &self.obstacle_names);
             self.set_time(e.t, e.step);
             self.rec.log(
                 self.p.at("events"),
                 &rerun::TextLog::new(text).with_level(level),
             )?;
+            if let Some(at) = e.at {
+                self.rec.log(
+                    self.p.at("world/events"),
+                    &rerun::Points2D::new([f2(at)])
+                        .with_colors([events::color(&e.kind)])
+                        .with_radii([rerun::Radius::new_ui_points(7.0)])
+                        .with_labels([events::label(&e.kind)])
+                        .with_draw_order(60.0),
+                )?;
+            }
         }
         Ok(())
     }

@@ -3,6 +3,8 @@
 
 pub mod blueprint;
 pub mod colors;
+pub mod events;
+pub mod forces;
 pub mod layout;
 pub mod logger;
 pub mod trails;

@@ -1,0 +1,238 @@
+//! The debugging monitor: near misses, stuck UAVs (and their escape) and
+//! oscillating bank commands, for the event log and the metrics JSON.
+//!
+//! - **Near miss**: two UAVs closer than `near_miss` (default R_safe / 2); one
+//!   event per entry into that state. (Found by the safety monitor's pair loop.)
+//! - **Stuck**: net progress below `stuck_progress` over the last
+//!   `stuck_window` seconds (a potential-field local minimum, or circling);
+//!   **escape** when a stuck UAV makes that progress again. Positions are
+//!   sampled once per second.
+//! - **Oscillation**: the bank command (first RK4 stage) changes side at least
+//!   `oscillation_flips` times within `oscillation_window` seconds; commands
+//!   below `oscillation_min_bank · tan γ_max` do not count as a side. One event
+//!   per episode; it re-arms when the flips in the window fall below half.
+
+use crate::scenario::EventParams;
+use glam::DVec2;
+use std::collections::VecDeque;
+
+/// A debugging event of one UAV.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DebugEvent {
+    /// Net progress below the threshold over the window.
+    Stuck {
+        /// The UAV.
+        uav: usize,
+        /// Its net progress over the window, m.
+        progress: f64,
+    },
+    /// A stuck UAV made progress again.
+    Escape {
+        /// The UAV.
+        uav: usize,
+        /// How long it was stuck, s (from the stuck event).
+        after: f64,
+    },
+    /// The bank command flipped side repeatedly.
+    Oscillation {
+        /// The UAV.
+        uav: usize,
+        /// Flips within the window.
+        flips: usize,
+    },
+}
+
+#[derive(Debug, Clone, Default)]
+struct UavTrack {
+    samples: VecDeque<(f64, DVec2)>,
+    stuck_since: Option<f64>,
+    side: i8,
+    flips: VecDeque<f64>,
+    oscillating: bool,
+}
+
+/// Watches every UAV for stuck and oscillation episodes.
+#[derive(Debug, Clone)]
+pub struct DebugMonitor {
+    p: EventParams,
+    tracks: Vec<UavTrack>,
+    next_sample: f64,
+}
+
+/// Seconds between the position samples of the stuck detector.
+const SAMPLE_EVERY: f64 = 1.0;
+
+impl DebugMonitor {
+    /// A monitor of `n` UAVs.
+    pub fn new(n: usize, p: EventParams) -> Self {
+        Self {
+            p,
+            tracks: vec![UavTrack::default(); n],
+            next_sample: 0.0,
+        }
+    }
+
+    /// Feeds the state after a step at time `t`: positions and each UAV's bank
+    /// command as a fraction of the largest (`tan γ / tan γ_max`, signed).
+    pub fn observe(
+        &mut self,
+        t: f64,
+        positions: &[DVec2],
+        bank: &[f64],
+        out: &mut Vec<DebugEvent>,
+    ) {
+        let p = self.p;
+        for (i, (tr, &b)) in self.tracks.iter_mut().zip(bank).enumerate() {
+            let side = if b > p.oscillation_min_bank {
+                1
+            } else if b < -p.oscillation_min_bank {
+                -1
+            } else {
+                0
+            };
+            if side != 0 {
+                if tr.side != 0 && side != tr.side {
+                    tr.flips.push_back(t);
+                }
+                tr.side = side;
+            }
+            while tr
+                .flips
+                .front()
+                .is_some_and(|&f| t - f > p.oscillation_window)
+            {
+                tr.flips.pop_front();
+            }
+            let n = tr.flips.len();
+            if !tr.oscillating && n >= p.oscillation_flips as usize {
+                tr.oscillating = true;
+                out.push(DebugEvent::Oscillation { uav: i, flips: n });
+            } else if tr.oscillating && 2 * n < p.oscillation_flips as usize {
+                tr.oscillating = false;
+            }
+        }
+        if t + 1e-9 < self.next_sample {
+            return;
+        }
+        self.next_sample = t + SAMPLE_EVERY;
+        for (i, (tr, &pos)) in self.tracks.iter_mut().zip(positions).enumerate() {
+            tr.samples.push_back((t, pos));
+            while tr.samples.len() > 1
+                && tr
+                    .samples
+                    .front()
+                    .is_some_and(|&(t0, _)| t - t0 > p.stuck_window + 1e-9)
+            {
+                tr.samples.pop_front();
+            }
+            let Some(&(t0, p0)) = tr.samples.front() else {
+                continue;
+            };
+            if t - t0 + 1e-9 < p.stuck_window {
+                continue; // the window is not full yet
+            }
+            let progress = pos.distance(p0);
+            match tr.stuck_since {
+                None if progress < p.stuck_progress => {
+                    tr.stuck_since = Some(t);
+                    out.push(DebugEvent::Stuck { uav: i, progress });
+                }
+                Some(since) if progress >= p.stuck_progress => {
+                    tr.stuck_since = None;
+                    out.push(DebugEvent::Escape {
+                        uav: i,
+                        after: t - since,
+                    });
+                }
+                _ => {}
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params() -> EventParams {
+        EventParams {
+            near_miss: 75.0,
+            stuck_window: 60.0,
+            stuck_progress: 150.0,
+            oscillation_window: 30.0,
+            oscillation_flips: 4,
+            oscillation_min_bank: 0.3,
+        }
+    }
+
+    #[test]
+    fn circling_is_stuck_and_flying_off_is_an_escape() {
+        let mut m = DebugMonitor::new(1, params());
+        let mut out = Vec::new();
+        let mut t: f64 = 0.0;
+        // 100 s on a 30 m circle, then 100 s straight at 10 m/s.
+        while t < 200.0 {
+            let pos = if t < 100.0 {
+                DVec2::new(30.0 * (t / 3.0).cos(), 30.0 * (t / 3.0).sin())
+            } else {
+                DVec2::new(30.0 + 10.0 * (t - 100.0), 0.0)
+            };
+            m.observe(t, &[pos], &[0.5], &mut out);
+            t += 0.1;
+        }
+        assert!(
+            matches!(out[0], DebugEvent::Stuck { uav: 0, .. }),
+            "{out:?}"
+        );
+        assert!(
+            matches!(out[1], DebugEvent::Escape { uav: 0, .. }),
+            "{out:?}"
+        );
+        assert_eq!(out.len(), 2);
+    }
+
+    #[test]
+    fn straight_flight_is_never_stuck() {
+        let mut m = DebugMonitor::new(1, params());
+        let mut out = Vec::new();
+        for k in 0..3000 {
+            let t = k as f64 * 0.1;
+            m.observe(t, &[DVec2::new(10.0 * t, 0.0)], &[0.0], &mut out);
+        }
+        assert!(out.is_empty());
+    }
+
+    #[test]
+    fn weaving_bank_is_one_oscillation_episode() {
+        let mut m = DebugMonitor::new(1, params());
+        let mut out = Vec::new();
+        for k in 0..600 {
+            let t = k as f64 * 0.1;
+            // Flip side every 2 s for 20 s, then hold a steady turn for 40 s.
+            let bank = if t < 20.0 {
+                if (t / 2.0) as i64 % 2 == 0 { 0.8 } else { -0.8 }
+            } else {
+                0.5
+            };
+            m.observe(t, &[DVec2::new(10.0 * t, 0.0)], &[bank], &mut out);
+        }
+        let osc: Vec<_> = out
+            .iter()
+            .filter(|e| matches!(e, DebugEvent::Oscillation { .. }))
+            .collect();
+        assert_eq!(osc.len(), 1, "{out:?}");
+        // Small commands around zero are not flips.
+        let mut m = DebugMonitor::new(1, params());
+        let mut out = Vec::new();
+        for k in 0..600 {
+            let bank = if k % 20 < 10 { 0.1 } else { -0.1 };
+            m.observe(
+                k as f64 * 0.1,
+                &[DVec2::new(k as f64, 0.0)],
+                &[bank],
+                &mut out,
+            );
+        }
+        assert!(out.is_empty());
+    }
+}

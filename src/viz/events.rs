@@ -1,0 +1,81 @@
+//! The event log: each event as a line of text with its level, and a marker at
+//! its position under `world/events`.
+
+use crate::sim::{Event, EventKind};
+
+/// Levels of the text log.
+pub use rerun::TextLogLevel as Level;
+
+/// Marker colour of an event kind.
+pub fn color(kind: &EventKind) -> [u8; 4] {
+    match kind {
+        EventKind::SchemeSwitch(_) => [255, 215, 0, 255],
+        EventKind::Escape { .. } => [80, 220, 120, 255],
+        EventKind::NearMiss { .. } | EventKind::Stuck { .. } | EventKind::Oscillation { .. } => {
+            [255, 170, 0, 255]
+        }
+        EventKind::Collision { .. } | EventKind::Incursion { .. } => [255, 40, 40, 255],
+    }
+}
+
+/// The level and the text of an event; `obstacles` names the obstacles by index.
+pub fn describe(e: &Event, obstacles: &[String]) -> (&'static str, String) {
+    let t = e.t;
+    match &e.kind {
+        EventKind::SchemeSwitch(sw) => (
+            Level::INFO,
+            format!(
+                "t = {t:.1} s: scheme switch: goal → {} side at ({:.0}, {:.0}) (leg {}{})",
+                sw.side,
+                sw.goal.x,
+                sw.goal.y,
+                sw.leg,
+                if sw.on_arrival { ", on arrival" } else { "" }
+            ),
+        ),
+        EventKind::NearMiss { a, b, distance } => (
+            Level::WARN,
+            format!("t = {t:.1} s: near miss: UAV {a} and UAV {b} {distance:.1} m apart"),
+        ),
+        EventKind::Stuck { uav, progress } => (
+            Level::WARN,
+            format!(
+                "t = {t:.1} s: stuck: UAV {uav} made {progress:.0} m of net progress over the window"
+            ),
+        ),
+        EventKind::Escape { uav, after } => (
+            Level::INFO,
+            format!("t = {t:.1} s: escape: UAV {uav} is free again after {after:.0} s"),
+        ),
+        EventKind::Oscillation { uav, flips } => (
+            Level::WARN,
+            format!(
+                "t = {t:.1} s: oscillation: UAV {uav}'s bank command flipped side {flips} times"
+            ),
+        ),
+        EventKind::Collision { a, b, distance } => (
+            Level::ERROR,
+            format!("t = {t:.1} s: collision: UAV {a} and UAV {b} {distance:.2} m apart"),
+        ),
+        EventKind::Incursion { uav, obstacle } => (
+            Level::ERROR,
+            format!(
+                "t = {t:.1} s: incursion: UAV {uav} inside `{}`",
+                obstacles.get(*obstacle).map_or("?", String::as_str)
+            ),
+        ),
+    }
+}
+
+/// Short marker label of an event.
+pub fn label(kind: &EventKind) -> String {
+    match kind {
+        EventKind::SchemeSwitch(sw) => format!("goal → {}", sw.side),
+        EventKind::NearMiss { a, b, .. } => format!("near miss {a}–{b}"),
+        EventKind::Stuck { uav, .. } => format!("stuck {uav}"),
+        EventKind::Escape { uav, .. } => format!("escape {uav}"),
+        EventKind::Oscillation { uav, .. } => format!("oscillation {uav}"),
+        EventKind::Collision { a, b, .. } => format!("COLLISION {a}–{b}"),
+        EventKind::Incursion { uav, .. } => format!("INCURSION {uav}"),
+    }
+}

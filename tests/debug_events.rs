@@ -1,0 +1,173 @@
+//! Debugging obstacle avoidance: the debug scenarios fire their events, the
+//! paper runs fire no safety events, and the logged force arrows are the core's
+//! field vectors (and sum to the total arrow).
+
+mod common;
+
+use rerun::log::{Chunk, LogMsg};
+use surveil::sim::EventKind;
+use surveil::viz::{Logger, VizOptions};
+use surveil::{Simulation, scenario::builtin};
+
+fn run(name: &str) -> Simulation {
+    let sc = builtin::scenario(name).unwrap_or_else(|e| panic!("{e}"));
+    let mut sim = Simulation::new(&sc);
+    sim.run_to_end();
+    sim
+}
+
+fn count(sim: &Simulation, pred: impl Fn(&EventKind) -> bool) -> usize {
+    sim.events().iter().filter(|e| pred(&e.kind)).count()
+}
+
+#[test]
+fn head_on_fires_a_near_miss_and_counts_it() {
+    let sim = run("debug-head-on");
+    let s = sim.summary(0.0);
+    let near = count(&sim, |k| matches!(k, EventKind::NearMiss { .. }));
+    assert!(near >= 1, "no near miss in a head-on encounter");
+    assert_eq!(s.events.get("near_miss").copied(), Some(near as u64));
+    let collisions = count(&sim, |k| matches!(k, EventKind::Collision { .. }));
+    assert_eq!(
+        s.collisions, collisions as u64,
+        "every collision is an event"
+    );
+    assert_eq!(collisions, 0, "the collision field keeps them apart");
+    let first = sim
+        .events()
+        .iter()
+        .find(|e| matches!(e.kind, EventKind::NearMiss { .. }))
+        .unwrap();
+    assert!(
+        first.t > 15.0 && first.t < 40.0,
+        "they meet after about 25 s, got {}",
+        first.t
+    );
+}
+
+#[test]
+fn u_trap_is_reported_stuck_or_oscillating_and_escapes_follow_stucks() {
+    let sim = run("debug-u-trap");
+    let trapped = count(&sim, |k| {
+        matches!(k, EventKind::Stuck { .. } | EventKind::Oscillation { .. })
+    });
+    assert!(
+        trapped >= 1,
+        "the U trap must be reported: {:?}",
+        sim.summary(0.0).events
+    );
+    let mut stuck = false;
+    for e in sim.events() {
+        match e.kind {
+            EventKind::Stuck { .. } => stuck = true,
+            EventKind::Escape { .. } => {
+                assert!(stuck, "an escape at {} without a stuck before it", e.t);
+                stuck = false;
+            }
+            _ => {}
+        }
+    }
+    // It is still inside the U's bounding box at the end unless it escaped.
+    let p = sim.states()[0].pos();
+    let inside = (650.0..1050.0).contains(&p.x) && (250.0..750.0).contains(&p.y);
+    assert!(
+        inside || count(&sim, |k| matches!(k, EventKind::Escape { .. })) > 0,
+        "left without an escape event"
+    );
+}
+
+#[test]
+fn narrow_gap_and_dense_fire_no_collision_or_incursion() {
+    for name in ["debug-narrow-gap", "debug-dense"] {
+        let sim = run(name);
+        let s = sim.summary(0.0);
+        assert_eq!((s.collisions, s.incursions), (0, 0), "{name}");
+        assert!(
+            !s.events.contains_key("collision") && !s.events.contains_key("incursion"),
+            "{name}"
+        );
+        assert!(
+            s.events.get("near_miss").copied().unwrap_or(0)
+                + s.events.get("stuck").copied().unwrap_or(0)
+                > 0
+        );
+    }
+}
+
+#[test]
+fn paper_runs_log_no_collision_or_incursion_events() {
+    for name in ["paper-two-obstacles", "paper-five-obstacles"] {
+        let sim = run(name);
+        let n = count(&sim, |k| {
+            matches!(k, EventKind::Collision { .. } | EventKind::Incursion { .. })
+        });
+        assert_eq!(n, 0, "{name}");
+    }
+}
+
+#[test]
+fn logged_force_arrows_are_the_core_vectors_and_sum_to_the_total() {
+    let sc = builtin::scenario("debug-dense").unwrap();
+    let mut sim = Simulation::new(&sc);
+    // Run until some UAV senses an obstacle, so the obstacle arrows are not all zero.
+    let frame = loop {
+        sim.step();
+        let f = sim.frame(false);
+        if f.forces.iter().any(|f| f.obstacle.length() > 0.1)
+            && f.forces.iter().any(|f| f.formation.length() > 0.0)
+        {
+            break f;
+        }
+        assert!(!sim.finished());
+    };
+    let (rec, storage) = rerun::RecordingStreamBuilder::new("surveil-test")
+        .memory()
+        .unwrap();
+    let mut logger = Logger::new(rec.clone(), "", &sc, VizOptions::default()).unwrap();
+    logger.log_frame(&frame).unwrap();
+    let scale = Logger::force_scale(&sc);
+    let component = rerun::Arrows2D::descriptor_vectors().component;
+    let mut arrows = std::collections::BTreeMap::new();
+    for msg in storage.take() {
+        let LogMsg::ArrowMsg(store, arrow) = &msg else {
+            continue;
+        };
+        if store.is_blueprint() {
+            continue;
+        }
+        let chunk = Chunk::from_arrow_msg(arrow).unwrap();
+        let path = chunk.entity_path().to_string();
+        if let Some(kind) = path.strip_prefix("/world/forces/") {
+            let v: Vec<[f32; 2]> = chunk
+                .iter_component::<rerun::components::Vector2D>(component)
+                .flat_map(|row| row.iter().map(|v| v.0.0).collect::<Vec<_>>())
+                .collect();
+            arrows.insert(kind.to_string(), v);
+        }
+    }
+    assert_eq!(arrows.len(), 5, "{:?}", arrows.keys());
+    for (i, f) in frame.forces.iter().enumerate() {
+        let expect = [
+            ("goal", f.goal),
+            ("obstacle", f.obstacle),
+            ("collision", f.collision),
+            ("formation", f.formation),
+            ("total", f.total()),
+        ];
+        for (kind, v) in expect {
+            let got = arrows[kind][i];
+            assert!(
+                (got[0] - v.x as f32 * scale).abs() < 1e-3
+                    && (got[1] - v.y as f32 * scale).abs() < 1e-3,
+                "{kind} of UAV {i}: {got:?} vs {v}"
+            );
+        }
+        let total = arrows["total"][i];
+        for (c, t) in total.iter().enumerate() {
+            let parts = ["goal", "obstacle", "collision", "formation"];
+            let sum: f32 = parts.iter().map(|k| arrows[*k][i][c]).sum();
+            assert!((sum - t).abs() < 1e-2, "UAV {i}: {sum} vs {t}");
+        }
+        }
+    }
+}
