@@ -168,6 +168,5 @@ fn logged_force_arrows_are_the_core_vectors_and_sum_to_the_total() {
             let sum: f32 = parts.iter().map(|k| arrows[*k][i][c]).sum();
             assert!((sum - t).abs() < 1e-2, "UAV {i}: {sum} vs {t}");
         }
-        }
     }
 }
