@@ -5,7 +5,6 @@
 //!
 //! Run: `cargo bench --bench logging`.
 
-use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 use surveil::run::{RunOptions, Sinks, open_stream, run};
 use surveil::scenario::builtin;
@@ -71,7 +70,7 @@ fn main() {
             viz,
             progress: false,
         };
-        run(&sc, Some(rec), &opts, &AtomicBool::new(false)).expect("run");
+        run(&sc, Some(rec), &opts, &|| false).expect("run");
         best_run = best_run.min(t.elapsed().as_secs_f64());
         size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
     }

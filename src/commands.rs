@@ -4,27 +4,58 @@ use crate::cli::{Overrides, RunArgs, Switch};
 use crate::output::{check_writable, write_atomic};
 use anyhow::{Context, Result, bail};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, Ordering};
 use surveil::metrics::{Summary, TimeSample};
 use surveil::run::{RunOptions, Sinks};
 use surveil::scenario::builtin;
 use surveil::viz::VizOptions;
 use surveil::{Scenario, ScenarioFile};
 
-/// Exit code of a run stopped by Ctrl-C.
+/// Exit code of a run stopped by Ctrl-C (SIGINT).
 pub const EXIT_INTERRUPTED: i32 = 130;
+/// Exit code of a run stopped by SIGTERM.
+pub const EXIT_TERMINATED: i32 = 143;
+
+/// The stop flags of the two signals.
+pub struct Stop<'a> {
+    /// Set by SIGINT.
+    pub int: &'a AtomicBool,
+    /// Set by SIGTERM.
+    pub term: &'a AtomicBool,
+}
+
+impl Stop<'_> {
+    /// Whether either signal arrived.
+    pub fn any(&self) -> bool {
+        self.int.load(Ordering::SeqCst) || self.term.load(Ordering::SeqCst)
+    }
+    /// The exit code for the signal that arrived.
+    pub fn code(&self) -> i32 {
+        if self.term.load(Ordering::SeqCst) {
+            EXIT_TERMINATED
+        } else {
+            EXIT_INTERRUPTED
+        }
+    }
+}
 
 /// Reads a scenario file or a built-in scenario's file form.
-pub fn load_file(name: &str) -> Result<(ScenarioFile, String)> {
+/// (Its file form, its name and its text, for the line numbers of errors.)
+fn load_text(name: &str) -> Result<(ScenarioFile, String, String)> {
     let path = Path::new(name);
     if path.is_file() {
         let bytes = std::fs::read(path).with_context(|| format!("cannot read {name}"))?;
-        let text = String::from_utf8(bytes)
-            .map_err(|_| anyhow::anyhow!("{name}: not a text file (not UTF-8)"))?;
-        return Ok((ScenarioFile::from_toml(&text, name)?, name.to_string()));
+        let text = String::from_utf8(bytes).map_err(|_| {
+            anyhow::anyhow!("{name}: not a text file (not UTF-8): a scenario is TOML text")
+        })?;
+        return Ok((
+            ScenarioFile::from_toml(&text, name)?,
+            name.to_string(),
+            text,
+        ));
     }
-    if builtin::text(name).is_some() {
-        return Ok((builtin::file(name)?, name.to_string()));
+    if let Some(text) = builtin::text(name) {
+        return Ok((builtin::file(name)?, name.to_string(), text.to_string()));
     }
     if name.ends_with(".toml") || name.contains('/') {
         bail!("{name}: no such file");
@@ -59,9 +90,9 @@ pub fn apply(file: &mut ScenarioFile, o: &Overrides) {
 
 /// Loads, overrides and validates.
 pub fn load_scenario(name: Option<&str>, o: &Overrides) -> Result<Scenario> {
-    let (mut file, source) = load_file(name.unwrap_or(builtin::DEFAULT))?;
+    let (mut file, source, text) = load_text(name.unwrap_or(builtin::DEFAULT))?;
     apply(&mut file, o);
-    Ok(Scenario::from_file(&file, &source)?)
+    Ok(Scenario::from_file(&file, &source).map_err(|e| e.with_line_from(&text))?)
 }
 
 fn positive(flag: &str, v: f64) -> Result<f64> {
@@ -73,7 +104,7 @@ fn positive(flag: &str, v: f64) -> Result<f64> {
 }
 
 /// `surveil run`.
-pub fn run(args: &RunArgs, stop: &AtomicBool) -> Result<i32> {
+pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
     let sc = load_scenario(args.scenario.as_deref(), &args.overrides)?;
     let viz = VizOptions {
         log_every: positive("--log-every", args.log_every)?,
@@ -111,7 +142,7 @@ pub fn run(args: &RunArgs, stop: &AtomicBool) -> Result<i32> {
         viz,
         progress: !args.quiet,
     };
-    let out = surveil::run::run(&sc, rec, &opts, stop)?;
+    let out = surveil::run::run(&sc, rec, &opts, &|| stop.any())?;
     if let Some(path) = &args.metrics {
         write_atomic(path, &(out.summary.to_json() + "\n"))?;
     }
@@ -138,7 +169,7 @@ pub fn run(args: &RunArgs, stop: &AtomicBool) -> Result<i32> {
             "interrupted at t = {:.1} s; the outputs hold the run so far",
             out.summary.duration_s
         );
-        return Ok(EXIT_INTERRUPTED);
+        return Ok(stop.code());
     }
     Ok(0)
 }

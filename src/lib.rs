@@ -24,15 +24,17 @@
 //! assert!(summary.coverage_final > 0.0);
 //! ```
 //!
-//! The edges ([`viz`], [`run`]) stream frames to the Rerun viewer, on their own
-//! threads, live or into `.rrd` recordings.
+//! The edges (`viz`, `run`, behind the default `viz` feature) stream frames to
+//! the Rerun viewer, on their own threads, live or into `.rrd` recordings.
 
 pub mod coverage;
 pub mod metrics;
+#[cfg(feature = "viz")]
 pub mod run;
 pub mod scenario;
 pub mod sim;
 pub mod swarm;
+#[cfg(feature = "viz")]
 pub mod viz;
 pub mod world;
 

@@ -5,23 +5,45 @@ mod commands;
 mod output;
 
 use clap::Parser;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
 
-static STOP: AtomicBool = AtomicBool::new(false);
+/// Flags raised by SIGINT and SIGTERM: the first stops the simulation and
+/// finalises the outputs; a second of either leaves at once.
+fn catch_signals() -> (Arc<AtomicBool>, Arc<AtomicBool>) {
+    use signal_hook::consts::{SIGINT, SIGTERM};
+    let (int, term) = (
+        Arc::new(AtomicBool::new(false)),
+        Arc::new(AtomicBool::new(false)),
+    );
+    for (sig, flag, code) in [
+        (SIGINT, &int, commands::EXIT_INTERRUPTED),
+        (SIGTERM, &term, commands::EXIT_TERMINATED),
+    ] {
+        // Registered first, so that it sees the flag before this signal sets it.
+        let exit = signal_hook::flag::register_conditional_shutdown(sig, code, Arc::clone(&int))
+            .and_then(|_| {
+                signal_hook::flag::register_conditional_shutdown(sig, code, Arc::clone(&term))
+            })
+            .and_then(|_| signal_hook::flag::register(sig, Arc::clone(flag)));
+        if let Err(e) = exit {
+            eprintln!(
+                "warning: cannot catch signal {sig} ({e}); an interrupted run will lose its outputs"
+            );
+        }
+    }
+    (int, term)
+}
 
 fn main() {
     let cli = cli::Cli::parse();
-    // First Ctrl-C: stop the simulation, finalise the outputs. Second: leave at once.
-    let handler = ctrlc::set_handler(|| {
-        if STOP.swap(true, Ordering::SeqCst) {
-            std::process::exit(commands::EXIT_INTERRUPTED);
-        }
-    });
-    if let Err(e) = handler {
-        eprintln!("warning: cannot catch Ctrl-C ({e}); an interrupted run will lose its outputs");
-    }
+    let (int, term) = catch_signals();
+    let stop = commands::Stop {
+        int: &int,
+        term: &term,
+    };
     let code = match cli.command {
-        cli::Command::Run(args) => commands::run(&args, &STOP),
+        cli::Command::Run(args) => commands::run(&args, &stop),
         cli::Command::Scenarios { dump } => commands::scenarios(dump.as_deref()),
         cli::Command::Validate { files } => commands::validate(&files),
     };

@@ -10,7 +10,6 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rerun::RecordingStream;
 use std::net::{TcpStream, ToSocketAddrs};
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 /// Rerun's default gRPC address, as `--connect` without a URL uses it.
@@ -155,13 +154,13 @@ fn progress_bar(total: u64, enabled: bool) -> ProgressBar {
     pb
 }
 
-/// Runs `sc` to its end, or until `stop` is set, logging into `rec` if given.
+/// Runs `sc` to its end, or until `stop()` says so (checked every step), logging into `rec` if given.
 /// With a stream, the simulation runs on its own thread and this thread logs.
 pub fn run(
     sc: &Scenario,
     rec: Option<RecordingStream>,
     opts: &RunOptions,
-    stop: &AtomicBool,
+    stop: &(dyn Fn() -> bool + Sync),
 ) -> Result<RunOutput, RunError> {
     let mut sim = Simulation::new(sc);
     let pb = progress_bar(sim.total_steps(), opts.progress);
@@ -178,7 +177,7 @@ pub fn run(
         }
     };
     let Some(rec) = rec else {
-        while !sim.finished() && !stop.load(Ordering::Relaxed) {
+        while !sim.finished() && !stop() {
             sim.step();
             tick(&sim);
         }
@@ -205,7 +204,7 @@ pub fn run(
                 tx.send(sim.frame(grid)).is_ok()
             };
             let mut open = send(&mut sim, &mut frames, false);
-            while open && !sim.finished() && !stop.load(Ordering::Relaxed) {
+            while open && !sim.finished() && !stop() {
                 sim.step();
                 tick(&sim);
                 if sim.step_count().is_multiple_of(frame_steps) && !sim.finished() {

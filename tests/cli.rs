@@ -157,7 +157,7 @@ fn validate_names_the_file_and_key_and_exits_1() {
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        err.contains("bad.toml: `swarm.speed_mps`: must be greater than 0"),
+        err.contains("bad.toml:3: `swarm.speed_mps`: must be greater than 0"),
         "{err}"
     );
     assert!(err.contains("typo.toml") && err.contains("uavz"), "{err}");

@@ -8,7 +8,6 @@ use rerun::external::re_log_encoding::DecoderApp;
 use rerun::log::{Chunk, LogMsg};
 use std::collections::BTreeMap;
 use std::process::{Command, Stdio};
-use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 use surveil::run::{RunOptions, run};
 use surveil::viz::{VizOptions, layout::ENTITIES};
@@ -73,7 +72,7 @@ fn memory_sink_holds_every_entity_with_the_expected_frames() {
         viz: VizOptions::default(),
         progress: false,
     };
-    let out = run(&sc, Some(rec.clone()), &opts, &AtomicBool::new(false)).unwrap();
+    let out = run(&sc, Some(rec.clone()), &opts, &|| false).unwrap();
     assert!(!out.summary.interrupted);
     let msgs = storage.take();
     assert!(!msgs.is_empty(), "the memory sink holds the recording");
@@ -247,7 +246,7 @@ fn focus_logs_one_uavs_series_and_ring() {
         viz,
         progress: false,
     };
-    run(&sc, Some(rec), &opts, &AtomicBool::new(false)).unwrap();
+    run(&sc, Some(rec), &opts, &|| false).unwrap();
     let inv = inventory(storage.take());
     for path in [
         "focus/speed_mps",
@@ -277,4 +276,101 @@ fn focus_on_a_missing_uav_is_an_error() {
     assert!(
         String::from_utf8_lossy(&out.stderr).contains("--focus 3: the scenario has UAVs 0 to 0")
     );
+}
+
+#[test]
+fn sigterm_finalises_the_outputs_and_exits_143() {
+    let dir = tmp("sigterm");
+    let mut child = Command::new(common::bin())
+        .args([
+            "run",
+            "--duration",
+            "100000",
+            "--save",
+            "t.rrd",
+            "--metrics",
+            "m.json",
+            "--timeseries",
+            "t.csv",
+            "-q",
+        ])
+        .current_dir(&dir)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1500));
+    assert!(
+        Command::new("kill")
+            .args(["-TERM", &child.id().to_string()])
+            .status()
+            .unwrap()
+            .success()
+    );
+    let sent = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        assert!(
+            sent.elapsed() < Duration::from_secs(10),
+            "did not stop within 10 s of SIGTERM"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    assert_eq!(status.code(), Some(143));
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();
+    assert_eq!(m["interrupted"], true);
+    let csv = std::fs::read_to_string(dir.join("t.csv")).unwrap();
+    assert!(csv.lines().count() > 2, "the time series so far");
+    check_layout(&decode(&dir.join("t.rrd")));
+    // Nothing half-written is left under a temporary name.
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().contains(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty());
+}
+
+#[test]
+fn a_viewer_that_goes_away_does_not_hang_the_run_nor_spoil_the_file() {
+    // A "viewer" that accepts the connection and then closes it at once.
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let port = listener.local_addr().unwrap().port();
+    std::thread::spawn(move || {
+        for stream in listener.incoming() {
+            drop(stream);
+        }
+    });
+    let dir = tmp("gone");
+    let started = Instant::now();
+    let out = Command::new(common::bin())
+        .args([
+            "run",
+            "paper-five-obstacles",
+            "--duration",
+            "600",
+            "--save",
+            "g.rrd",
+            "-q",
+        ])
+        .args(["--connect", &format!("rerun+http://127.0.0.1:{port}/proxy")])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        started.elapsed() < Duration::from_secs(40),
+        "took {:?}",
+        started.elapsed()
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let inv = decode(&dir.join("g.rrd"));
+    check_layout(&inv);
+    assert_eq!(inv["world/uavs"].1, 301);
 }

@@ -22,6 +22,7 @@ impl Check<'_> {
     fn err(&self, key: &str, message: impl Into<String>) -> ScenarioError {
         ScenarioError::Invalid {
             source_name: self.source.into(),
+            line: None,
             key: key.into(),
             message: message.into(),
         }
@@ -346,11 +347,21 @@ fn check_start(s: &Scenario, c: &Check) -> Result<(), ScenarioError> {
                 ),
             ));
         }
-        for o in &s.world.obstacles {
+        for (k, o) in s.world.obstacles.iter().enumerate() {
+            let key = format!("obstacles[{k}]");
             let d = o.signed_distance(p);
+            if d <= 0.0 {
+                return Err(c.err(
+                    &key,
+                    format!(
+                        "UAV {i} would start inside `{}`, at ({:.1}, {:.1})",
+                        o.name, p.x, p.y
+                    ),
+                ));
+            }
             if d < s.fields.safe_radius {
                 return Err(c.err(
-                    "obstacles",
+                    &key,
                     format!(
                         "`{}` is {d:.1} m from UAV {i}'s start ({:.1}, {:.1}); starts must be clear \
                          of obstacles by R_safe = {} m",
