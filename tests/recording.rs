@@ -374,3 +374,29 @@ fn a_viewer_that_goes_away_does_not_hang_the_run_nor_spoil_the_file() {
     check_layout(&inv);
     assert_eq!(inv["world/uavs"].1, 301);
 }
+
+#[test]
+fn run_gives_the_same_metrics_on_one_thread_and_on_two() {
+    // --no-viz steps on the calling thread; with a recording, the simulation
+    // has its own thread and the logger another.
+    let sc = common::scenario("paper-five-obstacles", |f| {
+        f.duration_s = 900.0;
+        f.seed = 42;
+    });
+    let opts = RunOptions {
+        viz: VizOptions::default(),
+        progress: false,
+    };
+    let one = run(&sc, None, &opts, &|| false).unwrap();
+    let (rec, _storage) = rerun::RecordingStreamBuilder::new("surveil-test")
+        .memory()
+        .unwrap();
+    let two = run(&sc, Some(rec), &opts, &|| false).unwrap();
+    let strip = |mut s: surveil::Summary| {
+        s.wall_time_s = 0.0;
+        s.uav_steps_per_s = 0.0;
+        s
+    };
+    assert_eq!(strip(one.summary), strip(two.summary));
+    assert_eq!(one.samples, two.samples);
+}
