@@ -17,6 +17,9 @@ pub enum Command {
     /// Run one scenario; by default the paper's two-obstacle layout, 6 UAVs,
     /// composite scheme, writing `surveil.rrd`.
     Run(Box<RunArgs>),
+    /// Run a grid of scenarios × schemes × UAV counts × speeds × Rc × seeds in
+    /// parallel, one JSON line of metrics per run.
+    Sweep(SweepArgs),
     /// List the built-in scenarios, or print one as TOML with --dump.
     Scenarios {
         /// Print this built-in scenario as TOML, ready to edit.
@@ -103,6 +106,48 @@ pub struct RunArgs {
     #[arg(long, value_name = "ID")]
     pub focus: Option<usize>,
     /// No progress bar and no summary table.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct SweepArgs {
+    /// Scenario files or built-in names (default: the built-in default).
+    #[arg(value_name = "SCENARIO")]
+    pub scenarios: Vec<String>,
+    /// A sweep file (TOML with the keys scenarios, schemes, uavs, speeds, rc,
+    /// seeds, duration); the flags below add to or override it.
+    #[arg(long, value_name = "FILE.toml")]
+    pub grid: Option<std::path::PathBuf>,
+    /// Schemes, comma separated.
+    #[arg(long, value_delimiter = ',', value_name = "A,B,..")]
+    pub schemes: Vec<String>,
+    /// UAV counts, comma separated.
+    #[arg(long, value_delimiter = ',', value_name = "N,..")]
+    pub uavs: Vec<u32>,
+    /// Cruise speeds (m/s), comma separated.
+    #[arg(long, value_delimiter = ',', value_name = "V,..")]
+    pub speeds: Vec<f64>,
+    /// Downward sensor radii (m), comma separated.
+    #[arg(long, value_delimiter = ',', value_name = "M,..")]
+    pub rc: Vec<f64>,
+    /// Seeds, comma separated, or a range FIRST..LAST (inclusive).
+    #[arg(long, value_name = "S,.. | A..B")]
+    pub seeds: Option<String>,
+    /// Simulated time of every run, s.
+    #[arg(long, value_name = "S")]
+    pub duration: Option<f64>,
+    /// Worker threads [default: all cores].
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// Run only part K of N of the grid (for batch schedulers): runs whose
+    /// index is K-1 modulo N.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<surveil::experiments::sweep::Shard>,
+    /// Write the JSON lines here (default: standard output).
+    #[arg(long, value_name = "FILE.jsonl")]
+    pub out: Option<PathBuf>,
+    /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
 }

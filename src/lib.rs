@@ -28,6 +28,8 @@
 //! the Rerun viewer, on their own threads, live or into `.rrd` recordings.
 
 pub mod coverage;
+#[cfg(feature = "viz")]
+pub mod experiments;
 pub mod metrics;
 #[cfg(feature = "viz")]
 pub mod run;

@@ -44,6 +44,7 @@ fn main() {
     };
     let code = match cli.command {
         cli::Command::Run(args) => commands::run(&args, &stop),
+        cli::Command::Sweep(args) => commands::sweep(&args, &stop),
         cli::Command::Scenarios { dump } => commands::scenarios(dump.as_deref()),
         cli::Command::Validate { files } => commands::validate(&files),
     };

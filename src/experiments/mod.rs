@@ -1,0 +1,3 @@
+//! Experiments over many runs: parameter sweeps in parallel ([`sweep`]).
+
+pub mod sweep;

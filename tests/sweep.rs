@@ -1,0 +1,91 @@
+//! `surveil sweep` end to end: threads and shards never change the results.
+
+mod common;
+
+use std::process::Command;
+
+fn sweep(extra: &[&str], dir: &std::path::Path, out: &str) -> Vec<serde_json::Value> {
+    let status = Command::new(common::bin())
+        .args([
+            "sweep",
+            "paper-two-obstacles",
+            "paper-five-obstacles",
+            "--schemes",
+            "to-and-fro,composite",
+        ])
+        .args([
+            "--uavs",
+            "3,6",
+            "--seeds",
+            "1..3",
+            "--duration",
+            "300",
+            "-q",
+            "--out",
+            out,
+        ])
+        .args(extra)
+        .current_dir(dir)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    std::fs::read_to_string(dir.join(out))
+        .unwrap()
+        .lines()
+        .map(|l| {
+            let mut v: serde_json::Value = serde_json::from_str(l).unwrap();
+            // Timing is the one thing allowed to differ.
+            v.as_object_mut().unwrap().remove("wall_time_s");
+            v.as_object_mut().unwrap().remove("uav_steps_per_s");
+            v
+        })
+        .collect()
+}
+
+#[test]
+fn one_and_two_threads_and_any_sharding_give_the_same_lines() {
+    let dir = std::env::temp_dir().join(format!("surveil-sweep-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let one = sweep(&["--threads", "1"], &dir, "one.jsonl");
+    let two = sweep(&["--threads", "2"], &dir, "two.jsonl");
+    assert_eq!(one.len(), 2 * 2 * 2 * 3);
+    assert_eq!(one, two);
+    let runs: Vec<u64> = one.iter().map(|v| v["run"].as_u64().unwrap()).collect();
+    assert_eq!(
+        runs,
+        (0..24).collect::<Vec<_>>(),
+        "lines come in grid order"
+    );
+    assert_eq!(one[0]["scheme"], "to-and-fro");
+    assert_eq!(one[23]["scenario"], "paper-five-obstacles");
+    assert_eq!(one[23]["uavs"], 6);
+    assert_eq!(one[23]["seed"], 3);
+
+    let mut union = Vec::new();
+    for k in 1..=3 {
+        let part = sweep(
+            &["--shard", &format!("{k}/3"), "--threads", "2"],
+            &dir,
+            &format!("s{k}.jsonl"),
+        );
+        assert!(part.iter().all(|v| v["run"].as_u64().unwrap() % 3 == k - 1));
+        union.extend(part);
+    }
+    union.sort_by_key(|v| v["run"].as_u64().unwrap());
+    assert_eq!(union, one, "the shards together are the whole sweep");
+}
+
+#[test]
+fn a_bad_run_in_the_grid_is_reported_before_any_is_flown() {
+    let out = Command::new(common::bin())
+        .args(["sweep", "--uavs", "3,0", "-q"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("(run 1)") && err.contains("swarm.uavs"),
+        "{err}"
+    );
+    assert!(out.stdout.is_empty(), "nothing flown");
+}
