@@ -19,7 +19,7 @@ pub enum Command {
     Run(Box<RunArgs>),
     /// Run a grid of scenarios × schemes × UAV counts × speeds × Rc × seeds in
     /// parallel, one JSON line of metrics per run.
-    Sweep(SweepArgs),
+    Sweep(Box<SweepArgs>),
     /// List the built-in scenarios, or print one as TOML with --dump.
     Scenarios {
         /// Print this built-in scenario as TOML, ready to edit.

@@ -13,7 +13,7 @@ fn polygon() -> impl Strategy<Value = Vec<[f64; 2]>> {
         200.0..1800.0f64,
         3usize..9,
         prop::collection::vec(20.0..120.0f64, 9),
-        0.0..6.28f64,
+        0.0..std::f64::consts::TAU,
     )
         .prop_map(|(cx, cy, n, radii, phase)| {
             (0..n)
