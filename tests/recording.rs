@@ -400,3 +400,64 @@ fn run_gives_the_same_metrics_on_one_thread_and_on_two() {
     assert_eq!(strip(one.summary), strip(two.summary));
     assert_eq!(one.samples, two.samples);
 }
+
+#[test]
+fn spawn_without_a_viewer_says_how_to_install_one() {
+    let dir = tmp("spawn");
+    let out = Command::new(common::bin())
+        .args(["run", "--duration", "10", "--spawn", "-q"])
+        .env("PATH", "/nonexistent")
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("cannot start the Rerun viewer"), "{err}");
+    assert!(err.contains("pip install rerun-sdk==0.36.3"), "{err}");
+}
+
+#[test]
+fn log_every_sets_the_frame_rate_and_not_the_physics() {
+    let dir = tmp("log-every");
+    let run = |every: &str, name: &str| {
+        let out = Command::new(common::bin())
+            .args([
+                "run",
+                "paper-five-obstacles",
+                "--duration",
+                "120",
+                "-q",
+                "--log-every",
+                every,
+            ])
+            .args([
+                "--save",
+                &format!("{name}.rrd"),
+                "--metrics",
+                &format!("{name}.json"),
+            ])
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let mut m: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(dir.join(format!("{name}.json"))).unwrap(),
+        )
+        .unwrap();
+        m.as_object_mut().unwrap().remove("wall_time_s");
+        m.as_object_mut().unwrap().remove("uav_steps_per_s");
+        (decode(&dir.join(format!("{name}.rrd")))["world/uavs"].1, m)
+    };
+    let (fast, m_fast) = run("0.5", "fast");
+    let (slow, m_slow) = run("5", "slow");
+    assert_eq!(fast, 241);
+    assert_eq!(slow, 25);
+    assert_eq!(
+        m_fast, m_slow,
+        "the physics does not change with the frame rate"
+    );
+}
