@@ -99,6 +99,31 @@ fn memory_sink_holds_every_entity_with_the_expected_frames() {
     assert!(inv["events"].1 >= 1, "the first goal at least");
 }
 
+/// Sends `signal` to `child` after `delay` and waits (at most 10 s) for it to exit.
+fn signal_after(
+    child: &mut std::process::Child,
+    signal: &str,
+    delay: Duration,
+) -> std::process::ExitStatus {
+    std::thread::sleep(delay);
+    let sent = Command::new("kill")
+        .args([format!("-{signal}"), child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(sent.success());
+    let at = Instant::now();
+    loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            return s;
+        }
+        assert!(
+            at.elapsed() < Duration::from_secs(10),
+            "did not stop within 10 s of SIG{signal}"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
 fn tmp(name: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("surveil-rec-{name}-{}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
@@ -176,23 +201,7 @@ fn ctrl_c_finalises_the_recording_and_the_metrics_and_exits_130() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    std::thread::sleep(Duration::from_millis(1500));
-    let killed = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(killed.success());
-    let sent = Instant::now();
-    let status = loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            break s;
-        }
-        assert!(
-            sent.elapsed() < Duration::from_secs(10),
-            "did not stop within 10 s of SIGINT"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    };
+    let status = signal_after(&mut child, "INT", Duration::from_millis(1500));
     assert_eq!(status.code(), Some(130));
     let m: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();
@@ -299,25 +308,7 @@ fn sigterm_finalises_the_outputs_and_exits_143() {
         .stderr(Stdio::null())
         .spawn()
         .unwrap();
-    std::thread::sleep(Duration::from_millis(1500));
-    assert!(
-        Command::new("kill")
-            .args(["-TERM", &child.id().to_string()])
-            .status()
-            .unwrap()
-            .success()
-    );
-    let sent = Instant::now();
-    let status = loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            break s;
-        }
-        assert!(
-            sent.elapsed() < Duration::from_secs(10),
-            "did not stop within 10 s of SIGTERM"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    };
+    let status = signal_after(&mut child, "TERM", Duration::from_millis(1500));
     assert_eq!(status.code(), Some(143));
     let m: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();

@@ -170,29 +170,7 @@ impl Logger {
             rec.log_static(p.at(path), &rerun::SeriesLines::new().with_names([name]))?;
         }
         if self.opts.focus.is_some() {
-            let focus = [
-                ("focus/speed_mps", "speed (m/s)", colors::TOTAL),
-                ("focus/bank_deg", "bank angle (°, left +)", colors::TOTAL),
-                ("focus/turn_radius_m", "turn radius (m)", colors::TOTAL),
-                (
-                    "focus/clearance_m",
-                    "obstacle clearance (m)",
-                    colors::SENSED,
-                ),
-                ("focus/field/goal", "goal", colors::GOAL),
-                ("focus/field/obstacle", "obstacle", colors::OBSTACLE_FIELD),
-                ("focus/field/collision", "collision", colors::COLLISION),
-                ("focus/field/formation", "formation", colors::FORMATION),
-                ("focus/field/total", "total", colors::TOTAL),
-            ];
-            for (path, name, color) in focus {
-                rec.log_static(
-                    p.at(path),
-                    &rerun::SeriesLines::new()
-                        .with_names([name])
-                        .with_colors([color]),
-                )?;
-            }
+            super::focus::log_static(rec, p)?;
         }
         Ok(())
     }
@@ -320,43 +298,7 @@ impl Logger {
     }
 
     fn log_focus(&self, f: &Frame, k: usize) -> Result<(), VizError> {
-        let (Some(s), Some(forces), Some(bank)) = (f.states.get(k), f.forces.get(k), f.bank.get(k))
-        else {
-            return Ok(());
-        };
-        let (rec, p) = (&self.rec, &self.p);
-        rec.log(
-            p.at("world/focus"),
-            &rerun::Ellipses2D::from_centers_and_half_sizes(
-                [f2(s.pos())],
-                [[self.rc * 0.35, self.rc * 0.35]],
-            )
-            .with_colors([[255, 255, 255, 255]])
-            .with_line_radii([rerun::Radius::new_ui_points(2.5)])
-            .with_labels([format!("focus: UAV {k}")])
-            .with_draw_order(55.0),
-        )?;
-        let mut series = vec![
-            ("focus/speed_mps", s.v),
-            ("focus/bank_deg", bank.to_degrees()),
-            ("focus/field/goal", forces.goal.length()),
-            ("focus/field/obstacle", forces.obstacle.length()),
-            ("focus/field/collision", forces.collision.length()),
-            ("focus/field/formation", forces.formation.length()),
-            ("focus/field/total", forces.total().length()),
-        ];
-        // Straight flight has no turn radius: leave a gap in the plot.
-        let tan = bank.tan().abs();
-        if tan > 1e-3 {
-            series.push(("focus/turn_radius_m", s.v * s.v / (self.gravity * tan)));
-        }
-        if let Some(n) = f.nearest.get(k).copied().flatten() {
-            series.push(("focus/clearance_m", n.clearance));
-        }
-        for (path, v) in series {
-            rec.log(p.at(path), &rerun::Scalars::single(v))?;
-        }
-        Ok(())
+        super::focus::log(&self.rec, &self.p, f, k, self.rc, self.gravity)
     }
 
     fn log_nearest(&self, f: &Frame) -> Result<(), VizError> {

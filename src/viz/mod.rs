@@ -4,6 +4,7 @@
 pub mod blueprint;
 pub mod colors;
 pub mod events;
+pub mod focus;
 pub mod forces;
 pub mod layout;
 pub mod logger;

@@ -5,176 +5,20 @@
 use crate::coverage::{AgeStats, CoverageGrid};
 use crate::metrics::events::{DebugEvent, DebugMonitor};
 use crate::metrics::safety::SafetyEvent;
-use crate::metrics::{SafetyMonitor, Summary, TimeSample, TurnCounter};
+use crate::metrics::{SafetyMonitor, TimeSample, TurnCounter};
 use crate::scenario::Scenario;
 use crate::swarm::dynamics::{Rk4Scratch, rk4_step};
 use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields};
 use crate::swarm::schedule::{Schedule, Switch};
 use crate::swarm::sensing::Sensed;
 use crate::swarm::{UavState, initial_states, wrap_angle};
-use crate::world::Side;
 use glam::DVec2;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use std::collections::BTreeMap;
 
-/// What happened, for the event log.
-#[derive(Debug, Clone, PartialEq)]
-pub enum EventKind {
-    /// The goal switched to another side.
-    SchemeSwitch(Switch),
-    /// Two UAVs came within d_collide.
-    Collision {
-        /// First UAV.
-        a: usize,
-        /// Second UAV.
-        b: usize,
-        /// Their distance, m.
-        distance: f64,
-    },
-    /// Two UAVs came within the near-miss distance.
-    NearMiss {
-        /// First UAV.
-        a: usize,
-        /// Second UAV.
-        b: usize,
-        /// Their distance, m.
-        distance: f64,
-    },
-    /// A UAV made too little net progress over the stuck window.
-    Stuck {
-        /// The UAV.
-        uav: usize,
-        /// Net progress over the window, m.
-        progress: f64,
-    },
-    /// A stuck UAV got free.
-    Escape {
-        /// The UAV.
-        uav: usize,
-        /// How long it was stuck, s.
-        after: f64,
-    },
-    /// A UAV's bank command flipped side repeatedly.
-    Oscillation {
-        /// The UAV.
-        uav: usize,
-        /// Flips within the window.
-        flips: usize,
-    },
-    /// A UAV entered an obstacle.
-    Incursion {
-        /// The UAV.
-        uav: usize,
-        /// The obstacle's index.
-        obstacle: usize,
-    },
-}
-
-impl EventKind {
-    /// Short kind name, as counted in the metrics JSON's `events`.
-    pub fn name(&self) -> &'static str {
-        match self {
-            EventKind::SchemeSwitch(_) => "scheme_switch",
-            EventKind::Collision { .. } => "collision",
-            EventKind::NearMiss { .. } => "near_miss",
-            EventKind::Stuck { .. } => "stuck",
-            EventKind::Escape { .. } => "escape",
-            EventKind::Oscillation { .. } => "oscillation",
-            EventKind::Incursion { .. } => "incursion",
-        }
-    }
-}
-
-/// An event with its time.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Event {
-    /// Simulated time, s.
-    pub t: f64,
-    /// Step number.
-    pub step: u64,
-    /// What happened.
-    pub kind: EventKind,
-    /// Where (the UAV, or the midpoint of the two), for the event markers.
-    pub at: Option<DVec2>,
-}
-
-/// The coverage grid as it stands, for the heatmaps.
-#[derive(Debug, Clone, PartialEq)]
-pub struct GridSnapshot {
-    /// Columns.
-    pub nx: usize,
-    /// Rows (row 0 at y = 0).
-    pub ny: usize,
-    /// Cell side, m.
-    pub cell: f64,
-    /// Age of each cell, s, row-major from y = 0; NaN for blocked cells. A cell
-    /// never seen has age t.
-    pub ages: Vec<f32>,
-    /// Whether each cell has been seen at least once.
-    pub seen: Vec<bool>,
-}
-
-/// The nearest obstacle point of one UAV.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Nearest {
-    /// Obstacle index.
-    pub obstacle: usize,
-    /// Nearest boundary point.
-    pub point: DVec2,
-    /// Signed clearance, m.
-    pub clearance: f64,
-}
-
-/// A plain snapshot of the simulation, everything the viewer draws.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Frame {
-    /// Simulated time, s.
-    pub t: f64,
-    /// Step number.
-    pub step: u64,
-    /// UAV states.
-    pub states: Vec<UavState>,
-    /// Each field's vector per UAV, as the next step's first stage sees them.
-    pub forces: Vec<Forces>,
-    /// Each UAV's bank command γ (rad, left positive) under those forces.
-    pub bank: Vec<f64>,
-    /// Current goal point.
-    pub goal: DVec2,
-    /// Current target side.
-    pub target_side: Side,
-    /// Obstacles sensed by each UAV.
-    pub sensed: Vec<Vec<usize>>,
-    /// Each UAV's nearest obstacle within the sensing range.
-    pub nearest: Vec<Option<Nearest>>,
-    /// Events since the previous frame.
-    pub events: Vec<Event>,
-    /// Cumulative coverage.
-    pub coverage: f64,
-    /// Real-time sensed area of the last step, m².
-    pub sensed_area: f64,
-    /// Mean cell age, s.
-    pub age_mean: f64,
-    /// Current minimum separation, m (∞ with one UAV).
-    pub separation: f64,
-    /// Current minimum clearance, m (∞ with no obstacle).
-    pub clearance: f64,
-    /// The coverage grid, when asked for.
-    pub grid: Option<GridSnapshot>,
-}
-
-/// Options that change what a simulation keeps, not what it computes.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SimOptions {
-    /// Keep the coverage grid and its metrics (off only for benchmarks of the dynamics).
-    pub coverage: bool,
-}
-
-impl Default for SimOptions {
-    fn default() -> Self {
-        Self { coverage: true }
-    }
-}
+mod frame;
+mod summary;
+pub use frame::{Event, EventKind, Frame, GridSnapshot, Nearest, SimOptions};
 
 /// A running simulation of one scenario.
 pub struct Simulation {
@@ -565,58 +409,5 @@ impl Simulation {
         };
         self.events_sent = self.events.len();
         frame
-    }
-
-    /// The run's summary so far; `wall_time_s` is the wall-clock time the
-    /// caller measured for the steps taken.
-    pub fn summary(&self, wall_time_s: f64) -> Summary {
-        let sc = &self.sc;
-        let mut turns = self.turns.clone();
-        turns.iter_mut().for_each(TurnCounter::finish);
-        let steps = self.step.max(1) as f64;
-        let ages = self.age_stats();
-        let grid = self.coverage.as_ref();
-        let mut events = BTreeMap::new();
-        for e in &self.events {
-            *events.entry(e.kind.name().to_string()).or_insert(0) += 1;
-        }
-        let uav_steps = (self.step * self.states.len() as u64) as f64;
-        let finite = |v: f64| v.is_finite().then_some(v);
-        Summary {
-            scenario: sc.name.clone(),
-            scheme: sc.scheme.name().into(),
-            uavs: sc.uavs,
-            seed: sc.seed,
-            duration_s: self.time(),
-            dt_s: sc.dt,
-            rc_m: sc.sensing.rc,
-            speed_mps: sc.dynamics.cruise_speed,
-            coverage_final: grid.map_or(0.0, CoverageGrid::coverage),
-            time_to_90_s: self.time_to_90,
-            sensed_area_mean_m2: self.sensed_area_sum / steps,
-            age_mean_s: ages.mean,
-            age_max_s: ages.max,
-            age_mean_time_avg_s: self.age_mean_sum / steps,
-            age_old_fraction: ages.old_fraction,
-            revisit_gap_max_s: grid.map_or(0.0, |g| g.gap_max(sc.dt)),
-            revisit_gap_p95_s: grid.map_or(0.0, |g| g.gap_p95(sc.dt)),
-            turns_90_per_uav: turns.iter().map(|c| c.turns_90).collect(),
-            turns_180_per_uav: turns.iter().map(|c| c.turns_180).collect(),
-            min_separation_m: finite(self.safety.min_separation),
-            min_clearance_m: finite(self.safety.min_clearance),
-            collisions: self.safety.collisions,
-            incursions: self.safety.incursions,
-            bank_saturation_fraction: self.safety.saturation_fraction(),
-            max_turn_rate_ratio: self.safety.max_turn_rate_ratio,
-            max_step_turn_ratio: self.safety.max_step_turn_ratio,
-            events,
-            wall_time_s,
-            uav_steps_per_s: if wall_time_s > 0.0 {
-                uav_steps / wall_time_s
-            } else {
-                0.0
-            },
-            interrupted: !self.finished(),
-        }
     }
 }

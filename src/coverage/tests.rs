@@ -1,0 +1,209 @@
+//! Tests of the coverage grid, against a full-scan reference.
+
+use super::*;
+use crate::world::{Obstacle, Roi, Side};
+
+fn world(obstacles: Vec<Obstacle>) -> World {
+    World {
+        roi: Roi {
+            width: 1000.0,
+            height: 1000.0,
+        },
+        entry: Side::West,
+        cell: 10.0,
+        obstacles,
+    }
+}
+
+#[test]
+fn one_disk_stamps_pi_rc_squared() {
+    for rc in [70.0, 100.0] {
+        let mut g = CoverageGrid::new(&world(vec![]));
+        g.stamp(1, &[DVec2::new(503.0, 497.0)], rc);
+        let area = g.sensed_area();
+        let exact = std::f64::consts::PI * rc * rc;
+        assert!(
+            (area - exact).abs() / exact < 0.02,
+            "Rc {rc}: {area} vs {exact}"
+        );
+        assert_eq!(g.coverage(), g.seen_now() as f64 / 10_000.0);
+    }
+}
+
+#[test]
+fn disk_outside_the_roi_counts_only_its_inside_part() {
+    let mut g = CoverageGrid::new(&world(vec![]));
+    g.stamp(1, &[DVec2::new(0.0, 500.0)], 70.0);
+    let half = std::f64::consts::PI * 70.0 * 70.0 / 2.0;
+    assert!((g.sensed_area() - half).abs() / half < 0.04);
+    g.stamp(2, &[DVec2::new(-500.0, -500.0)], 70.0);
+    assert_eq!(g.seen_now(), 0);
+}
+
+#[test]
+fn blocked_cells_never_count() {
+    let sq = Obstacle::new(
+        "sq",
+        &[
+            [400.0, 400.0],
+            [600.0, 400.0],
+            [600.0, 600.0],
+            [400.0, 600.0],
+        ],
+    )
+    .unwrap();
+    let mut g = CoverageGrid::new(&world(vec![sq]));
+    assert_eq!(g.surveyable(), 10_000 - 400);
+    // A disk wholly inside the obstacle sees nothing.
+    g.stamp(1, &[DVec2::new(500.0, 500.0)], 70.0);
+    assert_eq!(g.seen_now(), 0);
+    assert_eq!(g.coverage(), 0.0);
+    // Covering everything gives exactly 100 %.
+    let all: Vec<DVec2> = (0..10)
+        .flat_map(|i| {
+            (0..10).map(move |j| DVec2::new(50.0 + 100.0 * i as f64, 50.0 + 100.0 * j as f64))
+        })
+        .collect();
+    g.stamp(2, &all, 75.0);
+    assert_eq!(g.coverage(), 1.0);
+    assert_eq!(g.seen_now(), 9600);
+}
+
+/// The model's definition, cell by cell: a full scan of every disk each step.
+struct Reference {
+    last_seen: Vec<u32>,
+    seen_prev: Vec<bool>,
+    gaps: Vec<u32>,
+}
+
+impl Reference {
+    fn stamp(&mut self, g: &CoverageGrid, step: u32, positions: &[DVec2], rc: f64) -> usize {
+        let mut seen = vec![false; self.last_seen.len()];
+        for j in 0..g.ny() {
+            for i in 0..g.nx() {
+                let c = DVec2::new((i as f64 + 0.5) * g.cell(), (j as f64 + 0.5) * g.cell());
+                let idx = j * g.nx() + i;
+                if !g.is_blocked(i, j) && positions.iter().any(|p| p.distance(c) <= rc) {
+                    seen[idx] = true;
+                }
+            }
+        }
+        for (idx, &now) in seen.iter().enumerate() {
+            if now {
+                if !self.seen_prev[idx] && self.last_seen[idx] > 0 {
+                    self.gaps.push(step - self.last_seen[idx]);
+                }
+                self.last_seen[idx] = step;
+            }
+        }
+        self.seen_prev = seen;
+        self.seen_prev.iter().filter(|&&s| s).count()
+    }
+}
+
+#[test]
+fn incremental_stamping_matches_a_full_scan() {
+    use rand::{Rng, SeedableRng};
+    let sq = Obstacle::new(
+        "sq",
+        &[
+            [400.0, 400.0],
+            [600.0, 400.0],
+            [600.0, 600.0],
+            [400.0, 600.0],
+        ],
+    )
+    .unwrap();
+    let w = world(vec![sq]);
+    let mut g = CoverageGrid::new(&w);
+    let n = g.nx() * g.ny();
+    let mut r = Reference {
+        last_seen: vec![0; n],
+        seen_prev: vec![false; n],
+        gaps: Vec::new(),
+    };
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+    // Five disks on random walks, some leaving the ROI, with jumps now and then.
+    let mut pos: Vec<DVec2> = (0..5)
+        .map(|_| DVec2::new(rng.random_range(0.0..1000.0), rng.random_range(0.0..1000.0)))
+        .collect();
+    let dt = 0.1;
+    for step in 1..=600u32 {
+        for p in pos.iter_mut() {
+            let jump = if rng.random_bool(0.01) { 300.0 } else { 4.0 };
+            *p += DVec2::new(rng.random_range(-jump..jump), rng.random_range(-jump..jump));
+            *p = p.clamp(DVec2::splat(-100.0), DVec2::splat(1100.0));
+        }
+        g.stamp(step, &pos, 55.0);
+        let seen = r.stamp(&g, step, &pos, 55.0);
+        assert_eq!(g.seen_now(), seen, "step {step}");
+        if step % 50 == 0 {
+            for idx in 0..n {
+                let expected = if r.seen_prev[idx] {
+                    0
+                } else {
+                    step - r.last_seen[idx]
+                };
+                let (i, j) = (idx % g.nx(), idx / g.nx());
+                if g.is_blocked(i, j) {
+                    assert_eq!(g.age_steps(idx), None);
+                } else {
+                    assert_eq!(
+                        g.age_steps(idx),
+                        Some(expected),
+                        "cell {idx} at step {step}"
+                    );
+                    assert_eq!(g.was_seen(idx), r.last_seen[idx] > 0);
+                }
+            }
+            let mean = (0..n)
+                .filter(|&idx| g.age_steps(idx).is_some())
+                .map(|idx| f64::from(g.age_steps(idx).unwrap_or(0)) * dt)
+                .sum::<f64>()
+                / g.surveyable() as f64;
+            assert!((g.mean_age(dt) - mean).abs() < 1e-9);
+        }
+    }
+    assert_eq!(g.gap_count(), r.gaps.len() as u64);
+    let max = r.gaps.iter().max().copied().unwrap_or(0);
+    assert!((g.gap_max(dt) - f64::from(max) * dt).abs() < 1e-12);
+    let mut sorted = r.gaps.clone();
+    sorted.sort_unstable();
+    let rank = (0.95 * sorted.len() as f64).ceil() as usize;
+    assert!((g.gap_p95(dt) - f64::from(sorted[rank - 1]) * dt).abs() < 1e-12);
+    let seen_cells = r.last_seen.iter().filter(|&&l| l > 0).count();
+    assert_eq!(g.coverage(), seen_cells as f64 / g.surveyable() as f64);
+}
+
+#[test]
+fn age_map_and_revisit_gaps_on_a_two_visit_trace() {
+    let mut g = CoverageGrid::new(&world(vec![]));
+    let here = [DVec2::new(505.0, 505.0)];
+    let away = [DVec2::new(-900.0, -900.0)];
+    let dt = 0.5;
+    // Visit 1: steps 1–3; away 4–9; visit 2: steps 10–11; away after.
+    for step in 1..=14u32 {
+        let p: &[DVec2] = if (1..=3).contains(&step) || (10..=11).contains(&step) {
+            &here
+        } else {
+            &away
+        };
+        g.stamp(step, p, 12.0);
+    }
+    // The disk of 12 m covers the cell of (505, 505) and its 4 neighbours: 5 cells.
+    let cells = 5.0;
+    assert_eq!(g.coverage(), cells / 10_000.0);
+    // One gap per cell, from step 3 to step 10: 7 steps = 3.5 s.
+    assert_eq!(g.gap_count(), 5);
+    assert_eq!(g.gap_max(dt), 3.5);
+    assert_eq!(g.gap_p95(dt), 3.5);
+    // At step 14 those cells are 3 steps old (1.5 s), the others 14 steps (7 s).
+    let ages = g.ages(dt);
+    assert_eq!(ages[50 * 100 + 50], 1.5);
+    assert_eq!(ages[0], 7.0);
+    let stats = g.age_stats(dt, 5.0);
+    let mean = (cells * 1.5 + (10_000.0 - cells) * 7.0) / 10_000.0;
+    assert!((stats.mean - mean).abs() < 1e-12);
+    assert_eq!(stats.max, 7.0);
+    assert_eq!(stats.old_fraction, (10_000.0 - cells) / 10_000.0);
+}

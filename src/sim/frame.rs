@@ -1,0 +1,166 @@
+//! What a simulation hands out: [`Frame`] snapshots for the viewer and the
+//! [`Event`]s of the log.
+
+use crate::swarm::UavState;
+use crate::swarm::fields::Forces;
+use crate::swarm::schedule::Switch;
+use crate::world::Side;
+use glam::DVec2;
+
+/// What happened, for the event log.
+#[derive(Debug, Clone, PartialEq)]
+pub enum EventKind {
+    /// The goal switched to another side.
+    SchemeSwitch(Switch),
+    /// Two UAVs came within d_collide.
+    Collision {
+        /// First UAV.
+        a: usize,
+        /// Second UAV.
+        b: usize,
+        /// Their distance, m.
+        distance: f64,
+    },
+    /// Two UAVs came within the near-miss distance.
+    NearMiss {
+        /// First UAV.
+        a: usize,
+        /// Second UAV.
+        b: usize,
+        /// Their distance, m.
+        distance: f64,
+    },
+    /// A UAV made too little net progress over the stuck window.
+    Stuck {
+        /// The UAV.
+        uav: usize,
+        /// Net progress over the window, m.
+        progress: f64,
+    },
+    /// A stuck UAV got free.
+    Escape {
+        /// The UAV.
+        uav: usize,
+        /// How long it was stuck, s.
+        after: f64,
+    },
+    /// A UAV's bank command flipped side repeatedly.
+    Oscillation {
+        /// The UAV.
+        uav: usize,
+        /// Flips within the window.
+        flips: usize,
+    },
+    /// A UAV entered an obstacle.
+    Incursion {
+        /// The UAV.
+        uav: usize,
+        /// The obstacle's index.
+        obstacle: usize,
+    },
+}
+
+impl EventKind {
+    /// Short kind name, as counted in the metrics JSON's `events`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            EventKind::SchemeSwitch(_) => "scheme_switch",
+            EventKind::Collision { .. } => "collision",
+            EventKind::NearMiss { .. } => "near_miss",
+            EventKind::Stuck { .. } => "stuck",
+            EventKind::Escape { .. } => "escape",
+            EventKind::Oscillation { .. } => "oscillation",
+            EventKind::Incursion { .. } => "incursion",
+        }
+    }
+}
+
+/// An event with its time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Event {
+    /// Simulated time, s.
+    pub t: f64,
+    /// Step number.
+    pub step: u64,
+    /// What happened.
+    pub kind: EventKind,
+    /// Where (the UAV, or the midpoint of the two), for the event markers.
+    pub at: Option<DVec2>,
+}
+
+/// The coverage grid as it stands, for the heatmaps.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridSnapshot {
+    /// Columns.
+    pub nx: usize,
+    /// Rows (row 0 at y = 0).
+    pub ny: usize,
+    /// Cell side, m.
+    pub cell: f64,
+    /// Age of each cell, s, row-major from y = 0; NaN for blocked cells. A cell
+    /// never seen has age t.
+    pub ages: Vec<f32>,
+    /// Whether each cell has been seen at least once.
+    pub seen: Vec<bool>,
+}
+
+/// The nearest obstacle point of one UAV.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Nearest {
+    /// Obstacle index.
+    pub obstacle: usize,
+    /// Nearest boundary point.
+    pub point: DVec2,
+    /// Signed clearance, m.
+    pub clearance: f64,
+}
+
+/// A plain snapshot of the simulation, everything the viewer draws.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    /// Simulated time, s.
+    pub t: f64,
+    /// Step number.
+    pub step: u64,
+    /// UAV states.
+    pub states: Vec<UavState>,
+    /// Each field's vector per UAV, as the next step's first stage sees them.
+    pub forces: Vec<Forces>,
+    /// Each UAV's bank command γ (rad, left positive) under those forces.
+    pub bank: Vec<f64>,
+    /// Current goal point.
+    pub goal: DVec2,
+    /// Current target side.
+    pub target_side: Side,
+    /// Obstacles sensed by each UAV.
+    pub sensed: Vec<Vec<usize>>,
+    /// Each UAV's nearest obstacle within the sensing range.
+    pub nearest: Vec<Option<Nearest>>,
+    /// Events since the previous frame.
+    pub events: Vec<Event>,
+    /// Cumulative coverage.
+    pub coverage: f64,
+    /// Real-time sensed area of the last step, m².
+    pub sensed_area: f64,
+    /// Mean cell age, s.
+    pub age_mean: f64,
+    /// Current minimum separation, m (∞ with one UAV).
+    pub separation: f64,
+    /// Current minimum clearance, m (∞ with no obstacle).
+    pub clearance: f64,
+    /// The coverage grid, when asked for.
+    pub grid: Option<GridSnapshot>,
+}
+
+/// Options that change what a simulation keeps, not what it computes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimOptions {
+    /// Keep the coverage grid and its metrics (off only for benchmarks of the dynamics).
+    pub coverage: bool,
+}
+
+impl Default for SimOptions {
+    fn default() -> Self {
+        Self { coverage: true }
+    }
+}

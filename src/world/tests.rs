@@ -1,0 +1,91 @@
+//! Tests of the world's geometry.
+
+use super::*;
+
+fn l_shape() -> Obstacle {
+    Obstacle::new(
+        "L",
+        &[
+            [900.0, 900.0],
+            [1100.0, 900.0],
+            [1100.0, 980.0],
+            [980.0, 980.0],
+            [980.0, 1100.0],
+            [900.0, 1100.0],
+        ],
+    )
+    .unwrap()
+}
+
+#[test]
+fn sides_go_counter_clockwise() {
+    assert_eq!(Side::West.ccw_next(), Side::South);
+    assert_eq!(Side::West.opposite(), Side::East);
+    let roi = Roi {
+        width: 2000.0,
+        height: 1000.0,
+    };
+    assert_eq!(roi.midpoint(Side::North), DVec2::new(1000.0, 1000.0));
+    assert_eq!(roi.point_on_side(Side::West, 1.0), DVec2::new(0.0, 0.0));
+    assert_eq!(
+        roi.distance_to_side(Side::East, DVec2::new(1500.0, 3.0)),
+        500.0
+    );
+}
+
+#[test]
+fn l_shape_is_split_into_convex_pieces_and_queried_exactly() {
+    let l = l_shape();
+    assert!(l.pieces.len() >= 2);
+    let area: f64 = l.pieces.iter().map(|c| twice_area(c.points()) / 2.0).sum();
+    assert!((area - (200.0 * 80.0 + 80.0 * 120.0)).abs() < 1e-6);
+    assert!(l.contains(DVec2::new(950.0, 1050.0)));
+    assert!(!l.contains(DVec2::new(1050.0, 1050.0)), "the notch is free");
+    assert!((l.signed_distance(DVec2::new(1050.0, 1050.0)) - 70.0).abs() < 1e-9);
+    assert!((l.signed_distance(DVec2::new(940.0, 1000.0)) + 40.0).abs() < 1e-9);
+}
+
+#[test]
+fn bad_polygons_are_rejected() {
+    assert_eq!(
+        Obstacle::new("a", &[[0.0, 0.0], [1.0, 0.0]]).unwrap_err(),
+        PolygonError::TooFewVertices(2)
+    );
+    assert_eq!(
+        Obstacle::new("a", &[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]).unwrap_err(),
+        PolygonError::ZeroArea
+    );
+    assert!(matches!(
+        Obstacle::new("bowtie", &[[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]]).unwrap_err(),
+        PolygonError::SelfIntersecting(..)
+    ));
+    // Clockwise input is accepted and reversed.
+    let cw = Obstacle::new("cw", &[[0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 0.0]]).unwrap();
+    assert!(twice_area(&cw.vertices) > 0.0);
+}
+
+#[test]
+fn sector_sees_ahead_not_behind_nor_beyond_range() {
+    let sq = Obstacle::new(
+        "sq",
+        &[[100.0, -10.0], [120.0, -10.0], [120.0, 10.0], [100.0, 10.0]],
+    )
+    .unwrap();
+    let half = 60f64.to_radians();
+    assert!(sq.intersects_sector(DVec2::ZERO, 0.0, 150.0, half));
+    assert!(!sq.intersects_sector(DVec2::ZERO, std::f64::consts::PI, 150.0, half));
+    assert!(!sq.intersects_sector(DVec2::ZERO, 0.0, 99.0, half));
+    // 80° to the left of the heading: outside a 60° half angle, inside a 90° one.
+    let side = Obstacle::new(
+        "s",
+        &[[-5.0, 90.0], [30.0, 90.0], [30.0, 100.0], [-5.0, 100.0]],
+    )
+    .unwrap();
+    assert!(!side.intersects_sector(DVec2::ZERO, 0.0, 150.0, half));
+    assert!(side.intersects_sector(DVec2::ZERO, 0.0, 150.0, 90f64.to_radians()));
+    // Corner of the arc: a polygon just beyond the arc along the sector's edge ray.
+    let far = Obstacle::new("f", &[[0.0, 0.0], [1.0, 0.0], [0.5, 1.0]]).unwrap();
+    let apex = DVec2::new(-151.0 * half.cos(), -151.0 * half.sin());
+    assert!(!far.intersects_sector(apex, half, 150.0, 0.01));
+    assert!(far.intersects_sector(apex, half, 152.0, 0.01));
+}
