@@ -243,6 +243,14 @@ pub fn print_summary(s: &Summary) {
     }
 }
 
+fn plural(n: usize, what: &str) -> String {
+    if n == 1 {
+        format!("1 {what}")
+    } else {
+        format!("{n} {what}s")
+    }
+}
+
 /// `surveil scenarios`.
 pub fn scenarios(dump: Option<&str>) -> Result<i32> {
     match dump {
@@ -259,9 +267,9 @@ pub fn scenarios(dump: Option<&str>) -> Result<i32> {
             for (name, _) in builtin::BUILTIN {
                 let sc = builtin::scenario(name)?;
                 println!(
-                    "{name:<24} {} UAVs, {} obstacles, {}: {}",
-                    sc.uavs,
-                    sc.world.obstacles.len(),
+                    "{name:<24} {}, {}, {}: {}",
+                    plural(sc.uavs, "UAV"),
+                    plural(sc.world.obstacles.len(), "obstacle"),
                     sc.scheme,
                     sc.description
                 );

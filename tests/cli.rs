@@ -182,3 +182,17 @@ fn unwritable_outputs_fail_before_the_simulation() {
         "no simulation ran"
     );
 }
+
+#[test]
+fn a_closed_pipe_ends_quietly_without_a_panic() {
+    let mut child = Command::new(common::bin())
+        .args(["sweep", "--seeds", "1..40", "--duration", "50", "-q"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+}
