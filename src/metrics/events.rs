@@ -12,35 +12,10 @@
 //!   below `oscillation_min_bank · tan γ_max` do not count as a side. One event
 //!   per episode; it re-arms when the flips in the window fall below half.
 
+use super::event_kind::EventKind;
 use crate::scenario::EventParams;
 use glam::DVec2;
 use std::collections::VecDeque;
-
-/// A debugging event of one UAV.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum DebugEvent {
-    /// Net progress below the threshold over the window.
-    Stuck {
-        /// The UAV.
-        uav: usize,
-        /// Its net progress over the window, m.
-        progress: f64,
-    },
-    /// A stuck UAV made progress again.
-    Escape {
-        /// The UAV.
-        uav: usize,
-        /// How long it was stuck, s (from the stuck event).
-        after: f64,
-    },
-    /// The bank command flipped side repeatedly.
-    Oscillation {
-        /// The UAV.
-        uav: usize,
-        /// Flips within the window.
-        flips: usize,
-    },
-}
 
 #[derive(Debug, Clone, Default)]
 struct UavTrack {
@@ -74,13 +49,7 @@ impl DebugMonitor {
 
     /// Feeds the state after a step at time `t`: positions and each UAV's bank
     /// command as a fraction of the largest (`tan γ / tan γ_max`, signed).
-    pub fn observe(
-        &mut self,
-        t: f64,
-        positions: &[DVec2],
-        bank: &[f64],
-        out: &mut Vec<DebugEvent>,
-    ) {
+    pub fn observe(&mut self, t: f64, positions: &[DVec2], bank: &[f64], out: &mut Vec<EventKind>) {
         let p = self.p;
         for (i, (tr, &b)) in self.tracks.iter_mut().zip(bank).enumerate() {
             let side = if b > p.oscillation_min_bank {
@@ -106,7 +75,7 @@ impl DebugMonitor {
             let n = tr.flips.len();
             if !tr.oscillating && n >= p.oscillation_flips as usize {
                 tr.oscillating = true;
-                out.push(DebugEvent::Oscillation { uav: i, flips: n });
+                out.push(EventKind::Oscillation { uav: i, flips: n });
             } else if tr.oscillating && 2 * n < p.oscillation_flips as usize {
                 tr.oscillating = false;
             }
@@ -135,11 +104,11 @@ impl DebugMonitor {
             match tr.stuck_since {
                 None if progress < p.stuck_progress => {
                     tr.stuck_since = Some(t);
-                    out.push(DebugEvent::Stuck { uav: i, progress });
+                    out.push(EventKind::Stuck { uav: i, progress });
                 }
                 Some(since) if progress >= p.stuck_progress => {
                     tr.stuck_since = None;
-                    out.push(DebugEvent::Escape {
+                    out.push(EventKind::Escape {
                         uav: i,
                         after: t - since,
                     });
@@ -180,12 +149,9 @@ mod tests {
             m.observe(t, &[pos], &[0.5], &mut out);
             t += 0.1;
         }
+        assert!(matches!(out[0], EventKind::Stuck { uav: 0, .. }), "{out:?}");
         assert!(
-            matches!(out[0], DebugEvent::Stuck { uav: 0, .. }),
-            "{out:?}"
-        );
-        assert!(
-            matches!(out[1], DebugEvent::Escape { uav: 0, .. }),
+            matches!(out[1], EventKind::Escape { uav: 0, .. }),
             "{out:?}"
         );
         assert_eq!(out.len(), 2);
@@ -218,7 +184,7 @@ mod tests {
         }
         let osc: Vec<_> = out
             .iter()
-            .filter(|e| matches!(e, DebugEvent::Oscillation { .. }))
+            .filter(|e| matches!(e, EventKind::Oscillation { .. }))
             .collect();
         assert_eq!(osc.len(), 1, "{out:?}");
         // Small commands around zero are not flips.

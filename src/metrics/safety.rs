@@ -1,39 +1,10 @@
 //! The safety monitor: separation, clearance, collisions, incursions, bank
 //! saturation and the turn-rate ratio (MODEL.md §5).
 
+use super::event_kind::EventKind;
 use crate::swarm::UavState;
 use crate::world::World;
 use glam::DVec2;
-
-/// A safety event found by the monitor in one step.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum SafetyEvent {
-    /// UAVs `a < b` came within d_collide (an entry into that state).
-    Collision {
-        /// First UAV.
-        a: usize,
-        /// Second UAV.
-        b: usize,
-        /// Their distance, m.
-        distance: f64,
-    },
-    /// UAVs `a < b` came within the near-miss distance (an entry into that state).
-    NearMiss {
-        /// First UAV.
-        a: usize,
-        /// Second UAV.
-        b: usize,
-        /// Their distance, m.
-        distance: f64,
-    },
-    /// UAV `uav` entered obstacle `obstacle`.
-    Incursion {
-        /// The UAV.
-        uav: usize,
-        /// The obstacle's index.
-        obstacle: usize,
-    },
-}
 
 /// Running safety record of a run.
 #[derive(Debug, Clone)]
@@ -108,7 +79,7 @@ impl SafetyMonitor {
         &mut self,
         states: &[UavState],
         world: &World,
-        events: &mut Vec<SafetyEvent>,
+        events: &mut Vec<EventKind>,
     ) {
         let n = states.len();
         let d2c = self.collide_distance * self.collide_distance;
@@ -124,7 +95,7 @@ impl SafetyMonitor {
                 if d2 < d2n {
                     self.near_next.push((a, b));
                     if !self.near.contains(&(a, b)) {
-                        events.push(SafetyEvent::NearMiss {
+                        events.push(EventKind::NearMiss {
                             a,
                             b,
                             distance: d2.sqrt(),
@@ -135,7 +106,7 @@ impl SafetyMonitor {
                     self.colliding_next.push((a, b));
                     if !self.colliding.contains(&(a, b)) {
                         self.collisions += 1;
-                        events.push(SafetyEvent::Collision {
+                        events.push(EventKind::Collision {
                             a,
                             b,
                             distance: d2.sqrt(),
@@ -165,7 +136,7 @@ impl SafetyMonitor {
                 && self.inside[i].is_none()
             {
                 self.incursions += 1;
-                events.push(SafetyEvent::Incursion {
+                events.push(EventKind::Incursion {
                     uav: i,
                     obstacle: k,
                 });

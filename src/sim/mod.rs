@@ -3,8 +3,7 @@
 //! `summary()` reports the run.
 
 use crate::coverage::{AgeStats, CoverageGrid};
-use crate::metrics::events::{DebugEvent, DebugMonitor};
-use crate::metrics::safety::SafetyEvent;
+use crate::metrics::events::DebugMonitor;
 use crate::metrics::{SafetyMonitor, TimeSample, TurnCounter};
 use crate::scenario::Scenario;
 use crate::swarm::dynamics::{Rk4Scratch, rk4_step};
@@ -39,9 +38,9 @@ pub struct Simulation {
     saturated: Vec<bool>,
     bank: Vec<f64>,
     debug: DebugMonitor,
-    debug_events: Vec<DebugEvent>,
+    debug_events: Vec<EventKind>,
     switches: Vec<Switch>,
-    safety_events: Vec<SafetyEvent>,
+    safety_events: Vec<EventKind>,
     events: Vec<Event>,
     events_sent: usize,
     sensed_area_sum: f64,
@@ -234,47 +233,24 @@ impl Simulation {
         self.safety
             .observe_positions(&self.states, &sc.world, &mut self.safety_events);
         let t = self.time();
-        let pos = |i: usize| self.states[i].pos();
-        for e in &self.safety_events {
-            let (kind, at) = match *e {
-                SafetyEvent::Collision { a, b, distance } => (
-                    EventKind::Collision { a, b, distance },
-                    pos(a).midpoint(pos(b)),
-                ),
-                SafetyEvent::NearMiss { a, b, distance } => (
-                    EventKind::NearMiss { a, b, distance },
-                    pos(a).midpoint(pos(b)),
-                ),
-                SafetyEvent::Incursion { uav, obstacle } => {
-                    (EventKind::Incursion { uav, obstacle }, pos(uav))
-                }
-            };
-            self.events.push(Event {
-                t,
-                step,
-                kind,
-                at: Some(at),
-            });
-        }
         self.pos_buf.clear();
         self.pos_buf.extend(self.states.iter().map(UavState::pos));
         self.debug_events.clear();
         self.debug
             .observe(t, &self.pos_buf, &self.bank, &mut self.debug_events);
-        for e in &self.debug_events {
-            let (kind, uav) = match *e {
-                DebugEvent::Stuck { uav, progress } => (EventKind::Stuck { uav, progress }, uav),
-                DebugEvent::Escape { uav, after } => (EventKind::Escape { uav, after }, uav),
-                DebugEvent::Oscillation { uav, flips } => {
-                    (EventKind::Oscillation { uav, flips }, uav)
-                }
+        let pos = &self.pos_buf;
+        for kind in self
+            .safety_events
+            .drain(..)
+            .chain(self.debug_events.drain(..))
+        {
+            // At the UAV, or midway between the two.
+            let at = match kind.uavs() {
+                (Some(a), Some(b)) => Some(pos[a].midpoint(pos[b])),
+                (Some(a), None) => Some(pos[a]),
+                _ => None,
             };
-            self.events.push(Event {
-                t,
-                step,
-                kind,
-                at: Some(self.pos_buf[uav]),
-            });
+            self.events.push(Event { t, step, kind, at });
         }
 
         if let Some(grid) = &mut self.coverage {
