@@ -11,6 +11,29 @@ use surveil::scenario::builtin;
 use surveil::viz::VizOptions;
 use surveil::{Scenario, ScenarioFile};
 
+/// Exit code when the reader of standard output has gone away (128 + SIGPIPE).
+pub const EXIT_BROKEN_PIPE: i32 = 141;
+
+/// Writes one line to standard output. When the reader has gone away
+/// (`surveil sweep | head`), leaves quietly instead of panicking as `println!`
+/// would. (SIGPIPE stays ignored, as Rust sets it, so that a viewer's closed
+/// socket is an error to handle, not a signal that kills the run.)
+pub fn say_line(args: std::fmt::Arguments) {
+    use std::io::Write;
+    if let Err(e) = writeln!(std::io::stdout().lock(), "{args}")
+        && e.kind() == std::io::ErrorKind::BrokenPipe
+    {
+        std::process::exit(EXIT_BROKEN_PIPE);
+    }
+}
+
+/// `println!` through [`say_line`].
+macro_rules! say {
+    ($($t:tt)*) => {
+        say_line(format_args!($($t)*))
+    };
+}
+
 /// Exit code of a run stopped by Ctrl-C (SIGINT).
 pub const EXIT_INTERRUPTED: i32 = 130;
 /// Exit code of a run stopped by SIGTERM.
@@ -192,9 +215,13 @@ fn opt(v: Option<f64>, unit: &str) -> String {
 /// The short summary table on stdout.
 pub fn print_summary(s: &Summary) {
     let sum = |v: &[u32]| v.iter().sum::<u32>() as f64 / v.len().max(1) as f64;
-    println!(
+    say!(
         "{} · {} · {} UAVs · {:.0} s · seed {}",
-        s.scenario, s.scheme, s.uavs, s.duration_s, s.seed
+        s.scenario,
+        s.scheme,
+        s.uavs,
+        s.duration_s,
+        s.seed
     );
     let rows = [
         ("coverage", format!("{:.1} %", 100.0 * s.coverage_final)),
@@ -239,7 +266,7 @@ pub fn print_summary(s: &Summary) {
         ),
     ];
     for (k, v) in rows {
-        println!("  {k:<28} {v}");
+        say!("  {k:<28} {v}");
     }
 }
 
@@ -261,12 +288,12 @@ pub fn scenarios(dump: Option<&str>) -> Result<i32> {
                     builtin::names()
                 )
             })?;
-            print!("{text}");
+            say!("{}", text.trim_end());
         }
         None => {
             for (name, _) in builtin::BUILTIN {
                 let sc = builtin::scenario(name)?;
-                println!(
+                say!(
                     "{name:<24} {}, {}, {}: {}",
                     plural(sc.uavs, "UAV"),
                     plural(sc.world.obstacles.len(), "obstacle"),
@@ -284,7 +311,7 @@ pub fn validate(files: &[String]) -> Result<i32> {
     let mut bad = 0;
     for f in files {
         match load_scenario(Some(f), &Overrides::default()) {
-            Ok(sc) => println!(
+            Ok(sc) => say!(
                 "{f}: ok ({}, {} UAVs, {} obstacles)",
                 sc.name,
                 sc.uavs,
@@ -380,7 +407,7 @@ pub fn sweep(args: &SweepArgs, stop: &Stop) -> Result<i32> {
             text.push_str(&json);
             text.push('\n');
         } else {
-            println!("{json}");
+            say!("{json}");
         }
         pb.inc(1);
     };

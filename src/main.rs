@@ -36,12 +36,6 @@ fn catch_signals() -> (Arc<AtomicBool>, Arc<AtomicBool>) {
 }
 
 fn main() {
-    // Like other Unix tools, end quietly when the reader of our output goes away
-    // (`surveil sweep | head`) instead of panicking on a broken pipe.
-    // SAFETY: setting a signal's disposition to its default before any thread starts.
-    unsafe {
-        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
-    }
     let cli = cli::Cli::parse();
     let (int, term) = catch_signals();
     let stop = commands::Stop {
