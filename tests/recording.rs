@@ -99,6 +99,25 @@ fn memory_sink_holds_every_entity_with_the_expected_frames() {
     assert!(inv["events"].1 >= 1, "the first goal at least");
 }
 
+/// Starts a run far longer than the test, in a fresh folder, with `outputs` flags.
+fn long_run(name: &str, outputs: &[&str]) -> (std::path::PathBuf, std::process::Child) {
+    let dir = tmp(name);
+    let child = Command::new(common::bin())
+        .args(["run", "--duration", "100000", "-q"])
+        .args(outputs)
+        .current_dir(&dir)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    (dir, child)
+}
+
+/// A metrics JSON file, parsed.
+fn metrics(path: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
 /// Sends `signal` to `child` after `delay` and waits (at most 10 s) for it to exit.
 fn signal_after(
     child: &mut std::process::Child,
@@ -182,29 +201,10 @@ fn default_run_saves_surveil_rrd_and_says_how_to_open_it() {
 
 #[test]
 fn ctrl_c_finalises_the_recording_and_the_metrics_and_exits_130() {
-    let dir = tmp("sigint");
-    let mut child = Command::new(common::bin())
-        .args([
-            "run",
-            "--duration",
-            "100000",
-            "--uavs",
-            "6",
-            "--save",
-            "i.rrd",
-            "--metrics",
-            "m.json",
-            "--quiet",
-        ])
-        .current_dir(&dir)
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let (dir, mut child) = long_run("sigint", &["--save", "i.rrd", "--metrics", "m.json"]);
     let status = signal_after(&mut child, "INT", Duration::from_millis(1500));
     assert_eq!(status.code(), Some(130));
-    let m: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();
+    let m = metrics(&dir.join("m.json"));
     assert_eq!(m["interrupted"], true);
     let t = m["duration_s"].as_f64().unwrap();
     assert!(t > 0.0 && t < 100000.0, "{t}");
@@ -289,29 +289,20 @@ fn focus_on_a_missing_uav_is_an_error() {
 
 #[test]
 fn sigterm_finalises_the_outputs_and_exits_143() {
-    let dir = tmp("sigterm");
-    let mut child = Command::new(common::bin())
-        .args([
-            "run",
-            "--duration",
-            "100000",
+    let (dir, mut child) = long_run(
+        "sigterm",
+        &[
             "--save",
             "t.rrd",
             "--metrics",
             "m.json",
             "--timeseries",
             "t.csv",
-            "-q",
-        ])
-        .current_dir(&dir)
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+        ],
+    );
     let status = signal_after(&mut child, "TERM", Duration::from_millis(1500));
     assert_eq!(status.code(), Some(143));
-    let m: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();
+    let m = metrics(&dir.join("m.json"));
     assert_eq!(m["interrupted"], true);
     let csv = std::fs::read_to_string(dir.join("t.csv")).unwrap();
     assert!(csv.lines().count() > 2, "the time series so far");

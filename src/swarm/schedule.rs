@@ -130,10 +130,6 @@ impl Schedule {
     pub fn leg(&self) -> usize {
         self.leg
     }
-    /// When the current leg began, s.
-    pub fn leg_start(&self) -> f64 {
-        self.leg_start
-    }
 
     /// Advances the schedule to time `t` given the swarm's centroid; returns the
     /// switches made (at most one per scheduled interval that has elapsed).

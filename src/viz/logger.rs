@@ -120,11 +120,6 @@ impl Logger {
         Ok(logger)
     }
 
-    /// The recording stream.
-    pub fn stream(&self) -> &RecordingStream {
-        &self.rec
-    }
-
     fn log_static(&self, sc: &Scenario) -> Result<(), VizError> {
         let (rec, p) = (&self.rec, &self.p);
         rec.log_static(p.world(), &rerun::Transform3D::from_scale([1.0, -1.0, 1.0]))?;
