@@ -69,6 +69,7 @@ fn main() {
         let opts = RunOptions {
             viz,
             progress: false,
+            threads: 1,
         };
         run(&sc, Some(rec), &opts, &|| false).expect("run");
         best_run = best_run.min(t.elapsed().as_secs_f64());

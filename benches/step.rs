@@ -1,37 +1,32 @@
-//! `Simulation::step` throughput for N = 6, 100, 1000 UAVs, with and without
-//! coverage bookkeeping, and the paper run (6 UAVs, 4800 s, Rc 70 m) whole.
+//! `Simulation::step` throughput for N = 6, 100, 1000, 10000 UAVs (the
+//! scenarios of `surveil bench`: the paper's default for 6, generated stress
+//! layouts at one density for the rest), with and without coverage
+//! bookkeeping, on one thread; and the paper run (6 UAVs, 4800 s) whole.
+//! `surveil bench` also measures all threads.
 //!
 //! Run: `cargo bench --bench step`.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use surveil::Scenario;
+use surveil::scenario::stress;
 use surveil::sim::{SimOptions, Simulation};
-use surveil::{Scenario, scenario::builtin};
 
-fn scenario(uavs: u32) -> Scenario {
-    let mut f = builtin::default_file();
-    f.swarm.uavs = uavs;
-    if uavs > 6 {
-        // A larger swarm does not fit in a line along one 2 km side: widen the ROI
-        // and pack the line tighter, obstacles as in the paper layout.
-        let side = (uavs as f64 * 40.0).max(2000.0);
-        f.roi.width_m = side;
-        f.roi.height_m = side;
-        f.swarm.spacing_m = Some(30.0);
-    }
-    Scenario::from_file(&f, "bench").unwrap_or_else(|e| panic!("{e}"))
+fn scenario(uavs: usize) -> Scenario {
+    stress::bench_scenario(uavs).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn step(c: &mut Criterion) {
     let mut g = c.benchmark_group("step");
-    for n in [6u32, 100, 1000] {
+    for n in [6usize, 100, 1000, 10_000] {
         let sc = scenario(n);
         for coverage in [true, false] {
             let mut sim = Simulation::with_options(&sc, SimOptions { coverage });
-            // Warm up past the start so the swarm is spread out.
-            for _ in 0..200 {
+            // A few steps past the start.
+            for _ in 0..5 {
                 sim.step();
             }
-            g.throughput(Throughput::Elements(u64::from(n)));
+            g.throughput(Throughput::Elements(n as u64));
+            g.sample_size(if n >= 10_000 { 10 } else { 50 });
             let id = BenchmarkId::new(if coverage { "coverage" } else { "no-coverage" }, n);
             g.bench_function(id, |b| b.iter(|| sim.step()));
         }

@@ -20,6 +20,9 @@ pub enum Command {
     /// Run a grid of scenarios × schemes × UAV counts × speeds × Rc × seeds in
     /// parallel, one JSON line of metrics per run.
     Sweep(Box<SweepArgs>),
+    /// Measure the step's throughput against swarm size (UAV-steps/s and
+    /// real-time factor), with and without coverage, on 1 and all threads.
+    Bench(BenchArgs),
     /// List the built-in scenarios, or print one as TOML with --dump.
     Scenarios {
         /// Print this built-in scenario as TOML, ready to edit.
@@ -89,9 +92,10 @@ pub struct RunArgs {
     /// Write the time series as CSV.
     #[arg(long, value_name = "FILE.csv")]
     pub timeseries: Option<PathBuf>,
-    /// Sim seconds between logged frames (the physics step never changes).
-    #[arg(long, value_name = "SECONDS", default_value_t = 2.0)]
-    pub log_every: f64,
+    /// Sim seconds between logged frames (the physics step never changes)
+    /// [default: 2; 10 above 1000 UAVs].
+    #[arg(long, value_name = "SECONDS")]
+    pub log_every: Option<f64>,
     /// Sim seconds between coverage/age heatmaps.
     #[arg(long, value_name = "SECONDS", default_value_t = 30.0)]
     pub heatmap_every: f64,
@@ -105,6 +109,10 @@ pub struct RunArgs {
     /// magnitude and its clearance, and ring it in the 2D view.
     #[arg(long, value_name = "ID")]
     pub focus: Option<usize>,
+    /// Threads stepping swarms above 64 UAVs [default: all cores]; results
+    /// are identical on any number.
+    #[arg(long, value_name = "N", default_value_t = 0, hide_default_value = true)]
+    pub threads: usize,
     /// No progress bar and no summary table.
     #[arg(long, short)]
     pub quiet: bool,
@@ -148,6 +156,26 @@ pub struct SweepArgs {
     #[arg(long, value_name = "FILE.jsonl")]
     pub out: Option<PathBuf>,
     /// No progress bar.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct BenchArgs {
+    /// Swarm sizes, comma separated. 6 is the paper's default scenario; the
+    /// others are generated at 100 UAVs and 2 obstacles per km² (stress-10k's density).
+    #[arg(long, value_delimiter = ',', value_name = "N,..", default_values_t = [6, 100, 1000, 10000])]
+    pub sizes: Vec<u32>,
+    /// Thread counts, comma separated (0: all cores) [default: 1 and all cores].
+    #[arg(long, value_delimiter = ',', value_name = "T,..")]
+    pub threads: Vec<usize>,
+    /// Only with (on) or without (off) coverage [default: both].
+    #[arg(long, value_enum)]
+    pub coverage: Option<Switch>,
+    /// Least wall time per row, s.
+    #[arg(long, value_name = "S", default_value_t = 2.0)]
+    pub seconds: f64,
+    /// No per-row progress on stderr.
     #[arg(long, short)]
     pub quiet: bool,
 }

@@ -130,7 +130,10 @@ fn positive(flag: &str, v: f64) -> Result<f64> {
 pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
     let sc = load_scenario(args.scenario.as_deref(), &args.overrides)?;
     let viz = VizOptions {
-        log_every: positive("--log-every", args.log_every)?,
+        log_every: match args.log_every {
+            Some(v) => positive("--log-every", v)?,
+            None => surveil::viz::default_log_every(sc.uavs),
+        },
         heatmap_every: positive("--heatmap-every", args.heatmap_every)?,
         trail_window: positive("--trail-window", args.trail_window)?,
         forces: args.forces == Switch::On,
@@ -164,6 +167,7 @@ pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
     let opts = RunOptions {
         viz,
         progress: !args.quiet,
+        threads: args.threads,
     };
     let out = surveil::run::run(&sc, rec, &opts, &|| stop.any())?;
     if let Some(path) = &args.metrics {

@@ -37,6 +37,8 @@ pub mod scenario;
 pub mod sim;
 pub mod swarm;
 #[cfg(feature = "viz")]
+pub mod threads;
+#[cfg(feature = "viz")]
 pub mod viz;
 pub mod world;
 

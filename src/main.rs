@@ -2,6 +2,7 @@
 
 mod cli;
 mod commands;
+mod experiment_commands;
 mod output;
 
 use clap::Parser;
@@ -45,6 +46,7 @@ fn main() {
     let code = match cli.command {
         cli::Command::Run(args) => commands::run(&args, &stop),
         cli::Command::Sweep(args) => commands::sweep(&args, &stop),
+        cli::Command::Bench(args) => experiment_commands::bench(&args, &stop),
         cli::Command::Scenarios { dump } => commands::scenarios(dump.as_deref()),
         cli::Command::Validate { files } => commands::validate(&files),
     };

@@ -5,11 +5,14 @@
 use crate::metrics::{Summary, TimeSample};
 use crate::scenario::Scenario;
 use crate::sim::{Frame, Simulation};
+use crate::swarm::fields::FORMATION_ALL_PAIRS_MAX;
+use crate::threads::Threads;
 use crate::viz::{Logger, VizError, VizOptions, layout};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rerun::RecordingStream;
 use std::net::{TcpStream, ToSocketAddrs};
 use std::path::PathBuf;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 /// Rerun's default gRPC address, as `--connect` without a URL uses it.
@@ -27,6 +30,7 @@ pub enum RunError {
     /// Logging failed.
     #[error(transparent)]
     Viz(#[from] VizError),
+
     /// The recording could not be created.
     #[error("cannot write the recording {path}: {reason}")]
     Save {
@@ -140,6 +144,9 @@ pub struct RunOptions {
     pub viz: VizOptions,
     /// Show a progress bar on stderr for runs longer than 2 s (never when stderr is no terminal).
     pub progress: bool,
+    /// Threads for the step of swarms above 64 UAVs (0: one per core). The
+    /// results are the same on any number.
+    pub threads: usize,
 }
 
 fn progress_bar(total: u64, enabled: bool) -> ProgressBar {
@@ -163,6 +170,9 @@ pub fn run(
     stop: &(dyn Fn() -> bool + Sync),
 ) -> Result<RunOutput, RunError> {
     let mut sim = Simulation::new(sc);
+    if sc.uavs > FORMATION_ALL_PAIRS_MAX && opts.threads != 1 {
+        sim.set_executor(Arc::new(Threads::new(opts.threads)));
+    }
     let pb = progress_bar(sim.total_steps(), opts.progress);
     let started = Instant::now();
     let mut shown = false;

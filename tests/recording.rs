@@ -71,6 +71,7 @@ fn memory_sink_holds_every_entity_with_the_expected_frames() {
     let opts = RunOptions {
         viz: VizOptions::default(),
         progress: false,
+        threads: 1,
     };
     let out = run(&sc, Some(rec.clone()), &opts, &|| false).unwrap();
     assert!(!out.summary.interrupted);
@@ -97,6 +98,50 @@ fn memory_sink_holds_every_entity_with_the_expected_frames() {
         "the full path once, at the end"
     );
     assert!(inv["events"].1 >= 1, "the first goal at least");
+}
+
+#[test]
+fn a_large_swarm_is_logged_decimated() {
+    // 400 UAVs (above LARGE_SWARM): no sectors and no force arrows, one marker
+    // colour, trails for at most TRACKED_MAX UAVs, routine events as counts.
+    let mut f =
+        surveil::ScenarioFile::from_toml(&surveil::scenario::stress::toml(400), "stress").unwrap();
+    f.duration_s = 40.0;
+    let sc = surveil::Scenario::from_file(&f, "stress").unwrap();
+    let (rec, storage) = rerun::RecordingStreamBuilder::new("surveil-test")
+        .memory()
+        .unwrap();
+    let opts = RunOptions {
+        viz: VizOptions::default(),
+        progress: false,
+        threads: 2,
+    };
+    run(&sc, Some(rec), &opts, &|| false).unwrap();
+    let msgs = storage.take();
+    let mut strips = 0;
+    for msg in &msgs {
+        let LogMsg::ArrowMsg(store, arrow) = msg else {
+            continue;
+        };
+        if store.is_blueprint() {
+            continue;
+        }
+        let chunk = Chunk::from_arrow_msg(arrow).unwrap();
+        if chunk.entity_path().to_string() == "/world/paths" {
+            let component = rerun::LineStrips2D::descriptor_strips().component;
+            for row in chunk.iter_component::<rerun::components::LineStrip2D>(component) {
+                strips = strips.max(row.len());
+            }
+        }
+    }
+    let inv = inventory(msgs);
+    assert!(!inv.contains_key("world/sensing/sectors"));
+    assert!(!inv.contains_key("world/forces/total"));
+    assert_eq!(inv["world/uavs"].1, 21);
+    assert!(
+        (1..=surveil::viz::logger::TRACKED_MAX).contains(&strips),
+        "{strips} trails"
+    );
 }
 
 /// Starts a run far longer than the test, in a fresh folder, with `outputs` flags.
@@ -254,6 +299,7 @@ fn focus_logs_one_uavs_series_and_ring() {
     let opts = RunOptions {
         viz,
         progress: false,
+        threads: 1,
     };
     run(&sc, Some(rec), &opts, &|| false).unwrap();
     let inv = inventory(storage.take());
@@ -368,6 +414,7 @@ fn run_gives_the_same_metrics_on_one_thread_and_on_two() {
     let opts = RunOptions {
         viz: VizOptions::default(),
         progress: false,
+        threads: 1,
     };
     let one = run(&sc, None, &opts, &|| false).unwrap();
     let (rec, _storage) = rerun::RecordingStreamBuilder::new("surveil-test")

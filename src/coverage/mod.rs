@@ -60,17 +60,31 @@ impl CoverageGrid {
         let nx = (world.roi.width / cell - 1e-9).ceil().max(1.0) as usize;
         let ny = (world.roi.height / cell - 1e-9).ceil().max(1.0) as usize;
         let mut last_seen = vec![0u32; nx * ny];
-        let mut surveyable = 0;
+        let centre =
+            |i: usize, j: usize| DVec2::new((i as f64 + 0.5) * cell, (j as f64 + 0.5) * cell);
         for j in 0..ny {
             for i in 0..nx {
-                let c = DVec2::new((i as f64 + 0.5) * cell, (j as f64 + 0.5) * cell);
-                if !world.roi.contains(c) || world.obstacle_containing(c).is_some() {
+                if !world.roi.contains(centre(i, j)) {
                     last_seen[j * nx + i] = BLOCKED;
-                } else {
-                    surveyable += 1;
                 }
             }
         }
+        // Each obstacle blocks cells within its own box only.
+        let index = |x: f64, n: usize| ((x / cell - 0.5).max(0.0) as usize).min(n - 1);
+        for o in &world.obstacles {
+            let (lo, hi) = o.vertices.iter().fold(
+                (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+                |(lo, hi), &v| (lo.min(v), hi.max(v)),
+            );
+            for j in index(lo.y, ny)..=index(hi.y, ny) + 1 {
+                for i in index(lo.x, nx)..=index(hi.x, nx) + 1 {
+                    if i < nx && j < ny && o.contains(centre(i, j)) {
+                        last_seen[j * nx + i] = BLOCKED;
+                    }
+                }
+            }
+        }
+        let surveyable = last_seen.iter().filter(|&&s| s != BLOCKED).count();
         Self {
             nx,
             ny,

@@ -1,3 +1,5 @@
-//! Experiments over many runs: parameter sweeps in parallel ([`sweep`]).
+//! Experiments over many runs: throughput benchmarks ([`bench`]) and
+//! parameter sweeps in parallel ([`sweep`]).
 
+pub mod bench;
 pub mod sweep;

@@ -2,9 +2,12 @@
 //! saturation and the turn-rate ratio (MODEL.md §5).
 
 use super::event_kind::EventKind;
-use crate::swarm::UavState;
-use crate::world::World;
+use crate::swarm::neighbours::{NeighbourGrid, min_separation};
+use crate::world::{ObstacleIndex, World};
 use glam::DVec2;
+
+/// Up to this many UAVs the monitor checks every pair.
+pub const ALL_PAIRS_MAX: usize = 64;
 
 /// Running safety record of a run.
 #[derive(Debug, Clone)]
@@ -16,6 +19,9 @@ pub struct SafetyMonitor {
     near: Vec<(usize, usize)>,
     near_next: Vec<(usize, usize)>,
     inside: Vec<Option<usize>>,
+    grid: NeighbourGrid,
+    pairs: Vec<(usize, usize, f64)>,
+    near_obstacles: Vec<usize>,
     /// Smallest UAV–UAV distance seen, m (∞ with one UAV).
     pub min_separation: f64,
     /// Smallest UAV–UAV distance after the last step, m (∞ with one UAV).
@@ -47,6 +53,9 @@ impl SafetyMonitor {
             near: Vec::new(),
             near_next: Vec::new(),
             inside: vec![None; n],
+            grid: NeighbourGrid::default(),
+            pairs: Vec::new(),
+            near_obstacles: Vec::new(),
             min_separation: f64::INFINITY,
             separation_now: f64::INFINITY,
             min_clearance: f64::INFINITY,
@@ -75,55 +84,88 @@ impl SafetyMonitor {
     }
 
     /// Checks the swarm's positions after a step; appends new events to `events`.
+    ///
+    /// Up to [`ALL_PAIRS_MAX`] UAVs every pair is checked; above, the pairs
+    /// within the near-miss distance come from a [`NeighbourGrid`] and the
+    /// separation from its exact search, in the same order and with the same
+    /// values as the double loop.
     pub fn observe_positions(
         &mut self,
-        states: &[UavState],
+        positions: &[DVec2],
         world: &World,
+        index: &ObstacleIndex,
         events: &mut Vec<EventKind>,
     ) {
-        let n = states.len();
+        let n = positions.len();
         let d2c = self.collide_distance * self.collide_distance;
-        let d2n = self.near_miss_distance * self.near_miss_distance;
-        let mut min_d2 = f64::INFINITY;
+        let reach = self.near_miss_distance.max(self.collide_distance);
         self.colliding_next.clear();
         self.near_next.clear();
-        for a in 0..n {
-            let pa = states[a].pos();
-            for (b, sb) in states.iter().enumerate().skip(a + 1) {
-                let d2 = pa.distance_squared(sb.pos());
-                min_d2 = min_d2.min(d2);
-                if d2 < d2n {
-                    self.near_next.push((a, b));
-                    if !self.near.contains(&(a, b)) {
-                        events.push(EventKind::NearMiss {
-                            a,
-                            b,
-                            distance: d2.sqrt(),
-                        });
-                    }
-                }
-                if d2 < d2c {
-                    self.colliding_next.push((a, b));
-                    if !self.colliding.contains(&(a, b)) {
-                        self.collisions += 1;
-                        events.push(EventKind::Collision {
-                            a,
-                            b,
-                            distance: d2.sqrt(),
-                        });
+        let min_d2 = if n <= ALL_PAIRS_MAX {
+            self.pairs.clear();
+            let mut min_d2 = f64::INFINITY;
+            for a in 0..n {
+                for b in a + 1..n {
+                    let d2 = positions[a].distance_squared(positions[b]);
+                    min_d2 = min_d2.min(d2);
+                    if d2 <= reach * reach {
+                        self.pairs.push((a, b, d2));
                     }
                 }
             }
+            min_d2
+        } else {
+            self.grid.rebuild(positions, reach);
+            self.grid.pairs_within(positions, reach, &mut self.pairs);
+            let near = self.pairs.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
+            if near.is_finite() {
+                near
+            } else {
+                // No pair within reach: the exact, widening search.
+                min_separation(&mut self.grid, positions, 2.0 * reach).powi(2)
+            }
+        };
+        let d2n = self.near_miss_distance * self.near_miss_distance;
+        for &(a, b, d2) in &self.pairs {
+            if d2 < d2n {
+                self.near_next.push((a, b));
+                if self.near.binary_search(&(a, b)).is_err() {
+                    events.push(EventKind::NearMiss {
+                        a,
+                        b,
+                        distance: d2.sqrt(),
+                    });
+                }
+            }
+            if d2 < d2c {
+                self.colliding_next.push((a, b));
+                if self.colliding.binary_search(&(a, b)).is_err() {
+                    self.collisions += 1;
+                    events.push(EventKind::Collision {
+                        a,
+                        b,
+                        distance: d2.sqrt(),
+                    });
+                }
+            }
         }
+        // The pairs come in ascending order, so these lists stay sorted.
         std::mem::swap(&mut self.colliding, &mut self.colliding_next);
         std::mem::swap(&mut self.near, &mut self.near_next);
         self.separation_now = min_d2.sqrt();
         self.min_separation = self.min_separation.min(self.separation_now);
 
-        for (i, s) in states.iter().enumerate() {
-            let p: DVec2 = s.pos();
+        for (i, &p) in positions.iter().enumerate() {
+            // Only obstacles nearer than the clearance so far can lower it.
+            let r = if self.min_clearance.is_finite() {
+                self.min_clearance.max(0.0)
+            } else {
+                f64::INFINITY
+            };
+            index.near(p, r, &mut self.near_obstacles);
             let mut now_inside = None;
-            for (k, o) in world.obstacles.iter().enumerate() {
+            for &k in &self.near_obstacles {
+                let o = &world.obstacles[k];
                 let bound = o.distance_lower_bound(p);
                 if bound < self.min_clearance {
                     self.min_clearance = self.min_clearance.min(o.signed_distance(p));

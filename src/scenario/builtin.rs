@@ -19,6 +19,7 @@ pub const BUILTIN: &[(&str, &str)] = builtin![
     "debug-u-trap",
     "debug-head-on",
     "debug-dense",
+    "stress-10k",
 ];
 
 /// The TOML text of a built-in scenario.

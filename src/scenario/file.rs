@@ -126,6 +126,9 @@ pub struct SwarmFile {
     /// Explicit starts `[x_m, y_m, heading_deg]`, one per UAV, instead of the
     /// line abreast (`uavs` is then their number).
     pub starts: Option<Vec<[f64; 3]>>,
+    /// Start layout without `starts`: `line` (the line abreast, default) or
+    /// `grid` (spread evenly over the ROI, clear of obstacles: large swarms).
+    pub start: String,
 }
 
 impl Default for SwarmFile {
@@ -139,6 +142,7 @@ impl Default for SwarmFile {
             spacing_m: None,
             inset_m: 10.0,
             starts: None,
+            start: "line".into(),
         }
     }
 }
@@ -190,6 +194,9 @@ pub struct FieldsFile {
     pub formation_gain: f64,
     /// R_f, m.
     pub formation_radius_m: f64,
+    /// Above 64 UAVs the formation field acts over the UAVs within this range
+    /// only; default 2 R_f.
+    pub formation_range_m: Option<f64>,
 }
 
 impl Default for FieldsFile {
@@ -204,6 +211,7 @@ impl Default for FieldsFile {
             collision_cap: 50.0,
             formation_gain: 0.004,
             formation_radius_m: 400.0,
+            formation_range_m: None,
         }
     }
 }

@@ -3,6 +3,7 @@
 
 pub mod builtin;
 pub mod file;
+pub mod stress;
 mod validate;
 
 use crate::world::World;
@@ -137,6 +138,9 @@ pub struct FieldParams {
     pub formation_gain: f64,
     /// R_f, m.
     pub formation_radius: f64,
+    /// Reach of the formation field above
+    /// [`FORMATION_ALL_PAIRS_MAX`](crate::swarm::fields::FORMATION_ALL_PAIRS_MAX) UAVs, m.
+    pub formation_range: f64,
 }
 
 /// Intervals of the alterable field (MODEL.md §4), seconds.
@@ -154,6 +158,16 @@ pub struct ScheduleParams {
     pub arrive_distance: f64,
     /// Goal of the fixed scheme (`None`: the opposite side's midpoint).
     pub fixed_goal: Option<[f64; 2]>,
+}
+
+/// Where the UAVs start when the scenario lists no explicit starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StartLayout {
+    /// The line abreast of MODEL.md §7 along the entry side.
+    Line,
+    /// A square lattice over the whole ROI, lattice points within R_safe of an
+    /// obstacle left out, heading into the ROI from the entry side.
+    Grid,
 }
 
 /// Thresholds of the metrics (MODEL.md §5).
@@ -209,6 +223,8 @@ pub struct Scenario {
     pub spacing: f64,
     /// Explicit starts `(x, y, heading rad)`, replacing the line abreast.
     pub starts: Option<Vec<[f64; 3]>>,
+    /// Start layout when there are no explicit starts.
+    pub start: StartLayout,
     /// Inset of the initial line from the entry side, m.
     pub inset: f64,
     /// Dynamics.

@@ -9,9 +9,10 @@
 use super::file::ScenarioFile;
 use super::{
     DynamicsParams, EventParams, FieldParams, MAX_CELLS, MAX_UAVS, MetricParams, ObstacleSensing,
-    Scenario, ScenarioError, ScheduleParams, Scheme, SensingParams,
+    Scenario, ScenarioError, ScheduleParams, Scheme, SensingParams, StartLayout,
 };
 use crate::swarm::initial_states;
+use crate::swarm::neighbours::NeighbourGrid;
 use crate::world::{Obstacle, Roi, Side, World};
 
 struct Check<'a> {
@@ -175,6 +176,10 @@ pub(super) fn validate(f: &ScenarioFile, source: &str) -> Result<Scenario, Scena
         collision_cap: c.positive("fields.collision_cap", k.collision_cap)?,
         formation_gain: c.non_negative("fields.formation_gain", k.formation_gain)?,
         formation_radius: c.positive("fields.formation_radius_m", k.formation_radius_m)?,
+        formation_range: match k.formation_range_m {
+            Some(v) => c.positive("fields.formation_range_m", v)?,
+            None => 2.0 * k.formation_radius_m,
+        },
     };
 
     let sc = &f.schedule;
@@ -294,6 +299,16 @@ pub(super) fn validate(f: &ScenarioFile, source: &str) -> Result<Scenario, Scena
         None => fields.safe_radius,
     };
     let inset = c.non_negative("swarm.inset_m", s.inset_m)?;
+    let start = match s.start.as_str() {
+        "line" => StartLayout::Line,
+        "grid" => StartLayout::Grid,
+        other => {
+            return Err(c.err(
+                "swarm.start",
+                format!("unknown layout `{other}` (expected line or grid)"),
+            ));
+        }
+    };
     let world = World {
         roi: Roi { width, height },
         entry,
@@ -311,6 +326,7 @@ pub(super) fn validate(f: &ScenarioFile, source: &str) -> Result<Scenario, Scena
         uavs,
         spacing,
         starts,
+        start,
         inset,
         dynamics,
         sensing,
@@ -348,6 +364,9 @@ fn check_start(s: &Scenario, c: &Check) -> Result<(), ScenarioError> {
             ));
         }
         for (k, o) in s.world.obstacles.iter().enumerate() {
+            if o.distance_lower_bound(p) >= s.fields.safe_radius {
+                continue;
+            }
             let key = format!("obstacles[{k}]");
             let d = o.signed_distance(p);
             if d <= 0.0 {
@@ -371,21 +390,31 @@ fn check_start(s: &Scenario, c: &Check) -> Result<(), ScenarioError> {
             }
         }
     }
-    for (i, a) in starts.iter().enumerate() {
-        for (j, b) in starts.iter().enumerate().skip(i + 1) {
-            if a.pos().distance(b.pos()) <= s.metrics.collide_distance {
-                return Err(c.err(
-                    "swarm.starts",
-                    format!(
-                        "UAVs {i} and {j} start {:.1} m apart, within the collision distance {} m",
-                        a.pos().distance(b.pos()),
-                        s.metrics.collide_distance
-                    ),
-                ));
-            }
-        }
+    let positions: Vec<_> = starts.iter().map(|u| u.pos()).collect();
+    let mut grid = NeighbourGrid::default();
+    grid.rebuild(&positions, s.metrics.collide_distance);
+    let mut close = Vec::new();
+    grid.pairs_within(&positions, s.metrics.collide_distance, &mut close);
+    if let Some(&(i, j, d2)) = close.first() {
+        let key = if s.start == StartLayout::Grid && s.starts.is_none() {
+            "swarm.uavs"
+        } else {
+            "swarm.starts"
+        };
+        return Err(c.err(
+            key,
+            format!(
+                "UAVs {i} and {j} start {:.1} m apart, within the collision distance {} m",
+                d2.sqrt(),
+                s.metrics.collide_distance
+            ),
+        ));
     }
-    if s.starts.is_none() && s.uavs > 1 && s.spacing <= s.metrics.collide_distance {
+    if s.starts.is_none()
+        && s.start == StartLayout::Line
+        && s.uavs > 1
+        && s.spacing <= s.metrics.collide_distance
+    {
         return Err(c.err(
             "swarm.spacing_m",
             format!(

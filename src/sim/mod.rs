@@ -7,16 +7,23 @@ use crate::metrics::events::DebugMonitor;
 use crate::metrics::{SafetyMonitor, TimeSample, TurnCounter};
 use crate::scenario::Scenario;
 use crate::swarm::dynamics::{Rk4Scratch, rk4_step};
-use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields};
+use crate::swarm::fields::{
+    FORMATION_ALL_PAIRS_MAX, Forces, goal_field, obstacle_field, swarm_fields, swarm_fields_near,
+};
+use crate::swarm::neighbours::NeighbourGrid;
 use crate::swarm::schedule::{Schedule, Switch};
 use crate::swarm::sensing::Sensed;
 use crate::swarm::{UavState, initial_states, wrap_angle};
+use crate::world::ObstacleIndex;
 use glam::DVec2;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use std::sync::Arc;
 
+mod exec;
 mod frame;
 mod summary;
+pub use exec::{Executor, Serial};
 pub use frame::{Event, EventKind, Frame, GridSnapshot, Nearest, SimOptions};
 
 /// A running simulation of one scenario.
@@ -33,6 +40,9 @@ pub struct Simulation {
     safety: SafetyMonitor,
     scratch: Rk4Scratch,
     forces: Vec<Forces>,
+    grid: NeighbourGrid,
+    index: ObstacleIndex,
+    exec: Arc<dyn Executor>,
     prev: Vec<UavState>,
     pos_buf: Vec<DVec2>,
     saturated: Vec<bool>,
@@ -89,6 +99,9 @@ impl Simulation {
             safety: SafetyMonitor::new(n, sc.metrics.collide_distance, sc.events.near_miss),
             scratch: Rk4Scratch::default(),
             forces: vec![Forces::default(); n],
+            grid: NeighbourGrid::default(),
+            index: ObstacleIndex::new(&sc.world.obstacles),
+            exec: Arc::new(Serial),
             prev: states.clone(),
             pos_buf: Vec::with_capacity(n),
             saturated: vec![false; n],
@@ -110,6 +123,13 @@ impl Simulation {
             schedule,
             sc,
         }
+    }
+
+    /// Runs the per-UAV force computation of swarms above
+    /// [`FORMATION_ALL_PAIRS_MAX`] UAVs on `exec` (by default [`Serial`]).
+    /// The results are the same on any executor.
+    pub fn set_executor(&mut self, exec: Arc<dyn Executor>) {
+        self.exec = exec;
     }
 
     /// The scenario being run.
@@ -175,12 +195,18 @@ impl Simulation {
             });
         }
         self.sensed
-            .update(&self.states, &sc.world.obstacles, &sc.sensing);
+            .update(&self.states, &sc.world.obstacles, &self.index, &sc.sensing);
         self.prev.copy_from_slice(&self.states);
 
         let goal = self.schedule.goal();
-        let (world, fields, sensing, sensed) = (&sc.world, &sc.fields, &sc.sensing, &self.sensed);
+        let env = FieldEnv {
+            sc,
+            sensed: &self.sensed,
+            goal,
+            exec: &*self.exec,
+        };
         let forces = &mut self.forces;
+        let grid = &mut self.grid;
         let safety = &mut self.safety;
         let saturated = &mut self.saturated;
         let bank = &mut self.bank;
@@ -190,23 +216,10 @@ impl Simulation {
             h,
             &sc.dynamics,
             &mut self.scratch,
-            |positions, _, out| {
-                swarm_fields(positions, fields, forces);
-                for (i, f) in forces.iter_mut().enumerate() {
-                    let p = positions[i];
-                    f.goal = goal_field(p, goal, fields.goal_gain);
-                    let ids = sensed.of(i);
-                    f.obstacle = if ids.is_empty() {
-                        DVec2::ZERO
-                    } else {
-                        obstacle_field(
-                            p,
-                            ids.iter().map(|&k| &world.obstacles[k]),
-                            fields,
-                            sensing.obstacle_range,
-                        )
-                    };
-                    out[i] = f.total();
+            |stage, positions, _, out| {
+                env.forces(positions, grid, forces, stage == 0);
+                for (o, f) in out.iter_mut().zip(forces.iter()) {
+                    *o = f.total();
                 }
             },
             |stage, i, info| {
@@ -229,12 +242,16 @@ impl Simulation {
             self.safety
                 .observe_uav_step(self.saturated[i], (dtheta / h).abs() / limit);
         }
-        self.safety_events.clear();
-        self.safety
-            .observe_positions(&self.states, &sc.world, &mut self.safety_events);
-        let t = self.time();
         self.pos_buf.clear();
         self.pos_buf.extend(self.states.iter().map(UavState::pos));
+        self.safety_events.clear();
+        self.safety.observe_positions(
+            &self.pos_buf,
+            &sc.world,
+            &self.index,
+            &mut self.safety_events,
+        );
+        let t = self.time();
         self.debug_events.clear();
         self.debug
             .observe(t, &self.pos_buf, &self.bank, &mut self.debug_events);
@@ -279,7 +296,7 @@ impl Simulation {
     fn clearance_now(&self) -> f64 {
         self.states
             .iter()
-            .map(|s| self.sc.world.clearance(s.pos()))
+            .map(|s| self.index.clearance(&self.sc.world.obstacles, s.pos()))
             .fold(f64::INFINITY, f64::min)
     }
 
@@ -309,37 +326,34 @@ impl Simulation {
     pub fn frame(&mut self, with_grid: bool) -> Frame {
         let sc = &self.sc;
         let mut sensed = Sensed::default();
-        sensed.update(&self.states, &sc.world.obstacles, &sc.sensing);
+        sensed.update(&self.states, &sc.world.obstacles, &self.index, &sc.sensing);
         let positions = self.scratch_positions();
         let mut forces = vec![Forces::default(); positions.len()];
-        swarm_fields(&positions, &sc.fields, &mut forces);
         let goal = self.schedule.goal();
-        let mut nearest = Vec::with_capacity(positions.len());
-        for (i, f) in forces.iter_mut().enumerate() {
-            let p = positions[i];
-            f.goal = goal_field(p, goal, sc.fields.goal_gain);
-            f.obstacle = obstacle_field(
-                p,
-                sensed.of(i).iter().map(|&k| &sc.world.obstacles[k]),
-                &sc.fields,
-                sc.sensing.obstacle_range,
-            );
-            let near = sc
-                .world
-                .obstacles
-                .iter()
-                .enumerate()
-                .filter(|(_, o)| o.distance_lower_bound(p) < sc.sensing.obstacle_range)
-                .map(|(k, o)| (k, o.signed_distance(p)))
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .filter(|(_, d)| *d < sc.sensing.obstacle_range)
-                .map(|(k, d)| Nearest {
-                    obstacle: k,
-                    point: sc.world.obstacles[k].nearest_boundary_point(p),
-                    clearance: d,
-                });
-            nearest.push(near);
-        }
+        let env = FieldEnv {
+            sc,
+            sensed: &sensed,
+            goal,
+            exec: &*self.exec,
+        };
+        env.forces(&positions, &mut NeighbourGrid::default(), &mut forces, true);
+        let mut near = Vec::new();
+        let range = sc.sensing.obstacle_range;
+        let nearest = positions
+            .iter()
+            .map(|&p| {
+                self.index.near(p, range, &mut near);
+                near.iter()
+                    .map(|&k| (k, sc.world.obstacles[k].signed_distance(p)))
+                    .min_by(|a, b| a.1.total_cmp(&b.1))
+                    .filter(|(_, d)| *d < range)
+                    .map(|(k, d)| Nearest {
+                        obstacle: k,
+                        point: sc.world.obstacles[k].nearest_boundary_point(p),
+                        clearance: d,
+                    })
+            })
+            .collect();
         let bank = self
             .states
             .iter()
@@ -385,5 +399,62 @@ impl Simulation {
         };
         self.events_sent = self.events.len();
         frame
+    }
+}
+
+/// What the fields of one RK4 stage are computed from.
+struct FieldEnv<'a> {
+    sc: &'a Scenario,
+    sensed: &'a Sensed,
+    goal: DVec2,
+    exec: &'a dyn Executor,
+}
+
+impl FieldEnv<'_> {
+    /// The four fields of every UAV at `positions` into `out`: all pairs up to
+    /// [`FORMATION_ALL_PAIRS_MAX`] UAVs, else over `grid`'s neighbours, in
+    /// chunks on the executor, and there the formation field only when
+    /// `with_formation` (the first RK4 stage; the later ones keep its value).
+    fn forces(
+        &self,
+        positions: &[DVec2],
+        grid: &mut NeighbourGrid,
+        out: &mut [Forces],
+        with_formation: bool,
+    ) {
+        let k = &self.sc.fields;
+        if positions.len() <= FORMATION_ALL_PAIRS_MAX {
+            swarm_fields(positions, k, out);
+            for (i, f) in out.iter_mut().enumerate() {
+                self.point_fields(i, positions[i], f);
+            }
+            return;
+        }
+        grid.rebuild(positions, k.safe_radius);
+        let grid = &*grid;
+        self.exec.for_chunks(out, &|first, chunk| {
+            swarm_fields_near(positions, k, grid, first, chunk, with_formation);
+            for (o, f) in chunk.iter_mut().enumerate() {
+                self.point_fields(first + o, positions[first + o], f);
+            }
+        });
+    }
+
+    /// The goal and obstacle fields of UAV `i` at `p`.
+    #[inline]
+    fn point_fields(&self, i: usize, p: DVec2, f: &mut Forces) {
+        let (world, fields) = (&self.sc.world, &self.sc.fields);
+        f.goal = goal_field(p, self.goal, fields.goal_gain);
+        let ids = self.sensed.of(i);
+        f.obstacle = if ids.is_empty() {
+            DVec2::ZERO
+        } else {
+            obstacle_field(
+                p,
+                ids.iter().map(|&k| &world.obstacles[k]),
+                fields,
+                self.sc.sensing.obstacle_range,
+            )
+        };
     }
 }

@@ -68,15 +68,15 @@ pub struct Rk4Scratch {
 /// One classical RK4 step of the whole swarm at once: every UAV's k1, then every
 /// k2, and so on, so the result does not depend on the order of the UAVs.
 ///
-/// `field(positions, states, out)` writes the total field of every UAV at the
-/// stage's positions; `on_stage(i, info)` sees every stage of every UAV. After
+/// `field(stage, positions, states, out)` writes the total field of every UAV
+/// at the stage's positions (`stage` 0..4); `on_stage(i, info)` sees every stage of every UAV. After
 /// the step, speeds are clamped into bounds and headings wrapped.
 pub fn rk4_step(
     states: &mut [UavState],
     h: f64,
     p: &DynamicsParams,
     scratch: &mut Rk4Scratch,
-    mut field: impl FnMut(&[DVec2], &[UavState], &mut [DVec2]),
+    mut field: impl FnMut(usize, &[DVec2], &[UavState], &mut [DVec2]),
     mut on_stage: impl FnMut(usize, usize, &StageInfo),
 ) {
     let n = states.len();
@@ -98,7 +98,12 @@ pub fn rk4_step(
         for i in 0..n {
             scratch.positions[i] = scratch.stage[i].pos();
         }
-        field(&scratch.positions, &scratch.stage, &mut scratch.fields);
+        field(
+            stage,
+            &scratch.positions,
+            &scratch.stage,
+            &mut scratch.fields,
+        );
         for i in 0..n {
             let (d, info) = derivative(&scratch.stage[i], scratch.fields[i], p);
             scratch.k[stage][i] = d;
@@ -151,7 +156,7 @@ mod tests {
                 h,
                 &p,
                 &mut scratch,
-                |_, st, out| {
+                |_, _, st, out| {
                     let (sin, cos) = st[0].theta.sin_cos();
                     out[0] = DVec2::new(cos, sin) * ft + DVec2::new(-sin, cos) * fn_;
                 },

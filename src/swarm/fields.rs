@@ -4,6 +4,7 @@
 //! and collision fields are capped after summing over obstacles (pieces) and
 //! neighbours.
 
+use super::neighbours::NeighbourGrid;
 use crate::scenario::FieldParams;
 use crate::world::Obstacle;
 use glam::DVec2;
@@ -127,6 +128,11 @@ pub fn formation_pair(pi: DVec2, pj: DVec2, k: &FieldParams) -> DVec2 {
     delta * (k.formation_gain * (d - k.formation_radius) / d)
 }
 
+/// Up to this many UAVs the formation field sums over every other UAV, as
+/// MODEL.md §3 writes it; above it, over the neighbours within
+/// `formation_range` only (see [`swarm_fields_near`]).
+pub const FORMATION_ALL_PAIRS_MAX: usize = 64;
+
 /// Collision and formation fields of every UAV at `positions` (all pairs),
 /// capped and normalised as MODEL.md §3 says. Writes into `out[i].collision`
 /// and `out[i].formation`.
@@ -165,6 +171,90 @@ pub fn swarm_fields(positions: &[DVec2], k: &FieldParams, out: &mut [Forces]) {
     }
 }
 
+/// Collision and formation fields of UAVs `first..first + out.len()` from the
+/// neighbour grid built over `positions`, for swarms above
+/// [`FORMATION_ALL_PAIRS_MAX`].
+///
+/// The collision field is exactly that of all pairs (only UAVs within R_safe
+/// act). The formation field is MODEL.md §3's sum taken over the `m_i` UAVs
+/// within `formation_range` of UAV i and divided by `m_i` instead of N − 1: a
+/// local cohesion, equal to the all-pairs field when the range spans the swarm.
+/// Each UAV's sums run over its neighbours in the grid's fixed order, so the
+/// result does not depend on how the UAVs are split between threads.
+///
+/// Without `with_formation` only the collision field is computed (over R_safe
+/// alone) and `out[i].formation` is left as it was: the simulation evaluates
+/// the formation field of large swarms once per step, not once per RK4 stage.
+pub fn swarm_fields_near(
+    positions: &[DVec2],
+    k: &FieldParams,
+    grid: &NeighbourGrid,
+    first: usize,
+    out: &mut [Forces],
+    with_formation: bool,
+) {
+    let r_safe2 = k.safe_radius * k.safe_radius;
+    let r_f2 = k.formation_radius * k.formation_radius;
+    if !with_formation {
+        for (offset, f) in out.iter_mut().enumerate() {
+            let i = first + offset;
+            let pi = positions[i];
+            let mut collision = DVec2::ZERO;
+            grid.for_each_near(pi, k.safe_radius, |j, pj, d2| {
+                if j != i && d2 < r_safe2 && d2 > 1e-18 {
+                    let d = d2.sqrt();
+                    collision +=
+                        (pi - pj) * (k.collision_gain * (1.0 / d - 1.0 / k.safe_radius) / (d2 * d));
+                }
+            });
+            f.collision = capped(collision, k.collision_cap);
+        }
+        return;
+    }
+    let reach = k.safe_radius.max(k.formation_range);
+    let range2 = k.formation_range * k.formation_range;
+    let (kf, rf) = (k.formation_gain, k.formation_radius);
+    for (offset, f) in out.iter_mut().enumerate() {
+        let i = first + offset;
+        let pi = positions[i];
+        let mut collision = DVec2::ZERO;
+        let (mut fx, mut fy) = (0.0, 0.0);
+        // Counts UAV i itself (d = 0), taken off below.
+        let mut m = 0u32;
+        grid.for_each_run(pi, reach, |items, near| {
+            for (&j, &pj) in items.iter().zip(near) {
+                let (dx, dy) = (pj.x - pi.x, pj.y - pi.y);
+                let d2 = dx * dx + dy * dy;
+                m += u32::from(d2 <= range2);
+                if d2 < r_safe2 {
+                    if d2 > 1e-18 && j as usize != i {
+                        let d = d2.sqrt();
+                        collision -= DVec2::new(dx, dy)
+                            * (k.collision_gain * (1.0 / d - 1.0 / k.safe_radius) / (d2 * d));
+                    }
+                    continue;
+                }
+                // Branch-free: beyond R_f and within range pull, others add 0.
+                let d = d2.sqrt();
+                let w = if d2 > r_f2 && d2 <= range2 {
+                    kf * (d - rf) / d
+                } else {
+                    0.0
+                };
+                fx += w * dx;
+                fy += w * dy;
+            }
+        });
+        let m = m.saturating_sub(1);
+        f.collision = capped(collision, k.collision_cap);
+        f.formation = if m > 0 {
+            DVec2::new(fx, fy) / f64::from(m)
+        } else {
+            DVec2::ZERO
+        };
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -180,6 +270,7 @@ mod tests {
             collision_cap: 50.0,
             formation_gain: 0.004,
             formation_radius: 400.0,
+            formation_range: 800.0,
         }
     }
 
@@ -257,5 +348,48 @@ mod tests {
         assert!(close(out[1].formation, DVec2::new(-0.2, 0.0), 1e-12));
         assert_eq!(out[2].formation, DVec2::ZERO);
         assert_eq!(out[0].collision, DVec2::ZERO);
+    }
+
+    #[test]
+    fn near_fields_equal_all_pairs_when_the_range_spans_the_swarm() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let k = FieldParams {
+            formation_range: 1.0e5,
+            ..params()
+        };
+        let pos: Vec<DVec2> = (0..300)
+            .map(|_| DVec2::new(rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)))
+            .collect();
+        let mut exact = vec![Forces::default(); pos.len()];
+        swarm_fields(&pos, &k, &mut exact);
+        let mut grid = NeighbourGrid::default();
+        grid.rebuild(&pos, k.safe_radius);
+        let mut near = vec![Forces::default(); pos.len()];
+        let (a, b) = near.split_at_mut(120);
+        swarm_fields_near(&pos, &k, &grid, 0, a, true);
+        swarm_fields_near(&pos, &k, &grid, 120, b, true);
+        for (e, n) in exact.iter().zip(&near) {
+            assert!((e.collision - n.collision).length() <= 1e-9 * (1.0 + e.collision.length()));
+            assert!((e.formation - n.formation).length() <= 1e-9 * (1.0 + e.formation.length()));
+        }
+        // Collision alone: the same collision field, the formation left as it was.
+        let mut only = vec![Forces::default(); pos.len()];
+        swarm_fields_near(&pos, &k, &grid, 0, &mut only, false);
+        for (e, n) in exact.iter().zip(&only) {
+            assert!((e.collision - n.collision).length() <= 1e-9 * (1.0 + e.collision.length()));
+            assert_eq!(n.formation, DVec2::ZERO);
+        }
+        // A short range: only neighbours within it pull, divided by their number.
+        let k = FieldParams {
+            formation_range: 600.0,
+            ..params()
+        };
+        let pos = [DVec2::ZERO, DVec2::new(500.0, 0.0), DVec2::new(-700.0, 0.0)];
+        let mut out = vec![Forces::default(); 3];
+        grid.rebuild(&pos, k.safe_radius);
+        swarm_fields_near(&pos, &k, &grid, 0, &mut out, true);
+        assert!(close(out[0].formation, DVec2::new(0.4, 0.0), 1e-12));
+        assert_eq!(out[2].formation, DVec2::ZERO);
     }
 }

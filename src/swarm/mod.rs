@@ -3,10 +3,11 @@
 
 pub mod dynamics;
 pub mod fields;
+pub mod neighbours;
 pub mod schedule;
 pub mod sensing;
 
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, StartLayout};
 use glam::DVec2;
 
 /// State of one UAV, `g = (v, θ, x, y)`: speed (m/s), heading (rad, 0 along +x,
@@ -45,7 +46,8 @@ impl UavState {
 /// The initial line abreast (MODEL.md §7): centred on the entry side's midpoint,
 /// `inset` inside the ROI, `spacing` apart along the side, UAV 0 at the end that
 /// meets the next side counter-clockwise (the south end of the west side), all at
-/// cruise speed heading straight in; or the scenario's explicit `starts`.
+/// cruise speed heading straight in; or the scenario's explicit `starts`; or,
+/// with `start = "grid"`, a lattice over the ROI (see [`grid_starts`]).
 pub fn initial_states(s: &Scenario) -> Vec<UavState> {
     if let Some(starts) = &s.starts {
         return starts
@@ -57,6 +59,9 @@ pub fn initial_states(s: &Scenario) -> Vec<UavState> {
                 y,
             })
             .collect();
+    }
+    if s.start == StartLayout::Grid {
+        return grid_starts(s);
     }
     let roi = s.world.roi;
     let side = s.world.entry;
@@ -71,6 +76,62 @@ pub fn initial_states(s: &Scenario) -> Vec<UavState> {
             // UAV 0 furthest toward the b end.
             let offset = ((n - 1) as f64 / 2.0 - i as f64) * s.spacing;
             let p = centre + along * offset;
+            UavState {
+                v: s.dynamics.cruise_speed,
+                theta: heading,
+                x: p.x,
+                y: p.y,
+            }
+        })
+        .collect()
+}
+
+/// The `grid` start layout: a square lattice over the ROI, `inset` in from its
+/// edges, without the lattice points within R_safe of an obstacle, with the
+/// spacing shrunk by 5 % at a time until at least N points are clear; N of
+/// them are then taken evenly in row order. Every UAV heads into the ROI from
+/// the entry side at cruise speed.
+pub fn grid_starts(s: &Scenario) -> Vec<UavState> {
+    let roi = s.world.roi;
+    let n = s.uavs;
+    let inward = s.world.entry.inward();
+    let heading = inward.y.atan2(inward.x);
+    let margin = s.inset.max(1.0);
+    let (w, h) = (
+        (roi.width - 2.0 * margin).max(0.0),
+        (roi.height - 2.0 * margin).max(0.0),
+    );
+    let clear = |p: DVec2| {
+        s.world.obstacles.iter().all(|o| {
+            o.distance_lower_bound(p) >= s.fields.safe_radius
+                || o.signed_distance(p) >= s.fields.safe_radius
+        })
+    };
+    let mut spacing = (w * h / n as f64).sqrt().max(1e-3);
+    let mut points = Vec::new();
+    for _ in 0..200 {
+        points.clear();
+        let (cols, rows) = ((w / spacing) as usize + 1, (h / spacing) as usize + 1);
+        // Centre the lattice in the ROI.
+        let x0 = margin + (w - (cols - 1) as f64 * spacing) / 2.0;
+        let y0 = margin + (h - (rows - 1) as f64 * spacing) / 2.0;
+        for r in 0..rows {
+            for c in 0..cols {
+                let p = DVec2::new(x0 + c as f64 * spacing, y0 + r as f64 * spacing);
+                if clear(p) {
+                    points.push(p);
+                }
+            }
+        }
+        if points.len() >= n {
+            break;
+        }
+        spacing *= 0.95;
+    }
+    let m = points.len().max(1);
+    (0..n)
+        .map(|k| {
+            let p = points.get(k * m / n).copied().unwrap_or(DVec2::ZERO);
             UavState {
                 v: s.dynamics.cruise_speed,
                 theta: heading,

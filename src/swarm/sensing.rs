@@ -2,7 +2,7 @@
 
 use super::UavState;
 use crate::scenario::{ObstacleSensing, SensingParams};
-use crate::world::Obstacle;
+use crate::world::{Obstacle, ObstacleIndex};
 
 /// Per-UAV lists of sensed obstacle indices, stored flat so that refreshing
 /// them every step allocates nothing.
@@ -10,17 +10,27 @@ use crate::world::Obstacle;
 pub struct Sensed {
     starts: Vec<usize>,
     items: Vec<usize>,
+    near: Vec<usize>,
 }
 
 impl Sensed {
-    /// Recomputes every UAV's list from its position and heading.
-    pub fn update(&mut self, states: &[UavState], obstacles: &[Obstacle], p: &SensingParams) {
+    /// Recomputes every UAV's list (ascending) from its position and heading;
+    /// `index` indexes `obstacles`.
+    pub fn update(
+        &mut self,
+        states: &[UavState],
+        obstacles: &[Obstacle],
+        index: &ObstacleIndex,
+        p: &SensingParams,
+    ) {
         self.starts.clear();
         self.items.clear();
         for s in states {
             self.starts.push(self.items.len());
             let apex = s.pos();
-            for (k, o) in obstacles.iter().enumerate() {
+            index.near(apex, p.obstacle_range, &mut self.near);
+            for &k in &self.near {
+                let o = &obstacles[k];
                 let seen = match p.mode {
                     ObstacleSensing::Sector => {
                         o.intersects_sector(apex, s.theta, p.obstacle_range, p.half_angle)

@@ -79,3 +79,37 @@ pub fn label(kind: &EventKind) -> String {
         EventKind::Incursion { uav, .. } => format!("INCURSION {uav}"),
     }
 }
+
+/// Whether an event is one of the routine warnings that a large swarm raises
+/// by the thousand (near miss, stuck, escape, oscillation): a decimated
+/// recording logs them as one summary line and one marker batch per frame.
+pub fn is_routine(kind: &EventKind) -> bool {
+    matches!(
+        kind,
+        EventKind::NearMiss { .. }
+            | EventKind::Stuck { .. }
+            | EventKind::Escape { .. }
+            | EventKind::Oscillation { .. }
+    )
+}
+
+/// The summary line of a frame's routine events, e.g. `"12 near misses, 3 stuck"`.
+pub fn summarise<'a>(events: impl IntoIterator<Item = &'a Event>) -> String {
+    let mut counts = [0usize; 4];
+    for e in events {
+        match e.kind {
+            EventKind::NearMiss { .. } => counts[0] += 1,
+            EventKind::Stuck { .. } => counts[1] += 1,
+            EventKind::Escape { .. } => counts[2] += 1,
+            EventKind::Oscillation { .. } => counts[3] += 1,
+            _ => {}
+        }
+    }
+    ["near misses", "stuck", "escapes", "oscillations"]
+        .iter()
+        .zip(counts)
+        .filter(|(_, c)| *c > 0)
+        .map(|(name, c)| format!("{c} {name}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}

@@ -46,6 +46,22 @@ impl Default for VizOptions {
     }
 }
 
+/// Above this many UAVs the recording is decimated so that it stays usable in
+/// the viewer: no labels, one colour, no sectors or force arrows, and trails
+/// for [`TRACKED_MAX`] UAVs only (every k-th).
+pub const LARGE_SWARM: usize = 100;
+/// The default sim seconds between frames: 2, or 10 above 1000 UAVs (which
+/// keeps a 10,000-UAV recording near 100 MB per simulated hour).
+pub fn default_log_every(uavs: usize) -> f64 {
+    if uavs > 1000 { 10.0 } else { 2.0 }
+}
+
+/// Most UAVs given a trail in a large swarm.
+pub const TRACKED_MAX: usize = 100;
+/// Longest side of a heatmap image, pixels: larger grids are averaged over
+/// square blocks of cells.
+pub const HEATMAP_MAX_SIDE: usize = 256;
+
 /// Logs one simulation's frames into a recording, under one root.
 pub struct Logger {
     rec: RecordingStream,
@@ -65,6 +81,12 @@ pub struct Logger {
     force_scale: f32,
     last_goal: Option<(Side, DVec2)>,
     last_sensed: Option<Vec<usize>>,
+    /// Decimated logging (more than [`LARGE_SWARM`] UAVs).
+    large: bool,
+    /// The UAVs that get trails.
+    tracked: Vec<usize>,
+    /// Cells per heatmap pixel along each axis.
+    block: usize,
 }
 
 fn f2(p: DVec2) -> [f32; 2] {
@@ -98,11 +120,18 @@ impl Logger {
             .iter()
             .map(|o| o.vertices.iter().map(|v| f2(*v)).collect())
             .collect();
+        let large = sc.uavs > LARGE_SWARM;
+        let tracked: Vec<usize> = if large {
+            let every = sc.uavs.div_ceil(TRACKED_MAX);
+            (0..sc.uavs).step_by(every).collect()
+        } else {
+            (0..sc.uavs).collect()
+        };
         let logger = Self {
             rec,
             p: Paths::new(root),
             opts,
-            trails: Trails::new(sc.uavs, opts.trail_window),
+            trails: Trails::new(tracked.len(), opts.trail_window),
             roi: sc.world.roi,
             obstacles,
             obstacle_names: sc.world.obstacles.iter().map(|o| o.name.clone()).collect(),
@@ -115,6 +144,9 @@ impl Logger {
             force_scale: Self::force_scale(sc),
             last_goal: None,
             last_sensed: None,
+            large,
+            tracked,
+            block: heatmap_block(sc),
         };
         logger.log_static(sc)?;
         Ok(logger)
@@ -139,7 +171,7 @@ impl Logger {
                 .with_labels(self.obstacle_names.iter().cloned())
                 .with_draw_order(20.0),
         )?;
-        let cell = sc.world.cell as f32;
+        let cell = (sc.world.cell * self.block as f64) as f32;
         for name in ["world/coverage", "world/age"] {
             rec.log_static(
                 p.at(name),
@@ -181,20 +213,28 @@ impl Logger {
         self.set_time(f.t, f.step);
         let (rec, p) = (&self.rec, &self.p);
         let pos: Vec<[f32; 2]> = f.states.iter().map(|s| f2(s.pos())).collect();
-        let uav_colors: Vec<Rgba> = (0..pos.len()).map(colors::uav).collect();
-        rec.log(
-            p.at("world/uavs"),
-            &rerun::Points2D::new(pos.iter().copied())
-                .with_colors(uav_colors.iter().copied())
-                .with_radii([rerun::Radius::new_ui_points(5.0)])
-                .with_labels((0..pos.len()).map(|i| format!("UAV {i}")))
-                .with_draw_order(40.0),
-        )?;
-        self.trails.push(f.t, pos.iter().copied());
+        let uav_colors: Vec<Rgba> = if self.large {
+            vec![colors::uav(0)]
+        } else {
+            (0..pos.len()).map(colors::uav).collect()
+        };
+        let mut points = rerun::Points2D::new(pos.iter().copied())
+            .with_colors(uav_colors.iter().copied())
+            .with_radii([rerun::Radius::new_ui_points(if self.large {
+                2.0
+            } else {
+                5.0
+            })])
+            .with_draw_order(40.0);
+        if !self.large {
+            points = points.with_labels((0..pos.len()).map(|i| format!("UAV {i}")));
+        }
+        rec.log(p.at("world/uavs"), &points)?;
+        self.trails.push(f.t, self.tracked.iter().map(|&i| pos[i]));
         rec.log(
             p.at("world/paths"),
             &rerun::LineStrips2D::new(self.trails.recent())
-                .with_colors(uav_colors.iter().copied())
+                .with_colors(self.tracked.iter().map(|&i| colors::uav(i)))
                 .with_radii([rerun::Radius::new_ui_points(1.0)])
                 .with_draw_order(30.0),
         )?;
@@ -208,24 +248,26 @@ impl Logger {
             .with_line_radii([rerun::Radius::new_ui_points(0.75)])
             .with_draw_order(35.0),
         )?;
-        let sectors = f.states.iter().map(|s| self.sector(s.pos(), s.theta));
-        let sector_colors = f.sensed.iter().map(|ids| {
-            if ids.is_empty() {
-                colors::SECTOR_IDLE
-            } else {
-                colors::SECTOR_ACTIVE
-            }
-        });
-        rec.log(
-            p.at("world/sensing/sectors"),
-            &rerun::LineStrips2D::new(sectors)
-                .with_colors(sector_colors)
-                .with_radii([rerun::Radius::new_ui_points(0.75)])
-                .with_draw_order(34.0),
-        )?;
+        if !self.large {
+            let sectors = f.states.iter().map(|s| self.sector(s.pos(), s.theta));
+            let sector_colors = f.sensed.iter().map(|ids| {
+                if ids.is_empty() {
+                    colors::SECTOR_IDLE
+                } else {
+                    colors::SECTOR_ACTIVE
+                }
+            });
+            rec.log(
+                p.at("world/sensing/sectors"),
+                &rerun::LineStrips2D::new(sectors)
+                    .with_colors(sector_colors)
+                    .with_radii([rerun::Radius::new_ui_points(0.75)])
+                    .with_draw_order(34.0),
+            )?;
+        }
         self.log_sensed(f)?;
         self.log_nearest(f)?;
-        if self.opts.forces {
+        if self.opts.forces && !self.large {
             self.log_forces(&pos, &f.forces)?;
         }
         self.log_goal(f)?;
@@ -367,7 +409,31 @@ impl Logger {
     }
 
     fn log_events(&self, f: &Frame) -> Result<(), VizError> {
-        for e in &f.events {
+        if self.large {
+            let routine: Vec<&crate::sim::Event> = f
+                .events
+                .iter()
+                .filter(|e| events::is_routine(&e.kind))
+                .collect();
+            if !routine.is_empty() {
+                self.set_time(f.t, f.step);
+                let text = format!(
+                    "t = {:.1} s: since the last frame: {} (a swarm of over {LARGE_SWARM} UAVs logs \
+                     these as counts, without markers; the metrics JSON has every one)",
+                    f.t,
+                    events::summarise(routine.iter().copied())
+                );
+                self.rec.log(
+                    self.p.at("events"),
+                    &rerun::TextLog::new(text).with_level(events::Level::WARN),
+                )?;
+            }
+        }
+        for e in f
+            .events
+            .iter()
+            .filter(|e| !(self.large && events::is_routine(&e.kind)))
+        {
             let (level, text) = events::describe(e, &self.obstacle_names);
             self.set_time(e.t, e.step);
             self.rec.log(
@@ -389,6 +455,13 @@ impl Logger {
     }
 
     fn log_grid(&self, g: &GridSnapshot) -> Result<(), VizError> {
+        let blocked;
+        let g = if self.block > 1 {
+            blocked = downsample(g, self.block);
+            &blocked
+        } else {
+            g
+        };
         let (w, h) = (g.nx as u32, g.ny as u32);
         let mut age = Vec::with_capacity(g.ages.len() * 4);
         let mut cov = Vec::with_capacity(g.ages.len() * 4);
@@ -419,7 +492,7 @@ impl Logger {
         self.rec.log(
             self.p.at("world/paths/full"),
             &rerun::LineStrips2D::new(self.trails.full().iter().cloned())
-                .with_colors((0..n).map(|i| {
+                .with_colors(self.tracked.iter().take(n).map(|&i| {
                     let c = colors::uav(i);
                     [c[0], c[1], c[2], 90]
                 }))
@@ -427,5 +500,47 @@ impl Logger {
                 .with_draw_order(29.0),
         )?;
         Ok(())
+    }
+}
+
+/// Cells per heatmap pixel for `sc`'s grid: 1, or enough that the image's
+/// longer side is at most [`HEATMAP_MAX_SIDE`].
+pub fn heatmap_block(sc: &Scenario) -> usize {
+    let cells = (sc.world.roi.width.max(sc.world.roi.height) / sc.world.cell).ceil() as usize;
+    cells.div_ceil(HEATMAP_MAX_SIDE).max(1)
+}
+
+/// `g` averaged over blocks of `k` × `k` cells: a block's age is the mean of
+/// its surveyable cells' (NaN if it has none) and it counts as seen when at
+/// least half of them were.
+fn downsample(g: &GridSnapshot, k: usize) -> GridSnapshot {
+    let (nx, ny) = (g.nx.div_ceil(k), g.ny.div_ceil(k));
+    let mut ages = vec![f32::NAN; nx * ny];
+    let mut seen = vec![false; nx * ny];
+    for by in 0..ny {
+        for bx in 0..nx {
+            let (mut sum, mut cells, mut seen_cells) = (0.0f32, 0u32, 0u32);
+            for j in by * k..((by + 1) * k).min(g.ny) {
+                for i in bx * k..((bx + 1) * k).min(g.nx) {
+                    let idx = j * g.nx + i;
+                    if !g.ages[idx].is_nan() {
+                        sum += g.ages[idx];
+                        cells += 1;
+                        seen_cells += u32::from(g.seen[idx]);
+                    }
+                }
+            }
+            if cells > 0 {
+                ages[by * nx + bx] = sum / cells as f32;
+                seen[by * nx + bx] = 2 * seen_cells >= cells;
+            }
+        }
+    }
+    GridSnapshot {
+        nx,
+        ny,
+        cell: g.cell * k as f64,
+        ages,
+        seen,
     }
 }

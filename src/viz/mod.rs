@@ -10,4 +10,4 @@ pub mod layout;
 pub mod logger;
 pub mod trails;
 
-pub use logger::{Logger, VizError, VizOptions};
+pub use logger::{Logger, VizError, VizOptions, default_log_every};

@@ -1,6 +1,9 @@
 //! The world: the region of interest with its named sides, and obstacles as
 //! parry2d polygons (convex pieces for the fields, the outline for clearance).
 
+mod index;
+pub use index::ObstacleIndex;
+
 use glam::DVec2;
 use parry2d_f64::query::PointQuery;
 use parry2d_f64::shape::{ConvexPolygon, Polyline, TriMesh};

@@ -1,0 +1,158 @@
+//! [`ObstacleIndex`]: a bounding-volume hierarchy (parry's [`Bvh`]) over the
+//! obstacles' boxes, so that a UAV's queries touch only the obstacles near it
+//! and hundreds of obstacles cost little more than a few.
+
+use super::Obstacle;
+use glam::DVec2;
+use parry2d_f64::bounding_volume::Aabb;
+use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
+use parry2d_f64::query::PointProjection;
+
+/// Up to this many obstacles a scan of their boxes is as quick as the tree.
+const SCAN_MAX: usize = 8;
+
+/// The obstacles' axis-aligned boxes, in a tree when there are many.
+#[derive(Clone)]
+pub struct ObstacleIndex {
+    boxes: Vec<Aabb>,
+    bvh: Option<Bvh>,
+}
+
+impl std::fmt::Debug for ObstacleIndex {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ObstacleIndex")
+            .field("obstacles", &self.boxes.len())
+            .field("tree", &self.bvh.is_some())
+            .finish()
+    }
+}
+
+impl ObstacleIndex {
+    /// Indexes `obstacles` by their boxes.
+    pub fn new(obstacles: &[Obstacle]) -> Self {
+        let boxes: Vec<Aabb> = obstacles
+            .iter()
+            .map(|o| {
+                let (lo, hi) = o.vertices.iter().fold(
+                    (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+                    |(lo, hi), &v| (lo.min(v), hi.max(v)),
+                );
+                Aabb::new(lo, hi)
+            })
+            .collect();
+        let bvh =
+            (boxes.len() > SCAN_MAX).then(|| Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes));
+        Self { boxes, bvh }
+    }
+
+    /// Writes into `out`, ascending, every obstacle whose box comes within the
+    /// square of half side `r` about `p` (so every obstacle within `r` of `p`,
+    /// and a few more).
+    pub fn near(&self, p: DVec2, r: f64, out: &mut Vec<usize>) {
+        out.clear();
+        let query = Aabb::new(p - DVec2::splat(r), p + DVec2::splat(r));
+        match &self.bvh {
+            Some(bvh) => {
+                out.extend(bvh.intersect_aabb(&query).map(|k| k as usize));
+                out.sort_unstable();
+            }
+            None => out.extend(
+                self.boxes
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, b)| {
+                        b.mins.cmple(query.maxs).all() && query.mins.cmple(b.maxs).all()
+                    })
+                    .map(|(k, _)| k),
+            ),
+        }
+    }
+
+    /// Signed clearance of `p` from the nearest obstacle: the smallest
+    /// [`Obstacle::signed_distance`] (∞ with none), found through the tree.
+    pub fn clearance(&self, obstacles: &[Obstacle], p: DVec2) -> f64 {
+        let mut inside = f64::INFINITY;
+        let mut cand = Vec::new();
+        self.near(p, 0.0, &mut cand);
+        for &k in &cand {
+            if obstacles[k].contains(p) {
+                inside = inside.min(obstacles[k].signed_distance(p));
+            }
+        }
+        if inside <= 0.0 {
+            return inside;
+        }
+        match &self.bvh {
+            Some(bvh) => bvh
+                .project_point(p, f64::INFINITY, |k, _| {
+                    Some(PointProjection::new(
+                        false,
+                        obstacles[k as usize].nearest_boundary_point(p),
+                    ))
+                })
+                .map_or(f64::INFINITY, |(_, (d, _))| d),
+            None => obstacles
+                .iter()
+                .map(|o| o.signed_distance(p))
+                .fold(f64::INFINITY, f64::min),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn obstacles(rng: &mut ChaCha8Rng, m: usize) -> Vec<Obstacle> {
+        (0..m)
+            .map(|k| {
+                let c = DVec2::new(rng.random_range(0.0..5000.0), rng.random_range(0.0..5000.0));
+                let r = rng.random_range(20.0..200.0);
+                let sides = rng.random_range(3..8);
+                let v: Vec<[f64; 2]> = (0..sides)
+                    .map(|i| {
+                        let a = std::f64::consts::TAU * i as f64 / sides as f64;
+                        [c.x + r * a.cos(), c.y + r * a.sin()]
+                    })
+                    .collect();
+                Obstacle::new(format!("o{k}"), &v).unwrap()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn tree_queries_equal_a_scan_of_every_obstacle() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        for m in [0, 3, 9, 200] {
+            let obs = obstacles(&mut rng, m);
+            let index = ObstacleIndex::new(&obs);
+            let mut got = Vec::new();
+            for _ in 0..300 {
+                let p = DVec2::new(
+                    rng.random_range(-500.0..5500.0),
+                    rng.random_range(-500.0..5500.0),
+                );
+                let r = rng.random_range(0.0..400.0);
+                index.near(p, r, &mut got);
+                for (k, o) in obs.iter().enumerate() {
+                    // Everything within r is a candidate.
+                    if o.signed_distance(p) <= r {
+                        assert!(got.contains(&k), "m {m}: obstacle {k} missing at {p} r {r}");
+                    }
+                }
+                assert!(got.windows(2).all(|w| w[0] < w[1]));
+                let exact = obs
+                    .iter()
+                    .map(|o| o.signed_distance(p))
+                    .fold(f64::INFINITY, f64::min);
+                let c = index.clearance(&obs, p);
+                assert!(
+                    (c - exact).abs() <= 1e-9 || c == exact,
+                    "m {m}: {c} vs {exact}"
+                );
+            }
+        }
+    }
+}
