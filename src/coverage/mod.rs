@@ -128,6 +128,12 @@ impl CoverageGrid {
         let l = self.last_seen[idx];
         l != BLOCKED && (l != 0 || self.inside[idx] > 0)
     }
+    /// Whether cell `idx` lies in at least one disk at the last stamp.
+    #[inline]
+    pub fn inside_now(&self, idx: usize) -> bool {
+        self.inside[idx] > 0
+    }
+
     /// Age of cell `idx` at the last stamped step, in steps (`None` if blocked).
     #[inline]
     pub fn age_steps(&self, idx: usize) -> Option<u32> {

@@ -27,15 +27,19 @@ pub enum Scheme {
     Quarter,
     /// b, c, d, a, c, a, repeated, with goal points drawn along each side.
     Composite,
+    /// The baseline of MODEL.md §6: each UAV flies to the coarse cell with the
+    /// best age-minus-distance score (Nigam-style; see [`crate::swarm::cells`]).
+    CellBased,
 }
 
 impl Scheme {
     /// Every scheme, in the order the article presents them.
-    pub const ALL: [Scheme; 4] = [
+    pub const ALL: [Scheme; 5] = [
         Scheme::Fixed,
         Scheme::ToAndFro,
         Scheme::Quarter,
         Scheme::Composite,
+        Scheme::CellBased,
     ];
 
     /// The name used in files and on the command line.
@@ -45,6 +49,7 @@ impl Scheme {
             Scheme::ToAndFro => "to-and-fro",
             Scheme::Quarter => "quarter",
             Scheme::Composite => "composite",
+            Scheme::CellBased => "cell-based",
         }
     }
 }
@@ -62,7 +67,9 @@ impl FromStr for Scheme {
             .into_iter()
             .find(|k| k.name() == s)
             .ok_or_else(|| {
-                format!("unknown scheme `{s}` (expected fixed, to-and-fro, quarter or composite)")
+                format!(
+                    "unknown scheme `{s}` (expected fixed, to-and-fro, quarter, composite or cell-based)"
+                )
             })
     }
 }

@@ -63,6 +63,8 @@ pub struct Frame {
     pub bank: Vec<f64>,
     /// Current goal point.
     pub goal: DVec2,
+    /// Each UAV's own goal (the cell-based planner's targets), or empty.
+    pub targets: Vec<DVec2>,
     /// Current target side.
     pub target_side: Side,
     /// Obstacles sensed by each UAV.

@@ -10,6 +10,8 @@ use crate::swarm::dynamics::{Rk4Scratch, rk4_step};
 use crate::swarm::fields::{
     FORMATION_ALL_PAIRS_MAX, Forces, goal_field, obstacle_field, swarm_fields, swarm_fields_near,
 };
+use crate::scenario::Scheme;
+use crate::swarm::cells::CellPlanner;
 use crate::swarm::neighbours::NeighbourGrid;
 use crate::swarm::schedule::{Schedule, Switch};
 use crate::swarm::sensing::Sensed;
@@ -42,6 +44,8 @@ pub struct Simulation {
     forces: Vec<Forces>,
     grid: NeighbourGrid,
     index: ObstacleIndex,
+    planner: Option<CellPlanner>,
+    goals: Vec<DVec2>,
     exec: Arc<dyn Executor>,
     prev: Vec<UavState>,
     pos_buf: Vec<DVec2>,
@@ -79,6 +83,23 @@ impl Simulation {
         );
         let states = initial_states(&sc);
         let n = states.len();
+        let coverage = opts.coverage.then(|| CoverageGrid::new(&sc.world));
+        let planner = match (&coverage, sc.scheme) {
+            (Some(grid), Scheme::CellBased) => {
+                let mut p = CellPlanner::new(
+                    &sc.world,
+                    grid,
+                    sc.sensing.rc,
+                    n,
+                    sc.dynamics.cruise_speed,
+                    sc.metrics.age_threshold,
+                );
+                let pos: Vec<DVec2> = states.iter().map(UavState::pos).collect();
+                p.update(0.0, &pos, grid, sc.dt);
+                Some(p)
+            }
+            _ => None,
+        };
         let events = vec![Event {
             t: 0.0,
             step: 0,
@@ -94,7 +115,11 @@ impl Simulation {
         Self {
             total_steps: sc.steps(),
             sample_steps: ((sc.metrics.sample_every / sc.dt).round() as u64).max(1),
-            coverage: opts.coverage.then(|| CoverageGrid::new(&sc.world)),
+            coverage,
+            goals: planner.as_ref().map_or_else(Vec::new, |p| {
+                (0..n).map(|i| p.goal(i, schedule.goal())).collect()
+            }),
+            planner,
             turns: vec![TurnCounter::default(); n],
             safety: SafetyMonitor::new(n, sc.metrics.collide_distance, sc.events.near_miss),
             scratch: Rk4Scratch::default(),
@@ -160,6 +185,10 @@ impl Simulation {
     pub fn coverage(&self) -> Option<&CoverageGrid> {
         self.coverage.as_ref()
     }
+    /// The cell-based planner (scheme `cell-based`, coverage on).
+    pub fn planner(&self) -> Option<&CellPlanner> {
+        self.planner.as_ref()
+    }
     /// The schedule.
     pub fn schedule(&self) -> &Schedule {
         &self.schedule
@@ -203,6 +232,7 @@ impl Simulation {
             sc,
             sensed: &self.sensed,
             goal,
+            goals: &self.goals,
             exec: &*self.exec,
         };
         let forces = &mut self.forces;
@@ -277,6 +307,13 @@ impl Simulation {
             if self.time_to_90.is_none() && grid.coverage() >= 0.9 {
                 self.time_to_90 = Some(t);
             }
+            if let Some(planner) = &mut self.planner {
+                planner.update(t, &self.pos_buf, grid, h);
+                let fallback = self.schedule.goal();
+                for (i, g) in self.goals.iter_mut().enumerate() {
+                    *g = planner.goal(i, fallback);
+                }
+            }
         }
         if step.is_multiple_of(self.sample_steps) || step == self.total_steps {
             self.samples.push(self.sample());
@@ -334,6 +371,7 @@ impl Simulation {
             sc,
             sensed: &sensed,
             goal,
+            goals: &self.goals,
             exec: &*self.exec,
         };
         env.forces(&positions, &mut NeighbourGrid::default(), &mut forces, true);
@@ -384,6 +422,7 @@ impl Simulation {
             forces,
             bank,
             goal,
+            targets: self.goals.clone(),
             target_side: self.schedule.side(),
             sensed: (0..positions.len())
                 .map(|i| sensed.of(i).to_vec())
@@ -407,6 +446,8 @@ struct FieldEnv<'a> {
     sc: &'a Scenario,
     sensed: &'a Sensed,
     goal: DVec2,
+    /// Per-UAV goals (the cell-based planner's), or empty: `goal` for all.
+    goals: &'a [DVec2],
     exec: &'a dyn Executor,
 }
 
@@ -444,7 +485,8 @@ impl FieldEnv<'_> {
     #[inline]
     fn point_fields(&self, i: usize, p: DVec2, f: &mut Forces) {
         let (world, fields) = (&self.sc.world, &self.sc.fields);
-        f.goal = goal_field(p, self.goal, fields.goal_gain);
+        let goal = self.goals.get(i).copied().unwrap_or(self.goal);
+        f.goal = goal_field(p, goal, fields.goal_gain);
         let ids = self.sensed.of(i);
         f.obstacle = if ids.is_empty() {
             DVec2::ZERO

@@ -1,6 +1,7 @@
 //! The swarm core: UAV state, the four potential fields, bank-to-turn dynamics
 //! with a joint RK4 step, the alterable-field schedule and the forward sensor.
 
+pub mod cells;
 pub mod dynamics;
 pub mod fields;
 pub mod neighbours;

@@ -58,7 +58,8 @@ impl Schedule {
         let d = c.ccw_next();
         let leg = |side, duration| Leg { side, duration };
         let cycle = match scheme {
-            Scheme::Fixed => vec![leg(c, f64::INFINITY)],
+            // The cell-based planner sets per-UAV goals; its schedule never switches.
+            Scheme::Fixed | Scheme::CellBased => vec![leg(c, f64::INFINITY)],
             Scheme::ToAndFro => vec![leg(c, p.to_and_fro), leg(a, p.to_and_fro)],
             Scheme::Quarter => vec![
                 leg(b, p.quarter),
@@ -81,7 +82,8 @@ impl Schedule {
         let mut s = Self {
             scheme,
             random_goals: scheme == Scheme::Composite,
-            switch_on_arrival: p.switch_on_arrival && scheme != Scheme::Fixed,
+            switch_on_arrival: p.switch_on_arrival
+                && !matches!(scheme, Scheme::Fixed | Scheme::CellBased),
             arrive_distance: p.arrive_distance,
             cycle,
             roi,

@@ -271,6 +271,16 @@ impl Logger {
             self.log_forces(&pos, &f.forces)?;
         }
         self.log_goal(f)?;
+        if !f.targets.is_empty() && !self.large {
+            // The cell-based planner: each UAV's target cell centre, in its colour.
+            self.rec.log(
+                self.p.at("world/targets"),
+                &rerun::Points2D::new(f.targets.iter().map(|&t| f2(t)))
+                    .with_colors(uav_colors.iter().copied())
+                    .with_radii([rerun::Radius::new_ui_points(4.0)])
+                    .with_draw_order(38.0),
+            )?;
+        }
         self.log_metrics(f)?;
         if let Some(k) = self.opts.focus {
             self.log_focus(f, k)?;
@@ -357,7 +367,8 @@ impl Logger {
     }
 
     fn log_goal(&mut self, f: &Frame) -> Result<(), VizError> {
-        if self.last_goal == Some((f.target_side, f.goal)) {
+        // The cell-based scheme has per-UAV targets (`world/targets`), no shared goal.
+        if !f.targets.is_empty() || self.last_goal == Some((f.target_side, f.goal)) {
             return Ok(());
         }
         self.last_goal = Some((f.target_side, f.goal));
