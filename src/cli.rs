@@ -20,6 +20,9 @@ pub enum Command {
     /// Run a grid of scenarios × schemes × UAV counts × speeds × Rc × seeds in
     /// parallel, one JSON line of metrics per run.
     Sweep(Box<SweepArgs>),
+    /// Fly several schemes on the same scenario and seed, in parallel, into
+    /// one recording side by side (default: compare.rrd).
+    Compare(Box<CompareArgs>),
     /// Measure the step's throughput against swarm size (UAV-steps/s and
     /// real-time factor), with and without coverage, on 1 and all threads.
     Bench(BenchArgs),
@@ -176,6 +179,40 @@ pub struct BenchArgs {
     #[arg(long, value_name = "S", default_value_t = 2.0)]
     pub seconds: f64,
     /// No per-row progress on stderr.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct CompareArgs {
+    /// A scenario file, or the name of a built-in scenario (default: the built-in default).
+    #[arg(value_name = "SCENARIO")]
+    pub scenario: Option<String>,
+    /// Schemes, comma separated.
+    #[arg(long, value_delimiter = ',', value_name = "A,B,..",
+          default_values_t = ["to-and-fro".to_string(), "quarter".into(), "composite".into(), "cell-based".into()])]
+    pub schemes: Vec<String>,
+    #[command(flatten)]
+    pub overrides: Overrides,
+    /// Write the recording to this .rrd file (the default, as compare.rrd, when no other sink is given).
+    #[arg(long, value_name = "FILE.rrd")]
+    pub save: Option<PathBuf>,
+    /// Start the Rerun viewer and stream to it live.
+    #[arg(long)]
+    pub spawn: bool,
+    /// Stream to a running viewer [default URL: rerun+http://127.0.0.1:9876/proxy].
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = surveil::run::DEFAULT_CONNECT_URL)]
+    pub connect: Option<String>,
+    /// No recording: print the summary table only.
+    #[arg(long, conflicts_with_all = ["save", "spawn", "connect"])]
+    pub no_viz: bool,
+    /// Write every scheme's metrics as JSON lines.
+    #[arg(long, value_name = "FILE.jsonl")]
+    pub metrics: Option<PathBuf>,
+    /// Sim seconds between logged frames [default: 10].
+    #[arg(long, value_name = "SECONDS")]
+    pub log_every: Option<f64>,
+    /// No summary table.
     #[arg(long, short)]
     pub quiet: bool,
 }

@@ -1,9 +1,96 @@
-//! The experiment commands: `bench` (and the scheme comparisons).
+//! The experiment commands: `bench` and `compare`.
 
-use crate::cli::BenchArgs;
-use crate::commands::{Stop, say_line};
-use anyhow::{Result, bail};
-use surveil::experiments::bench;
+use crate::cli::{BenchArgs, CompareArgs};
+use crate::commands::{Stop, load_scenario, say_line};
+use crate::output::{check_writable, write_atomic};
+use anyhow::{Context, Result, bail};
+use std::path::PathBuf;
+use surveil::Scheme;
+use surveil::experiments::{bench, compare};
+use surveil::run::Sinks;
+use surveil::viz::VizOptions;
+
+/// `surveil compare`.
+pub fn compare(args: &CompareArgs, stop: &Stop) -> Result<i32> {
+    if args.overrides.scheme.is_some() {
+        bail!("compare takes --schemes A,B,.. (it flies each of them), not --scheme");
+    }
+    let mut schemes = Vec::new();
+    for name in &args.schemes {
+        let s: Scheme = name
+            .parse()
+            .map_err(|e: String| anyhow::anyhow!("--schemes: {e}"))?;
+        if schemes.contains(&s) {
+            bail!("--schemes names `{name}` twice");
+        }
+        schemes.push(s);
+    }
+    if schemes.is_empty() {
+        bail!("--schemes needs at least one scheme");
+    }
+    let sc = load_scenario(args.scenario.as_deref(), &args.overrides)?;
+    let viz = VizOptions {
+        log_every: match args.log_every {
+            Some(v) if v.is_finite() && v > 0.0 => v,
+            Some(v) => bail!("--log-every must be a positive number of seconds, got {v}"),
+            None => 10.0,
+        },
+        // Four small views: no force arrows, fewer heatmaps; a light recording.
+        heatmap_every: 60.0,
+        forces: false,
+        ..VizOptions::default()
+    };
+    let mut sinks = Sinks {
+        save: args.save.clone(),
+        spawn: args.spawn,
+        connect: args.connect.clone(),
+    };
+    if !args.no_viz && !sinks.any() {
+        sinks.save = Some(PathBuf::from("compare.rrd"));
+    }
+    for path in [&args.metrics, &sinks.save].into_iter().flatten() {
+        check_writable(path)?;
+    }
+    let rec = if args.no_viz {
+        None
+    } else {
+        Some(surveil::run::open_stream("surveil-compare", &sinks)?)
+    };
+    if !args.quiet {
+        eprintln!(
+            "flying {} schemes on {} ({} UAVs, {:.0} s) in parallel…",
+            schemes.len(),
+            sc.name,
+            sc.uavs,
+            sc.duration
+        );
+    }
+    let rows = compare::compare(&sc, &schemes, rec.as_ref(), viz, &|| stop.any())
+        .context("comparison failed")?;
+    if let Some(rec) = &rec {
+        rec.flush_with_timeout(std::time::Duration::from_secs(10))
+            .ok();
+        rec.finalize_deferred_sinks();
+    }
+    if let Some(path) = &args.metrics {
+        let lines: String = rows.iter().map(|r| r.to_json_line() + "\n").collect();
+        write_atomic(path, &lines)?;
+    }
+    if !args.quiet {
+        say_line(format_args!(
+            "{}",
+            compare::summary_table(&sc, &rows).trim_end()
+        ));
+    }
+    if let Some(path) = &sinks.save {
+        eprintln!(
+            "recording written to {}; open it with `rerun {}`",
+            path.display(),
+            path.display()
+        );
+    }
+    Ok(if stop.any() { stop.code() } else { 0 })
+}
 
 /// `surveil bench`.
 pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {

@@ -47,6 +47,7 @@ fn main() {
         cli::Command::Run(args) => commands::run(&args, &stop),
         cli::Command::Sweep(args) => commands::sweep(&args, &stop),
         cli::Command::Bench(args) => experiment_commands::bench(&args, &stop),
+        cli::Command::Compare(args) => experiment_commands::compare(&args, &stop),
         cli::Command::Scenarios { dump } => commands::scenarios(dump.as_deref()),
         cli::Command::Validate { files } => commands::validate(&files),
     };

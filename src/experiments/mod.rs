@@ -1,5 +1,7 @@
-//! Experiments over many runs: throughput benchmarks ([`bench`]) and
-//! parameter sweeps in parallel ([`sweep`]).
+//! Experiments over many runs: throughput benchmarks ([`bench`]), schemes
+//! side by side ([`compare`]), parameter sweeps in parallel ([`sweep`]) and
+//! the article's figures ([`reproduce`]).
 
 pub mod bench;
+pub mod compare;
 pub mod sweep;

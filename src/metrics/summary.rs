@@ -121,4 +121,9 @@ impl Summary {
         // Plain data with string keys and finite-or-null numbers: serialisation cannot fail.
         serde_json::to_string_pretty(self).unwrap_or_default()
     }
+
+    /// The summary as one line of JSON (for JSON-lines files).
+    pub fn to_json_line(&self) -> String {
+        serde_json::to_string(self).unwrap_or_default()
+    }
 }

@@ -6,12 +6,12 @@ use crate::coverage::{AgeStats, CoverageGrid};
 use crate::metrics::events::DebugMonitor;
 use crate::metrics::{SafetyMonitor, TimeSample, TurnCounter};
 use crate::scenario::Scenario;
+use crate::scenario::Scheme;
+use crate::swarm::cells::CellPlanner;
 use crate::swarm::dynamics::{Rk4Scratch, rk4_step};
 use crate::swarm::fields::{
     FORMATION_ALL_PAIRS_MAX, Forces, goal_field, obstacle_field, swarm_fields, swarm_fields_near,
 };
-use crate::scenario::Scheme;
-use crate::swarm::cells::CellPlanner;
 use crate::swarm::neighbours::NeighbourGrid;
 use crate::swarm::schedule::{Schedule, Switch};
 use crate::swarm::sensing::Sensed;

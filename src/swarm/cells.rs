@@ -48,7 +48,14 @@ pub struct CellPlanner {
 impl CellPlanner {
     /// Coarse cells about `rc` wide over `world` (`round(W / rc)` per axis),
     /// for `n` UAVs flying at `speed`; `grid` gives the fine cells.
-    pub fn new(world: &World, grid: &CoverageGrid, rc: f64, n: usize, speed: f64, tau_age: f64) -> Self {
+    pub fn new(
+        world: &World,
+        grid: &CoverageGrid,
+        rc: f64,
+        n: usize,
+        speed: f64,
+        tau_age: f64,
+    ) -> Self {
         let (w, h) = (world.roi.width, world.roi.height);
         let nx = ((w / rc).round() as usize).max(1);
         let ny = ((h / rc).round() as usize).max(1);
@@ -57,7 +64,10 @@ impl CellPlanner {
         let mut members = vec![Vec::new(); nx * ny];
         for j in 0..ny {
             for i in 0..nx {
-                centres.push(DVec2::new((i as f64 + 0.5) * size.x, (j as f64 + 0.5) * size.y));
+                centres.push(DVec2::new(
+                    (i as f64 + 0.5) * size.x,
+                    (j as f64 + 0.5) * size.y,
+                ));
             }
         }
         let fine = grid.cell();
@@ -151,7 +161,8 @@ impl CellPlanner {
         let reach = 0.5 * self.size.x.min(self.size.y);
         for (i, &p) in positions.iter().enumerate() {
             if let Some(tg) = self.targets[i] {
-                let done = p.distance(self.centres[tg.cell]) <= reach || self.covered_now(tg.cell, grid);
+                let done =
+                    p.distance(self.centres[tg.cell]) <= reach || self.covered_now(tg.cell, grid);
                 if done {
                     self.targets[i] = None;
                 } else if t > tg.deadline {
@@ -170,7 +181,10 @@ impl CellPlanner {
             for c in 0..self.centres.len() {
                 if !self.open[c]
                     || self.barred_until[c] > t
-                    || self.targets.iter().any(|tg| tg.is_some_and(|tg| tg.cell == c))
+                    || self
+                        .targets
+                        .iter()
+                        .any(|tg| tg.is_some_and(|tg| tg.cell == c))
                 {
                     continue;
                 }

@@ -17,6 +17,9 @@ pub enum VizError {
     /// Rerun refused the data or the sink.
     #[error("rerun: {0}")]
     Rerun(#[from] rerun::RecordingStreamError),
+    /// A simulation thread panicked.
+    #[error("a simulation thread panicked")]
+    Panicked,
 }
 
 /// What is drawn, and how often.
@@ -61,6 +64,15 @@ pub const TRACKED_MAX: usize = 100;
 /// Longest side of a heatmap image, pixels: larger grids are averaged over
 /// square blocks of cells.
 pub const HEATMAP_MAX_SIDE: usize = 256;
+
+/// The metric series: path under the root, and name.
+const SERIES: [(&str, &str); 5] = [
+    ("metrics/coverage", "coverage (fraction)"),
+    ("metrics/sensed_area_m2", "real-time sensed area (m²)"),
+    ("metrics/age_mean_s", "mean cell age (s)"),
+    ("metrics/separation_m", "min separation (m)"),
+    ("metrics/clearance_m", "min obstacle clearance (m)"),
+];
 
 /// Logs one simulation's frames into a recording, under one root.
 pub struct Logger {
@@ -186,18 +198,25 @@ impl Logger {
             self.force_scale as f64 * sc.fields.goal_gain
         );
         rec.log_static(p.at("world/forces"), &rerun::TextDocument::new(doc))?;
-        let series = [
-            ("metrics/coverage", "coverage (fraction)"),
-            ("metrics/sensed_area_m2", "real-time sensed area (m²)"),
-            ("metrics/age_mean_s", "mean cell age (s)"),
-            ("metrics/separation_m", "min separation (m)"),
-            ("metrics/clearance_m", "min obstacle clearance (m)"),
-        ];
-        for (path, name) in series {
+        for (path, name) in SERIES {
             rec.log_static(p.at(path), &rerun::SeriesLines::new().with_names([name]))?;
         }
         if self.opts.focus.is_some() {
             super::focus::log_static(rec, p)?;
+        }
+        Ok(())
+    }
+
+    /// Names the metric series `"<label>: …"` and draws them in `color`, so
+    /// that several runs overlaid in one plot can be told apart (`compare`).
+    pub fn style_series(&self, label: &str, color: [u8; 4]) -> Result<(), VizError> {
+        for (path, name) in SERIES {
+            self.rec.log_static(
+                self.p.at(path),
+                &rerun::SeriesLines::new()
+                    .with_names([format!("{label}: {name}")])
+                    .with_colors([color]),
+            )?;
         }
         Ok(())
     }
