@@ -23,6 +23,9 @@ pub enum Command {
     /// Fly several schemes on the same scenario and seed, in parallel, into
     /// one recording side by side (default: compare.rrd).
     Compare(Box<CompareArgs>),
+    /// Regenerate the article's experiments: PNG figures, one CSV per figure
+    /// and REPORT.md, which says which of its claims hold in our runs.
+    Reproduce(ReproduceArgs),
     /// Measure the step's throughput against swarm size (UAV-steps/s and
     /// real-time factor), with and without coverage, on 1 and all threads.
     Bench(BenchArgs),
@@ -213,6 +216,22 @@ pub struct CompareArgs {
     #[arg(long, value_name = "SECONDS")]
     pub log_every: Option<f64>,
     /// No summary table.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct ReproduceArgs {
+    /// Folder for the figures, CSVs and REPORT.md.
+    #[arg(long, value_name = "DIR", default_value = "reproduce")]
+    pub out: PathBuf,
+    /// 300 s runs with one composite seed (a smoke test), instead of 4800 s and five seeds.
+    #[arg(long)]
+    pub quick: bool,
+    /// Worker threads [default: all cores].
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// No progress on stderr.
     #[arg(long, short)]
     pub quiet: bool,
 }

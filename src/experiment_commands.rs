@@ -1,12 +1,13 @@
-//! The experiment commands: `bench` and `compare`.
+//! The experiment commands: `bench`, `compare` and `reproduce`.
 
-use crate::cli::{BenchArgs, CompareArgs};
+use crate::cli::{BenchArgs, CompareArgs, ReproduceArgs};
 use crate::commands::{Stop, load_scenario, say_line};
 use crate::output::{check_writable, write_atomic};
 use anyhow::{Context, Result, bail};
 use std::path::PathBuf;
 use surveil::Scheme;
-use surveil::experiments::{bench, compare};
+use surveil::experiments::reproduce::{Plan, ReproduceError};
+use surveil::experiments::{bench, compare, reproduce as repro};
 use surveil::run::Sinks;
 use surveil::viz::VizOptions;
 
@@ -142,5 +143,39 @@ pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
         }
     }
     say_line(format_args!("{}", bench::table(&rows).trim_end()));
+    Ok(0)
+}
+
+/// `surveil reproduce`.
+pub fn reproduce(args: &ReproduceArgs, stop: &Stop) -> Result<i32> {
+    let threads = match args.threads {
+        Some(0) => bail!("--threads must be at least 1"),
+        Some(n) => n,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let plan = if args.quick { Plan::QUICK } else { Plan::FULL };
+    let started = std::time::Instant::now();
+    let quiet = args.quiet;
+    let progress = move |done: usize, total: usize| {
+        if !quiet && (done.is_multiple_of(10) || done == total) {
+            eprintln!(
+                "  {done} of {total} runs ({:.0} s)",
+                started.elapsed().as_secs_f64()
+            );
+        }
+    };
+    match repro::reproduce(&args.out, plan, threads, &|| stop.any(), &progress) {
+        Ok(_) => {}
+        Err(ReproduceError::Interrupted) => {
+            eprintln!("interrupted; nothing written to {}", args.out.display());
+            return Ok(stop.code());
+        }
+        Err(e) => return Err(e).context("reproduce failed"),
+    }
+    say_line(format_args!(
+        "wrote the figures, CSVs and REPORT.md to {} in {:.0} s",
+        args.out.display(),
+        started.elapsed().as_secs_f64()
+    ));
     Ok(0)
 }

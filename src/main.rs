@@ -48,6 +48,7 @@ fn main() {
         cli::Command::Sweep(args) => commands::sweep(&args, &stop),
         cli::Command::Bench(args) => experiment_commands::bench(&args, &stop),
         cli::Command::Compare(args) => experiment_commands::compare(&args, &stop),
+        cli::Command::Reproduce(args) => experiment_commands::reproduce(&args, &stop),
         cli::Command::Scenarios { dump } => commands::scenarios(dump.as_deref()),
         cli::Command::Validate { files } => commands::validate(&files),
     };

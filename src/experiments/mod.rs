@@ -4,4 +4,6 @@
 
 pub mod bench;
 pub mod compare;
+pub mod plots;
+pub mod reproduce;
 pub mod sweep;

@@ -172,11 +172,10 @@ impl CellPlanner {
                 }
             }
         }
-        for i in 0..positions.len() {
+        for (i, &p) in positions.iter().enumerate() {
             if self.targets[i].is_some() {
                 continue;
             }
-            let p = positions[i];
             let mut best: Option<(f64, usize)> = None;
             for c in 0..self.centres.len() {
                 if !self.open[c]

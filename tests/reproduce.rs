@@ -1,0 +1,54 @@
+//! `surveil reproduce --quick` writes every figure, CSV and the report.
+
+mod common;
+
+#[test]
+fn quick_reproduce_writes_every_figure_csv_and_the_report() {
+    let dir = std::env::temp_dir().join(format!("surveil-reproduce-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = std::process::Command::new(common::bin())
+        .args(["reproduce", "--quick", "-q", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for name in [
+        "fig8_coverage_two-obstacles_rc70.png",
+        "fig8_coverage_two-obstacles_rc100.png",
+        "fig9_coverage_five-obstacles_rc70.png",
+        "fig9_coverage_five-obstacles_rc100.png",
+        "fig10_sensed_area.png",
+        "fig11_time_to_90.png",
+        "fig12_vs_cell_based.png",
+    ] {
+        let bytes = std::fs::read(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(
+            bytes.starts_with(b"\x89PNG") && bytes.len() > 10_000,
+            "{name}"
+        );
+    }
+    for (name, header) in [
+        ("fig8_9_coverage.csv", "layout,rc_m,uavs,scheme,t_s"),
+        ("fig10_sensed_area.csv", "uavs,scheme,t_s"),
+        ("fig11_time_to_90.csv", "speed_mps,scheme"),
+        ("fig12_vs_cell_based.csv", "uavs,scheme"),
+        ("turns.csv", "scheme,"),
+    ] {
+        let text = std::fs::read_to_string(dir.join(name)).unwrap();
+        assert!(text.starts_with(header), "{name}");
+        assert!(text.lines().count() > 3, "{name}");
+    }
+    let report = std::fs::read_to_string(dir.join("REPORT.md")).unwrap();
+    for claim in 1..=6 {
+        assert!(
+            report.contains(&format!("\n{claim}. *")),
+            "claim {claim} missing"
+        );
+    }
+    assert!(report.contains("**holds**") || report.contains("**does not hold**"));
+    assert!(report.contains("cell-based"));
+}
