@@ -109,26 +109,15 @@ impl NeighbourGrid {
     /// `|p − p_j| ≤ r`, in the order of [`Self::for_each_within`].
     #[inline]
     pub fn for_each_near(&self, p: DVec2, r: f64, mut f: impl FnMut(usize, DVec2, f64)) {
-        if self.nx == 0 {
-            return;
-        }
         let r2 = r * r;
-        let lo = self.coords(p - DVec2::splat(r));
-        let hi = self.coords(p + DVec2::splat(r));
-        for cy in lo.1..=hi.1 {
-            let row = cy * self.nx;
-            let (a, b) = (
-                self.starts[row + lo.0] as usize,
-                self.starts[row + hi.0 + 1] as usize,
-            );
-            // The cells lo.0..=hi.0 of one row are contiguous in `items`.
-            for (&j, &q) in self.items[a..b].iter().zip(&self.sorted[a..b]) {
+        self.for_each_run(p, r, |items, near| {
+            for (&j, &q) in items.iter().zip(near) {
                 let d2 = p.distance_squared(q);
                 if d2 <= r2 {
                     f(j as usize, q, d2);
                 }
             }
-        }
+        });
     }
 
     /// Calls `f(items, positions)` for each run of cells that may hold UAVs
