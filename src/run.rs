@@ -5,7 +5,6 @@
 use crate::metrics::{Summary, TimeSample};
 use crate::scenario::Scenario;
 use crate::sim::{Frame, Simulation};
-use crate::swarm::fields::FORMATION_ALL_PAIRS_MAX;
 use crate::threads::Threads;
 use crate::viz::{Logger, VizError, VizOptions, layout};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -170,7 +169,7 @@ pub fn run(
     stop: &(dyn Fn() -> bool + Sync),
 ) -> Result<RunOutput, RunError> {
     let mut sim = Simulation::new(sc);
-    if sc.uavs > FORMATION_ALL_PAIRS_MAX && opts.threads != 1 {
+    if opts.threads != 1 {
         sim.set_executor(Arc::new(Threads::new(opts.threads)));
     }
     let pb = progress_bar(sim.total_steps(), opts.progress);

@@ -28,11 +28,6 @@ impl Threads {
         };
         Self { n }
     }
-
-    /// The number of threads.
-    pub fn threads_or_one(&self) -> usize {
-        self.n.max(1)
-    }
 }
 
 impl Executor for Threads {

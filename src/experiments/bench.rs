@@ -8,7 +8,7 @@
 //! should not grow with N.
 
 use crate::scenario::{Scenario, ScenarioError, stress};
-use crate::sim::{SimOptions, Simulation};
+use crate::sim::{Executor, SimOptions, Simulation};
 use crate::threads::Threads;
 use std::sync::Arc;
 use std::time::Instant;
@@ -62,9 +62,9 @@ pub fn measure(
     min_steps: u64,
 ) -> BenchRow {
     let mut sim = Simulation::with_options(sc, SimOptions { coverage });
-    if threads != 1 {
-        sim.set_executor(Arc::new(Threads::new(threads)));
-    }
+    let exec = Arc::new(Threads::new(threads));
+    let threads = exec.threads();
+    sim.set_executor(exec);
     for _ in 0..5 {
         sim.step();
     }
@@ -77,7 +77,7 @@ pub fn measure(
     BenchRow {
         uavs: sc.uavs,
         coverage,
-        threads: Threads::new(threads).threads_or_one(),
+        threads,
         steps,
         wall_s: started.elapsed().as_secs_f64(),
         peak_rss: None,

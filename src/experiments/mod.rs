@@ -5,5 +5,6 @@
 pub mod bench;
 pub mod compare;
 pub mod plots;
+pub mod queue;
 pub mod reproduce;
 pub mod sweep;

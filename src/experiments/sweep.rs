@@ -176,47 +176,34 @@ pub fn fly(
     stop: &(dyn Fn() -> bool + Sync),
     on_line: &mut (dyn FnMut(&SweepLine) + Send),
 ) -> usize {
-    let next = AtomicUsize::new(0);
     let done: Mutex<(BTreeMap<usize, SweepLine>, usize)> = Mutex::new((BTreeMap::new(), 0));
     let on_line = Mutex::new(on_line);
     let written = AtomicUsize::new(0);
-    std::thread::scope(|s| {
-        for _ in 0..threads.max(1) {
-            s.spawn(|| {
-                loop {
-                    if stop() {
-                        return;
-                    }
-                    let k = next.fetch_add(1, Ordering::SeqCst);
-                    let Some((index, source, sc)) = runs.get(k) else {
-                        return;
-                    };
-                    let started = Instant::now();
-                    let mut sim = Simulation::new(sc);
-                    while !sim.finished() && !stop() {
-                        sim.step();
-                    }
-                    let line = SweepLine {
-                        run: *index,
-                        scenario_source: source.clone(),
-                        summary: sim.summary(started.elapsed().as_secs_f64()),
-                    };
-                    if line.summary.interrupted {
-                        return;
-                    }
-                    // Hand over in order: lines wait until every earlier one is written.
-                    let Ok(mut guard) = done.lock() else { return };
-                    let (pending, next_out) = &mut *guard;
-                    pending.insert(k, line);
-                    while let Some(line) = pending.remove(next_out) {
-                        if let Ok(mut f) = on_line.lock() {
-                            f(&line);
-                        }
-                        *next_out += 1;
-                        written.fetch_add(1, Ordering::SeqCst);
-                    }
-                }
-            });
+    super::queue::run_indexed(runs.len(), threads, stop, &|k| {
+        let (index, source, sc) = &runs[k];
+        let started = Instant::now();
+        let mut sim = Simulation::new(sc);
+        while !sim.finished() && !stop() {
+            sim.step();
+        }
+        let line = SweepLine {
+            run: *index,
+            scenario_source: source.clone(),
+            summary: sim.summary(started.elapsed().as_secs_f64()),
+        };
+        if line.summary.interrupted {
+            return;
+        }
+        // Hand over in order: lines wait until every earlier one is written.
+        let Ok(mut guard) = done.lock() else { return };
+        let (pending, next_out) = &mut *guard;
+        pending.insert(k, line);
+        while let Some(line) = pending.remove(next_out) {
+            if let Ok(mut f) = on_line.lock() {
+                f(&line);
+            }
+            *next_out += 1;
+            written.fetch_add(1, Ordering::SeqCst);
         }
     });
     written.load(Ordering::SeqCst)

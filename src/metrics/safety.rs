@@ -2,12 +2,9 @@
 //! saturation and the turn-rate ratio (MODEL.md §5).
 
 use super::event_kind::EventKind;
-use crate::swarm::neighbours::{NeighbourGrid, min_separation};
+use crate::swarm::neighbours::{ALL_PAIRS_MAX, NeighbourGrid, min_separation};
 use crate::world::{ObstacleIndex, World};
 use glam::DVec2;
-
-/// Up to this many UAVs the monitor checks every pair.
-pub const ALL_PAIRS_MAX: usize = 64;
 
 /// Running safety record of a run.
 #[derive(Debug, Clone)]
@@ -101,7 +98,7 @@ impl SafetyMonitor {
         let reach = self.near_miss_distance.max(self.collide_distance);
         self.colliding_next.clear();
         self.near_next.clear();
-        let min_d2 = if n <= ALL_PAIRS_MAX {
+        let separation = if n <= ALL_PAIRS_MAX {
             self.pairs.clear();
             let mut min_d2 = f64::INFINITY;
             for a in 0..n {
@@ -113,16 +110,16 @@ impl SafetyMonitor {
                     }
                 }
             }
-            min_d2
+            min_d2.sqrt()
         } else {
             self.grid.rebuild(positions, reach);
             self.grid.pairs_within(positions, reach, &mut self.pairs);
             let near = self.pairs.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
             if near.is_finite() {
-                near
+                near.sqrt()
             } else {
                 // No pair within reach: the exact, widening search.
-                min_separation(&mut self.grid, positions, 2.0 * reach).powi(2)
+                min_separation(&mut self.grid, positions, 2.0 * reach)
             }
         };
         let d2n = self.near_miss_distance * self.near_miss_distance;
@@ -152,7 +149,7 @@ impl SafetyMonitor {
         // The pairs come in ascending order, so these lists stay sorted.
         std::mem::swap(&mut self.colliding, &mut self.colliding_next);
         std::mem::swap(&mut self.near, &mut self.near_next);
-        self.separation_now = min_d2.sqrt();
+        self.separation_now = separation;
         self.min_separation = self.min_separation.min(self.separation_now);
 
         for (i, &p) in positions.iter().enumerate() {

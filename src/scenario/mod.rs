@@ -146,7 +146,7 @@ pub struct FieldParams {
     /// R_f, m.
     pub formation_radius: f64,
     /// Reach of the formation field above
-    /// [`FORMATION_ALL_PAIRS_MAX`](crate::swarm::fields::FORMATION_ALL_PAIRS_MAX) UAVs, m.
+    /// [`ALL_PAIRS_MAX`](crate::swarm::neighbours::ALL_PAIRS_MAX) UAVs, m.
     pub formation_range: f64,
 }
 

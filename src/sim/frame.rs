@@ -1,8 +1,13 @@
-//! What a simulation hands out: [`Frame`] snapshots for the viewer and the
+//! What a simulation hands out: [`Frame`] snapshots for the viewer (built by
+//! [`Simulation::frame`](super::Simulation::frame)) and the
 //! [`Event`]s of the log.
 
+use super::forces::FieldEnv;
+use crate::coverage::CoverageGrid;
 use crate::swarm::UavState;
 use crate::swarm::fields::Forces;
+use crate::swarm::neighbours::NeighbourGrid;
+use crate::swarm::sensing::Sensed;
 use crate::world::Side;
 use glam::DVec2;
 
@@ -97,5 +102,89 @@ pub struct SimOptions {
 impl Default for SimOptions {
     fn default() -> Self {
         Self { coverage: true }
+    }
+}
+
+impl super::Simulation {
+    /// The snapshot of the current moment; `with_grid` adds the coverage grid.
+    /// Takes the events since the previous frame.
+    pub fn frame(&mut self, with_grid: bool) -> Frame {
+        let sc = &self.sc;
+        let mut sensed = Sensed::default();
+        sensed.update(&self.states, &sc.world.obstacles, &self.index, &sc.sensing);
+        let positions = self.scratch_positions();
+        let mut forces = vec![Forces::default(); positions.len()];
+        let goal = self.schedule.goal();
+        let env = FieldEnv {
+            sc,
+            sensed: &sensed,
+            goal,
+            goals: &self.goals,
+            exec: &*self.exec,
+        };
+        env.forces(&positions, &mut NeighbourGrid::default(), &mut forces, true);
+        let mut near = Vec::new();
+        let range = sc.sensing.obstacle_range;
+        let nearest = positions
+            .iter()
+            .map(|&p| {
+                self.index.near(p, range, &mut near);
+                near.iter()
+                    .map(|&k| (k, sc.world.obstacles[k].signed_distance(p)))
+                    .min_by(|a, b| a.1.total_cmp(&b.1))
+                    .filter(|(_, d)| *d < range)
+                    .map(|(k, d)| Nearest {
+                        obstacle: k,
+                        point: sc.world.obstacles[k].nearest_boundary_point(p),
+                        clearance: d,
+                    })
+            })
+            .collect();
+        let bank = self
+            .states
+            .iter()
+            .zip(&forces)
+            .map(|(s, f)| {
+                crate::swarm::dynamics::derivative(s, f.total(), &sc.dynamics)
+                    .1
+                    .tan_bank
+                    .atan()
+            })
+            .collect();
+        let grid = if with_grid {
+            self.coverage.as_ref().map(|g| GridSnapshot {
+                nx: g.nx(),
+                ny: g.ny(),
+                cell: g.cell(),
+                ages: g.ages(sc.dt),
+                seen: (0..g.nx() * g.ny()).map(|idx| g.was_seen(idx)).collect(),
+            })
+        } else {
+            None
+        };
+        let cov = self.coverage.as_ref();
+        let frame = Frame {
+            t: self.time(),
+            step: self.step,
+            states: self.states.clone(),
+            forces,
+            bank,
+            goal,
+            targets: self.goals.clone(),
+            target_side: self.schedule.side(),
+            sensed: (0..positions.len())
+                .map(|i| sensed.of(i).to_vec())
+                .collect(),
+            nearest,
+            events: self.events[self.events_sent..].to_vec(),
+            coverage: cov.map_or(0.0, CoverageGrid::coverage),
+            sensed_area: cov.map_or(0.0, CoverageGrid::sensed_area),
+            age_mean: cov.map_or(0.0, |g| g.mean_age(sc.dt)),
+            separation: self.safety.separation_now,
+            clearance: self.clearance_now(),
+            grid,
+        };
+        self.events_sent = self.events.len();
+        frame
     }
 }

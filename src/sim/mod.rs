@@ -9,20 +9,20 @@ use crate::scenario::Scenario;
 use crate::scenario::Scheme;
 use crate::swarm::cells::CellPlanner;
 use crate::swarm::dynamics::{Rk4Scratch, rk4_step};
-use crate::swarm::fields::{
-    FORMATION_ALL_PAIRS_MAX, Forces, goal_field, obstacle_field, swarm_fields, swarm_fields_near,
-};
+use crate::swarm::fields::Forces;
 use crate::swarm::neighbours::NeighbourGrid;
 use crate::swarm::schedule::{Schedule, Switch};
 use crate::swarm::sensing::Sensed;
 use crate::swarm::{UavState, initial_states, wrap_angle};
 use crate::world::ObstacleIndex;
+use forces::FieldEnv;
 use glam::DVec2;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::sync::Arc;
 
 mod exec;
+mod forces;
 mod frame;
 mod summary;
 pub use exec::{Executor, Serial};
@@ -151,7 +151,7 @@ impl Simulation {
     }
 
     /// Runs the per-UAV force computation of swarms above
-    /// [`FORMATION_ALL_PAIRS_MAX`] UAVs on `exec` (by default [`Serial`]).
+    /// [`ALL_PAIRS_MAX`](crate::swarm::neighbours::ALL_PAIRS_MAX) UAVs on `exec` (by default [`Serial`]).
     /// The results are the same on any executor.
     pub fn set_executor(&mut self, exec: Arc<dyn Executor>) {
         self.exec = exec;
@@ -356,147 +356,5 @@ impl Simulation {
         while !self.finished() {
             self.step();
         }
-    }
-
-    /// The snapshot of the current moment; `with_grid` adds the coverage grid.
-    /// Takes the events since the previous frame.
-    pub fn frame(&mut self, with_grid: bool) -> Frame {
-        let sc = &self.sc;
-        let mut sensed = Sensed::default();
-        sensed.update(&self.states, &sc.world.obstacles, &self.index, &sc.sensing);
-        let positions = self.scratch_positions();
-        let mut forces = vec![Forces::default(); positions.len()];
-        let goal = self.schedule.goal();
-        let env = FieldEnv {
-            sc,
-            sensed: &sensed,
-            goal,
-            goals: &self.goals,
-            exec: &*self.exec,
-        };
-        env.forces(&positions, &mut NeighbourGrid::default(), &mut forces, true);
-        let mut near = Vec::new();
-        let range = sc.sensing.obstacle_range;
-        let nearest = positions
-            .iter()
-            .map(|&p| {
-                self.index.near(p, range, &mut near);
-                near.iter()
-                    .map(|&k| (k, sc.world.obstacles[k].signed_distance(p)))
-                    .min_by(|a, b| a.1.total_cmp(&b.1))
-                    .filter(|(_, d)| *d < range)
-                    .map(|(k, d)| Nearest {
-                        obstacle: k,
-                        point: sc.world.obstacles[k].nearest_boundary_point(p),
-                        clearance: d,
-                    })
-            })
-            .collect();
-        let bank = self
-            .states
-            .iter()
-            .zip(&forces)
-            .map(|(s, f)| {
-                crate::swarm::dynamics::derivative(s, f.total(), &sc.dynamics)
-                    .1
-                    .tan_bank
-                    .atan()
-            })
-            .collect();
-        let grid = if with_grid {
-            self.coverage.as_ref().map(|g| GridSnapshot {
-                nx: g.nx(),
-                ny: g.ny(),
-                cell: g.cell(),
-                ages: g.ages(sc.dt),
-                seen: (0..g.nx() * g.ny()).map(|idx| g.was_seen(idx)).collect(),
-            })
-        } else {
-            None
-        };
-        let cov = self.coverage.as_ref();
-        let frame = Frame {
-            t: self.time(),
-            step: self.step,
-            states: self.states.clone(),
-            forces,
-            bank,
-            goal,
-            targets: self.goals.clone(),
-            target_side: self.schedule.side(),
-            sensed: (0..positions.len())
-                .map(|i| sensed.of(i).to_vec())
-                .collect(),
-            nearest,
-            events: self.events[self.events_sent..].to_vec(),
-            coverage: cov.map_or(0.0, CoverageGrid::coverage),
-            sensed_area: cov.map_or(0.0, CoverageGrid::sensed_area),
-            age_mean: cov.map_or(0.0, |g| g.mean_age(sc.dt)),
-            separation: self.safety.separation_now,
-            clearance: self.clearance_now(),
-            grid,
-        };
-        self.events_sent = self.events.len();
-        frame
-    }
-}
-
-/// What the fields of one RK4 stage are computed from.
-struct FieldEnv<'a> {
-    sc: &'a Scenario,
-    sensed: &'a Sensed,
-    goal: DVec2,
-    /// Per-UAV goals (the cell-based planner's), or empty: `goal` for all.
-    goals: &'a [DVec2],
-    exec: &'a dyn Executor,
-}
-
-impl FieldEnv<'_> {
-    /// The four fields of every UAV at `positions` into `out`: all pairs up to
-    /// [`FORMATION_ALL_PAIRS_MAX`] UAVs, else over `grid`'s neighbours, in
-    /// chunks on the executor, and there the formation field only when
-    /// `with_formation` (the first RK4 stage; the later ones keep its value).
-    fn forces(
-        &self,
-        positions: &[DVec2],
-        grid: &mut NeighbourGrid,
-        out: &mut [Forces],
-        with_formation: bool,
-    ) {
-        let k = &self.sc.fields;
-        if positions.len() <= FORMATION_ALL_PAIRS_MAX {
-            swarm_fields(positions, k, out);
-            for (i, f) in out.iter_mut().enumerate() {
-                self.point_fields(i, positions[i], f);
-            }
-            return;
-        }
-        grid.rebuild(positions, k.safe_radius);
-        let grid = &*grid;
-        self.exec.for_chunks(out, &|first, chunk| {
-            swarm_fields_near(positions, k, grid, first, chunk, with_formation);
-            for (o, f) in chunk.iter_mut().enumerate() {
-                self.point_fields(first + o, positions[first + o], f);
-            }
-        });
-    }
-
-    /// The goal and obstacle fields of UAV `i` at `p`.
-    #[inline]
-    fn point_fields(&self, i: usize, p: DVec2, f: &mut Forces) {
-        let (world, fields) = (&self.sc.world, &self.sc.fields);
-        let goal = self.goals.get(i).copied().unwrap_or(self.goal);
-        f.goal = goal_field(p, goal, fields.goal_gain);
-        let ids = self.sensed.of(i);
-        f.obstacle = if ids.is_empty() {
-            DVec2::ZERO
-        } else {
-            obstacle_field(
-                p,
-                ids.iter().map(|&k| &world.obstacles[k]),
-                fields,
-                self.sc.sensing.obstacle_range,
-            )
-        };
     }
 }

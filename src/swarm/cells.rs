@@ -29,7 +29,6 @@ struct Target {
 /// Coarse cells and every UAV's target.
 #[derive(Debug, Clone)]
 pub struct CellPlanner {
-    nx: usize,
     size: DVec2,
     /// Cell centres.
     centres: Vec<DVec2>,
@@ -88,7 +87,6 @@ impl CellPlanner {
             .map(|(c, m)| !m.is_empty() && world.obstacles.iter().all(|o| !o.contains(*c)))
             .collect();
         Self {
-            nx,
             size,
             barred_until: vec![f64::NEG_INFINITY; centres.len()],
             centres,
@@ -102,14 +100,6 @@ impl CellPlanner {
         }
     }
 
-    /// Columns of coarse cells.
-    pub fn columns(&self) -> usize {
-        self.nx
-    }
-    /// Coarse cell side lengths, m.
-    pub fn cell_size(&self) -> DVec2 {
-        self.size
-    }
     /// Whether coarse cell `c` may be a target.
     pub fn is_open(&self, c: usize) -> bool {
         self.open[c]

@@ -128,11 +128,6 @@ pub fn formation_pair(pi: DVec2, pj: DVec2, k: &FieldParams) -> DVec2 {
     delta * (k.formation_gain * (d - k.formation_radius) / d)
 }
 
-/// Up to this many UAVs the formation field sums over every other UAV, as
-/// MODEL.md §3 writes it; above it, over the neighbours within
-/// `formation_range` only (see [`swarm_fields_near`]).
-pub const FORMATION_ALL_PAIRS_MAX: usize = 64;
-
 /// Collision and formation fields of every UAV at `positions` (all pairs),
 /// capped and normalised as MODEL.md §3 says. Writes into `out[i].collision`
 /// and `out[i].formation`.
@@ -173,7 +168,7 @@ pub fn swarm_fields(positions: &[DVec2], k: &FieldParams, out: &mut [Forces]) {
 
 /// Collision and formation fields of UAVs `first..first + out.len()` from the
 /// neighbour grid built over `positions`, for swarms above
-/// [`FORMATION_ALL_PAIRS_MAX`].
+/// [`ALL_PAIRS_MAX`](super::neighbours::ALL_PAIRS_MAX).
 ///
 /// The collision field is exactly that of all pairs (only UAVs within R_safe
 /// act). The formation field is MODEL.md §3's sum taken over the `m_i` UAVs

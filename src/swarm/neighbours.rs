@@ -8,6 +8,11 @@
 
 use glam::DVec2;
 
+/// Up to this many UAVs the swarm's pair terms (collision and formation
+/// fields, the safety monitor) loop over every pair, as MODEL.md §3 writes
+/// them; above it they go through a [`NeighbourGrid`].
+pub const ALL_PAIRS_MAX: usize = 64;
+
 /// The swarm's positions sorted into square cells.
 #[derive(Debug, Clone, Default)]
 pub struct NeighbourGrid {
@@ -90,23 +95,8 @@ impl NeighbourGrid {
         cy * self.nx + cx
     }
 
-    /// Calls `f(j, d²)` for every indexed UAV `j` with `|p − p_j| ≤ r`, row by
-    /// row of cells and in ascending index within a cell. (`positions` must be
-    /// those the grid was built from; see [`Self::for_each_near`].)
-    #[inline]
-    pub fn for_each_within(
-        &self,
-        positions: &[DVec2],
-        p: DVec2,
-        r: f64,
-        mut f: impl FnMut(usize, f64),
-    ) {
-        debug_assert_eq!(positions.len(), self.items.len());
-        self.for_each_near(p, r, |j, _, d2| f(j, d2));
-    }
-
     /// Calls `f(j, p_j, d²)` for every UAV `j` the grid was built from with
-    /// `|p − p_j| ≤ r`, in the order of [`Self::for_each_within`].
+    /// `|p − p_j| ≤ r`, row by row of cells and in ascending index within a cell.
     #[inline]
     pub fn for_each_near(&self, p: DVec2, r: f64, mut f: impl FnMut(usize, DVec2, f64)) {
         let r2 = r * r;
@@ -147,7 +137,7 @@ impl NeighbourGrid {
         let mut row = Vec::new();
         for (a, &pa) in positions.iter().enumerate() {
             row.clear();
-            self.for_each_within(positions, pa, r, |b, d2| {
+            self.for_each_near(pa, r, |b, _, d2| {
                 if b > a {
                     row.push((a, b, d2));
                 }
@@ -168,7 +158,7 @@ pub fn min_separation(grid: &mut NeighbourGrid, positions: &[DVec2], mut r: f64)
         grid.rebuild(positions, r);
         let mut best = f64::INFINITY;
         for (a, &pa) in positions.iter().enumerate() {
-            grid.for_each_within(positions, pa, r, |b, d2| {
+            grid.for_each_near(pa, r, |b, _, d2| {
                 if b != a && d2 < best {
                     best = d2;
                 }

@@ -1,7 +1,10 @@
 //! The event log: each event as a line of text with its level, and a marker at
 //! its position under `world/events`.
 
-use crate::sim::{Event, EventKind};
+use super::layout::Paths;
+use super::logger::{LARGE_SWARM, f2, set_time};
+use crate::sim::{Event, EventKind, Frame};
+use rerun::RecordingStream;
 
 /// Levels of the text log.
 pub use rerun::TextLogLevel as Level;
@@ -112,4 +115,47 @@ pub fn summarise<'a>(events: impl IntoIterator<Item = &'a Event>) -> String {
         .map(|(name, c)| format!("{c} {name}"))
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+/// Logs a frame's events into the text log and as markers; a `large` swarm's
+/// routine events as one count line (see [`is_routine`]).
+pub fn log(
+    rec: &RecordingStream,
+    p: &Paths,
+    f: &Frame,
+    obstacles: &[String],
+    large: bool,
+) -> Result<(), rerun::RecordingStreamError> {
+    if large {
+        let routine: Vec<&Event> = f.events.iter().filter(|e| is_routine(&e.kind)).collect();
+        if !routine.is_empty() {
+            set_time(rec, f.t, f.step);
+            let text = format!(
+                "t = {:.1} s: since the last frame: {} (a swarm of over {LARGE_SWARM} UAVs logs \
+                 these as counts, without markers; the metrics JSON has every one)",
+                f.t,
+                summarise(routine.iter().copied())
+            );
+            rec.log(
+                p.at("events"),
+                &rerun::TextLog::new(text).with_level(Level::WARN),
+            )?;
+        }
+    }
+    for e in f.events.iter().filter(|e| !(large && is_routine(&e.kind))) {
+        let (level, text) = describe(e, obstacles);
+        set_time(rec, e.t, e.step);
+        rec.log(p.at("events"), &rerun::TextLog::new(text).with_level(level))?;
+        if let Some(at) = e.at {
+            rec.log(
+                p.at("world/events"),
+                &rerun::Points2D::new([f2(at)])
+                    .with_colors([color(&e.kind)])
+                    .with_radii([rerun::Radius::new_ui_points(7.0)])
+                    .with_labels([label(&e.kind)])
+                    .with_draw_order(60.0),
+            )?;
+        }
+    }
+    Ok(())
 }

@@ -1,9 +1,9 @@
 //! [`Logger`]: turns [`Frame`]s into Rerun archetypes under the layout of [`super::layout`].
 
 use super::colors::{self, Rgba};
-use super::events;
 use super::layout::{Paths, SIM_TIME, STEP};
 use super::trails::Trails;
+use super::{events, heatmap};
 use crate::scenario::{ObstacleSensing, Scenario};
 use crate::sim::{Frame, GridSnapshot};
 use crate::swarm::fields::Forces;
@@ -61,9 +61,12 @@ pub fn default_log_every(uavs: usize) -> f64 {
 
 /// Most UAVs given a trail in a large swarm.
 pub const TRACKED_MAX: usize = 100;
-/// Longest side of a heatmap image, pixels: larger grids are averaged over
-/// square blocks of cells.
-pub const HEATMAP_MAX_SIDE: usize = 256;
+
+/// Sets the recording's time on this thread to `t` seconds, step `step`.
+pub fn set_time(rec: &RecordingStream, t: f64, step: u64) {
+    rec.set_duration_secs(SIM_TIME, t);
+    rec.set_time_sequence(STEP, step as i64);
+}
 
 /// The metric series: path under the root, and name.
 const SERIES: [(&str, &str); 5] = [
@@ -101,7 +104,7 @@ pub struct Logger {
     block: usize,
 }
 
-fn f2(p: DVec2) -> [f32; 2] {
+pub(crate) fn f2(p: DVec2) -> [f32; 2] {
     [p.x as f32, p.y as f32]
 }
 
@@ -158,7 +161,7 @@ impl Logger {
             last_sensed: None,
             large,
             tracked,
-            block: heatmap_block(sc),
+            block: heatmap::block(sc),
         };
         logger.log_static(sc)?;
         Ok(logger)
@@ -222,8 +225,7 @@ impl Logger {
     }
 
     fn set_time(&self, t: f64, step: u64) {
-        self.rec.set_duration_secs(SIM_TIME, t);
-        self.rec.set_time_sequence(STEP, step as i64);
+        set_time(&self.rec, t, step);
     }
 
     /// Logs one frame.
@@ -439,71 +441,20 @@ impl Logger {
     }
 
     fn log_events(&self, f: &Frame) -> Result<(), VizError> {
-        if self.large {
-            let routine: Vec<&crate::sim::Event> = f
-                .events
-                .iter()
-                .filter(|e| events::is_routine(&e.kind))
-                .collect();
-            if !routine.is_empty() {
-                self.set_time(f.t, f.step);
-                let text = format!(
-                    "t = {:.1} s: since the last frame: {} (a swarm of over {LARGE_SWARM} UAVs logs \
-                     these as counts, without markers; the metrics JSON has every one)",
-                    f.t,
-                    events::summarise(routine.iter().copied())
-                );
-                self.rec.log(
-                    self.p.at("events"),
-                    &rerun::TextLog::new(text).with_level(events::Level::WARN),
-                )?;
-            }
-        }
-        for e in f
-            .events
-            .iter()
-            .filter(|e| !(self.large && events::is_routine(&e.kind)))
-        {
-            let (level, text) = events::describe(e, &self.obstacle_names);
-            self.set_time(e.t, e.step);
-            self.rec.log(
-                self.p.at("events"),
-                &rerun::TextLog::new(text).with_level(level),
-            )?;
-            if let Some(at) = e.at {
-                self.rec.log(
-                    self.p.at("world/events"),
-                    &rerun::Points2D::new([f2(at)])
-                        .with_colors([events::color(&e.kind)])
-                        .with_radii([rerun::Radius::new_ui_points(7.0)])
-                        .with_labels([events::label(&e.kind)])
-                        .with_draw_order(60.0),
-                )?;
-            }
-        }
+        events::log(&self.rec, &self.p, f, &self.obstacle_names, self.large)?;
         Ok(())
     }
 
     fn log_grid(&self, g: &GridSnapshot) -> Result<(), VizError> {
-        let blocked;
+        let coarse;
         let g = if self.block > 1 {
-            blocked = downsample(g, self.block);
-            &blocked
+            coarse = heatmap::downsample(g, self.block);
+            &coarse
         } else {
             g
         };
         let (w, h) = (g.nx as u32, g.ny as u32);
-        let mut age = Vec::with_capacity(g.ages.len() * 4);
-        let mut cov = Vec::with_capacity(g.ages.len() * 4);
-        for (a, seen) in g.ages.iter().zip(&g.seen) {
-            age.extend_from_slice(&colors::age(*a, self.age_full));
-            let c = if *seen || a.is_nan() {
-                [0, 0, 0, 0]
-            } else {
-                colors::UNSEEN
-            };
-            cov.extend_from_slice(&c);
-        }
+        let (age, cov) = heatmap::images(g, self.age_full);
         self.rec.log(
             self.p.at("world/age"),
             &rerun::Image::from_rgba32(age, [w, h]).with_draw_order(-20.0),
@@ -518,11 +469,10 @@ impl Logger {
     /// Logs the end of the run: the full paths.
     pub fn finish(&mut self, last: &Frame) -> Result<(), VizError> {
         self.set_time(last.t, last.step);
-        let n = self.trails.full().len();
         self.rec.log(
             self.p.at("world/paths/full"),
             &rerun::LineStrips2D::new(self.trails.full().iter().cloned())
-                .with_colors(self.tracked.iter().take(n).map(|&i| {
+                .with_colors(self.tracked.iter().map(|&i| {
                     let c = colors::uav(i);
                     [c[0], c[1], c[2], 90]
                 }))
@@ -530,47 +480,5 @@ impl Logger {
                 .with_draw_order(29.0),
         )?;
         Ok(())
-    }
-}
-
-/// Cells per heatmap pixel for `sc`'s grid: 1, or enough that the image's
-/// longer side is at most [`HEATMAP_MAX_SIDE`].
-pub fn heatmap_block(sc: &Scenario) -> usize {
-    let cells = (sc.world.roi.width.max(sc.world.roi.height) / sc.world.cell).ceil() as usize;
-    cells.div_ceil(HEATMAP_MAX_SIDE).max(1)
-}
-
-/// `g` averaged over blocks of `k` × `k` cells: a block's age is the mean of
-/// its surveyable cells' (NaN if it has none) and it counts as seen when at
-/// least half of them were.
-fn downsample(g: &GridSnapshot, k: usize) -> GridSnapshot {
-    let (nx, ny) = (g.nx.div_ceil(k), g.ny.div_ceil(k));
-    let mut ages = vec![f32::NAN; nx * ny];
-    let mut seen = vec![false; nx * ny];
-    for by in 0..ny {
-        for bx in 0..nx {
-            let (mut sum, mut cells, mut seen_cells) = (0.0f32, 0u32, 0u32);
-            for j in by * k..((by + 1) * k).min(g.ny) {
-                for i in bx * k..((bx + 1) * k).min(g.nx) {
-                    let idx = j * g.nx + i;
-                    if !g.ages[idx].is_nan() {
-                        sum += g.ages[idx];
-                        cells += 1;
-                        seen_cells += u32::from(g.seen[idx]);
-                    }
-                }
-            }
-            if cells > 0 {
-                ages[by * nx + bx] = sum / cells as f32;
-                seen[by * nx + bx] = 2 * seen_cells >= cells;
-            }
-        }
-    }
-    GridSnapshot {
-        nx,
-        ny,
-        cell: g.cell * k as f64,
-        ages,
-        seen,
     }
 }

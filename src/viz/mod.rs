@@ -6,6 +6,7 @@ pub mod colors;
 pub mod events;
 pub mod focus;
 pub mod forces;
+pub mod heatmap;
 pub mod layout;
 pub mod logger;
 pub mod trails;

@@ -391,11 +391,6 @@ impl World {
             .map(|o| o.signed_distance(p))
             .fold(f64::INFINITY, f64::min)
     }
-
-    /// The obstacle (index) whose polygon contains `p`, if any.
-    pub fn obstacle_containing(&self, p: DVec2) -> Option<usize> {
-        self.obstacles.iter().position(|o| o.contains(p))
-    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,69 @@
+//! The fields of every UAV at one RK4 stage: all pairs for small swarms, the
+//! neighbour grid in chunks on the [`Executor`] for large ones.
+
+use super::Executor;
+use crate::scenario::Scenario;
+use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields, swarm_fields_near};
+use crate::swarm::neighbours::{ALL_PAIRS_MAX, NeighbourGrid};
+use crate::swarm::sensing::Sensed;
+use glam::DVec2;
+
+/// What the fields of one RK4 stage are computed from.
+pub(super) struct FieldEnv<'a> {
+    pub(super) sc: &'a Scenario,
+    pub(super) sensed: &'a Sensed,
+    pub(super) goal: DVec2,
+    /// Per-UAV goals (the cell-based planner's), or empty: `goal` for all.
+    pub(super) goals: &'a [DVec2],
+    pub(super) exec: &'a dyn Executor,
+}
+
+impl FieldEnv<'_> {
+    /// The four fields of every UAV at `positions` into `out`: all pairs up to
+    /// [`ALL_PAIRS_MAX`] UAVs, else over `grid`'s neighbours, in
+    /// chunks on the executor, and there the formation field only when
+    /// `with_formation` (the first RK4 stage; the later ones keep its value).
+    pub(super) fn forces(
+        &self,
+        positions: &[DVec2],
+        grid: &mut NeighbourGrid,
+        out: &mut [Forces],
+        with_formation: bool,
+    ) {
+        let k = &self.sc.fields;
+        if positions.len() <= ALL_PAIRS_MAX {
+            swarm_fields(positions, k, out);
+            for (i, f) in out.iter_mut().enumerate() {
+                self.point_fields(i, positions[i], f);
+            }
+            return;
+        }
+        grid.rebuild(positions, k.safe_radius);
+        let grid = &*grid;
+        self.exec.for_chunks(out, &|first, chunk| {
+            swarm_fields_near(positions, k, grid, first, chunk, with_formation);
+            for (o, f) in chunk.iter_mut().enumerate() {
+                self.point_fields(first + o, positions[first + o], f);
+            }
+        });
+    }
+
+    /// The goal and obstacle fields of UAV `i` at `p`.
+    #[inline]
+    fn point_fields(&self, i: usize, p: DVec2, f: &mut Forces) {
+        let (world, fields) = (&self.sc.world, &self.sc.fields);
+        let goal = self.goals.get(i).copied().unwrap_or(self.goal);
+        f.goal = goal_field(p, goal, fields.goal_gain);
+        let ids = self.sensed.of(i);
+        f.obstacle = if ids.is_empty() {
+            DVec2::ZERO
+        } else {
+            obstacle_field(
+                p,
+                ids.iter().map(|&k| &world.obstacles[k]),
+                fields,
+                self.sc.sensing.obstacle_range,
+            )
+        };
+    }
+}
