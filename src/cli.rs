@@ -73,14 +73,11 @@ pub struct Overrides {
     pub seed: Option<u64>,
 }
 
+/// Where a recording goes.
 #[derive(Debug, Clone, Args)]
-pub struct RunArgs {
-    /// A scenario file, or the name of a built-in scenario (see `surveil scenarios`).
-    #[arg(value_name = "SCENARIO")]
-    pub scenario: Option<String>,
-    #[command(flatten)]
-    pub overrides: Overrides,
-    /// Write the recording to this .rrd file (the default, as surveil.rrd, when no other sink is given).
+pub struct SinkArgs {
+    /// Write the recording to this .rrd file (the default, as surveil.rrd for
+    /// `run` and compare.rrd for `compare`, when no other sink is given).
     #[arg(long, value_name = "FILE.rrd")]
     pub save: Option<PathBuf>,
     /// Start the Rerun viewer and stream to it live.
@@ -92,6 +89,17 @@ pub struct RunArgs {
     /// No recording at all: simulate and report only.
     #[arg(long, conflicts_with_all = ["save", "spawn", "connect"])]
     pub no_viz: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct RunArgs {
+    /// A scenario file, or the name of a built-in scenario (see `surveil scenarios`).
+    #[arg(value_name = "SCENARIO")]
+    pub scenario: Option<String>,
+    #[command(flatten)]
+    pub overrides: Overrides,
+    #[command(flatten)]
+    pub sinks: SinkArgs,
     /// Write the run's metrics as JSON.
     #[arg(long, value_name = "FILE.json")]
     pub metrics: Option<PathBuf>,
@@ -197,18 +205,8 @@ pub struct CompareArgs {
     pub schemes: Vec<String>,
     #[command(flatten)]
     pub overrides: Overrides,
-    /// Write the recording to this .rrd file (the default, as compare.rrd, when no other sink is given).
-    #[arg(long, value_name = "FILE.rrd")]
-    pub save: Option<PathBuf>,
-    /// Start the Rerun viewer and stream to it live.
-    #[arg(long)]
-    pub spawn: bool,
-    /// Stream to a running viewer [default URL: rerun+http://127.0.0.1:9876/proxy].
-    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = surveil::run::DEFAULT_CONNECT_URL)]
-    pub connect: Option<String>,
-    /// No recording: print the summary table only.
-    #[arg(long, conflicts_with_all = ["save", "spawn", "connect"])]
-    pub no_viz: bool,
+    #[command(flatten)]
+    pub sinks: SinkArgs,
     /// Write every scheme's metrics as JSON lines.
     #[arg(long, value_name = "FILE.jsonl")]
     pub metrics: Option<PathBuf>,

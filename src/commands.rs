@@ -118,11 +118,70 @@ pub fn load_scenario(name: Option<&str>, o: &Overrides) -> Result<Scenario> {
     Ok(Scenario::from_file(&file, &source).map_err(|e| e.with_line_from(&text))?)
 }
 
-fn positive(flag: &str, v: f64) -> Result<f64> {
+pub fn positive(flag: &str, v: f64) -> Result<f64> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
         bail!("{flag} must be a positive number of seconds, got {v}")
+    }
+}
+
+/// The recording a command writes or streams, from its sink flags.
+pub struct Recording {
+    /// The stream (none with `--no-viz`).
+    pub stream: Option<rerun::RecordingStream>,
+    sinks: Sinks,
+    defaulted: bool,
+}
+
+impl Recording {
+    /// Opens the sinks `args` ask for, or `default_file` when none is given
+    /// (not with `--no-viz`), after checking that it and every path of
+    /// `outputs` can be written.
+    pub fn open(
+        args: &crate::cli::SinkArgs,
+        app: &'static str,
+        default_file: &str,
+        outputs: &[&Option<PathBuf>],
+    ) -> Result<Self> {
+        let mut sinks = Sinks {
+            save: args.save.clone(),
+            spawn: args.spawn,
+            connect: args.connect.clone(),
+        };
+        let defaulted = !args.no_viz && !sinks.any();
+        if defaulted {
+            sinks.save = Some(PathBuf::from(default_file));
+        }
+        for path in outputs.iter().copied().chain([&sinks.save]).flatten() {
+            check_writable(path)?;
+        }
+        let stream = if args.no_viz {
+            None
+        } else {
+            Some(surveil::run::open_stream(app, &sinks)?)
+        };
+        Ok(Self {
+            stream,
+            sinks,
+            defaulted,
+        })
+    }
+
+    /// Says where the recording was written, if it was.
+    pub fn report(&self) {
+        if let Some(path) = &self.sinks.save {
+            eprintln!(
+                "recording written to {}{}; open it with `rerun {}` (pip install rerun-sdk==0.36.3)",
+                path.display(),
+                if self.defaulted {
+                    " (the default; --save FILE.rrd to choose, --no-viz for none)"
+                } else {
+                    ""
+                },
+                path.display()
+            );
+        }
     }
 }
 
@@ -144,26 +203,13 @@ pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
     {
         bail!("--focus {k}: the scenario has UAVs 0 to {}", sc.uavs - 1);
     }
-    let mut sinks = Sinks {
-        save: args.save.clone(),
-        spawn: args.spawn,
-        connect: args.connect.clone(),
-    };
-    let defaulted = !args.no_viz && !sinks.any();
-    if defaulted {
-        sinks.save = Some(PathBuf::from("surveil.rrd"));
-    }
-    for path in [&args.metrics, &args.timeseries, &sinks.save]
-        .into_iter()
-        .flatten()
-    {
-        check_writable(path)?;
-    }
-    let rec = if args.no_viz {
-        None
-    } else {
-        Some(surveil::run::open_stream("surveil", &sinks)?)
-    };
+    let recording = Recording::open(
+        &args.sinks,
+        "surveil",
+        "surveil.rrd",
+        &[&args.metrics, &args.timeseries],
+    )?;
+    let rec = recording.stream.clone();
     let opts = RunOptions {
         viz,
         progress: !args.quiet,
@@ -179,18 +225,7 @@ pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
     if !args.quiet {
         print_summary(&out.summary);
     }
-    if let Some(path) = &sinks.save {
-        eprintln!(
-            "recording written to {}{}; open it with `rerun {}` (pip install rerun-sdk==0.36.3)",
-            path.display(),
-            if defaulted {
-                " (the default; --save FILE.rrd to choose, --no-viz for none)"
-            } else {
-                ""
-            },
-            path.display()
-        );
-    }
+    recording.report();
     if out.summary.interrupted {
         eprintln!(
             "interrupted at t = {:.1} s; the outputs hold the run so far",

@@ -1,14 +1,12 @@
 //! The experiment commands: `bench`, `compare` and `reproduce`.
 
 use crate::cli::{BenchArgs, CompareArgs, ReproduceArgs};
-use crate::commands::{Stop, load_scenario, say_line};
-use crate::output::{check_writable, write_atomic};
+use crate::commands::{Recording, Stop, load_scenario, positive, say_line};
+use crate::output::write_atomic;
 use anyhow::{Context, Result, bail};
-use std::path::PathBuf;
 use surveil::Scheme;
 use surveil::experiments::reproduce::{Plan, ReproduceError};
 use surveil::experiments::{bench, compare, reproduce as repro};
-use surveil::run::Sinks;
 use surveil::viz::VizOptions;
 
 /// `surveil compare`.
@@ -31,32 +29,19 @@ pub fn compare(args: &CompareArgs, stop: &Stop) -> Result<i32> {
     }
     let sc = load_scenario(args.scenario.as_deref(), &args.overrides)?;
     let viz = VizOptions {
-        log_every: match args.log_every {
-            Some(v) if v.is_finite() && v > 0.0 => v,
-            Some(v) => bail!("--log-every must be a positive number of seconds, got {v}"),
-            None => 10.0,
-        },
+        log_every: positive("--log-every", args.log_every.unwrap_or(10.0))?,
         // Four small views: no force arrows, fewer heatmaps; a light recording.
         heatmap_every: 60.0,
         forces: false,
         ..VizOptions::default()
     };
-    let mut sinks = Sinks {
-        save: args.save.clone(),
-        spawn: args.spawn,
-        connect: args.connect.clone(),
-    };
-    if !args.no_viz && !sinks.any() {
-        sinks.save = Some(PathBuf::from("compare.rrd"));
-    }
-    for path in [&args.metrics, &sinks.save].into_iter().flatten() {
-        check_writable(path)?;
-    }
-    let rec = if args.no_viz {
-        None
-    } else {
-        Some(surveil::run::open_stream("surveil-compare", &sinks)?)
-    };
+    let recording = Recording::open(
+        &args.sinks,
+        "surveil-compare",
+        "compare.rrd",
+        &[&args.metrics],
+    )?;
+    let rec = recording.stream.as_ref();
     if !args.quiet {
         eprintln!(
             "flying {} schemes on {} ({} UAVs, {:.0} s) in parallel…",
@@ -66,12 +51,10 @@ pub fn compare(args: &CompareArgs, stop: &Stop) -> Result<i32> {
             sc.duration
         );
     }
-    let rows = compare::compare(&sc, &schemes, rec.as_ref(), viz, &|| stop.any())
-        .context("comparison failed")?;
-    if let Some(rec) = &rec {
-        rec.flush_with_timeout(std::time::Duration::from_secs(10))
-            .ok();
-        rec.finalize_deferred_sinks();
+    let rows =
+        compare::compare(&sc, &schemes, rec, viz, &|| stop.any()).context("comparison failed")?;
+    if let Some(rec) = rec {
+        surveil::run::finish_stream(rec);
     }
     if let Some(path) = &args.metrics {
         let lines: String = rows.iter().map(|r| r.to_json_line() + "\n").collect();
@@ -83,13 +66,7 @@ pub fn compare(args: &CompareArgs, stop: &Stop) -> Result<i32> {
             compare::summary_table(&sc, &rows).trim_end()
         ));
     }
-    if let Some(path) = &sinks.save {
-        eprintln!(
-            "recording written to {}; open it with `rerun {}`",
-            path.display(),
-            path.display()
-        );
-    }
+    recording.report();
     Ok(if stop.any() { stop.code() } else { 0 })
 }
 

@@ -160,6 +160,13 @@ fn progress_bar(total: u64, enabled: bool) -> ProgressBar {
     pb
 }
 
+/// Finalises every sink of `rec`: flushes what is buffered (for at most
+/// 10 s) and writes a file's footer; streaming and memory sinks stay open.
+pub fn finish_stream(rec: &RecordingStream) {
+    rec.flush_with_timeout(FLUSH_TIMEOUT).ok();
+    rec.finalize_deferred_sinks();
+}
+
 /// Runs `sc` to its end, or until `stop()` says so (checked every step), logging into `rec` if given.
 /// With a stream, the simulation runs on its own thread and this thread logs.
 pub fn run(
@@ -256,7 +263,6 @@ pub fn run(
     pb.finish_and_clear();
     // Finalise every sink: flush what is buffered and write the file's footer
     // (streaming and memory sinks stay as they are).
-    rec.flush_with_timeout(FLUSH_TIMEOUT).ok();
-    rec.finalize_deferred_sinks();
+    finish_stream(&rec);
     result
 }

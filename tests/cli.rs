@@ -12,15 +12,9 @@ fn surveil(args: &[&str], dir: &std::path::Path) -> std::process::Output {
         .expect("the binary runs")
 }
 
-fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("surveil-cli-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 #[test]
 fn run_no_viz_writes_metrics_json_and_timeseries_csv() {
-    let dir = tmp("run");
+    let dir = common::tmp("cli-run");
     let out = surveil(
         &[
             "run",
@@ -122,7 +116,7 @@ fn run_no_viz_writes_metrics_json_and_timeseries_csv() {
 
 #[test]
 fn scenarios_lists_and_dumps_the_builtins() {
-    let dir = tmp("scenarios");
+    let dir = common::tmp("cli-scenarios");
     let out = surveil(&["scenarios"], &dir);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success());
@@ -143,7 +137,7 @@ fn scenarios_lists_and_dumps_the_builtins() {
 
 #[test]
 fn validate_names_the_file_and_key_and_exits_1() {
-    let dir = tmp("validate");
+    let dir = common::tmp("cli-validate");
     std::fs::write(
         dir.join("bad.toml"),
         "name = \"x\"\n[swarm]\nspeed_mps = -3.0\n",
@@ -169,7 +163,7 @@ fn validate_names_the_file_and_key_and_exits_1() {
 
 #[test]
 fn unwritable_outputs_fail_before_the_simulation() {
-    let dir = tmp("unwritable");
+    let dir = common::tmp("cli-unwritable");
     let out = surveil(
         &["run", "--no-viz", "--metrics", "no/such/dir/m.json"],
         &dir,

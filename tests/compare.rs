@@ -58,8 +58,7 @@ fn a_short_comparison_logs_every_scheme_root_and_the_summary() {
 
 #[test]
 fn compare_runs_from_the_command_line_and_checks_its_flags() {
-    let dir = std::env::temp_dir().join(format!("surveil-compare-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::tmp("compare");
     let out = std::process::Command::new(common::bin())
         .args([
             "compare",

@@ -146,7 +146,7 @@ fn a_large_swarm_is_logged_decimated() {
 
 /// Starts a run far longer than the test, in a fresh folder, with `outputs` flags.
 fn long_run(name: &str, outputs: &[&str]) -> (std::path::PathBuf, std::process::Child) {
-    let dir = tmp(name);
+    let dir = common::tmp(&format!("rec-{name}"));
     let child = Command::new(common::bin())
         .args(["run", "--duration", "100000", "-q"])
         .args(outputs)
@@ -188,12 +188,6 @@ fn signal_after(
     }
 }
 
-fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("surveil-rec-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 fn decode(path: &std::path::Path) -> Inventory {
     let file = std::fs::File::open(path).unwrap();
     let msgs = DecoderApp::decode_lazy(std::io::BufReader::new(file))
@@ -203,7 +197,7 @@ fn decode(path: &std::path::Path) -> Inventory {
 
 #[test]
 fn saved_rrd_decodes_with_the_same_entities() {
-    let dir = tmp("save");
+    let dir = common::tmp("rec-save");
     let out = Command::new(common::bin())
         .args([
             "run",
@@ -229,7 +223,7 @@ fn saved_rrd_decodes_with_the_same_entities() {
 
 #[test]
 fn default_run_saves_surveil_rrd_and_says_how_to_open_it() {
-    let dir = tmp("default");
+    let dir = common::tmp("rec-default");
     let out = Command::new(common::bin())
         .args(["run", "--duration", "20", "--quiet"])
         .current_dir(&dir)
@@ -263,7 +257,7 @@ fn connect_to_a_dead_port_fails_within_five_seconds() {
         let l = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
         l.local_addr().unwrap().port()
     };
-    let dir = tmp("connect");
+    let dir = common::tmp("rec-connect");
     let started = Instant::now();
     let out = Command::new(common::bin())
         .args([
@@ -372,7 +366,7 @@ fn a_viewer_that_goes_away_does_not_hang_the_run_nor_spoil_the_file() {
             drop(stream);
         }
     });
-    let dir = tmp("gone");
+    let dir = common::tmp("rec-gone");
     let started = Instant::now();
     let out = Command::new(common::bin())
         .args([
@@ -432,7 +426,7 @@ fn run_gives_the_same_metrics_on_one_thread_and_on_two() {
 
 #[test]
 fn spawn_without_a_viewer_says_how_to_install_one() {
-    let dir = tmp("spawn");
+    let dir = common::tmp("rec-spawn");
     let out = Command::new(common::bin())
         .args(["run", "--duration", "10", "--spawn", "-q"])
         .env("PATH", "/nonexistent")
@@ -447,7 +441,7 @@ fn spawn_without_a_viewer_says_how_to_install_one() {
 
 #[test]
 fn log_every_sets_the_frame_rate_and_not_the_physics() {
-    let dir = tmp("log-every");
+    let dir = common::tmp("rec-log-every");
     let run = |every: &str, name: &str| {
         let out = Command::new(common::bin())
             .args([

@@ -4,8 +4,7 @@ mod common;
 
 #[test]
 fn quick_reproduce_writes_every_figure_csv_and_the_report() {
-    let dir = std::env::temp_dir().join(format!("surveil-reproduce-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let dir = common::tmp("reproduce");
     let out = std::process::Command::new(common::bin())
         .args(["reproduce", "--quick", "-q", "--out"])
         .arg(&dir)

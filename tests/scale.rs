@@ -1,6 +1,8 @@
 //! Large swarms: the threaded step gives the same bits as the serial one, and
 //! the neighbour-grid paths agree with the all-pairs ones where they overlap.
 
+mod common;
+
 use std::sync::Arc;
 use surveil::scenario::stress;
 use surveil::sim::{SimOptions, Simulation};
@@ -68,4 +70,73 @@ fn formation_range_changes_only_large_swarms() {
     };
     assert_eq!(run(6, 500.0), run(6, 5000.0));
     assert_ne!(run(70, 500.0), run(70, 5000.0));
+}
+
+/// `surveil run --threads`: the same metrics on one thread and on two.
+#[test]
+fn run_threads_flag_does_not_change_the_metrics() {
+    let dir = common::tmp("scale-threads");
+    let metrics = |threads: &str| {
+        let file = format!("m{threads}.json");
+        let out = std::process::Command::new(common::bin())
+            .args(["run", "stress-10k", "--uavs", "1000", "--duration", "10"])
+            .args(["--no-viz", "-q", "--threads", threads, "--metrics", &file])
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let mut v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join(&file)).unwrap()).unwrap();
+        let m = v.as_object_mut().unwrap();
+        m.remove("wall_time_s");
+        m.remove("uav_steps_per_s");
+        v
+    };
+    let one = metrics("1");
+    assert_eq!(one["uavs"], 1000);
+    assert_eq!(one, metrics("2"));
+}
+
+/// `surveil bench` prints a row per size, coverage setting and thread count.
+#[test]
+fn bench_prints_its_table_and_rejects_bad_sizes() {
+    let out = std::process::Command::new(common::bin())
+        .args([
+            "bench",
+            "--sizes",
+            "6,100",
+            "--threads",
+            "1,2",
+            "--seconds",
+            "0.01",
+            "-q",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let table = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        table.contains("| UAVs | coverage | threads | UAV-steps/s |"),
+        "{table}"
+    );
+    let rows = table
+        .lines()
+        .filter(|l| l.starts_with("| 6 ") || l.starts_with("| 100 "))
+        .count();
+    assert_eq!(rows, 2 * 2 * 2, "{table}");
+    assert!(table.contains("| 100 | off | 2 |"), "{table}");
+    let bad = std::process::Command::new(common::bin())
+        .args(["bench", "--sizes", "0"])
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--sizes"));
 }

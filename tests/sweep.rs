@@ -44,8 +44,7 @@ fn sweep(extra: &[&str], dir: &std::path::Path, out: &str) -> Vec<serde_json::Va
 
 #[test]
 fn one_and_two_threads_and_any_sharding_give_the_same_lines() {
-    let dir = std::env::temp_dir().join(format!("surveil-sweep-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::tmp("sweep");
     let one = sweep(&["--threads", "1"], &dir, "one.jsonl");
     let two = sweep(&["--threads", "2"], &dir, "two.jsonl");
     assert_eq!(one.len(), 2 * 2 * 2 * 3);

@@ -20,3 +20,11 @@ pub fn scenario(name: &str, edit: impl FnOnce(&mut ScenarioFile)) -> Scenario {
 pub fn bin() -> std::path::PathBuf {
     std::path::PathBuf::from(env!("CARGO_BIN_EXE_surveil"))
 }
+
+/// A fresh folder of this test process, named for the test.
+pub fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("surveil-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
