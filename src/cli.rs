@@ -53,7 +53,7 @@ pub enum Switch {
 /// Flags that override a scenario's values.
 #[derive(Debug, Clone, Args, Default)]
 pub struct Overrides {
-    /// Scheme: fixed, to-and-fro, quarter or composite.
+    /// Scheme: fixed, to-and-fro, quarter, composite or cell-based.
     #[arg(long)]
     pub scheme: Option<String>,
     /// Number of UAVs.
