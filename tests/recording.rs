@@ -62,20 +62,30 @@ fn check_layout(inv: &Inventory) {
     }
 }
 
-#[test]
-fn memory_sink_holds_every_entity_with_the_expected_frames() {
-    let sc = short_run();
+/// Runs `sc` into a memory sink with `viz` on `threads` threads; returns the
+/// run and every message recorded.
+fn record(
+    sc: &surveil::Scenario,
+    viz: VizOptions,
+    threads: usize,
+) -> (surveil::run::RunOutput, Vec<LogMsg>) {
     let (rec, storage) = rerun::RecordingStreamBuilder::new("surveil-test")
         .memory()
         .unwrap();
     let opts = RunOptions {
-        viz: VizOptions::default(),
+        viz,
         progress: false,
-        threads: 1,
+        threads,
     };
-    let out = run(&sc, Some(rec.clone()), &opts, &|| false).unwrap();
+    let out = run(sc, Some(rec), &opts, &|| false).unwrap();
+    (out, storage.take())
+}
+
+#[test]
+fn memory_sink_holds_every_entity_with_the_expected_frames() {
+    let sc = short_run();
+    let (out, msgs) = record(&sc, VizOptions::default(), 1);
     assert!(!out.summary.interrupted);
-    let msgs = storage.take();
     assert!(!msgs.is_empty(), "the memory sink holds the recording");
     let inv = inventory(msgs);
     check_layout(&inv);
@@ -102,22 +112,13 @@ fn memory_sink_holds_every_entity_with_the_expected_frames() {
 
 #[test]
 fn a_large_swarm_is_logged_decimated() {
-    // 400 UAVs (above LARGE_SWARM): no sectors and no force arrows, one marker
-    // colour, trails for at most TRACKED_MAX UAVs, routine events as counts.
+    // 400 UAVs (above LARGE_SWARM): no sectors, no force arrows, and trails
+    // for at most TRACKED_MAX UAVs.
     let mut f =
         surveil::ScenarioFile::from_toml(&surveil::scenario::stress::toml(400), "stress").unwrap();
     f.duration_s = 40.0;
     let sc = surveil::Scenario::from_file(&f, "stress").unwrap();
-    let (rec, storage) = rerun::RecordingStreamBuilder::new("surveil-test")
-        .memory()
-        .unwrap();
-    let opts = RunOptions {
-        viz: VizOptions::default(),
-        progress: false,
-        threads: 2,
-    };
-    run(&sc, Some(rec), &opts, &|| false).unwrap();
-    let msgs = storage.take();
+    let (_, msgs) = record(&sc, VizOptions::default(), 2);
     let mut strips = 0;
     for msg in &msgs {
         let LogMsg::ArrowMsg(store, arrow) = msg else {
@@ -283,20 +284,12 @@ fn connect_to_a_dead_port_fails_within_five_seconds() {
 #[test]
 fn focus_logs_one_uavs_series_and_ring() {
     let sc = common::scenario("debug-u-trap", |f| f.duration_s = 60.0);
-    let (rec, storage) = rerun::RecordingStreamBuilder::new("surveil-test")
-        .memory()
-        .unwrap();
     let viz = VizOptions {
         focus: Some(0),
         ..VizOptions::default()
     };
-    let opts = RunOptions {
-        viz,
-        progress: false,
-        threads: 1,
-    };
-    run(&sc, Some(rec), &opts, &|| false).unwrap();
-    let inv = inventory(storage.take());
+    let (_, msgs) = record(&sc, viz, 1);
+    let inv = inventory(msgs);
     for path in [
         "focus/speed_mps",
         "focus/bank_deg",
