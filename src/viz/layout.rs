@@ -41,6 +41,11 @@ impl Paths {
 }
 
 /// Every entity a `run` recording holds (relative to its root), with the archetype logged there.
+///
+/// Besides these: a `cell-based` run logs `world/targets` (Points2D, each UAV's
+/// target cell) instead of `world/goal`; a swarm of more than
+/// [`LARGE_SWARM`](super::logger::LARGE_SWARM) UAVs leaves out the sectors and
+/// the force arrows; `compare` adds `summary` (TextDocument) at the top.
 pub const ENTITIES: &[(&str, &str)] = &[
     ("world", "Transform3D"),
     ("world/roi", "LineStrips2D"),
