@@ -59,23 +59,8 @@ fn a_short_comparison_logs_every_scheme_root_and_the_summary() {
 #[test]
 fn compare_runs_from_the_command_line_and_checks_its_flags() {
     let dir = common::tmp("compare");
-    let out = std::process::Command::new(common::bin())
-        .args([
-            "compare",
-            "--schemes",
-            "quarter,cell-based",
-            "--duration",
-            "60",
-        ])
-        .args(["--metrics", "m.jsonl"])
-        .current_dir(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let args = "compare --schemes quarter,cell-based --duration 60 --metrics m.jsonl";
+    let out = common::surveil(&dir, &args.split(' ').collect::<Vec<_>>());
     let table = String::from_utf8_lossy(&out.stdout);
     assert!(
         table.contains("| quarter |") && table.contains("| cell-based |"),

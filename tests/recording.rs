@@ -199,8 +199,9 @@ fn decode(path: &std::path::Path) -> Inventory {
 #[test]
 fn saved_rrd_decodes_with_the_same_entities() {
     let dir = common::tmp("rec-save");
-    let out = Command::new(common::bin())
-        .args([
+    common::surveil(
+        &dir,
+        &[
             "run",
             "paper-five-obstacles",
             "--duration",
@@ -208,14 +209,7 @@ fn saved_rrd_decodes_with_the_same_entities() {
             "--save",
             "x.rrd",
             "--quiet",
-        ])
-        .current_dir(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+        ],
     );
     let inv = decode(&dir.join("x.rrd"));
     check_layout(&inv);
@@ -225,16 +219,7 @@ fn saved_rrd_decodes_with_the_same_entities() {
 #[test]
 fn default_run_saves_surveil_rrd_and_says_how_to_open_it() {
     let dir = common::tmp("rec-default");
-    let out = Command::new(common::bin())
-        .args(["run", "--duration", "20", "--quiet"])
-        .current_dir(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = common::surveil(&dir, &["run", "--duration", "20", "--quiet"]);
     assert!(String::from_utf8_lossy(&out.stderr).contains("rerun surveil.rrd"));
     check_layout(&decode(&dir.join("surveil.rrd")));
 }

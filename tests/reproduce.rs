@@ -5,16 +5,7 @@ mod common;
 #[test]
 fn quick_reproduce_writes_every_figure_csv_and_the_report() {
     let dir = common::tmp("reproduce");
-    let out = std::process::Command::new(common::bin())
-        .args(["reproduce", "--quick", "-q", "--out"])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::surveil(&dir, &["reproduce", "--quick", "-q", "--out", "."]);
     for name in [
         "fig8_coverage_two-obstacles_rc70.png",
         "fig8_coverage_two-obstacles_rc100.png",

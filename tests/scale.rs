@@ -78,17 +78,10 @@ fn run_threads_flag_does_not_change_the_metrics() {
     let dir = common::tmp("scale-threads");
     let metrics = |threads: &str| {
         let file = format!("m{threads}.json");
-        let out = std::process::Command::new(common::bin())
-            .args(["run", "stress-10k", "--uavs", "1000", "--duration", "10"])
-            .args(["--no-viz", "-q", "--threads", threads, "--metrics", &file])
-            .current_dir(&dir)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        let args = "run stress-10k --uavs 1000 --duration 10 --no-viz -q --metrics";
+        let mut args: Vec<&str> = args.split(' ').collect();
+        args.extend([&file, "--threads", threads]);
+        common::surveil(&dir, &args);
         let mut v: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(dir.join(&file)).unwrap()).unwrap();
         let m = v.as_object_mut().unwrap();
@@ -104,24 +97,8 @@ fn run_threads_flag_does_not_change_the_metrics() {
 /// `surveil bench` prints a row per size, coverage setting and thread count.
 #[test]
 fn bench_prints_its_table_and_rejects_bad_sizes() {
-    let out = std::process::Command::new(common::bin())
-        .args([
-            "bench",
-            "--sizes",
-            "6,100",
-            "--threads",
-            "1,2",
-            "--seconds",
-            "0.01",
-            "-q",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let args = "bench --sizes 6,100 --threads 1,2 --seconds 0.01 -q";
+    let out = common::surveil(&std::env::temp_dir(), &args.split(' ').collect::<Vec<_>>());
     let table = String::from_utf8_lossy(&out.stdout);
     assert!(
         table.contains("| UAVs | coverage | threads | UAV-steps/s |"),
