@@ -1,6 +1,10 @@
 //! The twelve paper configurations (MODEL.md §7–8): three schemes × 3 and 6 UAVs
-//! × two and five obstacles, 4800 s each: collision-free, no incursion, and the
-//! turn-rate bound held at every RK4 stage.
+//! × two and five obstacles, 4800 s each: collision-free, no incursion, the
+//! turn-rate bound held at every RK4 stage, and every metric equal to the
+//! committed values in `tests/expected/paper_runs.jsonl`, which the code wrote
+//! before the redesign and the speed work (so a refactor that changes a result
+//! fails here). `SURVEIL_BLESS=1 cargo test --release --test paper_runs`
+//! rewrites that file: only for a change of the model itself, said in its commit.
 //!
 //! `max_step_turn_ratio` (a whole step's heading change against the step-start
 //! speed's limit) is printed, not asserted: MODEL.md expects it below 1.005, but
@@ -11,12 +15,21 @@
 
 mod common;
 
+use serde_json::Value;
 use surveil::Simulation;
 
-#[test]
-fn twelve_paper_configurations_are_safe() {
-    let mut report = Vec::new();
-    let mut failures = Vec::new();
+const EXPECTED: &str = include_str!("expected/paper_runs.jsonl");
+
+/// Keys that may differ between runs of the same model: timing, and the debug
+/// events whose thresholds were calibrated after the file was written.
+const UNCOMPARED: [&str; 3] = ["wall_time_s", "uav_steps_per_s", "events"];
+
+/// Relative tolerance of the comparison (a change of floating-point order is
+/// allowed up to this; the runs have been bit-identical so far).
+const TOLERANCE: f64 = 1e-9;
+
+fn twelve() -> Vec<surveil::Summary> {
+    let mut out = Vec::new();
     for layout in ["paper-two-obstacles", "paper-five-obstacles"] {
         for uavs in [3u32, 6] {
             for scheme in ["to-and-fro", "quarter", "composite"] {
@@ -26,29 +39,82 @@ fn twelve_paper_configurations_are_safe() {
                 });
                 let mut sim = Simulation::new(&sc);
                 sim.run_to_end();
-                let s = sim.summary(0.0);
-                let line = format!(
-                    "{layout} {scheme} {uavs}: coverage {:.3}, collisions {}, incursions {}, min sep {:.1}, \
-                     min clearance {:.1}, turn ratio {:.4}, step ratio {:.4}",
-                    s.coverage_final,
-                    s.collisions,
-                    s.incursions,
-                    s.min_separation_m.unwrap_or(f64::NAN),
-                    s.min_clearance_m.unwrap_or(f64::NAN),
-                    s.max_turn_rate_ratio,
-                    s.max_step_turn_ratio
-                );
-                if s.collisions != 0 || s.incursions != 0 || s.max_turn_rate_ratio > 1.0 {
-                    failures.push(line.clone());
-                }
-                report.push(line);
+                out.push(sim.summary(0.0));
             }
         }
     }
-    println!("{}", report.join("\n"));
-    assert!(
-        failures.is_empty(),
-        "unsafe configurations:\n{}",
-        failures.join("\n")
-    );
+    out
+}
+
+/// Where `got` differs from `want` (numbers beyond [`TOLERANCE`]), as `key: want → got`.
+fn differences(path: &str, want: &Value, got: &Value, out: &mut Vec<String>) {
+    match (want, got) {
+        (Value::Number(a), Value::Number(b)) => {
+            let (a, b) = (a.as_f64().unwrap_or(f64::NAN), b.as_f64().unwrap_or(f64::NAN));
+            if (a - b).abs() > TOLERANCE * a.abs().max(b.abs()) {
+                out.push(format!("{path}: {a} → {b}"));
+            }
+        }
+        (Value::Array(a), Value::Array(b)) if a.len() == b.len() => {
+            for (i, (x, y)) in a.iter().zip(b).enumerate() {
+                differences(&format!("{path}[{i}]"), x, y, out);
+            }
+        }
+        (Value::Object(a), Value::Object(b)) => {
+            for (k, x) in a {
+                if UNCOMPARED.contains(&k.as_str()) {
+                    continue;
+                }
+                match b.get(k) {
+                    Some(y) => differences(&format!("{path}.{k}"), x, y, out),
+                    None => out.push(format!("{path}.{k}: missing")),
+                }
+            }
+        }
+        (a, b) if a != b => out.push(format!("{path}: {a} → {b}")),
+        _ => {}
+    }
+}
+
+#[test]
+fn twelve_paper_configurations_are_safe_and_keep_their_metrics() {
+    let runs = twelve();
+    if std::env::var_os("SURVEIL_BLESS").is_some() {
+        let text: String = runs.iter().map(|s| s.to_json_line() + "\n").collect();
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/expected/paper_runs.jsonl");
+        std::fs::write(path, text).unwrap();
+        return;
+    }
+    let mut failures = Vec::new();
+    for s in &runs {
+        println!(
+            "{} {} {}: coverage {:.3}, collisions {}, incursions {}, min sep {:.1}, \
+             min clearance {:.1}, turn ratio {:.4}, step ratio {:.4}, events {:?}",
+            s.scenario,
+            s.scheme,
+            s.uavs,
+            s.coverage_final,
+            s.collisions,
+            s.incursions,
+            s.min_separation_m.unwrap_or(f64::NAN),
+            s.min_clearance_m.unwrap_or(f64::NAN),
+            s.max_turn_rate_ratio,
+            s.max_step_turn_ratio,
+            s.events
+        );
+        if s.collisions != 0 || s.incursions != 0 || s.max_turn_rate_ratio > 1.0 {
+            failures.push(format!("{} {} {}: unsafe", s.scenario, s.scheme, s.uavs));
+        }
+    }
+    let expected: Vec<Value> = EXPECTED
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(expected.len(), 12, "the expected file holds the twelve runs");
+    for (want, s) in expected.iter().zip(&runs) {
+        let got: Value = serde_json::from_str(&s.to_json_line()).unwrap();
+        let name = format!("{} {} {}", s.scenario, s.scheme, s.uavs);
+        differences(&name, want, &got, &mut failures);
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
