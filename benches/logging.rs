@@ -1,14 +1,17 @@
 //! The cost of logging: the default run (6 UAVs, 4800 s, a frame every 2 s)
 //! with its recording written to a file sink, against logging the very same
-//! frames, captured beforehand, with no simulation at all. Prints both, the
-//! ratio (the target is ≤ 1.5×) and the recording's size.
+//! frames, captured beforehand through the same driver and cadence, with no
+//! simulation at all. Prints both, the ratio (the target is ≤ 1.5×) and the
+//! recording's size.
 //!
 //! Run: `cargo bench --bench logging`.
 
 use std::time::Instant;
-use surveil::run::{RunOptions, Sinks, open_stream, run};
+use surveil::driver::{Cadence, Drive, FrameSink, Frames, drive};
 use surveil::scenario::builtin;
-use surveil::sim::{Frame, Simulation};
+use surveil::session::{RunOptions, run};
+use surveil::sim::Simulation;
+use surveil::viz::stream::{self, Sinks};
 use surveil::viz::{Logger, VizOptions, layout};
 
 fn main() {
@@ -16,19 +19,18 @@ fn main() {
     let viz = VizOptions::default();
     let dir = std::env::temp_dir().join(format!("surveil-bench-logging-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
+    let sinks = |path: std::path::PathBuf| Sinks {
+        save: Some(path),
+        ..Sinks::default()
+    };
 
-    // The frames the run would send, captured once (the same cadence as `run`).
-    let frame_steps = (viz.log_every / sc.dt).round() as u64;
-    let grid_frames = (viz.heatmap_every / viz.log_every).round() as u64;
+    // The frames the run sends, captured once by the driver `run` uses.
     let mut sim = Simulation::new(&sc);
-    let mut frames: Vec<Frame> = vec![sim.frame(true)];
-    while !sim.finished() {
-        sim.step();
-        if sim.step_count().is_multiple_of(frame_steps) || sim.finished() {
-            let grid = sim.finished() || (frames.len() as u64).is_multiple_of(grid_frames);
-            frames.push(sim.frame(grid));
-        }
-    }
+    let mut how = Drive::headless(&|| false);
+    how.cadence = Some(Cadence::new(sc.dt, viz.log_every, viz.heatmap_every));
+    let mut captured = Frames::default();
+    let Ok(_) = drive(&mut sim, &mut how, &mut captured);
+    let frames = captured.frames;
 
     let mut best_log = f64::INFINITY;
     let mut best_run = f64::INFINITY;
@@ -36,42 +38,27 @@ fn main() {
     for round in 0..3 {
         let path = dir.join(format!("log-only-{round}.rrd"));
         let t = Instant::now();
-        let rec = open_stream(
-            "surveil",
-            &Sinks {
-                save: Some(path.clone()),
-                ..Sinks::default()
-            },
-        )
-        .expect("sink");
-        layout::send_run_blueprint(&rec, &sc, None).expect("blueprint");
+        let rec = stream::open("surveil", &sinks(path)).expect("sink").rec;
+        layout::send_run_blueprint(&rec, &sc, &viz).expect("blueprint");
         let mut logger = Logger::new(rec.clone(), "", &sc, viz).expect("logger");
-        for f in &frames {
-            logger.log_frame(f).expect("log");
+        let (last, rest) = frames.split_last().expect("frames");
+        for f in rest {
+            logger.frame(f.clone()).expect("log");
         }
-        logger
-            .finish(frames.last().expect("frames"))
-            .expect("finish");
-        rec.flush_blocking().ok();
-        rec.finalize_deferred_sinks();
+        logger.last(last.clone()).expect("finish");
+        stream::finish(&rec);
         best_log = best_log.min(t.elapsed().as_secs_f64());
 
         let path = dir.join(format!("run-{round}.rrd"));
         let t = Instant::now();
-        let rec = open_stream(
-            "surveil",
-            &Sinks {
-                save: Some(path.clone()),
-                ..Sinks::default()
-            },
-        )
-        .expect("sink");
+        let rec = stream::open("surveil", &sinks(path.clone()))
+            .expect("sink")
+            .rec;
         let opts = RunOptions {
             viz,
-            progress: false,
-            threads: 1,
+            ..RunOptions::default()
         };
-        run(&sc, Some(rec), &opts, &|| false).expect("run");
+        run(&sc, Some(rec), &opts, &|| false, &|_| {}).expect("run");
         best_run = best_run.min(t.elapsed().as_secs_f64());
         size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
     }

@@ -12,7 +12,7 @@ fn targets_are_never_blocked_and_covered_targets_get_younger() {
         f.duration_s = 1500.0;
     });
     let mut sim = Simulation::new(&sc);
-    let n = sc.uavs;
+    let n = sc.uavs();
     let mut picked: Vec<Option<(usize, f64)>> = vec![None; n];
     let (mut finished, mut younger) = (0, 0);
     while !sim.finished() {

@@ -5,7 +5,7 @@ mod common;
 
 use rerun::log::{Chunk, LogMsg};
 use std::collections::BTreeSet;
-use surveil::experiments::compare::{DEFAULT_SCHEMES, compare};
+use surveil::experiments::compare::{CompareOptions, DEFAULT_SCHEMES, compare};
 use surveil::viz::VizOptions;
 
 #[test]
@@ -14,14 +14,12 @@ fn a_short_comparison_logs_every_scheme_root_and_the_summary() {
     let (rec, storage) = rerun::RecordingStreamBuilder::new("surveil-test")
         .memory()
         .unwrap();
-    let rows = compare(
-        &sc,
-        &DEFAULT_SCHEMES,
-        Some(&rec),
-        VizOptions::default(),
-        &|| false,
-    )
-    .unwrap();
+    let opts = CompareOptions {
+        viz: VizOptions::default(),
+        pace: surveil::driver::Pace::Max,
+        control: None,
+    };
+    let rows = compare(&sc, &DEFAULT_SCHEMES, Some(&rec), &opts, &|| false).unwrap();
     assert_eq!(rows.len(), 4);
     for (row, s) in rows.iter().zip(DEFAULT_SCHEMES) {
         assert_eq!(row.scheme, s.name());

@@ -5,7 +5,7 @@
 mod common;
 
 use rerun::log::{Chunk, LogMsg};
-use surveil::sim::EventKind;
+use surveil::metrics::EventKind;
 use surveil::viz::{Logger, VizOptions};
 use surveil::{Simulation, scenario::builtin};
 

@@ -11,7 +11,7 @@ fn bounds_hold_at_every_step_of_a_long_random_run() {
         let sc = common::scenario("paper-five-obstacles", |f| {
             f.seed = seed;
             f.duration_s = 3000.0;
-            f.swarm.uavs = 5;
+            f.swarm.uavs = Some(5);
         });
         let d = sc.dynamics;
         let mut sim = Simulation::new(&sc);
@@ -24,7 +24,7 @@ fn bounds_hold_at_every_step_of_a_long_random_run() {
                     "speed {}",
                     s.v
                 );
-                let dtheta = surveil::swarm::wrap_angle(s.theta - p.theta);
+                let dtheta = surveil::world::wrap_angle(s.theta - p.theta);
                 // Each RK4 stage turns at most at the limit of its own speed, so a whole
                 // step stays within the limit of the slower of its two end speeds.
                 let slower = p.v.min(s.v).clamp(d.min_speed, d.max_speed);

@@ -35,7 +35,7 @@ fn twelve() -> Vec<surveil::Summary> {
             for scheme in ["to-and-fro", "quarter", "composite"] {
                 let sc = common::scenario(layout, |f| {
                     f.scheme = scheme.into();
-                    f.swarm.uavs = uavs;
+                    f.swarm.uavs = Some(uavs);
                 });
                 let mut sim = Simulation::new(&sc);
                 sim.run_to_end();
@@ -50,7 +50,10 @@ fn twelve() -> Vec<surveil::Summary> {
 fn differences(path: &str, want: &Value, got: &Value, out: &mut Vec<String>) {
     match (want, got) {
         (Value::Number(a), Value::Number(b)) => {
-            let (a, b) = (a.as_f64().unwrap_or(f64::NAN), b.as_f64().unwrap_or(f64::NAN));
+            let (a, b) = (
+                a.as_f64().unwrap_or(f64::NAN),
+                b.as_f64().unwrap_or(f64::NAN),
+            );
             if (a - b).abs() > TOLERANCE * a.abs().max(b.abs()) {
                 out.push(format!("{path}: {a} → {b}"));
             }
@@ -81,7 +84,10 @@ fn twelve_paper_configurations_are_safe_and_keep_their_metrics() {
     let runs = twelve();
     if std::env::var_os("SURVEIL_BLESS").is_some() {
         let text: String = runs.iter().map(|s| s.to_json_line() + "\n").collect();
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/expected/paper_runs.jsonl");
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/tests/expected/paper_runs.jsonl"
+        );
         std::fs::write(path, text).unwrap();
         return;
     }
@@ -110,7 +116,11 @@ fn twelve_paper_configurations_are_safe_and_keep_their_metrics() {
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
-    assert_eq!(expected.len(), 12, "the expected file holds the twelve runs");
+    assert_eq!(
+        expected.len(),
+        12,
+        "the expected file holds the twelve runs"
+    );
     for (want, s) in expected.iter().zip(&runs) {
         let got: Value = serde_json::from_str(&s.to_json_line()).unwrap();
         let name = format!("{} {} {}", s.scenario, s.scheme, s.uavs);

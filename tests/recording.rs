@@ -9,7 +9,7 @@ use rerun::log::{Chunk, LogMsg};
 use std::collections::BTreeMap;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-use surveil::run::{RunOptions, run};
+use surveil::session::{RunOptions, run};
 use surveil::viz::{VizOptions, layout::ENTITIES};
 
 /// entity path → (archetype names seen, rows on timelines)
@@ -68,16 +68,16 @@ fn record(
     sc: &surveil::Scenario,
     viz: VizOptions,
     threads: usize,
-) -> (surveil::run::RunOutput, Vec<LogMsg>) {
+) -> (surveil::session::RunOutput, Vec<LogMsg>) {
     let (rec, storage) = rerun::RecordingStreamBuilder::new("surveil-test")
         .memory()
         .unwrap();
     let opts = RunOptions {
         viz,
-        progress: false,
         threads,
+        ..RunOptions::default()
     };
-    let out = run(sc, Some(rec), &opts, &|| false).unwrap();
+    let out = run(sc, Some(rec), &opts, &|| false, &|_| {}).unwrap();
     (out, storage.take())
 }
 
@@ -86,6 +86,11 @@ fn memory_sink_holds_every_entity_with_the_expected_frames() {
     let sc = short_run();
     let (out, msgs) = record(&sc, VizOptions::default(), 1);
     assert!(!out.summary.interrupted);
+    // Frames are the step's record: the fields are evaluated once per RK4
+    // stage (and once at the start), however many frames are logged.
+    assert_eq!(out.field_evaluations, 1 + 4 * sc.steps());
+    let headless = run(&sc, None, &RunOptions::default(), &|| false, &|_| {}).unwrap();
+    assert_eq!(headless.field_evaluations, out.field_evaluations);
     assert!(!msgs.is_empty(), "the memory sink holds the recording");
     let inv = inventory(msgs);
     check_layout(&inv);
@@ -140,7 +145,7 @@ fn a_large_swarm_is_logged_decimated() {
     assert!(!inv.contains_key("world/forces/total"));
     assert_eq!(inv["world/uavs"].1, 21);
     assert!(
-        (1..=surveil::viz::logger::TRACKED_MAX).contains(&strips),
+        (1..=surveil::viz::options::TRACKED_MAX).contains(&strips),
         "{strips} trails"
     );
 }
@@ -383,16 +388,12 @@ fn run_gives_the_same_metrics_on_one_thread_and_on_two() {
         f.duration_s = 900.0;
         f.seed = 42;
     });
-    let opts = RunOptions {
-        viz: VizOptions::default(),
-        progress: false,
-        threads: 1,
-    };
-    let one = run(&sc, None, &opts, &|| false).unwrap();
+    let opts = RunOptions::default();
+    let one = run(&sc, None, &opts, &|| false, &|_| {}).unwrap();
     let (rec, _storage) = rerun::RecordingStreamBuilder::new("surveil-test")
         .memory()
         .unwrap();
-    let two = run(&sc, Some(rec), &opts, &|| false).unwrap();
+    let two = run(&sc, Some(rec), &opts, &|| false, &|_| {}).unwrap();
     let strip = |mut s: surveil::Summary| {
         s.wall_time_s = 0.0;
         s.uav_steps_per_s = 0.0;

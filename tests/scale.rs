@@ -4,9 +4,9 @@
 mod common;
 
 use std::sync::Arc;
+use surveil::driver::threads::Threads;
 use surveil::scenario::stress;
 use surveil::sim::{SimOptions, Simulation};
-use surveil::threads::Threads;
 use surveil::{Scenario, ScenarioFile};
 
 fn stress_scenario(n: usize, edit: impl FnOnce(&mut ScenarioFile)) -> Scenario {
@@ -59,7 +59,7 @@ fn formation_range_changes_only_large_swarms() {
     // Up to 64 UAVs the range is not used: all pairs, as MODEL.md writes it.
     let run = |n: u32, range: f64| {
         let mut f = surveil::scenario::builtin::default_file();
-        f.swarm.uavs = n;
+        f.swarm.uavs = Some(n);
         f.swarm.spacing_m = Some(25.0);
         f.duration_s = 120.0;
         f.fields.formation_range_m = Some(range);

@@ -9,7 +9,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(sc) = surveil::Scenario::from_toml(text, "fuzz.toml") else { return };
     // Keep each execution short: small swarms and grids only.
     let cells = (sc.world.roi.width / sc.world.cell) * (sc.world.roi.height / sc.world.cell);
-    if sc.uavs > 64 || cells > 250_000.0 || sc.world.obstacles.len() > 64 {
+    if sc.uavs() > 64 || cells > 250_000.0 || sc.world.obstacles.len() > 64 {
         return;
     }
     let mut sim = surveil::Simulation::new(&sc);

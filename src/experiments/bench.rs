@@ -7,9 +7,9 @@
 //! density of UAVs and obstacles at every size, so the cost per UAV-step
 //! should not grow with N.
 
+use crate::driver::threads::Threads;
 use crate::scenario::{Scenario, ScenarioError, stress};
 use crate::sim::{Executor, SimOptions, Simulation};
-use crate::threads::Threads;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -75,7 +75,7 @@ pub fn measure(
         steps += 1;
     }
     BenchRow {
-        uavs: sc.uavs,
+        uavs: sc.uavs(),
         coverage,
         threads,
         steps,

@@ -4,14 +4,17 @@
 //! grid, overlays their coverage and sensed-area plots, and shows the summary
 //! table as a text panel (`summary`).
 
+use crate::driver::{Cadence, Control, Drive, NoFrames, Pace, drive};
 use crate::metrics::Summary;
-use crate::scenario::{Scenario, Scheme};
+use crate::scenario::Scenario;
+use crate::session::RunError;
 use crate::sim::Simulation;
+use crate::swarm::schedule::Scheme;
 use crate::viz::blueprint::{self, Node};
-use crate::viz::layout::{Paths, SIM_TIME, world_view};
+use crate::viz::colors;
+use crate::viz::layout::{Paths, SIM_TIME, window, world_view};
 use crate::viz::{Logger, VizError, VizOptions};
 use rerun::RecordingStream;
-use std::time::Instant;
 
 /// The schemes compared by default: the article's three and the baseline.
 pub const DEFAULT_SCHEMES: [Scheme; 4] = [
@@ -21,17 +24,6 @@ pub const DEFAULT_SCHEMES: [Scheme; 4] = [
     Scheme::CellBased,
 ];
 
-/// Series colour of each scheme in the overlay plots.
-pub fn color(s: Scheme) -> [u8; 4] {
-    match s {
-        Scheme::Fixed => [160, 160, 160, 255],
-        Scheme::ToAndFro => [230, 85, 60, 255],
-        Scheme::Quarter => [70, 160, 240, 255],
-        Scheme::Composite => [90, 210, 110, 255],
-        Scheme::CellBased => [220, 170, 40, 255],
-    }
-}
-
 /// `sc` with `scheme`, named for the comparison.
 pub fn with_scheme(sc: &Scenario, scheme: Scheme) -> Scenario {
     let mut s = sc.clone();
@@ -40,8 +32,10 @@ pub fn with_scheme(sc: &Scenario, scheme: Scheme) -> Scenario {
 }
 
 /// The blueprint: a grid of the schemes' 2D views on the left; the overlaid
-/// coverage and sensed-area plots and the summary on the right.
-pub fn blueprint(sc: &Scenario, schemes: &[Scheme]) -> Node {
+/// coverage and sensed-area plots and the summary on the right (scrolling
+/// with the newest data when `live`).
+pub fn blueprint(sc: &Scenario, schemes: &[Scheme], live: bool) -> Node {
+    let window = window(sc, live);
     let views = schemes
         .iter()
         .map(|s| world_view(s.name(), &Paths::new(s.name()), sc))
@@ -55,15 +49,11 @@ pub fn blueprint(sc: &Scenario, schemes: &[Scheme]) -> Node {
     };
     let right = Node::vertical(
         vec![
-            Node::time_series(
-                "Coverage (all schemes)",
-                series("metrics/coverage"),
-                sc.duration,
-            ),
+            Node::time_series("Coverage (all schemes)", series("metrics/coverage"), window),
             Node::time_series(
                 "Real-time sensed area, m² (all schemes)",
                 series("metrics/sensed_area_m2"),
-                sc.duration,
+                window,
             ),
             Node::text_document("Summary", vec!["summary".into()]),
         ],
@@ -81,7 +71,10 @@ pub fn summary_table(sc: &Scenario, rows: &[Summary]) -> String {
         "# {} · {} UAVs · {:.0} s · seed {}\n\n\
          | scheme | coverage | time to 90 % | mean sensed area | mean age | collisions | incursions | 90° / 180° turns per UAV |\n\
          |---|---:|---:|---:|---:|---:|---:|---:|\n",
-        sc.name, sc.uavs, sc.duration, sc.seed
+        sc.name,
+        sc.uavs(),
+        sc.duration,
+        sc.seed
     );
     for r in rows {
         let mean = |v: &[u32]| v.iter().map(|&x| f64::from(x)).sum::<f64>() / v.len().max(1) as f64;
@@ -102,64 +95,66 @@ pub fn summary_table(sc: &Scenario, rows: &[Summary]) -> String {
     s
 }
 
-/// Flies every scheme of `schemes` on `sc` at once (one thread each), logging
-/// each under its own root into `rec` if given; `stop()` ends them early.
-/// Returns the summaries in the order of `schemes`.
+/// How `compare` flies.
+pub struct CompareOptions<'a> {
+    /// What is drawn (log cadence, live or not).
+    pub viz: VizOptions,
+    /// Simulated seconds per wall second, the same for every scheme.
+    pub pace: Pace,
+    /// Pause, pace and quit from a terminal (all schemes at once).
+    pub control: Option<&'a Control>,
+}
+
+/// Flies every scheme of `schemes` on `sc` at once (one thread each, each
+/// through the [`driver`](crate::driver) as `run` is), logging each under its
+/// own root into `rec` if given; `stop()` ends them early. Returns the
+/// summaries in the order of `schemes`.
 pub fn compare(
     sc: &Scenario,
     schemes: &[Scheme],
     rec: Option<&RecordingStream>,
-    viz: VizOptions,
+    opts: &CompareOptions,
     stop: &(dyn Fn() -> bool + Sync),
-) -> Result<Vec<Summary>, VizError> {
+) -> Result<Vec<Summary>, RunError> {
+    let viz = opts.viz;
     if let Some(rec) = rec {
-        blueprint::send(rec, &blueprint(sc, schemes), SIM_TIME)?;
+        blueprint::send(rec, &blueprint(sc, schemes, viz.live), SIM_TIME)
+            .map_err(VizError::from)?;
     }
-    let frame_steps = ((viz.log_every / sc.dt).round() as u64).max(1);
-    let grid_frames = ((viz.heatmap_every / viz.log_every).round() as u64).max(1);
-    let results: Vec<Result<Summary, VizError>> = std::thread::scope(|s| {
+    let results: Vec<Result<Summary, RunError>> = std::thread::scope(|s| {
         let handles: Vec<_> = schemes
             .iter()
             .map(|&scheme| {
-                s.spawn(move || -> Result<Summary, VizError> {
-                    let started = Instant::now();
+                s.spawn(move || -> Result<Summary, RunError> {
                     let sc = with_scheme(sc, scheme);
                     let mut sim = Simulation::new(&sc);
-                    let mut logger = match rec {
+                    let mut how = Drive {
+                        cadence: None,
+                        pace: opts.pace,
+                        stop,
+                        control: opts.control,
+                        progress: None,
+                    };
+                    let busy = match rec {
                         Some(rec) => {
-                            let l = Logger::new(rec.clone(), scheme.name(), &sc, viz)?;
-                            l.style_series(scheme.name(), color(scheme))?;
-                            Some(l)
+                            let mut logger = Logger::new(rec.clone(), scheme.name(), &sc, viz)?;
+                            logger.style_series(scheme.name(), colors::scheme(scheme))?;
+                            how.cadence =
+                                Some(Cadence::new(sc.dt, viz.log_every, viz.heatmap_every));
+                            drive(&mut sim, &mut how, &mut logger)?.busy_s
                         }
-                        None => None,
+                        None => {
+                            let Ok(done) = drive(&mut sim, &mut how, &mut NoFrames);
+                            done.busy_s
+                        }
                     };
-                    let mut frames = 0u64;
-                    let mut log = |sim: &mut Simulation, last: bool| -> Result<(), VizError> {
-                        if let Some(l) = &mut logger {
-                            let frame = sim.frame(last || frames.is_multiple_of(grid_frames));
-                            frames += 1;
-                            l.log_frame(&frame)?;
-                            if last {
-                                l.finish(&frame)?;
-                            }
-                        }
-                        Ok(())
-                    };
-                    log(&mut sim, false)?;
-                    while !sim.finished() && !stop() {
-                        sim.step();
-                        if sim.step_count().is_multiple_of(frame_steps) && !sim.finished() {
-                            log(&mut sim, false)?;
-                        }
-                    }
-                    log(&mut sim, true)?;
-                    Ok(sim.summary(started.elapsed().as_secs_f64()))
+                    Ok(sim.summary(busy))
                 })
             })
             .collect();
         handles
             .into_iter()
-            .map(|h| h.join().unwrap_or_else(|_| Err(VizError::Panicked)))
+            .map(|h| h.join().unwrap_or(Err(RunError::SimPanicked)))
             .collect()
     });
     let rows = results.into_iter().collect::<Result<Vec<_>, _>>()?;
@@ -167,7 +162,8 @@ pub fn compare(
         rec.log_static(
             "summary",
             &rerun::TextDocument::from_markdown(summary_table(sc, &rows)),
-        )?;
+        )
+        .map_err(VizError::from)?;
     }
     Ok(rows)
 }

@@ -6,26 +6,17 @@ use plotters::style::{FontStyle, register_font};
 use std::path::Path;
 use std::sync::Once;
 
-/// One line of a chart: its legend label, its points and its colour index.
+/// One line of a chart: its legend label, its points and its colour.
 pub struct Series {
     /// Legend label.
     pub label: String,
     /// (x, y) points; NaN y values are left out.
     pub points: Vec<(f64, f64)>,
-    /// Index into the palette.
-    pub color: usize,
+    /// Line colour (RGBA; alpha ignored).
+    pub color: [u8; 4],
     /// Draw markers at the points (for sparse data).
     pub markers: bool,
 }
-
-const PALETTE: [RGBColor; 6] = [
-    RGBColor(214, 69, 50),
-    RGBColor(50, 120, 200),
-    RGBColor(40, 160, 70),
-    RGBColor(220, 150, 20),
-    RGBColor(130, 80, 180),
-    RGBColor(90, 90, 90),
-];
 
 fn fonts() {
     static ONCE: Once = Once::new();
@@ -81,7 +72,7 @@ pub fn line_chart(
         .draw()
         .map_err(|e| err(&e))?;
     for s in series {
-        let color = PALETTE[s.color % PALETTE.len()];
+        let color = RGBColor(s.color[0], s.color[1], s.color[2]);
         let pts: Vec<(f64, f64)> = s
             .points
             .iter()

@@ -9,6 +9,7 @@
 //! would be alone: results never depend on threads or shards (the timing keys
 //! `wall_time_s` and `uav_steps_per_s` aside).
 
+use crate::driver::{Drive, NoFrames, drive};
 use crate::metrics::Summary;
 use crate::scenario::{Scenario, ScenarioError, ScenarioFile};
 use crate::sim::Simulation;
@@ -16,7 +17,6 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::time::Instant;
 
 /// The axes of a sweep; an empty axis keeps each scenario's own value.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -116,7 +116,7 @@ impl Grid {
                                     file.scheme = s.clone();
                                 }
                                 if let Some(n) = uavs {
-                                    file.swarm.uavs = n;
+                                    file.swarm.uavs = Some(n);
                                 }
                                 if let Some(v) = speed {
                                     file.swarm.speed_mps = v;
@@ -157,8 +157,8 @@ pub struct SweepLine {
     pub summary: Summary,
 }
 
-/// Validates every run of `runs` (all before any is flown).
-pub fn validate(runs: &[RunSpec]) -> Result<Vec<(usize, String, Scenario)>, ScenarioError> {
+/// Checks every run of `runs` into its scenario (all before any is flown).
+pub fn check_all(runs: &[RunSpec]) -> Result<Vec<(usize, String, Scenario)>, ScenarioError> {
     runs.iter()
         .map(|r| {
             Scenario::from_file(&r.file, &format!("{} (run {})", r.source, r.index))
@@ -181,15 +181,12 @@ pub fn fly(
     let written = AtomicUsize::new(0);
     super::queue::run_indexed(runs.len(), threads, stop, &|k| {
         let (index, source, sc) = &runs[k];
-        let started = Instant::now();
         let mut sim = Simulation::new(sc);
-        while !sim.finished() && !stop() {
-            sim.step();
-        }
+        let Ok(outcome) = drive(&mut sim, &mut Drive::headless(stop), &mut NoFrames);
         let line = SweepLine {
             run: *index,
             scenario_source: source.clone(),
-            summary: sim.summary(started.elapsed().as_secs_f64()),
+            summary: sim.summary(outcome.busy_s),
         };
         if line.summary.interrupted {
             return;
@@ -236,7 +233,7 @@ mod tests {
             (
                 r.source.as_str(),
                 r.file.scheme.as_str(),
-                r.file.swarm.uavs,
+                r.file.swarm.uavs.unwrap_or(0),
                 r.file.sensing.rc_m,
                 r.file.seed
             ),
@@ -249,7 +246,7 @@ mod tests {
             (
                 r.source.as_str(),
                 r.file.scheme.as_str(),
-                r.file.swarm.uavs,
+                r.file.swarm.uavs.unwrap_or(0),
                 r.file.sensing.rc_m,
                 r.file.seed
             ),

@@ -1,12 +1,12 @@
 //! [`EventKind`]: everything the event log reports, as the monitors find it.
 
-use crate::swarm::schedule::Switch;
+use crate::swarm::schedule::GoalSwitch;
 
 /// What happened, for the event log.
 #[derive(Debug, Clone, PartialEq)]
 pub enum EventKind {
     /// The goal switched to another side.
-    SchemeSwitch(Switch),
+    SchemeSwitch(GoalSwitch),
     /// Two UAVs came within d_collide.
     Collision {
         /// First UAV.

@@ -13,9 +13,39 @@
 //!   per episode; it re-arms when the flips in the window fall below half.
 
 use super::event_kind::EventKind;
-use crate::scenario::EventParams;
 use glam::DVec2;
 use std::collections::VecDeque;
+
+/// Thresholds of the debugging events (see the module docs). `Default` is
+/// that of a swarm with MODEL.md's R_safe = 150 m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EventParams {
+    /// Near-miss separation, m.
+    pub near_miss: f64,
+    /// Stuck window, s.
+    pub stuck_window: f64,
+    /// Least net progress over the window, m.
+    pub stuck_progress: f64,
+    /// Oscillation window, s.
+    pub oscillation_window: f64,
+    /// Bank sign flips within the window that make an oscillation.
+    pub oscillation_flips: u32,
+    /// Smallest |tan γ| / tan γ_max that counts as banking to a side.
+    pub oscillation_min_bank: f64,
+}
+
+impl Default for EventParams {
+    fn default() -> Self {
+        Self {
+            near_miss: 75.0,
+            stuck_window: 60.0,
+            stuck_progress: 150.0,
+            oscillation_window: 30.0,
+            oscillation_flips: 4,
+            oscillation_min_bank: 0.3,
+        }
+    }
+}
 
 #[derive(Debug, Clone, Default)]
 struct UavTrack {
@@ -124,14 +154,7 @@ mod tests {
     use super::*;
 
     fn params() -> EventParams {
-        EventParams {
-            near_miss: 75.0,
-            stuck_window: 60.0,
-            stuck_progress: 150.0,
-            oscillation_window: 30.0,
-            oscillation_flips: 4,
-            oscillation_min_bank: 0.3,
-        }
+        EventParams::default()
     }
 
     #[test]

@@ -1,16 +1,17 @@
 //! Counting the ~90° and ~180° maneuvers of MODEL.md §5.
 //!
 //! A maneuver is a maximal run of steps whose turn rate `|Δθ / h|` exceeds a
-//! fraction (0.2) of the largest rate at the step-start speed; its net
-//! (unwrapped) heading change Δ is classed ~90° for 45° ≤ |Δ| < 135° and
-//! ~180° for 135° ≤ |Δ| < 270°.
+//! fraction (`metrics.turn_rate_fraction`, 0.2) of the largest rate at the
+//! step-start speed; its net (unwrapped) heading change Δ is classed ~90° for
+//! 45° ≤ |Δ| < 135° and ~180° for 135° ≤ |Δ| < 270°.
 
-/// Fraction of the largest turn rate above which a step counts as turning.
+/// MODEL.md's fraction of the largest turn rate above which a step counts as turning.
 pub const TURNING_FRACTION: f64 = 0.2;
 
 /// The turn counter of one UAV.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct TurnCounter {
+    fraction: f64,
     in_turn: bool,
     net: f64,
     /// Completed ~90° maneuvers.
@@ -19,11 +20,28 @@ pub struct TurnCounter {
     pub turns_180: u32,
 }
 
+impl Default for TurnCounter {
+    fn default() -> Self {
+        Self::new(TURNING_FRACTION)
+    }
+}
+
 impl TurnCounter {
+    /// A counter for which a step turns when its rate exceeds `fraction` of the limit.
+    pub fn new(fraction: f64) -> Self {
+        Self {
+            fraction,
+            in_turn: false,
+            net: 0.0,
+            turns_90: 0,
+            turns_180: 0,
+        }
+    }
+
     /// Feeds one step: `dtheta` the step's wrapped heading change, `rate_limit`
     /// the largest turn rate at the step-start speed, `h` the step.
     pub fn observe(&mut self, dtheta: f64, rate_limit: f64, h: f64) {
-        if (dtheta / h).abs() > TURNING_FRACTION * rate_limit {
+        if (dtheta / h).abs() > self.fraction * rate_limit {
             self.in_turn = true;
             self.net += dtheta;
         } else if self.in_turn {

@@ -1,8 +1,17 @@
-//! The scenario file as written: TOML sections with MODEL.md's defaults, before validation.
+//! The scenario file as written: TOML sections, before validation.
 //!
-//! Every key but `name` is optional; unknown keys are rejected by serde. Units are
-//! those of the file: metres, seconds, degrees. [`super::Scenario`] is the checked form.
+//! Every key but `name` is optional, and its default is taken from the core's
+//! parameter structs (`FieldParams::default()` and so on, MODEL.md's values),
+//! so there is one source of truth. Unknown keys are rejected by serde. Units
+//! are those of the file: metres, seconds, degrees. [`super::Scenario`] is the
+//! checked form.
 
+use crate::metrics::{EventParams, MetricParams};
+use crate::swarm::cells::CellParams;
+use crate::swarm::dynamics::{DynamicsParams, SPEED_FRACTIONS};
+use crate::swarm::fields::FieldParams;
+use crate::swarm::schedule::Scheme;
+use crate::swarm::sensing::SensingParams;
 use serde::{Deserialize, Serialize};
 
 /// One scenario file: a run's world and parameters.
@@ -14,15 +23,16 @@ pub struct ScenarioFile {
     /// Free text: what the scenario is for.
     #[serde(default)]
     pub description: String,
-    /// `fixed | to-and-fro | quarter | composite`.
+    /// `fixed | to-and-fro | quarter | composite | cell-based`.
     #[serde(default = "d_scheme")]
     pub scheme: String,
     /// Simulated time, seconds.
     #[serde(default = "d_duration")]
     pub duration_s: f64,
-    /// Integration step h, seconds.
-    #[serde(default = "d_dt")]
-    pub dt_s: f64,
+    /// Integration step h, seconds (default: the time-step rule for the cruise
+    /// speed, [`DynamicsParams::default_step`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dt_s: Option<f64>,
     /// Seed of the run's one random generator.
     #[serde(default = "d_seed")]
     pub seed: u64,
@@ -41,6 +51,9 @@ pub struct ScenarioFile {
     /// Intervals of the alterable field.
     #[serde(default)]
     pub schedule: ScheduleFile,
+    /// The cell-based baseline's constants.
+    #[serde(default)]
+    pub cells: CellsFile,
     /// Thresholds of the coverage and safety metrics.
     #[serde(default)]
     pub metrics: MetricsFile,
@@ -52,42 +65,13 @@ pub struct ScenarioFile {
     pub obstacles: Vec<ObstacleFile>,
 }
 
-/// `[events]`: when the event log reports a near miss, a stuck UAV or an oscillating one.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct EventsFile {
-    /// A near miss: separation below this (default R_safe / 2).
-    pub near_miss_m: Option<f64>,
-    /// Stuck: less net progress than `stuck_progress_m` over this window.
-    pub stuck_window_s: f64,
-    /// See `stuck_window_s`.
-    pub stuck_progress_m: f64,
-    /// Oscillation: at least `oscillation_flips` sign flips of the bank command within this window.
-    pub oscillation_window_s: f64,
-    /// See `oscillation_window_s`.
-    pub oscillation_flips: u32,
-    /// Bank commands below this fraction of γ_max do not count as a side (noise around 0).
-    pub oscillation_min_bank_fraction: f64,
-}
-
-impl Default for EventsFile {
-    fn default() -> Self {
-        Self {
-            near_miss_m: None,
-            stuck_window_s: 60.0,
-            stuck_progress_m: 150.0,
-            oscillation_window_s: 30.0,
-            oscillation_flips: 4,
-            oscillation_min_bank_fraction: 0.3,
-        }
-    }
-}
-
 /// `[roi]`: the rectangle `[0, width] × [0, height]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RoiFile {
+    /// W.
     pub width_m: f64,
+    /// H.
     pub height_m: f64,
     /// `south | east | north | west`: where the UAVs start.
     pub entry_side: String,
@@ -110,9 +94,15 @@ impl Default for RoiFile {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SwarmFile {
-    pub uavs: u32,
+    /// Number of UAVs (default 6, or the number of `starts`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub uavs: Option<u32>,
     /// Cruise speed v_c.
     pub speed_mps: f64,
+    /// The speed bounds as fractions of v_c: speed stays in `[min, max] · v_c`.
+    pub min_speed_fraction: f64,
+    /// See `min_speed_fraction`.
+    pub max_speed_fraction: f64,
     /// Maximum bank angle γ_max.
     pub bank_max_deg: f64,
     /// Speed-hold gain k_v, 1/s.
@@ -120,11 +110,13 @@ pub struct SwarmFile {
     /// g.
     pub gravity_mps2: f64,
     /// Spacing of the initial line abreast; default R_safe.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub spacing_m: Option<f64>,
     /// Distance of the initial line inside the entry side.
     pub inset_m: f64,
     /// Explicit starts `[x_m, y_m, heading_deg]`, one per UAV, instead of the
-    /// line abreast (`uavs` is then their number).
+    /// line abreast.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub starts: Option<Vec<[f64; 3]>>,
     /// Start layout without `starts`: `line` (the line abreast, default) or
     /// `grid` (spread evenly over the ROI, clear of obstacles: large swarms).
@@ -133,12 +125,15 @@ pub struct SwarmFile {
 
 impl Default for SwarmFile {
     fn default() -> Self {
+        let d = DynamicsParams::default();
         Self {
-            uavs: 6,
-            speed_mps: 10.0,
+            uavs: None,
+            speed_mps: d.cruise_speed,
+            min_speed_fraction: SPEED_FRACTIONS[0],
+            max_speed_fraction: SPEED_FRACTIONS[1],
             bank_max_deg: 30.0,
-            speed_gain_per_s: 4.0,
-            gravity_mps2: 9.81,
+            speed_gain_per_s: d.speed_gain,
+            gravity_mps2: d.gravity,
             spacing_m: None,
             inset_m: 10.0,
             starts: None,
@@ -163,11 +158,12 @@ pub struct SensingFile {
 
 impl Default for SensingFile {
     fn default() -> Self {
+        let d = SensingParams::default();
         Self {
-            rc_m: 70.0,
-            obstacle_range_m: 150.0,
+            rc_m: d.rc,
+            obstacle_range_m: d.obstacle_range,
             obstacle_half_angle_deg: 60.0,
-            obstacle_sensing: "sector".into(),
+            obstacle_sensing: d.mode.name().into(),
         }
     }
 }
@@ -196,42 +192,92 @@ pub struct FieldsFile {
     pub formation_radius_m: f64,
     /// Above 64 UAVs the formation field acts over the UAVs within this range
     /// only; default 2 R_f.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub formation_range_m: Option<f64>,
 }
 
 impl Default for FieldsFile {
     fn default() -> Self {
+        let d = FieldParams::default();
         Self {
-            goal_gain: 2.0,
-            obstacle_gain: 1.0e6,
-            obstacle_cap: 50.0,
-            obstacle_min_distance_m: 0.1,
-            collision_gain: 2.0e6,
-            safe_radius_m: 150.0,
-            collision_cap: 50.0,
-            formation_gain: 0.004,
-            formation_radius_m: 400.0,
+            goal_gain: d.goal_gain,
+            obstacle_gain: d.obstacle_gain,
+            obstacle_cap: d.obstacle_cap,
+            obstacle_min_distance_m: d.obstacle_min_distance,
+            collision_gain: d.collision_gain,
+            safe_radius_m: d.safe_radius,
+            collision_cap: d.collision_cap,
+            formation_gain: d.formation_gain,
+            formation_radius_m: d.formation_radius,
             formation_range_m: None,
         }
     }
 }
 
 /// `[schedule]`: MODEL.md §4. Unset intervals scale with the ROI width and the speed.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ScheduleFile {
     /// τ_tf; default 0.925 · W / v_c.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub to_and_fro_s: Option<f64>,
     /// τ_q; default 0.65 · W / v_c.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub quarter_s: Option<f64>,
     /// t1..t6 of the composite scheme; default [τ_q ×4, τ_tf ×2].
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub composite_s: Option<Vec<f64>>,
     /// Switch early when the centroid nears the target side.
     pub switch_on_arrival: bool,
     /// Distance to the target side that counts as arrival.
-    pub arrive_distance_m: Option<f64>,
+    pub arrive_distance_m: f64,
     /// Goal point `[x_m, y_m]` of the `fixed` scheme (default: the opposite side's midpoint).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub fixed_goal: Option<[f64; 2]>,
+}
+
+impl Default for ScheduleFile {
+    fn default() -> Self {
+        let d = crate::swarm::schedule::ScheduleParams::default();
+        Self {
+            to_and_fro_s: None,
+            quarter_s: None,
+            composite_s: None,
+            switch_on_arrival: d.switch_on_arrival,
+            arrive_distance_m: d.arrive_distance,
+            fixed_goal: None,
+        }
+    }
+}
+
+/// `[cells]`: the cell-based baseline of MODEL.md §6.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CellsFile {
+    /// Side of a coarse cell (default about Rc: `W / round(W / Rc)`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub size_m: Option<f64>,
+    /// w_d of the score `age − w_d · d / v_c`.
+    pub distance_weight: f64,
+    /// Fraction of a target's cells seen in one step that makes it done.
+    pub cover_fraction: f64,
+    /// A target not done within `timeout_factor · d / v_c + timeout_slack_s` is dropped.
+    pub timeout_factor: f64,
+    /// See `timeout_factor`.
+    pub timeout_slack_s: f64,
+}
+
+impl Default for CellsFile {
+    fn default() -> Self {
+        let d = CellParams::default();
+        Self {
+            size_m: d.size,
+            distance_weight: d.distance_weight,
+            cover_fraction: d.cover_fraction,
+            timeout_factor: d.timeout_factor,
+            timeout_slack_s: d.timeout_slack,
+        }
+    }
 }
 
 /// `[metrics]`: thresholds of MODEL.md §5.
@@ -244,14 +290,51 @@ pub struct MetricsFile {
     pub collide_distance_m: f64,
     /// Interval of the time series (CSV rows, full age scans).
     pub sample_every_s: f64,
+    /// A step turns when its rate exceeds this fraction of the largest.
+    pub turn_rate_fraction: f64,
 }
 
 impl Default for MetricsFile {
     fn default() -> Self {
+        let d = MetricParams::default();
         Self {
-            age_threshold_s: 600.0,
-            collide_distance_m: 5.0,
-            sample_every_s: 10.0,
+            age_threshold_s: d.age_threshold,
+            collide_distance_m: d.collide_distance,
+            sample_every_s: d.sample_every,
+            turn_rate_fraction: d.turn_rate_fraction,
+        }
+    }
+}
+
+/// `[events]`: when the event log reports a near miss, a stuck UAV or an oscillating one.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct EventsFile {
+    /// A near miss: separation below this (default R_safe / 2).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub near_miss_m: Option<f64>,
+    /// Stuck: less net progress than `stuck_progress_m` over this window.
+    pub stuck_window_s: f64,
+    /// See `stuck_window_s`.
+    pub stuck_progress_m: f64,
+    /// Oscillation: at least `oscillation_flips` sign flips of the bank command within this window.
+    pub oscillation_window_s: f64,
+    /// See `oscillation_window_s`.
+    pub oscillation_flips: u32,
+    /// Bank commands below this fraction of γ_max do not count as a side (noise around 0).
+    pub oscillation_min_bank_fraction: f64,
+}
+
+impl Default for EventsFile {
+    fn default() -> Self {
+        let d = EventParams::default();
+        Self {
+            near_miss_m: None,
+            stuck_window_s: d.stuck_window,
+            stuck_progress_m: d.stuck_progress,
+            oscillation_window_s: d.oscillation_window,
+            oscillation_flips: d.oscillation_flips,
+            oscillation_min_bank_fraction: d.oscillation_min_bank,
         }
     }
 }
@@ -260,19 +343,18 @@ impl Default for MetricsFile {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObstacleFile {
+    /// Name, shown in the viewer (default `obstacle-K`).
     #[serde(default)]
     pub name: String,
+    /// Vertices `[[x, y], ...]`, either orientation.
     pub vertices: Vec<[f64; 2]>,
 }
 
 fn d_scheme() -> String {
-    "composite".into()
+    Scheme::Composite.name().into()
 }
 fn d_duration() -> f64 {
     4800.0
-}
-fn d_dt() -> f64 {
-    0.1
 }
 fn d_seed() -> u64 {
     1

@@ -38,7 +38,6 @@ pub fn toml(n: usize) -> String {
          convex obstacles; the formation field acts within formation_range_m.\"\n\
          scheme = \"composite\"\n\
          duration_s = 600.0\n\
-         dt_s = 0.1\n\
          seed = 1\n\n\
          [roi]\n\
          width_m = {side:.1}\n\
@@ -83,8 +82,17 @@ pub fn toml(n: usize) -> String {
 }
 
 /// The scenario the benchmarks use at `n` UAVs: the paper's default scenario
-/// for 6, else [`toml(n)`](toml).
+/// for 6, else [`toml(n)`](toml). `n` is checked first (1 to
+/// [`MAX_UAVS`](super::MAX_UAVS)), before any layout is built.
 pub fn bench_scenario(n: usize) -> Result<super::Scenario, super::ScenarioError> {
+    if n == 0 || n > super::MAX_UAVS {
+        return Err(super::ScenarioError::Invalid {
+            source_name: format!("stress-{n}"),
+            line: None,
+            key: "swarm.uavs".into(),
+            message: format!("must be from 1 to {}, got {n}", super::MAX_UAVS),
+        });
+    }
     if n == 6 {
         return super::builtin::scenario(super::builtin::DEFAULT);
     }
@@ -101,7 +109,7 @@ mod tests {
     fn stress_10k_is_the_generator_output() {
         assert_eq!(builtin::text("stress-10k"), Some(toml(10_000).as_str()));
         let s = builtin::scenario("stress-10k").unwrap();
-        assert_eq!(s.uavs, 10_000);
+        assert_eq!(s.uavs(), 10_000);
         assert_eq!(s.world.obstacles.len(), 200);
         assert_eq!(s.world.roi.width, 10_000.0);
     }
@@ -111,7 +119,7 @@ mod tests {
         for n in [100, 1000, 3000] {
             let f = ScenarioFile::from_toml(&toml(n), "stress").unwrap();
             let s = Scenario::from_file(&f, "stress").unwrap();
-            assert_eq!(s.uavs, n);
+            assert_eq!(s.uavs(), n);
             assert_eq!(s.world.obstacles.len(), n / 50);
         }
     }

@@ -1,10 +1,12 @@
-//! The fields of every UAV at one RK4 stage: all pairs for small swarms, the
-//! neighbour grid in chunks on the [`Executor`] for large ones.
+//! The fields of every UAV at one RK4 stage ([`FieldEnv::forces`], the one
+//! evaluation the step and the first-stage record share): all pairs for small
+//! swarms, the neighbour grid in chunks on the [`Executor`] for large ones.
 
 use super::Executor;
 use crate::scenario::Scenario;
 use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields, swarm_fields_near};
 use crate::swarm::neighbours::{ALL_PAIRS_MAX, NeighbourGrid};
+use crate::swarm::schedule::Schedule;
 use crate::swarm::sensing::Sensed;
 use glam::DVec2;
 
@@ -18,7 +20,25 @@ pub(super) struct FieldEnv<'a> {
     pub(super) exec: &'a dyn Executor,
 }
 
-impl FieldEnv<'_> {
+impl<'a> FieldEnv<'a> {
+    /// The fields under `sc`'s parameters toward the `schedule`'s goal (or
+    /// each UAV's own in `goals`), repelled by the `sensed` obstacles.
+    pub(super) fn new(
+        sc: &'a Scenario,
+        sensed: &'a Sensed,
+        schedule: &Schedule,
+        goals: &'a [DVec2],
+        exec: &'a dyn Executor,
+    ) -> Self {
+        Self {
+            sc,
+            sensed,
+            goal: schedule.goal(),
+            goals,
+            exec,
+        }
+    }
+
     /// The four fields of every UAV at `positions` into `out`: all pairs up to
     /// [`ALL_PAIRS_MAX`] UAVs, else over `grid`'s neighbours, in
     /// chunks on the executor, and there the formation field only when
@@ -30,18 +50,18 @@ impl FieldEnv<'_> {
         out: &mut [Forces],
         with_formation: bool,
     ) {
-        let k = &self.sc.fields;
+        let params = &self.sc.fields;
         if positions.len() <= ALL_PAIRS_MAX {
-            swarm_fields(positions, k, out);
+            swarm_fields(positions, params, out);
             for (i, f) in out.iter_mut().enumerate() {
                 self.point_fields(i, positions[i], f);
             }
             return;
         }
-        grid.rebuild(positions, k.safe_radius);
+        grid.rebuild(positions, params.safe_radius);
         let grid = &*grid;
         self.exec.for_chunks(out, &|first, chunk| {
-            swarm_fields_near(positions, k, grid, first, chunk, with_formation);
+            swarm_fields_near(positions, params, grid, first, chunk, with_formation);
             for (o, f) in chunk.iter_mut().enumerate() {
                 self.point_fields(first + o, positions[first + o], f);
             }
@@ -60,7 +80,7 @@ impl FieldEnv<'_> {
         } else {
             obstacle_field(
                 p,
-                ids.iter().map(|&k| &world.obstacles[k]),
+                ids.iter().map(|&id| &world.obstacles[id]),
                 fields,
                 self.sc.sensing.obstacle_range,
             )

@@ -1,17 +1,14 @@
 //! What a simulation hands out: [`Frame`] snapshots for the viewer (built by
-//! [`Simulation::frame`](super::Simulation::frame)) and the
-//! [`Event`]s of the log.
+//! [`Simulation::frame`](super::Simulation::frame) from what the last step
+//! recorded) and the [`Event`]s of the log.
 
-use super::forces::FieldEnv;
 use crate::coverage::CoverageGrid;
+use crate::metrics::EventKind;
 use crate::swarm::UavState;
+use crate::swarm::dynamics::derivative;
 use crate::swarm::fields::Forces;
-use crate::swarm::neighbours::NeighbourGrid;
-use crate::swarm::sensing::Sensed;
 use crate::world::Side;
 use glam::DVec2;
-
-pub use crate::metrics::event_kind::EventKind;
 
 /// An event with its time.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,7 +59,8 @@ pub struct Frame {
     pub step: u64,
     /// UAV states.
     pub states: Vec<UavState>,
-    /// Each field's vector per UAV, as the next step's first stage sees them.
+    /// Each field's vector per UAV at these states: what the next step's first
+    /// RK4 stage integrates (recorded by the step, not recomputed).
     pub forces: Vec<Forces>,
     /// Each UAV's bank command γ (rad, left positive) under those forces.
     pub bank: Vec<f64>,
@@ -108,26 +106,20 @@ impl Default for SimOptions {
 impl super::Simulation {
     /// The snapshot of the current moment; `with_grid` adds the coverage grid.
     /// Takes the events since the previous frame.
+    ///
+    /// The forces and the sensed obstacles are the record the last step left
+    /// for the next one's first stage: no field is evaluated here. Only the
+    /// nearest obstacle points (drawn, never integrated) are looked up.
     pub fn frame(&mut self, with_grid: bool) -> Frame {
         let sc = &self.sc;
-        let mut sensed = Sensed::default();
-        sensed.update(&self.states, &sc.world.obstacles, &self.index, &sc.sensing);
-        let positions = self.scratch_positions();
-        let mut forces = vec![Forces::default(); positions.len()];
-        let goal = self.schedule.goal();
-        let env = FieldEnv {
-            sc,
-            sensed: &sensed,
-            goal,
-            goals: &self.goals,
-            exec: &*self.exec,
-        };
-        env.forces(&positions, &mut NeighbourGrid::default(), &mut forces, true);
-        let mut near = Vec::new();
+        let states = &self.model.states;
+        let forces = &self.stage0.forces;
         let range = sc.sensing.obstacle_range;
-        let nearest = positions
+        let mut near = Vec::new();
+        let nearest = states
             .iter()
-            .map(|&p| {
+            .map(|s| {
+                let p = s.pos();
                 self.index.near(p, range, &mut near);
                 near.iter()
                     .map(|&k| (k, sc.world.obstacles[k].signed_distance(p)))
@@ -140,19 +132,13 @@ impl super::Simulation {
                     })
             })
             .collect();
-        let bank = self
-            .states
+        let bank = states
             .iter()
-            .zip(&forces)
-            .map(|(s, f)| {
-                crate::swarm::dynamics::derivative(s, f.total(), &sc.dynamics)
-                    .1
-                    .tan_bank
-                    .atan()
-            })
+            .zip(forces)
+            .map(|(s, f)| derivative(s, f.total(), &sc.dynamics).1.tan_bank.atan())
             .collect();
         let grid = if with_grid {
-            self.coverage.as_ref().map(|g| GridSnapshot {
+            self.stats.coverage.as_ref().map(|g| GridSnapshot {
                 nx: g.nx(),
                 ny: g.ny(),
                 cell: g.cell(),
@@ -162,29 +148,29 @@ impl super::Simulation {
         } else {
             None
         };
-        let cov = self.coverage.as_ref();
+        let cov = self.stats.coverage.as_ref();
         let frame = Frame {
             t: self.time(),
-            step: self.step,
-            states: self.states.clone(),
-            forces,
+            step: self.model.step,
+            states: states.clone(),
+            forces: forces.clone(),
             bank,
-            goal,
-            targets: self.goals.clone(),
-            target_side: self.schedule.side(),
-            sensed: (0..positions.len())
-                .map(|i| sensed.of(i).to_vec())
+            goal: self.model.schedule.goal(),
+            targets: self.model.goals.clone(),
+            target_side: self.model.schedule.side(),
+            sensed: (0..states.len())
+                .map(|i| self.stage0.sensed.of(i).to_vec())
                 .collect(),
             nearest,
-            events: self.events[self.events_sent..].to_vec(),
+            events: self.log.events[self.log.sent..].to_vec(),
             coverage: cov.map_or(0.0, CoverageGrid::coverage),
             sensed_area: cov.map_or(0.0, CoverageGrid::sensed_area),
             age_mean: cov.map_or(0.0, |g| g.mean_age(sc.dt)),
-            separation: self.safety.separation_now,
+            separation: self.stats.safety.separation_now,
             clearance: self.clearance_now(),
             grid,
         };
-        self.events_sent = self.events.len();
+        self.log.sent = self.log.events.len();
         frame
     }
 }

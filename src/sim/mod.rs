@@ -1,67 +1,45 @@
-//! [`Simulation`]: owns the swarm, the schedule, the sensors and the metrics;
-//! `step()` advances one h, `frame()` takes the snapshot the viewer draws,
-//! `summary()` reports the run.
-
-use crate::coverage::{AgeStats, CoverageGrid};
-use crate::metrics::events::DebugMonitor;
-use crate::metrics::{SafetyMonitor, TimeSample, TurnCounter};
-use crate::scenario::Scenario;
-use crate::scenario::Scheme;
-use crate::swarm::cells::CellPlanner;
-use crate::swarm::dynamics::{Rk4Scratch, rk4_step};
-use crate::swarm::fields::Forces;
-use crate::swarm::neighbours::NeighbourGrid;
-use crate::swarm::schedule::{Schedule, Switch};
-use crate::swarm::sensing::Sensed;
-use crate::swarm::{UavState, initial_states, wrap_angle};
-use crate::world::ObstacleIndex;
-use forces::FieldEnv;
-use glam::DVec2;
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
-use std::sync::Arc;
+//! [`Simulation`]: assembles the core (world, swarm, coverage, metrics) from
+//! a checked [`Scenario`]; `step()` advances one h, `frame()` hands out what
+//! the last step computed, `summary()` reports the run. This is the only core
+//! module that reads a `Scenario`.
 
 mod exec;
 mod forces;
 mod frame;
+mod parts;
 mod summary;
+
 pub use exec::{Executor, Serial};
-pub use frame::{Event, EventKind, Frame, GridSnapshot, Nearest, SimOptions};
+pub use frame::{Event, Frame, GridSnapshot, Nearest, SimOptions};
+
+use crate::coverage::{AgeStats, CoverageGrid};
+use crate::metrics::events::DebugMonitor;
+use crate::metrics::{EventKind, SafetyMonitor, TimeSample, TurnCounter};
+use crate::scenario::Scenario;
+use crate::swarm::UavState;
+use crate::swarm::cells::CellPlanner;
+use crate::swarm::dynamics::rk4_step;
+use crate::swarm::fields::Forces;
+use crate::swarm::schedule::{GoalSwitch, Schedule, Scheme};
+use crate::swarm::sensing::Sensed;
+use crate::world::{ObstacleIndex, wrap_angle};
+use forces::FieldEnv;
+use glam::DVec2;
+use parts::{EventLog, Model, StageRecord, Stats, Work};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use std::sync::Arc;
 
 /// A running simulation of one scenario.
 pub struct Simulation {
     sc: Scenario,
-    states: Vec<UavState>,
-    step: u64,
-    total_steps: u64,
-    rng: ChaCha8Rng,
-    schedule: Schedule,
-    sensed: Sensed,
-    coverage: Option<CoverageGrid>,
-    turns: Vec<TurnCounter>,
-    safety: SafetyMonitor,
-    scratch: Rk4Scratch,
-    forces: Vec<Forces>,
-    grid: NeighbourGrid,
     index: ObstacleIndex,
-    planner: Option<CellPlanner>,
-    goals: Vec<DVec2>,
+    model: Model,
+    stage0: StageRecord,
+    work: Work,
+    stats: Stats,
+    log: EventLog,
     exec: Arc<dyn Executor>,
-    prev: Vec<UavState>,
-    pos_buf: Vec<DVec2>,
-    saturated: Vec<bool>,
-    bank: Vec<f64>,
-    debug: DebugMonitor,
-    debug_events: Vec<EventKind>,
-    switches: Vec<Switch>,
-    safety_events: Vec<EventKind>,
-    events: Vec<Event>,
-    events_sent: usize,
-    sensed_area_sum: f64,
-    age_mean_sum: f64,
-    time_to_90: Option<f64>,
-    sample_steps: u64,
-    samples: Vec<TimeSample>,
 }
 
 impl Simulation {
@@ -81,7 +59,7 @@ impl Simulation {
             sc.world.entry,
             &mut rng,
         );
-        let states = initial_states(&sc);
+        let states = sc.starts.clone();
         let n = states.len();
         let coverage = opts.coverage.then(|| CoverageGrid::new(&sc.world));
         let planner = match (&coverage, sc.scheme) {
@@ -89,6 +67,7 @@ impl Simulation {
                 let mut p = CellPlanner::new(
                     &sc.world,
                     grid,
+                    sc.cells,
                     sc.sensing.rc,
                     n,
                     sc.dynamics.cruise_speed,
@@ -100,54 +79,66 @@ impl Simulation {
             }
             _ => None,
         };
-        let events = vec![Event {
+        let first = GoalSwitch {
             t: 0.0,
-            step: 0,
-            at: Some(schedule.goal()),
-            kind: EventKind::SchemeSwitch(Switch {
-                t: 0.0,
-                leg: 0,
-                side: schedule.side(),
-                goal: schedule.goal(),
-                on_arrival: false,
-            }),
-        }];
-        Self {
-            total_steps: sc.steps(),
-            sample_steps: ((sc.metrics.sample_every / sc.dt).round() as u64).max(1),
-            coverage,
-            goals: planner.as_ref().map_or_else(Vec::new, |p| {
-                (0..n).map(|i| p.goal(i, schedule.goal())).collect()
-            }),
-            planner,
-            turns: vec![TurnCounter::default(); n],
-            safety: SafetyMonitor::new(n, sc.metrics.collide_distance, sc.events.near_miss),
-            scratch: Rk4Scratch::default(),
-            forces: vec![Forces::default(); n],
-            grid: NeighbourGrid::default(),
+            leg: 0,
+            side: schedule.side(),
+            goal: schedule.goal(),
+            on_arrival: false,
+        };
+        let goals = planner.as_ref().map_or_else(Vec::new, |p| {
+            (0..n).map(|i| p.goal(i, schedule.goal())).collect()
+        });
+        let mut sim = Self {
             index: ObstacleIndex::new(&sc.world.obstacles),
+            model: Model {
+                total_steps: sc.steps(),
+                states: states.clone(),
+                step: 0,
+                rng,
+                schedule,
+                planner,
+                goals,
+            },
+            stage0: StageRecord {
+                sensed: Sensed::default(),
+                forces: vec![Forces::default(); n],
+                evaluations: 0,
+            },
+            work: Work {
+                forces: vec![Forces::default(); n],
+                positions: states.iter().map(UavState::pos).collect(),
+                prev: states,
+                saturated: vec![false; n],
+                bank: vec![0.0; n],
+                ..Work::default()
+            },
+            stats: Stats {
+                coverage,
+                turns: vec![TurnCounter::new(sc.metrics.turn_rate_fraction); n],
+                safety: SafetyMonitor::new(n, sc.metrics.collide_distance, sc.events.near_miss),
+                sensed_area_sum: 0.0,
+                age_mean_sum: 0.0,
+                time_to_90: None,
+                sample_steps: ((sc.metrics.sample_every / sc.dt).round() as u64).max(1),
+                samples: Vec::new(),
+            },
+            log: EventLog {
+                debug: DebugMonitor::new(n, sc.events),
+                events: vec![Event {
+                    t: 0.0,
+                    step: 0,
+                    at: Some(first.goal),
+                    kind: EventKind::SchemeSwitch(first),
+                }],
+                sent: 0,
+                found: Vec::new(),
+            },
             exec: Arc::new(Serial),
-            prev: states.clone(),
-            pos_buf: Vec::with_capacity(n),
-            saturated: vec![false; n],
-            bank: vec![0.0; n],
-            debug: DebugMonitor::new(n, sc.events),
-            debug_events: Vec::new(),
-            sensed: Sensed::default(),
-            switches: Vec::new(),
-            safety_events: Vec::new(),
-            events,
-            events_sent: 0,
-            sensed_area_sum: 0.0,
-            age_mean_sum: 0.0,
-            time_to_90: None,
-            samples: Vec::new(),
-            states,
-            step: 0,
-            rng,
-            schedule,
             sc,
-        }
+        };
+        sim.prepare_next_step();
+        sim
     }
 
     /// Runs the per-UAV force computation of swarms above
@@ -163,92 +154,102 @@ impl Simulation {
     }
     /// Current time, s.
     pub fn time(&self) -> f64 {
-        self.step as f64 * self.sc.dt
+        self.model.step as f64 * self.sc.dt
     }
     /// Steps taken.
     pub fn step_count(&self) -> u64 {
-        self.step
+        self.model.step
     }
     /// Steps in the whole run.
     pub fn total_steps(&self) -> u64 {
-        self.total_steps
+        self.model.total_steps
     }
     /// Whether the run has reached its duration.
     pub fn finished(&self) -> bool {
-        self.step >= self.total_steps
+        self.model.step >= self.model.total_steps
     }
     /// UAV states.
     pub fn states(&self) -> &[UavState] {
-        &self.states
+        &self.model.states
     }
     /// The coverage grid (if kept).
     pub fn coverage(&self) -> Option<&CoverageGrid> {
-        self.coverage.as_ref()
+        self.stats.coverage.as_ref()
     }
     /// The cell-based planner (scheme `cell-based`, coverage on).
     pub fn planner(&self) -> Option<&CellPlanner> {
-        self.planner.as_ref()
+        self.model.planner.as_ref()
     }
     /// The schedule.
     pub fn schedule(&self) -> &Schedule {
-        &self.schedule
+        &self.model.schedule
     }
     /// Every event so far.
     pub fn events(&self) -> &[Event] {
-        &self.events
+        &self.log.events
     }
     /// Time-series samples so far (every `metrics.sample_every_s`, and the end).
     pub fn samples(&self) -> &[TimeSample] {
-        &self.samples
+        &self.stats.samples
+    }
+    /// How many times the swarm's fields have been evaluated: once per RK4
+    /// stage (four per step), and once at the start. Frames add none.
+    pub fn field_evaluations(&self) -> u64 {
+        self.stage0.evaluations
     }
 
-    fn centroid(&self) -> DVec2 {
-        self.states.iter().map(UavState::pos).sum::<DVec2>() / self.states.len() as f64
-    }
-
-    /// Advances the swarm by one step h: schedule, sensing, joint RK4, metrics.
+    /// Advances the swarm by one step h; the phases in order.
     pub fn step(&mut self) {
-        let sc = &self.sc;
-        let h = sc.dt;
-        let t0 = self.time();
-        self.switches.clear();
-        let centroid = self.centroid();
-        self.schedule
-            .update(t0, centroid, &mut self.rng, &mut self.switches);
-        for sw in &self.switches {
-            self.events.push(Event {
-                t: sw.t,
-                step: self.step,
-                kind: EventKind::SchemeSwitch(*sw),
-                at: Some(sw.goal),
-            });
-        }
-        self.sensed
-            .update(&self.states, &sc.world.obstacles, &self.index, &sc.sensing);
-        self.prev.copy_from_slice(&self.states);
+        self.integrate();
+        self.model.step += 1;
+        self.observe_turns();
+        self.observe_positions();
+        self.stamp_coverage();
+        self.sample_if_due();
+        self.prepare_next_step();
+    }
 
-        let goal = self.schedule.goal();
-        let env = FieldEnv {
+    /// The joint RK4 step from the recorded first stage; the later stages
+    /// evaluate the fields at their own positions.
+    fn integrate(&mut self) {
+        let sc = &self.sc;
+        let Work {
+            rk4,
+            forces,
+            grid,
+            prev,
+            saturated,
+            bank,
+            ..
+        } = &mut self.work;
+        prev.copy_from_slice(&self.model.states);
+        // Large swarms keep the first stage's formation field through the step.
+        forces.copy_from_slice(&self.stage0.forces);
+        let env = FieldEnv::new(
             sc,
-            sensed: &self.sensed,
-            goal,
-            goals: &self.goals,
-            exec: &*self.exec,
-        };
-        let forces = &mut self.forces;
-        let grid = &mut self.grid;
-        let safety = &mut self.safety;
-        let saturated = &mut self.saturated;
-        let bank = &mut self.bank;
+            &self.stage0.sensed,
+            &self.model.schedule,
+            &self.model.goals,
+            &*self.exec,
+        );
+        let first = &self.stage0.forces;
+        let evaluations = &mut self.stage0.evaluations;
+        let safety = &mut self.stats.safety;
         let tan_max = sc.dynamics.tan_bank_max;
         rk4_step(
-            &mut self.states,
-            h,
+            &mut self.model.states,
+            sc.dt,
             &sc.dynamics,
-            &mut self.scratch,
+            rk4,
             |stage, positions, _, out| {
-                env.forces(positions, grid, forces, stage == 0);
-                for (o, f) in out.iter_mut().zip(forces.iter()) {
+                let source = if stage == 0 {
+                    first
+                } else {
+                    env.forces(positions, grid, forces, false);
+                    *evaluations += 1;
+                    &*forces
+                };
+                for (o, f) in out.iter_mut().zip(source) {
                     *o = f.total();
                 }
             },
@@ -260,78 +261,123 @@ impl Simulation {
                 }
             },
         );
-        self.step += 1;
-        let step = self.step;
+    }
 
-        let dynp = &sc.dynamics;
-        for i in 0..self.states.len() {
-            let dtheta = wrap_angle(self.states[i].theta - self.prev[i].theta);
-            let v0 = self.prev[i].v.clamp(dynp.min_speed, dynp.max_speed);
-            let limit = dynp.max_turn_rate(v0);
-            self.turns[i].observe(dtheta, limit, h);
-            self.safety
-                .observe_uav_step(self.saturated[i], (dtheta / h).abs() / limit);
-        }
-        self.pos_buf.clear();
-        self.pos_buf.extend(self.states.iter().map(UavState::pos));
-        self.safety_events.clear();
-        self.safety.observe_positions(
-            &self.pos_buf,
-            &sc.world,
-            &self.index,
-            &mut self.safety_events,
-        );
-        let t = self.time();
-        self.debug_events.clear();
-        self.debug
-            .observe(t, &self.pos_buf, &self.bank, &mut self.debug_events);
-        let pos = &self.pos_buf;
-        for kind in self
-            .safety_events
-            .drain(..)
-            .chain(self.debug_events.drain(..))
-        {
-            // At the UAV, or midway between the two.
-            let at = match kind.uavs() {
-                (Some(a), Some(b)) => Some(pos[a].midpoint(pos[b])),
-                (Some(a), None) => Some(pos[a]),
-                _ => None,
-            };
-            self.events.push(Event { t, step, kind, at });
-        }
-
-        if let Some(grid) = &mut self.coverage {
-            grid.stamp(step as u32, &self.pos_buf, sc.sensing.rc);
-            self.sensed_area_sum += grid.sensed_area();
-            self.age_mean_sum += grid.mean_age(h);
-            if self.time_to_90.is_none() && grid.coverage() >= 0.9 {
-                self.time_to_90 = Some(t);
-            }
-            if let Some(planner) = &mut self.planner {
-                planner.update(t, &self.pos_buf, grid, h);
-                let fallback = self.schedule.goal();
-                for (i, g) in self.goals.iter_mut().enumerate() {
-                    *g = planner.goal(i, fallback);
-                }
-            }
-        }
-        if step.is_multiple_of(self.sample_steps) || step == self.total_steps {
-            self.samples.push(self.sample());
+    /// Turn counts, bank saturation and the step's heading-change ratio.
+    fn observe_turns(&mut self) {
+        let (h, dynamics) = (self.sc.dt, &self.sc.dynamics);
+        let states = self.model.states.iter().zip(&self.work.prev);
+        for (i, (now, before)) in states.enumerate() {
+            let dtheta = wrap_angle(now.theta - before.theta);
+            let v0 = before.v.clamp(dynamics.min_speed, dynamics.max_speed);
+            let limit = dynamics.max_turn_rate(v0);
+            self.stats.turns[i].observe(dtheta, limit, h);
+            self.stats
+                .safety
+                .observe_uav_step(self.work.saturated[i], (dtheta / h).abs() / limit);
         }
     }
 
-    fn scratch_positions(&self) -> Vec<DVec2> {
-        self.states.iter().map(UavState::pos).collect()
+    /// Separation, clearance, collisions, incursions, and the debug monitor's
+    /// near misses, stuck UAVs and oscillations, into the event log.
+    fn observe_positions(&mut self) {
+        let t = self.time();
+        let positions = &mut self.work.positions;
+        positions.clear();
+        positions.extend(self.model.states.iter().map(UavState::pos));
+        let log = &mut self.log;
+        self.stats
+            .safety
+            .observe_positions(positions, &self.sc.world, &self.index, &mut log.found);
+        log.debug
+            .observe(t, positions, &self.work.bank, &mut log.found);
+        log.record_found(t, self.model.step, positions);
+    }
+
+    /// Stamps the sensor disks into the coverage grid, updates the time
+    /// averages and the cell-based planner's targets.
+    fn stamp_coverage(&mut self) {
+        let (t, h) = (self.time(), self.sc.dt);
+        let Some(grid) = &mut self.stats.coverage else {
+            return;
+        };
+        // Validation bounds a run to MAX_STEPS < u32::MAX steps.
+        let step = u32::try_from(self.model.step).unwrap_or(u32::MAX - 1);
+        grid.stamp(step, &self.work.positions, self.sc.sensing.rc);
+        self.stats.sensed_area_sum += grid.sensed_area();
+        self.stats.age_mean_sum += grid.mean_age(h);
+        if self.stats.time_to_90.is_none() && grid.coverage() >= 0.9 {
+            self.stats.time_to_90 = Some(t);
+        }
+        if let Some(planner) = &mut self.model.planner {
+            planner.update(t, &self.work.positions, grid, h);
+            let fallback = self.model.schedule.goal();
+            for (i, g) in self.model.goals.iter_mut().enumerate() {
+                *g = planner.goal(i, fallback);
+            }
+        }
+    }
+
+    fn sample_if_due(&mut self) {
+        let step = self.model.step;
+        if step.is_multiple_of(self.stats.sample_steps) || step == self.model.total_steps {
+            let sample = self.sample();
+            self.stats.samples.push(sample);
+        }
+    }
+
+    /// What the next step's first stage sees: the schedule advanced to now
+    /// (not past the end of the run), the obstacles each UAV senses, and the
+    /// fields at the current states.
+    fn prepare_next_step(&mut self) {
+        let sc = &self.sc;
+        let states = &self.model.states;
+        if !self.finished() {
+            let centroid = states.iter().map(UavState::pos).sum::<DVec2>() / states.len() as f64;
+            let t = self.time();
+            if let Some(sw) = self.model.schedule.update(t, centroid, &mut self.model.rng) {
+                self.log.events.push(Event {
+                    t: sw.t,
+                    step: self.model.step,
+                    kind: EventKind::SchemeSwitch(sw),
+                    at: Some(sw.goal),
+                });
+            }
+        }
+        self.stage0
+            .sensed
+            .update(states, &sc.world.obstacles, &self.index, &sc.sensing);
+        let env = FieldEnv::new(
+            sc,
+            &self.stage0.sensed,
+            &self.model.schedule,
+            &self.model.goals,
+            &*self.exec,
+        );
+        let positions = &mut self.work.positions;
+        positions.clear();
+        positions.extend(states.iter().map(UavState::pos));
+        env.forces(
+            positions,
+            &mut self.work.grid,
+            &mut self.stage0.forces,
+            true,
+        );
+        self.stage0.evaluations += 1;
     }
 
     fn age_stats(&self) -> AgeStats {
-        self.coverage.as_ref().map_or_else(AgeStats::default, |g| {
-            g.age_stats(self.sc.dt, self.sc.metrics.age_threshold)
-        })
+        self.stats
+            .coverage
+            .as_ref()
+            .map_or_else(AgeStats::default, |g| {
+                g.age_stats(self.sc.dt, self.sc.metrics.age_threshold)
+            })
     }
 
     fn clearance_now(&self) -> f64 {
-        self.states
+        self.model
+            .states
             .iter()
             .map(|s| self.index.clearance(&self.sc.world.obstacles, s.pos()))
             .fold(f64::INFINITY, f64::min)
@@ -339,14 +385,14 @@ impl Simulation {
 
     fn sample(&self) -> TimeSample {
         let ages = self.age_stats();
-        let grid = self.coverage.as_ref();
+        let grid = self.stats.coverage.as_ref();
         TimeSample {
             t_s: self.time(),
             coverage: grid.map_or(0.0, CoverageGrid::coverage),
             sensed_area_m2: grid.map_or(0.0, CoverageGrid::sensed_area),
             age_mean_s: ages.mean,
             age_max_s: ages.max,
-            min_separation_m: self.safety.separation_now,
+            min_separation_m: self.stats.safety.separation_now,
             min_clearance_m: self.clearance_now(),
         }
     }

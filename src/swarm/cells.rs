@@ -10,15 +10,38 @@
 //! that the obstacle field keeps a UAV from reaching are dropped after
 //! `2 d / v_c + 60 s` and barred for τ_age, and a target counts as done when
 //! half of its cells are in some UAV's disk, so no UAV orbits a target forever.
+//! Every one of these numbers is a [`CellParams`] field (the scenario's `[cells]`).
 
 use crate::coverage::CoverageGrid;
 use crate::world::World;
 use glam::DVec2;
 
-/// Weight of the distance term, w_d (s of age per s of flight).
-pub const DISTANCE_WEIGHT: f64 = 1.0;
-/// Fraction of a target's cells seen in one step that makes it done.
-pub const COVER_FRACTION: f64 = 0.5;
+/// The planner's constants (MODEL.md §6). `Default` is MODEL.md's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CellParams {
+    /// Side of a coarse cell, m (`None`: about Rc, `W / round(W / Rc)`).
+    pub size: Option<f64>,
+    /// Weight of the distance term, w_d (s of age per s of flight).
+    pub distance_weight: f64,
+    /// Fraction of a target's cells seen in one step that makes it done.
+    pub cover_fraction: f64,
+    /// A target not done within `timeout_factor · d / v_c + timeout_slack` is dropped.
+    pub timeout_factor: f64,
+    /// See `timeout_factor`, s.
+    pub timeout_slack: f64,
+}
+
+impl Default for CellParams {
+    fn default() -> Self {
+        Self {
+            size: None,
+            distance_weight: 1.0,
+            cover_fraction: 0.5,
+            timeout_factor: 2.0,
+            timeout_slack: 60.0,
+        }
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Target {
@@ -38,6 +61,7 @@ pub struct CellPlanner {
     members: Vec<Vec<u32>>,
     barred_until: Vec<f64>,
     targets: Vec<Option<Target>>,
+    params: CellParams,
     speed: f64,
     tau_age: f64,
     picks: u64,
@@ -45,19 +69,22 @@ pub struct CellPlanner {
 }
 
 impl CellPlanner {
-    /// Coarse cells about `rc` wide over `world` (`round(W / rc)` per axis),
-    /// for `n` UAVs flying at `speed`; `grid` gives the fine cells.
+    /// Coarse cells about `params.size` (default `rc`) wide over `world`
+    /// (`round(W / size)` per axis), for `n` UAVs flying at `speed`; `grid`
+    /// gives the fine cells; a dropped target is barred for `tau_age`.
     pub fn new(
         world: &World,
         grid: &CoverageGrid,
+        params: CellParams,
         rc: f64,
         n: usize,
         speed: f64,
         tau_age: f64,
     ) -> Self {
         let (w, h) = (world.roi.width, world.roi.height);
-        let nx = ((w / rc).round() as usize).max(1);
-        let ny = ((h / rc).round() as usize).max(1);
+        let side = params.size.unwrap_or(rc);
+        let nx = ((w / side).round() as usize).max(1);
+        let ny = ((h / side).round() as usize).max(1);
         let size = DVec2::new(w / nx as f64, h / ny as f64);
         let mut centres = Vec::with_capacity(nx * ny);
         let mut members = vec![Vec::new(); nx * ny];
@@ -93,6 +120,7 @@ impl CellPlanner {
             open,
             members,
             targets: vec![None; n],
+            params,
             speed,
             tau_age,
             picks: 0,
@@ -142,7 +170,7 @@ impl CellPlanner {
     fn covered_now(&self, c: usize, grid: &CoverageGrid) -> bool {
         let m = &self.members[c];
         let seen = m.iter().filter(|&&k| grid.inside_now(k as usize)).count();
-        seen as f64 >= COVER_FRACTION * m.len() as f64
+        seen as f64 >= self.params.cover_fraction * m.len() as f64
     }
 
     /// Updates the targets at time `t` (after the grid was stamped): finishes,
@@ -178,7 +206,7 @@ impl CellPlanner {
                     continue;
                 }
                 let d = p.distance(self.centres[c]);
-                let score = self.age(c, grid, dt) - DISTANCE_WEIGHT * d / self.speed;
+                let score = self.age(c, grid, dt) - self.params.distance_weight * d / self.speed;
                 if best.is_none_or(|(s, _)| score > s) {
                     best = Some((score, c));
                 }
@@ -187,7 +215,9 @@ impl CellPlanner {
                 let d = p.distance(self.centres[c]);
                 self.targets[i] = Some(Target {
                     cell: c,
-                    deadline: t + 2.0 * d / self.speed + 60.0,
+                    deadline: t
+                        + self.params.timeout_factor * d / self.speed
+                        + self.params.timeout_slack,
                 });
                 self.picks += 1;
             }

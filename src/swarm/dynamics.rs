@@ -1,8 +1,92 @@
-//! Bank-to-turn dynamics (MODEL.md §2) and the joint RK4 step over the whole swarm.
+//! Bank-to-turn dynamics (MODEL.md §2), their parameters, the time-step rule,
+//! and the joint RK4 step over the whole swarm.
 
 use super::UavState;
-use crate::scenario::DynamicsParams;
+use crate::world::wrap_angle;
 use glam::DVec2;
+
+/// Fixed-wing bank-to-turn dynamics (MODEL.md §2), SI units. `Default` is
+/// MODEL.md's: v_c = 10 m/s in [0.6, 1.4] · v_c, γ_max = 30°, k_v = 4 s⁻¹, g = 9.81 m/s².
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DynamicsParams {
+    /// Cruise speed v_c, m/s.
+    pub cruise_speed: f64,
+    /// Lower speed bound v_min, m/s (default 0.6 · v_c).
+    pub min_speed: f64,
+    /// Upper speed bound v_max, m/s (default 1.4 · v_c).
+    pub max_speed: f64,
+    /// tan γ_max.
+    pub tan_bank_max: f64,
+    /// Speed-hold gain k_v, 1/s.
+    pub speed_gain: f64,
+    /// g, m/s².
+    pub gravity: f64,
+}
+
+/// MODEL.md's speed bounds as fractions of the cruise speed.
+pub const SPEED_FRACTIONS: [f64; 2] = [0.6, 1.4];
+/// MODEL.md's time step, s: used wherever the step rule allows it.
+pub const DEFAULT_STEP: f64 = 0.1;
+
+impl Default for DynamicsParams {
+    fn default() -> Self {
+        Self::new(10.0, SPEED_FRACTIONS, 30.0, 4.0, 9.81)
+    }
+}
+
+impl DynamicsParams {
+    /// The dynamics of cruise speed `v_c` with speed bounds `fractions · v_c`,
+    /// a bank limit of `bank_max_deg` degrees, speed-hold gain `k_v` and gravity `g`.
+    pub fn new(v_c: f64, fractions: [f64; 2], bank_max_deg: f64, k_v: f64, g: f64) -> Self {
+        Self {
+            cruise_speed: v_c,
+            min_speed: fractions[0] * v_c,
+            max_speed: fractions[1] * v_c,
+            tan_bank_max: bank_max_deg.to_radians().tan(),
+            speed_gain: k_v,
+            gravity: g,
+        }
+    }
+
+    /// The largest turn rate at speed `v`: g tan γ_max / v.
+    pub fn max_turn_rate(&self, v: f64) -> f64 {
+        self.gravity * self.tan_bank_max / v
+    }
+    /// Minimum turn radius at speed `v`: v² / (g tan γ_max).
+    pub fn min_turn_radius(&self, v: f64) -> f64 {
+        v * v / (self.gravity * self.tan_bank_max)
+    }
+
+    /// The time-step rule: the longest step, s, that resolves the tightest
+    /// turn, a tenth of the time to turn one radian at cruise speed,
+    /// `0.1 · v_c / (g tan γ_max)` (0.177 s for the defaults).
+    pub fn max_step(&self) -> f64 {
+        0.1 / self.max_turn_rate(self.cruise_speed)
+    }
+
+    /// The step used when a scenario does not set one: MODEL.md's 0.1 s where
+    /// the rule allows it, else the longest of 0.05, 0.02, 0.01, 0.005, … s
+    /// within [`max_step`](Self::max_step) (0.05 s at 5 m/s).
+    ///
+    /// ```
+    /// use surveil::swarm::dynamics::DynamicsParams;
+    /// let at = |v| DynamicsParams { cruise_speed: v, ..DynamicsParams::default() }.default_step();
+    /// assert_eq!((at(5.0), at(10.0), at(20.0)), (0.05, 0.1, 0.1));
+    /// ```
+    pub fn default_step(&self) -> f64 {
+        let limit = self.max_step();
+        let mut step = DEFAULT_STEP;
+        let mut k = 0;
+        while step > limit && step > f64::MIN_POSITIVE && k < 64 {
+            // 0.1 → 0.05 → 0.02 → 0.01 → 0.005 → …
+            step *= [0.5, 0.4, 0.5][k % 3];
+            k += 1;
+        }
+        // Rounded to the decimal it stands for (0.05, not 0.05000000000000001).
+        let digits = 10f64.powi(2 + k as i32 / 3);
+        (step * digits).round() / digits
+    }
+}
 
 /// What one RK4 stage of one UAV commanded: for the safety monitor.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -119,7 +203,7 @@ pub fn rk4_step(
         s.x += sum(k1[i].x, k2[i].x, k3[i].x, k4[i].x);
         s.y += sum(k1[i].y, k2[i].y, k3[i].y, k4[i].y);
         s.v = s.v.clamp(p.min_speed, p.max_speed);
-        s.theta = super::wrap_angle(s.theta);
+        s.theta = wrap_angle(s.theta);
     }
 }
 
@@ -129,13 +213,32 @@ mod tests {
     use std::f64::consts::PI;
 
     fn params() -> DynamicsParams {
-        DynamicsParams {
-            cruise_speed: 10.0,
-            min_speed: 6.0,
-            max_speed: 14.0,
-            tan_bank_max: 30f64.to_radians().tan(),
-            speed_gain: 4.0,
-            gravity: 9.81,
+        DynamicsParams::default()
+    }
+
+    #[test]
+    fn defaults_are_model_section_2() {
+        let p = params();
+        assert_eq!(
+            (p.cruise_speed, p.min_speed, p.max_speed),
+            (10.0, 6.0, 14.0)
+        );
+        assert_eq!((p.speed_gain, p.gravity), (4.0, 9.81));
+        assert!((p.tan_bank_max - 30f64.to_radians().tan()).abs() < 1e-15);
+        // 0.1 · 10 / (9.81 tan 30°)
+        assert!((p.max_step() - 0.176_58).abs() < 1e-4, "{}", p.max_step());
+    }
+
+    #[test]
+    fn the_default_step_is_the_longest_of_the_series_within_the_rule() {
+        for v in [1.0, 2.0, 3.0, 5.0, 7.0, 10.0, 20.0, 80.0] {
+            let p = DynamicsParams::new(v, SPEED_FRACTIONS, 30.0, 4.0, 9.81);
+            let h = p.default_step();
+            assert!(h <= p.max_step() && h <= DEFAULT_STEP, "v = {v}: {h}");
+            // The next longer value of the series would break the rule (or is above 0.1).
+            let series = [0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001];
+            let k = series.iter().position(|&x| x == h).unwrap();
+            assert!(k == 0 || series[k - 1] > p.max_step(), "v = {v}: {h}");
         }
     }
 

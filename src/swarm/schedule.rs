@@ -1,9 +1,86 @@
-//! The alterable attractive field (MODEL.md §4): which side the goal is on, and when it switches.
+//! The alterable attractive field (MODEL.md §4): the schemes, their
+//! intervals, which side the goal is on, and when it switches.
 
-use crate::scenario::{ScheduleParams, Scheme};
 use crate::world::{Roi, Side};
 use glam::DVec2;
 use rand::Rng;
+
+named_enum! {
+    /// How the attractive field's orientation is altered (MODEL.md §4); `ALL`
+    /// is in the order the article presents them.
+    pub enum Scheme("scheme") {
+        /// The conventional field: one goal, the opposite side's midpoint.
+        Fixed => "fixed",
+        /// Opposite side, entry side, opposite side, ...
+        ToAndFro => "to-and-fro",
+        /// b, c, d, a, b, ... (the four sides counter-clockwise from the entry side's neighbour).
+        Quarter => "quarter",
+        /// b, c, d, a, c, a, repeated, with goal points drawn along each side.
+        Composite => "composite",
+        /// The baseline of MODEL.md §6: each UAV flies to the coarse cell with the
+        /// best age-minus-distance score (Nigam-style; see [`super::cells`]).
+        CellBased => "cell-based",
+    }
+}
+
+/// τ_tf as a fraction of the crossing time W / v_c (MODEL.md §4).
+pub const TO_AND_FRO_CROSSINGS: f64 = 0.925;
+/// τ_q as a fraction of the crossing time W / v_c.
+pub const QUARTER_CROSSINGS: f64 = 0.65;
+
+/// Intervals of the alterable field (MODEL.md §4), seconds. `Default` is
+/// [`for_crossing`](Self::for_crossing) of MODEL.md's 2000 m ROI at 10 m/s.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScheduleParams {
+    /// τ_tf.
+    pub to_and_fro: f64,
+    /// τ_q.
+    pub quarter: f64,
+    /// t1..t6.
+    pub composite: [f64; 6],
+    /// Switch early when the centroid comes within `arrive_distance` of the target side.
+    pub switch_on_arrival: bool,
+    /// m.
+    pub arrive_distance: f64,
+    /// Goal of the fixed scheme (`None`: the opposite side's midpoint).
+    pub fixed_goal: Option<[f64; 2]>,
+}
+
+impl Default for ScheduleParams {
+    fn default() -> Self {
+        Self::for_crossing(2000.0, 10.0)
+    }
+}
+
+impl ScheduleParams {
+    /// MODEL.md's intervals for a ROI `width` m wide flown at `speed` m/s:
+    /// τ_tf = 0.925 · W / v_c, τ_q = 0.65 · W / v_c, composite [τ_q ×4, τ_tf ×2].
+    pub fn for_crossing(width: f64, speed: f64) -> Self {
+        let crossing = width / speed;
+        let (tf, q) = (
+            TO_AND_FRO_CROSSINGS * crossing,
+            QUARTER_CROSSINGS * crossing,
+        );
+        Self {
+            to_and_fro: tf,
+            quarter: q,
+            composite: [q, q, q, q, tf, tf],
+            switch_on_arrival: false,
+            arrive_distance: 100.0,
+            fixed_goal: None,
+        }
+    }
+
+    /// The shortest interval of `scheme` (∞ for the schemes that never switch).
+    pub fn shortest(&self, scheme: Scheme) -> f64 {
+        match scheme {
+            Scheme::Fixed | Scheme::CellBased => f64::INFINITY,
+            Scheme::ToAndFro => self.to_and_fro,
+            Scheme::Quarter => self.quarter,
+            Scheme::Composite => self.composite.iter().copied().fold(f64::INFINITY, f64::min),
+        }
+    }
+}
 
 /// One leg of a scheme's cycle.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -12,9 +89,9 @@ struct Leg {
     duration: f64,
 }
 
-/// A switch of the goal, for the event log.
+/// A switch of the goal to another side, for the event log.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Switch {
+pub struct GoalSwitch {
     /// Time of the switch, s.
     pub t: f64,
     /// Leg number (0 = the first leg).
@@ -133,35 +210,36 @@ impl Schedule {
         self.leg
     }
 
-    /// Advances the schedule to time `t` given the swarm's centroid; returns the
-    /// switches made (at most one per scheduled interval that has elapsed).
-    pub fn update(&mut self, t: f64, centroid: DVec2, rng: &mut impl Rng, out: &mut Vec<Switch>) {
+    /// Advances the schedule to time `t` given the swarm's centroid: switches
+    /// the goal when the leg's interval has elapsed (or the swarm arrived) and
+    /// returns the switch.
+    ///
+    /// At most one switch per call, by construction: called once per step, a
+    /// leg shorter than the step would fall behind the clock (never loop), and
+    /// scenario validation rejects intervals shorter than the step.
+    pub fn update(&mut self, t: f64, centroid: DVec2, rng: &mut impl Rng) -> Option<GoalSwitch> {
         const EPS: f64 = 1e-9;
-        loop {
-            let leg = self.current();
-            let due = self.leg_start + leg.duration;
-            let arrived = self.switch_on_arrival
-                && self.roi.distance_to_side(leg.side, centroid) <= self.arrive_distance;
-            if t + EPS >= due {
-                self.leg_start = due;
-            } else if arrived {
-                self.leg_start = t;
-            } else {
-                return;
-            }
-            self.leg += 1;
-            self.goal = self.draw_goal(rng);
-            out.push(Switch {
-                t: self.leg_start,
-                leg: self.leg,
-                side: self.side(),
-                goal: self.goal,
-                on_arrival: t + EPS < due,
-            });
-            if arrived && t + EPS < due {
-                return;
-            }
+        let leg = self.current();
+        let due = self.leg_start + leg.duration;
+        let on_arrival = t + EPS < due;
+        if !on_arrival {
+            self.leg_start = due;
+        } else if self.switch_on_arrival
+            && self.roi.distance_to_side(leg.side, centroid) <= self.arrive_distance
+        {
+            self.leg_start = t;
+        } else {
+            return None;
         }
+        self.leg += 1;
+        self.goal = self.draw_goal(rng);
+        Some(GoalSwitch {
+            t: self.leg_start,
+            leg: self.leg,
+            side: self.side(),
+            goal: self.goal,
+            on_arrival,
+        })
     }
 }
 
@@ -172,14 +250,31 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     fn params() -> ScheduleParams {
-        ScheduleParams {
-            to_and_fro: 185.0,
-            quarter: 130.0,
-            composite: [130.0, 130.0, 130.0, 130.0, 185.0, 185.0],
-            switch_on_arrival: false,
-            arrive_distance: 100.0,
-            fixed_goal: None,
-        }
+        ScheduleParams::default()
+    }
+
+    #[test]
+    fn default_intervals_are_model_section_4() {
+        let p = params();
+        assert!((p.to_and_fro - 185.0).abs() < 1e-9 && (p.quarter - 130.0).abs() < 1e-9);
+        assert_eq!(p.composite[..4], [p.quarter; 4]);
+        assert_eq!(p.composite[4..], [p.to_and_fro; 2]);
+        assert_eq!((p.switch_on_arrival, p.arrive_distance), (false, 100.0));
+    }
+
+    #[test]
+    fn a_leg_shorter_than_the_step_switches_once_per_update_and_never_loops() {
+        // Far below the step: 1 ms legs updated every 0.1 s. The schedule falls
+        // behind the clock rather than switching a hundred times in one call.
+        let mut p = params();
+        p.quarter = 1e-3;
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut s = Schedule::new(Scheme::Quarter, &p, ROI, Side::West, &mut rng);
+        let switches = (1..=1000)
+            .filter(|k| s.update(*k as f64 * 0.1, DVec2::ZERO, &mut rng).is_some())
+            .count();
+        assert_eq!(switches, 1000);
+        assert_eq!(s.leg(), 1000);
     }
     const ROI: Roi = Roi {
         width: 2000.0,
@@ -192,12 +287,9 @@ mod tests {
         let mut sides = vec![s.side()];
         let mut times = vec![0.0];
         let mut goals = vec![s.goal()];
-        let mut out = Vec::new();
         for k in 1..=50_000 {
             let t = k as f64 * 0.1;
-            out.clear();
-            s.update(t, DVec2::new(1000.0, 1000.0), &mut rng, &mut out);
-            for sw in &out {
+            if let Some(sw) = s.update(t, DVec2::new(1000.0, 1000.0), &mut rng) {
                 sides.push(sw.side);
                 times.push(sw.t);
                 goals.push(sw.goal);
@@ -269,11 +361,13 @@ mod tests {
         p.switch_on_arrival = true;
         let mut rng = ChaCha8Rng::seed_from_u64(1);
         let mut s = Schedule::new(Scheme::ToAndFro, &p, ROI, Side::West, &mut rng);
-        let mut out = Vec::new();
-        s.update(10.0, DVec2::new(1000.0, 1000.0), &mut rng, &mut out);
-        assert!(out.is_empty());
-        s.update(10.1, DVec2::new(1950.0, 1000.0), &mut rng, &mut out);
-        assert_eq!(out.len(), 1);
-        assert!(out[0].on_arrival && out[0].side == Side::West && out[0].t == 10.1);
+        assert!(
+            s.update(10.0, DVec2::new(1000.0, 1000.0), &mut rng)
+                .is_none()
+        );
+        let sw = s
+            .update(10.1, DVec2::new(1950.0, 1000.0), &mut rng)
+            .unwrap();
+        assert!(sw.on_arrival && sw.side == Side::West && sw.t == 10.1);
     }
 }

@@ -1,8 +1,43 @@
-//! The forward obstacle sensor: which obstacles each UAV senses (MODEL.md §3).
+//! The sensors of MODEL.md §3 and §5, their parameters, and the forward
+//! obstacle sensor: which obstacles each UAV senses.
 
 use super::UavState;
-use crate::scenario::{ObstacleSensing, SensingParams};
 use crate::world::{Obstacle, ObstacleIndex};
+
+named_enum! {
+    /// Which obstacles the forward sensor sees.
+    pub enum ObstacleSensing("mode") {
+        /// The paper's sector: radius R_sensing, half angle α_s about the heading.
+        Sector => "sector",
+        /// A full disk of radius R_sensing, for comparison.
+        Omni => "omni",
+    }
+}
+
+/// The sensors (MODEL.md §3 and §5), SI units. `Default` is MODEL.md's: Rc = 70 m,
+/// R_sensing = 150 m, α_s = 60°, sector.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SensingParams {
+    /// Downward disk radius Rc, m.
+    pub rc: f64,
+    /// Forward sensor radius R_sensing = ρ0, m.
+    pub obstacle_range: f64,
+    /// Forward sector half angle α_s, rad.
+    pub half_angle: f64,
+    /// Sector or omni.
+    pub mode: ObstacleSensing,
+}
+
+impl Default for SensingParams {
+    fn default() -> Self {
+        Self {
+            rc: 70.0,
+            obstacle_range: 150.0,
+            half_angle: 60f64.to_radians(),
+            mode: ObstacleSensing::Sector,
+        }
+    }
+}
 
 /// Per-UAV lists of sensed obstacle indices, stored flat so that refreshing
 /// them every step allocates nothing.

@@ -13,6 +13,16 @@ use rerun::external::re_sdk_types::blueprint::components as bpc;
 use rerun::external::re_sdk_types::datatypes;
 use rerun::{AsComponents, SerializedComponentBatch};
 
+/// The time a plot spans.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Window {
+    /// `[0, t_end]` seconds: the whole run, for a recording opened afterwards.
+    Whole(f64),
+    /// The last so many seconds before the time cursor: a live run's plots
+    /// scroll with the newest data.
+    Last(f64),
+}
+
 /// A container or a view of the layout.
 pub enum Node {
     /// A container of `kind` with child shares (columns for horizontal, rows for vertical).
@@ -90,11 +100,27 @@ impl Node {
             &bp::VisualBounds2D::new(bpc::VisualBounds2D(range)),
         )
     }
-    /// A plot of `contents` over `[0, t_end]` seconds of `sim_time`.
-    pub fn time_series(name: &str, contents: Vec<String>, t_end: f64) -> Self {
-        let range = datatypes::TimeRange {
-            start: datatypes::TimeRangeBoundary::Absolute(datatypes::TimeInt(0)),
-            end: datatypes::TimeRangeBoundary::Absolute(datatypes::TimeInt((t_end * 1e9) as i64)),
+    /// Children as tabs, the first one shown.
+    pub fn tabs(children: Vec<Node>) -> Self {
+        Node::Container {
+            kind: bpc::ContainerKind::Tabs,
+            children,
+            shares: Vec::new(),
+            grid_columns: None,
+        }
+    }
+    /// A plot of `contents` over a window of `sim_time`.
+    pub fn time_series(name: &str, contents: Vec<String>, window: Window) -> Self {
+        let ns = |s: f64| datatypes::TimeInt((s * 1e9) as i64);
+        let range = match window {
+            Window::Whole(t_end) => datatypes::TimeRange {
+                start: datatypes::TimeRangeBoundary::Absolute(ns(0.0)),
+                end: datatypes::TimeRangeBoundary::Absolute(ns(t_end)),
+            },
+            Window::Last(seconds) => datatypes::TimeRange {
+                start: datatypes::TimeRangeBoundary::CursorRelative(ns(-seconds)),
+                end: datatypes::TimeRangeBoundary::CursorRelative(ns(0.0)),
+            },
         };
         view("TimeSeries", name, "/", contents).with_property(
             "TimeAxis",

@@ -1,6 +1,8 @@
 //! Colours of the recording: one per UAV, the article's Figure 1 colours for the
 //! fields, and the age heatmap's colour table.
 
+use crate::swarm::schedule::Scheme;
+
 /// RGBA.
 pub type Rgba = [u8; 4];
 
@@ -23,6 +25,24 @@ pub const UAV: [Rgba; 12] = [
 /// The colour of UAV `i`.
 pub fn uav(i: usize) -> Rgba {
     UAV[i % UAV.len()]
+}
+
+/// The colour of a scheme wherever schemes are told apart (compare's overlay
+/// plots, reproduce's figures).
+pub fn scheme(s: Scheme) -> Rgba {
+    match s {
+        Scheme::Fixed => [120, 120, 120, 255],
+        Scheme::ToAndFro => [214, 69, 50, 255],
+        Scheme::Quarter => [50, 120, 200, 255],
+        Scheme::Composite => [40, 160, 70, 255],
+        Scheme::CellBased => [220, 150, 20, 255],
+    }
+}
+
+/// `c` mixed halfway with white: the same scheme in a second series (fewer UAVs).
+pub fn lighter(c: Rgba) -> Rgba {
+    let mix = |x: u8| ((u16::from(x) + 255) / 2) as u8;
+    [mix(c[0]), mix(c[1]), mix(c[2]), c[3]]
 }
 
 /// Goal field: yellow (Figure 1).

@@ -1,9 +1,11 @@
 //! The event log: each event as a line of text with its level, and a marker at
 //! its position under `world/events`.
 
+use super::base::{f2, set_time};
 use super::layout::Paths;
-use super::logger::{LARGE_SWARM, f2, set_time};
-use crate::sim::{Event, EventKind, Frame};
+use super::options::LARGE_SWARM;
+use crate::metrics::EventKind;
+use crate::sim::{Event, Frame};
 use rerun::RecordingStream;
 
 /// Levels of the text log.

@@ -1,9 +1,9 @@
 //! `--focus ID`: one UAV's speed, bank angle, turn radius, field magnitudes and
 //! clearance as time series under `focus/`, and a ring around it in the world.
 
+use super::base::VizError;
 use super::colors;
 use super::layout::Paths;
-use super::logger::VizError;
 use crate::sim::Frame;
 use rerun::RecordingStream;
 

@@ -4,13 +4,11 @@
 //! `compare`). The world is drawn with +y up: the 2D view's origin is `/`, and
 //! `<root>world` carries a Transform3D that flips y (rerun's 2D views put +y down).
 
-use super::blueprint::{self, Node};
+use super::blueprint::{self, Node, Window};
+use super::options::{LIVE_WINDOW_S, VizOptions};
 use crate::scenario::Scenario;
 
-/// Timeline of simulated seconds.
-pub const SIM_TIME: &str = "sim_time";
-/// Timeline of step numbers.
-pub const STEP: &str = "step";
+pub use super::base::{SIM_TIME, STEP};
 
 /// Entity paths of one simulation's recording under a root.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -44,7 +42,7 @@ impl Paths {
 ///
 /// Besides these: a `cell-based` run logs `world/targets` (Points2D, each UAV's
 /// target cell) instead of `world/goal`; a swarm of more than
-/// [`LARGE_SWARM`](super::logger::LARGE_SWARM) UAVs leaves out the sectors and
+/// [`LARGE_SWARM`](super::options::LARGE_SWARM) UAVs leaves out the sectors and
 /// the force arrows; `compare` adds `summary` (TextDocument) at the top.
 pub const ENTITIES: &[(&str, &str)] = &[
     ("world", "Transform3D"),
@@ -75,53 +73,94 @@ pub const ENTITIES: &[(&str, &str)] = &[
     ("events", "TextLog"),
 ];
 
-/// The plots and the event log of one run, over `[0, t_end]`.
-fn plots(p: &Paths, t_end: f64) -> Vec<Node> {
+/// The time window of the plots: the whole run, or (live) the newest data.
+pub fn window(sc: &Scenario, live: bool) -> Window {
+    if live {
+        Window::Last(LIVE_WINDOW_S.min(sc.duration))
+    } else {
+        Window::Whole(sc.duration)
+    }
+}
+
+/// The plots and the event log of one run.
+fn plots(p: &Paths, window: Window) -> Vec<Node> {
     let one = |path: &str| vec![p.at(path)];
     vec![
-        Node::time_series("Coverage", one("metrics/coverage"), t_end),
-        Node::time_series("Sensed area (m²)", one("metrics/sensed_area_m2"), t_end),
-        Node::time_series("Mean age (s)", one("metrics/age_mean_s"), t_end),
+        Node::time_series("Coverage", one("metrics/coverage"), window),
+        Node::time_series("Sensed area (m²)", one("metrics/sensed_area_m2"), window),
+        Node::time_series("Mean age (s)", one("metrics/age_mean_s"), window),
         Node::time_series(
             "Separation & clearance (m)",
             vec![p.at("metrics/separation_m"), p.at("metrics/clearance_m")],
-            t_end,
+            window,
         ),
         Node::text_log("Events", one("events")),
     ]
 }
 
-/// A 2D view of one world, framed on its ROI (the world is drawn y-flipped, so
-/// the view's y range is `[-H, 0]` with a margin).
-pub fn world_view(name: &str, p: &Paths, sc: &Scenario) -> Node {
+fn framed(name: &str, contents: Vec<String>, sc: &Scenario) -> Node {
     let (w, h) = (sc.world.roi.width, sc.world.roi.height);
     let m = 0.04 * w.max(h);
-    Node::spatial2d(
+    // The world is drawn y-flipped: the view's y range is [-H, 0], with a margin.
+    Node::spatial2d(name, contents, [[-m, w + m], [-h - m, m]])
+}
+
+/// A 2D view of one world as it is now: the swarm, its recent trails, the
+/// age map; the full paths left out (they tangle a long run's view).
+pub fn world_view(name: &str, p: &Paths, sc: &Scenario) -> Node {
+    framed(
         name,
-        vec![format!("{}/**", p.world())],
-        [[-m, w + m], [-h - m, m]],
+        vec![
+            format!("+ /{}/**", p.world()),
+            format!("- /{}", p.at("world/paths/full")),
+        ],
+        sc,
     )
 }
 
-/// The `run` blueprint: the world large on the left, the plots and the event log
-/// on the right, the time panel on `sim_time`, following the latest data.
+/// The same world with the full paths of the whole run over the obstacles
+/// (no heatmaps, no recent trails: the paths alone).
+pub fn paths_view(name: &str, p: &Paths, sc: &Scenario) -> Node {
+    framed(
+        name,
+        vec![
+            format!("+ /{}/**", p.world()),
+            format!("- /{}", p.at("world/age")),
+            format!("- /{}", p.at("world/coverage")),
+            format!("- /{}", p.at("world/paths")),
+            format!("+ /{}", p.at("world/paths/full")),
+            format!("- /{}/**", p.at("world/sensing")),
+            format!("- /{}/**", p.at("world/forces")),
+        ],
+        sc,
+    )
+}
+
+/// The `run` blueprint: the world large on the left (two tabs: the world as
+/// it is now, and the full paths), the plots and the event log on the right,
+/// the time panel on `sim_time`, following the latest data. Live, the plots
+/// scroll with the newest data; opened afterwards, they span the whole run.
 ///
 /// With `focus`, a third column plots that UAV's speed, bank angle, turn
 /// radius, field magnitudes and clearance.
 pub fn send_run_blueprint(
     rec: &rerun::RecordingStream,
     sc: &Scenario,
-    focus: Option<usize>,
+    viz: &VizOptions,
 ) -> Result<(), rerun::RecordingStreamError> {
     let p = Paths::new("");
-    let title = format!("{} · {} · {} UAVs", sc.name, sc.scheme, sc.uavs);
-    let right = Node::vertical(plots(&p, sc.duration), vec![1.0, 1.0, 1.0, 1.0, 1.3]);
-    let mut columns = vec![world_view(&title, &p, sc), right];
+    let title = format!("{} · {} · {} UAVs", sc.name, sc.scheme, sc.uavs());
+    let window = window(sc, viz.live);
+    let right = Node::vertical(plots(&p, window), vec![1.0, 1.0, 1.0, 1.0, 1.3]);
+    let world = Node::tabs(vec![
+        world_view(&title, &p, sc),
+        paths_view("Full paths", &p, sc),
+    ]);
+    let mut columns = vec![world, right];
     let mut shares = vec![2.0, 1.0];
-    if let Some(k) = focus {
-        let t = sc.duration;
+    if let Some(k) = viz.focus {
         let plot = |title: &str, path: &str| {
-            Node::time_series(&format!("UAV {k}: {title}"), vec![p.at(path)], t)
+            Node::time_series(&format!("UAV {k}: {title}"), vec![p.at(path)], window)
         };
         columns.push(Node::vertical(
             vec![

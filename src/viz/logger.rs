@@ -1,72 +1,18 @@
 //! [`Logger`]: turns [`Frame`]s into Rerun archetypes under the layout of [`super::layout`].
 
+use super::base::{VizError, closed, f2, set_time};
 use super::colors::{self, Rgba};
-use super::layout::{Paths, SIM_TIME, STEP};
+use super::heatmap;
+use super::layout::Paths;
+use super::options::{LARGE_SWARM, TRACKED_MAX, VizOptions};
 use super::trails::Trails;
-use super::{events, heatmap};
-use crate::scenario::{ObstacleSensing, Scenario};
-use crate::sim::{Frame, GridSnapshot};
-use crate::swarm::fields::Forces;
+use crate::driver::FrameSink;
+use crate::scenario::Scenario;
+use crate::sim::Frame;
+use crate::swarm::sensing::ObstacleSensing;
 use crate::world::{Roi, Side};
 use glam::DVec2;
 use rerun::RecordingStream;
-
-/// A failure to log.
-#[derive(Debug, thiserror::Error)]
-pub enum VizError {
-    /// Rerun refused the data or the sink.
-    #[error("rerun: {0}")]
-    Rerun(#[from] rerun::RecordingStreamError),
-    /// A simulation thread panicked.
-    #[error("a simulation thread panicked")]
-    Panicked,
-}
-
-/// What is drawn, and how often.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct VizOptions {
-    /// Sim seconds between frames.
-    pub log_every: f64,
-    /// Sim seconds between heatmaps (rounded to whole frames).
-    pub heatmap_every: f64,
-    /// Seconds of trail re-logged each frame.
-    pub trail_window: f64,
-    /// Draw the force arrows.
-    pub forces: bool,
-    /// Log this UAV's speed, bank, turn radius, field magnitudes and clearance as time series.
-    pub focus: Option<usize>,
-}
-
-impl Default for VizOptions {
-    fn default() -> Self {
-        Self {
-            log_every: 2.0,
-            heatmap_every: 30.0,
-            trail_window: 300.0,
-            forces: true,
-            focus: None,
-        }
-    }
-}
-
-/// Above this many UAVs the recording is decimated so that it stays usable in
-/// the viewer: no labels, one colour, no sectors or force arrows, and trails
-/// for [`TRACKED_MAX`] UAVs only (every k-th).
-pub const LARGE_SWARM: usize = 100;
-/// The default sim seconds between frames: 2, or 10 above 1000 UAVs (which
-/// keeps a 10,000-UAV recording near 100 MB per simulated hour).
-pub fn default_log_every(uavs: usize) -> f64 {
-    if uavs > 1000 { 10.0 } else { 2.0 }
-}
-
-/// Most UAVs given a trail in a large swarm.
-pub const TRACKED_MAX: usize = 100;
-
-/// Sets the recording's time on this thread to `t` seconds, step `step`.
-pub fn set_time(rec: &RecordingStream, t: f64, step: u64) {
-    rec.set_duration_secs(SIM_TIME, t);
-    rec.set_time_sequence(STEP, step as i64);
-}
 
 /// The metric series: path under the root, and name.
 const SERIES: [(&str, &str); 5] = [
@@ -79,41 +25,29 @@ const SERIES: [(&str, &str); 5] = [
 
 /// Logs one simulation's frames into a recording, under one root.
 pub struct Logger {
-    rec: RecordingStream,
-    p: Paths,
-    opts: VizOptions,
-    trails: Trails,
-    roi: Roi,
-    obstacles: Vec<Vec<[f32; 2]>>,
-    obstacle_names: Vec<String>,
-    rc: f32,
-    range: f64,
-    half_angle: f64,
-    omni: bool,
-    age_full: f32,
-    gravity: f64,
+    pub(super) rec: RecordingStream,
+    pub(super) p: Paths,
+    pub(super) opts: VizOptions,
+    pub(super) trails: Trails,
+    pub(super) roi: Roi,
+    pub(super) obstacles: Vec<Vec<[f32; 2]>>,
+    pub(super) obstacle_names: Vec<String>,
+    pub(super) rc: f32,
+    pub(super) range: f64,
+    pub(super) half_angle: f64,
+    pub(super) omni: bool,
+    pub(super) age_full: f32,
+    pub(super) gravity: f64,
     /// Metres of arrow per m/s² of field.
-    force_scale: f32,
-    last_goal: Option<(Side, DVec2)>,
-    last_sensed: Option<Vec<usize>>,
+    pub(super) force_scale: f32,
+    pub(super) last_goal: Option<(Side, DVec2)>,
+    pub(super) last_sensed: Option<Vec<usize>>,
     /// Decimated logging (more than [`LARGE_SWARM`] UAVs).
-    large: bool,
+    pub(super) large: bool,
     /// The UAVs that get trails.
-    tracked: Vec<usize>,
+    pub(super) tracked: Vec<usize>,
     /// Cells per heatmap pixel along each axis.
-    block: usize,
-}
-
-pub(crate) fn f2(p: DVec2) -> [f32; 2] {
-    [p.x as f32, p.y as f32]
-}
-
-fn closed(v: &[[f32; 2]]) -> Vec<[f32; 2]> {
-    let mut s = v.to_vec();
-    if let Some(first) = v.first() {
-        s.push(*first);
-    }
-    s
+    pub(super) block: usize,
 }
 
 impl Logger {
@@ -135,12 +69,12 @@ impl Logger {
             .iter()
             .map(|o| o.vertices.iter().map(|v| f2(*v)).collect())
             .collect();
-        let large = sc.uavs > LARGE_SWARM;
+        let large = sc.uavs() > LARGE_SWARM;
         let tracked: Vec<usize> = if large {
-            let every = sc.uavs.div_ceil(TRACKED_MAX);
-            (0..sc.uavs).step_by(every).collect()
+            let every = sc.uavs().div_ceil(TRACKED_MAX);
+            (0..sc.uavs()).step_by(every).collect()
         } else {
-            (0..sc.uavs).collect()
+            (0..sc.uavs()).collect()
         };
         let logger = Self {
             rec,
@@ -312,160 +246,6 @@ impl Logger {
         Ok(())
     }
 
-    fn sector(&self, apex: DVec2, heading: f64) -> Vec<[f32; 2]> {
-        let (half, segs) = if self.omni {
-            (std::f64::consts::PI, 48)
-        } else {
-            (self.half_angle, 16)
-        };
-        let mut v = Vec::with_capacity(segs + 3);
-        if !self.omni {
-            v.push(f2(apex));
-        }
-        for k in 0..=segs {
-            let a = heading - half + 2.0 * half * k as f64 / segs as f64;
-            v.push(f2(apex + self.range * DVec2::from_angle(a)));
-        }
-        if !self.omni {
-            v.push(f2(apex));
-        }
-        v
-    }
-
-    fn log_sensed(&mut self, f: &Frame) -> Result<(), VizError> {
-        let mut ids: Vec<usize> = f.sensed.iter().flatten().copied().collect();
-        ids.sort_unstable();
-        ids.dedup();
-        if self.last_sensed.as_ref() == Some(&ids) {
-            return Ok(());
-        }
-        self.rec.log(
-            self.p.at("world/sensing/sensed_obstacles"),
-            &rerun::LineStrips2D::new(ids.iter().map(|&k| closed(&self.obstacles[k])))
-                .with_colors([colors::SENSED])
-                .with_radii([rerun::Radius::new_ui_points(4.0)])
-                .with_draw_order(21.0),
-        )?;
-        self.last_sensed = Some(ids);
-        Ok(())
-    }
-
-    fn log_forces(&self, pos: &[[f32; 2]], forces: &[Forces]) -> Result<(), VizError> {
-        let arrows = super::forces::arrows(forces, self.force_scale);
-        for ((path, color, _), vectors) in super::forces::KINDS.iter().zip(arrows) {
-            self.rec.log(
-                self.p.at(path),
-                &rerun::Arrows2D::from_vectors(vectors)
-                    .with_origins(pos.iter().copied())
-                    .with_colors([*color])
-                    .with_radii([rerun::Radius::new_ui_points(1.0)])
-                    .with_draw_order(45.0),
-            )?;
-        }
-        Ok(())
-    }
-
-    fn log_focus(&self, f: &Frame, k: usize) -> Result<(), VizError> {
-        super::focus::log(&self.rec, &self.p, f, k, self.rc, self.gravity)
-    }
-
-    fn log_nearest(&self, f: &Frame) -> Result<(), VizError> {
-        let near: Vec<_> = f
-            .states
-            .iter()
-            .zip(&f.nearest)
-            .filter_map(|(s, n)| n.map(|n| (s.pos(), n)))
-            .collect();
-        self.rec.log(
-            self.p.at("world/sensing/nearest"),
-            &rerun::LineStrips2D::new(near.iter().map(|(p, n)| [f2(*p), f2(n.point)]))
-                .with_colors([colors::SENSED])
-                .with_radii([rerun::Radius::new_ui_points(0.75)])
-                .with_labels(near.iter().map(|(_, n)| format!("{:.0} m", n.clearance)))
-                .with_draw_order(36.0),
-        )?;
-        Ok(())
-    }
-
-    fn log_goal(&mut self, f: &Frame) -> Result<(), VizError> {
-        // The cell-based scheme has per-UAV targets (`world/targets`), no shared goal.
-        if !f.targets.is_empty() || self.last_goal == Some((f.target_side, f.goal)) {
-            return Ok(());
-        }
-        self.last_goal = Some((f.target_side, f.goal));
-        // The target side is highlighted when the goal lies on it (not for a fixed goal inside the ROI).
-        let on_side = self.roi.distance_to_side(f.target_side, f.goal).abs() < 1e-6;
-        let label = if on_side {
-            format!("goal ({})", f.target_side)
-        } else {
-            "goal".to_string()
-        };
-        self.rec.log(
-            self.p.at("world/goal"),
-            &rerun::Points2D::new([f2(f.goal)])
-                .with_colors([colors::GOAL])
-                .with_radii([rerun::Radius::new_ui_points(9.0)])
-                .with_labels([label])
-                .with_draw_order(50.0),
-        )?;
-        let side: Vec<[[f32; 2]; 2]> = if on_side {
-            let (a, b) = self.roi.side_ends(f.target_side);
-            vec![[f2(a), f2(b)]]
-        } else {
-            Vec::new()
-        };
-        self.rec.log(
-            self.p.at("world/goal/side"),
-            &rerun::LineStrips2D::new(side)
-                .with_colors([[255, 215, 0, 200]])
-                .with_radii([rerun::Radius::new_ui_points(5.0)])
-                .with_draw_order(15.0),
-        )?;
-        Ok(())
-    }
-
-    fn log_metrics(&self, f: &Frame) -> Result<(), VizError> {
-        let values = [
-            ("metrics/coverage", f.coverage),
-            ("metrics/sensed_area_m2", f.sensed_area),
-            ("metrics/age_mean_s", f.age_mean),
-            ("metrics/separation_m", f.separation),
-            ("metrics/clearance_m", f.clearance),
-        ];
-        for (path, v) in values {
-            if v.is_finite() {
-                self.rec.log(self.p.at(path), &rerun::Scalars::single(v))?;
-            }
-        }
-        Ok(())
-    }
-
-    fn log_events(&self, f: &Frame) -> Result<(), VizError> {
-        events::log(&self.rec, &self.p, f, &self.obstacle_names, self.large)?;
-        Ok(())
-    }
-
-    fn log_grid(&self, g: &GridSnapshot) -> Result<(), VizError> {
-        let coarse;
-        let g = if self.block > 1 {
-            coarse = heatmap::downsample(g, self.block);
-            &coarse
-        } else {
-            g
-        };
-        let (w, h) = (g.nx as u32, g.ny as u32);
-        let (age, cov) = heatmap::images(g, self.age_full);
-        self.rec.log(
-            self.p.at("world/age"),
-            &rerun::Image::from_rgba32(age, [w, h]).with_draw_order(-20.0),
-        )?;
-        self.rec.log(
-            self.p.at("world/coverage"),
-            &rerun::Image::from_rgba32(cov, [w, h]).with_draw_order(-10.0),
-        )?;
-        Ok(())
-    }
-
     /// Logs the end of the run: the full paths.
     pub fn finish(&mut self, last: &Frame) -> Result<(), VizError> {
         self.set_time(last.t, last.step);
@@ -480,5 +260,16 @@ impl Logger {
                 .with_draw_order(29.0),
         )?;
         Ok(())
+    }
+}
+
+impl FrameSink for Logger {
+    type Error = VizError;
+    fn frame(&mut self, frame: Frame) -> Result<(), VizError> {
+        self.log_frame(&frame)
+    }
+    fn last(&mut self, frame: Frame) -> Result<(), VizError> {
+        self.log_frame(&frame)?;
+        self.finish(&frame)
     }
 }

@@ -1,14 +1,22 @@
-//! The Rerun edge: entity layout ([`layout`]), blueprints ([`blueprint`]), colours
-//! ([`colors`]), trails ([`trails`]) and the frame logger ([`logger`]).
+//! The Rerun edge: where a recording goes ([`stream`]), its entity layout and
+//! blueprint ([`layout`], [`blueprint`]), and the [`Logger`] that turns
+//! [`Frame`](crate::Frame)s into archetypes ([`logger`], [`draw`], with
+//! [`colors`], [`trails`], [`forces`], [`heatmap`], [`events`], [`focus`]).
 
+pub mod base;
 pub mod blueprint;
 pub mod colors;
+pub mod draw;
 pub mod events;
 pub mod focus;
 pub mod forces;
 pub mod heatmap;
 pub mod layout;
 pub mod logger;
+pub mod options;
+pub mod stream;
 pub mod trails;
 
-pub use logger::{Logger, VizError, VizOptions, default_log_every};
+pub use base::VizError;
+pub use logger::Logger;
+pub use options::{VizOptions, default_log_every};

@@ -2,7 +2,7 @@
 //! obstacles' boxes, so that a UAV's queries touch only the obstacles near it
 //! and hundreds of obstacles cost little more than a few.
 
-use super::Obstacle;
+use super::obstacle::Obstacle;
 use glam::DVec2;
 use parry2d_f64::bounding_volume::Aabb;
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};

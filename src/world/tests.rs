@@ -1,5 +1,6 @@
 //! Tests of the world's geometry.
 
+use super::obstacle::twice_area;
 use super::*;
 
 fn l_shape() -> Obstacle {

@@ -1,4 +1,5 @@
 //! The command line (clap): commands, flags and their help.
+#![allow(missing_docs)]
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
@@ -8,10 +9,12 @@ use std::path::PathBuf;
 #[derive(Debug, Parser)]
 #[command(name = "surveil", version, about, long_about = None)]
 pub struct Cli {
+    /// The command.
     #[command(subcommand)]
     pub command: Command,
 }
 
+/// The commands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Run one scenario; by default the paper's two-obstacle layout, 6 UAVs,
@@ -45,7 +48,7 @@ pub enum Command {
 
 /// `on` or `off`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Switch {
+pub enum OnOff {
     On,
     Off,
 }
@@ -84,7 +87,7 @@ pub struct SinkArgs {
     #[arg(long)]
     pub spawn: bool,
     /// Stream to a running viewer [default URL: rerun+http://127.0.0.1:9876/proxy].
-    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = surveil::run::DEFAULT_CONNECT_URL)]
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = surveil::viz::stream::DEFAULT_CONNECT_URL)]
     pub connect: Option<String>,
     /// No recording at all: simulate and report only.
     #[arg(long, conflicts_with_all = ["save", "spawn", "connect"])]
@@ -117,8 +120,8 @@ pub struct RunArgs {
     #[arg(long, value_name = "SECONDS", default_value_t = 300.0)]
     pub trail_window: f64,
     /// Draw the force arrows of every field.
-    #[arg(long, value_enum, default_value_t = Switch::On)]
-    pub forces: Switch,
+    #[arg(long, value_enum, default_value_t = OnOff::On)]
+    pub forces: OnOff,
     /// Follow one UAV: plot its speed, bank angle, turn radius, each field's
     /// magnitude and its clearance, and ring it in the 2D view.
     #[arg(long, value_name = "ID")]
@@ -185,7 +188,7 @@ pub struct BenchArgs {
     pub threads: Vec<usize>,
     /// Only with (on) or without (off) coverage [default: both].
     #[arg(long, value_enum)]
-    pub coverage: Option<Switch>,
+    pub coverage: Option<OnOff>,
     /// Least wall time per row, s.
     #[arg(long, value_name = "S", default_value_t = 2.0)]
     pub seconds: f64,

@@ -1,9 +1,14 @@
-//! The `surveil` binary: parses the command line and calls into the library.
+//! The `surveil` binary: parses the command line and calls the command.
+//!
+//! `cli` holds the flags, `commands/` one file per command, `load` reads
+//! scenarios with the flags' overrides, `sinks` opens the recording and the
+//! progress line, `output` has the exit codes and the file writes.
 
 mod cli;
 mod commands;
-mod experiment_commands;
+mod load;
 mod output;
+mod sinks;
 
 use clap::Parser;
 use std::sync::Arc;
@@ -18,8 +23,8 @@ fn catch_signals() -> (Arc<AtomicBool>, Arc<AtomicBool>) {
         Arc::new(AtomicBool::new(false)),
     );
     for (sig, flag, code) in [
-        (SIGINT, &int, commands::EXIT_INTERRUPTED),
-        (SIGTERM, &term, commands::EXIT_TERMINATED),
+        (SIGINT, &int, output::EXIT_INTERRUPTED),
+        (SIGTERM, &term, output::EXIT_TERMINATED),
     ] {
         // Registered first, so that it sees the flag before this signal sets it.
         let exit = signal_hook::flag::register_conditional_shutdown(sig, code, Arc::clone(&int))
@@ -39,18 +44,20 @@ fn catch_signals() -> (Arc<AtomicBool>, Arc<AtomicBool>) {
 fn main() {
     let cli = cli::Cli::parse();
     let (int, term) = catch_signals();
-    let stop = commands::Stop {
+    let stop = output::Stop {
         int: &int,
         term: &term,
     };
+    use cli::Command;
+    use commands::*;
     let code = match cli.command {
-        cli::Command::Run(args) => commands::run(&args, &stop),
-        cli::Command::Sweep(args) => commands::sweep(&args, &stop),
-        cli::Command::Bench(args) => experiment_commands::bench(&args, &stop),
-        cli::Command::Compare(args) => experiment_commands::compare(&args, &stop),
-        cli::Command::Reproduce(args) => experiment_commands::reproduce(&args, &stop),
-        cli::Command::Scenarios { dump } => commands::scenarios(dump.as_deref()),
-        cli::Command::Validate { files } => commands::validate(&files),
+        Command::Run(args) => run::run(&args, &stop),
+        Command::Sweep(args) => sweep::sweep(&args, &stop),
+        Command::Bench(args) => bench::bench(&args, &stop),
+        Command::Compare(args) => compare::compare(&args, &stop),
+        Command::Reproduce(args) => reproduce::reproduce(&args, &stop),
+        Command::Scenarios { dump } => scenarios::scenarios(dump.as_deref()),
+        Command::Validate { files } => validate::validate(&files),
     };
     match code {
         Ok(code) => std::process::exit(code),

@@ -1,9 +1,80 @@
-//! Files the binary writes: atomically (a temporary file renamed into place),
-//! and checked for writability before a simulation starts.
+//! The binary's plumbing: exit codes, the stop flags of the signals, lines
+//! on standard output that survive a closed pipe, and files written
+//! atomically after an early check that they can be written.
 
 use anyhow::{Context, Result};
 use std::fs;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Exit code of a run stopped by Ctrl-C (SIGINT) or `q`.
+pub const EXIT_INTERRUPTED: i32 = 130;
+/// Exit code of a run stopped by SIGTERM.
+pub const EXIT_TERMINATED: i32 = 143;
+/// Exit code when the reader of standard output has gone away (128 + SIGPIPE).
+pub const EXIT_BROKEN_PIPE: i32 = 141;
+
+/// The stop flags of the two signals.
+pub struct Stop<'a> {
+    /// Set by SIGINT (and by `q` or Ctrl-C in a terminal in raw mode).
+    pub int: &'a AtomicBool,
+    /// Set by SIGTERM.
+    pub term: &'a AtomicBool,
+}
+
+impl Stop<'_> {
+    /// Whether either signal arrived.
+    pub fn any(&self) -> bool {
+        self.int.load(Ordering::SeqCst) || self.term.load(Ordering::SeqCst)
+    }
+    /// The exit code for the signal that arrived.
+    pub fn code(&self) -> i32 {
+        if self.term.load(Ordering::SeqCst) {
+            EXIT_TERMINATED
+        } else {
+            EXIT_INTERRUPTED
+        }
+    }
+}
+
+/// Writes one line to standard output. When the reader has gone away
+/// (`surveil sweep | head`), leaves quietly instead of panicking as `println!`
+/// would. (SIGPIPE stays ignored, as Rust sets it, so that a viewer's closed
+/// socket is an error to handle, not a signal that kills the run.)
+pub fn say_line(args: std::fmt::Arguments) {
+    use std::io::Write;
+    if let Err(e) = writeln!(std::io::stdout().lock(), "{args}")
+        && e.kind() == std::io::ErrorKind::BrokenPipe
+    {
+        std::process::exit(EXIT_BROKEN_PIPE);
+    }
+}
+
+/// `println!` through [`say_line`].
+macro_rules! say {
+    ($($t:tt)*) => {
+        $crate::output::say_line(format_args!($($t)*))
+    };
+}
+pub(crate) use say;
+
+/// `n what`, with an `s` unless `n` is 1.
+pub fn plural(n: usize, what: &str) -> String {
+    if n == 1 {
+        format!("1 {what}")
+    } else {
+        format!("{n} {what}s")
+    }
+}
+
+/// A positive, finite number of seconds from a flag.
+pub fn positive(flag: &str, v: f64) -> Result<f64> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        anyhow::bail!("{flag} must be a positive number of seconds, got {v}")
+    }
+}
 
 fn temp_path(path: &Path) -> PathBuf {
     let name = path

@@ -1,7 +1,7 @@
 //! `REPORT.md`'s verdicts: each claim of MODEL.md §8 checked against the runs.
 
 use super::runs::{LAYOUTS, Results, SCHEMES};
-use crate::scenario::Scheme;
+use crate::swarm::schedule::Scheme;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 

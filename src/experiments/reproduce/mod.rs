@@ -10,7 +10,9 @@ mod claims;
 mod runs;
 
 use super::plots::{Series, line_chart};
-use crate::scenario::{ScenarioError, Scheme};
+use crate::scenario::ScenarioError;
+use crate::swarm::schedule::Scheme;
+use crate::viz::colors;
 use runs::{LAYOUTS, SCHEMES, fly, mean_sd};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -60,14 +62,10 @@ fn write(dir: &Path, name: &str, text: &str) -> Result<(), ReproduceError> {
     std::fs::write(&path, text).map_err(|e| ReproduceError::Write(path, e))
 }
 
-fn color(s: Scheme) -> usize {
-    match s {
-        Scheme::ToAndFro => 0,
-        Scheme::Quarter => 1,
-        Scheme::Composite => 2,
-        Scheme::CellBased => 3,
-        Scheme::Fixed => 5,
-    }
+/// A scheme's colour, lighter for its 3-UAV series.
+fn color(s: Scheme, uavs: u32) -> [u8; 4] {
+    let c = colors::scheme(s);
+    if uavs == 3 { colors::lighter(c) } else { c }
 }
 
 /// Runs the plan on `threads` threads and writes the figures, CSVs and
@@ -110,7 +108,7 @@ pub fn reproduce(
                     series.push(Series {
                         label: format!("{s}, {uavs} UAVs"),
                         points: h.iter().map(|&(t, m, _)| (t, m)).collect(),
-                        color: color(s) + if uavs == 3 { 3 } else { 0 },
+                        color: color(s, uavs),
                         markers: false,
                     });
                 }
@@ -153,7 +151,7 @@ pub fn reproduce(
             series.push(Series {
                 label: format!("{s}, {uavs} UAVs"),
                 points: h.iter().map(|&(t, m, _)| (t, m)).collect(),
-                color: color(s) + if uavs == 3 { 3 } else { 0 },
+                color: color(s, uavs),
                 markers: false,
             });
         }
@@ -193,7 +191,7 @@ pub fn reproduce(
         series.push(Series {
             label: s.name().into(),
             points: pts,
-            color: color(s),
+            color: color(s, 6),
             markers: true,
         });
     }
@@ -223,7 +221,7 @@ pub fn reproduce(
         series.push(Series {
             label: s.name().into(),
             points: pts,
-            color: color(s),
+            color: color(s, 6),
             markers: true,
         });
     }

@@ -2,9 +2,11 @@
 //! Figures 8–12), their scenarios, and the statistics over seeds.
 
 use super::{Plan, ReproduceError};
+use crate::driver::{Drive, NoFrames, drive};
 use crate::metrics::{Summary, TimeSample};
-use crate::scenario::{Scenario, ScenarioError, ScenarioFile, Scheme, builtin};
+use crate::scenario::{Scenario, ScenarioError, ScenarioFile, builtin};
 use crate::sim::Simulation;
+use crate::swarm::schedule::Scheme;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -77,16 +79,12 @@ fn keys(plan: Plan) -> Vec<Key> {
 fn scenario(k: &Key, plan: Plan) -> Result<Scenario, ScenarioError> {
     let mut f: ScenarioFile = builtin::file(k.layout)?;
     f.scheme = k.scheme.name().into();
-    f.swarm.uavs = k.uavs;
+    f.swarm.uavs = Some(k.uavs);
     f.sensing.rc_m = k.rc;
     f.swarm.speed_mps = k.speed;
     f.seed = k.seed;
     f.duration_s = plan.duration;
-    // The step rule h ≤ 0.1 v_c / (g tan γ_max) asks for a shorter step at 5 m/s.
-    let limit = 0.1 * k.speed / (f.swarm.gravity_mps2 * f.swarm.bank_max_deg.to_radians().tan());
-    if f.dt_s > limit {
-        f.dt_s = 0.05 * (limit / 0.05).floor().max(0.2);
-    }
+    // The built-in layouts leave dt_s to the time-step rule (0.05 s at 5 m/s).
     Scenario::from_file(&f, k.layout)
 }
 
@@ -182,9 +180,7 @@ pub(super) fn fly(
     let out: Mutex<Vec<Option<Outcome>>> = Mutex::new((0..keys.len()).map(|_| None).collect());
     crate::experiments::queue::run_indexed(scenarios.len(), threads, stop, &|i| {
         let mut sim = Simulation::new(&scenarios[i]);
-        while !sim.finished() && !stop() {
-            sim.step();
-        }
+        let Ok(_) = drive(&mut sim, &mut Drive::headless(stop), &mut NoFrames);
         let o = Outcome {
             summary: sim.summary(0.0),
             samples: sim.samples().to_vec(),

@@ -1,0 +1,9 @@
+//! The commands, one file each; each returns the process's exit code.
+
+pub mod bench;
+pub mod compare;
+pub mod reproduce;
+pub mod run;
+pub mod scenarios;
+pub mod sweep;
+pub mod validate;

@@ -1,0 +1,43 @@
+//! `surveil reproduce`: the article's experiments as figures, CSVs and REPORT.md.
+
+use crate::cli::ReproduceArgs;
+use crate::output::{Stop, say};
+use anyhow::{Context, Result, bail};
+use surveil::driver::threads;
+use surveil::experiments::reproduce::{self as repro, Plan, ReproduceError};
+
+/// `surveil reproduce`.
+pub fn reproduce(args: &ReproduceArgs, stop: &Stop) -> Result<i32> {
+    if args.threads == Some(0) {
+        bail!("--threads must be at least 1");
+    }
+    let (threads, note) = threads::resolve(args.threads.unwrap_or(0));
+    if let Some(note) = note {
+        eprintln!("note: {note}");
+    }
+    let plan = if args.quick { Plan::QUICK } else { Plan::FULL };
+    let started = std::time::Instant::now();
+    let quiet = args.quiet;
+    let progress = move |done: usize, total: usize| {
+        if !quiet && (done.is_multiple_of(10) || done == total) {
+            eprintln!(
+                "  {done} of {total} runs ({:.0} s)",
+                started.elapsed().as_secs_f64()
+            );
+        }
+    };
+    match repro::reproduce(&args.out, plan, threads, &|| stop.any(), &progress) {
+        Ok(_) => {}
+        Err(ReproduceError::Interrupted) => {
+            eprintln!("interrupted; nothing written to {}", args.out.display());
+            return Ok(stop.code());
+        }
+        Err(e) => return Err(e).context("reproduce failed"),
+    }
+    say!(
+        "wrote the figures, CSVs and REPORT.md to {} in {:.0} s",
+        args.out.display(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(0)
+}

@@ -1,0 +1,75 @@
+//! Threads: the machine's core count, the bound every `--threads` flag is
+//! clamped to, and [`Threads`], the executor that runs the core's per-UAV
+//! chunks on scoped threads (the core's results do not depend on it).
+//!
+//! Scoped threads per call, not a pool: a pool's idle workers spin between the
+//! calls and, on two cores, take time from the serial part of the step
+//! (measured: 3.1 s against 2.6 s for 10 s of `stress-10k`).
+
+use crate::sim::Executor;
+use crate::swarm::fields::Forces;
+
+/// The most threads any command starts.
+pub const MAX_THREADS: usize = 256;
+
+/// Chunks of at least this many UAVs, so that a chunk outweighs its dispatch.
+const MIN_CHUNK: usize = 128;
+
+/// The machine's cores (1 when it cannot tell).
+pub fn available() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// A `--threads` value: 0 means one per core; above [`MAX_THREADS`] it is
+/// clamped, with the note to print.
+pub fn resolve(requested: usize) -> (usize, Option<String>) {
+    match requested {
+        0 => (available(), None),
+        n if n > MAX_THREADS => (
+            MAX_THREADS,
+            Some(format!(
+                "--threads {n} is more than {MAX_THREADS}: using {MAX_THREADS} ({} cores here)",
+                available()
+            )),
+        ),
+        n => (n, None),
+    }
+}
+
+/// Runs chunks on a fixed number of threads.
+#[derive(Debug, Clone, Copy)]
+pub struct Threads {
+    n: usize,
+}
+
+impl Threads {
+    /// `n` threads (0: one per core; at most [`MAX_THREADS`]).
+    pub fn new(n: usize) -> Self {
+        Self { n: resolve(n).0 }
+    }
+}
+
+impl Executor for Threads {
+    fn threads(&self) -> usize {
+        self.n
+    }
+
+    fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync)) {
+        let threads = self.threads();
+        if threads <= 1 || out.len() < 2 * MIN_CHUNK {
+            f(0, out);
+            return;
+        }
+        let chunk = out.len().div_ceil(threads).max(MIN_CHUNK);
+        std::thread::scope(|s| {
+            let mut parts = out.chunks_mut(chunk).enumerate();
+            let mine = parts.next();
+            for (k, c) in parts {
+                s.spawn(move || f(k * chunk, c));
+            }
+            if let Some((k, c)) = mine {
+                f(k * chunk, c);
+            }
+        });
+    }
+}

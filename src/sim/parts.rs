@@ -1,0 +1,97 @@
+//! The parts of a [`Simulation`](super::Simulation), grouped by concern: what
+//! the model evolves ([`Model`]), what the next step's first RK4 stage sees
+//! ([`StageRecord`], also what frames show), scratch buffers ([`Work`]), the
+//! metric accumulators ([`Stats`]) and the event bookkeeping ([`EventLog`]).
+
+use super::frame::Event;
+use crate::coverage::CoverageGrid;
+use crate::metrics::events::DebugMonitor;
+use crate::metrics::{EventKind, SafetyMonitor, TimeSample, TurnCounter};
+use crate::swarm::UavState;
+use crate::swarm::cells::CellPlanner;
+use crate::swarm::dynamics::Rk4Scratch;
+use crate::swarm::fields::Forces;
+use crate::swarm::neighbours::NeighbourGrid;
+use crate::swarm::schedule::Schedule;
+use crate::swarm::sensing::Sensed;
+use glam::DVec2;
+use rand_chacha::ChaCha8Rng;
+
+/// What the model evolves: the swarm, the clock, the schedule and its RNG,
+/// the cell-based planner.
+pub(super) struct Model {
+    pub(super) states: Vec<UavState>,
+    pub(super) step: u64,
+    pub(super) total_steps: u64,
+    pub(super) rng: ChaCha8Rng,
+    pub(super) schedule: Schedule,
+    pub(super) planner: Option<CellPlanner>,
+    /// Each UAV's own goal (the planner's targets), or empty: the schedule's goal for all.
+    pub(super) goals: Vec<DVec2>,
+}
+
+/// What the first RK4 stage of the coming step sees, computed at the end of
+/// the last step from the states of that moment: the sensed obstacles and
+/// every UAV's field vectors. The step integrates from it and frames hand it
+/// out, so recording a run costs no second evaluation of the fields.
+pub(super) struct StageRecord {
+    pub(super) sensed: Sensed,
+    pub(super) forces: Vec<Forces>,
+    /// Evaluations of the swarm's fields so far (one per RK4 stage).
+    pub(super) evaluations: u64,
+}
+
+/// Scratch buffers, kept between steps so that a step allocates nothing.
+#[derive(Default)]
+pub(super) struct Work {
+    pub(super) rk4: Rk4Scratch,
+    /// The fields of the stage being computed.
+    pub(super) forces: Vec<Forces>,
+    pub(super) grid: NeighbourGrid,
+    /// The states' positions after the step.
+    pub(super) positions: Vec<DVec2>,
+    /// The states before the step.
+    pub(super) prev: Vec<UavState>,
+    /// Whether each UAV's first-stage bank command was saturated.
+    pub(super) saturated: Vec<bool>,
+    /// Each UAV's first-stage bank command, `tan γ / tan γ_max`.
+    pub(super) bank: Vec<f64>,
+}
+
+/// The metric accumulators: coverage, turns, safety, time averages, samples.
+pub(super) struct Stats {
+    pub(super) coverage: Option<CoverageGrid>,
+    pub(super) turns: Vec<TurnCounter>,
+    pub(super) safety: SafetyMonitor,
+    pub(super) sensed_area_sum: f64,
+    pub(super) age_mean_sum: f64,
+    pub(super) time_to_90: Option<f64>,
+    /// Steps between time-series samples.
+    pub(super) sample_steps: u64,
+    pub(super) samples: Vec<TimeSample>,
+}
+
+/// The event log and the monitors that feed it.
+pub(super) struct EventLog {
+    pub(super) debug: DebugMonitor,
+    pub(super) events: Vec<Event>,
+    /// Events handed out in frames so far.
+    pub(super) sent: usize,
+    /// What the monitors found in the last step (scratch).
+    pub(super) found: Vec<EventKind>,
+}
+
+impl EventLog {
+    /// Appends the step's `found` events at time `t`, each placed at its UAV
+    /// (or midway between the two).
+    pub(super) fn record_found(&mut self, t: f64, step: u64, positions: &[DVec2]) {
+        for kind in self.found.drain(..) {
+            let at = match kind.uavs() {
+                (Some(a), Some(b)) => Some(positions[a].midpoint(positions[b])),
+                (Some(a), None) => Some(positions[a]),
+                _ => None,
+            };
+            self.events.push(Event { t, step, kind, at });
+        }
+    }
+}

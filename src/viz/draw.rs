@@ -1,0 +1,167 @@
+//! The per-entity drawing of a frame: sectors, sensed obstacles, force
+//! arrows, nearest-obstacle lines, the goal, the metric series, events and
+//! the heatmaps (the [`Logger`]'s helpers).
+
+use super::base::{VizError, closed, f2};
+use super::colors;
+use super::logger::Logger;
+use super::{events, heatmap};
+use crate::sim::{Frame, GridSnapshot};
+use crate::swarm::fields::Forces;
+use glam::DVec2;
+
+impl Logger {
+    pub(super) fn sector(&self, apex: DVec2, heading: f64) -> Vec<[f32; 2]> {
+        let (half, segs) = if self.omni {
+            (std::f64::consts::PI, 48)
+        } else {
+            (self.half_angle, 16)
+        };
+        let mut v = Vec::with_capacity(segs + 3);
+        if !self.omni {
+            v.push(f2(apex));
+        }
+        for k in 0..=segs {
+            let a = heading - half + 2.0 * half * k as f64 / segs as f64;
+            v.push(f2(apex + self.range * DVec2::from_angle(a)));
+        }
+        if !self.omni {
+            v.push(f2(apex));
+        }
+        v
+    }
+
+    pub(super) fn log_sensed(&mut self, f: &Frame) -> Result<(), VizError> {
+        let mut ids: Vec<usize> = f.sensed.iter().flatten().copied().collect();
+        ids.sort_unstable();
+        ids.dedup();
+        if self.last_sensed.as_ref() == Some(&ids) {
+            return Ok(());
+        }
+        self.rec.log(
+            self.p.at("world/sensing/sensed_obstacles"),
+            &rerun::LineStrips2D::new(ids.iter().map(|&k| closed(&self.obstacles[k])))
+                .with_colors([colors::SENSED])
+                .with_radii([rerun::Radius::new_ui_points(4.0)])
+                .with_draw_order(21.0),
+        )?;
+        self.last_sensed = Some(ids);
+        Ok(())
+    }
+
+    pub(super) fn log_forces(&self, pos: &[[f32; 2]], forces: &[Forces]) -> Result<(), VizError> {
+        let arrows = super::forces::arrows(forces, self.force_scale);
+        for ((path, color, _), vectors) in super::forces::KINDS.iter().zip(arrows) {
+            self.rec.log(
+                self.p.at(path),
+                &rerun::Arrows2D::from_vectors(vectors)
+                    .with_origins(pos.iter().copied())
+                    .with_colors([*color])
+                    .with_radii([rerun::Radius::new_ui_points(1.0)])
+                    .with_draw_order(45.0),
+            )?;
+        }
+        Ok(())
+    }
+
+    pub(super) fn log_focus(&self, f: &Frame, k: usize) -> Result<(), VizError> {
+        super::focus::log(&self.rec, &self.p, f, k, self.rc, self.gravity)
+    }
+
+    pub(super) fn log_nearest(&self, f: &Frame) -> Result<(), VizError> {
+        let near: Vec<_> = f
+            .states
+            .iter()
+            .zip(&f.nearest)
+            .filter_map(|(s, n)| n.map(|n| (s.pos(), n)))
+            .collect();
+        self.rec.log(
+            self.p.at("world/sensing/nearest"),
+            &rerun::LineStrips2D::new(near.iter().map(|(p, n)| [f2(*p), f2(n.point)]))
+                .with_colors([colors::SENSED])
+                .with_radii([rerun::Radius::new_ui_points(0.75)])
+                .with_labels(near.iter().map(|(_, n)| format!("{:.0} m", n.clearance)))
+                .with_draw_order(36.0),
+        )?;
+        Ok(())
+    }
+
+    pub(super) fn log_goal(&mut self, f: &Frame) -> Result<(), VizError> {
+        // The cell-based scheme has per-UAV targets (`world/targets`), no shared goal.
+        if !f.targets.is_empty() || self.last_goal == Some((f.target_side, f.goal)) {
+            return Ok(());
+        }
+        self.last_goal = Some((f.target_side, f.goal));
+        // The target side is highlighted when the goal lies on it (not for a fixed goal inside the ROI).
+        let on_side = self.roi.distance_to_side(f.target_side, f.goal).abs() < 1e-6;
+        let label = if on_side {
+            format!("goal ({})", f.target_side)
+        } else {
+            "goal".to_string()
+        };
+        self.rec.log(
+            self.p.at("world/goal"),
+            &rerun::Points2D::new([f2(f.goal)])
+                .with_colors([colors::GOAL])
+                .with_radii([rerun::Radius::new_ui_points(9.0)])
+                .with_labels([label])
+                .with_draw_order(50.0),
+        )?;
+        let side: Vec<[[f32; 2]; 2]> = if on_side {
+            let (a, b) = self.roi.side_ends(f.target_side);
+            vec![[f2(a), f2(b)]]
+        } else {
+            Vec::new()
+        };
+        self.rec.log(
+            self.p.at("world/goal/side"),
+            &rerun::LineStrips2D::new(side)
+                .with_colors([[255, 215, 0, 200]])
+                .with_radii([rerun::Radius::new_ui_points(5.0)])
+                .with_draw_order(15.0),
+        )?;
+        Ok(())
+    }
+
+    pub(super) fn log_metrics(&self, f: &Frame) -> Result<(), VizError> {
+        let values = [
+            ("metrics/coverage", f.coverage),
+            ("metrics/sensed_area_m2", f.sensed_area),
+            ("metrics/age_mean_s", f.age_mean),
+            ("metrics/separation_m", f.separation),
+            ("metrics/clearance_m", f.clearance),
+        ];
+        for (path, v) in values {
+            if v.is_finite() {
+                self.rec.log(self.p.at(path), &rerun::Scalars::single(v))?;
+            }
+        }
+        Ok(())
+    }
+
+    pub(super) fn log_events(&self, f: &Frame) -> Result<(), VizError> {
+        events::log(&self.rec, &self.p, f, &self.obstacle_names, self.large)?;
+        Ok(())
+    }
+
+    pub(super) fn log_grid(&self, g: &GridSnapshot) -> Result<(), VizError> {
+        let coarse;
+        let g = if self.block > 1 {
+            coarse = heatmap::downsample(g, self.block);
+            &coarse
+        } else {
+            g
+        };
+        let (w, h) = (g.nx as u32, g.ny as u32);
+        let (age, cov) = heatmap::images(g, self.age_full);
+        self.rec.log(
+            self.p.at("world/age"),
+            &rerun::Image::from_rgba32(age, [w, h]).with_draw_order(-20.0),
+        )?;
+        self.rec.log(
+            self.p.at("world/coverage"),
+            &rerun::Image::from_rgba32(cov, [w, h]).with_draw_order(-10.0),
+        )?;
+        Ok(())
+    }
+}

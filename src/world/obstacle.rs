@@ -1,0 +1,251 @@
+//! Obstacles: simple polygons (convex or not) checked and decomposed into
+//! convex pieces with parry2d, and the geometric queries the model asks of
+//! them (inside, signed distance, nearest point, disk and sector overlap).
+
+use super::angle::wrap_angle;
+use glam::DVec2;
+use parry2d_f64::query::PointQuery;
+use parry2d_f64::shape::{ConvexPolygon, Polyline, TriMesh};
+use parry2d_f64::transformation::{convex_polygons_intersection_points, hertel_mehlhorn};
+
+/// Why a polygon cannot be an obstacle.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PolygonError {
+    /// Fewer than three vertices.
+    #[error("a polygon needs at least 3 vertices, this one has {0}")]
+    TooFewVertices(usize),
+    /// A coordinate is NaN or infinite.
+    #[error("vertex {0} is not a finite number")]
+    NotFinite(usize),
+    /// Two consecutive vertices coincide.
+    #[error("vertices {0} and {1} are the same point")]
+    RepeatedVertex(usize, usize),
+    /// Zero area.
+    #[error("the polygon has zero area")]
+    ZeroArea,
+    /// Two edges cross.
+    #[error("edges {0} and {1} cross: the polygon must be simple")]
+    SelfIntersecting(usize, usize),
+    /// The triangulation failed (should not happen for a simple polygon).
+    #[error("the polygon could not be decomposed into convex pieces")]
+    Decomposition,
+}
+
+/// An obstacle: a simple polygon (convex or not).
+#[derive(Debug, Clone)]
+pub struct Obstacle {
+    /// Name from the scenario.
+    pub name: String,
+    /// Vertices, counter-clockwise.
+    pub vertices: Vec<DVec2>,
+    /// Convex decomposition (one piece for a convex polygon); the obstacle field acts per piece.
+    pub pieces: Vec<ConvexPolygon>,
+    outline: Polyline,
+    /// Centre of the bounding circle (vertex mean).
+    pub centre: DVec2,
+    /// Radius of the bounding circle about `centre`.
+    pub radius: f64,
+}
+
+/// Twice the signed area (positive when counter-clockwise).
+pub(super) fn twice_area(v: &[DVec2]) -> f64 {
+    (0..v.len())
+        .map(|i| v[i].perp_dot(v[(i + 1) % v.len()]))
+        .sum()
+}
+
+fn segments_cross(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
+    let o = |p: DVec2, q: DVec2, r: DVec2| (q - p).perp_dot(r - p);
+    let (d1, d2, d3, d4) = (o(c, d, a), o(c, d, b), o(a, b, c), o(a, b, d));
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return true;
+    }
+    let on = |p: DVec2, q: DVec2, r: DVec2, o: f64| {
+        o == 0.0
+            && r.x >= p.x.min(q.x)
+            && r.x <= p.x.max(q.x)
+            && r.y >= p.y.min(q.y)
+            && r.y <= p.y.max(q.y)
+    };
+    on(c, d, a, d1) || on(c, d, b, d2) || on(a, b, c, d3) || on(a, b, d, d4)
+}
+
+impl Obstacle {
+    /// Checks a simple polygon (either orientation) and decomposes it into convex pieces.
+    pub fn new(name: impl Into<String>, vertices: &[[f64; 2]]) -> Result<Self, PolygonError> {
+        let n = vertices.len();
+        if n < 3 {
+            return Err(PolygonError::TooFewVertices(n));
+        }
+        let mut v: Vec<DVec2> = Vec::with_capacity(n);
+        for (i, p) in vertices.iter().enumerate() {
+            if !p[0].is_finite() || !p[1].is_finite() {
+                return Err(PolygonError::NotFinite(i));
+            }
+            v.push(DVec2::new(p[0], p[1]));
+        }
+        for i in 0..n {
+            let j = (i + 1) % n;
+            if v[i].distance(v[j]) < 1e-9 {
+                return Err(PolygonError::RepeatedVertex(i, j));
+            }
+        }
+        for i in 0..n {
+            for j in i + 1..n {
+                // Adjacent edges share a vertex; only non-adjacent ones may not touch.
+                if j == i + 1 || (i == 0 && j == n - 1) {
+                    continue;
+                }
+                if segments_cross(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n]) {
+                    return Err(PolygonError::SelfIntersecting(i, j));
+                }
+            }
+        }
+        let area2 = twice_area(&v);
+        let scale = v.iter().map(|p| p.length_squared()).fold(1.0, f64::max);
+        if area2.abs() <= 1e-12 * scale {
+            return Err(PolygonError::ZeroArea);
+        }
+        if area2 < 0.0 {
+            v.reverse();
+        }
+        let pieces = Self::decompose(&v)?;
+        let indices: Vec<[u32; 2]> = (0..n as u32).map(|i| [i, (i + 1) % n as u32]).collect();
+        let outline = Polyline::new(v.clone(), Some(indices));
+        let centre = v.iter().copied().sum::<DVec2>() / n as f64;
+        let radius = v.iter().map(|p| p.distance(centre)).fold(0.0, f64::max);
+        Ok(Self {
+            name: name.into(),
+            vertices: v,
+            pieces,
+            outline,
+            centre,
+            radius,
+        })
+    }
+
+    fn decompose(v: &[DVec2]) -> Result<Vec<ConvexPolygon>, PolygonError> {
+        if let Some(convex) = ConvexPolygon::from_convex_polyline(v.to_vec())
+            && convex.points().len() == v.len()
+            && is_convex(v)
+        {
+            return Ok(vec![convex]);
+        }
+        let mesh = TriMesh::from_polygon(v.to_vec()).ok_or(PolygonError::Decomposition)?;
+        hertel_mehlhorn(mesh.vertices(), mesh.indices())
+            .into_iter()
+            .map(|piece| {
+                ConvexPolygon::from_convex_polyline(piece).ok_or(PolygonError::Decomposition)
+            })
+            .collect()
+    }
+
+    /// Whether `p` is inside the polygon (boundary included).
+    pub fn contains(&self, p: DVec2) -> bool {
+        if p.distance_squared(self.centre) > self.radius * self.radius {
+            return false;
+        }
+        self.pieces.iter().any(|c| c.contains_local_point(p))
+    }
+
+    /// Distance from `p` to the polygon's boundary, negative inside.
+    pub fn signed_distance(&self, p: DVec2) -> f64 {
+        let d = self.outline.distance_to_local_point(p, false);
+        if self.contains(p) { -d } else { d }
+    }
+
+    /// The nearest point of the polygon's boundary to `p`.
+    pub fn nearest_boundary_point(&self, p: DVec2) -> DVec2 {
+        self.outline.project_local_point(p, false).point
+    }
+
+    /// A lower bound of the distance from `p` to the polygon (bounding circle).
+    #[inline]
+    pub fn distance_lower_bound(&self, p: DVec2) -> f64 {
+        p.distance(self.centre) - self.radius
+    }
+
+    /// Whether the polygon meets the disk of radius `r` about `apex`.
+    pub fn intersects_disk(&self, apex: DVec2, r: f64) -> bool {
+        self.distance_lower_bound(apex) <= r
+            && self
+                .pieces
+                .iter()
+                .any(|c| c.distance_to_local_point(apex, true) <= r)
+    }
+
+    /// Whether the polygon meets the sector of radius `r` and half angle
+    /// `half_angle` (≤ π) about `heading`, with its apex at `apex`.
+    ///
+    /// Exact: the sector is split into wedges of at most 60°, each enclosed by a
+    /// triangle; a piece meets the sector when its intersection with a wedge
+    /// triangle comes within `r` of the apex.
+    pub fn intersects_sector(&self, apex: DVec2, heading: f64, r: f64, half_angle: f64) -> bool {
+        if !self.intersects_disk(apex, r) {
+            return false;
+        }
+        let dir = DVec2::from_angle(heading);
+        let cos_half = half_angle.cos();
+        let in_sector = |v: DVec2| {
+            let d = v - apex;
+            let len = d.length();
+            len <= r && (len == 0.0 || d.dot(dir) >= cos_half * len)
+        };
+        // Quick accept: a vertex inside the sector.
+        if self.vertices.iter().any(|&v| in_sector(v)) {
+            return true;
+        }
+        // Quick reject: the bounding circle lies wholly outside the wedge's angles.
+        let to_c = self.centre - apex;
+        let dc = to_c.length();
+        if dc > self.radius && half_angle < std::f64::consts::PI {
+            let off = to_c.y.atan2(to_c.x) - heading;
+            let off = wrap_angle(off).abs();
+            if off - (self.radius / dc).asin() > half_angle {
+                return false;
+            }
+        }
+        let wedges = ((2.0 * half_angle) / (std::f64::consts::PI / 3.0))
+            .ceil()
+            .max(1.0) as usize;
+        let step = 2.0 * half_angle / wedges as f64;
+        let reach = r / (step / 2.0).cos() * 1.001;
+        let mut clipped = Vec::new();
+        for k in 0..wedges {
+            let a0 = heading - half_angle + step * k as f64;
+            let tri = [
+                apex,
+                apex + reach * DVec2::from_angle(a0),
+                apex + reach * DVec2::from_angle(a0 + step),
+            ];
+            for piece in &self.pieces {
+                if piece.contains_local_point(apex) {
+                    return true;
+                }
+                clipped.clear();
+                convex_polygons_intersection_points(&tri, piece.points(), &mut clipped);
+                if clipped.len() >= 3 {
+                    if let Some(q) = ConvexPolygon::from_convex_polyline(clipped.clone())
+                        && q.distance_to_local_point(apex, true) <= r
+                    {
+                        return true;
+                    }
+                } else if clipped.iter().any(|p| p.distance(apex) <= r) {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+}
+
+/// Whether a counter-clockwise polygon is convex (no reflex vertex).
+fn is_convex(v: &[DVec2]) -> bool {
+    let n = v.len();
+    (0..n).all(|i| {
+        let (a, b, c) = (v[i], v[(i + 1) % n], v[(i + 2) % n]);
+        (b - a).perp_dot(c - b) >= 0.0
+    })
+}
