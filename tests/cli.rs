@@ -190,3 +190,79 @@ fn a_closed_pipe_ends_quietly_without_a_panic() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
 }
+
+/// The article's speeds straight from the command line: the built-ins leave
+/// the time step to the rule, which picks 0.05 s at 5 m/s and 0.1 s above.
+#[test]
+fn the_articles_speeds_run_from_the_command_line() {
+    let dir = common::tmp("cli-speeds");
+    for (v, dt) in [("5", 0.05), ("20", 0.1)] {
+        let file = format!("m{v}.json");
+        common::surveil(
+            &dir,
+            &[
+                "run",
+                "--speed",
+                v,
+                "--duration",
+                "60",
+                "--no-viz",
+                "-q",
+                "--metrics",
+                &file,
+            ],
+        );
+        let m: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join(&file)).unwrap()).unwrap();
+        assert_eq!(m["dt_s"], dt, "{v} m/s");
+        assert_eq!(m["speed_mps"].as_f64().unwrap(), v.parse::<f64>().unwrap());
+    }
+    let out = common::surveil(
+        &dir,
+        &[
+            "compare",
+            "--speed",
+            "5",
+            "--duration",
+            "60",
+            "--no-viz",
+            "--metrics",
+            "c.jsonl",
+        ],
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("| composite |"));
+    let lines = std::fs::read_to_string(dir.join("c.jsonl")).unwrap();
+    assert!(
+        lines.lines().all(|l| l.contains("\"dt_s\":0.05")),
+        "{lines}"
+    );
+    // A file that pins a step too long for the flag's speed: the error names both.
+    std::fs::write(dir.join("pinned.toml"), "name = \"p\"\ndt_s = 0.1\n").unwrap();
+    let out = surveil(&["run", "pinned.toml", "--speed", "5", "--no-viz"], &dir);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--speed 5: pinned.toml:2 pins dt_s = 0.1 s") && err.contains("--dt"),
+        "{err}"
+    );
+    let out = surveil(
+        &[
+            "run",
+            "pinned.toml",
+            "--speed",
+            "5",
+            "--dt",
+            "0.05",
+            "--no-viz",
+            "-q",
+            "--duration",
+            "10",
+        ],
+        &dir,
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

@@ -88,3 +88,56 @@ fn a_bad_run_in_the_grid_is_reported_before_any_is_flown() {
     );
     assert!(out.stdout.is_empty(), "nothing flown");
 }
+
+/// The README's `sweep.toml`, as printed there.
+fn readme_grid() -> String {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let after = readme
+        .split("with `sweep.toml` holding")
+        .nth(1)
+        .expect("the README shows sweep.toml");
+    let block = after.split("```toml\n").nth(1).unwrap();
+    block.split("```").next().unwrap().to_string()
+}
+
+#[test]
+fn the_readme_sweep_grid_runs_as_printed() {
+    let dir = common::tmp("sweep-readme");
+    std::fs::write(dir.join("sweep.toml"), readme_grid()).unwrap();
+    // Every one of its runs validates, the article's speeds 5 to 20 m/s among them.
+    let out = common::surveil(&dir, &["sweep", "--grid", "sweep.toml", "--dry-run"]);
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert!(said.contains("240 runs checked"), "{said}");
+    // A seventh of them flown (every speed and scheme appears in it).
+    common::surveil(
+        &dir,
+        &[
+            "sweep",
+            "--grid",
+            "sweep.toml",
+            "--shard",
+            "3/7",
+            "-q",
+            "--out",
+            "part.jsonl",
+        ],
+    );
+    let lines: Vec<serde_json::Value> = std::fs::read_to_string(dir.join("part.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 34);
+    for v in [5.0, 10.0, 15.0, 20.0] {
+        let at: Vec<_> = lines.iter().filter(|l| l["speed_mps"] == v).collect();
+        assert!(!at.is_empty(), "no run at {v} m/s");
+        // The time-step rule: 0.05 s at 5 m/s, 0.1 s from 10 m/s.
+        let dt = if v == 5.0 { 0.05 } else { 0.1 };
+        assert!(
+            at.iter()
+                .all(|l| l["dt_s"] == dt && l["duration_s"] == 4800.0),
+            "{v} m/s"
+        );
+    }
+}

@@ -91,8 +91,27 @@ fn axis<T: Clone>(values: &[T]) -> Vec<Option<T>> {
     }
 }
 
+/// The most runs a grid may hold (each one is a line of output and a run to fly).
+pub const MAX_RUNS: usize = 1_000_000;
+
 impl Grid {
-    /// Every run of the grid, in index order; `load` turns a scenario name into its file form.
+    /// How many runs the grid holds (saturating), before any is built.
+    pub fn count(&self) -> usize {
+        [
+            self.scenarios.len().max(1),
+            self.schemes.len().max(1),
+            self.uavs.len().max(1),
+            self.speeds.len().max(1),
+            self.rc.len().max(1),
+            self.seeds.len().max(1),
+        ]
+        .iter()
+        .fold(1usize, |a, &b| a.saturating_mul(b))
+    }
+
+    /// Every run of the grid, in index order; `load` turns a scenario name
+    /// into its file form. The caller checks [`count`](Self::count) against
+    /// [`MAX_RUNS`] first.
     pub fn expand<E>(
         &self,
         mut load: impl FnMut(&str) -> Result<ScenarioFile, E>,

@@ -149,12 +149,13 @@ impl NeighbourGrid {
 }
 
 /// The smallest distance between two of `positions` (∞ with fewer than two),
-/// exactly: pairs within `r` by the grid, doubling `r` until one is found.
+/// exactly: pairs within `r` by the grid, doubling `r` until one is found
+/// (at most 2⁶⁴ times `r`: positions that are not finite give ∞, never a loop).
 pub fn min_separation(grid: &mut NeighbourGrid, positions: &[DVec2], mut r: f64) -> f64 {
     if positions.len() < 2 {
         return f64::INFINITY;
     }
-    loop {
+    for _ in 0..64 {
         grid.rebuild(positions, r);
         let mut best = f64::INFINITY;
         for (a, &pa) in positions.iter().enumerate() {
@@ -169,6 +170,7 @@ pub fn min_separation(grid: &mut NeighbourGrid, positions: &[DVec2], mut r: f64)
         }
         r *= 2.0;
     }
+    f64::INFINITY
 }
 
 #[cfg(test)]

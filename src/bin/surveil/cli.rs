@@ -46,6 +46,10 @@ pub enum Command {
     },
 }
 
+fn parse_scheme(s: &str) -> Result<surveil::Scheme, String> {
+    s.parse()
+}
+
 /// `on` or `off`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum OnOff {
@@ -57,17 +61,23 @@ pub enum OnOff {
 #[derive(Debug, Clone, Args, Default)]
 pub struct Overrides {
     /// Scheme: fixed, to-and-fro, quarter, composite or cell-based.
-    #[arg(long)]
-    pub scheme: Option<String>,
+    #[arg(long, value_parser = parse_scheme)]
+    pub scheme: Option<surveil::Scheme>,
     /// Number of UAVs.
     #[arg(long, value_name = "N")]
     pub uavs: Option<u32>,
     /// Downward sensor radius Rc, metres.
     #[arg(long, value_name = "M")]
     pub rc: Option<f64>,
-    /// Cruise speed, m/s (schedule intervals scale with it unless the scenario sets them).
+    /// Cruise speed, 1 to 100 m/s. The schedule's intervals scale with it
+    /// (unless the scenario sets them), and so does the time step where the
+    /// scenario leaves it to the time-step rule.
     #[arg(long, value_name = "M_PER_S")]
     pub speed: Option<f64>,
+    /// Time step h, s (default: the scenario's, or the time-step rule's:
+    /// 0.1 s, or shorter where the speed needs it).
+    #[arg(long, value_name = "S")]
+    pub dt: Option<f64>,
     /// Simulated time, seconds.
     #[arg(long, value_name = "S")]
     pub duration: Option<f64>,
@@ -172,6 +182,9 @@ pub struct SweepArgs {
     /// Write the JSON lines here (default: standard output).
     #[arg(long, value_name = "FILE.jsonl")]
     pub out: Option<PathBuf>,
+    /// Check every run of the grid and say how many there are; fly none.
+    #[arg(long)]
+    pub dry_run: bool,
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,

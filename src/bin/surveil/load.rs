@@ -1,11 +1,14 @@
 //! Scenarios from the command line: a file or a built-in name, with the
-//! flags that override its values.
+//! flags that override its values. A flag the file's content would silently
+//! override is an error; a value that no longer follows a flag is a note;
+//! and an error caused by a flag names the flag, not a line of a file the
+//! user may never have opened.
 
 use crate::cli::Overrides;
-use anyhow::{Result, bail};
+use anyhow::{Result, anyhow, bail};
 use std::path::Path;
 use surveil::scenario::builtin;
-use surveil::{Scenario, ScenarioFile};
+use surveil::{Scenario, ScenarioError, ScenarioFile};
 
 /// A scenario as read: its file form, the name it was given by, and its text
 /// (for the line numbers of errors).
@@ -22,10 +25,9 @@ pub struct Loaded {
 pub fn load(name: &str) -> Result<Loaded> {
     let path = Path::new(name);
     if path.is_file() {
-        let bytes = std::fs::read(path).map_err(|e| anyhow::anyhow!("cannot read {name}: {e}"))?;
-        let text = String::from_utf8(bytes).map_err(|_| {
-            anyhow::anyhow!("{name}: not a text file (not UTF-8): a scenario is TOML text")
-        })?;
+        let bytes = std::fs::read(path).map_err(|e| anyhow!("cannot read {name}: {e}"))?;
+        let text = String::from_utf8(bytes)
+            .map_err(|_| anyhow!("{name}: not a text file (not UTF-8): a scenario is TOML text"))?;
         return Ok(Loaded {
             file: ScenarioFile::from_toml(&text, name)?,
             source: name.to_string(),
@@ -48,32 +50,121 @@ pub fn load(name: &str) -> Result<Loaded> {
     )
 }
 
-/// Applies the command-line overrides to a scenario file.
-pub fn apply(file: &mut ScenarioFile, o: &Overrides) {
-    if let Some(s) = &o.scheme {
-        file.scheme = s.clone();
+/// A flag that set a key of the scenario.
+struct Set {
+    /// The dotted key.
+    key: &'static str,
+    /// The flag as typed, e.g. `--speed 5`.
+    flag: String,
+}
+
+/// Applies the overrides to `file`; returns which flag set which key.
+/// Fails where the file's content would override a flag.
+fn apply(file: &mut ScenarioFile, source: &str, o: &Overrides) -> Result<Vec<Set>> {
+    let mut set = Vec::new();
+    let mut note = |key, flag: String| set.push(Set { key, flag });
+    if let Some(s) = o.scheme {
+        file.scheme = s.name().into();
+        note("scheme", format!("--scheme {s}"));
     }
     if let Some(n) = o.uavs {
+        if let Some(starts) = &file.swarm.starts {
+            bail!(
+                "--uavs {n}: {source} lists {} explicit starts (swarm.starts), which fix the \
+                 number of UAVs; drop --uavs, or edit the starts in a copy \
+                 (surveil scenarios --dump {source} > mine.toml)",
+                starts.len()
+            );
+        }
         file.swarm.uavs = Some(n);
+        note("swarm.uavs", format!("--uavs {n}"));
     }
     if let Some(rc) = o.rc {
         file.sensing.rc_m = rc;
+        note("sensing.rc_m", format!("--rc {rc}"));
+        if let Some(size) = file.cells.size_m {
+            eprintln!(
+                "note: {source} sets cells.size_m = {size}; the cell-based planner's cells keep \
+                 that size under --rc {rc}"
+            );
+        }
     }
     if let Some(v) = o.speed {
         file.swarm.speed_mps = v;
+        note("swarm.speed_mps", format!("--speed {v}"));
+        let sc = &file.schedule;
+        let pinned: Vec<&str> = [
+            ("schedule.to_and_fro_s", sc.to_and_fro_s.is_some()),
+            ("schedule.quarter_s", sc.quarter_s.is_some()),
+            ("schedule.composite_s", sc.composite_s.is_some()),
+        ]
+        .into_iter()
+        .filter_map(|(k, p)| p.then_some(k))
+        .collect();
+        if !pinned.is_empty() {
+            eprintln!(
+                "note: {source} sets {}; those intervals do not scale with --speed {v}",
+                pinned.join(", ")
+            );
+        }
+    }
+    if let Some(dt) = o.dt {
+        file.dt_s = Some(dt);
+        note("dt_s", format!("--dt {dt}"));
     }
     if let Some(d) = o.duration {
         file.duration_s = d;
+        note("duration_s", format!("--duration {d}"));
     }
     if let Some(s) = o.seed {
         file.seed = s;
+        note("seed", format!("--seed {s}"));
     }
+    Ok(set)
+}
+
+/// Keys whose checks depend on the cruise speed (the time-step rule, the
+/// default intervals): an error there under `--speed` is the flag's doing.
+fn follows_speed(key: &str) -> bool {
+    key == "dt_s" || key.starts_with("schedule.")
+}
+
+/// The error a user should read: the flag that caused it, or the file's line.
+fn blame(e: ScenarioError, set: &[Set], loaded: &Loaded) -> anyhow::Error {
+    let Some(key) = e.key().map(str::to_string) else {
+        return e.into();
+    };
+    let message = e.message();
+    if let Some(s) = set.iter().find(|s| s.key == key) {
+        return anyhow!("{}: `{key}`: {message}", s.flag);
+    }
+    if follows_speed(&key)
+        && let Some(speed) = set.iter().find(|s| s.key == "swarm.speed_mps")
+    {
+        let located = e.with_line_from(&loaded.text);
+        let place = match &located {
+            ScenarioError::Invalid {
+                line: Some(line), ..
+            } => format!("{}:{line}", loaded.source),
+            _ => loaded.source.clone(),
+        };
+        if key == "dt_s" {
+            let dt = loaded.file.dt_s.unwrap_or_default();
+            return anyhow!(
+                "{}: {place} pins dt_s = {dt} s, too long a step at that speed ({message}); lower \
+                 dt_s there, leave it out (the time-step rule then picks one), or pass --dt",
+                speed.flag
+            );
+        }
+        return anyhow!("{}: {place}: `{key}`: {message}", speed.flag);
+    }
+    e.with_line_from(&loaded.text).into()
 }
 
 /// Loads, overrides and validates.
 pub fn scenario(name: Option<&str>, o: &Overrides) -> Result<Scenario> {
-    let mut loaded = load(name.unwrap_or(builtin::DEFAULT))?;
-    apply(&mut loaded.file, o);
-    Ok(Scenario::from_file(&loaded.file, &loaded.source)
-        .map_err(|e| e.with_line_from(&loaded.text))?)
+    let loaded = load(name.unwrap_or(builtin::DEFAULT))?;
+    let mut file = loaded.file.clone();
+    let set = apply(&mut file, &loaded.source, o)?;
+    Scenario::from_file(&file, &loaded.source).map_err(|e| blame(e, &set, &loaded))
 }

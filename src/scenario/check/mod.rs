@@ -91,7 +91,7 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         dynamics.cruise_speed,
         dt,
     )?;
-    let cells = params::cells(&check, file)?;
+    let cells = params::cells(&check, file, roi.cell)?;
     let metrics = params::metrics(&check, file, dt)?;
     let events = params::events(&check, file, &fields)?;
     let obstacles = world::obstacles(&check, file)?;

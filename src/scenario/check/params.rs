@@ -17,6 +17,9 @@ pub(super) fn sensing(
 ) -> Result<SensingParams, ScenarioError> {
     let g = &file.sensing;
     let rc = check.positive("sensing.rc_m", g.rc_m)?;
+    if rc > MAX_REACH {
+        return Err(check.err("sensing.rc_m", format!("{rc} m is more than {MAX_REACH} m")));
+    }
     if rc < cell {
         return Err(check.err(
             "sensing.rc_m",
@@ -27,9 +30,16 @@ pub(super) fn sensing(
         .obstacle_sensing
         .parse()
         .map_err(|m: String| check.err("sensing.obstacle_sensing", m))?;
+    let range = check.positive("sensing.obstacle_range_m", g.obstacle_range_m)?;
+    if range > MAX_REACH {
+        return Err(check.err(
+            "sensing.obstacle_range_m",
+            format!("{range} m is more than {MAX_REACH} m"),
+        ));
+    }
     Ok(SensingParams {
         rc,
-        obstacle_range: check.positive("sensing.obstacle_range_m", g.obstacle_range_m)?,
+        obstacle_range: range,
         half_angle: check
             .in_range(
                 "sensing.obstacle_half_angle_deg",
@@ -42,8 +52,25 @@ pub(super) fn sensing(
     })
 }
 
+/// The longest reach of a pair term (R_safe, the formation range), m: each
+/// UAV's work per step grows with the UAVs within it.
+pub(super) const MAX_REACH: f64 = 10_000.0;
+
 pub(super) fn fields(check: &Check, file: &ScenarioFile) -> Result<FieldParams, ScenarioError> {
     let k = &file.fields;
+    let reach = |key: &str, v: f64| -> Result<f64, ScenarioError> {
+        let v = check.positive(key, v)?;
+        if v > MAX_REACH {
+            return Err(check.err(
+                key,
+                format!(
+                    "{v} m is more than {MAX_REACH} m: every UAV within it is a neighbour of every \
+                     other, so the work per step would grow with the square of the swarm"
+                ),
+            ));
+        }
+        Ok(v)
+    };
     Ok(FieldParams {
         goal_gain: check.positive("fields.goal_gain", k.goal_gain)?,
         obstacle_gain: check.non_negative("fields.obstacle_gain", k.obstacle_gain)?,
@@ -51,13 +78,13 @@ pub(super) fn fields(check: &Check, file: &ScenarioFile) -> Result<FieldParams, 
         obstacle_min_distance: check
             .positive("fields.obstacle_min_distance_m", k.obstacle_min_distance_m)?,
         collision_gain: check.non_negative("fields.collision_gain", k.collision_gain)?,
-        safe_radius: check.positive("fields.safe_radius_m", k.safe_radius_m)?,
+        safe_radius: reach("fields.safe_radius_m", k.safe_radius_m)?,
         collision_cap: check.positive("fields.collision_cap", k.collision_cap)?,
         formation_gain: check.non_negative("fields.formation_gain", k.formation_gain)?,
         formation_radius: check.positive("fields.formation_radius_m", k.formation_radius_m)?,
         formation_range: match k.formation_range_m {
-            Some(v) => check.positive("fields.formation_range_m", v)?,
-            None => 2.0 * k.formation_radius_m,
+            Some(v) => reach("fields.formation_range_m", v)?,
+            None => (2.0 * k.formation_radius_m).min(MAX_REACH),
         },
     })
 }
@@ -156,11 +183,24 @@ pub(super) fn schedule(
     })
 }
 
-pub(super) fn cells(check: &Check, file: &ScenarioFile) -> Result<CellParams, ScenarioError> {
+pub(super) fn cells(
+    check: &Check,
+    file: &ScenarioFile,
+    fine: f64,
+) -> Result<CellParams, ScenarioError> {
     let c = &file.cells;
     Ok(CellParams {
         size: match c.size_m {
-            Some(v) => Some(check.positive("cells.size_m", v)?),
+            Some(v) => {
+                let v = check.positive("cells.size_m", v)?;
+                if v < fine {
+                    return Err(check.err(
+                        "cells.size_m",
+                        format!("{v} m is smaller than a coverage cell (roi.cell_m = {fine} m)"),
+                    ));
+                }
+                Some(v)
+            }
             None => None,
         },
         distance_weight: check.non_negative("cells.distance_weight", c.distance_weight)?,
@@ -199,7 +239,19 @@ pub(super) fn events(
     let e = &file.events;
     Ok(EventParams {
         near_miss: match e.near_miss_m {
-            Some(v) => check.positive("events.near_miss_m", v)?,
+            Some(v) => {
+                let v = check.positive("events.near_miss_m", v)?;
+                if v > fields.safe_radius {
+                    return Err(check.err(
+                        "events.near_miss_m",
+                        format!(
+                            "{v} m is more than R_safe = {} m: a near miss is a pair inside the safety circle",
+                            fields.safe_radius
+                        ),
+                    ));
+                }
+                v
+            }
             None => fields.safe_radius / 2.0,
         },
         stuck_window: check.positive("events.stuck_window_s", e.stuck_window_s)?,

@@ -8,11 +8,19 @@ use surveil::experiments::bench;
 
 /// `surveil bench`.
 pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
-    if args.sizes.is_empty() || args.sizes.contains(&0) {
-        bail!("--sizes needs UAV counts of at least 1");
+    let max = surveil::scenario::MAX_UAVS;
+    if args.sizes.is_empty() {
+        bail!("--sizes needs at least one UAV count");
     }
-    if !(args.seconds.is_finite() && args.seconds > 0.0) {
-        bail!("--seconds must be positive, got {}", args.seconds);
+    // Every size is checked before any layout is built.
+    if let Some(n) = args.sizes.iter().find(|&&n| n == 0 || n as usize > max) {
+        bail!("--sizes: {n} is not a swarm size: from 1 to {max}");
+    }
+    if !(args.seconds.is_finite() && args.seconds > 0.0 && args.seconds <= 3600.0) {
+        bail!(
+            "--seconds must be from more than 0 to 3600 (wall seconds per row), got {}",
+            args.seconds
+        );
     }
     let all = threads::available();
     let mut threads: Vec<usize> = if args.threads.is_empty() {
@@ -20,7 +28,13 @@ pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
     } else {
         args.threads
             .iter()
-            .map(|&t| if t == 0 { all } else { t })
+            .map(|&t| {
+                let (n, note) = threads::resolve(t);
+                if let Some(note) = note {
+                    eprintln!("note: {note}");
+                }
+                n
+            })
             .collect()
     };
     threads.dedup();

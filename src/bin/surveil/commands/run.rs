@@ -5,7 +5,7 @@ use crate::load;
 use crate::output::{Stop, positive, say, write_atomic};
 use crate::sinks::{ProgressLine, Recording};
 use anyhow::{Result, bail};
-use surveil::driver::Pace;
+use surveil::driver::{Pace, threads};
 use surveil::metrics::{Summary, TimeSample};
 use surveil::session::{self, RunOptions};
 use surveil::viz::{VizOptions, default_log_every};
@@ -35,9 +35,13 @@ pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
         focus: args.focus,
         live: recording.live(),
     };
+    let (threads, note) = threads::resolve(args.threads);
+    if let Some(note) = note {
+        eprintln!("note: {note}");
+    }
     let opts = RunOptions {
         viz,
-        threads: args.threads,
+        threads,
         pace: Pace::Max,
         control: None,
     };

@@ -5,7 +5,7 @@ use crate::load;
 use crate::output::{Stop, check_writable, say, write_atomic};
 use anyhow::{Context, Result, bail};
 use surveil::driver::threads;
-use surveil::experiments::sweep::{self, Grid, Shard};
+use surveil::experiments::sweep::{self, Grid, MAX_RUNS, Shard};
 use surveil::scenario::builtin;
 
 /// `--seeds`: a list `1,2,5` or an inclusive range `1..10`.
@@ -21,6 +21,9 @@ pub fn parse_seeds(s: &str) -> Result<Vec<u64>> {
         );
         if b < a {
             bail!("--seeds {s}: the range is empty");
+        }
+        if b - a >= MAX_RUNS as u64 {
+            bail!("--seeds {s}: more than {MAX_RUNS} seeds");
         }
         return Ok((a..=b).collect());
     }
@@ -65,10 +68,33 @@ pub fn grid(args: &SweepArgs) -> Result<Grid> {
 /// `surveil sweep`.
 pub fn sweep(args: &SweepArgs, stop: &Stop) -> Result<i32> {
     let grid = grid(args)?;
+    if grid.count() > MAX_RUNS {
+        bail!(
+            "the grid holds {} runs, more than the limit of {MAX_RUNS}: split it, or narrow an axis",
+            grid.count()
+        );
+    }
     let all = grid.expand(|name| load::load(name).map(|l| l.file), builtin::DEFAULT)?;
     let shard = args.shard.unwrap_or(Shard::ALL);
     let mine: Vec<_> = all.into_iter().filter(|r| shard.holds(r.index)).collect();
     let runs = sweep::check_all(&mine)?;
+    if args.dry_run {
+        let steps: u64 = runs
+            .iter()
+            .map(|(_, _, sc)| sc.steps() * sc.uavs() as u64)
+            .sum();
+        say!(
+            "{} runs checked{}, {:.2e} UAV-steps in all; none flown (--dry-run)",
+            runs.len(),
+            if shard == Shard::ALL {
+                String::new()
+            } else {
+                format!(" in shard {}/{}", shard.k, shard.count)
+            },
+            steps as f64
+        );
+        return Ok(0);
+    }
     if let Some(path) = &args.out {
         check_writable(path)?;
     }
