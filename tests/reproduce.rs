@@ -39,6 +39,20 @@ fn quick_reproduce_writes_every_figure_csv_and_the_report() {
             "claim {claim} missing"
         );
     }
-    assert!(report.contains("**holds**") || report.contains("**does not hold**"));
-    assert!(report.contains("cell-based"));
+    // The header says what was flown: --quick is 300 s and one seed.
+    assert!(
+        report.contains("runs of 300 s each; composite over 1 seed(s)"),
+        "{report}"
+    );
+    assert!(!report.contains("4800 s each"));
+    // Claim 1 sums the 24 runs of Figures 8–9 (2 × 2 × 2 × 3, one seed), not every 10 m/s run.
+    assert!(
+        report.contains("over the 24 runs of Figures 8–9"),
+        "{report}"
+    );
+    // Every claim has a verdict (the verdicts themselves are tested on
+    // made-up inputs in src/experiments/reproduce/claims.rs, both ways).
+    let verdicts =
+        report.matches("**holds**").count() + report.matches("**does not hold**").count();
+    assert_eq!(verdicts, 1 + 2 + 2 + 2 + 1 + 2, "{report}");
 }

@@ -1,209 +1,534 @@
-//! `REPORT.md`'s verdicts: each claim of MODEL.md §8 checked against the runs.
+//! `REPORT.md`'s verdicts: each claim of MODEL.md §8 judged on numbers
+//! gathered from the runs ([`Inputs`]). Every sentence about the runs is
+//! computed from them; the tests judge made-up inputs and flip each verdict.
 
-use super::runs::{LAYOUTS, Results, SCHEMES};
-use crate::swarm::schedule::Scheme;
+use crate::swarm::schedule::{ScheduleParams, Scheme};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
+
+/// One row of Figures 8–9: a layout, Rc and swarm size, and each scheme's mean final coverage.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct CoverageRow {
+    pub(super) layout: &'static str,
+    pub(super) rc: f64,
+    pub(super) uavs: u32,
+    /// To-and-fro, quarter, composite.
+    pub(super) coverage: [f64; 3],
+}
+
+/// Turns per UAV and goal switches of one scheme's runs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Turns {
+    pub(super) t90: f64,
+    pub(super) t180: f64,
+    /// Goal switches in the run (the first goal not counted).
+    pub(super) switches: f64,
+}
+
+/// What the claims are judged on.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Inputs {
+    /// Simulated seconds per run.
+    pub(super) duration: f64,
+    /// Composite seeds.
+    pub(super) seeds: u64,
+    /// Figures 8–9, and their runs' safety: (runs, collisions, incursions).
+    pub(super) coverage: Vec<CoverageRow>,
+    pub(super) safety: (usize, u64, u64),
+    /// Figure 10: mean ± sd real-time sensed area by (UAVs, scheme), two obstacles.
+    pub(super) sensed: BTreeMap<(u32, Scheme), (f64, f64)>,
+    /// Figure 11: mean time to 90 % by (scheme, speed), `None` where a run never reached it.
+    pub(super) t90: BTreeMap<(Scheme, u32), Option<f64>>,
+    /// Figure 12: mean sensed area by (scheme, UAVs).
+    pub(super) fig12: BTreeMap<(Scheme, u32), f64>,
+    /// Turns by scheme: two obstacles, 6 UAVs, 10 m/s.
+    pub(super) turns: BTreeMap<Scheme, Turns>,
+}
+
+/// A claim's verdicts (each part of it, holds or not) and its paragraph.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Claim {
+    pub(super) verdicts: Vec<(&'static str, bool)>,
+    pub(super) text: String,
+}
 
 fn verdict(ok: bool) -> &'static str {
     if ok { "**holds**" } else { "**does not hold**" }
 }
 
-pub(super) type Stat = BTreeMap<(u32, &'static str), (f64, f64)>;
+const THREE: [Scheme; 3] = [Scheme::ToAndFro, Scheme::Quarter, Scheme::Composite];
 
-pub(super) fn claims(
-    out: &mut String,
-    r: &Results,
-    averages: &Stat,
-    t90: &BTreeMap<(&'static str, u32), f64>,
-    fig12: &BTreeMap<(&'static str, u32), f64>,
-    turns: &BTreeMap<&'static str, (f64, f64)>,
-) {
-    let _ = writeln!(out, "## The claims of MODEL.md §8\n");
-    // 1. Collision-free.
-    let (col, inc): (u64, u64) = r
-        .runs
-        .iter()
-        .filter(|(k, _)| k.speed == 10.0 && k.scheme != Scheme::CellBased)
-        .fold((0, 0), |(c, i), (_, o)| {
-            (c + o.summary.collisions, i + o.summary.incursions)
-        });
-    let _ = writeln!(
-        out,
-        "1. *All three schemes give collision-free paths with 2 and 5 obstacles, 3 and 6 UAVs*: {}. \
-         {col} collisions and {inc} incursions over the runs of Figures 8–9.\n",
-        verdict(col == 0 && inc == 0)
+/// 1. All three schemes give collision-free paths.
+pub(super) fn collision_free(i: &Inputs) -> Claim {
+    let (runs, col, inc) = i.safety;
+    let ok = col == 0 && inc == 0;
+    Claim {
+        verdicts: vec![("collision-free", ok)],
+        text: format!(
+            "*All three schemes give collision-free paths with 2 and 5 obstacles, 3 and 6 UAVs*: {}. \
+             {col} collisions and {inc} incursions over the {runs} runs of Figures 8–9 (two layouts \
+             × Rc 70 and 100 m × 3 and 6 UAVs × three schemes at 10 m/s; composite over {} seed(s)).\n",
+            verdict(ok),
+            i.seeds
+        ),
+    }
+}
+
+/// 2. Coverage: composite best, to-and-fro worst; 6 UAVs better than 3.
+pub(super) fn coverage_order(i: &Inputs) -> Claim {
+    let rows = &i.coverage;
+    let ordered = |r: &CoverageRow| {
+        let [tf, q, c] = r.coverage;
+        c > q && c > tf && tf < q
+    };
+    let order_n = rows.iter().filter(|r| ordered(r)).count();
+    let (mut more, mut pairs) = (0, 0);
+    let mut table = String::from(
+        "| layout | Rc (m) | UAVs | to-and-fro | quarter | composite |\n|---|---:|---:|---:|---:|---:|\n",
     );
-    // 2. Coverage order.
-    let mut order_ok = true;
-    let mut more_ok = true;
-    let mut rows = String::new();
-    for (layout, label) in LAYOUTS {
-        for rc in [70.0, 100.0] {
-            for uavs in [3, 6] {
-                let c = |s| {
-                    r.stat(layout, s, uavs, rc, 10.0, |o| o.summary.coverage_final)
-                        .0
-                };
-                let (tf, q, co) = (
-                    c(Scheme::ToAndFro),
-                    c(Scheme::Quarter),
-                    c(Scheme::Composite),
-                );
-                order_ok &= co > q && co > tf && tf < q;
-                let _ = writeln!(
-                    rows,
-                    "| {label} | {rc} | {uavs} | {tf:.3} | {q:.3} | {co:.3} |"
-                );
-            }
-            for s in SCHEMES {
-                let c = |u| {
-                    r.stat(layout, s, u, rc, 10.0, |o| o.summary.coverage_final)
-                        .0
-                };
-                more_ok &= c(6) > c(3);
+    for r in rows {
+        let [tf, q, c] = r.coverage;
+        let _ = writeln!(
+            table,
+            "| {} | {} | {} | {tf:.3} | {q:.3} | {c:.3} |",
+            r.layout, r.rc, r.uavs
+        );
+        if r.uavs == 6
+            && let Some(three) = rows
+                .iter()
+                .find(|o| o.uavs == 3 && o.layout == r.layout && o.rc == r.rc)
+        {
+            for k in 0..3 {
+                pairs += 1;
+                more += usize::from(r.coverage[k] > three.coverage[k]);
             }
         }
     }
-    let _ = writeln!(
-        out,
-        "2. *Cumulative coverage: composite best, to-and-fro worst*: {}; *6 UAVs better than 3*: {}.\n\n\
-         | layout | Rc (m) | UAVs | to-and-fro | quarter | composite |\n|---|---:|---:|---:|---:|---:|\n{rows}\n\
-         The article's Figures 8–9 show the same order with smaller gaps. Our to-and-fro and \
-         quarter aim at each side's midpoint, so the swarm sweeps one band (to-and-fro) or a \
-         diamond (quarter); composite's random goals along the sides reach the rest.\n",
-        verdict(order_ok),
-        verdict(more_ok)
+    let (a, b) = (
+        order_n == rows.len() && !rows.is_empty(),
+        more == pairs && pairs > 0,
     );
-    // 3. Sensed area order.
-    let a = |u: u32, s: &'static str| averages.get(&(u, s)).copied().unwrap_or((f64::NAN, 0.0));
-    let order =
-        |u| a(u, "composite").0 > a(u, "quarter").0 && a(u, "quarter").0 > a(u, "to-and-fro").0;
+    Claim {
+        verdicts: vec![
+            ("composite best, to-and-fro worst", a),
+            ("6 better than 3", b),
+        ],
+        text: format!(
+            "*Cumulative coverage: composite best, to-and-fro worst*: {} (in {order_n} of {} \
+             configurations); *6 UAVs better than 3*: {} (in {more} of {pairs} layout, Rc and \
+             scheme pairs).\n\n{table}",
+            verdict(a),
+            rows.len(),
+            verdict(b)
+        ),
+    }
+}
+
+/// The schemes of `values` from the largest value to the smallest, as `a (x) > b (y) > …`.
+fn ranking(values: &[(Scheme, f64)], unit: &str) -> String {
+    let mut v = values.to_vec();
+    v.sort_by(|a, b| b.1.total_cmp(&a.1));
+    v.iter()
+        .map(|(s, x)| format!("{s} ({x:.0}{unit})"))
+        .collect::<Vec<_>>()
+        .join(" > ")
+}
+
+/// 3. Real-time sensed area, two obstacles: composite > quarter > to-and-fro, for 6 and for 3 UAVs.
+pub(super) fn sensed_order(i: &Inputs) -> Claim {
+    let get = |u: u32, s: Scheme| i.sensed.get(&(u, s)).copied().unwrap_or((f64::NAN, 0.0));
+    let holds = |u| {
+        get(u, Scheme::Composite).0 > get(u, Scheme::Quarter).0
+            && get(u, Scheme::Quarter).0 > get(u, Scheme::ToAndFro).0
+    };
     let mut table =
         String::from("| UAVs | to-and-fro | quarter | composite |\n|---:|---:|---:|---:|\n");
-    for u in [3, 6] {
+    let mut orders = String::new();
+    for u in [6, 3] {
         let f = |s| {
-            let (m, sd) = a(u, s);
+            let (m, sd) = get(u, s);
             format!("{m:.0} ± {sd:.0}")
         };
         let _ = writeln!(
             table,
             "| {u} | {} | {} | {} |",
-            f("to-and-fro"),
-            f("quarter"),
-            f("composite")
+            f(Scheme::ToAndFro),
+            f(Scheme::Quarter),
+            f(Scheme::Composite)
         );
+        let values: Vec<_> = THREE.iter().map(|&s| (s, get(u, s).0)).collect();
+        let _ = write!(orders, " With {u} UAVs: {}.", ranking(&values, " m²"));
     }
-    let _ = writeln!(
-        out,
-        "3. *Average real-time sensed area, 2 obstacles: composite > quarter > to-and-fro, with 6 and with 3 UAVs* \
-         (m², Figure 10): 6 UAVs {}, 3 UAVs {}.\n\n{table}\n{}",
-        verdict(order(6)),
-        verdict(order(3)),
-        if order(6) && order(3) {
-            String::new()
-        } else {
-            "Where it fails, we think it is because the real-time sensed area counts each cell \
-             once however many disks hold it: it measures how little the disks overlap, not how \
-             much of the region is swept. Composite's turns bunch the swarm (the formation and \
-             collision fields close it up in the turns), so its disks overlap more than the line \
-             abreast of to-and-fro crossing the ROI.\n"
-                .into()
-        }
-    );
-    // 4. Time to 90 %.
-    let speeds = [5u32, 10, 15, 20];
-    let c90: Vec<f64> = speeds
-        .iter()
-        .map(|&v| t90.get(&("composite", v)).copied().unwrap_or(f64::NAN))
-        .collect();
-    let falls = c90.windows(2).all(|w| w[1] < w[0]) && c90.iter().all(|x| x.is_finite());
+    let (six, three) = (holds(6), holds(3));
+    Claim {
+        verdicts: vec![("6 UAVs", six), ("3 UAVs", three)],
+        text: format!(
+            "*Average real-time sensed area, 2 obstacles: composite > quarter > to-and-fro, with 6 \
+             and with 3 UAVs* (m², Figure 10): 6 UAVs {}, 3 UAVs {}.{orders}\n\n{table}",
+            verdict(six),
+            verdict(three)
+        ),
+    }
+}
+
+/// 4. Time to 90 % falls as speed rises; composite is fastest at every speed.
+pub(super) fn time_to_90(i: &Inputs) -> Claim {
+    let speeds: Vec<u32> = {
+        let mut v: Vec<u32> = i.t90.keys().map(|k| k.1).collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    };
+    let at = |s: Scheme, v: u32| i.t90.get(&(s, v)).copied().flatten();
+    let composite: Vec<Option<f64>> = speeds.iter().map(|&v| at(Scheme::Composite, v)).collect();
+    let falls = composite.iter().all(Option::is_some)
+        && composite.windows(2).all(|w| w[1] < w[0])
+        && !composite.is_empty();
     let fastest = speeds.iter().all(|&v| {
-        let c = t90.get(&("composite", v)).copied().unwrap_or(f64::NAN);
-        ["to-and-fro", "quarter"].iter().all(|s| {
-            let o = t90.get(&(*s, v)).copied().unwrap_or(f64::NAN);
-            c.is_finite() && (o.is_nan() || c < o)
+        at(Scheme::Composite, v).is_some_and(|c| {
+            [Scheme::ToAndFro, Scheme::Quarter]
+                .iter()
+                .all(|&s| at(s, v).is_none_or(|o| c < o))
         })
-    });
+    }) && !speeds.is_empty();
     let mut table =
         String::from("| speed (m/s) | to-and-fro | quarter | composite |\n|---:|---:|---:|---:|\n");
-    for v in speeds {
-        let f = |s| {
-            t90.get(&(s, v)).map_or("–".into(), |x: &f64| {
-                if x.is_finite() {
-                    format!("{x:.0} s")
-                } else {
-                    "never".into()
-                }
-            })
+    let mut never = Vec::new();
+    for &v in &speeds {
+        let mut f = |s| match at(s, v) {
+            Some(x) => format!("{x:.0} s"),
+            None => {
+                never.push(format!("{s} at {v} m/s"));
+                "never".into()
+            }
         };
-        let _ = writeln!(
-            table,
-            "| {v} | {} | {} | {} |",
-            f("to-and-fro"),
-            f("quarter"),
-            f("composite")
-        );
+        let row = [
+            f(Scheme::ToAndFro),
+            f(Scheme::Quarter),
+            f(Scheme::Composite),
+        ];
+        let _ = writeln!(table, "| {v} | {} | {} | {} |", row[0], row[1], row[2]);
     }
-    let _ = writeln!(
-        out,
-        "4. *Time to 90 % coverage falls as speed rises*: {} (composite); *composite is fastest at every speed*: {} \
-         (Figure 11; \"never\" means some run did not reach 90 %).\n\n{table}\n\
-         To-and-fro and quarter never reach 90 % here: their fixed midpoint goals leave whole regions unvisited.{}\n",
-        verdict(falls),
-        verdict(fastest),
-        if c90[0].is_nan() && c90[1..].windows(2).all(|w| w[1] < w[0]) {
-            " Composite at 5 m/s does not reach 90 % within the run: it flies half as far as at \
-             10 m/s, which itself needs more than half the run. From 10 to 20 m/s the time falls."
-        } else {
-            ""
-        }
-    );
-    // 5. Against cell-based.
-    let mut beats = true;
+    let reached = if never.is_empty() {
+        "Every scheme reached 90 % at every speed.".to_string()
+    } else {
+        format!(
+            "Not every run reached 90 % within {} s: {}.",
+            i.duration,
+            never.join(", ")
+        )
+    };
+    Claim {
+        verdicts: vec![("falls with speed", falls), ("composite fastest", fastest)],
+        text: format!(
+            "*Time to 90 % coverage falls as speed rises*: {} (composite); *composite is fastest at \
+             every speed*: {} (Figure 11; \"never\" means some run of that scheme did not reach \
+             90 %). {reached}\n\n{table}",
+            verdict(falls),
+            verdict(fastest)
+        ),
+    }
+}
+
+/// 5. The potential-field schemes sense more area than the cell-based method.
+pub(super) fn versus_cell_based(i: &Inputs) -> Claim {
+    let sizes: Vec<u32> = {
+        let mut v: Vec<u32> = i.fig12.keys().map(|k| k.1).collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    };
+    let g = |s: Scheme, u: u32| i.fig12.get(&(s, u)).copied().unwrap_or(f64::NAN);
     let mut table = String::from(
         "| UAVs | to-and-fro | quarter | composite | cell-based |\n|---:|---:|---:|---:|---:|\n",
     );
-    for u in [3u32, 6, 9, 12] {
-        let g = |s| fig12.get(&(s, u)).copied().unwrap_or(f64::NAN);
-        beats &= ["to-and-fro", "quarter", "composite"]
-            .iter()
-            .all(|s| g(s) > g("cell-based"));
+    let mut beat = 0;
+    for &u in &sizes {
+        beat += usize::from(THREE.iter().all(|&s| g(s, u) > g(Scheme::CellBased, u)));
         let _ = writeln!(
             table,
             "| {u} | {:.0} | {:.0} | {:.0} | {:.0} |",
-            g("to-and-fro"),
-            g("quarter"),
-            g("composite"),
-            g("cell-based")
+            g(Scheme::ToAndFro, u),
+            g(Scheme::Quarter, u),
+            g(Scheme::Composite, u),
+            g(Scheme::CellBased, u)
         );
     }
-    let _ = writeln!(
-        out,
-        "5. *The potential-field schemes have a larger average real-time covered area than the cell-based method*: {} \
-         (m², Figure 12).\n\n{table}\n{}",
-        verdict(beats),
-        if beats {
-            String::new()
-        } else {
-            "Our cell-based baseline sends each UAV to a different Rc-sized cell, so its disks \
-             rarely overlap and the real-time sensed area is close to N π Rc². The article's \
-             baseline (Nigam's) may have flown with more overlap or without our \
-             collision and obstacle fields; MODEL.md §6 leaves that open. The potential-field \
-             schemes keep the swarm in formation, whose disks overlap.\n"
-                .into()
+    let ok = beat == sizes.len() && !sizes.is_empty();
+    Claim {
+        verdicts: vec![("more than cell-based", ok)],
+        text: format!(
+            "*The potential-field schemes have a larger average real-time covered area than the \
+             cell-based method*: {} (m², Figure 12): every potential-field scheme senses more at \
+             {beat} of {} swarm sizes.\n\n{table}",
+            verdict(ok),
+            sizes.len()
+        ),
+    }
+}
+
+/// The article's turns per UAV in 4800 s: (~90°, ~180°) for to-and-fro, quarter, composite.
+pub(super) const ARTICLE_TURNS: [(Scheme, f64, f64); 3] = [
+    (Scheme::ToAndFro, 0.0, 8.5),
+    (Scheme::Quarter, 13.0, 0.0),
+    (Scheme::Composite, 8.0, 4.0),
+];
+
+/// Goal switches of `scheme` in `t` seconds under MODEL.md's default intervals.
+pub(super) fn model_switches(scheme: Scheme, t: f64) -> f64 {
+    let p = ScheduleParams::default();
+    let legs: Vec<f64> = match scheme {
+        Scheme::ToAndFro => vec![p.to_and_fro],
+        Scheme::Quarter => vec![p.quarter],
+        Scheme::Composite => p.composite.to_vec(),
+        Scheme::Fixed | Scheme::CellBased => return 0.0,
+    };
+    let (mut elapsed, mut n) = (0.0, 0.0);
+    for leg in legs.iter().cycle() {
+        elapsed += leg;
+        if elapsed > t + 1e-9 {
+            return n;
         }
+        n += 1.0;
+    }
+    n
+}
+
+/// 6. Turns per UAV: the mix of ~90° and ~180° turns of each scheme against
+/// the article's, and the turns per goal switch against the article's counts
+/// over the switches MODEL.md's intervals make in 4800 s (within a factor 2).
+pub(super) fn turns(i: &Inputs) -> Claim {
+    let mut table = String::from(
+        "| scheme | ours, ~90° / ~180° per UAV | goal switches | per switch | article, ~90° / ~180° | article per switch |\n\
+         |---|---:|---:|---:|---:|---:|\n",
     );
-    // 6. Turns.
-    let (tf, q, c) = (turns["to-and-fro"], turns["quarter"], turns["composite"]);
-    let _ = writeln!(
-        out,
-        "6. *Turns per UAV in 4800 s* (two obstacles, 6 UAVs; a turn of about 90° or 180°, MODEL.md §5):\n\n\
-         | scheme | ours, 90° / 180° | article |\n|---|---:|---|\n\
-         | to-and-fro | {:.1} / {:.1} | 8–9 of ~180° |\n| quarter | {:.1} / {:.1} | 13 of ~90° |\n\
-         | composite | {:.1} / {:.1} | 8 of ~90°, 4 of ~180° |\n\n\
-         Ours are higher: the turn counter also counts the weaving of collision avoidance and the \
-         circling near a goal while the swarm waits for the switch, which the article's counts leave out.\n",
-        tf.0, tf.1, q.0, q.1, c.0, c.1
-    );
+    let (mut mix_ok, mut rate_ok) = (true, true);
+    for (s, a90, a180) in ARTICLE_TURNS {
+        let t = i.turns.get(&s).copied().unwrap_or(Turns {
+            t90: f64::NAN,
+            t180: f64::NAN,
+            switches: f64::NAN,
+        });
+        // The article's dominant kind of turn: 180° for to-and-fro, 90° for the others.
+        let mix = if a180 > a90 {
+            t.t180 > t.t90
+        } else {
+            t.t90 > t.t180
+        } && (a180 == 0.0 || t.t180 > 0.0);
+        let ours = (t.t90 + t.t180) / t.switches.max(1.0);
+        let theirs = (a90 + a180) / model_switches(s, 4800.0);
+        let rate = ours >= theirs / 2.0 && ours <= theirs * 2.0;
+        mix_ok &= mix;
+        rate_ok &= rate;
+        let _ = writeln!(
+            table,
+            "| {s} | {:.1} / {:.1} | {:.0} | {ours:.2} | {a90} / {a180} | {theirs:.2} |",
+            t.t90, t.t180, t.switches
+        );
+    }
+    Claim {
+        verdicts: vec![("mix", mix_ok), ("rate per switch", rate_ok)],
+        text: format!(
+            "*Turns per UAV in 4800 s: to-and-fro ≈ 8–9 of ~180°; quarter ≈ 13 of ~90°; composite \
+             ≈ 8 of ~90° and 4 of ~180°* (two obstacles, 6 UAVs, 10 m/s; a turn as MODEL.md §5 \
+             counts it). The mix (each scheme's dominant kind of turn as the article's): {}; the \
+             turns per goal switch within a factor 2 of the article's counts over the {} / {} / {} \
+             switches MODEL.md's intervals make in 4800 s: {}.\n\n{table}",
+            verdict(mix_ok),
+            model_switches(Scheme::ToAndFro, 4800.0),
+            model_switches(Scheme::Quarter, 4800.0),
+            model_switches(Scheme::Composite, 4800.0),
+            verdict(rate_ok)
+        ),
+    }
+}
+
+/// Every claim, in MODEL.md §8's order.
+pub(super) fn all(i: &Inputs) -> Vec<Claim> {
+    vec![
+        collision_free(i),
+        coverage_order(i),
+        sensed_order(i),
+        time_to_90(i),
+        versus_cell_based(i),
+        turns(i),
+    ]
+}
+
+/// The report's claims section.
+pub(super) fn section(i: &Inputs) -> String {
+    let mut out = String::from("## The claims of MODEL.md §8\n\n");
+    for (n, c) in all(i).iter().enumerate() {
+        let _ = writeln!(out, "{}. {}", n + 1, c.text);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Inputs under which every claim holds.
+    fn holding() -> Inputs {
+        let mut sensed = BTreeMap::new();
+        let mut t90 = BTreeMap::new();
+        let mut fig12 = BTreeMap::new();
+        for (k, s) in THREE.iter().enumerate() {
+            for u in [3, 6] {
+                sensed.insert((u, *s), (1000.0 * (k as f64 + 1.0) + f64::from(u), 5.0));
+            }
+            for v in [5, 10, 15, 20] {
+                t90.insert(
+                    (*s, v),
+                    Some(9000.0 / f64::from(v) + 100.0 * (2.0 - k as f64)),
+                );
+            }
+        }
+        for u in [3, 6, 9, 12] {
+            for s in THREE {
+                fig12.insert((s, u), 900.0 * f64::from(u));
+            }
+            fig12.insert((Scheme::CellBased, u), 800.0 * f64::from(u));
+        }
+        let coverage = ["two obstacles", "five obstacles"]
+            .iter()
+            .flat_map(|l| {
+                [70.0, 100.0].into_iter().flat_map(move |rc| {
+                    [3u32, 6].into_iter().map(move |uavs| CoverageRow {
+                        layout: l,
+                        rc,
+                        uavs,
+                        coverage: [0.2, 0.4, 0.9].map(|c| c + 0.01 * f64::from(uavs)),
+                    })
+                })
+            })
+            .collect();
+        let turns = ARTICLE_TURNS
+            .iter()
+            .map(|&(s, a, b)| {
+                (
+                    s,
+                    Turns {
+                        t90: a,
+                        t180: b,
+                        switches: model_switches(s, 4800.0),
+                    },
+                )
+            })
+            .collect();
+        Inputs {
+            duration: 4800.0,
+            seeds: 5,
+            coverage,
+            safety: (48, 0, 0),
+            sensed,
+            t90,
+            fig12,
+            turns,
+        }
+    }
+
+    fn verdicts(i: &Inputs) -> Vec<Vec<bool>> {
+        all(i)
+            .iter()
+            .map(|c| c.verdicts.iter().map(|v| v.1).collect())
+            .collect()
+    }
+
+    #[test]
+    fn every_verdict_holds_on_holding_inputs() {
+        for (n, v) in verdicts(&holding()).iter().enumerate() {
+            assert!(v.iter().all(|&ok| ok), "claim {}: {v:?}", n + 1);
+        }
+        assert!(!section(&holding()).contains("does not hold"));
+    }
+
+    /// Changes one number of the holding inputs and checks that exactly the
+    /// named verdict of claim `claim` flips.
+    fn flips(claim: usize, part: usize, edit: impl FnOnce(&mut Inputs)) {
+        let mut i = holding();
+        edit(&mut i);
+        let v = verdicts(&i);
+        for (n, parts) in v.iter().enumerate() {
+            for (k, ok) in parts.iter().enumerate() {
+                assert_eq!(
+                    *ok,
+                    !(n == claim - 1 && k == part),
+                    "claim {}, part {k}: {v:?}",
+                    n + 1
+                );
+            }
+        }
+        assert!(all(&i)[claim - 1].text.contains("**does not hold**"));
+    }
+
+    #[test]
+    fn each_verdict_flips_on_the_input_it_judges() {
+        flips(1, 0, |i| i.safety.1 = 1);
+        flips(1, 0, |i| i.safety.2 = 2);
+        flips(2, 0, |i| i.coverage[3].coverage = [0.5, 0.49, 0.99]);
+        flips(2, 1, |i| i.coverage[1].coverage[1] = 0.3);
+        flips(3, 0, |i| {
+            i.sensed.insert((6, Scheme::ToAndFro), (9999.0, 1.0));
+        });
+        flips(3, 1, |i| {
+            i.sensed.insert((3, Scheme::Quarter), (3500.0, 1.0));
+        });
+        flips(4, 0, |i| {
+            i.t90.insert((Scheme::Composite, 15), Some(950.0));
+            i.t90.insert((Scheme::ToAndFro, 15), None);
+            i.t90.insert((Scheme::Quarter, 15), None);
+        });
+        flips(4, 1, |i| {
+            i.t90.insert((Scheme::Quarter, 15), Some(10.0));
+        });
+        flips(5, 0, |i| {
+            i.fig12.insert((Scheme::CellBased, 9), 1.0e6);
+        });
+        flips(6, 0, |i| {
+            i.turns.get_mut(&Scheme::ToAndFro).unwrap().t90 = 20.0;
+            i.turns.get_mut(&Scheme::ToAndFro).unwrap().t180 = 4.0;
+            i.turns.get_mut(&Scheme::ToAndFro).unwrap().switches = 24.0 / (8.5 / 25.0);
+        });
+        flips(6, 1, |i| {
+            i.turns.get_mut(&Scheme::Quarter).unwrap().t90 = 60.0
+        });
+    }
+
+    #[test]
+    fn sentences_follow_the_numbers() {
+        let mut i = holding();
+        assert!(
+            time_to_90(&i)
+                .text
+                .contains("Every scheme reached 90 % at every speed.")
+        );
+        i.t90.insert((Scheme::Quarter, 5), None);
+        i.duration = 300.0;
+        let text = time_to_90(&i).text;
+        assert!(
+            text.contains("Not every run reached 90 % within 300 s: quarter at 5 m/s."),
+            "{text}"
+        );
+        let text = sensed_order(&holding()).text;
+        assert!(
+            text.contains(
+                "With 6 UAVs: composite (3006 m²) > quarter (2006 m²) > to-and-fro (1006 m²)."
+            ),
+            "{text}"
+        );
+        assert!(
+            collision_free(&holding())
+                .text
+                .contains("over the 48 runs of Figures 8–9")
+        );
+    }
+
+    #[test]
+    fn model_switches_follow_the_default_intervals() {
+        // 185 s legs: 25 whole legs in 4800 s; 130 s: 36; composite's 890 s cycle: 5 cycles and 2 legs.
+        assert_eq!(model_switches(Scheme::ToAndFro, 4800.0), 25.0);
+        assert_eq!(model_switches(Scheme::Quarter, 4800.0), 36.0);
+        assert_eq!(model_switches(Scheme::Composite, 4800.0), 32.0);
+    }
 }

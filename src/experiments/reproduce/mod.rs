@@ -13,7 +13,8 @@ use super::plots::{Series, line_chart};
 use crate::scenario::ScenarioError;
 use crate::swarm::schedule::Scheme;
 use crate::viz::colors;
-use runs::{LAYOUTS, SCHEMES, fly, mean_sd};
+use claims::{CoverageRow, Inputs, Turns};
+use runs::{Cfg, FIG12_UAVS, LAYOUTS, RCS, Results, SCHEMES, SPEEDS, fig89, fly, mean_sd};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -68,6 +69,227 @@ fn color(s: Scheme, uavs: u32) -> [u8; 4] {
     if uavs == 3 { colors::lighter(c) } else { c }
 }
 
+/// The mean of a per-UAV count.
+fn per_uav(v: &[u32]) -> f64 {
+    v.iter().map(|&x| f64::from(x)).sum::<f64>() / v.len().max(1) as f64
+}
+
+/// Writes the figures and CSVs into `dir`, one after the other.
+struct Figures<'a> {
+    dir: &'a Path,
+    r: &'a Results,
+}
+
+impl Figures<'_> {
+    fn plot(
+        &self,
+        name: &str,
+        title: &str,
+        x: &str,
+        y: &str,
+        series: &[Series],
+    ) -> Result<(), ReproduceError> {
+        line_chart(&self.dir.join(name), title, x, y, series).map_err(ReproduceError::Plot)
+    }
+
+    /// Figures 8 and 9: coverage histories; returns the table of final coverage.
+    fn coverage(&self) -> Result<Vec<CoverageRow>, ReproduceError> {
+        let mut csv = String::from("layout,rc_m,uavs,scheme,t_s,coverage_mean,coverage_sd\n");
+        for (layout, label) in LAYOUTS {
+            for rc in RCS {
+                let mut series = Vec::new();
+                for uavs in [3, 6] {
+                    for s in SCHEMES {
+                        let cfg = Cfg {
+                            layout,
+                            scheme: s,
+                            uavs,
+                            rc,
+                            speed: 10.0,
+                        };
+                        let h = self.r.history(cfg, |x| x.coverage);
+                        for (t, m, sd) in &h {
+                            let _ = writeln!(csv, "{layout},{rc},{uavs},{s},{t},{m:.5},{sd:.5}");
+                        }
+                        series.push(Series {
+                            label: format!("{s}, {uavs} UAVs"),
+                            points: h.iter().map(|&(t, m, _)| (t, m)).collect(),
+                            color: color(s, uavs),
+                            markers: false,
+                        });
+                    }
+                }
+                let fig = if layout == LAYOUTS[0].0 {
+                    "fig8"
+                } else {
+                    "fig9"
+                };
+                self.plot(
+                    &format!(
+                        "{fig}_coverage_{}_rc{rc}.png",
+                        layout.trim_start_matches("paper-")
+                    ),
+                    &format!("Cumulative coverage, {label}, Rc = {rc} m"),
+                    "time (s)",
+                    "coverage (fraction)",
+                    &series,
+                )?;
+            }
+        }
+        write(self.dir, "fig8_9_coverage.csv", &csv)?;
+        let rows = fig89()
+            .chunks(3)
+            .map(|c| CoverageRow {
+                layout: LAYOUTS
+                    .iter()
+                    .find(|l| l.0 == c[0].layout)
+                    .map_or("", |l| l.1),
+                rc: c[0].rc,
+                uavs: c[0].uavs,
+                coverage: [0, 1, 2].map(|k| self.r.stat(c[k], |s| s.coverage_final).0),
+            })
+            .collect();
+        Ok(rows)
+    }
+
+    /// Figure 10: real-time sensed area; returns mean ± sd by (UAVs, scheme).
+    fn sensed(&self) -> Result<BTreeMap<(u32, Scheme), (f64, f64)>, ReproduceError> {
+        let mut csv = String::from("uavs,scheme,t_s,sensed_area_m2_mean,sensed_area_m2_sd\n");
+        let mut series = Vec::new();
+        let mut out = BTreeMap::new();
+        for uavs in [3, 6] {
+            for s in SCHEMES {
+                let cfg = Cfg::base(s, uavs);
+                let h = self.r.history(cfg, |x| x.sensed_area_m2);
+                for (t, m, sd) in &h {
+                    let _ = writeln!(csv, "{uavs},{s},{t},{m:.1},{sd:.1}");
+                }
+                out.insert((uavs, s), self.r.stat(cfg, |o| o.sensed_area_mean_m2));
+                series.push(Series {
+                    label: format!("{s}, {uavs} UAVs"),
+                    points: h.iter().map(|&(t, m, _)| (t, m)).collect(),
+                    color: color(s, uavs),
+                    markers: false,
+                });
+            }
+        }
+        write(self.dir, "fig10_sensed_area.csv", &csv)?;
+        self.plot(
+            "fig10_sensed_area.png",
+            "Real-time sensed area, two obstacles",
+            "time (s)",
+            "sensed area (m²)",
+            &series,
+        )?;
+        Ok(out)
+    }
+
+    /// Figure 11: time to 90 % against speed; `None` where some run never reached it.
+    fn time_to_90(&self) -> Result<BTreeMap<(Scheme, u32), Option<f64>>, ReproduceError> {
+        let mut csv =
+            String::from("speed_mps,scheme,runs,reached,time_to_90_s_mean,time_to_90_s_sd\n");
+        let mut series = Vec::new();
+        let mut out = BTreeMap::new();
+        for s in SCHEMES {
+            let mut pts = Vec::new();
+            for v in SPEEDS {
+                let runs = self.r.select(Cfg {
+                    speed: v,
+                    ..Cfg::base(s, 6)
+                });
+                let reached: Vec<f64> =
+                    runs.iter().filter_map(|o| o.summary.time_to_90_s).collect();
+                let all = reached.len() == runs.len() && !runs.is_empty();
+                let (m, sd) = if all {
+                    mean_sd(&reached)
+                } else {
+                    (f64::NAN, f64::NAN)
+                };
+                let _ = writeln!(
+                    csv,
+                    "{v},{s},{},{},{m:.1},{sd:.1}",
+                    runs.len(),
+                    reached.len()
+                );
+                out.insert((s, v as u32), all.then_some(m));
+                pts.push((v, m));
+            }
+            series.push(Series {
+                label: s.name().into(),
+                points: pts,
+                color: color(s, 6),
+                markers: true,
+            });
+        }
+        write(self.dir, "fig11_time_to_90.csv", &csv)?;
+        self.plot(
+            "fig11_time_to_90.png",
+            "Time to 90 % coverage, two obstacles, 6 UAVs (missing: never reached)",
+            "speed (m/s)",
+            "time to 90 % (s)",
+            &series,
+        )?;
+        Ok(out)
+    }
+
+    /// Figure 12: average real-time sensed area against the cell-based method.
+    fn versus_cell_based(&self) -> Result<BTreeMap<(Scheme, u32), f64>, ReproduceError> {
+        let mut csv = String::from("uavs,scheme,sensed_area_mean_m2,sd\n");
+        let mut series = Vec::new();
+        let mut out = BTreeMap::new();
+        for s in SCHEMES.iter().copied().chain([Scheme::CellBased]) {
+            let mut pts = Vec::new();
+            for uavs in FIG12_UAVS {
+                let (m, sd) = self.r.stat(Cfg::base(s, uavs), |o| o.sensed_area_mean_m2);
+                let _ = writeln!(csv, "{uavs},{s},{m:.1},{sd:.1}");
+                out.insert((s, uavs), m);
+                pts.push((f64::from(uavs), m));
+            }
+            series.push(Series {
+                label: s.name().into(),
+                points: pts,
+                color: color(s, 6),
+                markers: true,
+            });
+        }
+        write(self.dir, "fig12_vs_cell_based.csv", &csv)?;
+        self.plot(
+            "fig12_vs_cell_based.png",
+            "Average real-time sensed area against the cell-based method",
+            "UAVs",
+            "mean sensed area (m²)",
+            &series,
+        )?;
+        Ok(out)
+    }
+
+    /// Turns per UAV and goal switches, two obstacles, 6 UAVs.
+    fn turns(&self) -> Result<BTreeMap<Scheme, Turns>, ReproduceError> {
+        let mut csv = String::from(
+            "scheme,turns_90_per_uav_mean,turns_180_per_uav_mean,goal_switches_mean\n",
+        );
+        let mut out = BTreeMap::new();
+        for s in SCHEMES {
+            let cfg = Cfg::base(s, 6);
+            let t = Turns {
+                t90: self.r.stat(cfg, |o| per_uav(&o.turns_90_per_uav)).0,
+                t180: self.r.stat(cfg, |o| per_uav(&o.turns_180_per_uav)).0,
+                // The first goal is logged as a switch at t = 0: not a switch.
+                switches: self
+                    .r
+                    .stat(cfg, |o| {
+                        o.events.get("scheme_switch").copied().unwrap_or(1) as f64 - 1.0
+                    })
+                    .0,
+            };
+            let _ = writeln!(csv, "{s},{:.1},{:.1},{:.1}", t.t90, t.t180, t.switches);
+            out.insert(s, t);
+        }
+        write(self.dir, "turns.csv", &csv)?;
+        Ok(out)
+    }
+}
+
 /// Runs the plan on `threads` threads and writes the figures, CSVs and
 /// `REPORT.md` into `dir`; returns the report's text.
 pub fn reproduce(
@@ -79,182 +301,44 @@ pub fn reproduce(
 ) -> Result<String, ReproduceError> {
     std::fs::create_dir_all(dir).map_err(|e| ReproduceError::Write(dir.to_path_buf(), e))?;
     let r = fly(plan, threads, stop, progress)?;
-    let plot = |name: &str, title: &str, x: &str, y: &str, series: &[Series]| {
-        line_chart(&dir.join(name), title, x, y, series).map_err(ReproduceError::Plot)
+    let figs = Figures { dir, r: &r };
+    let coverage = figs.coverage()?;
+    let fig89_runs: Vec<_> = fig89().into_iter().flat_map(|c| r.select(c)).collect();
+    let inputs = Inputs {
+        duration: plan.duration,
+        seeds: plan.seeds,
+        coverage,
+        safety: (
+            fig89_runs.len(),
+            fig89_runs.iter().map(|o| o.summary.collisions).sum(),
+            fig89_runs.iter().map(|o| o.summary.incursions).sum(),
+        ),
+        sensed: figs.sensed()?,
+        t90: figs.time_to_90()?,
+        fig12: figs.versus_cell_based()?,
+        turns: figs.turns()?,
     };
-    let mut report = String::new();
-    let _ = writeln!(
-        report,
+    let steps: Vec<f64> = {
+        let mut v: Vec<f64> = r.runs.iter().map(|(_, o)| o.summary.dt_s).collect();
+        v.sort_by(f64::total_cmp);
+        v.dedup();
+        v
+    };
+    let mut report = format!(
         "# surveil reproduce: the article's experiments\n\n\
-         {} s per run; composite over {} seed(s), as mean ± sd; Rc 70 m and v 10 m/s unless stated; \
-         h = 0.1 s, or 0.05 s at 5 m/s (the step rule of the scenario validation). \
-         Regenerate with `surveil reproduce{}`.\n",
+         {} runs of {} s each; composite over {} seed(s), as mean ± sd; Rc 70 m and 10 m/s unless \
+         stated; time steps {} s (the time-step rule). Regenerate with `surveil reproduce{}`.\n\n",
+        r.runs.len(),
         plan.duration,
         plan.seeds,
+        steps
+            .iter()
+            .map(f64::to_string)
+            .collect::<Vec<_>>()
+            .join(" and "),
         if plan.seeds == 1 { " --quick" } else { "" }
     );
-
-    // Figures 8 and 9: coverage histories.
-    let mut csv = String::from("layout,rc_m,uavs,scheme,t_s,coverage_mean,coverage_sd\n");
-    for (layout, label) in LAYOUTS {
-        for rc in [70.0, 100.0] {
-            let mut series = Vec::new();
-            for uavs in [3, 6] {
-                for s in SCHEMES {
-                    let h = r.history(layout, s, uavs, rc, |x| x.coverage);
-                    for (t, m, sd) in &h {
-                        let _ = writeln!(csv, "{layout},{rc},{uavs},{s},{t},{m:.5},{sd:.5}");
-                    }
-                    series.push(Series {
-                        label: format!("{s}, {uavs} UAVs"),
-                        points: h.iter().map(|&(t, m, _)| (t, m)).collect(),
-                        color: color(s, uavs),
-                        markers: false,
-                    });
-                }
-            }
-            let fig = if layout == LAYOUTS[0].0 {
-                "fig8"
-            } else {
-                "fig9"
-            };
-            plot(
-                &format!(
-                    "{fig}_coverage_{}_rc{rc}.png",
-                    layout.trim_start_matches("paper-")
-                ),
-                &format!("Cumulative coverage, {label}, Rc = {rc} m"),
-                "time (s)",
-                "coverage (fraction)",
-                &series,
-            )?;
-        }
-    }
-    write(dir, "fig8_9_coverage.csv", &csv)?;
-
-    // Figure 10: real-time sensed area.
-    let mut csv = String::from("uavs,scheme,t_s,sensed_area_m2_mean,sensed_area_m2_sd\n");
-    let mut series = Vec::new();
-    let mut averages = BTreeMap::new();
-    for uavs in [3, 6] {
-        for s in SCHEMES {
-            let h = r.history(LAYOUTS[0].0, s, uavs, 70.0, |x| x.sensed_area_m2);
-            for (t, m, sd) in &h {
-                let _ = writeln!(csv, "{uavs},{s},{t},{m:.1},{sd:.1}");
-            }
-            averages.insert(
-                (uavs, s.name()),
-                r.stat(LAYOUTS[0].0, s, uavs, 70.0, 10.0, |o| {
-                    o.summary.sensed_area_mean_m2
-                }),
-            );
-            series.push(Series {
-                label: format!("{s}, {uavs} UAVs"),
-                points: h.iter().map(|&(t, m, _)| (t, m)).collect(),
-                color: color(s, uavs),
-                markers: false,
-            });
-        }
-    }
-    write(dir, "fig10_sensed_area.csv", &csv)?;
-    plot(
-        "fig10_sensed_area.png",
-        "Real-time sensed area, two obstacles",
-        "time (s)",
-        "sensed area (m²)",
-        &series,
-    )?;
-
-    // Figure 11: time to 90 % against speed.
-    let mut csv = String::from("speed_mps,scheme,runs,reached,time_to_90_s_mean,time_to_90_s_sd\n");
-    let mut series = Vec::new();
-    let mut t90 = BTreeMap::new();
-    for s in SCHEMES {
-        let mut pts = Vec::new();
-        for v in [5.0, 10.0, 15.0, 20.0] {
-            let runs = r.select(LAYOUTS[0].0, s, 6, 70.0, v);
-            let reached: Vec<f64> = runs.iter().filter_map(|o| o.summary.time_to_90_s).collect();
-            let (m, sd) = if reached.len() == runs.len() && !runs.is_empty() {
-                mean_sd(&reached)
-            } else {
-                (f64::NAN, f64::NAN)
-            };
-            let _ = writeln!(
-                csv,
-                "{v},{s},{},{},{m:.1},{sd:.1}",
-                runs.len(),
-                reached.len()
-            );
-            t90.insert((s.name(), v as u32), m);
-            pts.push((v, m));
-        }
-        series.push(Series {
-            label: s.name().into(),
-            points: pts,
-            color: color(s, 6),
-            markers: true,
-        });
-    }
-    write(dir, "fig11_time_to_90.csv", &csv)?;
-    plot(
-        "fig11_time_to_90.png",
-        "Time to 90 % coverage, two obstacles, 6 UAVs (missing: never reached)",
-        "speed (m/s)",
-        "time to 90 % (s)",
-        &series,
-    )?;
-
-    // Figure 12: average real-time covered area against the cell-based method.
-    let mut csv = String::from("uavs,scheme,sensed_area_mean_m2,sd\n");
-    let mut series = Vec::new();
-    let mut fig12 = BTreeMap::new();
-    for s in SCHEMES.iter().copied().chain([Scheme::CellBased]) {
-        let mut pts = Vec::new();
-        for uavs in [3u32, 6, 9, 12] {
-            let (m, sd) = r.stat(LAYOUTS[0].0, s, uavs, 70.0, 10.0, |o| {
-                o.summary.sensed_area_mean_m2
-            });
-            let _ = writeln!(csv, "{uavs},{s},{m:.1},{sd:.1}");
-            fig12.insert((s.name(), uavs), m);
-            pts.push((f64::from(uavs), m));
-        }
-        series.push(Series {
-            label: s.name().into(),
-            points: pts,
-            color: color(s, 6),
-            markers: true,
-        });
-    }
-    write(dir, "fig12_vs_cell_based.csv", &csv)?;
-    plot(
-        "fig12_vs_cell_based.png",
-        "Average real-time sensed area against the cell-based method",
-        "UAVs",
-        "mean sensed area (m²)",
-        &series,
-    )?;
-
-    // Turns.
-    let mut csv = String::from("scheme,turns_90_per_uav_mean,turns_180_per_uav_mean\n");
-    let mut turns = BTreeMap::new();
-    for s in SCHEMES {
-        let per = |v: &[u32]| v.iter().map(|&x| f64::from(x)).sum::<f64>() / v.len().max(1) as f64;
-        let t90 = r
-            .stat(LAYOUTS[0].0, s, 6, 70.0, 10.0, |o| {
-                per(&o.summary.turns_90_per_uav)
-            })
-            .0;
-        let t180 = r
-            .stat(LAYOUTS[0].0, s, 6, 70.0, 10.0, |o| {
-                per(&o.summary.turns_180_per_uav)
-            })
-            .0;
-        let _ = writeln!(csv, "{s},{t90:.1},{t180:.1}");
-        turns.insert(s.name(), (t90, t180));
-    }
-    write(dir, "turns.csv", &csv)?;
-
-    claims::claims(&mut report, &r, &averages, &t90, &fig12, &turns);
+    report += &claims::section(&inputs);
     write(dir, "REPORT.md", &report)?;
     Ok(report)
 }

@@ -10,20 +10,47 @@ use crate::swarm::schedule::Scheme;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+/// The article's three schemes.
 pub(super) const SCHEMES: [Scheme; 3] = [Scheme::ToAndFro, Scheme::Quarter, Scheme::Composite];
+/// The two layouts: built-in name and label.
 pub(super) const LAYOUTS: [(&str, &str); 2] = [
     ("paper-two-obstacles", "two obstacles"),
     ("paper-five-obstacles", "five obstacles"),
 ];
+/// The downward sensor radii of Figures 8–9, m.
+pub(super) const RCS: [f64; 2] = [70.0, 100.0];
+/// The speeds of Figure 11, m/s.
+pub(super) const SPEEDS: [f64; 4] = [5.0, 10.0, 15.0, 20.0];
+/// The swarm sizes of Figure 12.
+pub(super) const FIG12_UAVS: [u32; 4] = [3, 6, 9, 12];
 
-/// One run of the plan.
-#[derive(Debug, Clone, PartialEq)]
-pub(super) struct Key {
+/// One configuration: everything but the seed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Cfg {
     pub(super) layout: &'static str,
     pub(super) scheme: Scheme,
     pub(super) uavs: u32,
     pub(super) rc: f64,
     pub(super) speed: f64,
+}
+
+impl Cfg {
+    /// The two-obstacle layout, Rc 70 m, 10 m/s: the defaults of Figures 10–12.
+    pub(super) fn base(scheme: Scheme, uavs: u32) -> Self {
+        Self {
+            layout: LAYOUTS[0].0,
+            scheme,
+            uavs,
+            rc: 70.0,
+            speed: 10.0,
+        }
+    }
+}
+
+/// One run of the plan: a configuration and a seed.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Key {
+    pub(super) cfg: Cfg,
     pub(super) seed: u64,
 }
 
@@ -32,122 +59,108 @@ pub(super) struct Outcome {
     pub(super) samples: Vec<TimeSample>,
 }
 
+/// The configurations of Figures 8–9: both layouts, both Rc, 3 and 6 UAVs, the three schemes.
+pub(super) fn fig89() -> Vec<Cfg> {
+    let mut out = Vec::new();
+    for (layout, _) in LAYOUTS {
+        for rc in RCS {
+            for uavs in [3, 6] {
+                for scheme in SCHEMES {
+                    out.push(Cfg {
+                        layout,
+                        scheme,
+                        uavs,
+                        rc,
+                        speed: 10.0,
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
 fn keys(plan: Plan) -> Vec<Key> {
     let mut out = Vec::new();
-    let mut add = |layout, scheme, uavs, rc, speed| {
-        let seeds = if scheme == Scheme::Composite {
+    let mut add = |cfg: Cfg| {
+        let seeds = if cfg.scheme == Scheme::Composite {
             plan.seeds
         } else {
             1
         };
         for seed in 1..=seeds {
-            let k = Key {
-                layout,
-                scheme,
-                uavs,
-                rc,
-                speed,
-                seed,
-            };
+            let k = Key { cfg, seed };
             if !out.contains(&k) {
                 out.push(k);
             }
         }
     };
-    for (layout, _) in LAYOUTS {
-        for rc in [70.0, 100.0] {
-            for uavs in [3, 6] {
-                for s in SCHEMES {
-                    add(layout, s, uavs, rc, 10.0);
-                }
-            }
-        }
-    }
-    for speed in [5.0, 10.0, 15.0, 20.0] {
+    fig89().into_iter().for_each(&mut add);
+    for speed in SPEEDS {
         for s in SCHEMES {
-            add(LAYOUTS[0].0, s, 6, 70.0, speed);
+            add(Cfg {
+                speed,
+                ..Cfg::base(s, 6)
+            });
         }
     }
-    for uavs in [3, 6, 9, 12] {
+    for uavs in FIG12_UAVS {
         for s in SCHEMES.iter().copied().chain([Scheme::CellBased]) {
-            add(LAYOUTS[0].0, s, uavs, 70.0, 10.0);
+            add(Cfg::base(s, uavs));
         }
     }
     out
 }
 
 fn scenario(k: &Key, plan: Plan) -> Result<Scenario, ScenarioError> {
-    let mut f: ScenarioFile = builtin::file(k.layout)?;
-    f.scheme = k.scheme.name().into();
-    f.swarm.uavs = Some(k.uavs);
-    f.sensing.rc_m = k.rc;
-    f.swarm.speed_mps = k.speed;
+    let mut f: ScenarioFile = builtin::file(k.cfg.layout)?;
+    f.scheme = k.cfg.scheme.name().into();
+    f.swarm.uavs = Some(k.cfg.uavs);
+    f.sensing.rc_m = k.cfg.rc;
+    f.swarm.speed_mps = k.cfg.speed;
     f.seed = k.seed;
     f.duration_s = plan.duration;
     // The built-in layouts leave dt_s to the time-step rule (0.05 s at 5 m/s).
-    Scenario::from_file(&f, k.layout)
+    Scenario::from_file(&f, k.cfg.layout)
 }
 
+/// Mean and sample standard deviation (0 for one value; NaN for none).
 pub(super) fn mean_sd(v: &[f64]) -> (f64, f64) {
-    let n = v.len().max(1) as f64;
+    if v.is_empty() {
+        return (f64::NAN, f64::NAN);
+    }
+    let n = v.len() as f64;
     let m = v.iter().sum::<f64>() / n;
     let var = v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
     (m, if v.len() > 1 { var.sqrt() } else { 0.0 })
 }
 
-/// The runs, by key without the seed.
+/// The runs, by key.
 pub(super) struct Results {
     pub(super) runs: Vec<(Key, Outcome)>,
 }
 
 impl Results {
-    pub(super) fn select(
-        &self,
-        layout: &str,
-        s: Scheme,
-        uavs: u32,
-        rc: f64,
-        speed: f64,
-    ) -> Vec<&Outcome> {
+    /// The runs (every seed) of one configuration.
+    pub(super) fn select(&self, cfg: Cfg) -> Vec<&Outcome> {
         self.runs
             .iter()
-            .filter(|(k, _)| {
-                k.layout == layout
-                    && k.scheme == s
-                    && k.uavs == uavs
-                    && k.rc == rc
-                    && k.speed == speed
-            })
+            .filter(|(k, _)| k.cfg == cfg)
             .map(|(_, o)| o)
             .collect()
     }
     /// Mean ± sd of `f` over the seeds of one configuration.
-    pub(super) fn stat(
-        &self,
-        layout: &str,
-        s: Scheme,
-        uavs: u32,
-        rc: f64,
-        speed: f64,
-        f: impl Fn(&Outcome) -> f64,
-    ) -> (f64, f64) {
+    pub(super) fn stat(&self, cfg: Cfg, f: impl Fn(&Summary) -> f64) -> (f64, f64) {
         let v: Vec<f64> = self
-            .select(layout, s, uavs, rc, speed)
+            .select(cfg)
             .into_iter()
-            .map(f)
+            .map(|o| f(&o.summary))
             .collect();
         mean_sd(&v)
     }
-    /// The mean time series of `f` over the seeds.
-    pub(super) fn history(
-        &self,
-        layout: &str,
-        s: Scheme,
-        uavs: u32,
-        rc: f64,
-        f: impl Fn(&TimeSample) -> f64,
-    ) -> Vec<(f64, f64, f64)> {
-        let runs = self.select(layout, s, uavs, rc, 10.0);
+    /// The mean time series of `f` over the seeds: (t, mean, sd).
+    pub(super) fn history(&self, cfg: Cfg, f: impl Fn(&TimeSample) -> f64) -> Vec<(f64, f64, f64)> {
+        let runs = self.select(cfg);
         let Some(first) = runs.first() else {
             return Vec::new();
         };
