@@ -1,55 +1,92 @@
-//! The cell-based baseline (MODEL.md §6): its targets are never blocked cells,
-//! a covered target's age resets, and it flies as safely as the other schemes.
+//! The cell-based baseline (MODEL.md §6), checked from outside the planner:
+//! every target it hands out is an open cell no other UAV holds; a target is
+//! given up only when the finish rule holds, measured from the UAVs'
+//! positions and the cells' centres alone, or after its deadline (and is then
+//! barred for τ_age); and it flies as safely as the other schemes.
 
 mod common;
 
+use glam::DVec2;
 use surveil::Simulation;
 
 #[test]
-fn targets_are_never_blocked_and_covered_targets_get_younger() {
+fn targets_follow_the_planner_rules_measured_from_the_positions() {
     let sc = common::scenario("paper-five-obstacles", |f| {
         f.scheme = "cell-based".into();
         f.duration_s = 1500.0;
     });
+    let (w, h) = (sc.world.roi.width, sc.world.roi.height);
+    let rc = sc.sensing.rc;
+    let side = DVec2::new(w / (w / rc).round(), h / (h / rc).round());
+    let reach = 0.5 * side.x.min(side.y);
+    let cell = sc.world.cell;
+    let fine_centre = |k: u32| {
+        let nx = (w / cell).ceil() as u32;
+        DVec2::new(
+            (f64::from(k % nx) + 0.5) * cell,
+            (f64::from(k / nx) + 0.5) * cell,
+        )
+    };
+    let p = sc.cells;
     let mut sim = Simulation::new(&sc);
     let n = sc.uavs();
-    let mut picked: Vec<Option<(usize, f64)>> = vec![None; n];
-    let (mut finished, mut younger) = (0, 0);
+    // Each UAV's target: (cell, picked at, distance at the pick).
+    let mut held: Vec<Option<(usize, f64, f64)>> = vec![None; n];
+    let mut barred: Vec<(usize, f64)> = Vec::new();
+    let (mut finished, mut dropped) = (0, 0);
     while !sim.finished() {
-        let dropped_before = sim.planner().unwrap().counts().1;
         sim.step();
+        let t = sim.time();
         let planner = sim.planner().unwrap();
-        let grid = sim.coverage().unwrap();
-        let dropped = planner.counts().1 > dropped_before;
-        for (i, slot) in picked.iter_mut().enumerate() {
+        let pos: Vec<DVec2> = sim.states().iter().map(|s| s.pos()).collect();
+        for i in 0..n {
             let now = planner.target(i);
+            if let Some((c, picked, d0)) = held[i]
+                && now != Some(c)
+            {
+                // Given up: done by the rule, seen from outside, or past its deadline.
+                let members = planner.members(c);
+                let seen = members
+                    .iter()
+                    .filter(|&&k| pos.iter().any(|q| q.distance(fine_centre(k)) <= rc))
+                    .count();
+                let done = pos[i].distance(planner.centre(c)) <= reach
+                    || seen as f64 >= p.cover_fraction * members.len() as f64;
+                if done {
+                    finished += 1;
+                } else {
+                    let deadline = picked + p.timeout_factor * d0 / sc.dynamics.cruise_speed + p.timeout_slack;
+                    assert!(t > deadline, "UAV {i} gave up cell {c} at {t} before its deadline {deadline}");
+                    barred.push((c, t + sc.metrics.age_threshold));
+                    dropped += 1;
+                }
+            }
             if let Some(c) = now {
+                if held[i].map(|h| h.0) != Some(c) {
+                    held[i] = Some((c, t, pos[i].distance(planner.centre(c))));
+                    assert!(
+                        !barred.iter().any(|&(b, until)| b == c && t < until),
+                        "UAV {i} picked cell {c}, barred after a drop"
+                    );
+                }
                 assert!(planner.is_open(c), "UAV {i} targets closed cell {c}");
                 let centre = planner.centre(c);
                 assert!(
                     sc.world.obstacles.iter().all(|o| !o.contains(centre)),
                     "UAV {i} targets cell {c}, whose centre is inside an obstacle"
                 );
-            }
-            match (*slot, now) {
-                (Some((c, age)), now) if now != Some(c) => {
-                    if !dropped {
-                        finished += 1;
-                        younger += usize::from(planner.age(c, grid, sc.dt) < age);
-                    }
-                    *slot = now.map(|c| (c, planner.age(c, grid, sc.dt)));
-                }
-                (None, Some(c)) => *slot = Some((c, planner.age(c, grid, sc.dt))),
-                _ => {}
+                assert!(
+                    (0..n).all(|j| j == i || planner.target(j) != Some(c)),
+                    "two UAVs hold cell {c}"
+                );
+            } else {
+                held[i] = None;
             }
         }
     }
     assert!(finished > 50, "only {finished} targets finished");
-    // A finished target was reached or half-covered this step: its mean age dropped.
-    assert!(
-        younger as f64 >= 0.95 * finished as f64,
-        "{younger} of {finished} finished targets got younger"
-    );
+    println!("{finished} targets finished, {dropped} dropped");
+    assert_eq!(dropped as u64, sim.planner().unwrap().counts().1, "every drop was seen as one");
     let s = sim.summary(0.0);
     assert_eq!(s.collisions, 0);
     assert_eq!(s.incursions, 0);

@@ -6,7 +6,12 @@ mod common;
 use surveil::Simulation;
 
 #[test]
-fn bounds_hold_at_every_step_of_a_long_random_run() {
+fn the_ground_track_keeps_the_physical_limits_at_every_step() {
+    // Measured from the positions only: the speed the UAV covers ground at
+    // stays in [v_min, v_max], and the turn between two successive chords
+    // stays within g tan γ_max / v at the slower chord's speed, so no path
+    // turns tighter than R_min. (The state's own speed is clamped by the
+    // code, so checking it would check nothing.)
     for seed in [3u64, 11] {
         let sc = common::scenario("paper-five-obstacles", |f| {
             f.seed = seed;
@@ -14,35 +19,38 @@ fn bounds_hold_at_every_step_of_a_long_random_run() {
             f.swarm.uavs = Some(5);
         });
         let d = sc.dynamics;
+        let h = sc.dt;
         let mut sim = Simulation::new(&sc);
-        let mut prev = sim.states().to_vec();
+        let n = sc.uavs();
+        let mut history: Vec<Vec<_>> = vec![sim.states().iter().map(|s| s.pos()).collect()];
+        let (mut worst_turn, mut fastest, mut slowest) = (0.0f64, 0.0f64, f64::INFINITY);
         while !sim.finished() {
             sim.step();
-            for (s, p) in sim.states().iter().zip(&prev) {
-                assert!(
-                    s.v >= d.min_speed - 1e-12 && s.v <= d.max_speed + 1e-12,
-                    "speed {}",
-                    s.v
-                );
-                let dtheta = surveil::world::wrap_angle(s.theta - p.theta);
-                // Each RK4 stage turns at most at the limit of its own speed, so a whole
-                // step stays within the limit of the slower of its two end speeds.
-                let slower = p.v.min(s.v).clamp(d.min_speed, d.max_speed);
-                let limit = d.max_turn_rate(slower);
-                assert!(
-                    (dtheta / sc.dt).abs() <= limit * 1.005,
-                    "turn rate {} > {limit}",
-                    dtheta / sc.dt
-                );
+            history.push(sim.states().iter().map(|s| s.pos()).collect());
+            if history.len() < 3 {
+                continue;
             }
-            prev = sim.states().to_vec();
+            let [a, b, c] = [&history[0], &history[1], &history[2]];
+            for i in 0..n {
+                let t = common::track(a[i], b[i], c[i], h);
+                // A chord is a little shorter than the arc it cuts: 0.1 % at these turn rates.
+                assert!(t.faster <= d.max_speed * (1.0 + 1e-9), "{} m/s over the ground", t.faster);
+                assert!(t.slower >= d.min_speed * 0.999, "{} m/s over the ground", t.slower);
+                let ratio = t.turn_rate / d.max_turn_rate(t.slower);
+                assert!(ratio <= 1.005, "the track turns {ratio} times as fast as R_min allows");
+                worst_turn = worst_turn.max(ratio);
+                fastest = fastest.max(t.faster);
+                slowest = slowest.min(t.slower);
+            }
+            history.remove(0);
         }
-        let s = sim.summary(0.0);
+        // The limits were reached, so the checks above were not empty.
+        assert!(worst_turn > 0.95, "the turn-rate limit was never approached: {worst_turn}");
         assert!(
-            s.max_turn_rate_ratio <= 1.0 && s.max_turn_rate_ratio > 0.99,
-            "{}",
-            s.max_turn_rate_ratio
+            fastest > 1.2 * d.cruise_speed && slowest < 0.8 * d.cruise_speed,
+            "the speed hardly moved: {slowest}..{fastest}"
         );
+        println!("seed {seed}: track turn ratio up to {worst_turn:.4}, ground speed {slowest:.2}..{fastest:.2} m/s");
     }
 }
 

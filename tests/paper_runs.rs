@@ -1,6 +1,6 @@
 //! The twelve paper configurations (MODEL.md §7–8): three schemes × 3 and 6 UAVs
 //! × two and five obstacles, 4800 s each: collision-free, no incursion, the
-//! turn-rate bound held at every RK4 stage, and every metric equal to the
+//! turn-rate bound held by the ground track (measured from positions), and every metric equal to the
 //! committed values in `tests/expected/paper_runs.jsonl`, which the code wrote
 //! before the redesign and the speed work (so a refactor that changes a result
 //! fails here). `SURVEIL_BLESS=1 cargo test --release --test paper_runs`
@@ -9,9 +9,8 @@
 //! `max_step_turn_ratio` (a whole step's heading change against the step-start
 //! speed's limit) is printed, not asserted: MODEL.md expects it below 1.005, but
 //! a braking step (the speed hold and the fields change v by up to |v̇|·h) turns
-//! faster than the step-start speed allows, and it reaches about 1.09 here. The
-//! per-stage ratio is the bound that holds; `dynamics_bounds.rs` checks each step
-//! against the slower of its two end speeds.
+//! faster than the step-start speed allows, and it reaches about 1.09 here.
+//! Against the track's own (slower) speed the turn stays within 0.5 %.
 
 mod common;
 
@@ -28,7 +27,9 @@ const UNCOMPARED: [&str; 3] = ["wall_time_s", "uav_steps_per_s", "events"];
 /// allowed up to this; the runs have been bit-identical so far).
 const TOLERANCE: f64 = 1e-9;
 
-fn twelve() -> Vec<surveil::Summary> {
+/// The twelve runs' summaries, and each run's largest turn rate of its
+/// ground track (from positions alone) against the limit at the track's speed.
+fn twelve() -> Vec<(surveil::Summary, f64)> {
     let mut out = Vec::new();
     for layout in ["paper-two-obstacles", "paper-five-obstacles"] {
         for uavs in [3u32, 6] {
@@ -38,8 +39,23 @@ fn twelve() -> Vec<surveil::Summary> {
                     f.swarm.uavs = Some(uavs);
                 });
                 let mut sim = Simulation::new(&sc);
-                sim.run_to_end();
-                out.push(sim.summary(0.0));
+                let (d, h) = (sc.dynamics, sc.dt);
+                let pos = |sim: &Simulation| sim.states().iter().map(|s| s.pos()).collect::<Vec<_>>();
+                let (mut a, mut b) = (pos(&sim), Vec::new());
+                let mut worst = 0.0f64;
+                while !sim.finished() {
+                    sim.step();
+                    let c = pos(&sim);
+                    if !b.is_empty() {
+                        for i in 0..c.len() {
+                            let t = common::track(a[i], b[i], c[i], h);
+                            worst = worst.max(t.turn_rate / d.max_turn_rate(t.slower));
+                        }
+                        a = std::mem::take(&mut b);
+                    }
+                    b = c;
+                }
+                out.push((sim.summary(0.0), worst));
             }
         }
     }
@@ -83,7 +99,7 @@ fn differences(path: &str, want: &Value, got: &Value, out: &mut Vec<String>) {
 fn twelve_paper_configurations_are_safe_and_keep_their_metrics() {
     let runs = twelve();
     if std::env::var_os("SURVEIL_BLESS").is_some() {
-        let text: String = runs.iter().map(|s| s.to_json_line() + "\n").collect();
+        let text: String = runs.iter().map(|(s, _)| s.to_json_line() + "\n").collect();
         let path = concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/tests/expected/paper_runs.jsonl"
@@ -92,10 +108,10 @@ fn twelve_paper_configurations_are_safe_and_keep_their_metrics() {
         return;
     }
     let mut failures = Vec::new();
-    for s in &runs {
+    for (s, track) in &runs {
         println!(
             "{} {} {}: coverage {:.3}, collisions {}, incursions {}, min sep {:.1}, \
-             min clearance {:.1}, turn ratio {:.4}, step ratio {:.4}, events {:?}",
+             min clearance {:.1}, track turn ratio {track:.4}, step ratio {:.4}, events {:?}",
             s.scenario,
             s.scheme,
             s.uavs,
@@ -104,12 +120,13 @@ fn twelve_paper_configurations_are_safe_and_keep_their_metrics() {
             s.incursions,
             s.min_separation_m.unwrap_or(f64::NAN),
             s.min_clearance_m.unwrap_or(f64::NAN),
-            s.max_turn_rate_ratio,
             s.max_step_turn_ratio,
             s.events
         );
-        if s.collisions != 0 || s.incursions != 0 || s.max_turn_rate_ratio > 1.0 {
-            failures.push(format!("{} {} {}: unsafe", s.scenario, s.scheme, s.uavs));
+        // The turn-rate bound measured from the ground track, not the code's own
+        // (clamped) ratio: within MODEL.md's 0.5 % at the track's slower chord speed.
+        if s.collisions != 0 || s.incursions != 0 || *track > 1.005 {
+            failures.push(format!("{} {} {}: unsafe (track turn ratio {track})", s.scenario, s.scheme, s.uavs));
         }
     }
     let expected: Vec<Value> = EXPECTED
@@ -121,7 +138,7 @@ fn twelve_paper_configurations_are_safe_and_keep_their_metrics() {
         12,
         "the expected file holds the twelve runs"
     );
-    for (want, s) in expected.iter().zip(&runs) {
+    for (want, (s, _)) in expected.iter().zip(&runs) {
         let got: Value = serde_json::from_str(&s.to_json_line()).unwrap();
         let name = format!("{} {} {}", s.scenario, s.scheme, s.uavs);
         differences(&name, want, &got, &mut failures);

@@ -45,3 +45,28 @@ pub fn surveil(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
     );
     out
 }
+
+/// The ground track of one UAV measured from its positions alone, for
+/// checks that do not trust the state's own speed and heading: the chord
+/// speeds `|Δp| / h` of two successive steps and the turn rate between them,
+/// `wrap(φ₂ − φ₁) / h` with φ the chord directions.
+pub struct Track {
+    /// The slower of the two chord speeds, m/s.
+    pub slower: f64,
+    /// The faster, m/s.
+    pub faster: f64,
+    /// |turn rate| between the chords, rad/s.
+    pub turn_rate: f64,
+}
+
+/// The track through three successive positions `a`, `b`, `c`, `h` apart in time.
+pub fn track(a: glam::DVec2, b: glam::DVec2, c: glam::DVec2, h: f64) -> Track {
+    let (u, w) = (b - a, c - b);
+    let (s1, s2) = (u.length() / h, w.length() / h);
+    let turn = surveil::world::wrap_angle(w.y.atan2(w.x) - u.y.atan2(u.x));
+    Track {
+        slower: s1.min(s2),
+        faster: s1.max(s2),
+        turn_rate: turn.abs() / h,
+    }
+}
