@@ -55,8 +55,12 @@ fn targets_follow_the_planner_rules_measured_from_the_positions() {
                 if done {
                     finished += 1;
                 } else {
-                    let deadline = picked + p.timeout_factor * d0 / sc.dynamics.cruise_speed + p.timeout_slack;
-                    assert!(t > deadline, "UAV {i} gave up cell {c} at {t} before its deadline {deadline}");
+                    let deadline =
+                        picked + p.timeout_factor * d0 / sc.dynamics.cruise_speed + p.timeout_slack;
+                    assert!(
+                        t > deadline,
+                        "UAV {i} gave up cell {c} at {t} before its deadline {deadline}"
+                    );
                     barred.push((c, t + sc.metrics.age_threshold));
                     dropped += 1;
                 }
@@ -86,7 +90,11 @@ fn targets_follow_the_planner_rules_measured_from_the_positions() {
     }
     assert!(finished > 50, "only {finished} targets finished");
     println!("{finished} targets finished, {dropped} dropped");
-    assert_eq!(dropped as u64, sim.planner().unwrap().counts().1, "every drop was seen as one");
+    assert_eq!(
+        dropped as u64,
+        sim.planner().unwrap().counts().1,
+        "every drop was seen as one"
+    );
     let s = sim.summary(0.0);
     assert_eq!(s.collisions, 0);
     assert_eq!(s.incursions, 0);

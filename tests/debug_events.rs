@@ -38,10 +38,25 @@ fn head_on_fires_a_near_miss_and_counts_it() {
         .iter()
         .find(|e| matches!(e.kind, EventKind::NearMiss { .. }))
         .unwrap();
+    // 600 m apart at 20 m/s closing: they cannot meet before 15 s. The first
+    // pass is at about 25 s, the later ones as they circle the goal between them.
     assert!(
-        first.t > 15.0 && first.t < 40.0,
-        "they meet after about 25 s, got {}",
+        first.t > 15.0,
+        "a near miss before they met, at {}",
         first.t
+    );
+    let sc = builtin::scenario("debug-head-on").unwrap();
+    let mut sim = Simulation::new(&sc);
+    let mut closest_first_pass = f64::INFINITY;
+    while sim.time() < 40.0 {
+        sim.step();
+        let p = sim.states();
+        closest_first_pass = closest_first_pass.min(p[0].pos().distance(p[1].pos()));
+    }
+    assert!(
+        closest_first_pass < sc.fields.safe_radius
+            && closest_first_pass > sc.metrics.collide_distance,
+        "the first pass comes inside R_safe and stops short of a collision: {closest_first_pass} m"
     );
 }
 
@@ -77,21 +92,36 @@ fn u_trap_is_reported_stuck_or_oscillating_and_escapes_follow_stucks() {
 }
 
 #[test]
-fn narrow_gap_and_dense_fire_no_collision_or_incursion() {
-    for name in ["debug-narrow-gap", "debug-dense"] {
-        let sim = run(name);
-        let s = sim.summary(0.0);
-        assert_eq!((s.collisions, s.incursions), (0, 0), "{name}");
-        assert!(
-            !s.events.contains_key("collision") && !s.events.contains_key("incursion"),
-            "{name}"
-        );
-        assert!(
-            s.events.get("near_miss").copied().unwrap_or(0)
-                + s.events.get("stuck").copied().unwrap_or(0)
-                > 0
-        );
+fn narrow_gap_traps_its_uavs_and_dense_makes_fields_add_up() {
+    // The gap: both UAVs end up stuck (or weaving) in front of the wall.
+    let sim = run("debug-narrow-gap");
+    let s = sim.summary(0.0);
+    assert_eq!((s.collisions, s.incursions), (0, 0));
+    let trapped = count(&sim, |k| {
+        matches!(k, EventKind::Stuck { .. } | EventKind::Oscillation { .. })
+    });
+    assert!(trapped >= 2, "{:?}", s.events);
+    // Dense: a sector often holds several obstacles at once, and nothing collides.
+    let sc = builtin::scenario("debug-dense").unwrap();
+    let mut sim = Simulation::new(&sc);
+    let mut several = 0;
+    while !sim.finished() {
+        sim.step();
+        if sim.step_count().is_multiple_of(10) {
+            several += sim
+                .frame(false)
+                .sensed
+                .iter()
+                .filter(|ids| ids.len() >= 2)
+                .count();
+        }
     }
+    let s = sim.summary(0.0);
+    assert_eq!((s.collisions, s.incursions), (0, 0));
+    assert!(
+        several > 10,
+        "a sector held two obstacles or more only {several} times"
+    );
 }
 
 #[test]

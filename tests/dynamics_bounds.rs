@@ -34,10 +34,21 @@ fn the_ground_track_keeps_the_physical_limits_at_every_step() {
             for i in 0..n {
                 let t = common::track(a[i], b[i], c[i], h);
                 // A chord is a little shorter than the arc it cuts: 0.1 % at these turn rates.
-                assert!(t.faster <= d.max_speed * (1.0 + 1e-9), "{} m/s over the ground", t.faster);
-                assert!(t.slower >= d.min_speed * 0.999, "{} m/s over the ground", t.slower);
+                assert!(
+                    t.faster <= d.max_speed * (1.0 + 1e-9),
+                    "{} m/s over the ground",
+                    t.faster
+                );
+                assert!(
+                    t.slower >= d.min_speed * 0.999,
+                    "{} m/s over the ground",
+                    t.slower
+                );
                 let ratio = t.turn_rate / d.max_turn_rate(t.slower);
-                assert!(ratio <= 1.005, "the track turns {ratio} times as fast as R_min allows");
+                assert!(
+                    ratio <= 1.005,
+                    "the track turns {ratio} times as fast as R_min allows"
+                );
                 worst_turn = worst_turn.max(ratio);
                 fastest = fastest.max(t.faster);
                 slowest = slowest.min(t.slower);
@@ -45,12 +56,17 @@ fn the_ground_track_keeps_the_physical_limits_at_every_step() {
             history.remove(0);
         }
         // The limits were reached, so the checks above were not empty.
-        assert!(worst_turn > 0.95, "the turn-rate limit was never approached: {worst_turn}");
+        assert!(
+            worst_turn > 0.95,
+            "the turn-rate limit was never approached: {worst_turn}"
+        );
         assert!(
             fastest > 1.2 * d.cruise_speed && slowest < 0.8 * d.cruise_speed,
             "the speed hardly moved: {slowest}..{fastest}"
         );
-        println!("seed {seed}: track turn ratio up to {worst_turn:.4}, ground speed {slowest:.2}..{fastest:.2} m/s");
+        println!(
+            "seed {seed}: track turn ratio up to {worst_turn:.4}, ground speed {slowest:.2}..{fastest:.2} m/s"
+        );
     }
 }
 

@@ -40,7 +40,8 @@ fn twelve() -> Vec<(surveil::Summary, f64)> {
                 });
                 let mut sim = Simulation::new(&sc);
                 let (d, h) = (sc.dynamics, sc.dt);
-                let pos = |sim: &Simulation| sim.states().iter().map(|s| s.pos()).collect::<Vec<_>>();
+                let pos =
+                    |sim: &Simulation| sim.states().iter().map(|s| s.pos()).collect::<Vec<_>>();
                 let (mut a, mut b) = (pos(&sim), Vec::new());
                 let mut worst = 0.0f64;
                 while !sim.finished() {
@@ -126,8 +127,24 @@ fn twelve_paper_configurations_are_safe_and_keep_their_metrics() {
         // The turn-rate bound measured from the ground track, not the code's own
         // (clamped) ratio: within MODEL.md's 0.5 % at the track's slower chord speed.
         if s.collisions != 0 || s.incursions != 0 || *track > 1.005 {
-            failures.push(format!("{} {} {}: unsafe (track turn ratio {track})", s.scenario, s.scheme, s.uavs));
+            failures.push(format!(
+                "{} {} {}: unsafe (track turn ratio {track})",
+                s.scenario, s.scheme, s.uavs
+            ));
         }
+    }
+    // The event log of healthy runs is quiet: the debug events' thresholds
+    // (scenarios/README.md) let at most 24 warnings through in all twelve.
+    let warnings: u64 = runs
+        .iter()
+        .flat_map(|(s, _)| {
+            ["near_miss", "stuck", "oscillation"].map(|k| s.events.get(k).copied().unwrap_or(0))
+        })
+        .sum();
+    if warnings > 24 {
+        failures.push(format!(
+            "{warnings} warnings in the twelve paper runs (at most 24)"
+        ));
     }
     let expected: Vec<Value> = EXPECTED
         .lines()

@@ -310,19 +310,23 @@ impl Default for MetricsFile {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct EventsFile {
-    /// A near miss: separation below this (default R_safe / 2).
+    /// A near miss: separation below this (default R_safe / 4).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub near_miss_m: Option<f64>,
     /// Stuck: less net progress than `stuck_progress_m` over this window.
     pub stuck_window_s: f64,
     /// See `stuck_window_s`.
     pub stuck_progress_m: f64,
+    /// Never stuck within this distance of the goal (of its side).
+    pub stuck_arrived_m: f64,
     /// Oscillation: at least `oscillation_flips` sign flips of the bank command within this window.
     pub oscillation_window_s: f64,
     /// See `oscillation_window_s`.
     pub oscillation_flips: u32,
     /// Bank commands below this fraction of γ_max do not count as a side (noise around 0).
     pub oscillation_min_bank_fraction: f64,
+    /// A flip counts only from a side held this long (not the field-behind rule's chatter).
+    pub oscillation_min_hold_s: f64,
 }
 
 impl Default for EventsFile {
@@ -332,9 +336,11 @@ impl Default for EventsFile {
             near_miss_m: None,
             stuck_window_s: d.stuck_window,
             stuck_progress_m: d.stuck_progress,
+            stuck_arrived_m: d.stuck_arrived,
             oscillation_window_s: d.oscillation_window,
             oscillation_flips: d.oscillation_flips,
             oscillation_min_bank_fraction: d.oscillation_min_bank,
+            oscillation_min_hold_s: d.oscillation_min_hold,
         }
     }
 }

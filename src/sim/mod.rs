@@ -289,8 +289,22 @@ impl Simulation {
         self.stats
             .safety
             .observe_positions(positions, &self.sc.world, &self.index, &mut log.found);
+        let to_goal = &mut self.work.to_goal;
+        to_goal.clear();
+        let (roi, schedule) = (&self.sc.world.roi, &self.model.schedule);
+        let on_side = roi.distance_to_side(schedule.side(), schedule.goal()).abs() < 1e-6;
+        to_goal.extend(
+            positions
+                .iter()
+                .enumerate()
+                .map(|(i, &p)| match self.model.goals.get(i) {
+                    Some(&own) => p.distance(own),
+                    None if on_side => roi.distance_to_side(schedule.side(), p).abs(),
+                    None => p.distance(schedule.goal()),
+                }),
+        );
         log.debug
-            .observe(t, positions, &self.work.bank, &mut log.found);
+            .observe(t, positions, &self.work.bank, to_goal, &mut log.found);
         log.record_found(t, self.model.step, positions);
     }
 
@@ -336,6 +350,7 @@ impl Simulation {
             let centroid = states.iter().map(UavState::pos).sum::<DVec2>() / states.len() as f64;
             let t = self.time();
             if let Some(sw) = self.model.schedule.update(t, centroid, &mut self.model.rng) {
+                self.log.debug.reset();
                 self.log.events.push(Event {
                     t: sw.t,
                     step: self.model.step,

@@ -56,6 +56,8 @@ pub(super) struct Work {
     pub(super) saturated: Vec<bool>,
     /// Each UAV's first-stage bank command, `tan γ / tan γ_max`.
     pub(super) bank: Vec<f64>,
+    /// Each UAV's distance to its goal (to the goal's side, where it lies on one).
+    pub(super) to_goal: Vec<f64>,
 }
 
 /// The metric accumulators: coverage, turns, safety, time averages, samples.

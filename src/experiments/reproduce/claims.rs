@@ -25,6 +25,9 @@ pub(super) struct Turns {
     pub(super) switches: f64,
 }
 
+/// Mean ± sd real-time sensed area by (UAVs, scheme).
+pub(super) type Sensed = BTreeMap<(u32, Scheme), (f64, f64)>;
+
 /// What the claims are judged on.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Inputs {
@@ -36,7 +39,7 @@ pub(super) struct Inputs {
     pub(super) coverage: Vec<CoverageRow>,
     pub(super) safety: (usize, u64, u64),
     /// Figure 10: mean ± sd real-time sensed area by (UAVs, scheme), two obstacles.
-    pub(super) sensed: BTreeMap<(u32, Scheme), (f64, f64)>,
+    pub(super) sensed: Sensed,
     /// Figure 11: mean time to 90 % by (scheme, speed), `None` where a run never reached it.
     pub(super) t90: BTreeMap<(Scheme, u32), Option<f64>>,
     /// Figure 12: mean sensed area by (scheme, UAVs).
@@ -58,7 +61,7 @@ fn verdict(ok: bool) -> &'static str {
 
 const THREE: [Scheme; 3] = [Scheme::ToAndFro, Scheme::Quarter, Scheme::Composite];
 
-/// 1. All three schemes give collision-free paths.
+/// Claim 1: all three schemes give collision-free paths.
 pub(super) fn collision_free(i: &Inputs) -> Claim {
     let (runs, col, inc) = i.safety;
     let ok = col == 0 && inc == 0;
@@ -74,7 +77,7 @@ pub(super) fn collision_free(i: &Inputs) -> Claim {
     }
 }
 
-/// 2. Coverage: composite best, to-and-fro worst; 6 UAVs better than 3.
+/// Claim 2: coverage: composite best, to-and-fro worst; 6 UAVs better than 3.
 pub(super) fn coverage_order(i: &Inputs) -> Claim {
     let rows = &i.coverage;
     let ordered = |r: &CoverageRow| {
@@ -134,7 +137,7 @@ fn ranking(values: &[(Scheme, f64)], unit: &str) -> String {
         .join(" > ")
 }
 
-/// 3. Real-time sensed area, two obstacles: composite > quarter > to-and-fro, for 6 and for 3 UAVs.
+/// Claim 3: real-time sensed area, two obstacles: composite > quarter > to-and-fro, for 6 and for 3 UAVs.
 pub(super) fn sensed_order(i: &Inputs) -> Claim {
     let get = |u: u32, s: Scheme| i.sensed.get(&(u, s)).copied().unwrap_or((f64::NAN, 0.0));
     let holds = |u| {
@@ -171,7 +174,7 @@ pub(super) fn sensed_order(i: &Inputs) -> Claim {
     }
 }
 
-/// 4. Time to 90 % falls as speed rises; composite is fastest at every speed.
+/// Claim 4: time to 90 % falls as speed rises; composite is fastest at every speed.
 pub(super) fn time_to_90(i: &Inputs) -> Claim {
     let speeds: Vec<u32> = {
         let mut v: Vec<u32> = i.t90.keys().map(|k| k.1).collect();
@@ -230,7 +233,7 @@ pub(super) fn time_to_90(i: &Inputs) -> Claim {
     }
 }
 
-/// 5. The potential-field schemes sense more area than the cell-based method.
+/// Claim 5: the potential-field schemes sense more area than the cell-based method.
 pub(super) fn versus_cell_based(i: &Inputs) -> Claim {
     let sizes: Vec<u32> = {
         let mut v: Vec<u32> = i.fig12.keys().map(|k| k.1).collect();
@@ -294,9 +297,9 @@ pub(super) fn model_switches(scheme: Scheme, t: f64) -> f64 {
     n
 }
 
-/// 6. Turns per UAV: the mix of ~90° and ~180° turns of each scheme against
-/// the article's, and the turns per goal switch against the article's counts
-/// over the switches MODEL.md's intervals make in 4800 s (within a factor 2).
+/// Claim 6, turns per UAV: the mix of ~90° and ~180° turns of each scheme
+/// against the article's, and the turns per goal switch against the article's
+/// counts over the switches MODEL.md's intervals make in 4800 s (within a factor 2).
 pub(super) fn turns(i: &Inputs) -> Claim {
     let mut table = String::from(
         "| scheme | ours, ~90° / ~180° per UAV | goal switches | per switch | article, ~90° / ~180° | article per switch |\n\

@@ -153,7 +153,7 @@ impl Figures<'_> {
     }
 
     /// Figure 10: real-time sensed area; returns mean ± sd by (UAVs, scheme).
-    fn sensed(&self) -> Result<BTreeMap<(u32, Scheme), (f64, f64)>, ReproduceError> {
+    fn sensed(&self) -> Result<claims::Sensed, ReproduceError> {
         let mut csv = String::from("uavs,scheme,t_s,sensed_area_m2_mean,sensed_area_m2_sd\n");
         let mut series = Vec::new();
         let mut out = BTreeMap::new();

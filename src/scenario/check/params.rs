@@ -252,10 +252,11 @@ pub(super) fn events(
                 }
                 v
             }
-            None => fields.safe_radius / 2.0,
+            None => fields.safe_radius / 4.0,
         },
         stuck_window: check.positive("events.stuck_window_s", e.stuck_window_s)?,
         stuck_progress: check.positive("events.stuck_progress_m", e.stuck_progress_m)?,
+        stuck_arrived: check.non_negative("events.stuck_arrived_m", e.stuck_arrived_m)?,
         oscillation_window: check
             .positive("events.oscillation_window_s", e.oscillation_window_s)?,
         oscillation_flips: if e.oscillation_flips >= 2 {
@@ -272,5 +273,7 @@ pub(super) fn events(
             0.0,
             1.0,
         )?,
+        oscillation_min_hold: check
+            .non_negative("events.oscillation_min_hold_s", e.oscillation_min_hold_s)?,
     })
 }
