@@ -463,3 +463,124 @@ fn log_every_sets_the_frame_rate_and_not_the_physics() {
         "the physics does not change with the frame rate"
     );
 }
+
+#[test]
+fn a_spawned_viewer_that_dies_at_once_is_noticed_and_web_suggested() {
+    // A `rerun` that exits at once, as the real viewer does on a machine
+    // without a display ("neither WAYLAND_DISPLAY nor DISPLAY is set").
+    let dir = common::tmp("rec-spawn-dies");
+    let bin = dir.join("bin");
+    std::fs::create_dir_all(&bin).unwrap();
+    let fake = bin.join("rerun");
+    std::fs::write(
+        &fake,
+        "#!/bin/sh\n[ \"$1\" = --version ] && { echo 'rerun 0.36.3'; exit 0; }\n\
+         echo 'neither WAYLAND_DISPLAY nor DISPLAY is set' >&2\nexit 1\n",
+    )
+    .unwrap();
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(&fake, std::fs::Permissions::from_mode(0o755)).unwrap();
+    let started = Instant::now();
+    let out = Command::new(common::bin())
+        .args(["run", "--duration", "10", "--spawn", "-q"])
+        .env("PATH", format!("{}:/usr/bin:/bin", bin.display()))
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(started.elapsed() < Duration::from_secs(10));
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("the Rerun viewer started by --spawn exited at once"),
+        "{err}"
+    );
+    assert!(
+        err.contains("no display") && err.contains("--web") && err.contains("--save"),
+        "{err}"
+    );
+}
+
+#[test]
+fn web_serves_the_viewer_and_the_stream_and_keeps_the_page_until_ctrl_c() {
+    let free = || {
+        std::net::TcpListener::bind("127.0.0.1:0")
+            .unwrap()
+            .local_addr()
+            .unwrap()
+            .port()
+    };
+    let (port, grpc) = (free(), free());
+    let dir = common::tmp("rec-web");
+    let mut child = Command::new(common::bin())
+        .args([
+            "run",
+            "--web",
+            "--duration",
+            "60",
+            "-q",
+            "--metrics",
+            "m.json",
+        ])
+        .args([
+            "--web-port",
+            &port.to_string(),
+            "--web-grpc-port",
+            &grpc.to_string(),
+        ])
+        .current_dir(&dir)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The run is over quickly (--pace defaults to 30×: 2 s); the page stays up.
+    let at = Instant::now();
+    while !dir.join("m.json").exists() {
+        assert!(
+            at.elapsed() < Duration::from_secs(20),
+            "the run did not finish"
+        );
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    assert!(
+        child.try_wait().unwrap().is_none(),
+        "the page did not stay up"
+    );
+    // The page: the viewer's HTML and its wasm, from the binary itself.
+    let get = |path: &str| -> Vec<u8> {
+        use std::io::{Read, Write};
+        let mut s = std::net::TcpStream::connect(("127.0.0.1", port)).unwrap();
+        write!(s, "GET {path} HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n").unwrap();
+        let mut body = Vec::new();
+        s.read_to_end(&mut body).unwrap();
+        body
+    };
+    let index = String::from_utf8_lossy(&get("/")).to_string();
+    assert!(
+        index.starts_with("HTTP/1.1 200") || index.starts_with("HTTP/1.0 200"),
+        "{index:.200}"
+    );
+    assert!(index.contains("Rerun"), "{index:.400}");
+    assert!(
+        get("/re_viewer_bg.wasm").len() > 10_000_000,
+        "the viewer's wasm is served"
+    );
+    // The stream's port listens.
+    std::net::TcpStream::connect(("127.0.0.1", grpc)).expect("the gRPC stream listens");
+    let status = signal_after(&mut child, "INT", Duration::from_millis(100));
+    assert_eq!(status.code(), Some(130));
+    let err = {
+        let mut e = String::new();
+        use std::io::Read;
+        child.stderr.take().unwrap().read_to_string(&mut e).unwrap();
+        e
+    };
+    assert!(
+        err.contains(&format!(
+            "http://127.0.0.1:{port}/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A{grpc}%2Fproxy"
+        )),
+        "{err}"
+    );
+    assert!(err.contains("until Ctrl-C"), "{err}");
+}

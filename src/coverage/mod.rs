@@ -71,7 +71,8 @@ impl CoverageGrid {
         }
         // Each obstacle blocks cells within its own box only.
         let index = |x: f64, n: usize| ((x / cell - 0.5).max(0.0) as usize).min(n - 1);
-        for o in &world.obstacles {
+        // No-fly zones come and go: the cells under them stay surveyable.
+        for o in world.obstacles.iter().filter(|o| !o.is_zone()) {
             let (lo, hi) = o.vertices.iter().fold(
                 (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
                 |(lo, hi), &v| (lo.min(v), hi.max(v)),

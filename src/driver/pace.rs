@@ -197,9 +197,9 @@ impl Pacer {
                 }
                 return;
             }
-            let nap = (due - now).min(SLICE);
-            std::thread::sleep(nap);
-            self.idle += nap;
+            std::thread::sleep((due - now).min(SLICE));
+            // What the sleep took, not what it asked: it overshoots a little.
+            self.idle += now.elapsed();
             if stop()
                 || control.is_some_and(|c| c.paused() || c.quitting() || c.pace() != self.pace)
             {

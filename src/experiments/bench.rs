@@ -119,3 +119,103 @@ pub fn table(rows: &[BenchRow]) -> String {
     }
     s
 }
+
+/// How well a paced run keeps its pace: one row of `surveil bench --pace`.
+#[derive(Debug, Clone, Copy)]
+pub struct PaceRow {
+    /// The pace asked for, sim s per wall s.
+    pub pace: f64,
+    /// Simulated seconds run.
+    pub sim_s: f64,
+    /// Wall seconds they took.
+    pub wall_s: f64,
+    /// Frames handed to the sink.
+    pub frames: usize,
+    /// The wall time between frames the pace asks for, s.
+    pub interval_s: f64,
+    /// The largest wall time between two frames, s.
+    pub max_gap_s: f64,
+}
+
+impl PaceRow {
+    /// Sim seconds per wall second reached.
+    pub fn reached(&self) -> f64 {
+        self.sim_s / self.wall_s
+    }
+}
+
+/// A sink that keeps when each frame came, and nothing else.
+#[derive(Default)]
+struct Arrivals(Vec<Instant>);
+
+impl crate::driver::FrameSink for Arrivals {
+    type Error = std::convert::Infallible;
+    fn frame(&mut self, _: crate::sim::Frame) -> Result<(), Self::Error> {
+        self.0.push(Instant::now());
+        Ok(())
+    }
+}
+
+/// Runs `sc` at `pace` for `seconds` of wall time (its duration set to
+/// `pace · seconds`), frames every `log_every` sim seconds handed to a sink
+/// that notes when they come; measures the pace reached and the largest gap
+/// between frames.
+pub fn pace(
+    sc: &Scenario,
+    pace: f64,
+    seconds: f64,
+    log_every: f64,
+    stop: &(dyn Fn() -> bool + Sync),
+) -> PaceRow {
+    use crate::driver::{Cadence, Drive, Pace, drive};
+    let mut sc = sc.clone();
+    sc.duration = (pace * seconds / sc.dt).round() * sc.dt;
+    let mut sim = Simulation::new(&sc);
+    let mut how = Drive {
+        cadence: Some(Cadence::new(sc.dt, log_every, f64::INFINITY)),
+        pace: Pace::Rate(pace),
+        stop,
+        control: None,
+        progress: None,
+    };
+    let mut sink = Arrivals::default();
+    let started = Instant::now();
+    let Ok(_) = drive(&mut sim, &mut how, &mut sink);
+    let wall_s = started.elapsed().as_secs_f64();
+    let max_gap_s = sink
+        .0
+        .windows(2)
+        .map(|w| (w[1] - w[0]).as_secs_f64())
+        .fold(0.0, f64::max);
+    PaceRow {
+        pace,
+        sim_s: sim.time(),
+        wall_s,
+        frames: sink.0.len(),
+        interval_s: log_every / pace,
+        max_gap_s,
+    }
+}
+
+/// The pace rows as a Markdown table.
+pub fn pace_table(rows: &[PaceRow]) -> String {
+    let mut s = String::from(
+        "| pace | sim s | wall s | reached | error | frames | frame interval | largest gap | gap / interval |\n\
+         |---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+    );
+    for r in rows {
+        s += &format!(
+            "| {}× | {:.0} | {:.2} | {:.2}× | {:+.2} % | {} | {:.3} s | {:.3} s | {:.2} |\n",
+            r.pace,
+            r.sim_s,
+            r.wall_s,
+            r.reached(),
+            100.0 * (r.reached() / r.pace - 1.0),
+            r.frames,
+            r.interval_s,
+            r.max_gap_s,
+            r.max_gap_s / r.interval_s
+        );
+    }
+    s
+}

@@ -53,6 +53,37 @@ pub enum EventKind {
         /// The obstacle's index.
         obstacle: usize,
     },
+    /// A UAV was lost (an incident).
+    UavLost {
+        /// The UAV.
+        uav: usize,
+    },
+    /// A UAV joined (an incident).
+    UavJoined {
+        /// The UAV.
+        uav: usize,
+    },
+    /// A no-fly zone appeared (an incident).
+    ZoneOn {
+        /// The zone's index among the obstacles.
+        zone: usize,
+        /// UAVs inside it when it appeared.
+        caught: usize,
+    },
+    /// A no-fly zone went away (an incident).
+    ZoneOff {
+        /// The zone's index among the obstacles.
+        zone: usize,
+    },
+    /// A UAV caught inside a zone that appeared over it got out.
+    ZoneExit {
+        /// The UAV.
+        uav: usize,
+        /// The zone's index among the obstacles.
+        zone: usize,
+        /// How long it took, s.
+        after: f64,
+    },
 }
 
 impl EventKind {
@@ -66,22 +97,76 @@ impl EventKind {
             EventKind::Escape { .. } => "escape",
             EventKind::Oscillation { .. } => "oscillation",
             EventKind::Incursion { .. } => "incursion",
+            EventKind::UavLost { .. } => "uav_lost",
+            EventKind::UavJoined { .. } => "uav_joined",
+            EventKind::ZoneOn { .. } => "no_fly_on",
+            EventKind::ZoneOff { .. } => "no_fly_off",
+            EventKind::ZoneExit { .. } => "no_fly_exit",
         }
     }
 }
 
 impl EventKind {
+    /// Whether it is an incident of the scenario (loss, join, zone), not something a monitor found.
+    pub fn is_incident(&self) -> bool {
+        matches!(
+            self,
+            EventKind::UavLost { .. }
+                | EventKind::UavJoined { .. }
+                | EventKind::ZoneOn { .. }
+                | EventKind::ZoneOff { .. }
+        )
+    }
+
+    /// The same event with every UAV number passed through `f` (the monitors
+    /// number UAVs by their place in the flying swarm; the log by their id).
+    pub fn map_uavs(self, f: impl Fn(usize) -> usize) -> Self {
+        match self {
+            EventKind::Collision { a, b, distance } => EventKind::Collision {
+                a: f(a),
+                b: f(b),
+                distance,
+            },
+            EventKind::NearMiss { a, b, distance } => EventKind::NearMiss {
+                a: f(a),
+                b: f(b),
+                distance,
+            },
+            EventKind::Stuck { uav, progress } => EventKind::Stuck {
+                uav: f(uav),
+                progress,
+            },
+            EventKind::Escape { uav, after } => EventKind::Escape { uav: f(uav), after },
+            EventKind::Oscillation { uav, flips } => EventKind::Oscillation { uav: f(uav), flips },
+            EventKind::Incursion { uav, obstacle } => EventKind::Incursion {
+                uav: f(uav),
+                obstacle,
+            },
+            EventKind::ZoneExit { uav, zone, after } => EventKind::ZoneExit {
+                uav: f(uav),
+                zone,
+                after,
+            },
+            other => other,
+        }
+    }
+
     /// The UAVs the event is about: one, or a pair.
     pub fn uavs(&self) -> (Option<usize>, Option<usize>) {
         match *self {
-            EventKind::SchemeSwitch(_) => (None, None),
+            EventKind::SchemeSwitch(_) | EventKind::ZoneOn { .. } | EventKind::ZoneOff { .. } => {
+                (None, None)
+            }
             EventKind::Collision { a, b, .. } | EventKind::NearMiss { a, b, .. } => {
                 (Some(a), Some(b))
             }
             EventKind::Stuck { uav, .. }
             | EventKind::Escape { uav, .. }
             | EventKind::Oscillation { uav, .. }
-            | EventKind::Incursion { uav, .. } => (Some(uav), None),
+            | EventKind::Incursion { uav, .. }
+            | EventKind::UavLost { uav }
+            | EventKind::UavJoined { uav }
+            | EventKind::ZoneExit { uav, .. } => (Some(uav), None),
         }
     }
 }

@@ -94,6 +94,16 @@ impl DebugMonitor {
         }
     }
 
+    /// Forgets UAV `slot` (lost).
+    pub fn remove_slot(&mut self, slot: usize) {
+        self.tracks.remove(slot);
+    }
+
+    /// Adds a UAV (joined) as the last slot.
+    pub fn add_slot(&mut self) {
+        self.tracks.push(UavTrack::default());
+    }
+
     /// Forgets the windows (a goal switch): stuck and oscillation are judged
     /// afresh from now on; a UAV already stuck stays so until it escapes.
     pub fn reset(&mut self) {

@@ -25,6 +25,11 @@ pub struct MetricParams {
     /// A step turns when its rate exceeds this fraction of the largest
     /// ([`turns::TURNING_FRACTION`]).
     pub turn_rate_fraction: f64,
+    /// A UAV inside a no-fly zone when it appears has this long (s) to get
+    /// out before it counts as an incursion.
+    pub no_fly_grace: f64,
+    /// The span before and after each incident that the metrics compare, s.
+    pub incident_window: f64,
 }
 
 impl Default for MetricParams {
@@ -34,6 +39,8 @@ impl Default for MetricParams {
             collide_distance: 5.0,
             sample_every: 10.0,
             turn_rate_fraction: turns::TURNING_FRACTION,
+            no_fly_grace: 60.0,
+            incident_window: 600.0,
         }
     }
 }

@@ -16,6 +16,8 @@ pub struct SafetyMonitor {
     near: Vec<(usize, usize)>,
     near_next: Vec<(usize, usize)>,
     inside: Vec<Option<usize>>,
+    /// A UAV caught inside a zone when it appeared: (zone, grace ends, since).
+    caught: Vec<Option<(usize, f64, f64)>>,
     grid: NeighbourGrid,
     pairs: Vec<(usize, usize, f64)>,
     near_obstacles: Vec<usize>,
@@ -50,6 +52,7 @@ impl SafetyMonitor {
             near: Vec::new(),
             near_next: Vec::new(),
             inside: vec![None; n],
+            caught: vec![None; n],
             grid: NeighbourGrid::default(),
             pairs: Vec::new(),
             near_obstacles: Vec::new(),
@@ -80,19 +83,84 @@ impl SafetyMonitor {
         self.max_step_turn_ratio = self.max_step_turn_ratio.max(step_turn_ratio);
     }
 
+    /// Forgets UAV `slot` (lost): the others keep their records, renumbered.
+    pub fn remove_slot(&mut self, slot: usize) {
+        self.inside.remove(slot);
+        self.caught.remove(slot);
+        let renumber = |list: &mut Vec<(usize, usize)>| {
+            list.retain(|&(a, b)| a != slot && b != slot);
+            for (a, b) in list.iter_mut() {
+                *a -= usize::from(*a > slot);
+                *b -= usize::from(*b > slot);
+            }
+        };
+        renumber(&mut self.colliding);
+        renumber(&mut self.near);
+    }
+
+    /// Adds a UAV (joined) as the last slot.
+    pub fn add_slot(&mut self) {
+        self.inside.push(None);
+        self.caught.push(None);
+    }
+
+    /// Zone `zone` appeared at `t`: every UAV inside it has until `t + grace`
+    /// to get out before it counts as an incursion. Returns how many were caught.
+    pub fn zone_appeared(
+        &mut self,
+        zone: &crate::world::Obstacle,
+        k: usize,
+        positions: &[DVec2],
+        t: f64,
+        grace: f64,
+    ) -> usize {
+        let mut caught = 0;
+        for (i, &p) in positions.iter().enumerate() {
+            if zone.contains(p) {
+                self.caught[i] = Some((k, t + grace, t));
+                caught += 1;
+            }
+        }
+        caught
+    }
+
+    /// Zone `k` went away: nobody is caught in it any more.
+    pub fn zone_gone(&mut self, k: usize) {
+        for c in &mut self.caught {
+            if c.is_some_and(|(z, _, _)| z == k) {
+                *c = None;
+            }
+        }
+        for inside in &mut self.inside {
+            if *inside == Some(k) {
+                *inside = None;
+            }
+        }
+    }
+
     /// Checks the swarm's positions after a step; appends new events to `events`.
     ///
     /// Up to [`ALL_PAIRS_MAX`] UAVs every pair is checked; above, the pairs
     /// within the near-miss distance come from a [`NeighbourGrid`] and the
     /// separation from its exact search, in the same order and with the same
     /// values as the double loop.
+    ///
+    /// Only the obstacles with `active[k]` are there (all, when `active` is
+    /// empty). A UAV caught inside a zone that appeared over it is neither an
+    /// incursion nor a clearance until it gets out (a [`ZoneExit`] event) or
+    /// its grace ends at time `t` (then an incursion).
+    ///
+    /// [`ZoneExit`]: EventKind::ZoneExit
     pub fn observe_positions(
         &mut self,
         positions: &[DVec2],
         world: &World,
         index: &ObstacleIndex,
+        active: &[bool],
+        t: f64,
         events: &mut Vec<EventKind>,
     ) {
+        let on = |k: usize| active.get(k).copied().unwrap_or(true);
         let n = positions.len();
         let d2c = self.collide_distance * self.collide_distance;
         let reach = self.near_miss_distance.max(self.collide_distance);
@@ -153,6 +221,19 @@ impl SafetyMonitor {
         self.min_separation = self.min_separation.min(self.separation_now);
 
         for (i, &p) in positions.iter().enumerate() {
+            if let Some((z, until, since)) = self.caught[i] {
+                if !world.obstacles[z].contains(p) {
+                    events.push(EventKind::ZoneExit {
+                        uav: i,
+                        zone: z,
+                        after: t - since,
+                    });
+                    self.caught[i] = None;
+                } else if t >= until {
+                    self.caught[i] = None;
+                }
+            }
+            let excused = self.caught[i].map(|c| c.0);
             // Only obstacles nearer than the clearance so far can lower it.
             let r = if self.min_clearance.is_finite() {
                 self.min_clearance.max(0.0)
@@ -162,6 +243,9 @@ impl SafetyMonitor {
             index.near(p, r, &mut self.near_obstacles);
             let mut now_inside = None;
             for &k in &self.near_obstacles {
+                if !on(k) || excused == Some(k) {
+                    continue;
+                }
                 let o = &world.obstacles[k];
                 let bound = o.distance_lower_bound(p);
                 if bound < self.min_clearance {

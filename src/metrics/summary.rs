@@ -61,12 +61,54 @@ pub struct Summary {
     pub max_step_turn_ratio: f64,
     /// Events by kind.
     pub events: BTreeMap<String, u64>,
+    /// UAVs lost during the run (incidents).
+    pub uavs_lost: u64,
+    /// UAVs that joined during the run (incidents).
+    pub uavs_joined: u64,
+    /// The incidents, in the order they happened.
+    pub incidents: Vec<IncidentRecord>,
+    /// The run cut at its incidents (one phase when there is none).
+    pub phases: Vec<PhaseSummary>,
     /// Wall-clock time of the simulation, s.
     pub wall_time_s: f64,
     /// UAV-steps per wall-clock second.
     pub uav_steps_per_s: f64,
     /// The run was stopped before its end (Ctrl-C).
     pub interrupted: bool,
+}
+
+/// The swarm's work over a span of the run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PhaseSummary {
+    /// Start, s.
+    pub from_s: f64,
+    /// End, s.
+    pub to_s: f64,
+    /// UAVs flying.
+    pub uavs: usize,
+    /// Cumulative coverage gained per hour.
+    pub coverage_growth_per_h: f64,
+    /// Time average of the mean cell age, s.
+    pub age_mean_s: f64,
+    /// Time average of the real-time sensed area, m².
+    pub sensed_area_mean_m2: f64,
+}
+
+/// One incident as it happened, with the swarm's work just before and after it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct IncidentRecord {
+    /// When it took effect, s (the first step end at or after its `at_s`).
+    pub at_s: f64,
+    /// `lose`, `join`, `no_fly` or `no_fly_end`.
+    pub kind: String,
+    /// The UAV lost or joining.
+    pub uav: Option<usize>,
+    /// The zone's name, for the no-fly kinds.
+    pub zone: Option<String>,
+    /// The `metrics.incident_window_s` before it (from the time series), if the run had them.
+    pub before: Option<PhaseSummary>,
+    /// The same span after it.
+    pub after: Option<PhaseSummary>,
 }
 
 /// One row of the time series.

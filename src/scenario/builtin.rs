@@ -19,6 +19,8 @@ pub const BUILTIN: &[(&str, &str)] = builtin![
     "debug-u-trap",
     "debug-head-on",
     "debug-dense",
+    "incident-loss",
+    "incident-no-fly",
     "stress-10k",
 ];
 

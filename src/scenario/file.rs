@@ -63,6 +63,37 @@ pub struct ScenarioFile {
     /// Obstacles: simple polygons.
     #[serde(default)]
     pub obstacles: Vec<ObstacleFile>,
+    /// What happens mid-mission: UAVs lost or joining, no-fly zones.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub incidents: Vec<IncidentFile>,
+}
+
+/// `[[incidents]]`: one thing that happens at `at_s`. `kind` says which, and
+/// which keys it takes: `lose` (`uav`), `join` (`uav`, optional `start`),
+/// `no_fly` (`vertices`, optional `until_s` and `name`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IncidentFile {
+    /// When, s.
+    pub at_s: f64,
+    /// `lose`, `join` or `no_fly`.
+    pub kind: String,
+    /// The UAV lost or joining.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub uav: Option<u32>,
+    /// A joining UAV's start `[x_m, y_m, heading_deg]` (default: the entry
+    /// side's midpoint, heading in).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<[f64; 3]>,
+    /// A no-fly zone's polygon.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vertices: Option<Vec<[f64; 2]>>,
+    /// When a no-fly zone goes away, s (default: never).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub until_s: Option<f64>,
+    /// A no-fly zone's name (default `no-fly-K`).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub name: String,
 }
 
 /// `[roi]`: the rectangle `[0, width] × [0, height]`.
@@ -292,6 +323,11 @@ pub struct MetricsFile {
     pub sample_every_s: f64,
     /// A step turns when its rate exceeds this fraction of the largest.
     pub turn_rate_fraction: f64,
+    /// A UAV inside a no-fly zone when it appears has this long to get out
+    /// before it counts as an incursion.
+    pub no_fly_grace_s: f64,
+    /// The metrics JSON compares the swarm this long before and after each incident.
+    pub incident_window_s: f64,
 }
 
 impl Default for MetricsFile {
@@ -302,6 +338,8 @@ impl Default for MetricsFile {
             collide_distance_m: d.collide_distance,
             sample_every_s: d.sample_every,
             turn_rate_fraction: d.turn_rate_fraction,
+            no_fly_grace_s: d.no_fly_grace,
+            incident_window_s: d.incident_window,
         }
     }
 }

@@ -17,6 +17,7 @@ use crate::swarm::UavState;
 use crate::swarm::cells::CellParams;
 use crate::swarm::dynamics::DynamicsParams;
 use crate::swarm::fields::FieldParams;
+use crate::swarm::incidents::{Incident, IncidentKind};
 use crate::swarm::schedule::{ScheduleParams, Scheme};
 use crate::swarm::sensing::SensingParams;
 use crate::world::World;
@@ -76,6 +77,9 @@ pub struct Scenario {
     pub metrics: MetricParams,
     /// Event thresholds.
     pub events: EventParams,
+    /// What happens mid-mission, in time order (no-fly zones are among the
+    /// world's obstacles, with their windows).
+    pub incidents: Vec<Incident>,
 }
 
 impl Scenario {
@@ -94,6 +98,17 @@ impl Scenario {
     /// Number of UAVs at the start.
     pub fn uavs(&self) -> usize {
         self.starts.len()
+    }
+
+    /// Number of UAV ids over the run: those that start and those that join.
+    pub fn uav_ids(&self) -> usize {
+        self.incidents
+            .iter()
+            .filter_map(|i| match i.kind {
+                IncidentKind::Join { uav, .. } => Some(uav + 1),
+                _ => None,
+            })
+            .fold(self.starts.len(), usize::max)
     }
 
     /// Number of integration steps: `round(T / h)`.

@@ -57,8 +57,12 @@ pub struct Frame {
     pub t: f64,
     /// Step number.
     pub step: u64,
-    /// UAV states.
+    /// The flying UAVs' states.
     pub states: Vec<UavState>,
+    /// Each state's UAV id (lost UAVs are gone from `states`; ids stay).
+    pub ids: Vec<usize>,
+    /// The no-fly zones there now (indices into the world's obstacles).
+    pub zones: Vec<usize>,
     /// Each field's vector per UAV at these states: what the next step's first
     /// RK4 stage integrates (recorded by the step, not recomputed).
     pub forces: Vec<Forces>,
@@ -121,6 +125,7 @@ impl super::Simulation {
             .map(|s| {
                 let p = s.pos();
                 self.index.near(p, range, &mut near);
+                near.retain(|&k| self.model.active[k]);
                 near.iter()
                     .map(|&k| (k, sc.world.obstacles[k].signed_distance(p)))
                     .min_by(|a, b| a.1.total_cmp(&b.1))
@@ -153,6 +158,10 @@ impl super::Simulation {
             t: self.time(),
             step: self.model.step,
             states: states.clone(),
+            ids: self.model.ids.clone(),
+            zones: (0..sc.world.obstacles.len())
+                .filter(|&k| sc.world.obstacles[k].is_zone() && self.model.active[k])
+                .collect(),
             forces: forces.clone(),
             bank,
             goal: self.model.schedule.goal(),

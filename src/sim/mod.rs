@@ -6,7 +6,9 @@
 mod exec;
 mod forces;
 mod frame;
+mod incidents;
 mod parts;
+mod phases;
 mod summary;
 
 pub use exec::{Executor, Serial};
@@ -94,6 +96,9 @@ impl Simulation {
             model: Model {
                 total_steps: sc.steps(),
                 states: states.clone(),
+                ids: (0..n).collect(),
+                active: sc.world.obstacles.iter().map(|o| !o.is_zone()).collect(),
+                next_incident: 0,
                 step: 0,
                 rng,
                 schedule,
@@ -111,11 +116,16 @@ impl Simulation {
                 prev: states,
                 saturated: vec![false; n],
                 bank: vec![0.0; n],
+                to_goal: vec![0.0; n],
                 ..Work::default()
             },
             stats: Stats {
                 coverage,
-                turns: vec![TurnCounter::new(sc.metrics.turn_rate_fraction); n],
+                turns: vec![TurnCounter::new(sc.metrics.turn_rate_fraction); sc.uav_ids()],
+                lost: 0,
+                joined: 0,
+                phases: phases::Phases::new(n),
+                incidents: Vec::new(),
                 safety: SafetyMonitor::new(n, sc.metrics.collide_distance, sc.events.near_miss),
                 sensed_area_sum: 0.0,
                 age_mean_sum: 0.0,
@@ -271,7 +281,7 @@ impl Simulation {
             let dtheta = wrap_angle(now.theta - before.theta);
             let v0 = before.v.clamp(dynamics.min_speed, dynamics.max_speed);
             let limit = dynamics.max_turn_rate(v0);
-            self.stats.turns[i].observe(dtheta, limit, h);
+            self.stats.turns[self.model.ids[i]].observe(dtheta, limit, h);
             self.stats
                 .safety
                 .observe_uav_step(self.work.saturated[i], (dtheta / h).abs() / limit);
@@ -286,9 +296,14 @@ impl Simulation {
         positions.clear();
         positions.extend(self.model.states.iter().map(UavState::pos));
         let log = &mut self.log;
-        self.stats
-            .safety
-            .observe_positions(positions, &self.sc.world, &self.index, &mut log.found);
+        self.stats.safety.observe_positions(
+            positions,
+            &self.sc.world,
+            &self.index,
+            &self.model.active,
+            t,
+            &mut log.found,
+        );
         let to_goal = &mut self.work.to_goal;
         to_goal.clear();
         let (roi, schedule) = (&self.sc.world.roi, &self.model.schedule);
@@ -305,7 +320,7 @@ impl Simulation {
         );
         log.debug
             .observe(t, positions, &self.work.bank, to_goal, &mut log.found);
-        log.record_found(t, self.model.step, positions);
+        log.record_found(t, self.model.step, positions, &self.model.ids);
     }
 
     /// Stamps the sensor disks into the coverage grid, updates the time
@@ -320,6 +335,9 @@ impl Simulation {
         grid.stamp(step, &self.work.positions, self.sc.sensing.rc);
         self.stats.sensed_area_sum += grid.sensed_area();
         self.stats.age_mean_sum += grid.mean_age(h);
+        self.stats
+            .phases
+            .observe(grid.sensed_area(), grid.mean_age(h));
         if self.stats.time_to_90.is_none() && grid.coverage() >= 0.9 {
             self.stats.time_to_90 = Some(t);
         }
@@ -344,6 +362,7 @@ impl Simulation {
     /// (not past the end of the run), the obstacles each UAV senses, and the
     /// fields at the current states.
     fn prepare_next_step(&mut self) {
+        self.apply_incidents();
         let sc = &self.sc;
         let states = &self.model.states;
         if !self.finished() {
@@ -359,9 +378,13 @@ impl Simulation {
                 });
             }
         }
-        self.stage0
-            .sensed
-            .update(states, &sc.world.obstacles, &self.index, &sc.sensing);
+        self.stage0.sensed.update(
+            states,
+            &sc.world.obstacles,
+            &self.index,
+            &sc.sensing,
+            &self.model.active,
+        );
         let env = FieldEnv::new(
             sc,
             &self.stage0.sensed,
@@ -394,7 +417,10 @@ impl Simulation {
         self.model
             .states
             .iter()
-            .map(|s| self.index.clearance(&self.sc.world.obstacles, s.pos()))
+            .map(|s| {
+                self.index
+                    .clearance(&self.sc.world.obstacles, &self.model.active, s.pos())
+            })
             .fold(f64::INFINITY, f64::min)
     }
 

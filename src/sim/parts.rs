@@ -20,7 +20,13 @@ use rand_chacha::ChaCha8Rng;
 /// What the model evolves: the swarm, the clock, the schedule and its RNG,
 /// the cell-based planner.
 pub(super) struct Model {
+    /// The flying UAVs' states; `ids[k]` is the id of the UAV in slot `k`.
     pub(super) states: Vec<UavState>,
+    pub(super) ids: Vec<usize>,
+    /// Whether each obstacle is there now (no-fly zones come and go).
+    pub(super) active: Vec<bool>,
+    /// The next incident of the scenario to happen.
+    pub(super) next_incident: usize,
     pub(super) step: u64,
     pub(super) total_steps: u64,
     pub(super) rng: ChaCha8Rng,
@@ -63,7 +69,15 @@ pub(super) struct Work {
 /// The metric accumulators: coverage, turns, safety, time averages, samples.
 pub(super) struct Stats {
     pub(super) coverage: Option<CoverageGrid>,
+    /// Turn counters by UAV id (every UAV that flew, lost ones too).
     pub(super) turns: Vec<TurnCounter>,
+    /// UAVs lost and joined so far.
+    pub(super) lost: u64,
+    pub(super) joined: u64,
+    /// The run cut at each incident.
+    pub(super) phases: super::phases::Phases,
+    /// The incidents that happened, with when they took effect.
+    pub(super) incidents: Vec<(f64, crate::swarm::incidents::IncidentKind)>,
     pub(super) safety: SafetyMonitor,
     pub(super) sensed_area_sum: f64,
     pub(super) age_mean_sum: f64,
@@ -85,14 +99,15 @@ pub(super) struct EventLog {
 
 impl EventLog {
     /// Appends the step's `found` events at time `t`, each placed at its UAV
-    /// (or midway between the two).
-    pub(super) fn record_found(&mut self, t: f64, step: u64, positions: &[DVec2]) {
+    /// (or midway between the two), the monitors' slots turned into UAV ids.
+    pub(super) fn record_found(&mut self, t: f64, step: u64, positions: &[DVec2], ids: &[usize]) {
         for kind in self.found.drain(..) {
             let at = match kind.uavs() {
                 (Some(a), Some(b)) => Some(positions[a].midpoint(positions[b])),
                 (Some(a), None) => Some(positions[a]),
                 _ => None,
             };
+            let kind = kind.map_uavs(|slot| ids[slot]);
             self.events.push(Event { t, step, kind, at });
         }
     }

@@ -111,7 +111,13 @@ impl CellPlanner {
         let open = centres
             .iter()
             .zip(&members)
-            .map(|(c, m)| !m.is_empty() && world.obstacles.iter().all(|o| !o.contains(*c)))
+            .map(|(c, m)| {
+                !m.is_empty()
+                    && world
+                        .obstacles
+                        .iter()
+                        .all(|o| o.is_zone() || !o.contains(*c))
+            })
             .collect();
         Self {
             size,
@@ -222,6 +228,16 @@ impl CellPlanner {
                 self.picks += 1;
             }
         }
+    }
+
+    /// Forgets UAV `slot` (lost): its target is free again.
+    pub fn remove_slot(&mut self, slot: usize) {
+        self.targets.remove(slot);
+    }
+
+    /// Adds a UAV (joined) as the last slot, with no target yet.
+    pub fn add_slot(&mut self) {
+        self.targets.push(None);
     }
 
     /// UAV `i`'s goal point: its target's centre, or `fallback` with none.

@@ -7,6 +7,7 @@
 pub mod cells;
 pub mod dynamics;
 pub mod fields;
+pub mod incidents;
 pub mod neighbours;
 pub mod schedule;
 pub mod sensing;

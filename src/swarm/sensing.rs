@@ -50,13 +50,15 @@ pub struct Sensed {
 
 impl Sensed {
     /// Recomputes every UAV's list (ascending) from its position and heading;
-    /// `index` indexes `obstacles`.
+    /// `index` indexes `obstacles`, of which only those with `active[k]` are
+    /// there (all, when `active` is empty).
     pub fn update(
         &mut self,
         states: &[UavState],
         obstacles: &[Obstacle],
         index: &ObstacleIndex,
         p: &SensingParams,
+        active: &[bool],
     ) {
         self.starts.clear();
         self.items.clear();
@@ -65,6 +67,9 @@ impl Sensed {
             let apex = s.pos();
             index.near(apex, p.obstacle_range, &mut self.near);
             for &k in &self.near {
+                if !active.get(k).copied().unwrap_or(true) {
+                    continue;
+                }
                 let o = &obstacles[k];
                 let seen = match p.mode {
                     ObstacleSensing::Sector => {

@@ -122,10 +122,18 @@ impl Node {
                 end: datatypes::TimeRangeBoundary::CursorRelative(ns(0.0)),
             },
         };
-        view("TimeSeries", name, "/", contents).with_property(
-            "TimeAxis",
-            &bp::TimeAxis::new().with_view_range(bpc::TimeRange(range)),
-        )
+        view("TimeSeries", name, "/", contents)
+            .with_property(
+                "TimeAxis",
+                &bp::TimeAxis::new().with_view_range(bpc::TimeRange(range)),
+            )
+            .with_legend(bpc::Corner2D::RightBottom)
+    }
+
+    /// Puts a plot's legend in `corner` (the viewer's default, left bottom,
+    /// hides what is drawn at the start of a run: the incidents' marks).
+    pub fn with_legend(self, corner: bpc::Corner2D) -> Self {
+        self.with_property("PlotLegend", &bp::PlotLegend::new().with_corner(corner))
     }
     /// A text log of `contents`.
     pub fn text_log(name: &str, contents: Vec<String>) -> Self {

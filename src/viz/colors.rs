@@ -55,6 +55,10 @@ pub const COLLISION: Rgba = [40, 120, 255, 255];
 pub const FORMATION: Rgba = [255, 105, 180, 255];
 /// Total field: white.
 pub const TOTAL: Rgba = [255, 255, 255, 255];
+/// Incidents: a UAV lost or joining.
+pub const INCIDENT: Rgba = [235, 80, 235, 255];
+/// No-fly zones, and their events.
+pub const NO_FLY: Rgba = [255, 120, 30, 255];
 /// Obstacles' outlines.
 pub const OBSTACLE: Rgba = [230, 50, 50, 255];
 /// Obstacles currently sensed.

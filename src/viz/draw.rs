@@ -2,10 +2,11 @@
 //! arrows, nearest-obstacle lines, the goal, the metric series, events and
 //! the heatmaps (the [`Logger`]'s helpers).
 
-use super::base::{VizError, closed, f2};
+use super::base::{VizError, closed, f2, set_time};
 use super::colors;
 use super::logger::Logger;
 use super::{events, heatmap};
+use crate::metrics::EventKind;
 use crate::sim::{Frame, GridSnapshot};
 use crate::swarm::fields::Forces;
 use glam::DVec2;
@@ -65,7 +66,11 @@ impl Logger {
     }
 
     pub(super) fn log_focus(&self, f: &Frame, k: usize) -> Result<(), VizError> {
-        super::focus::log(&self.rec, &self.p, f, k, self.rc, self.gravity)
+        // UAV id `k`, wherever it flies in the frame (nothing once it is lost).
+        match f.ids.iter().position(|&id| id == k) {
+            Some(slot) => super::focus::log(&self.rec, &self.p, f, slot, k, self.rc, self.gravity),
+            None => Ok(()),
+        }
     }
 
     pub(super) fn log_nearest(&self, f: &Frame) -> Result<(), VizError> {
@@ -162,6 +167,74 @@ impl Logger {
             self.p.at("world/coverage"),
             &rerun::Image::from_rgba32(cov, [w, h]).with_draw_order(-10.0),
         )?;
+        Ok(())
+    }
+
+    /// The no-fly zones there now, in their own colour, when the set changes.
+    pub(super) fn log_zones(&mut self, f: &Frame) -> Result<(), VizError> {
+        if self.zones.as_ref() == Some(&f.zones) || (self.zones.is_none() && f.zones.is_empty()) {
+            self.zones.get_or_insert_with(Vec::new);
+            return Ok(());
+        }
+        self.rec.log(
+            self.p.at("world/no_fly"),
+            &rerun::LineStrips2D::new(f.zones.iter().map(|&k| closed(&self.obstacles[k])))
+                .with_colors([colors::NO_FLY])
+                .with_radii([rerun::Radius::new_ui_points(3.0)])
+                .with_labels(
+                    f.zones
+                        .iter()
+                        .map(|&k| format!("no-fly: {}", self.obstacle_names[k])),
+                )
+                .with_draw_order(22.0),
+        )?;
+        self.zones = Some(f.zones.clone());
+        Ok(())
+    }
+
+    /// The incidents of the frame: lost UAVs' last positions as markers that
+    /// stay, and a vertical mark at each incident's time on the coverage and
+    /// age plots (its own two-point series, from 0 to the value at that time).
+    pub(super) fn log_incidents(&mut self, f: &Frame) -> Result<(), VizError> {
+        let mut lost_changed = false;
+        for e in f.events.iter().filter(|e| e.kind.is_incident()) {
+            if let (EventKind::UavLost { uav }, Some(at)) = (&e.kind, e.at) {
+                self.lost.push((*uav, f2(at), e.t));
+                lost_changed = true;
+            }
+            let label = events::label(&e.kind);
+            let n = self.incidents;
+            self.incidents += 1;
+            set_time(&self.rec, e.t, e.step);
+            for (plot, top) in [("coverage", 1.0), ("age_mean_s", f.age_mean.max(1.0))] {
+                let path = self.p.at(&format!("metrics/incidents/{plot}/{n}"));
+                self.rec.log_static(
+                    path.as_str(),
+                    &rerun::SeriesLines::new()
+                        .with_names([format!("incident: {label}")])
+                        .with_colors([colors::INCIDENT])
+                        .with_widths([2.0]),
+                )?;
+                for y in [0.0, top] {
+                    self.rec.log(path.as_str(), &rerun::Scalars::single(y))?;
+                }
+            }
+        }
+        if lost_changed {
+            self.rec.log(
+                self.p.at("world/lost"),
+                &rerun::Points2D::new(self.lost.iter().map(|l| l.1))
+                    .with_colors([colors::INCIDENT])
+                    .with_radii([rerun::Radius::new_ui_points(6.0)])
+                    .with_labels(
+                        self.lost
+                            .iter()
+                            .map(|(id, _, t)| format!("UAV {id} lost at {t:.0} s")),
+                    )
+                    .with_draw_order(39.0),
+            )?;
+        }
+        set_time(&self.rec, f.t, f.step);
         Ok(())
     }
 }

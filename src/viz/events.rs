@@ -2,6 +2,7 @@
 //! its position under `world/events`.
 
 use super::base::{f2, set_time};
+use super::colors;
 use super::layout::Paths;
 use super::options::LARGE_SWARM;
 use crate::metrics::EventKind;
@@ -20,12 +21,17 @@ pub fn color(kind: &EventKind) -> [u8; 4] {
             [255, 170, 0, 255]
         }
         EventKind::Collision { .. } | EventKind::Incursion { .. } => [255, 40, 40, 255],
+        EventKind::UavLost { .. } | EventKind::UavJoined { .. } => colors::INCIDENT,
+        EventKind::ZoneOn { .. } | EventKind::ZoneOff { .. } | EventKind::ZoneExit { .. } => {
+            colors::NO_FLY
+        }
     }
 }
 
 /// The level and the text of an event; `obstacles` names the obstacles by index.
 pub fn describe(e: &Event, obstacles: &[String]) -> (&'static str, String) {
     let t = e.t;
+    let name = |k: usize| obstacles.get(k).map_or("?", String::as_str);
     match &e.kind {
         EventKind::SchemeSwitch(sw) => (
             Level::INFO,
@@ -66,7 +72,41 @@ pub fn describe(e: &Event, obstacles: &[String]) -> (&'static str, String) {
             Level::ERROR,
             format!(
                 "t = {t:.1} s: incursion: UAV {uav} inside `{}`",
-                obstacles.get(*obstacle).map_or("?", String::as_str)
+                name(*obstacle)
+            ),
+        ),
+        EventKind::UavLost { uav } => (
+            Level::WARN,
+            format!("t = {t:.1} s: incident: UAV {uav} lost"),
+        ),
+        EventKind::UavJoined { uav } => (
+            Level::INFO,
+            format!("t = {t:.1} s: incident: UAV {uav} joins"),
+        ),
+        EventKind::ZoneOn { zone, caught } => (
+            Level::WARN,
+            format!(
+                "t = {t:.1} s: incident: no-fly zone `{}` appears{}",
+                name(*zone),
+                match caught {
+                    0 => String::new(),
+                    1 => ", over 1 UAV".into(),
+                    n => format!(", over {n} UAVs"),
+                }
+            ),
+        ),
+        EventKind::ZoneOff { zone } => (
+            Level::INFO,
+            format!(
+                "t = {t:.1} s: incident: no-fly zone `{}` is lifted",
+                name(*zone)
+            ),
+        ),
+        EventKind::ZoneExit { uav, zone, after } => (
+            Level::INFO,
+            format!(
+                "t = {t:.1} s: UAV {uav} is out of no-fly zone `{}` after {after:.1} s",
+                name(*zone)
             ),
         ),
     }
@@ -82,6 +122,11 @@ pub fn label(kind: &EventKind) -> String {
         EventKind::Oscillation { uav, .. } => format!("oscillation {uav}"),
         EventKind::Collision { a, b, .. } => format!("COLLISION {a}–{b}"),
         EventKind::Incursion { uav, .. } => format!("INCURSION {uav}"),
+        EventKind::UavLost { uav } => format!("UAV {uav} lost"),
+        EventKind::UavJoined { uav } => format!("UAV {uav} joins"),
+        EventKind::ZoneOn { .. } => "no-fly zone".into(),
+        EventKind::ZoneOff { .. } => "zone lifted".into(),
+        EventKind::ZoneExit { uav, .. } => format!("{uav} out"),
     }
 }
 

@@ -35,12 +35,14 @@ pub fn log_static(rec: &RecordingStream, p: &Paths) -> Result<(), VizError> {
     Ok(())
 }
 
-/// One frame of UAV `k`: the ring (radius a third of Rc `rc`) and the series; `g` is gravity.
+/// One frame of UAV `id`, in slot `k` of the frame: the ring (radius a third
+/// of Rc `rc`) and the series; `g` is gravity.
 pub fn log(
     rec: &RecordingStream,
     p: &Paths,
     f: &Frame,
     k: usize,
+    id: usize,
     rc: f32,
     g: f64,
 ) -> Result<(), VizError> {
@@ -54,7 +56,7 @@ pub fn log(
         &rerun::Ellipses2D::from_centers_and_half_sizes([at], [[rc * 0.35, rc * 0.35]])
             .with_colors([[255, 255, 255, 255]])
             .with_line_radii([rerun::Radius::new_ui_points(2.5)])
-            .with_labels([format!("focus: UAV {k}")])
+            .with_labels([format!("focus: UAV {id}")])
             .with_draw_order(55.0),
     )?;
     let mut series = vec![

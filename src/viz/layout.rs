@@ -7,6 +7,7 @@
 use super::blueprint::{self, Node, Window};
 use super::options::{LIVE_WINDOW_S, VizOptions};
 use crate::scenario::Scenario;
+use rerun::external::re_sdk_types::blueprint::components::Corner2D;
 
 pub use super::base::{SIM_TIME, STEP};
 
@@ -41,7 +42,10 @@ impl Paths {
 /// Every entity a `run` recording holds (relative to its root), with the archetype logged there.
 ///
 /// Besides these: a `cell-based` run logs `world/targets` (Points2D, each UAV's
-/// target cell) instead of `world/goal`; a swarm of more than
+/// target cell) instead of `world/goal`; a run with incidents logs
+/// `world/no_fly` (LineStrips2D, the zones there now), `world/lost`
+/// (Points2D, where UAVs were lost) and `metrics/incidents/{coverage,age_mean_s}/K`
+/// (Scalars, a vertical mark per incident); a swarm of more than
 /// [`LARGE_SWARM`](super::options::LARGE_SWARM) UAVs leaves out the sectors and
 /// the force arrows; `compare` adds `summary` (TextDocument) at the top.
 pub const ENTITIES: &[(&str, &str)] = &[
@@ -86,14 +90,29 @@ pub fn window(sc: &Scenario, live: bool) -> Window {
 fn plots(p: &Paths, window: Window) -> Vec<Node> {
     let one = |path: &str| vec![p.at(path)];
     vec![
-        Node::time_series("Coverage", one("metrics/coverage"), window),
+        Node::time_series(
+            "Coverage",
+            vec![
+                p.at("metrics/coverage"),
+                p.at("metrics/incidents/coverage/**"),
+            ],
+            window,
+        ),
         Node::time_series("Sensed area (m²)", one("metrics/sensed_area_m2"), window),
-        Node::time_series("Mean age (s)", one("metrics/age_mean_s"), window),
+        Node::time_series(
+            "Mean age (s)",
+            vec![
+                p.at("metrics/age_mean_s"),
+                p.at("metrics/incidents/age_mean_s/**"),
+            ],
+            window,
+        ),
         Node::time_series(
             "Separation & clearance (m)",
             vec![p.at("metrics/separation_m"), p.at("metrics/clearance_m")],
             window,
-        ),
+        )
+        .with_legend(Corner2D::RightTop),
         Node::text_log("Events", one("events")),
     ]
 }

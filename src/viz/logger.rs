@@ -48,6 +48,12 @@ pub struct Logger {
     pub(super) tracked: Vec<usize>,
     /// Cells per heatmap pixel along each axis.
     pub(super) block: usize,
+    /// The no-fly zones last drawn (`None`: none drawn yet).
+    pub(super) zones: Option<Vec<usize>>,
+    /// Where each lost UAV was lost: (id, position, time).
+    pub(super) lost: Vec<(usize, [f32; 2], f64)>,
+    /// Incidents marked on the plots so far.
+    pub(super) incidents: usize,
 }
 
 impl Logger {
@@ -70,11 +76,11 @@ impl Logger {
             .map(|o| o.vertices.iter().map(|v| f2(*v)).collect())
             .collect();
         let large = sc.uavs() > LARGE_SWARM;
+        let ids = sc.uav_ids();
         let tracked: Vec<usize> = if large {
-            let every = sc.uavs().div_ceil(TRACKED_MAX);
-            (0..sc.uavs()).step_by(every).collect()
+            (0..ids).step_by(ids.div_ceil(TRACKED_MAX)).collect()
         } else {
-            (0..sc.uavs()).collect()
+            (0..ids).collect()
         };
         let logger = Self {
             rec,
@@ -96,6 +102,9 @@ impl Logger {
             large,
             tracked,
             block: heatmap::block(sc),
+            zones: None,
+            lost: Vec::new(),
+            incidents: 0,
         };
         logger.log_static(sc)?;
         Ok(logger)
@@ -112,12 +121,16 @@ impl Logger {
                 .with_radii([rerun::Radius::new_ui_points(1.0)])
                 .with_draw_order(10.0),
         )?;
+        // The obstacles that are always there; no-fly zones come and go (`world/no_fly`).
+        let fixed: Vec<usize> = (0..self.obstacles.len())
+            .filter(|&k| !sc.world.obstacles[k].is_zone())
+            .collect();
         rec.log_static(
             p.at("world/obstacles"),
-            &rerun::LineStrips2D::new(self.obstacles.iter().map(|o| closed(o)))
+            &rerun::LineStrips2D::new(fixed.iter().map(|&k| closed(&self.obstacles[k])))
                 .with_colors([colors::OBSTACLE])
                 .with_radii([rerun::Radius::new_ui_points(2.0)])
-                .with_labels(self.obstacle_names.iter().cloned())
+                .with_labels(fixed.iter().map(|&k| self.obstacle_names[k].clone()))
                 .with_draw_order(20.0),
         )?;
         let cell = (sc.world.cell * self.block as f64) as f32;
@@ -171,7 +184,7 @@ impl Logger {
         let uav_colors: Vec<Rgba> = if self.large {
             vec![colors::uav(0)]
         } else {
-            (0..pos.len()).map(colors::uav).collect()
+            f.ids.iter().map(|&id| colors::uav(id)).collect()
         };
         let mut points = rerun::Points2D::new(pos.iter().copied())
             .with_colors(uav_colors.iter().copied())
@@ -182,14 +195,22 @@ impl Logger {
             })])
             .with_draw_order(40.0);
         if !self.large {
-            points = points.with_labels((0..pos.len()).map(|i| format!("UAV {i}")));
+            points = points.with_labels(f.ids.iter().map(|id| format!("UAV {id}")));
         }
         rec.log(p.at("world/uavs"), &points)?;
-        self.trails.push(f.t, self.tracked.iter().map(|&i| pos[i]));
+        let tracked = &self.tracked;
+        self.trails.push(
+            f.t,
+            f.ids
+                .iter()
+                .zip(&pos)
+                .filter_map(|(id, p)| tracked.binary_search(id).ok().map(|k| (k, *p))),
+        );
+        let (which, strips): (Vec<usize>, Vec<_>) = self.trails.recent().unzip();
         rec.log(
             p.at("world/paths"),
-            &rerun::LineStrips2D::new(self.trails.recent())
-                .with_colors(self.tracked.iter().map(|&i| colors::uav(i)))
+            &rerun::LineStrips2D::new(strips)
+                .with_colors(which.iter().map(|&k| colors::uav(self.tracked[k])))
                 .with_radii([rerun::Radius::new_ui_points(1.0)])
                 .with_draw_order(30.0),
         )?;
@@ -221,6 +242,8 @@ impl Logger {
             )?;
         }
         self.log_sensed(f)?;
+        self.log_zones(f)?;
+        self.log_incidents(f)?;
         self.log_nearest(f)?;
         if self.opts.forces && !self.large {
             self.log_forces(&pos, &f.forces)?;

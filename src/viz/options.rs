@@ -21,7 +21,7 @@ pub struct VizOptions {
 }
 
 /// Seconds of data the plots of a live run show.
-pub const LIVE_WINDOW_S: f64 = 900.0;
+pub const LIVE_WINDOW_S: f64 = 600.0;
 
 impl Default for VizOptions {
     fn default() -> Self {

@@ -68,14 +68,16 @@ impl ObstacleIndex {
         }
     }
 
-    /// Signed clearance of `p` from the nearest obstacle: the smallest
+    /// Signed clearance of `p` from the nearest obstacle that is there
+    /// (`active[k]`, all when `active` is empty): the smallest
     /// [`Obstacle::signed_distance`] (∞ with none), found through the tree.
-    pub fn clearance(&self, obstacles: &[Obstacle], p: DVec2) -> f64 {
+    pub fn clearance(&self, obstacles: &[Obstacle], active: &[bool], p: DVec2) -> f64 {
+        let on = |k: usize| active.get(k).copied().unwrap_or(true);
         let mut inside = f64::INFINITY;
         let mut cand = Vec::new();
         self.near(p, 0.0, &mut cand);
         for &k in &cand {
-            if obstacles[k].contains(p) {
+            if on(k) && obstacles[k].contains(p) {
                 inside = inside.min(obstacles[k].signed_distance(p));
             }
         }
@@ -85,15 +87,16 @@ impl ObstacleIndex {
         match &self.bvh {
             Some(bvh) => bvh
                 .project_point(p, f64::INFINITY, |k, _| {
-                    Some(PointProjection::new(
-                        false,
-                        obstacles[k as usize].nearest_boundary_point(p),
-                    ))
+                    on(k as usize).then(|| {
+                        PointProjection::new(false, obstacles[k as usize].nearest_boundary_point(p))
+                    })
                 })
                 .map_or(f64::INFINITY, |(_, (d, _))| d),
             None => obstacles
                 .iter()
-                .map(|o| o.signed_distance(p))
+                .enumerate()
+                .filter(|(k, _)| on(*k))
+                .map(|(_, o)| o.signed_distance(p))
                 .fold(f64::INFINITY, f64::min),
         }
     }
@@ -147,7 +150,7 @@ mod tests {
                     .iter()
                     .map(|o| o.signed_distance(p))
                     .fold(f64::INFINITY, f64::min);
-                let c = index.clearance(&obs, p);
+                let c = index.clearance(&obs, &[], p);
                 assert!(
                     (c - exact).abs() <= 1e-9 || c == exact,
                     "m {m}: {c} vs {exact}"

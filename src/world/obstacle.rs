@@ -45,6 +45,9 @@ pub struct Obstacle {
     pub centre: DVec2,
     /// Radius of the bounding circle about `centre`.
     pub radius: f64,
+    /// When it is there: `None` always (an obstacle), `Some((from, until))`
+    /// for `from ≤ t < until` (a no-fly zone that appears mid-mission).
+    pub window: Option<(f64, f64)>,
 }
 
 /// Twice the signed area (positive when counter-clockwise).
@@ -123,7 +126,26 @@ impl Obstacle {
             outline,
             centre,
             radius,
+            window: None,
         })
+    }
+
+    /// The same polygon as a no-fly zone, there for `from ≤ t < until`.
+    pub fn appearing(mut self, from: f64, until: f64) -> Self {
+        self.window = Some((from, until));
+        self
+    }
+
+    /// Whether it is there at time `t`.
+    #[inline]
+    pub fn active_at(&self, t: f64) -> bool {
+        self.window
+            .is_none_or(|(from, until)| from <= t && t < until)
+    }
+
+    /// Whether it is a no-fly zone (there for a while), not an obstacle.
+    pub fn is_zone(&self) -> bool {
+        self.window.is_some()
     }
 
     fn decompose(v: &[DVec2]) -> Result<Vec<ConvexPolygon>, PolygonError> {

@@ -84,6 +84,20 @@ pub struct Overrides {
     /// Seed of the run's RNG.
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
+    /// Lose UAV ID at T seconds (an incident; repeatable): `--lose 2@1200`.
+    #[arg(long, value_name = "ID@T", value_parser = parse_lose)]
+    pub lose: Vec<(u32, f64)>,
+}
+
+fn parse_lose(s: &str) -> Result<(u32, f64), String> {
+    let err = || format!("`{s}` is not a loss: write UAV@SECONDS, e.g. 2@1200");
+    let (id, t) = s.split_once('@').ok_or_else(err)?;
+    let id = id.trim().parse().map_err(|_| err())?;
+    let t: f64 = t.trim().trim_end_matches('s').parse().map_err(|_| err())?;
+    if !t.is_finite() {
+        return Err(err());
+    }
+    Ok((id, t))
 }
 
 /// Where a recording goes.
@@ -93,15 +107,47 @@ pub struct SinkArgs {
     /// `run` and compare.rrd for `compare`, when no other sink is given).
     #[arg(long, value_name = "FILE.rrd")]
     pub save: Option<PathBuf>,
-    /// Start the Rerun viewer and stream to it live.
+    /// Start the Rerun viewer (a `rerun` on the PATH) and stream to it live.
     #[arg(long)]
     pub spawn: bool,
     /// Stream to a running viewer [default URL: rerun+http://127.0.0.1:9876/proxy].
     #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = surveil::viz::stream::DEFAULT_CONNECT_URL)]
     pub connect: Option<String>,
+    /// Watch in a browser: serve the Rerun web viewer from this binary (nothing
+    /// to install) and stream the run to it; prints the URL to open. After the
+    /// run the page stays up until Ctrl-C.
+    #[arg(long)]
+    pub web: bool,
+    /// Port of the web viewer's page.
+    #[arg(long, value_name = "PORT", default_value_t = 9090, requires = "web")]
+    pub web_port: u16,
+    /// Port of the stream the page connects to.
+    #[arg(long, value_name = "PORT", default_value_t = 9877, requires = "web")]
+    pub web_grpc_port: u16,
+    /// Address the web viewer listens on (0.0.0.0: every interface).
+    #[arg(
+        long,
+        value_name = "ADDRESS",
+        default_value = "127.0.0.1",
+        requires = "web"
+    )]
+    pub web_bind: String,
     /// No recording at all: simulate and report only.
-    #[arg(long, conflicts_with_all = ["save", "spawn", "connect"])]
+    #[arg(long, conflicts_with_all = ["save", "spawn", "connect", "web"])]
     pub no_viz: bool,
+}
+
+/// How fast a run plays.
+#[derive(Debug, Clone, Args)]
+pub struct PaceArgs {
+    /// Simulated seconds per wall-clock second: 1 is real time, `max` as fast
+    /// as the machine goes. Default: 30 when a viewer watches live (--spawn,
+    /// --connect, --web: the default scenario's 4800 s then play in about 2 min
+    /// 40 s), max otherwise (--save alone, --no-viz). With a live viewer and a
+    /// terminal: space pauses and resumes, + and - double and halve the pace,
+    /// q ends the run as Ctrl-C does.
+    #[arg(long, value_name = "X|max")]
+    pub pace: Option<surveil::driver::Pace>,
 }
 
 #[derive(Debug, Clone, Args)]
@@ -113,6 +159,8 @@ pub struct RunArgs {
     pub overrides: Overrides,
     #[command(flatten)]
     pub sinks: SinkArgs,
+    #[command(flatten)]
+    pub pace: PaceArgs,
     /// Write the run's metrics as JSON.
     #[arg(long, value_name = "FILE.json")]
     pub metrics: Option<PathBuf>,
@@ -202,9 +250,14 @@ pub struct BenchArgs {
     /// Only with (on) or without (off) coverage [default: both].
     #[arg(long, value_enum)]
     pub coverage: Option<OnOff>,
-    /// Least wall time per row, s.
+    /// Least wall time per row, s (with --pace: the wall time of each paced run).
     #[arg(long, value_name = "S", default_value_t = 2.0)]
     pub seconds: f64,
+    /// Measure pacing instead: the default scenario played at each of these
+    /// paces for --seconds of wall time, a frame every 2 sim s; reports the
+    /// pace reached and the largest gap between two frames.
+    #[arg(long, value_delimiter = ',', value_name = "X,..")]
+    pub pace: Vec<f64>,
     /// No per-row progress on stderr.
     #[arg(long, short)]
     pub quiet: bool,
@@ -223,6 +276,8 @@ pub struct CompareArgs {
     pub overrides: Overrides,
     #[command(flatten)]
     pub sinks: SinkArgs,
+    #[command(flatten)]
+    pub pace: PaceArgs,
     /// Write every scheme's metrics as JSON lines.
     #[arg(long, value_name = "FILE.jsonl")]
     pub metrics: Option<PathBuf>,

@@ -8,6 +8,7 @@ use crate::cli::Overrides;
 use anyhow::{Result, anyhow, bail};
 use std::path::Path;
 use surveil::scenario::builtin;
+use surveil::scenario::file::IncidentFile;
 use surveil::{Scenario, ScenarioError, ScenarioFile};
 
 /// A scenario as read: its file form, the name it was given by, and its text
@@ -53,7 +54,7 @@ pub fn load(name: &str) -> Result<Loaded> {
 /// A flag that set a key of the scenario.
 struct Set {
     /// The dotted key.
-    key: &'static str,
+    key: String,
     /// The flag as typed, e.g. `--speed 5`.
     flag: String,
 }
@@ -62,7 +63,12 @@ struct Set {
 /// Fails where the file's content would override a flag.
 fn apply(file: &mut ScenarioFile, source: &str, o: &Overrides) -> Result<Vec<Set>> {
     let mut set = Vec::new();
-    let mut note = |key, flag: String| set.push(Set { key, flag });
+    let mut note = |key: &str, flag: String| {
+        set.push(Set {
+            key: key.into(),
+            flag,
+        })
+    };
     if let Some(s) = o.scheme {
         file.scheme = s.name().into();
         note("scheme", format!("--scheme {s}"));
@@ -120,6 +126,25 @@ fn apply(file: &mut ScenarioFile, source: &str, o: &Overrides) -> Result<Vec<Set
         file.seed = s;
         note("seed", format!("--seed {s}"));
     }
+    for &(uav, at) in &o.lose {
+        file.incidents.push(IncidentFile {
+            at_s: at,
+            kind: "lose".into(),
+            uav: Some(uav),
+            start: None,
+            vertices: None,
+            until_s: None,
+            name: String::new(),
+        });
+        // Its keys are the flag's: an error in them names it.
+        let k = file.incidents.len() - 1;
+        for key in ["at_s", "uav", "kind"] {
+            set.push(Set {
+                key: format!("incidents[{k}].{key}"),
+                flag: format!("--lose {uav}@{at}"),
+            });
+        }
+    }
     Ok(set)
 }
 
@@ -136,6 +161,10 @@ fn blame(e: ScenarioError, set: &[Set], loaded: &Loaded) -> anyhow::Error {
     };
     let message = e.message();
     if let Some(s) = set.iter().find(|s| s.key == key) {
+        // The flag is the key, for the incidents --lose wrote.
+        if key.starts_with("incidents[") {
+            return anyhow!("{}: {message}", s.flag);
+        }
         return anyhow!("{}: `{key}`: {message}", s.flag);
     }
     if follows_speed(&key)

@@ -1,11 +1,13 @@
 //! The `surveil` binary: parses the command line and calls the command.
 //!
 //! `cli` holds the flags, `commands/` one file per command, `load` reads
-//! scenarios with the flags' overrides, `sinks` opens the recording and the
-//! progress line, `output` has the exit codes and the file writes.
+//! scenarios with the flags' overrides, `sinks` opens the recording and sets
+//! the pace, `live` draws the progress line and reads the keys, `output` has
+//! the exit codes and the file writes.
 
 mod cli;
 mod commands;
+mod live;
 mod load;
 mod output;
 mod sinks;
@@ -44,10 +46,7 @@ fn catch_signals() -> (Arc<AtomicBool>, Arc<AtomicBool>) {
 fn main() {
     let cli = cli::Cli::parse();
     let (int, term) = catch_signals();
-    let stop = output::Stop {
-        int: &int,
-        term: &term,
-    };
+    let stop = output::Stop { int, term };
     use cli::Command;
     use commands::*;
     let code = match cli.command {

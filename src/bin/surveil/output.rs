@@ -5,6 +5,7 @@
 use anyhow::{Context, Result};
 use std::fs;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Exit code of a run stopped by Ctrl-C (SIGINT) or `q`.
@@ -15,14 +16,15 @@ pub const EXIT_TERMINATED: i32 = 143;
 pub const EXIT_BROKEN_PIPE: i32 = 141;
 
 /// The stop flags of the two signals.
-pub struct Stop<'a> {
+#[derive(Clone)]
+pub struct Stop {
     /// Set by SIGINT (and by `q` or Ctrl-C in a terminal in raw mode).
-    pub int: &'a AtomicBool,
+    pub int: Arc<AtomicBool>,
     /// Set by SIGTERM.
-    pub term: &'a AtomicBool,
+    pub term: Arc<AtomicBool>,
 }
 
-impl Stop<'_> {
+impl Stop {
     /// Whether either signal arrived.
     pub fn any(&self) -> bool {
         self.int.load(Ordering::SeqCst) || self.term.load(Ordering::SeqCst)

@@ -1,14 +1,17 @@
-//! The recording a command writes or streams, from its sink flags, and the
-//! progress line on standard error.
+//! The recording a command writes or streams, from its sink flags; the pace
+//! it plays at; and, for `--web`, the page kept up after the run.
 
-use crate::cli::SinkArgs;
-use crate::output::check_writable;
+use crate::cli::{PaceArgs, SinkArgs};
+use crate::output::{Stop, check_writable};
 use anyhow::Result;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::path::PathBuf;
-use std::time::{Duration, Instant};
-use surveil::driver::Progress;
-use surveil::viz::stream::{self, Sinks, Stream};
+use std::time::Duration;
+use surveil::driver::Pace;
+use surveil::viz::stream::{self, Sinks, Stream, WebOptions};
+
+/// The pace a live viewer gets by default: the default scenario's 4800 s in
+/// about 2 min 40 s.
+pub const LIVE_PACE: f64 = 30.0;
 
 /// The recording of a command.
 pub struct Recording {
@@ -32,7 +35,11 @@ impl Recording {
             save: args.save.clone(),
             spawn: args.spawn,
             connect: args.connect.clone(),
-            web: None,
+            web: args.web.then(|| WebOptions {
+                bind: args.web_bind.clone(),
+                port: args.web_port,
+                grpc_port: args.web_grpc_port,
+            }),
         };
         let defaulted = !args.no_viz && !sinks.any();
         if defaulted {
@@ -46,6 +53,9 @@ impl Recording {
         } else {
             Some(stream::open(app, &sinks)?)
         };
+        if let Some(url) = stream.as_ref().and_then(|s| s.web_url.as_ref()) {
+            eprintln!("watch the run in a browser: {url}");
+        }
         Ok(Self {
             stream,
             sinks,
@@ -61,6 +71,15 @@ impl Recording {
     /// Whether a viewer watches the run as it happens.
     pub fn live(&self) -> bool {
         self.sinks.live()
+    }
+
+    /// The pace: the flag's, else [`LIVE_PACE`] for a live viewer, else max.
+    pub fn pace(&self, args: &PaceArgs) -> Pace {
+        args.pace.unwrap_or(if self.live() {
+            Pace::Rate(LIVE_PACE)
+        } else {
+            Pace::Max
+        })
     }
 
     /// Says where the recording was written, and whether a spawned viewer went away.
@@ -88,54 +107,21 @@ impl Recording {
             );
         }
     }
-}
 
-/// A progress bar on standard error for runs longer than 2 s (never when
-/// standard error is no terminal, nor when `enabled` is false).
-pub struct ProgressLine {
-    bar: ProgressBar,
-    started: Instant,
-    shown: std::sync::atomic::AtomicBool,
-    enabled: bool,
-}
-
-impl ProgressLine {
-    /// A bar of `total` steps.
-    pub fn new(total: u64, enabled: bool) -> Self {
-        let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::hidden());
-        if enabled {
-            bar.set_style(
-                ProgressStyle::with_template(
-                    "{spinner} sim {msg} [{bar:30}] {percent:>3}% eta {eta}",
-                )
-                .unwrap_or_else(|_| ProgressStyle::default_bar())
-                .progress_chars("=> "),
-            );
+    /// With `--web`, after a run that ended by itself: keeps the page up
+    /// (it holds the whole run) until Ctrl-C or SIGTERM, then gives their exit
+    /// code (130, 143); otherwise `code`.
+    pub fn serve_until_stopped(&self, stop: &Stop, code: i32) -> i32 {
+        let Some(url) = self.stream.as_ref().and_then(|s| s.web_url.as_ref()) else {
+            return code;
+        };
+        if stop.any() {
+            return code;
         }
-        Self {
-            bar,
-            started: Instant::now(),
-            shown: false.into(),
-            enabled,
+        eprintln!("the run is over; the page keeps it at {url} until Ctrl-C");
+        while !stop.any() {
+            std::thread::sleep(Duration::from_millis(100));
         }
-    }
-
-    /// Shows where the run is.
-    pub fn update(&self, p: &Progress) {
-        use std::sync::atomic::Ordering;
-        if self.enabled
-            && !self.shown.load(Ordering::Relaxed)
-            && self.started.elapsed() > Duration::from_secs(2)
-        {
-            self.bar.set_draw_target(ProgressDrawTarget::stderr());
-            self.shown.store(true, Ordering::Relaxed);
-        }
-        self.bar.set_position(p.step);
-        self.bar.set_message(format!("t = {:.0} s", p.t));
-    }
-
-    /// Clears the bar.
-    pub fn finish(&self) {
-        self.bar.finish_and_clear();
+        stop.code()
     }
 }

@@ -21,6 +21,7 @@
 //! [`MAX_OBSTACLES`]: super::MAX_OBSTACLES
 //! [`MAX_VERTICES`]: super::MAX_VERTICES
 
+mod incidents;
 mod params;
 mod rules;
 mod swarm;
@@ -95,13 +96,22 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
     let metrics = params::metrics(&check, file, dt)?;
     let events = params::events(&check, file, &fields)?;
     let obstacles = world::obstacles(&check, file)?;
-    let world = crate::world::World {
+    let mut world = crate::world::World {
         roi: roi.roi,
         entry: roi.entry,
         cell: roi.cell,
         obstacles,
     };
     let starts = swarm::starts(&check, file, &world, &dynamics, &fields, &metrics)?;
+    let checked = incidents::incidents(
+        &check,
+        file,
+        &world,
+        starts.len(),
+        duration,
+        dynamics.cruise_speed,
+    )?;
+    world.obstacles.extend(checked.zones);
     Ok(Scenario {
         name: file.name.clone(),
         description: file.description.clone(),
@@ -118,5 +128,6 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         cells,
         metrics,
         events,
+        incidents: checked.incidents,
     })
 }

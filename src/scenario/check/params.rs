@@ -228,6 +228,8 @@ pub(super) fn metrics(
             0.0,
             1.0,
         )?,
+        no_fly_grace: check.non_negative("metrics.no_fly_grace_s", m.no_fly_grace_s)?,
+        incident_window: check.positive("metrics.incident_window_s", m.incident_window_s)?,
     })
 }
 

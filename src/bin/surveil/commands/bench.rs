@@ -8,6 +8,9 @@ use surveil::experiments::bench;
 
 /// `surveil bench`.
 pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
+    if !args.pace.is_empty() {
+        return pace(args, stop);
+    }
     let max = surveil::scenario::MAX_UAVS;
     if args.sizes.is_empty() {
         bail!("--sizes needs at least one UAV count");
@@ -71,5 +74,32 @@ pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
         }
     }
     say!("{}", bench::table(&rows).trim_end());
+    Ok(0)
+}
+
+/// `surveil bench --pace X,..`.
+fn pace(args: &BenchArgs, stop: &Stop) -> Result<i32> {
+    let [lo, hi] = surveil::driver::PACE_RANGE;
+    if let Some(x) = args.pace.iter().find(|x| !(lo..=hi).contains(*x)) {
+        bail!("--pace {x}: a pace is from {lo} to {hi} sim seconds per wall second");
+    }
+    let sc = bench::scenario(6)?;
+    say!(
+        "surveil bench --pace: {} at each pace for {} s of wall time, a frame every 2 sim s\n",
+        sc.name,
+        args.seconds
+    );
+    let mut rows = Vec::new();
+    for &x in &args.pace {
+        if stop.any() {
+            return Ok(stop.code());
+        }
+        let row = bench::pace(&sc, x, args.seconds, 2.0, &|| stop.any());
+        if !args.quiet {
+            eprintln!("  {x}×: reached {:.2}×", row.reached());
+        }
+        rows.push(row);
+    }
+    say!("{}", bench::pace_table(&rows).trim_end());
     Ok(0)
 }

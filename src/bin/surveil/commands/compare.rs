@@ -1,12 +1,14 @@
 //! `surveil compare`: schemes side by side, in parallel, in one recording.
 
 use crate::cli::CompareArgs;
+use crate::live::{Keys, ProgressLine};
 use crate::load;
 use crate::output::{Stop, positive, say, write_atomic};
 use crate::sinks::Recording;
 use anyhow::{Context, Result, bail};
+use std::sync::Arc;
 use surveil::Scheme;
-use surveil::driver::Pace;
+use surveil::driver::{Control, Pace};
 use surveil::experiments::compare::{self, CompareOptions};
 use surveil::viz::VizOptions;
 
@@ -54,13 +56,21 @@ pub fn compare(args: &CompareArgs, stop: &Stop) -> Result<i32> {
             sc.duration
         );
     }
+    let pace = recording.pace(&args.pace);
+    let control = (pace != Pace::Max).then(|| Arc::new(Control::new(pace)));
+    let bar = Arc::new(ProgressLine::new(0, false));
+    let keys = match &control {
+        Some(c) if recording.live() => Keys::start(Arc::clone(c), stop, Arc::clone(&bar)),
+        _ => None,
+    };
     let opts = CompareOptions {
         viz,
-        pace: Pace::Max,
-        control: None,
+        pace,
+        control: control.as_deref(),
     };
-    let rows =
-        compare::compare(&sc, &schemes, rec, &opts, &|| stop.any()).context("comparison failed")?;
+    let rows = compare::compare(&sc, &schemes, rec, &opts, &|| stop.any());
+    drop(keys);
+    let rows = rows.context("comparison failed")?;
     if let Some(rec) = rec {
         surveil::viz::stream::finish(rec);
     }
@@ -72,5 +82,8 @@ pub fn compare(args: &CompareArgs, stop: &Stop) -> Result<i32> {
         say!("{}", compare::summary_table(&sc, &rows).trim_end());
     }
     recording.report();
-    Ok(if stop.any() { stop.code() } else { 0 })
+    if stop.any() {
+        return Ok(stop.code());
+    }
+    Ok(recording.serve_until_stopped(stop, 0))
 }

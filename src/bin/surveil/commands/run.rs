@@ -1,11 +1,13 @@
 //! `surveil run`: one scenario, with its recording, metrics and time series.
 
 use crate::cli::{OnOff, RunArgs};
+use crate::live::{Keys, ProgressLine};
 use crate::load;
 use crate::output::{Stop, positive, say, write_atomic};
-use crate::sinks::{ProgressLine, Recording};
+use crate::sinks::Recording;
 use anyhow::{Result, bail};
-use surveil::driver::{Pace, threads};
+use std::sync::Arc;
+use surveil::driver::{Control, Pace, threads};
 use surveil::metrics::{Summary, TimeSample};
 use surveil::session::{self, RunOptions};
 use surveil::viz::{VizOptions, default_log_every};
@@ -39,17 +41,25 @@ pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
     if let Some(note) = note {
         eprintln!("note: {note}");
     }
+    let pace = recording.pace(&args.pace);
+    let bar = Arc::new(ProgressLine::new(sc.steps(), !args.quiet));
+    let control = (pace != Pace::Max).then(|| Arc::new(Control::new(pace)));
+    let keys = match &control {
+        Some(c) if recording.live() => Keys::start(Arc::clone(c), stop, Arc::clone(&bar)),
+        _ => None,
+    };
     let opts = RunOptions {
         viz,
         threads,
-        pace: Pace::Max,
-        control: None,
+        pace,
+        control,
     };
-    let bar = ProgressLine::new(sc.steps(), !args.quiet);
     let out = session::run(&sc, recording.rec(), &opts, &|| stop.any(), &|p| {
         bar.update(p)
-    })?;
+    });
+    drop(keys);
     bar.finish();
+    let out = out?;
     if let Some(path) = &args.metrics {
         write_atomic(path, &(out.summary.to_json() + "\n"))?;
     }
@@ -67,7 +77,7 @@ pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
         );
         return Ok(stop.code());
     }
-    Ok(0)
+    Ok(recording.serve_until_stopped(stop, 0))
 }
 
 /// The time series as CSV text.

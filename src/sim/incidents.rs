@@ -1,0 +1,110 @@
+//! The scenario's incidents, applied when their time comes (at the end of
+//! the first step at or after it): a UAV leaves the swarm or joins it, a
+//! no-fly zone appears or goes away. Each is an event in the log, and cuts
+//! the run into a new phase.
+
+use super::Simulation;
+use super::frame::Event;
+use crate::metrics::EventKind;
+use crate::swarm::fields::Forces;
+use crate::swarm::incidents::IncidentKind;
+use glam::DVec2;
+
+impl Simulation {
+    /// Applies every incident due by now.
+    pub(super) fn apply_incidents(&mut self) {
+        const EPS: f64 = 1e-9;
+        let t = self.time();
+        while let Some(&incident) = self.sc.incidents.get(self.model.next_incident) {
+            if incident.t > t + EPS {
+                return;
+            }
+            self.model.next_incident += 1;
+            let (kind, at) = match incident.kind {
+                IncidentKind::Lose { uav } => self.lose(uav),
+                IncidentKind::Join { uav, start } => (self.join(uav, start), Some(start.pos())),
+                IncidentKind::ZoneOn { obstacle } => self.zone(obstacle, true),
+                IncidentKind::ZoneOff { obstacle } => self.zone(obstacle, false),
+            };
+            self.log.events.push(Event {
+                t,
+                step: self.model.step,
+                kind,
+                at,
+            });
+            self.stats.incidents.push((t, incident.kind));
+            let coverage = self.stats.coverage.as_ref().map_or(0.0, |g| g.coverage());
+            self.stats.phases.cut(t, coverage, self.model.states.len());
+        }
+    }
+
+    /// UAV `uav` leaves: its slot goes from every per-UAV record. The event
+    /// is placed where it was.
+    fn lose(&mut self, uav: usize) -> (EventKind, Option<DVec2>) {
+        let kind = EventKind::UavLost { uav };
+        // Validation only loses UAVs that fly.
+        let Some(slot) = self.model.ids.iter().position(|&id| id == uav) else {
+            return (kind, None);
+        };
+        let at = self.model.states[slot].pos();
+        let m = &mut self.model;
+        m.states.remove(slot);
+        m.ids.remove(slot);
+        if let Some(p) = &mut m.planner {
+            p.remove_slot(slot);
+            m.goals.remove(slot);
+        }
+        self.stage0.forces.remove(slot);
+        let w = &mut self.work;
+        w.bank.remove(slot);
+        w.to_goal.remove(slot);
+        w.saturated.remove(slot);
+        w.prev.remove(slot);
+        w.forces.remove(slot);
+        self.stats.safety.remove_slot(slot);
+        self.log.debug.remove_slot(slot);
+        self.stats.lost += 1;
+        (kind, Some(at))
+    }
+
+    /// UAV `uav` joins at `start` as the last slot.
+    fn join(&mut self, uav: usize, start: crate::swarm::UavState) -> EventKind {
+        let m = &mut self.model;
+        m.states.push(start);
+        m.ids.push(uav);
+        if let Some(p) = &mut m.planner {
+            p.add_slot();
+            m.goals.push(m.schedule.goal());
+        }
+        self.stage0.forces.push(Forces::default());
+        let w = &mut self.work;
+        w.bank.push(0.0);
+        w.to_goal.push(0.0);
+        w.saturated.push(false);
+        w.prev.push(start);
+        w.forces.push(Forces::default());
+        self.stats.safety.add_slot();
+        self.log.debug.add_slot();
+        self.stats.joined += 1;
+        EventKind::UavJoined { uav }
+    }
+
+    /// Zone `k` appears (`on`) or goes away; the event is placed at its centre.
+    fn zone(&mut self, k: usize, on: bool) -> (EventKind, Option<DVec2>) {
+        self.model.active[k] = on;
+        let at = Some(self.sc.world.obstacles[k].centre);
+        if !on {
+            self.stats.safety.zone_gone(k);
+            return (EventKind::ZoneOff { zone: k }, at);
+        }
+        let positions: Vec<_> = self.model.states.iter().map(|s| s.pos()).collect();
+        let caught = self.stats.safety.zone_appeared(
+            &self.sc.world.obstacles[k],
+            k,
+            &positions,
+            self.time(),
+            self.sc.metrics.no_fly_grace,
+        );
+        (EventKind::ZoneOn { zone: k, caught }, at)
+    }
+}
