@@ -192,6 +192,71 @@ const CASES: &[(&str, &str, &str)] = &[
         "name = \"t\"\n[events]\noscillation_flips = 1\n",
         "`events.oscillation_flips`: must be at least 2",
     ),
+    (
+        "an incident of an unknown kind",
+        "name = \"t\"\n[[incidents]]\nat_s = 10.0\nkind = \"explode\"\n",
+        "bad.toml:4: `incidents[0].kind`: unknown kind `explode` (expected lose, join or no_fly)",
+    ),
+    (
+        "an incident after the run",
+        "name = \"t\"\nduration_s = 100.0\n[[incidents]]\nat_s = 100.0\nkind = \"lose\"\nuav = 1\n",
+        "`incidents[0].at_s`: 100 s is not inside the run",
+    ),
+    (
+        "a loss without a UAV",
+        "name = \"t\"\n[[incidents]]\nat_s = 10.0\nkind = \"lose\"\n",
+        "`incidents[0].uav`: a `lose` incident needs `uav`",
+    ),
+    (
+        "a loss of a UAV that does not exist",
+        "name = \"t\"\n[[incidents]]\nat_s = 10.0\nkind = \"lose\"\nuav = 6\n",
+        "no UAV 6 flies at 10 s (UAVs 0 to 5 start",
+    ),
+    (
+        "a UAV lost twice",
+        "name = \"t\"\n[[incidents]]\nat_s = 20.0\nkind = \"lose\"\nuav = 2\n[[incidents]]\nat_s = 10.0\nkind = \"lose\"\nuav = 2\n",
+        "bad.toml:5: `incidents[0].uav`: UAV 2 is lost twice: at 10 s and at 20 s",
+    ),
+    (
+        "the last UAV lost",
+        "name = \"t\"\n[swarm]\nuavs = 1\n[[incidents]]\nat_s = 10.0\nkind = \"lose\"\nuav = 0\n",
+        "UAV 0 is the last one flying at 10 s",
+    ),
+    (
+        "a joining UAV that already flies",
+        "name = \"t\"\n[[incidents]]\nat_s = 10.0\nkind = \"join\"\nuav = 3\n",
+        "`incidents[0].uav`: UAV 3 is already flying at 10 s",
+    ),
+    (
+        "a joining id out of order",
+        "name = \"t\"\n[[incidents]]\nat_s = 10.0\nkind = \"join\"\nuav = 9\n",
+        "a joining UAV is a new one, UAV 6, or one lost before; got 9",
+    ),
+    (
+        "a join inside an obstacle",
+        "name = \"t\"\n[[obstacles]]\nname = \"hill\"\nvertices = [[900.0, 900.0], [1100.0, 900.0], [1100.0, 1100.0]]\n[[incidents]]\nat_s = 10.0\nkind = \"join\"\nuav = 6\nstart = [1050.0, 950.0, 0.0]\n",
+        "`incidents[0].start`: (1050.0, 950.0) is inside `hill` at 10 s",
+    ),
+    (
+        "a no-fly zone without vertices",
+        "name = \"t\"\n[[incidents]]\nat_s = 10.0\nkind = \"no_fly\"\n",
+        "`incidents[0].vertices`: a `no_fly` incident needs `vertices`",
+    ),
+    (
+        "a no-fly zone that crosses itself",
+        "name = \"t\"\n[[incidents]]\nat_s = 10.0\nkind = \"no_fly\"\nvertices = [[900.0, 900.0], [1000.0, 1000.0], [1000.0, 900.0], [900.0, 1000.0]]\n",
+        "`incidents[0].vertices`: `no-fly-0`: edges 0 and 2 cross",
+    ),
+    (
+        "a no-fly zone lifted before it appears",
+        "name = \"t\"\n[[incidents]]\nat_s = 10.0\nkind = \"no_fly\"\nvertices = [[900.0, 900.0], [1000.0, 900.0], [1000.0, 1000.0]]\nuntil_s = 5.0\n",
+        "`incidents[0].until_s`: 5 s is not after at_s = 10 s",
+    ),
+    (
+        "a key a kind does not take",
+        "name = \"t\"\n[[incidents]]\nat_s = 10.0\nkind = \"no_fly\"\nuav = 2\nvertices = [[900.0, 900.0], [1000.0, 900.0], [1000.0, 1000.0]]\n",
+        "`incidents[0].uav`: a `no_fly` incident takes no `uav`",
+    ),
 ];
 
 #[test]

@@ -584,3 +584,66 @@ fn web_serves_the_viewer_and_the_stream_and_keeps_the_page_until_ctrl_c() {
     );
     assert!(err.contains("until Ctrl-C"), "{err}");
 }
+
+/// The most instances of `component` in one row of `path`, and in its last row.
+fn rows_of<C: rerun::Component>(
+    msgs: &[LogMsg],
+    path: &str,
+    component: rerun::ComponentIdentifier,
+) -> (usize, usize) {
+    let (mut most, mut last) = (0, 0);
+    for msg in msgs {
+        let LogMsg::ArrowMsg(store, arrow) = msg else {
+            continue;
+        };
+        if store.is_blueprint() {
+            continue;
+        }
+        let chunk = Chunk::from_arrow_msg(arrow).unwrap();
+        if chunk.entity_path().to_string() == path {
+            for row in chunk.iter_component::<C>(component) {
+                most = most.max(row.len());
+                last = row.len();
+            }
+        }
+    }
+    (most, last)
+}
+
+#[test]
+fn incidents_are_drawn_lost_uavs_leave_and_zones_come_and_go() {
+    let sc = common::scenario("incident-loss", |f| {
+        f.duration_s = 1300.0;
+        f.incidents.truncate(2); // the join is at 1800 s
+    });
+    let (_, msgs) = record(&sc, VizOptions::default(), 1);
+    let points = rerun::Points2D::descriptor_positions().component;
+    let (most, last) = rows_of::<rerun::components::Position2D>(&msgs, "/world/uavs", points);
+    assert_eq!((most, last), (6, 4), "two UAVs lost by 1300 s");
+    let (_, lost) = rows_of::<rerun::components::Position2D>(&msgs, "/world/lost", points);
+    assert_eq!(lost, 2, "both losses marked where they happened");
+    let disks = rerun::Ellipses2D::descriptor_centers().component;
+    let (_, disks) = rows_of::<rerun::components::Position2D>(&msgs, "/world/sensing/disks", disks);
+    assert_eq!(disks, 4, "no disk left behind");
+    let inv = inventory(msgs);
+    for path in [
+        "metrics/incidents/coverage/0",
+        "metrics/incidents/age_mean_s/1",
+        "world/lost",
+    ] {
+        assert!(inv.contains_key(path), "{path}: {:?}", inv.keys());
+    }
+    assert!(inv["events"].1 >= 3);
+
+    let sc = common::scenario("incident-no-fly", |f| f.duration_s = 1000.0);
+    let (_, msgs) = record(&sc, VizOptions::default(), 1);
+    let strips = rerun::LineStrips2D::descriptor_strips().component;
+    let (most, last) = rows_of::<rerun::components::LineStrip2D>(&msgs, "/world/no_fly", strips);
+    assert_eq!(
+        (most, last),
+        (1, 0),
+        "the zone appears, then is lifted at 900 s"
+    );
+    let (_, fixed) = rows_of::<rerun::components::LineStrip2D>(&msgs, "/world/obstacles", strips);
+    assert_eq!(fixed, 0, "the zone is not drawn among the obstacles");
+}

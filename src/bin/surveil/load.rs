@@ -154,6 +154,11 @@ fn follows_speed(key: &str) -> bool {
     key == "dt_s" || key.starts_with("schedule.")
 }
 
+/// Keys whose checks depend on the duration (an incident after the end).
+fn follows_duration(key: &str) -> bool {
+    key.starts_with("incidents[") && (key.ends_with(".at_s") || key.ends_with(".until_s"))
+}
+
 /// The error a user should read: the flag that caused it, or the file's line.
 fn blame(e: ScenarioError, set: &[Set], loaded: &Loaded) -> anyhow::Error {
     let Some(key) = e.key().map(str::to_string) else {
@@ -166,6 +171,12 @@ fn blame(e: ScenarioError, set: &[Set], loaded: &Loaded) -> anyhow::Error {
             return anyhow!("{}: {message}", s.flag);
         }
         return anyhow!("{}: `{key}`: {message}", s.flag);
+    }
+    if follows_duration(&key)
+        && let Some(d) = set.iter().find(|s| s.key == "duration_s")
+    {
+        let located = e.with_line_from(&loaded.text);
+        return anyhow!("{}: {located}", d.flag);
     }
     if follows_speed(&key)
         && let Some(speed) = set.iter().find(|s| s.key == "swarm.speed_mps")
