@@ -171,7 +171,10 @@ fn space_pauses_plus_speeds_up_and_q_ends_the_run_in_a_real_terminal() {
     let file = std::fs::File::open(dir.join("k.rrd")).unwrap();
     let msgs =
         rerun::external::re_log_encoding::DecoderApp::decode_lazy(std::io::BufReader::new(file))
-            .map(|m| m.expect("the .rrd decodes"))
+            .filter(|m| {
+                assert!(m.is_ok(), "the .rrd decodes");
+                true
+            })
             .count();
     assert!(msgs > 10, "{msgs} messages");
 }
