@@ -14,6 +14,8 @@ fn quick_reproduce_writes_every_figure_csv_and_the_report() {
         "fig10_sensed_area.png",
         "fig11_time_to_90.png",
         "fig12_vs_cell_based.png",
+        "robustness_coverage.png",
+        "robustness_age.png",
     ] {
         let bytes = std::fs::read(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(
@@ -27,13 +29,14 @@ fn quick_reproduce_writes_every_figure_csv_and_the_report() {
         ("fig11_time_to_90.csv", "speed_mps,scheme"),
         ("fig12_vs_cell_based.csv", "uavs,scheme"),
         ("turns.csv", "scheme,"),
+        ("robustness.csv", "run,t_s,coverage_mean"),
     ] {
         let text = std::fs::read_to_string(dir.join(name)).unwrap();
         assert!(text.starts_with(header), "{name}");
         assert!(text.lines().count() > 3, "{name}");
     }
     let report = std::fs::read_to_string(dir.join("REPORT.md")).unwrap();
-    for claim in 1..=6 {
+    for claim in 1..=7 {
         assert!(
             report.contains(&format!("\n{claim}. *")),
             "claim {claim} missing"
@@ -54,5 +57,7 @@ fn quick_reproduce_writes_every_figure_csv_and_the_report() {
     // made-up inputs in src/experiments/reproduce/claims.rs, both ways).
     let verdicts =
         report.matches("**holds**").count() + report.matches("**does not hold**").count();
-    assert_eq!(verdicts, 1 + 2 + 2 + 2 + 1 + 2, "{report}");
+    assert_eq!(verdicts, 1 + 2 + 2 + 2 + 1 + 2 + 1, "{report}");
+    // The losses happen at a quarter of the run: 75 s of --quick's 300.
+    assert!(report.contains("lose 1 or 2 at 75 s"), "{report}");
 }

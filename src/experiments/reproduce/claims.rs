@@ -28,6 +28,23 @@ pub(super) struct Turns {
 /// Mean ± sd real-time sensed area by (UAVs, scheme).
 pub(super) type Sensed = BTreeMap<(u32, Scheme), (f64, f64)>;
 
+/// One row of the robustness claim: 6 UAVs with `lost` of them lost, against
+/// `6 − lost` from the start.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Robust {
+    pub(super) lost: u32,
+    /// Final coverage: [with the loss, fewer from the start].
+    pub(super) coverage: [f64; 2],
+    /// Mean age after the loss, time-averaged: [with the loss, fewer from the start].
+    pub(super) age_after: [f64; 2],
+    /// Collisions in the runs with the loss.
+    pub(super) collisions: u64,
+}
+
+/// How much worse than flying fewer from the start a loss may leave the
+/// swarm and still count as not affecting it: 0.01 of final coverage, 5 % of mean age.
+pub(super) const ROBUST_TOLERANCE: (f64, f64) = (0.01, 0.05);
+
 /// What the claims are judged on.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Inputs {
@@ -46,6 +63,9 @@ pub(super) struct Inputs {
     pub(super) fig12: BTreeMap<(Scheme, u32), f64>,
     /// Turns by scheme: two obstacles, 6 UAVs, 10 m/s.
     pub(super) turns: BTreeMap<Scheme, Turns>,
+    /// The robustness runs, and when their UAVs were lost.
+    pub(super) robustness: Vec<Robust>,
+    pub(super) loss_at: f64,
 }
 
 /// A claim's verdicts (each part of it, holds or not) and its paragraph.
@@ -346,7 +366,62 @@ pub(super) fn turns(i: &Inputs) -> Claim {
     }
 }
 
-/// Every claim, in MODEL.md §8's order.
+/// Claim 7, the article's robustness argument ("the loss or damage of
+/// individual UAV does not affect the performance of the system"): a swarm
+/// that loses UAVs mid-mission does as well as one that flew the smaller
+/// count from the start (final coverage within 0.01, mean age after the loss
+/// within 5 %), and still flies collision-free.
+pub(super) fn robustness(i: &Inputs) -> Claim {
+    let (dc, da) = ROBUST_TOLERANCE;
+    let mut table = String::from(
+        "| UAVs lost | final coverage, lost / fewer from the start | mean age after the loss (s), lost / fewer | collisions |\n\
+         |---:|---:|---:|---:|\n",
+    );
+    let mut ok = !i.robustness.is_empty();
+    let mut failed = Vec::new();
+    for r in &i.robustness {
+        let cov = r.coverage[0] >= r.coverage[1] - dc;
+        let age = r.age_after[0] <= r.age_after[1] * (1.0 + da);
+        let safe = r.collisions == 0;
+        if !(cov && age && safe) {
+            failed.push(r.lost);
+        }
+        ok &= cov && age && safe;
+        let _ = writeln!(
+            table,
+            "| {} | {:.3} / {:.3} | {:.0} / {:.0} | {} |",
+            r.lost, r.coverage[0], r.coverage[1], r.age_after[0], r.age_after[1], r.collisions
+        );
+    }
+    let outcome = if failed.is_empty() {
+        "Each swarm with a loss is within both tolerances of the smaller swarm, and collision-free."
+            .to_string()
+    } else {
+        format!(
+            "Outside a tolerance or with a collision: {} lost.",
+            failed
+                .iter()
+                .map(u32::to_string)
+                .collect::<Vec<_>>()
+                .join(" and ")
+        )
+    };
+    Claim {
+        verdicts: vec![("a loss costs no more than flying fewer", ok)],
+        text: format!(
+            "*The loss or damage of individual UAV does not affect the performance of the system* \
+             (the article's introduction; robustness figures): {}. Judged as: 6 composite UAVs that \
+             lose 1 or 2 at {} s end with a final coverage within {dc} of, and a mean age after \
+             the loss within {:.0} % of, a swarm that flew 5 or 4 from the start, without a \
+             collision. {outcome}\n\n{table}",
+            verdict(ok),
+            i.loss_at,
+            100.0 * da
+        ),
+    }
+}
+
+/// Every claim, in MODEL.md §8's order, and the robustness claim.
 pub(super) fn all(i: &Inputs) -> Vec<Claim> {
     vec![
         collision_free(i),
@@ -355,6 +430,7 @@ pub(super) fn all(i: &Inputs) -> Vec<Claim> {
         time_to_90(i),
         versus_cell_based(i),
         turns(i),
+        robustness(i),
     ]
 }
 
@@ -419,6 +495,20 @@ mod tests {
                 )
             })
             .collect();
+        let robustness = vec![
+            Robust {
+                lost: 1,
+                coverage: [0.95, 0.95],
+                age_after: [800.0, 800.0],
+                collisions: 0,
+            },
+            Robust {
+                lost: 2,
+                coverage: [0.93, 0.935],
+                age_after: [1000.0, 1040.0],
+                collisions: 0,
+            },
+        ];
         Inputs {
             duration: 4800.0,
             seeds: 5,
@@ -428,6 +518,8 @@ mod tests {
             t90,
             fig12,
             turns,
+            robustness,
+            loss_at: 1200.0,
         }
     }
 

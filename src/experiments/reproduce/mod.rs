@@ -14,7 +14,9 @@ use crate::scenario::ScenarioError;
 use crate::swarm::schedule::Scheme;
 use crate::viz::colors;
 use claims::{CoverageRow, Inputs, Turns};
-use runs::{Cfg, FIG12_UAVS, LAYOUTS, RCS, Results, SCHEMES, SPEEDS, fig89, fly, mean_sd};
+use runs::{
+    Cfg, FIG12_UAVS, LAYOUTS, LOSSES, RCS, Results, SCHEMES, SPEEDS, fig89, fly, loss_time, mean_sd,
+};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -106,6 +108,7 @@ impl Figures<'_> {
                             uavs,
                             rc,
                             speed: 10.0,
+                            lost: 0,
                         };
                         let h = self.r.history(cfg, |x| x.coverage);
                         for (t, m, sd) in &h {
@@ -263,6 +266,117 @@ impl Figures<'_> {
         Ok(out)
     }
 
+    /// The robustness figure: 6 composite UAVs losing none, one and two at a
+    /// quarter of the run, against 5 and 4 from the start; coverage and mean
+    /// age over time, and the rows of claim 7.
+    fn robustness(&self, at: f64) -> Result<Vec<claims::Robust>, ReproduceError> {
+        let mut csv =
+            String::from("run,t_s,coverage_mean,coverage_sd,age_mean_s_mean,age_mean_s_sd\n");
+        let (mut cov, mut age) = (Vec::new(), Vec::new());
+        let mut rows = Vec::new();
+        let after = |cfg: Cfg| {
+            // The time average of the mean age after the loss, per run, then over the seeds.
+            let per_run: Vec<f64> = self
+                .r
+                .select(cfg)
+                .iter()
+                .map(|o| {
+                    let later: Vec<f64> = o
+                        .samples
+                        .iter()
+                        .filter(|s| s.t_s >= at)
+                        .map(|s| s.age_mean_s)
+                        .collect();
+                    mean_sd(&later).0
+                })
+                .collect();
+            mean_sd(&per_run).0
+        };
+        for lost in LOSSES {
+            for (cfg, label) in [
+                (
+                    Cfg {
+                        lost,
+                        ..Cfg::base(Scheme::Composite, 6)
+                    },
+                    match lost {
+                        0 => "6 UAVs, none lost".to_string(),
+                        n => format!("6 UAVs, {n} lost at {at:.0} s"),
+                    },
+                ),
+                (
+                    Cfg::base(Scheme::Composite, 6 - lost),
+                    format!("{} UAVs from the start", 6 - lost),
+                ),
+            ] {
+                if lost == 0 && cfg.lost == 0 && label.contains("from the start") {
+                    continue; // the same runs as "6 UAVs, 0 lost"
+                }
+                let c = self.r.history(cfg, |x| x.coverage);
+                let a = self.r.history(cfg, |x| x.age_mean_s);
+                for ((t, cm, csd), (_, am, asd)) in c.iter().zip(&a) {
+                    let _ = writeln!(csv, "{label},{t},{cm:.5},{csd:.5},{am:.1},{asd:.1}");
+                }
+                let color = colors::scheme(match (cfg.lost, cfg.uavs) {
+                    (0, 6) => Scheme::Composite,
+                    (_, 6) => Scheme::ToAndFro,
+                    _ => Scheme::Quarter,
+                });
+                let color = if lost == 2 {
+                    colors::lighter(color)
+                } else {
+                    color
+                };
+                cov.push(Series {
+                    label: label.clone(),
+                    points: c.iter().map(|&(t, m, _)| (t, m)).collect(),
+                    color,
+                    markers: false,
+                });
+                age.push(Series {
+                    label,
+                    points: a.iter().map(|&(t, m, _)| (t, m)).collect(),
+                    color,
+                    markers: false,
+                });
+            }
+            if lost > 0 {
+                let lossy = Cfg {
+                    lost,
+                    ..Cfg::base(Scheme::Composite, 6)
+                };
+                let fewer = Cfg::base(Scheme::Composite, 6 - lost);
+                rows.push(claims::Robust {
+                    lost,
+                    coverage: [lossy, fewer].map(|c| self.r.stat(c, |s| s.coverage_final).0),
+                    age_after: [after(lossy), after(fewer)],
+                    collisions: self
+                        .r
+                        .select(lossy)
+                        .iter()
+                        .map(|o| o.summary.collisions)
+                        .sum(),
+                });
+            }
+        }
+        write(self.dir, "robustness.csv", &csv)?;
+        self.plot(
+            "robustness_coverage.png",
+            &format!("Coverage when UAVs are lost at {at:.0} s (composite, two obstacles)"),
+            "time (s)",
+            "coverage (fraction)",
+            &cov,
+        )?;
+        self.plot(
+            "robustness_age.png",
+            &format!("Mean cell age when UAVs are lost at {at:.0} s (composite, two obstacles)"),
+            "time (s)",
+            "mean age (s)",
+            &age,
+        )?;
+        Ok(rows)
+    }
+
     /// Turns per UAV and goal switches, two obstacles, 6 UAVs.
     fn turns(&self) -> Result<BTreeMap<Scheme, Turns>, ReproduceError> {
         let mut csv = String::from(
@@ -317,6 +431,8 @@ pub fn reproduce(
         t90: figs.time_to_90()?,
         fig12: figs.versus_cell_based()?,
         turns: figs.turns()?,
+        robustness: figs.robustness(loss_time(plan))?,
+        loss_at: loss_time(plan),
     };
     let steps: Vec<f64> = {
         let mut v: Vec<f64> = r.runs.iter().map(|(_, o)| o.summary.dt_s).collect();

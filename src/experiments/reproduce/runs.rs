@@ -4,6 +4,7 @@
 use super::{Plan, ReproduceError};
 use crate::driver::{Drive, NoFrames, drive};
 use crate::metrics::{Summary, TimeSample};
+use crate::scenario::file::IncidentFile;
 use crate::scenario::{Scenario, ScenarioError, ScenarioFile, builtin};
 use crate::sim::Simulation;
 use crate::swarm::schedule::Scheme;
@@ -32,6 +33,8 @@ pub(super) struct Cfg {
     pub(super) uavs: u32,
     pub(super) rc: f64,
     pub(super) speed: f64,
+    /// UAVs lost at a quarter of the run (the robustness figure): UAV 2, then UAV 3.
+    pub(super) lost: u32,
 }
 
 impl Cfg {
@@ -43,8 +46,17 @@ impl Cfg {
             uavs,
             rc: 70.0,
             speed: 10.0,
+            lost: 0,
         }
     }
+}
+
+/// The robustness figure's losses: none, one and two of 6 UAVs.
+pub(super) const LOSSES: [u32; 3] = [0, 1, 2];
+
+/// When the robustness runs lose their UAVs: a quarter of the run (1200 s of 4800).
+pub(super) fn loss_time(plan: Plan) -> f64 {
+    plan.duration / 4.0
 }
 
 /// One run of the plan: a configuration and a seed.
@@ -72,6 +84,7 @@ pub(super) fn fig89() -> Vec<Cfg> {
                         uavs,
                         rc,
                         speed: 10.0,
+                        lost: 0,
                     });
                 }
             }
@@ -109,6 +122,14 @@ fn keys(plan: Plan) -> Vec<Key> {
             add(Cfg::base(s, uavs));
         }
     }
+    // Robustness: 6 composite UAVs losing 0, 1, 2, against 5 and 4 from the start.
+    for lost in LOSSES {
+        add(Cfg {
+            lost,
+            ..Cfg::base(Scheme::Composite, 6)
+        });
+        add(Cfg::base(Scheme::Composite, 6 - lost));
+    }
     out
 }
 
@@ -120,6 +141,17 @@ fn scenario(k: &Key, plan: Plan) -> Result<Scenario, ScenarioError> {
     f.swarm.speed_mps = k.cfg.speed;
     f.seed = k.seed;
     f.duration_s = plan.duration;
+    for uav in (2..).take(k.cfg.lost as usize) {
+        f.incidents.push(IncidentFile {
+            at_s: loss_time(plan),
+            kind: "lose".into(),
+            uav: Some(uav),
+            start: None,
+            vertices: None,
+            until_s: None,
+            name: String::new(),
+        });
+    }
     // The built-in layouts leave dt_s to the time-step rule (0.05 s at 5 m/s).
     Scenario::from_file(&f, k.cfg.layout)
 }
