@@ -79,13 +79,15 @@ pub fn line_chart(
             .copied()
             .filter(|p| p.1.is_finite())
             .collect();
-        chart
+        let drawn = chart
             .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
-            .map_err(|e| err(&e))?
-            .label(s.label.clone())
-            .legend(move |(x, y)| {
+            .map_err(|e| err(&e))?;
+        // A series without a label draws no legend entry.
+        if !s.label.is_empty() {
+            drawn.label(s.label.clone()).legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
             });
+        }
         if s.markers {
             chart
                 .draw_series(pts.iter().map(|&p| Circle::new(p, 4, color.filled())))

@@ -29,6 +29,10 @@ pub enum Command {
     /// Regenerate the article's experiments: PNG figures, one CSV per figure
     /// and REPORT.md, which says which of its claims hold in our runs.
     Reproduce(ReproduceArgs),
+    /// Find the smallest number of UAVs that meets a target for a scenario and
+    /// scheme (over several seeds): grows N, then bisects; prints the table,
+    /// writes it as CSV and a PNG curve with the target line.
+    Size(Box<SizeArgs>),
     /// Measure the step's throughput against swarm size (UAV-steps/s and
     /// real-time factor), with and without coverage, on 1 and all threads.
     Bench(BenchArgs),
@@ -303,4 +307,54 @@ pub struct ReproduceArgs {
     /// No progress on stderr.
     #[arg(long, short)]
     pub quiet: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct SizeArgs {
+    /// A scenario file, or the name of a built-in scenario (default: the built-in default).
+    #[arg(value_name = "SCENARIO")]
+    pub scenario: Option<String>,
+    /// What the fleet must reach: METRIC>=VALUE or METRIC<=VALUE, optionally
+    /// @SECONDS, with METRIC one of coverage, time_to_90, sensed_area,
+    /// age_mean, age_max, revisit_p95, old_fraction. E.g. "coverage>=0.9@3600",
+    /// "age_mean<=600".
+    #[arg(long, value_name = "TARGET", value_parser = parse_target)]
+    pub target: surveil::experiments::size::Target,
+    #[command(flatten)]
+    pub overrides: Overrides,
+    /// Seeds every N is flown with: a count (1..N), a list, or a range A..B.
+    #[arg(long, value_name = "N | S,.. | A..B", default_value = "5")]
+    pub seeds: String,
+    /// The share of the seeds that must meet the target (1: every one).
+    #[arg(long, value_name = "Q", default_value_t = 1.0)]
+    pub share: f64,
+    /// The smallest N tried.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub min_uavs: u32,
+    /// The largest N tried (less if the scenario's start layout holds fewer).
+    #[arg(long, value_name = "N", default_value_t = 64)]
+    pub max_uavs: u32,
+    /// Worker threads [default: all cores].
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// Folder for size.csv and size.png.
+    #[arg(long, value_name = "DIR", default_value = "size")]
+    pub out: PathBuf,
+    /// For a cluster: fly part K of N of the full scan (every N from
+    /// --min-uavs to --max-uavs, every seed) into --lines; decide later with --from.
+    #[arg(long, value_name = "K/N", requires = "lines")]
+    pub shard: Option<surveil::experiments::sweep::Shard>,
+    /// Where --shard writes its runs (JSON lines).
+    #[arg(long, value_name = "FILE.jsonl")]
+    pub lines: Option<PathBuf>,
+    /// Decide from the lines of shards instead of flying.
+    #[arg(long, value_name = "FILE.jsonl", num_args = 1.., conflicts_with = "shard")]
+    pub from: Vec<PathBuf>,
+    /// No progress on stderr.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+fn parse_target(s: &str) -> Result<surveil::experiments::size::Target, String> {
+    s.parse()
 }

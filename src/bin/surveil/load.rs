@@ -208,3 +208,14 @@ pub fn scenario(name: Option<&str>, o: &Overrides) -> Result<Scenario> {
     let set = apply(&mut file, &loaded.source, o)?;
     Scenario::from_file(&file, &loaded.source).map_err(|e| blame(e, &set, &loaded))
 }
+
+/// The file form with the overrides applied, for commands that build many
+/// scenarios from one (`size`): the same rules as [`scenario`].
+pub fn with_overrides(name: &str, o: &Overrides) -> Result<ScenarioFile> {
+    let loaded = load(name)?;
+    let mut file = loaded.file.clone();
+    let set = apply(&mut file, &loaded.source, o)?;
+    // Checked once here, so that a flag's error names the flag.
+    Scenario::from_file(&file, &loaded.source).map_err(|e| blame(e, &set, &loaded))?;
+    Ok(file)
+}

@@ -55,6 +55,7 @@ fn main() {
         Command::Bench(args) => bench::bench(&args, &stop),
         Command::Compare(args) => compare::compare(&args, &stop),
         Command::Reproduce(args) => reproduce::reproduce(&args, &stop),
+        Command::Size(args) => size::size(&args, &stop),
         Command::Scenarios { dump } => scenarios::scenarios(dump.as_deref()),
         Command::Validate { files } => validate::validate(&files),
     };

@@ -5,5 +5,6 @@ pub mod compare;
 pub mod reproduce;
 pub mod run;
 pub mod scenarios;
+pub mod size;
 pub mod sweep;
 pub mod validate;
