@@ -431,7 +431,7 @@ impl Sizing {
             .iter()
             .filter(|r| pick.is_none_or(|p| r.uavs < p))
             .map(|r| r.uavs)
-            .last();
+            .next_back();
         let runs = rows.iter().map(|r| r.values.len()).sum();
         Found {
             rows,
