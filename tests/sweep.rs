@@ -141,3 +141,148 @@ fn the_readme_sweep_grid_runs_as_printed() {
         );
     }
 }
+
+/// `--sbatch`: the job array's script, run as Slurm would run each task (its
+/// environment variables set), flies the shards; `merge` puts them back in
+/// grid order (equal to a one-process sweep) and names a missing shard;
+/// `summarize` reads the result.
+#[test]
+fn the_sbatch_script_flies_the_shards_and_merge_and_summarize_read_them() {
+    let dir = common::tmp("sweep-sbatch");
+    let grid = [
+        "sweep",
+        "paper-two-obstacles",
+        "--schemes",
+        "quarter,composite",
+        "--uavs",
+        "3",
+        "--speeds",
+        "10,15",
+        "--seeds",
+        "1..2",
+        "--duration",
+        "120",
+    ];
+    let mut args = grid.to_vec();
+    args.extend([
+        "--sbatch",
+        "3",
+        "--sbatch-dir",
+        "job",
+        "--cpus-per-task",
+        "1",
+    ]);
+    let out = common::surveil(&dir, &args);
+    let script = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        script.contains("#SBATCH --array=1-3") && script.contains("#SBATCH --cpus-per-task=1"),
+        "{script}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("job/sweep.sbatch"))
+            .unwrap()
+            .trim_end(),
+        script.trim_end()
+    );
+    assert!(
+        std::fs::read_to_string(dir.join("job/sweep.toml"))
+            .unwrap()
+            .contains("speeds = [10.0, 15.0]")
+    );
+    for k in 1..=3 {
+        let status = std::process::Command::new("bash")
+            .arg(dir.join("job/sweep.sbatch"))
+            .env("SLURM_ARRAY_TASK_ID", k.to_string())
+            .env("SLURM_CPUS_PER_TASK", "1")
+            .status()
+            .unwrap();
+        assert!(status.success(), "task {k}");
+    }
+    let mut one = grid.to_vec();
+    one.extend(["-q", "--out", "one.jsonl"]);
+    common::surveil(&dir, &one);
+    let merge = |files: &[&str]| {
+        let mut args = vec!["merge"];
+        args.extend(files);
+        args.extend([
+            "--grid",
+            "job/sweep.toml",
+            "--shards",
+            "3",
+            "--out",
+            "merged.jsonl",
+        ]);
+        std::process::Command::new(common::bin())
+            .args(&args)
+            .current_dir(&dir)
+            .output()
+            .unwrap()
+    };
+    // The shards given in any order.
+    let out = merge(&["job/runs-3.jsonl", "job/runs-1.jsonl", "job/runs-2.jsonl"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let strip = |path: &str| -> Vec<serde_json::Value> {
+        std::fs::read_to_string(dir.join(path))
+            .unwrap()
+            .lines()
+            .map(|l| {
+                let mut v: serde_json::Value = serde_json::from_str(l).unwrap();
+                v.as_object_mut().unwrap().remove("wall_time_s");
+                v.as_object_mut().unwrap().remove("uav_steps_per_s");
+                v
+            })
+            .collect()
+    };
+    assert_eq!(strip("merged.jsonl"), strip("one.jsonl"));
+    assert_eq!(strip("merged.jsonl").len(), 8);
+    // Shard 2 lost: its runs (1, 4, 7) are named, with the --shard to re-fly.
+    std::fs::remove_file(dir.join("merged.jsonl")).unwrap();
+    let out = merge(&["job/runs-1.jsonl", "job/runs-3.jsonl"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("missing: runs 1, 4, 7") && err.contains("--shard 2/3"),
+        "{err}"
+    );
+    assert!(
+        err.contains("3 of 8 runs missing") && !dir.join("merged.jsonl").exists(),
+        "{err}"
+    );
+    // summarize: a row per group (scheme × speed), mean ± sd over the 2 seeds.
+    let out = common::surveil(
+        &dir,
+        &[
+            "summarize",
+            "one.jsonl",
+            "--csv",
+            "s.csv",
+            "--plot",
+            "coverage_final:speed_mps",
+            "--plot-dir",
+            "plots",
+        ],
+    );
+    let table = String::from_utf8_lossy(&out.stdout);
+    let rows = table
+        .lines()
+        .filter(|l| l.starts_with("| paper-two-obstacles |"))
+        .count();
+    assert_eq!(rows, 4, "{table}");
+    assert!(
+        table.contains("| quarter | 3 | 15.0 |") && table.contains(" ± "),
+        "{table}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("s.csv"))
+            .unwrap()
+            .lines()
+            .count(),
+        5
+    );
+    let png = std::fs::read(dir.join("plots/coverage_final-vs-speed_mps.png")).unwrap();
+    assert!(png.starts_with(b"\x89PNG") && png.len() > 10_000);
+}

@@ -1,11 +1,16 @@
 //! Experiments over many runs: throughput benchmarks ([`bench`]), schemes
 //! side by side ([`compare`]), parameter sweeps in parallel ([`sweep`]), the
-//! article's figures ([`reproduce`]) and fleet sizing ([`size`]).
+//! article's figures ([`reproduce`]), fleet sizing ([`size`]), and a
+//! sweep's life on a cluster: job scripts ([`sbatch`]), shards merged back
+//! ([`merge`]) and read ([`summarize`]).
 
 pub mod bench;
 pub mod compare;
+pub mod merge;
 pub mod plots;
 pub mod queue;
 pub mod reproduce;
+pub mod sbatch;
 pub mod size;
+pub mod summarize;
 pub mod sweep;

@@ -29,6 +29,14 @@ pub enum Command {
     /// Regenerate the article's experiments: PNG figures, one CSV per figure
     /// and REPORT.md, which says which of its claims hold in our runs.
     Reproduce(ReproduceArgs),
+    /// Put the JSON lines of a sweep's shards back in grid order into one
+    /// file; report the runs missing or there twice, and the --shard that
+    /// re-flies them.
+    Merge(MergeArgs),
+    /// Read a sweep's runs: mean ± sd (and n) of the main metrics for each
+    /// group of runs that differ only in the seed, as Markdown (stdout) and
+    /// CSV, and PNG plots of a metric against an axis, one line per scheme.
+    Summarize(SummarizeArgs),
     /// Find the smallest number of UAVs that meets a target for a scenario and
     /// scheme (over several seeds): grows N, then bisects; prints the table,
     /// writes it as CSV and a PNG curve with the target line.
@@ -237,6 +245,22 @@ pub struct SweepArgs {
     /// Check every run of the grid and say how many there are; fly none.
     #[arg(long)]
     pub dry_run: bool,
+    /// Write a Slurm job array of this many shards instead of flying: the
+    /// grid (sweep.toml), the array (sweep.sbatch, printed) and a merge job
+    /// (merge.sbatch) in --sbatch-dir.
+    #[arg(long, value_name = "SHARDS", conflicts_with_all = ["shard", "dry_run"])]
+    pub sbatch: Option<usize>,
+    /// The job's folder (created): the grid, the scripts, the shards' lines, the logs.
+    #[arg(
+        long,
+        value_name = "DIR",
+        default_value = "sweep-job",
+        requires = "sbatch"
+    )]
+    pub sbatch_dir: PathBuf,
+    /// CPUs per array task [default: --threads, else 2].
+    #[arg(long, value_name = "N", requires = "sbatch")]
+    pub cpus_per_task: Option<usize>,
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
@@ -357,4 +381,36 @@ pub struct SizeArgs {
 
 fn parse_target(s: &str) -> Result<surveil::experiments::size::Target, String> {
     s.parse()
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct MergeArgs {
+    /// The shards' JSON lines.
+    #[arg(required = true, value_name = "FILE.jsonl")]
+    pub files: Vec<PathBuf>,
+    /// The merged lines, in grid order (written only when no run is missing).
+    #[arg(long, value_name = "FILE.jsonl")]
+    pub out: PathBuf,
+    /// The sweep's grid, to find runs missing at its end too.
+    #[arg(long, value_name = "FILE.toml")]
+    pub grid: Option<PathBuf>,
+    /// How many shards the sweep was split into, to name the --shard of a missing run.
+    #[arg(long, value_name = "N")]
+    pub shards: Option<usize>,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct SummarizeArgs {
+    /// A sweep's JSON lines (one file, or several).
+    #[arg(required = true, value_name = "FILE.jsonl")]
+    pub files: Vec<PathBuf>,
+    /// Also write the table as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    pub csv: Option<PathBuf>,
+    /// Plot METRIC against AXIS (keys of the lines), e.g. coverage_final:speed_mps; repeatable.
+    #[arg(long, value_name = "METRIC:AXIS")]
+    pub plot: Vec<String>,
+    /// Folder for the plots (METRIC-vs-AXIS.png).
+    #[arg(long, value_name = "DIR", default_value = ".")]
+    pub plot_dir: PathBuf,
 }

@@ -2,9 +2,11 @@
 
 pub mod bench;
 pub mod compare;
+pub mod merge;
 pub mod reproduce;
 pub mod run;
 pub mod scenarios;
 pub mod size;
+pub mod summarize;
 pub mod sweep;
 pub mod validate;

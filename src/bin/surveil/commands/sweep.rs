@@ -36,14 +36,17 @@ pub fn parse_seeds(s: &str) -> Result<Vec<u64>> {
         .collect()
 }
 
+/// A sweep file.
+pub fn load_grid(path: &std::path::Path) -> Result<Grid> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    toml::from_str::<Grid>(&text).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))
+}
+
 /// The grid of a sweep: the `--grid` file, then the flags over it.
 pub fn grid(args: &SweepArgs) -> Result<Grid> {
     let mut grid = match &args.grid {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read {}", path.display()))?;
-            toml::from_str::<Grid>(&text).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?
-        }
+        Some(path) => load_grid(path)?,
         None => Grid::default(),
     };
     grid.scenarios.extend(args.scenarios.iter().cloned());
@@ -78,6 +81,9 @@ pub fn sweep(args: &SweepArgs, stop: &Stop) -> Result<i32> {
     let shard = args.shard.unwrap_or(Shard::ALL);
     let mine: Vec<_> = all.into_iter().filter(|r| shard.holds(r.index)).collect();
     let runs = sweep::check_all(&mine)?;
+    if let Some(shards) = args.sbatch {
+        return sbatch(args, grid, shards, runs.len());
+    }
     if args.dry_run {
         let steps: u64 = runs
             .iter()
@@ -147,5 +153,50 @@ pub fn sweep(args: &SweepArgs, stop: &Stop) -> Result<i32> {
     if stop.any() {
         return Ok(stop.code());
     }
+    Ok(0)
+}
+
+/// `--sbatch N`: the grid, the job array and the merge job in `--sbatch-dir`.
+fn sbatch(args: &SweepArgs, mut grid: Grid, shards: usize, runs: usize) -> Result<i32> {
+    use surveil::experiments::sbatch::{Job, merge_script, sweep_script};
+    if shards == 0 || shards > runs.max(1) {
+        bail!("--sbatch {shards}: from 1 to the grid's {runs} runs");
+    }
+    let dir = &args.sbatch_dir;
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let dir =
+        std::fs::canonicalize(dir).with_context(|| format!("cannot find {}", dir.display()))?;
+    // Scenario files by absolute path: the jobs run in the job's folder.
+    for s in &mut grid.scenarios {
+        let p = std::path::Path::new(s.as_str());
+        if p.is_file() {
+            *s = std::fs::canonicalize(p)?.display().to_string();
+        }
+    }
+    if grid.scenarios.is_empty() {
+        grid.scenarios.push(builtin::DEFAULT.into());
+    }
+    let surveil = std::env::current_exe().context("cannot find the surveil binary")?;
+    let job = Job {
+        shards,
+        cpus: args.cpus_per_task.or(args.threads).unwrap_or(2).max(1),
+        dir: &dir,
+        surveil: &surveil,
+        runs,
+    };
+    let toml = toml::to_string(&grid).context("cannot write the grid")?;
+    write_atomic(
+        &dir.join("sweep.toml"),
+        &format!("# The grid of sweep.sbatch ({runs} runs).\n{toml}"),
+    )?;
+    let script = sweep_script(&job);
+    write_atomic(&dir.join("sweep.sbatch"), &script)?;
+    write_atomic(&dir.join("merge.sbatch"), &merge_script(&job))?;
+    say!("{}", script.trim_end());
+    eprintln!(
+        "wrote {0}/sweep.toml, {0}/sweep.sbatch and {0}/merge.sbatch; submit with\n  \
+         jid=$(sbatch --parsable {0}/sweep.sbatch) && sbatch --dependency=afterok:$jid {0}/merge.sbatch",
+        dir.display()
+    );
     Ok(0)
 }

@@ -1,0 +1,42 @@
+//! `surveil summarize`: a sweep's runs as a table a person can read.
+
+use crate::cli::SummarizeArgs;
+use crate::output::{say, write_atomic};
+use anyhow::{Context, Result, bail};
+use surveil::experiments::summarize;
+
+/// `surveil summarize`.
+pub fn summarize(args: &SummarizeArgs) -> Result<i32> {
+    let mut runs = Vec::new();
+    for f in &args.files {
+        let text =
+            std::fs::read_to_string(f).with_context(|| format!("cannot read {}", f.display()))?;
+        for (i, l) in text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty())
+        {
+            let v: serde_json::Value = serde_json::from_str(l)
+                .map_err(|e| anyhow::anyhow!("{}:{}: not a JSON line ({e})", f.display(), i + 1))?;
+            runs.push(v);
+        }
+    }
+    if runs.is_empty() {
+        bail!("the files hold no runs");
+    }
+    let groups = summarize::groups(&runs);
+    say!("{}", summarize::markdown(&groups).trim_end());
+    if let Some(path) = &args.csv {
+        write_atomic(path, &summarize::csv(&groups))?;
+    }
+    for spec in &args.plot {
+        std::fs::create_dir_all(&args.plot_dir)
+            .with_context(|| format!("cannot create {}", args.plot_dir.display()))?;
+        let file = args
+            .plot_dir
+            .join(format!("{}.png", spec.replace(':', "-vs-")));
+        summarize::plot(&runs, spec, &file)?;
+        eprintln!("wrote {}", file.display());
+    }
+    Ok(0)
+}

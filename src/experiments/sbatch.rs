@@ -1,0 +1,105 @@
+//! Slurm job scripts for a sweep: a job array with one task per shard, each
+//! flying `sweep --grid FILE --shard K/N`, and a merge job to run after them
+//! (`--dependency=afterok`). The grid is a file beside the scripts, so the
+//! jobs do not depend on the command line that wrote them.
+
+use std::path::Path;
+
+/// What the scripts run.
+#[derive(Debug, Clone)]
+pub struct Job<'a> {
+    /// Shards, one array task each.
+    pub shards: usize,
+    /// CPUs per task (the sweep's threads).
+    pub cpus: usize,
+    /// The folder of the grid, the scripts, the shards' lines and the logs.
+    pub dir: &'a Path,
+    /// The surveil binary the tasks run.
+    pub surveil: &'a Path,
+    /// The runs in the grid (for the comments and the merge's check).
+    pub runs: usize,
+}
+
+/// Quotes `s` for a POSIX shell.
+fn sh(s: &Path) -> String {
+    format!("'{}'", s.display().to_string().replace('\'', r"'\''"))
+}
+
+/// The job array: task K of N flies shard K/N into `runs-K.jsonl`.
+pub fn sweep_script(job: &Job) -> String {
+    let (dir, surveil) = (sh(job.dir), sh(job.surveil));
+    format!(
+        "#!/bin/bash
+# A surveil sweep of {runs} runs in {n} shards, one Slurm array task each.
+# Written by `surveil sweep ... --sbatch {n}`; the grid is sweep.toml beside it.
+# Submit both jobs (the merge runs once every shard succeeded):
+#   jid=$(sbatch --parsable {dir}/sweep.sbatch) && sbatch --dependency=afterok:$jid {dir}/merge.sbatch
+#SBATCH --job-name=surveil-sweep
+#SBATCH --array=1-{n}
+#SBATCH --cpus-per-task={cpus}
+#SBATCH --output={log}/slurm-sweep-%a.out
+set -euo pipefail
+cd {dir}
+exec {surveil} sweep --grid sweep.toml --threads \"$SLURM_CPUS_PER_TASK\" \\
+    --shard \"$SLURM_ARRAY_TASK_ID/{n}\" --out \"runs-$SLURM_ARRAY_TASK_ID.jsonl\" -q
+",
+        runs = job.runs,
+        n = job.shards,
+        cpus = job.cpus,
+        log = job.dir.display(),
+    )
+}
+
+/// The merge job: the shards' lines into `runs.jsonl`, in grid order; it
+/// fails, naming the shards to re-run, when any run is missing.
+pub fn merge_script(job: &Job) -> String {
+    let (dir, surveil) = (sh(job.dir), sh(job.surveil));
+    let n = job.shards;
+    format!(
+        "#!/bin/bash
+# Merges the {n} shards of sweep.sbatch into runs.jsonl and summarizes it.
+#SBATCH --job-name=surveil-merge
+#SBATCH --cpus-per-task=1
+#SBATCH --output={log}/slurm-merge.out
+set -euo pipefail
+cd {dir}
+{surveil} merge runs-*.jsonl --grid sweep.toml --shards {n} --out runs.jsonl
+{surveil} summarize runs.jsonl --csv summary.csv > summary.md
+",
+        log = job.dir.display(),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_scripts_name_the_array_the_shards_and_the_dependency() {
+        let job = Job {
+            shards: 4,
+            cpus: 8,
+            dir: Path::new("/scratch/it's here"),
+            surveil: Path::new("/opt/surveil"),
+            runs: 96,
+        };
+        let s = sweep_script(&job);
+        for want in [
+            "#SBATCH --array=1-4",
+            "#SBATCH --cpus-per-task=8",
+            "--threads \"$SLURM_CPUS_PER_TASK\"",
+            "--shard \"$SLURM_ARRAY_TASK_ID/4\"",
+            "--out \"runs-$SLURM_ARRAY_TASK_ID.jsonl\"",
+            "cd '/scratch/it'\\''s here'",
+            "sbatch --dependency=afterok:$jid",
+            "--grid sweep.toml",
+        ] {
+            assert!(s.contains(want), "{want}:\n{s}");
+        }
+        let m = merge_script(&job);
+        assert!(
+            m.contains("merge runs-*.jsonl --grid sweep.toml --shards 4 --out runs.jsonl"),
+            "{m}"
+        );
+    }
+}
