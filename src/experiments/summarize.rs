@@ -36,6 +36,9 @@ pub const METRICS: [(&str, &str); 8] = [
 /// A group's key values, as text (numbers as the JSON wrote them).
 type Key = Vec<String>;
 
+/// A plot's lines: (scheme, other keys) → x as sortable text → (x, the values at x).
+type Lines = BTreeMap<(String, String), BTreeMap<String, (f64, Vec<Option<f64>>)>>;
+
 /// The runs of one group.
 #[derive(Debug, Clone)]
 pub struct Group {
@@ -210,8 +213,7 @@ pub fn plot(runs: &[Value], spec: &str, path: &Path) -> Result<(), PlotError> {
             seen.len() > 1
         })
         .collect();
-    let mut lines: BTreeMap<(String, String), BTreeMap<String, (f64, Vec<Option<f64>>)>> =
-        BTreeMap::new();
+    let mut lines = Lines::new();
     for r in runs {
         let Some(x) = r.get(axis).and_then(Value::as_f64) else {
             continue;
