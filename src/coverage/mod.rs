@@ -156,22 +156,32 @@ impl CoverageGrid {
         debug_assert!(step > self.last_step);
         let prev_step = self.last_step;
         let mut next = std::mem::take(&mut self.next);
-        next.resize_with(positions.len(), DiskSpans::default);
-        for (spans, p) in next.iter_mut().zip(positions) {
-            spans.compute(*p, rc, self.cell, self.nx, self.ny);
+        let n = positions.len().max(self.disks.len());
+        self.disks.resize_with(n, DiskSpans::default);
+        next.resize_with(n, DiskSpans::default);
+        for ((spans, old), p) in next.iter_mut().zip(&self.disks).zip(positions) {
+            spans.advance(old, *p, rc, self.cell, self.nx, self.ny);
         }
-        self.disks
-            .resize_with(positions.len().max(self.disks.len()), DiskSpans::default);
-        next.resize_with(self.disks.len(), DiskSpans::default);
+        // Disks no longer flown (a UAV lost) leave all their cells.
+        for (spans, old) in next.iter_mut().zip(&self.disks).skip(positions.len()) {
+            spans.vacate(old);
+        }
         let nx = self.nx as i64;
         // Entries first, then exits, so a cell handed from one disk to another
         // in the same step stays seen.
         let old_disks = std::mem::take(&mut self.disks);
+        // Only the rows a disk changed can hold such cells.
         for (new, old) in next.iter().zip(&old_disks) {
-            new.for_each_not_in(old, |j, i| self.enter((j * nx + i) as usize, step));
+            let rows = new.changed().iter().copied();
+            new.for_each_in_rows_not_in(old, rows, |j, i| {
+                self.enter((j * nx + i) as usize, step);
+            });
         }
         for (new, old) in next.iter().zip(&old_disks) {
-            old.for_each_not_in(new, |j, i| self.leave((j * nx + i) as usize, prev_step));
+            let rows = new.changed().iter().copied();
+            old.for_each_in_rows_not_in(new, rows, |j, i| {
+                self.leave((j * nx + i) as usize, prev_step);
+            });
         }
         next.truncate(positions.len());
         self.disks = next;
