@@ -98,6 +98,18 @@ const CASES: &[(&str, &str, Option<&str>, Expect)] = &[
         Rejected(&["`fields.formation_range_m`", "more than 10000 m"]),
     ),
     (
+        "a negative formation refresh distance",
+        "run f.toml --no-viz -q",
+        Some("name = \"t\"\n[fields]\nformation_refresh_m = -1.0\n"),
+        Rejected(&["`fields.formation_refresh_m`"]),
+    ),
+    (
+        "a formation refresh distance beyond any reach",
+        "run f.toml --no-viz -q",
+        Some("name = \"t\"\n[fields]\nformation_refresh_m = 1e300\n"),
+        Rejected(&["`fields.formation_refresh_m`", "more than 10000 m"]),
+    ),
+    (
         "a grid start under an obstacle covering the ROI",
         "run f.toml --no-viz -q",
         Some(

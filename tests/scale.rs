@@ -117,3 +117,50 @@ fn bench_prints_its_table_and_rejects_bad_sizes() {
     assert_eq!(bad.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--sizes"));
 }
+
+/// The largest gap, over every UAV and step of a 300-UAV run, between the
+/// formation field the step flew with (held since the UAV's last refresh) and
+/// the exact field at the same positions; and the largest exact field.
+fn held_formation_error(refresh_m: f64, steps: usize) -> (f64, f64) {
+    use surveil::swarm::fields::{Forces, swarm_fields_near};
+    use surveil::swarm::neighbours::NeighbourGrid;
+    let sc = stress_scenario(300, |f| f.fields.formation_refresh_m = refresh_m);
+    let mut sim = Simulation::with_options(&sc, SimOptions { coverage: false });
+    let (mut grid, mut exact) = (NeighbourGrid::default(), Vec::new());
+    let (mut worst, mut largest) = (0.0f64, 0.0f64);
+    for _ in 0..steps {
+        sim.step();
+        let frame = sim.frame(false);
+        let pos: Vec<_> = frame.states.iter().map(|s| s.pos()).collect();
+        exact.clear();
+        exact.resize(pos.len(), Forces::default());
+        grid.rebuild(&pos, sc.fields.safe_radius);
+        swarm_fields_near(&pos, &sc.fields, &grid, 0, &mut exact, |_| true);
+        for (held, exact) in frame.forces.iter().zip(&exact) {
+            worst = worst.max((held.formation - exact.formation).length());
+            largest = largest.max(exact.formation.length());
+        }
+    }
+    (worst, largest)
+}
+
+#[test]
+fn the_held_formation_field_of_large_swarms_stays_within_its_bound() {
+    let sc = stress_scenario(300, |_| {});
+    let (k_f, d) = (sc.fields.formation_gain, sc.fields.formation_refresh);
+    // Between two refreshes each neighbour's offset q = p_j − p_i moves by at
+    // most 2 d (both UAVs fly at most d), and the pair term
+    // (1 − R_f/|q|) q is 1-Lipschitz beyond R_f: the mean over the neighbours
+    // moves by at most 2 k_f d, plus what neighbours crossing the range's
+    // edge add (each at most k_f (range − R_f) / m_i, with m_i near 200 here,
+    // and rare): the run stays within 2 k_f d.
+    let bound = 2.0 * k_f * d;
+    let (worst, largest) = held_formation_error(d, 600);
+    eprintln!("refresh {d} m: worst {worst:.5} m/s² of {largest:.4}, bound {bound:.5}");
+    assert!(worst <= bound, "{worst} > {bound}");
+    assert!(worst > 0.0, "the field was held, so it differs somewhere");
+    // Recomputed every step, it is exact.
+    assert_eq!(held_formation_error(0.0, 100).0, 0.0);
+    // Held ten times as long, it leaves the bound: the check can fail.
+    assert!(held_formation_error(10.0 * d, 600).0 > bound);
+}

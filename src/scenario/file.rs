@@ -225,6 +225,9 @@ pub struct FieldsFile {
     /// only; default 2 R_f.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub formation_range_m: Option<f64>,
+    /// Above 64 UAVs each UAV's formation field is recomputed once per this
+    /// distance flown at the top speed, and held in between (0: every step), m.
+    pub formation_refresh_m: f64,
 }
 
 impl Default for FieldsFile {
@@ -241,6 +244,7 @@ impl Default for FieldsFile {
             formation_gain: d.formation_gain,
             formation_radius_m: d.formation_radius,
             formation_range_m: None,
+            formation_refresh_m: d.formation_refresh,
         }
     }
 }

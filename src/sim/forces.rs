@@ -10,6 +10,36 @@ use crate::swarm::schedule::Schedule;
 use crate::swarm::sensing::Sensed;
 use glam::DVec2;
 
+/// Whose formation fields a stage computes above [`ALL_PAIRS_MAX`] UAVs; the
+/// others keep the value they had.
+#[derive(Debug, Clone, Copy)]
+pub(super) enum Refresh<'a> {
+    /// Nobody's (the later RK4 stages).
+    None,
+    /// Every UAV's.
+    All,
+    /// The UAV in slot `k` when `step + ids[k]` is a multiple of `every`: each
+    /// UAV once in `every` steps, a share of the swarm at every step.
+    Staggered {
+        step: u64,
+        ids: &'a [usize],
+        every: u64,
+    },
+}
+
+impl Refresh<'_> {
+    #[inline]
+    fn due(&self, k: usize) -> bool {
+        match *self {
+            Refresh::None => false,
+            Refresh::All => true,
+            Refresh::Staggered { step, ids, every } => {
+                (step + ids.get(k).map_or(0, |&id| id as u64)).is_multiple_of(every)
+            }
+        }
+    }
+}
+
 /// What the fields of one RK4 stage are computed from.
 pub(super) struct FieldEnv<'a> {
     pub(super) sc: &'a Scenario,
@@ -41,14 +71,14 @@ impl<'a> FieldEnv<'a> {
 
     /// The four fields of every UAV at `positions` into `out`: all pairs up to
     /// [`ALL_PAIRS_MAX`] UAVs, else over `grid`'s neighbours, in
-    /// chunks on the executor, and there the formation field only when
-    /// `with_formation` (the first RK4 stage; the later ones keep its value).
+    /// chunks on the executor, and there the formation field only of the
+    /// UAVs `refresh` names (the others keep theirs).
     pub(super) fn forces(
         &self,
         positions: &[DVec2],
         grid: &mut NeighbourGrid,
         out: &mut [Forces],
-        with_formation: bool,
+        refresh: Refresh<'_>,
     ) {
         let params = &self.sc.fields;
         if positions.len() <= ALL_PAIRS_MAX {
@@ -61,7 +91,7 @@ impl<'a> FieldEnv<'a> {
         grid.rebuild(positions, params.safe_radius);
         let grid = &*grid;
         self.exec.for_chunks(out, &|first, chunk| {
-            swarm_fields_near(positions, params, grid, first, chunk, with_formation);
+            swarm_fields_near(positions, params, grid, first, chunk, |i| refresh.due(i));
             for (o, f) in chunk.iter_mut().enumerate() {
                 self.point_fields(first + o, positions[first + o], f);
             }

@@ -86,6 +86,7 @@ impl Simulation {
         self.stats.safety.add_slot();
         self.log.debug.add_slot();
         self.stats.joined += 1;
+        self.model.refresh_all = true;
         EventKind::UavJoined { uav }
     }
 

@@ -25,7 +25,7 @@ use crate::swarm::fields::Forces;
 use crate::swarm::schedule::{GoalSwitch, Schedule, Scheme};
 use crate::swarm::sensing::Sensed;
 use crate::world::{ObstacleIndex, wrap_angle};
-use forces::FieldEnv;
+use forces::{FieldEnv, Refresh};
 use glam::DVec2;
 use parts::{EventLog, Model, StageRecord, Stats, Work};
 use rand::SeedableRng;
@@ -42,6 +42,15 @@ pub struct Simulation {
     stats: Stats,
     log: EventLog,
     exec: Arc<dyn Executor>,
+}
+
+/// Steps between two evaluations of one UAV's formation field above
+/// [`ALL_PAIRS_MAX`](crate::swarm::neighbours::ALL_PAIRS_MAX) UAVs: the steps
+/// it takes to fly `fields.formation_refresh` at the top speed (at least one).
+fn formation_every(sc: &Scenario) -> u64 {
+    let per_step = sc.dynamics.max_speed * sc.dt;
+    // Validation bounds both; the cap keeps the count finite whatever they are.
+    ((sc.fields.formation_refresh / per_step).floor()).clamp(1.0, 1e9) as u64
 }
 
 impl Simulation {
@@ -99,6 +108,8 @@ impl Simulation {
                 ids: (0..n).collect(),
                 active: sc.world.obstacles.iter().map(|o| !o.is_zone()).collect(),
                 next_incident: 0,
+                refresh_all: true,
+                formation_every: formation_every(&sc),
                 step: 0,
                 rng,
                 schedule,
@@ -255,7 +266,7 @@ impl Simulation {
                 let source = if stage == 0 {
                     first
                 } else {
-                    env.forces(positions, grid, forces, false);
+                    env.forces(positions, grid, forces, Refresh::None);
                     *evaluations += 1;
                     &*forces
                 };
@@ -395,11 +406,20 @@ impl Simulation {
         let positions = &mut self.work.positions;
         positions.clear();
         positions.extend(states.iter().map(UavState::pos));
+        let refresh = if std::mem::take(&mut self.model.refresh_all) {
+            Refresh::All
+        } else {
+            Refresh::Staggered {
+                step: self.model.step,
+                ids: &self.model.ids,
+                every: self.model.formation_every,
+            }
+        };
         env.forces(
             positions,
             &mut self.work.grid,
             &mut self.stage0.forces,
-            true,
+            refresh,
         );
         self.stage0.evaluations += 1;
     }

@@ -27,6 +27,11 @@ pub(super) struct Model {
     pub(super) active: Vec<bool>,
     /// The next incident of the scenario to happen.
     pub(super) next_incident: usize,
+    /// Whether the next step's first stage computes every UAV's formation
+    /// field (at the start, and after a UAV joins), not only the due ones'.
+    pub(super) refresh_all: bool,
+    /// Steps between two evaluations of one UAV's formation field (large swarms).
+    pub(super) formation_every: u64,
     pub(super) step: u64,
     pub(super) total_steps: u64,
     pub(super) rng: ChaCha8Rng,

@@ -38,6 +38,10 @@ pub struct FieldParams {
     /// Reach of the formation field above
     /// [`ALL_PAIRS_MAX`](super::neighbours::ALL_PAIRS_MAX) UAVs, m (default 2 R_f).
     pub formation_range: f64,
+    /// Above [`ALL_PAIRS_MAX`](super::neighbours::ALL_PAIRS_MAX) UAVs each UAV's
+    /// formation field is recomputed once per this distance flown at the top
+    /// speed and held in between (0: every step), m.
+    pub formation_refresh: f64,
 }
 
 impl Default for FieldParams {
@@ -53,6 +57,7 @@ impl Default for FieldParams {
             formation_gain: 0.004,
             formation_radius: 400.0,
             formation_range: 800.0,
+            formation_refresh: 10.0,
         }
     }
 }
@@ -218,28 +223,30 @@ pub fn swarm_fields(positions: &[DVec2], params: &FieldParams, out: &mut [Forces
 /// Each UAV's sums run over its neighbours in the grid's fixed order, so the
 /// result does not depend on how the UAVs are split between threads.
 ///
-/// Without `with_formation` only the collision field is computed (over R_safe
-/// alone) and `out[i].formation` is left as it was: the simulation evaluates
-/// the formation field of large swarms once per step, not once per RK4 stage.
+/// The formation field is computed for the UAVs `i` with `formation(i)`; for
+/// the others only the collision field is (over R_safe alone) and
+/// `out[i].formation` is left as it was: the simulation holds the formation
+/// field of large swarms through the RK4 stages and over several steps.
 pub fn swarm_fields_near(
     positions: &[DVec2],
     params: &FieldParams,
     grid: &NeighbourGrid,
     first: usize,
     out: &mut [Forces],
-    with_formation: bool,
+    formation: impl Fn(usize) -> bool,
 ) {
     let r_safe2 = params.safe_radius * params.safe_radius;
     let r_f2 = params.formation_radius * params.formation_radius;
-    let reach = if with_formation {
-        params.safe_radius.max(params.formation_range)
-    } else {
-        params.safe_radius
-    };
     let range2 = params.formation_range * params.formation_range;
     for (offset, f) in out.iter_mut().enumerate() {
         let i = first + offset;
         let pi = positions[i];
+        let with_formation = formation(i);
+        let reach = if with_formation {
+            params.safe_radius.max(params.formation_range)
+        } else {
+            params.safe_radius
+        };
         let mut collision = DVec2::ZERO;
         let mut formation = DVec2::ZERO;
         // Counts UAV i itself (d = 0), taken off below.
@@ -402,15 +409,15 @@ mod tests {
         grid.rebuild(&pos, k.safe_radius);
         let mut near = vec![Forces::default(); pos.len()];
         let (a, b) = near.split_at_mut(120);
-        swarm_fields_near(&pos, &k, &grid, 0, a, true);
-        swarm_fields_near(&pos, &k, &grid, 120, b, true);
+        swarm_fields_near(&pos, &k, &grid, 0, a, |_| true);
+        swarm_fields_near(&pos, &k, &grid, 120, b, |_| true);
         for (e, n) in exact.iter().zip(&near) {
             assert!((e.collision - n.collision).length() <= 1e-9 * (1.0 + e.collision.length()));
             assert!((e.formation - n.formation).length() <= 1e-9 * (1.0 + e.formation.length()));
         }
         // Collision alone: the same collision field, the formation left as it was.
         let mut only = vec![Forces::default(); pos.len()];
-        swarm_fields_near(&pos, &k, &grid, 0, &mut only, false);
+        swarm_fields_near(&pos, &k, &grid, 0, &mut only, |_| false);
         for (e, n) in exact.iter().zip(&only) {
             assert!((e.collision - n.collision).length() <= 1e-9 * (1.0 + e.collision.length()));
             assert_eq!(n.formation, DVec2::ZERO);
@@ -423,7 +430,7 @@ mod tests {
         let pos = [DVec2::ZERO, DVec2::new(500.0, 0.0), DVec2::new(-700.0, 0.0)];
         let mut out = vec![Forces::default(); 3];
         grid.rebuild(&pos, k.safe_radius);
-        swarm_fields_near(&pos, &k, &grid, 0, &mut out, true);
+        swarm_fields_near(&pos, &k, &grid, 0, &mut out, |_| true);
         assert!(close(out[0].formation, DVec2::new(0.4, 0.0), 1e-12));
         assert_eq!(out[2].formation, DVec2::ZERO);
     }

@@ -86,7 +86,24 @@ pub(super) fn fields(check: &Check, file: &ScenarioFile) -> Result<FieldParams, 
             Some(v) => reach("fields.formation_range_m", v)?,
             None => (2.0 * k.formation_radius_m).min(MAX_REACH),
         },
+        formation_refresh: formation_refresh(check, k.formation_refresh_m)?,
     })
+}
+
+/// `fields.formation_refresh_m`: 0 (every step) or a distance up to [`MAX_REACH`].
+fn formation_refresh(check: &Check, v: f64) -> Result<f64, ScenarioError> {
+    const KEY: &str = "fields.formation_refresh_m";
+    let v = check.non_negative(KEY, v)?;
+    if v > MAX_REACH {
+        return Err(check.err(
+            KEY,
+            format!(
+                "{v} m is more than {MAX_REACH} m: a formation field held over that \
+                 distance no longer describes where the neighbours are (0 recomputes it every step)"
+            ),
+        ));
+    }
+    Ok(v)
 }
 
 /// The intervals, each one the scheme uses at least one step `dt` long (so a
