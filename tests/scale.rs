@@ -122,7 +122,8 @@ fn bench_prints_its_table_and_rejects_bad_sizes() {
 /// formation field the step flew with (held since the UAV's last refresh) and
 /// the exact field at the same positions; and the largest exact field.
 fn held_formation_error(refresh_m: f64, steps: usize) -> (f64, f64) {
-    use surveil::swarm::fields::{Forces, swarm_fields_near};
+    use surveil::swarm::fields::Forces;
+    use surveil::swarm::near::formation_near;
     use surveil::swarm::neighbours::NeighbourGrid;
     let sc = stress_scenario(300, |f| f.fields.formation_refresh_m = refresh_m);
     let mut sim = Simulation::with_options(&sc, SimOptions { coverage: false });
@@ -135,7 +136,7 @@ fn held_formation_error(refresh_m: f64, steps: usize) -> (f64, f64) {
         exact.clear();
         exact.resize(pos.len(), Forces::default());
         grid.rebuild(&pos, sc.fields.safe_radius);
-        swarm_fields_near(&pos, &sc.fields, &grid, 0, &mut exact, |_| true);
+        formation_near(&pos, &sc.fields, &grid, 0, &mut exact, |_| true);
         for (held, exact) in frame.forces.iter().zip(&exact) {
             worst = worst.max((held.formation - exact.formation).length());
             largest = largest.max(exact.formation.length());

@@ -9,11 +9,16 @@
 //! differences, see [`spans`]), so its cost follows the disk's perimeter, not
 //! its area; the tests check it against a full scan of every disk.
 
+mod bands;
 pub mod spans;
 
 use crate::world::World;
+use bands::{Band, Tally};
 use glam::DVec2;
 use spans::DiskSpans;
+
+/// One piece of a stamp's work, for a runner that may run several at once.
+pub type Job<'a> = &'a mut (dyn FnMut() + Send);
 
 /// `last_seen` value of a blocked cell (or one whose centre is outside the ROI).
 const BLOCKED: u32 = u32::MAX;
@@ -49,6 +54,8 @@ pub struct CoverageGrid {
     /// Each disk's cells at the last stamp, and the new ones being computed.
     disks: Vec<DiskSpans>,
     next: Vec<DiskSpans>,
+    /// Each band's list of gaps, kept between stamps.
+    band_gaps: Vec<Vec<u32>>,
     last_step: u32,
 }
 
@@ -100,6 +107,7 @@ impl CoverageGrid {
             gap_count: 0,
             disks: Vec::new(),
             next: Vec::new(),
+            band_gaps: Vec::new(),
             last_step: 0,
         }
     }
@@ -153,81 +161,106 @@ impl CoverageGrid {
     /// `rc`. Disk `k` is compared with disk `k` of the previous stamp, and only
     /// the cells it entered or left are touched.
     pub fn stamp(&mut self, step: u32, positions: &[DVec2], rc: f64) {
+        self.stamp_with(step, positions, rc, 1, &|jobs| {
+            jobs.iter_mut().for_each(|job| job());
+        });
+    }
+
+    /// [`stamp`](Self::stamp) with its work cut into `parts` jobs (chunks of
+    /// disks, then bands of rows, see [`bands`]) handed to `run`, which may
+    /// run them at once: the same grid, bit for bit, for any `parts`.
+    pub fn stamp_with(
+        &mut self,
+        step: u32,
+        positions: &[DVec2],
+        rc: f64,
+        parts: usize,
+        run: &dyn Fn(&mut [Job<'_>]),
+    ) {
         debug_assert!(step > self.last_step);
         let prev_step = self.last_step;
         let mut next = std::mem::take(&mut self.next);
         let n = positions.len().max(self.disks.len());
         self.disks.resize_with(n, DiskSpans::default);
         next.resize_with(n, DiskSpans::default);
-        for ((spans, old), p) in next.iter_mut().zip(&self.disks).zip(positions) {
-            spans.advance(old, *p, rc, self.cell, self.nx, self.ny);
-        }
-        // Disks no longer flown (a UAV lost) leave all their cells.
-        for (spans, old) in next.iter_mut().zip(&self.disks).skip(positions.len()) {
-            spans.vacate(old);
-        }
-        let nx = self.nx as i64;
-        // Entries first, then exits, so a cell handed from one disk to another
-        // in the same step stays seen.
+        let parts = parts.clamp(1, n.clamp(1, self.ny));
+        let (cell, nx, ny) = (self.cell, self.nx, self.ny);
+        let advance = |first: usize, new: &mut [DiskSpans], old: &[DiskSpans]| {
+            for (k, (spans, prev)) in new.iter_mut().zip(old).enumerate() {
+                match positions.get(first + k) {
+                    Some(&p) => {
+                        spans.advance(prev, p, rc, cell, nx, ny);
+                    }
+                    // A disk no longer flown (a UAV lost) leaves all its cells.
+                    None => spans.vacate(prev),
+                }
+            }
+        };
         let old_disks = std::mem::take(&mut self.disks);
-        // Only the rows a disk changed can hold such cells.
-        for (new, old) in next.iter().zip(&old_disks) {
-            let rows = new.changed().iter().copied();
-            new.for_each_in_rows_not_in(old, rows, |j, i| {
-                self.enter((j * nx + i) as usize, step);
-            });
+        let mut gaps = std::mem::take(&mut self.band_gaps);
+        gaps.resize_with(parts, Vec::new);
+        let rows = ny.div_ceil(parts);
+        let cells = self
+            .inside
+            .chunks_mut(rows * nx)
+            .zip(self.last_seen.chunks_mut(rows * nx));
+        let mut bands: Vec<Band<'_>> = cells
+            .zip(gaps.drain(..))
+            .enumerate()
+            .map(|(b, ((inside, last_seen), mut gaps))| {
+                gaps.clear();
+                Band {
+                    row0: (b * rows) as i64,
+                    rows: (inside.len() / nx) as i64,
+                    nx: nx as i64,
+                    inside,
+                    last_seen,
+                    tally: Tally {
+                        gaps,
+                        ..Tally::default()
+                    },
+                }
+            })
+            .collect();
+        if parts == 1 {
+            advance(0, &mut next, &old_disks);
+            bands[0].stamp(&next, &old_disks, step, prev_step);
+        } else {
+            let chunk = n.div_ceil(parts);
+            let mut jobs: Vec<_> = next
+                .chunks_mut(chunk)
+                .zip(old_disks.chunks(chunk))
+                .enumerate()
+                .map(|(k, (new, old))| move || advance(k * chunk, new, old))
+                .collect();
+            run(&mut jobs.iter_mut().map(|j| j as Job<'_>).collect::<Vec<_>>());
+            let (new, old) = (&next, &old_disks);
+            let mut jobs: Vec<_> = bands
+                .iter_mut()
+                .map(|band| move || band.stamp(new, old, step, prev_step))
+                .collect();
+            run(&mut jobs.iter_mut().map(|j| j as Job<'_>).collect::<Vec<_>>());
         }
-        for (new, old) in next.iter().zip(&old_disks) {
-            let rows = new.changed().iter().copied();
-            old.for_each_in_rows_not_in(new, rows, |j, i| {
-                self.leave((j * nx + i) as usize, prev_step);
-            });
+        for band in bands {
+            let t = band.tally;
+            self.inside_now = (self.inside_now as i64 + t.inside_now) as usize;
+            self.sum_outside = (self.sum_outside as i64 + t.sum_outside) as u64;
+            self.covered += t.covered as usize;
+            for &gap in &t.gaps {
+                let gap = gap as usize;
+                if self.gaps.len() <= gap {
+                    self.gaps.resize(gap + 1, 0);
+                }
+                self.gaps[gap] += 1;
+            }
+            self.gap_count += t.gaps.len() as u64;
+            gaps.push(t.gaps);
         }
+        self.band_gaps = gaps;
         next.truncate(positions.len());
         self.disks = next;
         self.next = old_disks;
         self.last_step = step;
-    }
-
-    #[inline]
-    fn enter(&mut self, idx: usize, step: u32) {
-        let last = self.last_seen[idx];
-        if last == BLOCKED {
-            return;
-        }
-        let n = &mut self.inside[idx];
-        *n += 1;
-        if *n > 1 {
-            return;
-        }
-        // A new visit begins.
-        self.inside_now += 1;
-        self.sum_outside -= u64::from(last);
-        if last == 0 {
-            self.covered += 1;
-        } else {
-            let gap = (step - last) as usize;
-            if self.gaps.len() <= gap {
-                self.gaps.resize(gap + 1, 0);
-            }
-            self.gaps[gap] += 1;
-            self.gap_count += 1;
-        }
-    }
-
-    #[inline]
-    fn leave(&mut self, idx: usize, prev_step: u32) {
-        if self.last_seen[idx] == BLOCKED {
-            return;
-        }
-        let n = &mut self.inside[idx];
-        *n -= 1;
-        if *n == 0 {
-            // The visit ended: last seen at the previous stamp.
-            self.inside_now -= 1;
-            self.last_seen[idx] = prev_step;
-            self.sum_outside += u64::from(prev_step);
-        }
     }
 
     /// Cells seen in the last stamped step.

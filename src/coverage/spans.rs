@@ -139,7 +139,8 @@ impl DiskSpans {
     pub fn vacate(&mut self, prev: &DiskSpans) {
         self.spans.clear();
         self.changed.clear();
-        self.changed.extend(prev.rows().filter(|&j| !is_empty(prev.row(j))));
+        self.changed
+            .extend(prev.rows().filter(|&j| !is_empty(prev.row(j))));
     }
 
     /// The rows the last [`advance`](Self::advance) or [`vacate`](Self::vacate) changed.
@@ -229,7 +230,10 @@ mod tests {
             // a few onto a cell boundary exactly (the formula's ties).
             p += DVec2::new(rng.random_range(-1.5..1.5), rng.random_range(-1.5..1.5));
             if step % 997 == 0 {
-                p = DVec2::new(rng.random_range(-80.0..1080.0), rng.random_range(-80.0..1080.0));
+                p = DVec2::new(
+                    rng.random_range(-80.0..1080.0),
+                    rng.random_range(-80.0..1080.0),
+                );
             }
             if step % 101 == 0 {
                 p = (p / 10.0).round() * 10.0 + DVec2::new(5.0, 0.0);
@@ -237,7 +241,11 @@ mod tests {
             let rc = if step < 10_000 { 70.0 } else { 100.0 };
             kept += DiskSpans::advance(&mut next, &prev, p, rc, 10.0, 100, 100);
             DiskSpans::compute(&mut fresh, p, rc, 10.0, 100, 100);
-            assert_eq!((next.j0, &next.spans), (fresh.j0, &fresh.spans), "step {step} at {p}");
+            assert_eq!(
+                (next.j0, &next.spans),
+                (fresh.j0, &fresh.spans),
+                "step {step} at {p}"
+            );
             // The changed rows are exactly those whose cells differ.
             let lo = prev.j0.min(next.j0);
             let hi = (prev.j0 + prev.spans.len() as i64).max(next.j0 + next.spans.len() as i64);

@@ -207,3 +207,55 @@ fn age_map_and_revisit_gaps_on_a_two_visit_trace() {
     assert_eq!(stats.max, 7.0);
     assert_eq!(stats.old_fraction, (10_000.0 - cells) / 10_000.0);
 }
+
+#[test]
+fn stamping_in_parts_gives_the_grid_one_part_gives() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    let sq = Obstacle::new(
+        "sq",
+        &[
+            [400.0, 400.0],
+            [600.0, 400.0],
+            [600.0, 600.0],
+            [400.0, 600.0],
+        ],
+    )
+    .unwrap();
+    let w = world(vec![sq]);
+    let (mut one, mut parts) = (CoverageGrid::new(&w), CoverageGrid::new(&w));
+    let mut pos: Vec<DVec2> = (0..300)
+        .map(|_| {
+            DVec2::new(
+                rng.random_range(-50.0..1050.0),
+                rng.random_range(-50.0..1050.0),
+            )
+        })
+        .collect();
+    // The jobs run backwards: their order must not matter.
+    let backwards = |jobs: &mut [Job<'_>]| jobs.iter_mut().rev().for_each(|job| job());
+    for step in 1..=400u32 {
+        for p in &mut pos {
+            *p += DVec2::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
+        }
+        // A UAV lost now and then: its disk leaves.
+        if step % 97 == 0 {
+            pos.pop();
+        }
+        one.stamp(step, &pos, 70.0);
+        parts.stamp_with(step, &pos, 70.0, 1 + step as usize % 5, &backwards);
+        assert_eq!(one.seen_now(), parts.seen_now(), "step {step}");
+        assert_eq!(one.coverage(), parts.coverage());
+        assert_eq!(one.mean_age(0.1), parts.mean_age(0.1));
+        assert_eq!(one.gap_count(), parts.gap_count());
+    }
+    // Bits, since blocked cells are NaN.
+    let bits = |g: &CoverageGrid| g.ages(0.1).iter().map(|a| a.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&one), bits(&parts));
+    assert_eq!(one.gap_p95(0.1), parts.gap_p95(0.1));
+    assert!(
+        one.gap_count() > 1000,
+        "revisits happened: {}",
+        one.gap_count()
+    );
+}

@@ -6,7 +6,7 @@
 //! calls and, on two cores, take time from the serial part of the step
 //! (measured: 3.1 s against 2.6 s for 10 s of `stress-10k`).
 
-use crate::sim::Executor;
+use crate::sim::{Executor, Job};
 use crate::swarm::fields::Forces;
 
 /// The most threads any command starts.
@@ -69,6 +69,25 @@ impl Executor for Threads {
             }
             if let Some((k, c)) = mine {
                 f(k * chunk, c);
+            }
+        });
+    }
+
+    fn run_jobs(&self, jobs: &mut [Job<'_>]) {
+        let threads = self.threads().min(jobs.len());
+        if threads <= 1 {
+            jobs.iter_mut().for_each(|job| job());
+            return;
+        }
+        let per = jobs.len().div_ceil(threads);
+        std::thread::scope(|s| {
+            let mut groups = jobs.chunks_mut(per);
+            let mine = groups.next();
+            for group in groups {
+                s.spawn(move || group.iter_mut().for_each(|job| job()));
+            }
+            if let Some(group) = mine {
+                group.iter_mut().for_each(|job| job());
             }
         });
     }

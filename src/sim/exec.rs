@@ -1,6 +1,8 @@
-//! How the simulation splits its per-UAV work: [`Serial`] in the core, or any
-//! [`Executor`] an edge supplies (the binary's runs the chunks on threads).
+//! How the simulation splits its per-UAV work and the coverage stamp's jobs:
+//! [`Serial`] in the core, or any [`Executor`] an edge supplies (the binary's
+//! runs them on threads).
 
+pub use crate::coverage::Job;
 use crate::swarm::fields::Forces;
 
 /// Runs a per-UAV computation over disjoint chunks of its output.
@@ -14,6 +16,9 @@ pub trait Executor: Send + Sync {
     /// Calls `f(first, chunk)` for disjoint chunks that together cover `out`,
     /// where `first` is the index of the chunk's first element in `out`.
     fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync));
+    /// Runs every job once, in any order, possibly at once (they touch
+    /// disjoint data).
+    fn run_jobs(&self, jobs: &mut [Job<'_>]);
 }
 
 /// Everything on the calling thread, in one chunk.
@@ -26,5 +31,8 @@ impl Executor for Serial {
     }
     fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync)) {
         f(0, out);
+    }
+    fn run_jobs(&self, jobs: &mut [Job<'_>]) {
+        jobs.iter_mut().for_each(|job| job());
     }
 }

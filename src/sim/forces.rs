@@ -1,10 +1,12 @@
 //! The fields of every UAV at one RK4 stage ([`FieldEnv::forces`], the one
 //! evaluation the step and the first-stage record share): all pairs for small
-//! swarms, the neighbour grid in chunks on the [`Executor`] for large ones.
+//! swarms; for large ones the collision field from the pair list and the rest
+//! in chunks on the [`Executor`].
 
 use super::Executor;
 use crate::scenario::Scenario;
-use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields, swarm_fields_near};
+use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields};
+use crate::swarm::near::{PairList, collision_from_pairs, formation_near};
 use crate::swarm::neighbours::{ALL_PAIRS_MAX, NeighbourGrid};
 use crate::swarm::schedule::Schedule;
 use crate::swarm::sensing::Sensed;
@@ -40,6 +42,18 @@ impl Refresh<'_> {
     }
 }
 
+/// The neighbour structures of large swarms, kept between stages and steps.
+#[derive(Debug, Clone, Default)]
+pub(super) struct Neighbours {
+    /// Over the positions of the last first stage.
+    pub(super) grid: NeighbourGrid,
+    /// The close pairs, valid for `pair_steps` steps after each rebuild.
+    pub(super) pairs: PairList,
+    /// Steps a pair list serves, and the most a UAV flies in one step (m).
+    pub(super) pair_steps: u64,
+    pub(super) per_step: f64,
+}
+
 /// What the fields of one RK4 stage are computed from.
 pub(super) struct FieldEnv<'a> {
     pub(super) sc: &'a Scenario,
@@ -70,13 +84,15 @@ impl<'a> FieldEnv<'a> {
     }
 
     /// The four fields of every UAV at `positions` into `out`: all pairs up to
-    /// [`ALL_PAIRS_MAX`] UAVs, else over `grid`'s neighbours, in
-    /// chunks on the executor, and there the formation field only of the
-    /// UAVs `refresh` names (the others keep theirs).
+    /// [`ALL_PAIRS_MAX`] UAVs. Above, the collision field from the pair list
+    /// (made valid for the step at its first stage, the one with a `refresh`
+    /// other than `None`), the formation field of the UAVs `refresh` names
+    /// (the others keep theirs) over the grid, and the rest, in chunks on the
+    /// executor.
     pub(super) fn forces(
         &self,
         positions: &[DVec2],
-        grid: &mut NeighbourGrid,
+        near: &mut Neighbours,
         out: &mut [Forces],
         refresh: Refresh<'_>,
     ) {
@@ -88,10 +104,19 @@ impl<'a> FieldEnv<'a> {
             }
             return;
         }
-        grid.rebuild(positions, params.safe_radius);
-        let grid = &*grid;
+        let first_stage = !matches!(refresh, Refresh::None);
+        if first_stage {
+            near.grid.rebuild(positions, params.safe_radius);
+            let (safe, per_step, steps) = (params.safe_radius, near.per_step, near.pair_steps);
+            near.pairs
+                .prepare(&near.grid, positions, safe, per_step, steps);
+        }
+        collision_from_pairs(positions, &near.pairs, params, out);
+        let grid = &near.grid;
         self.exec.for_chunks(out, &|first, chunk| {
-            swarm_fields_near(positions, params, grid, first, chunk, |i| refresh.due(i));
+            if first_stage {
+                formation_near(positions, params, grid, first, chunk, |i| refresh.due(i));
+            }
             for (o, f) in chunk.iter_mut().enumerate() {
                 self.point_fields(first + o, positions[first + o], f);
             }

@@ -64,6 +64,7 @@ impl Simulation {
         self.stats.safety.remove_slot(slot);
         self.log.debug.remove_slot(slot);
         self.stats.lost += 1;
+        self.work.near.pairs.invalidate();
         (kind, Some(at))
     }
 
@@ -86,6 +87,7 @@ impl Simulation {
         self.stats.safety.add_slot();
         self.log.debug.add_slot();
         self.stats.joined += 1;
+        self.work.near.pairs.invalidate();
         self.model.refresh_all = true;
         EventKind::UavJoined { uav }
     }

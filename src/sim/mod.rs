@@ -11,7 +11,7 @@ mod parts;
 mod phases;
 mod summary;
 
-pub use exec::{Executor, Serial};
+pub use exec::{Executor, Job, Serial};
 pub use frame::{Event, Frame, GridSnapshot, Nearest, SimOptions};
 
 use crate::coverage::{AgeStats, CoverageGrid};
@@ -22,10 +22,11 @@ use crate::swarm::UavState;
 use crate::swarm::cells::CellPlanner;
 use crate::swarm::dynamics::rk4_step;
 use crate::swarm::fields::Forces;
+use crate::swarm::neighbours::ALL_PAIRS_MAX;
 use crate::swarm::schedule::{GoalSwitch, Schedule, Scheme};
 use crate::swarm::sensing::Sensed;
 use crate::world::{ObstacleIndex, wrap_angle};
-use forces::{FieldEnv, Refresh};
+use forces::{FieldEnv, Neighbours, Refresh};
 use glam::DVec2;
 use parts::{EventLog, Model, StageRecord, Stats, Work};
 use rand::SeedableRng;
@@ -51,6 +52,19 @@ fn formation_every(sc: &Scenario) -> u64 {
     let per_step = sc.dynamics.max_speed * sc.dt;
     // Validation bounds both; the cap keeps the count finite whatever they are.
     ((sc.fields.formation_refresh / per_step).floor()).clamp(1.0, 1e9) as u64
+}
+
+/// The neighbour structures of a large swarm under `sc`: a pair list serves
+/// the steps over which the UAVs fly a tenth of R_safe (at least one), its skin
+/// twice that.
+fn neighbours(sc: &Scenario) -> Neighbours {
+    let per_step = sc.dynamics.max_speed * sc.dt;
+    let steps = (0.1 * sc.fields.safe_radius / (2.0 * per_step)).floor();
+    Neighbours {
+        pair_steps: steps.clamp(1.0, 1e6) as u64,
+        per_step,
+        ..Neighbours::default()
+    }
 }
 
 impl Simulation {
@@ -128,6 +142,7 @@ impl Simulation {
                 saturated: vec![false; n],
                 bank: vec![0.0; n],
                 to_goal: vec![0.0; n],
+                near: neighbours(&sc),
                 ..Work::default()
             },
             stats: Stats {
@@ -237,7 +252,7 @@ impl Simulation {
         let Work {
             rk4,
             forces,
-            grid,
+            near,
             prev,
             saturated,
             bank,
@@ -266,7 +281,7 @@ impl Simulation {
                 let source = if stage == 0 {
                     first
                 } else {
-                    env.forces(positions, grid, forces, Refresh::None);
+                    env.forces(positions, near, forces, Refresh::None);
                     *evaluations += 1;
                     &*forces
                 };
@@ -343,7 +358,23 @@ impl Simulation {
         };
         // Validation bounds a run to MAX_STEPS < u32::MAX steps.
         let step = u32::try_from(self.model.step).unwrap_or(u32::MAX - 1);
-        grid.stamp(step, &self.work.positions, self.sc.sensing.rc);
+        // Large swarms stamp in as many parts as the executor has threads.
+        let n = self.work.positions.len();
+        let parts = if n > ALL_PAIRS_MAX {
+            self.exec.threads()
+        } else {
+            1
+        };
+        let exec = &*self.exec;
+        grid.stamp_with(
+            step,
+            &self.work.positions,
+            self.sc.sensing.rc,
+            parts,
+            &|jobs| {
+                exec.run_jobs(jobs);
+            },
+        );
         self.stats.sensed_area_sum += grid.sensed_area();
         self.stats.age_mean_sum += grid.mean_age(h);
         self.stats
@@ -417,7 +448,7 @@ impl Simulation {
         };
         env.forces(
             positions,
-            &mut self.work.grid,
+            &mut self.work.near,
             &mut self.stage0.forces,
             refresh,
         );

@@ -11,7 +11,6 @@ use crate::swarm::UavState;
 use crate::swarm::cells::CellPlanner;
 use crate::swarm::dynamics::Rk4Scratch;
 use crate::swarm::fields::Forces;
-use crate::swarm::neighbours::NeighbourGrid;
 use crate::swarm::schedule::Schedule;
 use crate::swarm::sensing::Sensed;
 use glam::DVec2;
@@ -58,7 +57,7 @@ pub(super) struct Work {
     pub(super) rk4: Rk4Scratch,
     /// The fields of the stage being computed.
     pub(super) forces: Vec<Forces>,
-    pub(super) grid: NeighbourGrid,
+    pub(super) near: super::forces::Neighbours,
     /// The states' positions after the step.
     pub(super) positions: Vec<DVec2>,
     /// The states before the step.

@@ -8,7 +8,6 @@
 //! neighbour); the all-pairs sum ([`swarm_fields`]), the neighbour-grid sum
 //! ([`swarm_fields_near`]) and the frames all call these same functions.
 
-use super::neighbours::NeighbourGrid;
 use crate::world::Obstacle;
 use glam::DVec2;
 use parry2d_f64::query::PointQuery;
@@ -212,73 +211,6 @@ pub fn swarm_fields(positions: &[DVec2], params: &FieldParams, out: &mut [Forces
     }
 }
 
-/// Collision and formation fields of UAVs `first..first + out.len()` from the
-/// neighbour grid built over `positions`, for swarms above
-/// [`ALL_PAIRS_MAX`](super::neighbours::ALL_PAIRS_MAX).
-///
-/// The collision field is exactly that of all pairs (only UAVs within R_safe
-/// act). The formation field is MODEL.md §3's sum taken over the `m_i` UAVs
-/// within `formation_range` of UAV i and divided by `m_i` instead of N − 1: a
-/// local cohesion, equal to the all-pairs field when the range spans the swarm.
-/// Each UAV's sums run over its neighbours in the grid's fixed order, so the
-/// result does not depend on how the UAVs are split between threads.
-///
-/// The formation field is computed for the UAVs `i` with `formation(i)`; for
-/// the others only the collision field is (over R_safe alone) and
-/// `out[i].formation` is left as it was: the simulation holds the formation
-/// field of large swarms through the RK4 stages and over several steps.
-pub fn swarm_fields_near(
-    positions: &[DVec2],
-    params: &FieldParams,
-    grid: &NeighbourGrid,
-    first: usize,
-    out: &mut [Forces],
-    formation: impl Fn(usize) -> bool,
-) {
-    let r_safe2 = params.safe_radius * params.safe_radius;
-    let r_f2 = params.formation_radius * params.formation_radius;
-    let range2 = params.formation_range * params.formation_range;
-    for (offset, f) in out.iter_mut().enumerate() {
-        let i = first + offset;
-        let pi = positions[i];
-        let with_formation = formation(i);
-        let reach = if with_formation {
-            params.safe_radius.max(params.formation_range)
-        } else {
-            params.safe_radius
-        };
-        let mut collision = DVec2::ZERO;
-        let mut formation = DVec2::ZERO;
-        // Counts UAV i itself (d = 0), taken off below.
-        let mut m = 0u32;
-        grid.for_each_run(pi, reach, |items, near| {
-            for (&j, &pj) in items.iter().zip(near) {
-                let d2 = pi.distance_squared(pj);
-                if d2 < r_safe2 {
-                    if d2 > 1e-18 && j as usize != i {
-                        collision += collision_pair(pi - pj, d2, params);
-                    }
-                    m += u32::from(with_formation && d2 <= range2);
-                } else if with_formation && d2 <= range2 {
-                    m += 1;
-                    if d2 > r_f2 {
-                        formation += formation_pair(pj - pi, d2, params);
-                    }
-                }
-            }
-        });
-        f.collision = capped(collision, params.collision_cap);
-        if with_formation {
-            let m = m.saturating_sub(1);
-            f.formation = if m > 0 {
-                formation / f64::from(m)
-            } else {
-                DVec2::ZERO
-            };
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -390,48 +322,5 @@ mod tests {
             by_hand,
             1e-12
         ));
-    }
-
-    #[test]
-    fn near_fields_equal_all_pairs_when_the_range_spans_the_swarm() {
-        use rand::{Rng, SeedableRng};
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-        let k = FieldParams {
-            formation_range: 1.0e5,
-            ..params()
-        };
-        let pos: Vec<DVec2> = (0..300)
-            .map(|_| DVec2::new(rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)))
-            .collect();
-        let mut exact = vec![Forces::default(); pos.len()];
-        swarm_fields(&pos, &k, &mut exact);
-        let mut grid = NeighbourGrid::default();
-        grid.rebuild(&pos, k.safe_radius);
-        let mut near = vec![Forces::default(); pos.len()];
-        let (a, b) = near.split_at_mut(120);
-        swarm_fields_near(&pos, &k, &grid, 0, a, |_| true);
-        swarm_fields_near(&pos, &k, &grid, 120, b, |_| true);
-        for (e, n) in exact.iter().zip(&near) {
-            assert!((e.collision - n.collision).length() <= 1e-9 * (1.0 + e.collision.length()));
-            assert!((e.formation - n.formation).length() <= 1e-9 * (1.0 + e.formation.length()));
-        }
-        // Collision alone: the same collision field, the formation left as it was.
-        let mut only = vec![Forces::default(); pos.len()];
-        swarm_fields_near(&pos, &k, &grid, 0, &mut only, |_| false);
-        for (e, n) in exact.iter().zip(&only) {
-            assert!((e.collision - n.collision).length() <= 1e-9 * (1.0 + e.collision.length()));
-            assert_eq!(n.formation, DVec2::ZERO);
-        }
-        // A short range: only neighbours within it pull, divided by their number.
-        let k = FieldParams {
-            formation_range: 600.0,
-            ..params()
-        };
-        let pos = [DVec2::ZERO, DVec2::new(500.0, 0.0), DVec2::new(-700.0, 0.0)];
-        let mut out = vec![Forces::default(); 3];
-        grid.rebuild(&pos, k.safe_radius);
-        swarm_fields_near(&pos, &k, &grid, 0, &mut out, |_| true);
-        assert!(close(out[0].formation, DVec2::new(0.4, 0.0), 1e-12));
-        assert_eq!(out[2].formation, DVec2::ZERO);
     }
 }

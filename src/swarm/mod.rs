@@ -1,13 +1,14 @@
 //! The swarm core, the model of MODEL.md §2–4 and §6: UAV state, the four
 //! potential fields, bank-to-turn dynamics with a joint RK4 step, the
 //! alterable-field schedule and its schemes, the forward sensor, the neighbour
-//! grid of large swarms and the cell-based planner. Each file owns the
+//! grid and pair list of large swarms and the cell-based planner. Each file owns the
 //! parameters of what it computes, with MODEL.md's values as their `Default`.
 
 pub mod cells;
 pub mod dynamics;
 pub mod fields;
 pub mod incidents;
+pub mod near;
 pub mod neighbours;
 pub mod schedule;
 pub mod sensing;

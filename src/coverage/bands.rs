@@ -1,0 +1,97 @@
+//! Stamping in row bands: each band's cells are touched by one job, which
+//! keeps its own tallies, so the bands of a step can run at once and give the
+//! grid one band would.
+//!
+//! A step's entries all come before its exits (a cell handed from one disk to
+//! another stays seen); after that a cell's state does not depend on the
+//! order of its entries or exits, and the tallies are integer sums, so the
+//! result is the same bits for any number of bands in any order.
+
+use super::BLOCKED;
+use super::spans::DiskSpans;
+
+/// What a band's stamp changed in the grid's tallies.
+#[derive(Debug, Default)]
+pub(super) struct Tally {
+    pub(super) inside_now: i64,
+    pub(super) covered: u64,
+    pub(super) sum_outside: i64,
+    /// The revisit gaps that ended, in steps.
+    pub(super) gaps: Vec<u32>,
+}
+
+/// Rows `row0..row0 + rows` of the grid's cells, and their tally.
+pub(super) struct Band<'a> {
+    pub(super) row0: i64,
+    pub(super) rows: i64,
+    pub(super) nx: i64,
+    pub(super) inside: &'a mut [u16],
+    pub(super) last_seen: &'a mut [u32],
+    pub(super) tally: Tally,
+}
+
+impl Band<'_> {
+    /// Every disk's entries into this band (cells of `next` not in `old`, in
+    /// the rows it changed), then every disk's exits.
+    pub(super) fn stamp(&mut self, next: &[DiskSpans], old: &[DiskSpans], step: u32, prev: u32) {
+        let (lo, hi) = (self.row0, self.row0 + self.rows);
+        let nx = self.nx;
+        for (new, old) in next.iter().zip(old) {
+            let rows = new
+                .changed()
+                .iter()
+                .copied()
+                .filter(|j| (lo..hi).contains(j));
+            new.for_each_in_rows_not_in(old, rows, |j, i| {
+                self.enter(((j - lo) * nx + i) as usize, step);
+            });
+        }
+        for (new, old) in next.iter().zip(old) {
+            let rows = new
+                .changed()
+                .iter()
+                .copied()
+                .filter(|j| (lo..hi).contains(j));
+            old.for_each_in_rows_not_in(new, rows, |j, i| {
+                self.leave(((j - lo) * nx + i) as usize, prev);
+            });
+        }
+    }
+
+    #[inline]
+    fn enter(&mut self, idx: usize, step: u32) {
+        let last = self.last_seen[idx];
+        if last == BLOCKED {
+            return;
+        }
+        let n = &mut self.inside[idx];
+        *n += 1;
+        if *n > 1 {
+            return;
+        }
+        // A new visit begins.
+        let t = &mut self.tally;
+        t.inside_now += 1;
+        t.sum_outside -= i64::from(last);
+        if last == 0 {
+            t.covered += 1;
+        } else {
+            t.gaps.push(step - last);
+        }
+    }
+
+    #[inline]
+    fn leave(&mut self, idx: usize, prev: u32) {
+        if self.last_seen[idx] == BLOCKED {
+            return;
+        }
+        let n = &mut self.inside[idx];
+        *n -= 1;
+        if *n == 0 {
+            // The visit ended: last seen at the previous stamp.
+            self.tally.inside_now -= 1;
+            self.last_seen[idx] = prev;
+            self.tally.sum_outside += i64::from(prev);
+        }
+    }
+}
