@@ -7,8 +7,8 @@
 //! order of its entries or exits, and the tallies are integer sums, so the
 //! result is the same bits for any number of bands in any order.
 
-use super::BLOCKED;
 use super::spans::DiskSpans;
+use super::{BLOCKED, Cell};
 
 /// What a band's stamp changed in the grid's tallies.
 #[derive(Debug, Default)]
@@ -25,8 +25,7 @@ pub(super) struct Band<'a> {
     pub(super) row0: i64,
     pub(super) rows: i64,
     pub(super) nx: i64,
-    pub(super) inside: &'a mut [u16],
-    pub(super) last_seen: &'a mut [u32],
+    pub(super) cells: &'a mut [Cell],
     pub(super) tally: Tally,
 }
 
@@ -60,13 +59,13 @@ impl Band<'_> {
 
     #[inline]
     fn enter(&mut self, idx: usize, step: u32) {
-        let last = self.last_seen[idx];
+        let cell = &mut self.cells[idx];
+        let last = cell.last_seen;
         if last == BLOCKED {
             return;
         }
-        let n = &mut self.inside[idx];
-        *n += 1;
-        if *n > 1 {
+        cell.inside += 1;
+        if cell.inside > 1 {
             return;
         }
         // A new visit begins.
@@ -82,15 +81,15 @@ impl Band<'_> {
 
     #[inline]
     fn leave(&mut self, idx: usize, prev: u32) {
-        if self.last_seen[idx] == BLOCKED {
+        let cell = &mut self.cells[idx];
+        if cell.last_seen == BLOCKED {
             return;
         }
-        let n = &mut self.inside[idx];
-        *n -= 1;
-        if *n == 0 {
+        cell.inside -= 1;
+        if cell.inside == 0 {
             // The visit ended: last seen at the previous stamp.
+            cell.last_seen = prev;
             self.tally.inside_now -= 1;
-            self.last_seen[idx] = prev;
             self.tally.sum_outside += i64::from(prev);
         }
     }

@@ -23,6 +23,14 @@ pub type Job<'a> = &'a mut (dyn FnMut() + Send);
 /// `last_seen` value of a blocked cell (or one whose centre is outside the ROI).
 const BLOCKED: u32 = u32::MAX;
 
+/// One grid cell: the last step it was seen while outside every disk
+/// ([`BLOCKED`] for a blocked cell), and how many disks it lies in now.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub(super) struct Cell {
+    pub(super) last_seen: u32,
+    pub(super) inside: u32,
+}
+
 /// Age statistics of the surveyable cells at one moment.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct AgeStats {
@@ -40,8 +48,8 @@ pub struct CoverageGrid {
     nx: usize,
     ny: usize,
     cell: f64,
-    last_seen: Vec<u32>,
-    inside: Vec<u16>,
+    /// Row-major from y = 0; one cache line serves both fields of a cell.
+    cells: Vec<Cell>,
     surveyable: usize,
     covered: usize,
     /// Cells inside at least one disk now.
@@ -93,12 +101,18 @@ impl CoverageGrid {
             }
         }
         let surveyable = last_seen.iter().filter(|&&s| s != BLOCKED).count();
+        let cells = last_seen
+            .into_iter()
+            .map(|last_seen| Cell {
+                last_seen,
+                inside: 0,
+            })
+            .collect();
         Self {
             nx,
             ny,
             cell,
-            inside: vec![0; nx * ny],
-            last_seen,
+            cells,
             surveyable,
             covered: 0,
             inside_now: 0,
@@ -130,26 +144,29 @@ impl CoverageGrid {
     }
     /// Whether cell `(i, j)` is blocked.
     pub fn is_blocked(&self, i: usize, j: usize) -> bool {
-        self.last_seen[j * self.nx + i] == BLOCKED
+        self.cells[j * self.nx + i].last_seen == BLOCKED
     }
     /// Whether cell `idx` (row-major from y = 0) has ever been seen.
     pub fn was_seen(&self, idx: usize) -> bool {
-        let l = self.last_seen[idx];
-        l != BLOCKED && (l != 0 || self.inside[idx] > 0)
+        let c = self.cells[idx];
+        c.last_seen != BLOCKED && (c.last_seen != 0 || c.inside > 0)
     }
     /// Whether cell `idx` lies in at least one disk at the last stamp.
     #[inline]
     pub fn inside_now(&self, idx: usize) -> bool {
-        self.inside[idx] > 0
+        self.cells[idx].inside > 0
     }
 
     /// Age of cell `idx` at the last stamped step, in steps (`None` if blocked).
     #[inline]
     pub fn age_steps(&self, idx: usize) -> Option<u32> {
-        let l = self.last_seen[idx];
+        let Cell {
+            last_seen: l,
+            inside,
+        } = self.cells[idx];
         if l == BLOCKED {
             None
-        } else if self.inside[idx] > 0 {
+        } else if inside > 0 {
             Some(0)
         } else {
             Some(self.last_step.saturating_sub(l))
@@ -200,21 +217,18 @@ impl CoverageGrid {
         let mut gaps = std::mem::take(&mut self.band_gaps);
         gaps.resize_with(parts, Vec::new);
         let rows = ny.div_ceil(parts);
-        let cells = self
-            .inside
+        let mut bands: Vec<Band<'_>> = self
+            .cells
             .chunks_mut(rows * nx)
-            .zip(self.last_seen.chunks_mut(rows * nx));
-        let mut bands: Vec<Band<'_>> = cells
             .zip(gaps.drain(..))
             .enumerate()
-            .map(|(b, ((inside, last_seen), mut gaps))| {
+            .map(|(b, (cells, mut gaps))| {
                 gaps.clear();
                 Band {
                     row0: (b * rows) as i64,
-                    rows: (inside.len() / nx) as i64,
+                    rows: (cells.len() / nx) as i64,
                     nx: nx as i64,
-                    inside,
-                    last_seen,
+                    cells,
                     tally: Tally {
                         gaps,
                         ..Tally::default()
@@ -298,7 +312,11 @@ impl CoverageGrid {
         let step = self.last_step;
         let (mut max, mut old) = (0u32, 0usize);
         // Branch-light, so that the scan vectorises: it runs at every sample.
-        for (&l, &n) in self.last_seen.iter().zip(&self.inside) {
+        for &Cell {
+            last_seen: l,
+            inside: n,
+        } in &self.cells
+        {
             let surveyable = l != BLOCKED;
             let age = if n > 0 || !surveyable {
                 0
@@ -317,7 +335,7 @@ impl CoverageGrid {
 
     /// Ages of every cell at the last stamped step, s, row-major from y = 0 (NaN for blocked cells).
     pub fn ages(&self, dt: f64) -> Vec<f32> {
-        (0..self.last_seen.len())
+        (0..self.cells.len())
             .map(|idx| {
                 self.age_steps(idx)
                     .map_or(f32::NAN, |a| (f64::from(a) * dt) as f32)
