@@ -286,6 +286,11 @@ pub struct BenchArgs {
     /// pace reached and the largest gap between two frames.
     #[arg(long, value_delimiter = ',', value_name = "X,..")]
     pub pace: Vec<f64>,
+    /// Measure the speed targets instead: the paper run as a whole process
+    /// (`surveil run --no-viz`, best of 5), stress-10k with 1000 UAVs on one
+    /// thread and stress-10k on one thread and on all cores, each for --seconds.
+    #[arg(long, conflicts_with = "pace")]
+    pub targets: bool,
     /// No per-row progress on stderr.
     #[arg(long, short)]
     pub quiet: bool,
