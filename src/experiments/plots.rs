@@ -54,6 +54,24 @@ pub fn line_chart(
         x1 = x0 + 1.0;
     }
     let y1 = if y1 > 0.0 { y1 * 1.08 } else { 1.0 };
+    // Whole-number x (UAV counts, seeds): one label per value, no fractions.
+    let whole = series
+        .iter()
+        .flat_map(|s| s.points.iter())
+        .all(|p| p.0.fract() == 0.0);
+    let x_labels = if whole && x1 - x0 <= 20.0 {
+        (x1 - x0) as usize + 1
+    } else {
+        10
+    };
+    let x_format = |x: &f64| {
+        if whole {
+            format!("{x:.0}")
+        } else {
+            let s = format!("{x:.4}");
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        }
+    };
     let root = BitMapBackend::new(path, (1000, 620)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let mut chart = ChartBuilder::on(&root)
@@ -65,6 +83,8 @@ pub fn line_chart(
         .map_err(|e| err(&e))?;
     chart
         .configure_mesh()
+        .x_labels(x_labels)
+        .x_label_formatter(&x_format)
         .x_desc(x_label)
         .y_desc(y_label)
         .label_style(("sans-serif", 16))

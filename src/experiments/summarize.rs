@@ -188,6 +188,22 @@ pub enum PlotError {
 /// line per scheme (and per value of any other group key that varies), each
 /// point the mean over the seeds.
 pub fn plot(runs: &[Value], spec: &str, path: &Path) -> Result<(), PlotError> {
+    let (metric, axis, series) = plot_series(runs, spec)?;
+    line_chart(
+        path,
+        &format!("{metric} against {axis} (mean over seeds)"),
+        axis,
+        metric,
+        &series,
+    )
+    .map_err(PlotError::Draw)
+}
+
+/// The metric, the axis and the lines of the plot `spec` asks for.
+fn plot_series<'a>(
+    runs: &[Value],
+    spec: &'a str,
+) -> Result<(&'a str, &'a str, Vec<Series>), PlotError> {
     let bad = |why: &str| PlotError::Spec(spec.into(), why.into());
     let (metric, axis) = spec
         .split_once(':')
@@ -211,6 +227,17 @@ pub fn plot(runs: &[Value], spec: &str, path: &Path) -> Result<(), PlotError> {
             seen.sort();
             seen.dedup();
             seen.len() > 1
+        })
+        // A key the axis decides (the time step, which follows the speed)
+        // splits no line.
+        .filter(|k| {
+            let mut pairs: Vec<(String, String)> = runs
+                .iter()
+                .map(|r| (text(r.get(axis)), text(r.get(*k))))
+                .collect();
+            pairs.sort();
+            pairs.dedup();
+            pairs.windows(2).any(|w| w[0].0 == w[1].0)
         })
         .collect();
     let mut lines = Lines::new();
@@ -249,14 +276,7 @@ pub fn plot(runs: &[Value], spec: &str, path: &Path) -> Result<(), PlotError> {
             }
         })
         .collect();
-    line_chart(
-        path,
-        &format!("{metric} against {axis} (mean over seeds)"),
-        axis,
-        metric,
-        &series,
-    )
-    .map_err(PlotError::Draw)
+    Ok((metric, axis, series))
 }
 
 #[cfg(test)]
@@ -269,6 +289,32 @@ mod tests {
             "rc_m": 70.0, "duration_s": 300.0, "dt_s": 0.1, "seed": seed,
             "coverage_final": coverage, "time_to_90_s": t90, "collisions": 0
         })
+    }
+
+    #[test]
+    fn a_key_the_axis_decides_splits_no_line_and_one_it_does_not_does() {
+        // The time step follows the speed (the time-step rule): one line per scheme.
+        let mut runs = Vec::new();
+        for (speed, dt) in [(5.0, 0.05), (10.0, 0.1), (20.0, 0.1)] {
+            for scheme in ["quarter", "composite"] {
+                let mut r = run(scheme, speed, 1, 0.5, None);
+                r["dt_s"] = dt.into();
+                runs.push(r);
+            }
+        }
+        let (_, _, series) = plot_series(&runs, "coverage_final:speed_mps").unwrap();
+        let labels: Vec<_> = series.iter().map(|s| s.label.as_str()).collect();
+        assert_eq!(labels, ["composite", "quarter"]);
+        assert!(series.iter().all(|s| s.points.len() == 3));
+        // Rc varies at one speed: it splits the lines.
+        runs.push(run("quarter", 10.0, 1, 0.7, None));
+        runs.last_mut().unwrap()["rc_m"] = 100.0.into();
+        let (_, _, series) = plot_series(&runs, "coverage_final:speed_mps").unwrap();
+        assert!(
+            series.iter().any(|s| s.label == "quarter, rc_m 100.0"),
+            "{:?}",
+            series.iter().map(|s| &s.label).collect::<Vec<_>>()
+        );
     }
 
     #[test]
