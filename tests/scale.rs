@@ -20,7 +20,10 @@ fn parallel_and_serial_steps_are_identical_after_1000_steps() {
     let sc = stress_scenario(400, |_| {});
     let mut serial = Simulation::with_options(&sc, SimOptions { coverage: true });
     let mut threaded = Simulation::with_options(&sc, SimOptions { coverage: true });
-    threaded.set_executor(Arc::new(Threads::new(3)));
+    // Chunks of 100 UAVs, so that 400 really run on three threads.
+    let exec = Threads::with_min_chunk(3, 100);
+    assert_eq!(surveil::sim::Executor::parts(&exec, 400), 3);
+    threaded.set_executor(Arc::new(exec));
     for _ in 0..1000 {
         serial.step();
         threaded.step();

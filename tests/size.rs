@@ -102,6 +102,7 @@ fn the_fleet_it_picks_meets_the_target_and_one_fewer_does_not() {
         ],
     );
     let n = picked(&String::from_utf8_lossy(&out.stdout));
+    assert!(n > 1, "the target is met by one UAV: it tells nothing");
     let cov = |uavs: u32, seed: u64| {
         let csv = format!("t-{uavs}-{seed}.csv");
         let (u, s) = (uavs.to_string(), seed.to_string());
@@ -128,7 +129,7 @@ fn the_fleet_it_picks_meets_the_target_and_one_fewer_does_not() {
     };
     assert!((1..=2).all(|s| cov(n, s) >= 0.85), "N = {n}");
     assert!(
-        n == 1 || (1..=2).any(|s| cov(n - 1, s) < 0.85),
+        (1..=2).any(|s| cov(n - 1, s) < 0.85),
         "N − 1 = {} meets it",
         n - 1
     );

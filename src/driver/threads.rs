@@ -12,8 +12,11 @@ use crate::swarm::fields::Forces;
 /// The most threads any command starts.
 pub const MAX_THREADS: usize = 256;
 
-/// Chunks of at least this many UAVs, so that a chunk outweighs its dispatch.
-const MIN_CHUNK: usize = 128;
+/// Chunks of at least this many UAVs, so that a chunk outweighs its dispatch:
+/// on the 2-core VM the project is measured on, a scoped spawn costs 16–60 µs,
+/// and a second thread slowed 1,000 UAVs down (0.88 → 0.64 M UAV-steps/s with
+/// chunks of 128) while it sped 10,000 up.
+pub const MIN_CHUNK: usize = 1024;
 
 /// The machine's cores (1 when it cannot tell).
 pub fn available() -> usize {
@@ -40,12 +43,23 @@ pub fn resolve(requested: usize) -> (usize, Option<String>) {
 #[derive(Debug, Clone, Copy)]
 pub struct Threads {
     n: usize,
+    min_chunk: usize,
 }
 
 impl Threads {
-    /// `n` threads (0: one per core; at most [`MAX_THREADS`]).
+    /// `n` threads (0: one per core; at most [`MAX_THREADS`]), each given at
+    /// least [`MIN_CHUNK`] UAVs.
     pub fn new(n: usize) -> Self {
-        Self { n: resolve(n).0 }
+        Self::with_min_chunk(n, MIN_CHUNK)
+    }
+
+    /// `n` threads, each given at least `min_chunk` UAVs (at least 1): small
+    /// chunks let a test split a small swarm.
+    pub fn with_min_chunk(n: usize, min_chunk: usize) -> Self {
+        Self {
+            n: resolve(n).0,
+            min_chunk: min_chunk.max(1),
+        }
     }
 }
 
@@ -54,13 +68,17 @@ impl Executor for Threads {
         self.n
     }
 
+    fn parts(&self, uavs: usize) -> usize {
+        (uavs / self.min_chunk).clamp(1, self.n.max(1))
+    }
+
     fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync)) {
-        let threads = self.threads();
-        if threads <= 1 || out.len() < 2 * MIN_CHUNK {
+        let parts = self.parts(out.len());
+        if parts <= 1 {
             f(0, out);
             return;
         }
-        let chunk = out.len().div_ceil(threads).max(MIN_CHUNK);
+        let chunk = out.len().div_ceil(parts);
         std::thread::scope(|s| {
             let mut parts = out.chunks_mut(chunk).enumerate();
             let mine = parts.next();
@@ -90,5 +108,20 @@ impl Executor for Threads {
                 group.iter_mut().for_each(|job| job());
             }
         });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn small_swarms_stay_on_one_thread_and_large_ones_split() {
+        let t = Threads::new(2);
+        assert_eq!(t.parts(1000), 1);
+        assert_eq!(t.parts(2 * MIN_CHUNK), 2);
+        assert_eq!(t.parts(10_000), 2);
+        assert_eq!(Threads::with_min_chunk(8, 100).parts(350), 3);
+        assert_eq!(Threads::new(1).parts(10_000), 1);
     }
 }

@@ -135,6 +135,13 @@ pub struct PaceRow {
     pub interval_s: f64,
     /// The largest wall time between two frames, s.
     pub max_gap_s: f64,
+    /// The 99th percentile of the wall times between two frames, s.
+    pub p99_gap_s: f64,
+    /// Gaps between two frames longer than two frame intervals.
+    pub long_gaps: usize,
+    /// The largest gap of a thread sleeping 1 ms at a time beside the run, s:
+    /// how long the machine itself stalled.
+    pub machine_gap_s: f64,
 }
 
 impl PaceRow {
@@ -180,32 +187,59 @@ pub fn pace(
     };
     let mut sink = Arrivals::default();
     let started = Instant::now();
-    let Ok(_) = drive(&mut sim, &mut how, &mut sink);
+    // Beside the run, a thread that only sleeps 1 ms at a time: its largest
+    // gap is what the machine itself stalls, with no simulation in the way.
+    let done = std::sync::atomic::AtomicBool::new(false);
+    let machine_gap_s = std::thread::scope(|s| {
+        let sleeper = s.spawn(|| {
+            let (mut last, mut worst) = (Instant::now(), 0.0f64);
+            while !done.load(std::sync::atomic::Ordering::Relaxed) {
+                std::thread::sleep(std::time::Duration::from_millis(1));
+                let now = Instant::now();
+                worst = worst.max((now - last).as_secs_f64());
+                last = now;
+            }
+            worst
+        });
+        let Ok(_) = drive(&mut sim, &mut how, &mut sink);
+        done.store(true, std::sync::atomic::Ordering::Relaxed);
+        sleeper.join().unwrap_or(f64::NAN)
+    });
     let wall_s = started.elapsed().as_secs_f64();
-    let max_gap_s = sink
+    let mut gaps: Vec<f64> = sink
         .0
         .windows(2)
         .map(|w| (w[1] - w[0]).as_secs_f64())
-        .fold(0.0, f64::max);
+        .collect();
+    gaps.sort_by(f64::total_cmp);
+    let interval_s = log_every / pace;
+    let at = |q: f64| {
+        gaps.get(((gaps.len() as f64 - 1.0) * q).round() as usize)
+            .copied()
+            .unwrap_or(0.0)
+    };
     PaceRow {
         pace,
         sim_s: sim.time(),
         wall_s,
         frames: sink.0.len(),
-        interval_s: log_every / pace,
-        max_gap_s,
+        interval_s,
+        max_gap_s: at(1.0),
+        p99_gap_s: at(0.99),
+        long_gaps: gaps.iter().filter(|&&g| g > 2.0 * interval_s).count(),
+        machine_gap_s,
     }
 }
 
 /// The pace rows as a Markdown table.
 pub fn pace_table(rows: &[PaceRow]) -> String {
     let mut s = String::from(
-        "| pace | sim s | wall s | reached | error | frames | frame interval | largest gap | gap / interval |\n\
-         |---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+        "| pace | sim s | wall s | reached | error | frames | frame interval | largest gap | gap / interval | 99th pct gap / interval | gaps over 2 intervals | a 1 ms sleeper's largest gap |\n\
+         |---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
     );
     for r in rows {
         s += &format!(
-            "| {}× | {:.0} | {:.2} | {:.2}× | {:+.2} % | {} | {:.3} s | {:.3} s | {:.2} |\n",
+            "| {}× | {:.0} | {:.2} | {:.2}× | {:+.2} % | {} | {:.3} s | {:.3} s | {:.2} | {:.2} | {} | {:.3} s |\n",
             r.pace,
             r.sim_s,
             r.wall_s,
@@ -214,7 +248,10 @@ pub fn pace_table(rows: &[PaceRow]) -> String {
             r.frames,
             r.interval_s,
             r.max_gap_s,
-            r.max_gap_s / r.interval_s
+            r.max_gap_s / r.interval_s,
+            r.p99_gap_s / r.interval_s,
+            r.long_gaps,
+            r.machine_gap_s
         );
     }
     s

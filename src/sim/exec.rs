@@ -13,6 +13,10 @@ use crate::swarm::fields::Forces;
 pub trait Executor: Send + Sync {
     /// How many threads the chunks may run on (1 for [`Serial`]).
     fn threads(&self) -> usize;
+    /// Into how many parts work over `uavs` UAVs is worth cutting (1 to
+    /// [`threads`](Executor::threads)): below some size a thread costs more
+    /// than it saves.
+    fn parts(&self, uavs: usize) -> usize;
     /// Calls `f(first, chunk)` for disjoint chunks that together cover `out`,
     /// where `first` is the index of the chunk's first element in `out`.
     fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync));
@@ -27,6 +31,9 @@ pub struct Serial;
 
 impl Executor for Serial {
     fn threads(&self) -> usize {
+        1
+    }
+    fn parts(&self, _: usize) -> usize {
         1
     }
     fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync)) {

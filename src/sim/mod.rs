@@ -3,6 +3,7 @@
 //! the last step computed, `summary()` reports the run. This is the only core
 //! module that reads a `Scenario`.
 
+mod build;
 mod exec;
 mod forces;
 mod frame;
@@ -15,22 +16,17 @@ pub use exec::{Executor, Job, Serial};
 pub use frame::{Event, Frame, GridSnapshot, Nearest, SimOptions};
 
 use crate::coverage::{AgeStats, CoverageGrid};
-use crate::metrics::events::DebugMonitor;
-use crate::metrics::{EventKind, SafetyMonitor, TimeSample, TurnCounter};
+use crate::metrics::{EventKind, TimeSample};
 use crate::scenario::Scenario;
 use crate::swarm::UavState;
 use crate::swarm::cells::CellPlanner;
 use crate::swarm::dynamics::rk4_step;
-use crate::swarm::fields::Forces;
 use crate::swarm::neighbours::ALL_PAIRS_MAX;
-use crate::swarm::schedule::{GoalSwitch, Schedule, Scheme};
-use crate::swarm::sensing::Sensed;
+use crate::swarm::schedule::Schedule;
 use crate::world::{ObstacleIndex, wrap_angle};
-use forces::{FieldEnv, Neighbours, Refresh};
+use forces::{FieldEnv, Refresh};
 use glam::DVec2;
 use parts::{EventLog, Model, StageRecord, Stats, Work};
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use std::sync::Arc;
 
 /// A running simulation of one scenario.
@@ -45,138 +41,7 @@ pub struct Simulation {
     exec: Arc<dyn Executor>,
 }
 
-/// Steps between two evaluations of one UAV's formation field above
-/// [`ALL_PAIRS_MAX`](crate::swarm::neighbours::ALL_PAIRS_MAX) UAVs: the steps
-/// it takes to fly `fields.formation_refresh` at the top speed (at least one).
-fn formation_every(sc: &Scenario) -> u64 {
-    let per_step = sc.dynamics.max_speed * sc.dt;
-    // Validation bounds both; the cap keeps the count finite whatever they are.
-    ((sc.fields.formation_refresh / per_step).floor()).clamp(1.0, 1e9) as u64
-}
-
-/// The neighbour structures of a large swarm under `sc`: a pair list serves
-/// the steps over which the UAVs fly a tenth of R_safe (at least one), its skin
-/// twice that.
-fn neighbours(sc: &Scenario) -> Neighbours {
-    let per_step = sc.dynamics.max_speed * sc.dt;
-    let steps = (0.1 * sc.fields.safe_radius / (2.0 * per_step)).floor();
-    Neighbours {
-        pair_steps: steps.clamp(1.0, 1e6) as u64,
-        per_step,
-        ..Neighbours::default()
-    }
-}
-
 impl Simulation {
-    /// A simulation at t = 0 with every UAV at its start, coverage on.
-    pub fn new(scenario: &Scenario) -> Self {
-        Self::with_options(scenario, SimOptions::default())
-    }
-
-    /// A simulation with explicit [`SimOptions`].
-    pub fn with_options(scenario: &Scenario, opts: SimOptions) -> Self {
-        let sc = scenario.clone();
-        let mut rng = ChaCha8Rng::seed_from_u64(sc.seed);
-        let schedule = Schedule::new(
-            sc.scheme,
-            &sc.schedule,
-            sc.world.roi,
-            sc.world.entry,
-            &mut rng,
-        );
-        let states = sc.starts.clone();
-        let n = states.len();
-        let coverage = opts.coverage.then(|| CoverageGrid::new(&sc.world));
-        let planner = match (&coverage, sc.scheme) {
-            (Some(grid), Scheme::CellBased) => {
-                let mut p = CellPlanner::new(
-                    &sc.world,
-                    grid,
-                    sc.cells,
-                    sc.sensing.rc,
-                    n,
-                    sc.dynamics.cruise_speed,
-                    sc.metrics.age_threshold,
-                );
-                let pos: Vec<DVec2> = states.iter().map(UavState::pos).collect();
-                p.update(0.0, &pos, grid, sc.dt);
-                Some(p)
-            }
-            _ => None,
-        };
-        let first = GoalSwitch {
-            t: 0.0,
-            leg: 0,
-            side: schedule.side(),
-            goal: schedule.goal(),
-            on_arrival: false,
-        };
-        let goals = planner.as_ref().map_or_else(Vec::new, |p| {
-            (0..n).map(|i| p.goal(i, schedule.goal())).collect()
-        });
-        let mut sim = Self {
-            index: ObstacleIndex::new(&sc.world.obstacles),
-            model: Model {
-                total_steps: sc.steps(),
-                states: states.clone(),
-                ids: (0..n).collect(),
-                active: sc.world.obstacles.iter().map(|o| !o.is_zone()).collect(),
-                next_incident: 0,
-                refresh_all: true,
-                formation_every: formation_every(&sc),
-                step: 0,
-                rng,
-                schedule,
-                planner,
-                goals,
-            },
-            stage0: StageRecord {
-                sensed: Sensed::default(),
-                forces: vec![Forces::default(); n],
-                evaluations: 0,
-            },
-            work: Work {
-                forces: vec![Forces::default(); n],
-                positions: states.iter().map(UavState::pos).collect(),
-                prev: states,
-                saturated: vec![false; n],
-                bank: vec![0.0; n],
-                to_goal: vec![0.0; n],
-                near: neighbours(&sc),
-                ..Work::default()
-            },
-            stats: Stats {
-                coverage,
-                turns: vec![TurnCounter::new(sc.metrics.turn_rate_fraction); sc.uav_ids()],
-                lost: 0,
-                joined: 0,
-                phases: phases::Phases::new(n),
-                incidents: Vec::new(),
-                safety: SafetyMonitor::new(n, sc.metrics.collide_distance, sc.events.near_miss),
-                sensed_area_sum: 0.0,
-                age_mean_sum: 0.0,
-                time_to_90: None,
-                sample_steps: ((sc.metrics.sample_every / sc.dt).round() as u64).max(1),
-                samples: Vec::new(),
-            },
-            log: EventLog {
-                debug: DebugMonitor::new(n, sc.events),
-                events: vec![Event {
-                    t: 0.0,
-                    step: 0,
-                    at: Some(first.goal),
-                    kind: EventKind::SchemeSwitch(first),
-                }],
-                sent: 0,
-                found: Vec::new(),
-            },
-            exec: Arc::new(Serial),
-            sc,
-        };
-        sim.prepare_next_step();
-        sim
-    }
-
     /// Runs the per-UAV force computation of swarms above
     /// [`ALL_PAIRS_MAX`](crate::swarm::neighbours::ALL_PAIRS_MAX) UAVs on `exec` (by default [`Serial`]).
     /// The results are the same on any executor.
@@ -358,10 +223,10 @@ impl Simulation {
         };
         // Validation bounds a run to MAX_STEPS < u32::MAX steps.
         let step = u32::try_from(self.model.step).unwrap_or(u32::MAX - 1);
-        // Large swarms stamp in as many parts as the executor has threads.
+        // Large swarms stamp in as many parts as the executor finds worth it.
         let n = self.work.positions.len();
         let parts = if n > ALL_PAIRS_MAX {
-            self.exec.threads()
+            self.exec.parts(n)
         } else {
             1
         };
