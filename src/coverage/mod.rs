@@ -333,6 +333,21 @@ impl CoverageGrid {
         }
     }
 
+    /// The largest age at the last stamped step, s: [`age_stats`](Self::age_stats)'s
+    /// `max` alone, for the time samples (one branch-free pass for the oldest
+    /// cell outside every disk; a blocked cell's [`BLOCKED`] never wins).
+    pub fn age_max(&self, dt: f64) -> f64 {
+        let oldest = self
+            .cells
+            .iter()
+            .map(|c| if c.inside > 0 { BLOCKED } else { c.last_seen })
+            .fold(BLOCKED, u32::min);
+        if oldest == BLOCKED {
+            return 0.0;
+        }
+        f64::from(self.last_step - oldest.min(self.last_step)) * dt
+    }
+
     /// Ages of every cell at the last stamped step, s, row-major from y = 0 (NaN for blocked cells).
     pub fn ages(&self, dt: f64) -> Vec<f32> {
         (0..self.cells.len())

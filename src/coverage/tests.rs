@@ -205,6 +205,7 @@ fn age_map_and_revisit_gaps_on_a_two_visit_trace() {
     let mean = (cells * 1.5 + (10_000.0 - cells) * 7.0) / 10_000.0;
     assert!((stats.mean - mean).abs() < 1e-12);
     assert_eq!(stats.max, 7.0);
+    assert_eq!(g.age_max(dt), 7.0);
     assert_eq!(stats.old_fraction, (10_000.0 - cells) / 10_000.0);
 }
 
@@ -248,6 +249,17 @@ fn stamping_in_parts_gives_the_grid_one_part_gives() {
         assert_eq!(one.coverage(), parts.coverage());
         assert_eq!(one.mean_age(0.1), parts.mean_age(0.1));
         assert_eq!(one.gap_count(), parts.gap_count());
+        // The oldest cell, three ways: the samples' pass, the summary's, each cell's age.
+        assert_eq!(one.age_max(0.1), one.age_stats(0.1, 60.0).max);
+        if step % 50 == 0 {
+            let oldest = one
+                .ages(0.1)
+                .into_iter()
+                .filter(|a| !a.is_nan())
+                .fold(0.0, f32::max);
+            assert_eq!(one.age_max(0.1) as f32, oldest, "step {step}");
+            assert!(oldest > 0.0);
+        }
     }
     // Bits, since blocked cells are NaN.
     let bits = |g: &CoverageGrid| g.ages(0.1).iter().map(|a| a.to_bits()).collect::<Vec<_>>();

@@ -96,6 +96,21 @@ pub struct IncidentFile {
     pub name: String,
 }
 
+impl IncidentFile {
+    /// `kind = "lose"`: UAV `uav` leaves at `at_s`.
+    pub fn lose(uav: u32, at_s: f64) -> Self {
+        Self {
+            at_s,
+            kind: "lose".into(),
+            uav: Some(uav),
+            start: None,
+            vertices: None,
+            until_s: None,
+            name: String::new(),
+        }
+    }
+}
+
 /// `[roi]`: the rectangle `[0, width] × [0, height]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]

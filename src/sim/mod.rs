@@ -341,14 +341,13 @@ impl Simulation {
     }
 
     fn sample(&self) -> TimeSample {
-        let ages = self.age_stats();
         let grid = self.stats.coverage.as_ref();
         TimeSample {
             t_s: self.time(),
             coverage: grid.map_or(0.0, CoverageGrid::coverage),
             sensed_area_m2: grid.map_or(0.0, CoverageGrid::sensed_area),
-            age_mean_s: ages.mean,
-            age_max_s: ages.max,
+            age_mean_s: grid.map_or(0.0, |g| g.mean_age(self.sc.dt)),
+            age_max_s: grid.map_or(0.0, |g| g.age_max(self.sc.dt)),
             min_separation_m: self.stats.safety.separation_now,
             min_clearance_m: self.clearance_now(),
         }

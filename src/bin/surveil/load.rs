@@ -127,15 +127,7 @@ fn apply(file: &mut ScenarioFile, source: &str, o: &Overrides) -> Result<Vec<Set
         note("seed", format!("--seed {s}"));
     }
     for &(uav, at) in &o.lose {
-        file.incidents.push(IncidentFile {
-            at_s: at,
-            kind: "lose".into(),
-            uav: Some(uav),
-            start: None,
-            vertices: None,
-            until_s: None,
-            name: String::new(),
-        });
+        file.incidents.push(IncidentFile::lose(uav, at));
         // Its keys are the flag's: an error in them names it.
         let k = file.incidents.len() - 1;
         for key in ["at_s", "uav", "kind"] {

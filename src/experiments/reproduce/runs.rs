@@ -142,15 +142,7 @@ fn scenario(k: &Key, plan: Plan) -> Result<Scenario, ScenarioError> {
     f.seed = k.seed;
     f.duration_s = plan.duration;
     for uav in (2..).take(k.cfg.lost as usize) {
-        f.incidents.push(IncidentFile {
-            at_s: loss_time(plan),
-            kind: "lose".into(),
-            uav: Some(uav),
-            start: None,
-            vertices: None,
-            until_s: None,
-            name: String::new(),
-        });
+        f.incidents.push(IncidentFile::lose(uav, loss_time(plan)));
     }
     // The built-in layouts leave dt_s to the time-step rule (0.05 s at 5 m/s).
     Scenario::from_file(&f, k.cfg.layout)
