@@ -168,3 +168,64 @@ fn the_held_formation_field_of_large_swarms_stays_within_its_bound() {
     // Held ten times as long, it leaves the bound: the check can fail.
     assert!(held_formation_error(10.0 * d, 600).0 > bound);
 }
+
+#[test]
+fn the_safety_monitor_finds_the_same_pairs_in_the_pair_list_as_in_its_grid() {
+    use glam::DVec2;
+    use rand::{Rng, SeedableRng};
+    use surveil::metrics::SafetyMonitor;
+    use surveil::swarm::near::PairList;
+    use surveil::swarm::neighbours::NeighbourGrid;
+    use surveil::world::ObstacleIndex;
+    // 300 UAVs packed into 600 m, each moving at most `per_step` a step, the
+    // pair list prepared at each step's start as the simulation does; the
+    // monitor sees the step's end positions.
+    let sc = stress_scenario(300, |_| {});
+    let index = ObstacleIndex::new(&sc.world.obstacles);
+    let (safe, per_step, steps) = (50.0, 1.4, 5);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    let mut pos: Vec<DVec2> = (0..300)
+        .map(|_| DVec2::new(rng.random_range(0.0..600.0), rng.random_range(0.0..600.0)))
+        .collect();
+    let (mut grid, mut list) = (NeighbourGrid::default(), PairList::default());
+    let mut by_grid = SafetyMonitor::new(pos.len(), 5.0, safe);
+    let mut by_list = SafetyMonitor::new(pos.len(), 5.0, safe);
+    let (mut events_grid, mut events_list) = (Vec::new(), Vec::new());
+    for step in 0..2000 {
+        grid.rebuild(&pos, safe);
+        list.prepare(&grid, &pos, safe, per_step, steps);
+        for p in &mut pos {
+            // Up to the full step length, mostly along a persistent drift.
+            let a = rng.random_range(0.0..std::f64::consts::TAU);
+            *p += DVec2::from_angle(a) * per_step * rng.random_range(0.0..1.0f64).sqrt();
+        }
+        let t = step as f64 * 0.1;
+        by_grid.observe_positions(&pos, None, &sc.world, &index, &[], t, &mut events_grid);
+        by_list.observe_positions(
+            &pos,
+            Some(list.pairs()),
+            &sc.world,
+            &index,
+            &[],
+            t,
+            &mut events_list,
+        );
+        assert_eq!(
+            by_grid.separation_now, by_list.separation_now,
+            "step {step}"
+        );
+        assert!(
+            format!("{events_grid:?}") == format!("{events_list:?}"),
+            "step {step}: {} events from the grid, {} from the list",
+            events_grid.len(),
+            events_list.len()
+        );
+    }
+    let near = events_grid
+        .iter()
+        .filter(|e| matches!(e, surveil::metrics::EventKind::NearMiss { .. }))
+        .count();
+    assert!(near > 100, "near misses happened: {near}");
+    assert!(by_grid.collisions > 0, "collisions happened too");
+    assert_eq!(by_grid.collisions, by_list.collisions);
+}

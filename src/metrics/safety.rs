@@ -145,15 +145,23 @@ impl SafetyMonitor {
     /// separation from its exact search, in the same order and with the same
     /// values as the double loop.
     ///
+    /// `candidates`, when given above [`ALL_PAIRS_MAX`] UAVs, are pairs
+    /// `(a, b)`, `a < b`, ascending, that include every pair within the
+    /// near-miss and collision distances (a Verlet list of the collision
+    /// field): they take the grid's place, with the same pairs in the same
+    /// order.
+    ///
     /// Only the obstacles with `active[k]` are there (all, when `active` is
     /// empty). A UAV caught inside a zone that appeared over it is neither an
     /// incursion nor a clearance until it gets out (a [`ZoneExit`] event) or
     /// its grace ends at time `t` (then an incursion).
     ///
     /// [`ZoneExit`]: EventKind::ZoneExit
+    #[allow(clippy::too_many_arguments)]
     pub fn observe_positions(
         &mut self,
         positions: &[DVec2],
+        candidates: Option<&[(u32, u32)]>,
         world: &World,
         index: &ObstacleIndex,
         active: &[bool],
@@ -180,13 +188,24 @@ impl SafetyMonitor {
             }
             min_d2.sqrt()
         } else {
-            self.grid.rebuild(positions, reach);
-            self.grid.pairs_within(positions, reach, &mut self.pairs);
+            if let Some(list) = candidates {
+                let r2 = reach * reach;
+                self.pairs.clear();
+                self.pairs.extend(list.iter().filter_map(|&(a, b)| {
+                    let (a, b) = (a as usize, b as usize);
+                    let d2 = positions[a].distance_squared(positions[b]);
+                    (d2 <= r2).then_some((a, b, d2))
+                }));
+            } else {
+                self.grid.rebuild(positions, reach);
+                self.grid.pairs_within(positions, reach, &mut self.pairs);
+            }
             let near = self.pairs.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
             if near.is_finite() {
                 near.sqrt()
             } else {
-                // No pair within reach: the exact, widening search.
+                // No pair within reach: the exact, widening search (it
+                // builds its own grid).
                 min_separation(&mut self.grid, positions, 2.0 * reach)
             }
         };

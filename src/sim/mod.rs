@@ -187,8 +187,22 @@ impl Simulation {
         positions.clear();
         positions.extend(self.model.states.iter().map(UavState::pos));
         let log = &mut self.log;
+        // Above ALL_PAIRS_MAX UAVs, the step's pair list holds every pair
+        // within R_safe at its end, so the monitor's pairs (within a distance
+        // validation keeps at most R_safe) come from it instead of a grid.
+        let list = &self.work.near.pairs;
+        let reach = self
+            .sc
+            .events
+            .near_miss
+            .max(self.sc.metrics.collide_distance);
+        let candidates = (positions.len() > ALL_PAIRS_MAX
+            && list.serves(positions.len())
+            && reach <= self.sc.fields.safe_radius)
+            .then(|| list.pairs());
         self.stats.safety.observe_positions(
             positions,
+            candidates,
             &self.sc.world,
             &self.index,
             &self.model.active,

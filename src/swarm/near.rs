@@ -58,6 +58,19 @@ impl PairList {
         self.uavs = usize::MAX;
     }
 
+    /// The pairs, `(a, b)` with `a < b`, ascending. While the list is valid
+    /// (through the end of the step it was last prepared for) they include
+    /// every pair of the `uavs` UAVs it was built for that is within the
+    /// safe radius it was prepared with.
+    pub fn pairs(&self) -> &[(u32, u32)] {
+        &self.pairs
+    }
+
+    /// Whether the list was built for `uavs` UAVs and not invalidated since.
+    pub fn serves(&self, uavs: usize) -> bool {
+        self.uavs == uavs
+    }
+
     /// The pairs in the list.
     pub fn len(&self) -> usize {
         self.pairs.len()
