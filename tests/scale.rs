@@ -229,3 +229,34 @@ fn the_safety_monitor_finds_the_same_pairs_in_the_pair_list_as_in_its_grid() {
     assert!(by_grid.collisions > 0, "collisions happened too");
     assert_eq!(by_grid.collisions, by_list.collisions);
 }
+
+#[test]
+fn sensing_in_parts_lists_what_one_pass_lists() {
+    use surveil::coverage::Job;
+    use surveil::swarm::sensing::Sensed;
+    use surveil::world::ObstacleIndex;
+    // 400 UAVs among stress-10k's obstacles, flown a while so that headings
+    // vary and many sectors hold an obstacle.
+    let sc = stress_scenario(400, |_| {});
+    let mut sim = Simulation::new(&sc);
+    for _ in 0..300 {
+        sim.step();
+    }
+    let states = sim.states();
+    let index = ObstacleIndex::new(&sc.world.obstacles);
+    let obstacles = &sc.world.obstacles;
+    let mut one = Sensed::default();
+    one.update(states, obstacles, &index, &sc.sensing, &[]);
+    let sensing = (0..states.len()).filter(|&i| !one.of(i).is_empty()).count();
+    assert!(sensing > 20, "{sensing} UAVs sense an obstacle");
+    // The jobs run backwards: their order must not matter.
+    let backwards = |jobs: &mut [Job<'_>]| jobs.iter_mut().rev().for_each(|job| job());
+    let mut parts = Sensed::default();
+    for k in [7, 2, 3, 1, 400, 999, 5] {
+        parts.update_in_parts(states, obstacles, &index, &sc.sensing, &[], k, &backwards);
+        for i in 0..states.len() {
+            assert_eq!(one.of(i), parts.of(i), "{k} parts, UAV {i}");
+        }
+        assert!(parts.of(states.len()).is_empty());
+    }
+}

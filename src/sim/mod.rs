@@ -299,12 +299,21 @@ impl Simulation {
                 });
             }
         }
-        self.stage0.sensed.update(
+        // Large swarms sense in as many parts as the executor finds worth it.
+        let parts = if states.len() > ALL_PAIRS_MAX {
+            self.exec.parts(states.len())
+        } else {
+            1
+        };
+        let exec = &*self.exec;
+        self.stage0.sensed.update_in_parts(
             states,
             &sc.world.obstacles,
             &self.index,
             &sc.sensing,
             &self.model.active,
+            parts,
+            &|jobs| exec.run_jobs(jobs),
         );
         let env = FieldEnv::new(
             sc,

@@ -2,6 +2,7 @@
 //! obstacle sensor: which obstacles each UAV senses.
 
 use super::UavState;
+use crate::coverage::Job;
 use crate::world::{Obstacle, ObstacleIndex};
 
 named_enum! {
@@ -46,6 +47,8 @@ pub struct Sensed {
     starts: Vec<usize>,
     items: Vec<usize>,
     near: Vec<usize>,
+    /// The lists of each part, for [`update_in_parts`](Self::update_in_parts).
+    pieces: Vec<Sensed>,
 }
 
 impl Sensed {
@@ -83,6 +86,46 @@ impl Sensed {
             }
         }
         self.starts.push(self.items.len());
+    }
+
+    /// [`update`](Self::update) with the UAVs cut into `parts` chunks, each
+    /// listed by one job that `run` runs (in any order, possibly at once):
+    /// the same lists as one pass.
+    #[allow(clippy::too_many_arguments)]
+    pub fn update_in_parts(
+        &mut self,
+        states: &[UavState],
+        obstacles: &[Obstacle],
+        index: &ObstacleIndex,
+        p: &SensingParams,
+        active: &[bool],
+        parts: usize,
+        run: &dyn Fn(&mut [Job<'_>]),
+    ) {
+        let parts = parts.clamp(1, states.len().max(1));
+        if parts == 1 {
+            self.update(states, obstacles, index, p, active);
+            return;
+        }
+        let chunk = states.len().div_ceil(parts);
+        let mut pieces = std::mem::take(&mut self.pieces);
+        pieces.resize_with(states.len().div_ceil(chunk), Sensed::default);
+        let mut jobs: Vec<_> = pieces
+            .iter_mut()
+            .zip(states.chunks(chunk))
+            .map(|(piece, part)| move || piece.update(part, obstacles, index, p, active))
+            .collect();
+        run(&mut jobs.iter_mut().map(|j| j as Job<'_>).collect::<Vec<_>>());
+        self.starts.clear();
+        self.items.clear();
+        for piece in &pieces {
+            let base = self.items.len();
+            let own = &piece.starts[..piece.starts.len() - 1];
+            self.starts.extend(own.iter().map(|s| s + base));
+            self.items.extend_from_slice(&piece.items);
+        }
+        self.starts.push(self.items.len());
+        self.pieces = pieces;
     }
 
     /// The obstacles UAV `i` senses.
