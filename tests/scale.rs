@@ -203,7 +203,10 @@ fn the_safety_monitor_finds_the_same_pairs_in_the_pair_list_as_in_its_grid() {
         by_grid.observe_positions(&pos, None, &sc.world, &index, &[], t, &mut events_grid);
         by_list.observe_positions(
             &pos,
-            Some(list.pairs()),
+            Some(
+                list.covering(pos.len())
+                    .expect("the list serves this swarm"),
+            ),
             &sc.world,
             &index,
             &[],
@@ -233,7 +236,7 @@ fn the_safety_monitor_finds_the_same_pairs_in_the_pair_list_as_in_its_grid() {
 #[test]
 fn sensing_in_parts_lists_what_one_pass_lists() {
     use surveil::coverage::Job;
-    use surveil::swarm::sensing::Sensed;
+    use surveil::swarm::sensing::{Sensed, Sight};
     use surveil::world::ObstacleIndex;
     // 400 UAVs among stress-10k's obstacles, flown a while so that headings
     // vary and many sectors hold an obstacle.
@@ -245,15 +248,21 @@ fn sensing_in_parts_lists_what_one_pass_lists() {
     let states = sim.states();
     let index = ObstacleIndex::new(&sc.world.obstacles);
     let obstacles = &sc.world.obstacles;
+    let sight = Sight {
+        obstacles,
+        index: &index,
+        params: &sc.sensing,
+        active: &[],
+    };
     let mut one = Sensed::default();
-    one.update(states, obstacles, &index, &sc.sensing, &[]);
+    one.update(states, sight);
     let sensing = (0..states.len()).filter(|&i| !one.of(i).is_empty()).count();
     assert!(sensing > 20, "{sensing} UAVs sense an obstacle");
     // The jobs run backwards: their order must not matter.
     let backwards = |jobs: &mut [Job<'_>]| jobs.iter_mut().rev().for_each(|job| job());
     let mut parts = Sensed::default();
     for k in [7, 2, 3, 1, 400, 999, 5] {
-        parts.update_in_parts(states, obstacles, &index, &sc.sensing, &[], k, &backwards);
+        parts.update_in_parts(states, sight, k, &backwards);
         for i in 0..states.len() {
             assert_eq!(one.of(i), parts.of(i), "{k} parts, UAV {i}");
         }

@@ -20,6 +20,11 @@ use spans::DiskSpans;
 /// One piece of a stamp's work, for a runner that may run several at once.
 pub type Job<'a> = &'a mut (dyn FnMut() + Send);
 
+/// Hands `jobs` to `run` as [`Job`]s.
+pub fn run_each<F: FnMut() + Send>(run: &dyn Fn(&mut [Job<'_>]), jobs: &mut [F]) {
+    run(&mut jobs.iter_mut().map(|j| j as Job<'_>).collect::<Vec<_>>());
+}
+
 /// `last_seen` value of a blocked cell (or one whose centre is outside the ROI).
 const BLOCKED: u32 = u32::MAX;
 
@@ -247,13 +252,13 @@ impl CoverageGrid {
                 .enumerate()
                 .map(|(k, (new, old))| move || advance(k * chunk, new, old))
                 .collect();
-            run(&mut jobs.iter_mut().map(|j| j as Job<'_>).collect::<Vec<_>>());
+            run_each(run, &mut jobs);
             let (new, old) = (&next, &old_disks);
             let mut jobs: Vec<_> = bands
                 .iter_mut()
                 .map(|band| move || band.stamp(new, old, step, prev_step))
                 .collect();
-            run(&mut jobs.iter_mut().map(|j| j as Job<'_>).collect::<Vec<_>>());
+            run_each(run, &mut jobs);
         }
         for band in bands {
             let t = band.tally;
@@ -303,39 +308,30 @@ impl CoverageGrid {
         (step as f64 - sum_last as f64 / self.surveyable as f64) * dt
     }
 
-    /// Mean, max and stale fraction at the last stamped step (a full scan of the grid).
+    /// Mean, max and stale fraction at the last stamped step (full scans of
+    /// the grid, for the run's summary).
     pub fn age_stats(&self, dt: f64, age_threshold: f64) -> AgeStats {
         if self.surveyable == 0 {
             return AgeStats::default();
         }
         let threshold_steps = (age_threshold / dt).round() as u64;
         let step = self.last_step;
-        let (mut max, mut old) = (0u32, 0usize);
-        // Branch-light, so that the scan vectorises: it runs at every sample.
-        for &Cell {
-            last_seen: l,
-            inside: n,
-        } in &self.cells
-        {
-            let surveyable = l != BLOCKED;
-            let age = if n > 0 || !surveyable {
-                0
-            } else {
-                step - l.min(step)
-            };
-            max = max.max(age);
-            old += usize::from(surveyable && u64::from(age) > threshold_steps);
-        }
+        let old = self
+            .cells
+            .iter()
+            .filter(|c| c.inside == 0 && c.last_seen != BLOCKED)
+            .filter(|c| u64::from(step - c.last_seen.min(step)) > threshold_steps)
+            .count();
         AgeStats {
             mean: self.mean_age(dt),
-            max: f64::from(max) * dt,
+            max: self.age_max(dt),
             old_fraction: old as f64 / self.surveyable as f64,
         }
     }
 
-    /// The largest age at the last stamped step, s: [`age_stats`](Self::age_stats)'s
-    /// `max` alone, for the time samples (one branch-free pass for the oldest
-    /// cell outside every disk; a blocked cell's [`BLOCKED`] never wins).
+    /// The largest age at the last stamped step, s (one branch-free pass for
+    /// the oldest cell outside every disk; a blocked cell's [`BLOCKED`] never
+    /// wins): what the time samples read, and [`age_stats`](Self::age_stats)'s `max`.
     pub fn age_max(&self, dt: f64) -> f64 {
         let oldest = self
             .cells

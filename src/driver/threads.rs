@@ -80,9 +80,9 @@ impl Executor for Threads {
         }
         let chunk = out.len().div_ceil(parts);
         std::thread::scope(|s| {
-            let mut parts = out.chunks_mut(chunk).enumerate();
-            let mine = parts.next();
-            for (k, c) in parts {
+            let mut chunks = out.chunks_mut(chunk).enumerate();
+            let mine = chunks.next();
+            for (k, c) in chunks {
                 s.spawn(move || f(k * chunk, c));
             }
             if let Some((k, c)) = mine {

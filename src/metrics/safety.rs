@@ -145,11 +145,11 @@ impl SafetyMonitor {
     /// separation from its exact search, in the same order and with the same
     /// values as the double loop.
     ///
-    /// `candidates`, when given above [`ALL_PAIRS_MAX`] UAVs, are pairs
-    /// `(a, b)`, `a < b`, ascending, that include every pair within the
-    /// near-miss and collision distances (a Verlet list of the collision
-    /// field): they take the grid's place, with the same pairs in the same
-    /// order.
+    /// `candidates`, above [`ALL_PAIRS_MAX`] UAVs, are pairs `(a, b)`,
+    /// `a < b`, ascending, that include every pair within the distance given
+    /// with them (a Verlet list of the collision field): when that covers the
+    /// near-miss and collision distances they take the grid's place, with the
+    /// same pairs in the same order.
     ///
     /// Only the obstacles with `active[k]` are there (all, when `active` is
     /// empty). A UAV caught inside a zone that appeared over it is neither an
@@ -161,7 +161,7 @@ impl SafetyMonitor {
     pub fn observe_positions(
         &mut self,
         positions: &[DVec2],
-        candidates: Option<&[(u32, u32)]>,
+        candidates: Option<(&[(u32, u32)], f64)>,
         world: &World,
         index: &ObstacleIndex,
         active: &[bool],
@@ -188,7 +188,7 @@ impl SafetyMonitor {
             }
             min_d2.sqrt()
         } else {
-            if let Some(list) = candidates {
+            if let Some((list, _)) = candidates.filter(|&(_, within)| reach <= within) {
                 let r2 = reach * reach;
                 self.pairs.clear();
                 self.pairs.extend(list.iter().filter_map(|&(a, b)| {

@@ -23,6 +23,7 @@ use crate::swarm::cells::CellPlanner;
 use crate::swarm::dynamics::rk4_step;
 use crate::swarm::neighbours::ALL_PAIRS_MAX;
 use crate::swarm::schedule::Schedule;
+use crate::swarm::sensing::Sight;
 use crate::world::{ObstacleIndex, wrap_angle};
 use forces::{FieldEnv, Refresh};
 use glam::DVec2;
@@ -47,6 +48,16 @@ impl Simulation {
     /// The results are the same on any executor.
     pub fn set_executor(&mut self, exec: Arc<dyn Executor>) {
         self.exec = exec;
+    }
+
+    /// Into how many parts the work of `n` UAVs is cut: as many as the
+    /// executor finds worth it above [`ALL_PAIRS_MAX`] UAVs, else one.
+    fn parts(&self, n: usize) -> usize {
+        if n > ALL_PAIRS_MAX {
+            self.exec.parts(n)
+        } else {
+            1
+        }
     }
 
     /// The scenario being run.
@@ -187,19 +198,9 @@ impl Simulation {
         positions.clear();
         positions.extend(self.model.states.iter().map(UavState::pos));
         let log = &mut self.log;
-        // Above ALL_PAIRS_MAX UAVs, the step's pair list holds every pair
-        // within R_safe at its end, so the monitor's pairs (within a distance
-        // validation keeps at most R_safe) come from it instead of a grid.
-        let list = &self.work.near.pairs;
-        let reach = self
-            .sc
-            .events
-            .near_miss
-            .max(self.sc.metrics.collide_distance);
-        let candidates = (positions.len() > ALL_PAIRS_MAX
-            && list.serves(positions.len())
-            && reach <= self.sc.fields.safe_radius)
-            .then(|| list.pairs());
+        // Above ALL_PAIRS_MAX UAVs the step's pair list holds every pair
+        // within R_safe at its end: the monitor's pairs come from it.
+        let candidates = self.work.near.pairs.covering(positions.len());
         self.stats.safety.observe_positions(
             positions,
             candidates,
@@ -232,18 +233,12 @@ impl Simulation {
     /// averages and the cell-based planner's targets.
     fn stamp_coverage(&mut self) {
         let (t, h) = (self.time(), self.sc.dt);
+        let parts = self.parts(self.work.positions.len());
         let Some(grid) = &mut self.stats.coverage else {
             return;
         };
         // Validation bounds a run to MAX_STEPS < u32::MAX steps.
         let step = u32::try_from(self.model.step).unwrap_or(u32::MAX - 1);
-        // Large swarms stamp in as many parts as the executor finds worth it.
-        let n = self.work.positions.len();
-        let parts = if n > ALL_PAIRS_MAX {
-            self.exec.parts(n)
-        } else {
-            1
-        };
         let exec = &*self.exec;
         grid.stamp_with(
             step,
@@ -299,22 +294,17 @@ impl Simulation {
                 });
             }
         }
-        // Large swarms sense in as many parts as the executor finds worth it.
-        let parts = if states.len() > ALL_PAIRS_MAX {
-            self.exec.parts(states.len())
-        } else {
-            1
-        };
+        let parts = self.parts(states.len());
         let exec = &*self.exec;
-        self.stage0.sensed.update_in_parts(
-            states,
-            &sc.world.obstacles,
-            &self.index,
-            &sc.sensing,
-            &self.model.active,
-            parts,
-            &|jobs| exec.run_jobs(jobs),
-        );
+        let sight = Sight {
+            obstacles: &sc.world.obstacles,
+            index: &self.index,
+            params: &sc.sensing,
+            active: &self.model.active,
+        };
+        self.stage0
+            .sensed
+            .update_in_parts(states, sight, parts, &|jobs| exec.run_jobs(jobs));
         let env = FieldEnv::new(
             sc,
             &self.stage0.sensed,

@@ -19,6 +19,8 @@ pub struct PairList {
     pairs: Vec<(u32, u32)>,
     /// How many UAVs the list was built for.
     uavs: usize,
+    /// The safe radius it was built for.
+    radius: f64,
     /// Steps the list stays valid for, and steps it has served.
     valid: u64,
     used: u64,
@@ -47,6 +49,7 @@ impl PairList {
             self.pairs
                 .extend(self.scratch.iter().map(|&(a, b, _)| (a as u32, b as u32)));
             self.uavs = positions.len();
+            self.radius = safe_radius;
             self.valid = valid_steps.max(1);
             self.used = 0;
         }
@@ -58,17 +61,12 @@ impl PairList {
         self.uavs = usize::MAX;
     }
 
-    /// The pairs, `(a, b)` with `a < b`, ascending. While the list is valid
-    /// (through the end of the step it was last prepared for) they include
-    /// every pair of the `uavs` UAVs it was built for that is within the
-    /// safe radius it was prepared with.
-    pub fn pairs(&self) -> &[(u32, u32)] {
-        &self.pairs
-    }
-
-    /// Whether the list was built for `uavs` UAVs and not invalidated since.
-    pub fn serves(&self, uavs: usize) -> bool {
-        self.uavs == uavs
+    /// The pairs, `(a, b)` with `a < b`, ascending, and the distance `r`
+    /// they cover, when the list was built for `uavs` UAVs and not
+    /// invalidated since: through the end of the step it was last prepared
+    /// for, every pair within `r` is among them.
+    pub fn covering(&self, uavs: usize) -> Option<(&[(u32, u32)], f64)> {
+        (self.uavs == uavs).then_some((&self.pairs, self.radius))
     }
 
     /// The pairs in the list.

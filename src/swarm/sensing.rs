@@ -2,7 +2,7 @@
 //! obstacle sensor: which obstacles each UAV senses.
 
 use super::UavState;
-use crate::coverage::Job;
+use crate::coverage::{Job, run_each};
 use crate::world::{Obstacle, ObstacleIndex};
 
 named_enum! {
@@ -40,6 +40,21 @@ impl Default for SensingParams {
     }
 }
 
+/// What the forward sensors look at: the obstacles, their index, the
+/// sensor's parameters, and which obstacles are there (`active[k]`; all,
+/// when `active` is empty).
+#[derive(Debug, Clone, Copy)]
+pub struct Sight<'a> {
+    /// Every obstacle (and no-fly zone) of the world.
+    pub obstacles: &'a [Obstacle],
+    /// Their BVH.
+    pub index: &'a ObstacleIndex,
+    /// The forward sensor.
+    pub params: &'a SensingParams,
+    /// Which obstacles stand now.
+    pub active: &'a [bool],
+}
+
 /// Per-UAV lists of sensed obstacle indices, stored flat so that refreshing
 /// them every step allocates nothing.
 #[derive(Debug, Clone, Default)]
@@ -52,17 +67,14 @@ pub struct Sensed {
 }
 
 impl Sensed {
-    /// Recomputes every UAV's list (ascending) from its position and heading;
-    /// `index` indexes `obstacles`, of which only those with `active[k]` are
-    /// there (all, when `active` is empty).
-    pub fn update(
-        &mut self,
-        states: &[UavState],
-        obstacles: &[Obstacle],
-        index: &ObstacleIndex,
-        p: &SensingParams,
-        active: &[bool],
-    ) {
+    /// Recomputes every UAV's list (ascending) from its position and heading.
+    pub fn update(&mut self, states: &[UavState], sight: Sight<'_>) {
+        let Sight {
+            obstacles,
+            index,
+            params: p,
+            active,
+        } = sight;
         self.starts.clear();
         self.items.clear();
         for s in states {
@@ -91,20 +103,16 @@ impl Sensed {
     /// [`update`](Self::update) with the UAVs cut into `parts` chunks, each
     /// listed by one job that `run` runs (in any order, possibly at once):
     /// the same lists as one pass.
-    #[allow(clippy::too_many_arguments)]
     pub fn update_in_parts(
         &mut self,
         states: &[UavState],
-        obstacles: &[Obstacle],
-        index: &ObstacleIndex,
-        p: &SensingParams,
-        active: &[bool],
+        sight: Sight<'_>,
         parts: usize,
         run: &dyn Fn(&mut [Job<'_>]),
     ) {
         let parts = parts.clamp(1, states.len().max(1));
         if parts == 1 {
-            self.update(states, obstacles, index, p, active);
+            self.update(states, sight);
             return;
         }
         let chunk = states.len().div_ceil(parts);
@@ -113,9 +121,9 @@ impl Sensed {
         let mut jobs: Vec<_> = pieces
             .iter_mut()
             .zip(states.chunks(chunk))
-            .map(|(piece, part)| move || piece.update(part, obstacles, index, p, active))
+            .map(|(piece, part)| move || piece.update(part, sight))
             .collect();
-        run(&mut jobs.iter_mut().map(|j| j as Job<'_>).collect::<Vec<_>>());
+        run_each(run, &mut jobs);
         self.starts.clear();
         self.items.clear();
         for piece in &pieces {
