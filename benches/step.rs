@@ -45,7 +45,7 @@ fn paper_run(c: &mut Criterion) {
         b.iter(|| {
             let mut sim = Simulation::new(&sc);
             sim.run_to_end();
-            sim.summary(0.0)
+            sim.summary()
         })
     });
     g.finish();

@@ -88,7 +88,7 @@ impl FrameSink for Channel {
 
 fn output(sim: &Simulation, busy_s: f64) -> RunOutput {
     RunOutput {
-        summary: sim.summary(busy_s),
+        summary: sim.summary().with_wall_time(busy_s),
         samples: sim.samples().to_vec(),
         field_evaluations: sim.field_evaluations(),
     }

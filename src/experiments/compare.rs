@@ -6,6 +6,7 @@
 
 use crate::driver::{Cadence, Control, Drive, NoFrames, Pace, drive};
 use crate::metrics::Summary;
+use crate::named::Named;
 use crate::scenario::Scenario;
 use crate::session::RunError;
 use crate::sim::Simulation;
@@ -148,7 +149,7 @@ pub fn compare(
                             done.busy_s
                         }
                     };
-                    Ok(sim.summary(busy))
+                    Ok(sim.summary().with_wall_time(busy))
                 })
             })
             .collect();

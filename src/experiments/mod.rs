@@ -8,9 +8,10 @@ pub mod bench;
 pub mod compare;
 pub mod merge;
 pub mod plots;
-pub mod queue;
 pub mod reproduce;
 pub mod sbatch;
 pub mod size;
 pub mod summarize;
-pub mod sweep;
+
+/// The sweep grid and its queue live in the core ([`surveil_core::batch`]).
+pub use surveil_core::batch::{queue, sweep};

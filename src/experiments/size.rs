@@ -1,7 +1,7 @@
 //! `surveil size`: the smallest number of UAVs that meets a target for a
 //! scenario and scheme (the article's future work: "select the optimal
 //! amount of UAVs to perform persistent surveillance for a given target
-//! region"). A target is one metric of MODEL.md against a bound,
+//! region"). A target is one metric of docs/MODEL.md against a bound,
 //! `coverage>=0.9@3600`; it must hold for every seed (or a stated share of
 //! them). The search grows N by doubling until the target is met, then
 //! bisects between the last N that failed and the first that met it, so it
@@ -326,7 +326,7 @@ impl Sizing {
         super::queue::run_indexed(scenarios.len(), threads, stop, &|k| {
             let mut sim = Simulation::new(&scenarios[k]);
             let Ok(_) = drive(&mut sim, &mut Drive::headless(stop), &mut NoFrames);
-            let v = self.target.read(&sim.summary(0.0), sim.samples());
+            let v = self.target.read(&sim.summary(), sim.samples());
             if let Ok(mut values) = values.lock() {
                 values[k] = v;
             }

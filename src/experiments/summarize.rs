@@ -3,6 +3,7 @@
 //! plots of a metric against an axis, one line per scheme.
 
 use super::plots::{Series, line_chart};
+use crate::named::Named;
 use crate::swarm::schedule::Scheme;
 use crate::viz::colors;
 use serde_json::Value;
@@ -177,7 +178,7 @@ pub fn csv(groups: &[Group]) -> String {
 #[derive(Debug, thiserror::Error)]
 pub enum PlotError {
     /// `METRIC:AXIS` is not two keys of the runs.
-    #[error("--plot {0}: {1}")]
+    #[error("plot {0}: {1}")]
     Spec(String, String),
     /// plotters failed.
     #[error("{0}")]
@@ -261,9 +262,7 @@ fn plot_series<'a>(
     let series: Vec<Series> = lines
         .into_iter()
         .map(|((scheme, rest), points)| {
-            let color = scheme
-                .parse::<Scheme>()
-                .map_or([90, 90, 90, 255], colors::scheme);
+            let color = Scheme::parse(&scheme).map_or([90, 90, 90, 255], colors::scheme);
             Series {
                 label: if rest.is_empty() {
                     scheme

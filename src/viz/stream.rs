@@ -18,10 +18,6 @@ const FLUSH_TIMEOUT: Duration = Duration::from_secs(10);
 /// How long a spawned viewer must stay up for `--spawn` to count it started.
 const SPAWN_GRACE: Duration = Duration::from_millis(1500);
 
-/// What to say when no viewer can be had on this machine.
-const NO_VIEWER_HINT: &str = "watch in a browser with --web (the viewer is built into surveil), \
-     or write a recording with --save FILE.rrd";
-
 /// Why a sink could not be opened.
 #[derive(Debug, thiserror::Error)]
 pub enum StreamError {
@@ -34,9 +30,7 @@ pub enum StreamError {
         reason: String,
     },
     /// No viewer answered at the URL.
-    #[error(
-        "no Rerun viewer answers at {url} ({reason}); start one with `rerun` (pip install rerun-sdk==0.36.3), or use --web or --save FILE.rrd"
-    )]
+    #[error("no Rerun viewer answers at {url} ({reason})")]
     Connect {
         /// The URL.
         url: String,
@@ -44,12 +38,10 @@ pub enum StreamError {
         reason: String,
     },
     /// The viewer could not be started.
-    #[error(
-        "cannot start the Rerun viewer: {0}\ninstall it with `pip install rerun-sdk==0.36.3` (or `cargo install rerun-cli@0.36.3 --locked`), or {NO_VIEWER_HINT}"
-    )]
+    #[error("cannot start the Rerun viewer: {0}")]
     Spawn(String),
     /// The spawned viewer died at once.
-    #[error("the Rerun viewer started by --spawn exited at once{0}; {NO_VIEWER_HINT}")]
+    #[error("the spawned Rerun viewer exited at once{0}")]
     SpawnDied(String),
     /// The web viewer could not be served.
     #[error("cannot serve the web viewer on {address}: {reason}")]
@@ -58,10 +50,21 @@ pub enum StreamError {
         address: String,
         /// Why.
         reason: String,
+        /// Which of the two ports could not be had, if that was the reason.
+        port: Option<WebPort>,
     },
     /// Rerun refused the sinks.
     #[error("rerun: {0}")]
     Rerun(#[from] rerun::RecordingStreamError),
+}
+
+/// The two ports the web viewer serves on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WebPort {
+    /// The page (the viewer's wasm and HTML).
+    Page,
+    /// The gRPC stream the page connects to.
+    Stream,
 }
 
 /// Serving the web viewer: the page's address and the gRPC stream's.
@@ -219,6 +222,7 @@ pub fn open(app: &'static str, sinks: &Sinks) -> Result<Stream, StreamError> {
             return Err(StreamError::Web {
                 address: String::new(),
                 reason: "this surveil was built without the `web` feature".into(),
+                port: None,
             });
         }
         None => None,
@@ -247,7 +251,7 @@ mod web {
     //! gRPC server the page connects to, buffering the whole run so that a
     //! browser opened late still gets it.
 
-    use super::{StreamError, WebOptions};
+    use super::{StreamError, WebOptions, WebPort};
     use re_web_viewer_server::{WebViewerServer, WebViewerServerPort};
     use rerun::sink::LogSink;
 
@@ -260,7 +264,8 @@ mod web {
         // The gRPC server binds on its own thread and only logs a failure: try the port first.
         std::net::TcpListener::bind(&grpc_addr).map_err(|e| StreamError::Web {
             address: grpc_addr.clone(),
-            reason: format!("{e} (choose another with --web-grpc-port)"),
+            reason: e.to_string(),
+            port: Some(WebPort::Stream),
         })?;
         let options = rerun::ServerOptions {
             memory_limit: rerun::MemoryLimit::from_fraction_of_total(0.25),
@@ -270,12 +275,14 @@ mod web {
             |e| StreamError::Web {
                 address: grpc_addr.clone(),
                 reason: e.to_string(),
+                port: None,
             },
         )?;
         let page = WebViewerServer::new(&w.bind, WebViewerServerPort(w.port)).map_err(|e| {
             StreamError::Web {
                 address: format!("{}:{}", w.bind, w.port),
-                reason: format!("{e} (choose another with --web-port)"),
+                reason: e.to_string(),
+                port: Some(WebPort::Page),
             }
         })?;
         let host = if w.bind == "0.0.0.0" {

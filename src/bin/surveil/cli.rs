@@ -59,7 +59,8 @@ pub enum Command {
 }
 
 fn parse_scheme(s: &str) -> Result<surveil::Scheme, String> {
-    s.parse()
+    use surveil::named::Named;
+    surveil::Scheme::parse(s)
 }
 
 /// `on` or `off`.

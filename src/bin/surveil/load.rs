@@ -7,6 +7,7 @@
 use crate::cli::Overrides;
 use anyhow::{Result, anyhow, bail};
 use std::path::Path;
+use surveil::named::Named;
 use surveil::scenario::builtin;
 use surveil::scenario::file::IncidentFile;
 use surveil::{Scenario, ScenarioError, ScenarioFile};
@@ -127,7 +128,7 @@ fn apply(file: &mut ScenarioFile, source: &str, o: &Overrides) -> Result<Vec<Set
         note("seed", format!("--seed {s}"));
     }
     for &(uav, at) in &o.lose {
-        file.incidents.push(IncidentFile::lose(uav, at));
+        file.incidents.push(IncidentFile::Lose { at_s: at, uav });
         // Its keys are the flag's: an error in them names it.
         let k = file.incidents.len() - 1;
         for key in ["at_s", "uav", "kind"] {

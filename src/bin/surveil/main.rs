@@ -64,7 +64,7 @@ fn main() {
     match code {
         Ok(code) => std::process::exit(code),
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {e:#}{}", output::hint(&e));
             std::process::exit(1);
         }
     }

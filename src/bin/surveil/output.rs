@@ -105,3 +105,33 @@ pub fn write_atomic(path: &Path, text: &str) -> Result<()> {
     fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
 }
+
+/// What the user can do about an error, in the command line's words (the
+/// library's errors name no flag): empty when there is nothing to add.
+pub fn hint(e: &anyhow::Error) -> String {
+    use surveil::viz::stream::{StreamError, WebPort};
+    const NO_VIEWER: &str = "watch in a browser with --web (the viewer is built into surveil), \
+         or write a recording with --save FILE.rrd";
+    let Some(e) = e.chain().find_map(|c| c.downcast_ref::<StreamError>()) else {
+        return String::new();
+    };
+    match e {
+        StreamError::Connect { .. } => "; start one with `rerun` (pip install rerun-sdk==0.36.3), \
+             or use --web or --save FILE.rrd"
+            .into(),
+        StreamError::Spawn(_) => format!(
+            "\ninstall it with `pip install rerun-sdk==0.36.3` \
+             (or `cargo install rerun-cli@0.36.3 --locked`), or {NO_VIEWER}"
+        ),
+        StreamError::SpawnDied(_) => format!("; {NO_VIEWER}"),
+        StreamError::Web {
+            port: Some(WebPort::Page),
+            ..
+        } => " (choose another with --web-port)".into(),
+        StreamError::Web {
+            port: Some(WebPort::Stream),
+            ..
+        } => " (choose another with --web-grpc-port)".into(),
+        _ => String::new(),
+    }
+}

@@ -1,4 +1,4 @@
-//! `REPORT.md`'s verdicts: each claim of MODEL.md §8 judged on numbers
+//! `REPORT.md`'s verdicts: each claim of docs/MODEL.md §8 judged on numbers
 //! gathered from the runs ([`Inputs`]). Every sentence about the runs is
 //! computed from them; the tests judge made-up inputs and flip each verdict.
 
@@ -297,7 +297,7 @@ pub(super) const ARTICLE_TURNS: [(Scheme, f64, f64); 3] = [
     (Scheme::Composite, 8.0, 4.0),
 ];
 
-/// Goal switches of `scheme` in `t` seconds under MODEL.md's default intervals.
+/// Goal switches of `scheme` in `t` seconds under docs/MODEL.md's default intervals.
 pub(super) fn model_switches(scheme: Scheme, t: f64) -> f64 {
     let p = ScheduleParams::default();
     let legs: Vec<f64> = match scheme {
@@ -319,7 +319,7 @@ pub(super) fn model_switches(scheme: Scheme, t: f64) -> f64 {
 
 /// Claim 6, turns per UAV: the mix of ~90° and ~180° turns of each scheme
 /// against the article's, and the turns per goal switch against the article's
-/// counts over the switches MODEL.md's intervals make in 4800 s (within a factor 2).
+/// counts over the switches docs/MODEL.md's intervals make in 4800 s (within a factor 2).
 pub(super) fn turns(i: &Inputs) -> Claim {
     let mut table = String::from(
         "| scheme | ours, ~90° / ~180° per UAV | goal switches | per switch | article, ~90° / ~180° | article per switch |\n\
@@ -353,10 +353,10 @@ pub(super) fn turns(i: &Inputs) -> Claim {
         verdicts: vec![("mix", mix_ok), ("rate per switch", rate_ok)],
         text: format!(
             "*Turns per UAV in 4800 s: to-and-fro ≈ 8–9 of ~180°; quarter ≈ 13 of ~90°; composite \
-             ≈ 8 of ~90° and 4 of ~180°* (two obstacles, 6 UAVs, 10 m/s; a turn as MODEL.md §5 \
+             ≈ 8 of ~90° and 4 of ~180°* (two obstacles, 6 UAVs, 10 m/s; a turn as docs/MODEL.md §5 \
              counts it). The mix (each scheme's dominant kind of turn as the article's): {}; the \
              turns per goal switch within a factor 2 of the article's counts over the {} / {} / {} \
-             switches MODEL.md's intervals make in 4800 s: {}.\n\n{table}",
+             switches docs/MODEL.md's intervals make in 4800 s: {}.\n\n{table}",
             verdict(mix_ok),
             model_switches(Scheme::ToAndFro, 4800.0),
             model_switches(Scheme::Quarter, 4800.0),
@@ -421,7 +421,7 @@ pub(super) fn robustness(i: &Inputs) -> Claim {
     }
 }
 
-/// Every claim, in MODEL.md §8's order, and the robustness claim.
+/// Every claim, in docs/MODEL.md §8's order, and the robustness claim.
 pub(super) fn all(i: &Inputs) -> Vec<Claim> {
     vec![
         collision_free(i),
@@ -436,7 +436,7 @@ pub(super) fn all(i: &Inputs) -> Vec<Claim> {
 
 /// The report's claims section.
 pub(super) fn section(i: &Inputs) -> String {
-    let mut out = String::from("## The claims of MODEL.md §8\n\n");
+    let mut out = String::from("## The claims of docs/MODEL.md §8\n\n");
     for (n, c) in all(i).iter().enumerate() {
         let _ = writeln!(out, "{}. {}", n + 1, c.text);
     }

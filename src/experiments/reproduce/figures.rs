@@ -7,6 +7,7 @@ use super::runs::{
     Cfg, FIG12_UAVS, LAYOUTS, LOSSES, RCS, Results, SCHEMES, SPEEDS, fig89, mean_sd,
 };
 use crate::experiments::plots::{Series, line_chart};
+use crate::named::Named;
 use crate::swarm::schedule::Scheme;
 use crate::viz::colors;
 use std::collections::BTreeMap;

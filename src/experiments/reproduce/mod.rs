@@ -1,6 +1,6 @@
-//! `surveil reproduce`: the article's experiments (MODEL.md §7–8) regenerated
+//! `surveil reproduce`: the article's experiments (docs/MODEL.md §7–8) regenerated
 //! as PNG figures (plotters), one CSV per figure and `REPORT.md`, which states
-//! for each claim of MODEL.md §8 whether it holds in these runs.
+//! for each claim of docs/MODEL.md §8 whether it holds in these runs.
 //!
 //! Composite draws random goals, so it is flown over several seeds and
 //! reported as mean ± sd; the other schemes are deterministic. `--quick`

@@ -4,6 +4,7 @@
 use super::{Plan, ReproduceError};
 use crate::driver::{Drive, NoFrames, drive};
 use crate::metrics::{Summary, TimeSample};
+use crate::named::Named;
 use crate::scenario::file::IncidentFile;
 use crate::scenario::{Scenario, ScenarioError, ScenarioFile, builtin};
 use crate::sim::Simulation;
@@ -142,7 +143,10 @@ fn scenario(k: &Key, plan: Plan) -> Result<Scenario, ScenarioError> {
     f.seed = k.seed;
     f.duration_s = plan.duration;
     for uav in (2..).take(k.cfg.lost as usize) {
-        f.incidents.push(IncidentFile::lose(uav, loss_time(plan)));
+        f.incidents.push(IncidentFile::Lose {
+            at_s: loss_time(plan),
+            uav,
+        });
     }
     // The built-in layouts leave dt_s to the time-step rule (0.05 s at 5 m/s).
     Scenario::from_file(&f, k.cfg.layout)
@@ -219,7 +223,7 @@ pub(super) fn fly(
         let mut sim = Simulation::new(&scenarios[i]);
         let Ok(_) = drive(&mut sim, &mut Drive::headless(stop), &mut NoFrames);
         let o = Outcome {
-            summary: sim.summary(0.0),
+            summary: sim.summary(),
             samples: sim.samples().to_vec(),
         };
         if let Ok(mut v) = out.lock() {

@@ -32,16 +32,7 @@ pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
     let mut threads: Vec<usize> = if args.threads.is_empty() {
         vec![1, all]
     } else {
-        args.threads
-            .iter()
-            .map(|&t| {
-                let (n, note) = threads::resolve(t);
-                if let Some(note) = note {
-                    eprintln!("note: {note}");
-                }
-                n
-            })
-            .collect()
+        args.threads.iter().map(|&t| super::threads(t)).collect()
     };
     threads.dedup();
     let coverage: &[bool] = match args.coverage {

@@ -10,6 +10,7 @@ use std::sync::Arc;
 use surveil::Scheme;
 use surveil::driver::{Control, Pace};
 use surveil::experiments::compare::{self, CompareOptions};
+use surveil::named::Named;
 use surveil::viz::VizOptions;
 
 /// `surveil compare`.
@@ -19,9 +20,7 @@ pub fn compare(args: &CompareArgs, stop: &Stop) -> Result<i32> {
     }
     let mut schemes = Vec::new();
     for name in &args.schemes {
-        let s: Scheme = name
-            .parse()
-            .map_err(|e: String| anyhow::anyhow!("--schemes: {e}"))?;
+        let s = Scheme::parse(name).map_err(|e| anyhow::anyhow!("--schemes: {e}"))?;
         if schemes.contains(&s) {
             bail!("--schemes names `{name}` twice");
         }

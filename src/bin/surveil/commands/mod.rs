@@ -10,3 +10,18 @@ pub mod size;
 pub mod summarize;
 pub mod sweep;
 pub mod validate;
+
+use surveil::driver::threads::{self as pool, MAX_THREADS};
+
+/// The thread count a `--threads` value asks for (0: one per core), with a
+/// note on standard error when it is clamped.
+pub fn threads(requested: usize) -> usize {
+    let (n, clamped) = pool::resolve(requested);
+    if clamped {
+        eprintln!(
+            "note: --threads {requested} is more than {MAX_THREADS}: using {n} ({} cores here)",
+            pool::available()
+        );
+    }
+    n
+}

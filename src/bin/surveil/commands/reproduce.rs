@@ -3,7 +3,6 @@
 use crate::cli::ReproduceArgs;
 use crate::output::{Stop, say};
 use anyhow::{Context, Result, bail};
-use surveil::driver::threads;
 use surveil::experiments::reproduce::{self as repro, Plan, ReproduceError};
 
 /// `surveil reproduce`.
@@ -11,10 +10,7 @@ pub fn reproduce(args: &ReproduceArgs, stop: &Stop) -> Result<i32> {
     if args.threads == Some(0) {
         bail!("--threads must be at least 1");
     }
-    let (threads, note) = threads::resolve(args.threads.unwrap_or(0));
-    if let Some(note) = note {
-        eprintln!("note: {note}");
-    }
+    let threads = super::threads(args.threads.unwrap_or(0));
     let plan = if args.quick { Plan::QUICK } else { Plan::FULL };
     let started = std::time::Instant::now();
     let quiet = args.quiet;

@@ -7,7 +7,7 @@ use crate::output::{Stop, positive, say, write_atomic};
 use crate::sinks::Recording;
 use anyhow::{Result, bail};
 use std::sync::Arc;
-use surveil::driver::{Control, Pace, threads};
+use surveil::driver::{Control, Pace};
 use surveil::metrics::{Summary, TimeSample};
 use surveil::session::{self, RunOptions};
 use surveil::viz::{VizOptions, default_log_every};
@@ -37,10 +37,7 @@ pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
         focus: args.focus,
         live: recording.live(),
     };
-    let (threads, note) = threads::resolve(args.threads);
-    if let Some(note) = note {
-        eprintln!("note: {note}");
-    }
+    let threads = super::threads(args.threads);
     let pace = recording.pace(&args.pace);
     let bar = Arc::new(ProgressLine::new(sc.steps(), !args.quiet));
     let control = (pace != Pace::Max).then(|| Arc::new(Control::new(pace)));

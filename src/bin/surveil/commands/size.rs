@@ -8,7 +8,6 @@ use crate::load;
 use crate::output::{Stop, check_writable, say, write_atomic};
 use anyhow::{Context, Result, bail};
 use std::fmt::Write as _;
-use surveil::driver::threads;
 use surveil::experiments::plots::{Series, line_chart};
 use surveil::experiments::size::{Found, Row, Sizing};
 use surveil::experiments::sweep::Shard;
@@ -52,10 +51,7 @@ pub fn size(args: &SizeArgs, stop: &Stop) -> Result<i32> {
     if args.threads == Some(0) {
         bail!("--threads must be at least 1");
     }
-    let (threads, note) = threads::resolve(args.threads.unwrap_or(0));
-    if let Some(note) = note {
-        eprintln!("note: {note}");
-    }
+    let threads = super::threads(args.threads.unwrap_or(0));
     if let Some(shard) = args.shard {
         return scan_shard(&sizing, shard, args, threads, stop);
     }
@@ -129,7 +125,7 @@ fn scan_shard(
             &mut surveil::driver::Drive::headless(&|| stop.any()),
             &mut surveil::driver::NoFrames,
         );
-        let v = sizing.target.read(&sim.summary(0.0), sim.samples());
+        let v = sizing.target.read(&sim.summary(), sim.samples());
         if let Ok(mut out) = out.lock() {
             out[k] = Some(v);
         }

@@ -35,7 +35,10 @@ pub fn summarize(args: &SummarizeArgs) -> Result<i32> {
         let file = args
             .plot_dir
             .join(format!("{}.png", spec.replace(':', "-vs-")));
-        summarize::plot(&runs, spec, &file)?;
+        summarize::plot(&runs, spec, &file).map_err(|e| match e {
+            summarize::PlotError::Spec(spec, why) => anyhow::anyhow!("--plot {spec}: {why}"),
+            e => e.into(),
+        })?;
         eprintln!("wrote {}", file.display());
     }
     Ok(0)

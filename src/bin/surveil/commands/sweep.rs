@@ -4,7 +4,6 @@ use crate::cli::SweepArgs;
 use crate::load;
 use crate::output::{Stop, check_writable, say, write_atomic};
 use anyhow::{Context, Result, bail};
-use surveil::driver::threads;
 use surveil::experiments::sweep::{self, Grid, MAX_RUNS, Shard};
 use surveil::scenario::builtin;
 
@@ -104,13 +103,10 @@ pub fn sweep(args: &SweepArgs, stop: &Stop) -> Result<i32> {
     if let Some(path) = &args.out {
         check_writable(path)?;
     }
-    let (threads, note) = threads::resolve(args.threads.unwrap_or(0));
     if args.threads == Some(0) {
         bail!("--threads must be at least 1");
     }
-    if let Some(note) = note {
-        eprintln!("note: {note}");
-    }
+    let threads = super::threads(args.threads.unwrap_or(0));
     let pb = indicatif::ProgressBar::new(runs.len() as u64);
     if args.quiet {
         pb.set_draw_target(indicatif::ProgressDrawTarget::hidden());

@@ -1,0 +1,5 @@
+//! Many runs flown headless: the sweep grid, its shards and its lines
+//! ([`sweep`]), on a work queue of scoped threads ([`queue`]).
+
+pub mod queue;
+pub mod sweep;

@@ -1,0 +1,121 @@
+//! Threads: the machine's core count, the bound every `--threads` flag is
+//! clamped to, and [`Threads`], the executor that runs the core's per-UAV
+//! chunks on scoped threads (the core's results do not depend on it).
+//!
+//! Scoped threads per call, not a pool: a pool's idle workers spin between the
+//! calls and, on two cores, take time from the serial part of the step
+//! (measured: 3.1 s against 2.6 s for 10 s of `stress-10k`).
+
+use crate::sim::{Executor, Job};
+use crate::swarm::fields::Forces;
+
+/// The most threads any command starts.
+pub const MAX_THREADS: usize = 256;
+
+/// Chunks of at least this many UAVs, so that a chunk outweighs its dispatch:
+/// on the 2-core VM the project is measured on, a scoped spawn costs 16–60 µs,
+/// and a second thread slowed 1,000 UAVs down (0.88 → 0.64 M UAV-steps/s with
+/// chunks of 128) while it sped 10,000 up.
+pub const MIN_CHUNK: usize = 1024;
+
+/// The machine's cores (1 when it cannot tell).
+pub fn available() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// A requested thread count: 0 means one per core; above [`MAX_THREADS`] it
+/// is clamped, and the second value says so.
+pub fn resolve(requested: usize) -> (usize, bool) {
+    match requested {
+        0 => (available(), false),
+        n if n > MAX_THREADS => (MAX_THREADS, true),
+        n => (n, false),
+    }
+}
+
+/// Runs chunks on a fixed number of threads.
+#[derive(Debug, Clone, Copy)]
+pub struct Threads {
+    n: usize,
+    min_chunk: usize,
+}
+
+impl Threads {
+    /// `n` threads (0: one per core; at most [`MAX_THREADS`]), each given at
+    /// least [`MIN_CHUNK`] UAVs.
+    pub fn new(n: usize) -> Self {
+        Self::with_min_chunk(n, MIN_CHUNK)
+    }
+
+    /// `n` threads, each given at least `min_chunk` UAVs (at least 1): small
+    /// chunks let a test split a small swarm.
+    pub fn with_min_chunk(n: usize, min_chunk: usize) -> Self {
+        Self {
+            n: resolve(n).0,
+            min_chunk: min_chunk.max(1),
+        }
+    }
+}
+
+impl Executor for Threads {
+    fn threads(&self) -> usize {
+        self.n
+    }
+
+    fn parts(&self, uavs: usize) -> usize {
+        (uavs / self.min_chunk).clamp(1, self.n.max(1))
+    }
+
+    fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync)) {
+        let parts = self.parts(out.len());
+        if parts <= 1 {
+            f(0, out);
+            return;
+        }
+        let chunk = out.len().div_ceil(parts);
+        std::thread::scope(|s| {
+            let mut chunks = out.chunks_mut(chunk).enumerate();
+            let mine = chunks.next();
+            for (k, c) in chunks {
+                s.spawn(move || f(k * chunk, c));
+            }
+            if let Some((k, c)) = mine {
+                f(k * chunk, c);
+            }
+        });
+    }
+
+    fn run_jobs(&self, jobs: &mut [Job<'_>]) {
+        let threads = self.threads().min(jobs.len());
+        if threads <= 1 {
+            jobs.iter_mut().for_each(|job| job());
+            return;
+        }
+        let per = jobs.len().div_ceil(threads);
+        std::thread::scope(|s| {
+            let mut groups = jobs.chunks_mut(per);
+            let mine = groups.next();
+            for group in groups {
+                s.spawn(move || group.iter_mut().for_each(|job| job()));
+            }
+            if let Some(group) = mine {
+                group.iter_mut().for_each(|job| job());
+            }
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn small_swarms_stay_on_one_thread_and_large_ones_split() {
+        let t = Threads::new(2);
+        assert_eq!(t.parts(1000), 1);
+        assert_eq!(t.parts(2 * MIN_CHUNK), 2);
+        assert_eq!(t.parts(10_000), 2);
+        assert_eq!(Threads::with_min_chunk(8, 100).parts(350), 3);
+        assert_eq!(Threads::new(1).parts(10_000), 1);
+    }
+}

@@ -1,0 +1,188 @@
+//! The run summary (the `--metrics` JSON of DESIGN.md) and the time-series rows
+//! (the `--timeseries` CSV).
+
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// What a run measured. Serialises to the metrics JSON: SI units, fractions in 0..1.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    /// Scenario name.
+    pub scenario: String,
+    /// Scheme name.
+    pub scheme: String,
+    /// Number of UAVs.
+    pub uavs: usize,
+    /// RNG seed.
+    pub seed: u64,
+    /// Simulated time reached, s (the scenario's duration unless interrupted).
+    pub duration_s: f64,
+    /// Step h, s.
+    pub dt_s: f64,
+    /// Downward sensor radius, m.
+    pub rc_m: f64,
+    /// Cruise speed, m/s.
+    pub speed_mps: f64,
+    /// Cumulative coverage at the end.
+    pub coverage_final: f64,
+    /// First time with coverage ≥ 90 %, s; `null` if never.
+    pub time_to_90_s: Option<f64>,
+    /// Time average of the real-time sensed area over all steps, m².
+    pub sensed_area_mean_m2: f64,
+    /// Mean cell age at the end, s.
+    pub age_mean_s: f64,
+    /// Max cell age at the end, s.
+    pub age_max_s: f64,
+    /// Time average over all steps of the mean cell age, s.
+    pub age_mean_time_avg_s: f64,
+    /// Fraction of cells older than τ_age at the end.
+    pub age_old_fraction: f64,
+    /// Largest revisit gap, s (0 with none).
+    pub revisit_gap_max_s: f64,
+    /// 95th percentile of the revisit gaps, s (0 with none).
+    pub revisit_gap_p95_s: f64,
+    /// ~90° maneuvers per UAV.
+    pub turns_90_per_uav: Vec<u32>,
+    /// ~180° maneuvers per UAV.
+    pub turns_180_per_uav: Vec<u32>,
+    /// Smallest UAV–UAV distance, m; `null` with one UAV.
+    pub min_separation_m: Option<f64>,
+    /// Smallest signed obstacle clearance (negative inside), m; `null` with no obstacle.
+    pub min_clearance_m: Option<f64>,
+    /// UAV–UAV collision events (entries into d < d_collide).
+    pub collisions: u64,
+    /// Obstacle incursion events (entries into a polygon).
+    pub incursions: u64,
+    /// Fraction of UAV-steps at bank saturation.
+    pub bank_saturation_fraction: f64,
+    /// Max |θ̇| / (g tan γ_max / v) over every RK4 stage (≤ 1).
+    pub max_turn_rate_ratio: f64,
+    /// Max over steps of the whole step's heading change against the step-start speed's limit.
+    pub max_step_turn_ratio: f64,
+    /// Events by kind.
+    pub events: BTreeMap<String, u64>,
+    /// UAVs lost during the run (incidents).
+    pub uavs_lost: u64,
+    /// UAVs that joined during the run (incidents).
+    pub uavs_joined: u64,
+    /// The incidents, in the order they happened.
+    pub incidents: Vec<IncidentRecord>,
+    /// The run cut at its incidents (one phase when there is none).
+    pub phases: Vec<PhaseSummary>,
+    /// UAV-steps simulated (not in the JSON: it gives `uav_steps_per_s`).
+    #[serde(skip)]
+    pub uav_steps: u64,
+    /// Wall-clock time of the simulation, s (0 until [`Summary::with_wall_time`]).
+    pub wall_time_s: f64,
+    /// UAV-steps per wall-clock second.
+    pub uav_steps_per_s: f64,
+    /// The run was stopped before its end (Ctrl-C).
+    pub interrupted: bool,
+}
+
+impl Summary {
+    /// The summary with the wall-clock time the caller measured for its
+    /// steps, and the throughput that follows from it.
+    pub fn with_wall_time(mut self, wall_time_s: f64) -> Self {
+        self.wall_time_s = wall_time_s;
+        self.uav_steps_per_s = if wall_time_s > 0.0 {
+            self.uav_steps as f64 / wall_time_s
+        } else {
+            0.0
+        };
+        self
+    }
+}
+
+/// The swarm's work over a span of the run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PhaseSummary {
+    /// Start, s.
+    pub from_s: f64,
+    /// End, s.
+    pub to_s: f64,
+    /// UAVs flying.
+    pub uavs: usize,
+    /// Cumulative coverage gained per hour.
+    pub coverage_growth_per_h: f64,
+    /// Time average of the mean cell age, s.
+    pub age_mean_s: f64,
+    /// Time average of the real-time sensed area, m².
+    pub sensed_area_mean_m2: f64,
+}
+
+/// One incident as it happened, with the swarm's work just before and after it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct IncidentRecord {
+    /// When it took effect, s (the first step end at or after its `at_s`).
+    pub at_s: f64,
+    /// `lose`, `join`, `no_fly` or `no_fly_end`.
+    pub kind: String,
+    /// The UAV lost or joining.
+    pub uav: Option<usize>,
+    /// The zone's name, for the no-fly kinds.
+    pub zone: Option<String>,
+    /// The `metrics.incident_window_s` before it (from the time series), if the run had them.
+    pub before: Option<PhaseSummary>,
+    /// The same span after it.
+    pub after: Option<PhaseSummary>,
+}
+
+/// One row of the time series.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TimeSample {
+    /// Time, s.
+    pub t_s: f64,
+    /// Cumulative coverage.
+    pub coverage: f64,
+    /// Real-time sensed area, m².
+    pub sensed_area_m2: f64,
+    /// Mean cell age, s.
+    pub age_mean_s: f64,
+    /// Max cell age, s.
+    pub age_max_s: f64,
+    /// Smallest UAV–UAV distance at this moment, m (∞ with one UAV).
+    pub min_separation_m: f64,
+    /// Smallest signed obstacle clearance at this moment, m (∞ with none).
+    pub min_clearance_m: f64,
+}
+
+impl TimeSample {
+    /// The CSV header of DESIGN.md.
+    pub const CSV_HEADER: &'static str =
+        "t_s,coverage,sensed_area_m2,age_mean_s,age_max_s,min_separation_m,min_clearance_m";
+
+    /// One CSV line (no newline); infinities are written as empty fields.
+    pub fn csv_row(&self) -> String {
+        let f = |v: f64| {
+            if v.is_finite() {
+                format!("{v}")
+            } else {
+                String::new()
+            }
+        };
+        format!(
+            "{},{},{},{},{},{},{}",
+            f(self.t_s),
+            f(self.coverage),
+            f(self.sensed_area_m2),
+            f(self.age_mean_s),
+            f(self.age_max_s),
+            f(self.min_separation_m),
+            f(self.min_clearance_m)
+        )
+    }
+}
+
+impl Summary {
+    /// The summary as the metrics JSON text (pretty-printed).
+    pub fn to_json(&self) -> String {
+        // Plain data with string keys and finite-or-null numbers: serialisation cannot fail.
+        serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+
+    /// The summary as one line of JSON (for JSON-lines files).
+    pub fn to_json_line(&self) -> String {
+        serde_json::to_string(self).unwrap_or_default()
+    }
+}

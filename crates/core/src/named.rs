@@ -1,0 +1,55 @@
+//! Enums named as scenario files and flags spell them: strum derives the
+//! names (`Display`, `&'static str`, every variant); [`Named`] adds the
+//! parse whose error lists them ("unknown side `up` (expected south, east,
+//! north or west)").
+
+/// An enum whose variants have names (derived with strum).
+pub trait Named: strum::VariantArray + Copy + Into<&'static str> + 'static {
+    /// What a value names, for errors: "side", "scheme".
+    const WHAT: &'static str;
+
+    /// The name used in files and on the command line.
+    fn name(self) -> &'static str {
+        self.into()
+    }
+
+    /// The variant named `s`, or an error that lists the names.
+    fn parse(s: &str) -> Result<Self, String> {
+        Self::VARIANTS
+            .iter()
+            .copied()
+            .find(|v| v.name() == s)
+            .ok_or_else(|| {
+                let names: Vec<&str> = Self::VARIANTS.iter().map(|v| v.name()).collect();
+                let expected = match names.split_last() {
+                    Some((last, rest)) if !rest.is_empty() => {
+                        format!("{} or {last}", rest.join(", "))
+                    }
+                    _ => names.join(""),
+                };
+                format!("unknown {} `{s}` (expected {expected})", Self::WHAT)
+            })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Named;
+    use crate::Scheme;
+    use crate::world::Side;
+    use strum::VariantArray;
+
+    #[test]
+    fn names_round_trip_and_a_wrong_one_lists_them() {
+        for s in Side::VARIANTS.iter().copied() {
+            assert_eq!(Side::parse(s.name()), Ok(s));
+            assert_eq!(s.to_string(), s.name());
+        }
+        assert_eq!(Scheme::ToAndFro.name(), "to-and-fro");
+        assert_eq!(Scheme::parse("cell-based"), Ok(Scheme::CellBased));
+        assert_eq!(
+            Side::parse("up"),
+            Err("unknown side `up` (expected south, east, north or west)".into())
+        );
+    }
+}

@@ -1,0 +1,131 @@
+//! Validation of a [`ScenarioFile`] into a [`Scenario`]: every rule in one
+//! place, one function per section of the file.
+//!
+//! Rules beyond "finite and positive", each with the reason for its bound:
+//! - the time step is at most the time-step rule's `0.1 · v_c / (g tan γ_max)`
+//!   (RK4 resolves the tightest turn), at least [`MIN_DT`], and the duration a
+//!   whole number of steps, at most [`MAX_STEPS`];
+//! - the cruise speed lies in [`SPEED_RANGE`];
+//! - every schedule interval the scheme uses is at least one step (a goal
+//!   switches at most once per step);
+//! - starts lie inside the ROI, apart by more than d_collide, and clear of
+//!   every obstacle by R_safe;
+//! - at most [`MAX_UAVS`] UAVs, [`MAX_CELLS`] coverage cells, [`MAX_OBSTACLES`]
+//!   obstacles of at most [`MAX_VERTICES`] vertices.
+//!
+//! [`MIN_DT`]: super::MIN_DT
+//! [`MAX_STEPS`]: super::MAX_STEPS
+//! [`SPEED_RANGE`]: super::SPEED_RANGE
+//! [`MAX_UAVS`]: super::MAX_UAVS
+//! [`MAX_CELLS`]: super::MAX_CELLS
+//! [`MAX_OBSTACLES`]: super::MAX_OBSTACLES
+//! [`MAX_VERTICES`]: super::MAX_VERTICES
+
+mod incidents;
+mod params;
+mod rules;
+mod swarm;
+mod world;
+
+use super::file::ScenarioFile;
+use super::{MAX_STEPS, MIN_DT, Scenario, ScenarioError};
+use crate::named::Named;
+use crate::swarm::schedule::Scheme;
+use rules::Check;
+
+/// Checks every value of `file`; see the module docs for the rules.
+pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, ScenarioError> {
+    let check = Check { source };
+    if file.name.trim().is_empty() {
+        return Err(check.err("name", "must not be empty"));
+    }
+    let scheme = Scheme::parse(&file.scheme).map_err(|m| check.err("scheme", m))?;
+    let duration = check.positive("duration_s", file.duration_s)?;
+    let roi = world::roi(&check, file)?;
+    let dynamics = swarm::dynamics(&check, file)?;
+    let dt = match file.dt_s {
+        Some(dt) => {
+            let dt = check.positive("dt_s", dt)?;
+            if dt < MIN_DT {
+                return Err(check.err("dt_s", format!("must be at least {MIN_DT} s, got {dt}")));
+            }
+            if dt > dynamics.max_step() {
+                return Err(check.err(
+                    "dt_s",
+                    format!(
+                        "{dt} s is too large for these dynamics: it must be at most a tenth of the \
+                         time to turn one radian at the minimum turn radius, \
+                         0.1 · v_c / (g tan γ_max) = {:.4} s",
+                        dynamics.max_step()
+                    ),
+                ));
+            }
+            dt
+        }
+        None => dynamics.default_step(),
+    };
+    if dt > duration {
+        return Err(check.err(
+            "duration_s",
+            format!("{duration} s is shorter than one time step (dt_s = {dt} s)"),
+        ));
+    }
+    let steps = check.whole_steps("duration_s", duration, dt)?;
+    if steps > MAX_STEPS {
+        return Err(check.err(
+            "duration_s",
+            format!(
+                "{duration} s is {steps} steps of {dt} s, more than the limit of {MAX_STEPS} \
+                 (the coverage bookkeeping counts steps in 32 bits)"
+            ),
+        ));
+    }
+    let sensing = params::sensing(&check, file, roi.cell)?;
+    let fields = params::fields(&check, file)?;
+    let schedule = params::schedule(
+        &check,
+        file,
+        scheme,
+        roi.roi.width,
+        dynamics.cruise_speed,
+        dt,
+    )?;
+    let cells = params::cells(&check, file, roi.cell)?;
+    let metrics = params::metrics(&check, file, dt)?;
+    let events = params::events(&check, file, &fields)?;
+    let obstacles = world::obstacles(&check, file)?;
+    let mut world = crate::world::World {
+        roi: roi.roi,
+        entry: roi.entry,
+        cell: roi.cell,
+        obstacles,
+    };
+    let starts = swarm::starts(&check, file, &world, &dynamics, &fields, &metrics)?;
+    let checked = incidents::incidents(
+        &check,
+        file,
+        &world,
+        starts.len(),
+        duration,
+        dynamics.cruise_speed,
+    )?;
+    world.obstacles.extend(checked.zones);
+    Ok(Scenario {
+        name: file.name.clone(),
+        description: file.description.clone(),
+        scheme,
+        duration,
+        dt,
+        seed: file.seed,
+        world,
+        starts,
+        dynamics,
+        sensing,
+        fields,
+        schedule,
+        cells,
+        metrics,
+        events,
+        incidents: checked.incidents,
+    })
+}

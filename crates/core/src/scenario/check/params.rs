@@ -1,0 +1,297 @@
+//! The sections of model parameters: `[sensing]`, `[fields]`, `[schedule]`,
+//! `[cells]`, `[metrics]` and `[events]`.
+
+use super::rules::{Check, tidy};
+use crate::metrics::{EventParams, MetricParams};
+use crate::named::Named;
+use crate::scenario::ScenarioError;
+use crate::scenario::file::ScenarioFile;
+use crate::swarm::cells::CellParams;
+use crate::swarm::fields::FieldParams;
+use crate::swarm::schedule::{QUARTER_CROSSINGS, ScheduleParams, Scheme, TO_AND_FRO_CROSSINGS};
+use crate::swarm::sensing::{ObstacleSensing, SensingParams};
+
+pub(super) fn sensing(
+    check: &Check,
+    file: &ScenarioFile,
+    cell: f64,
+) -> Result<SensingParams, ScenarioError> {
+    let g = &file.sensing;
+    let rc = check.positive("sensing.rc_m", g.rc_m)?;
+    if rc > MAX_REACH {
+        return Err(check.err("sensing.rc_m", format!("{rc} m is more than {MAX_REACH} m")));
+    }
+    if rc < cell {
+        return Err(check.err(
+            "sensing.rc_m",
+            format!("Rc = {rc} m is smaller than a coverage cell ({cell} m)"),
+        ));
+    }
+    let mode = ObstacleSensing::parse(&g.obstacle_sensing)
+        .map_err(|m| check.err("sensing.obstacle_sensing", m))?;
+    let range = check.positive("sensing.obstacle_range_m", g.obstacle_range_m)?;
+    if range > MAX_REACH {
+        return Err(check.err(
+            "sensing.obstacle_range_m",
+            format!("{range} m is more than {MAX_REACH} m"),
+        ));
+    }
+    Ok(SensingParams {
+        rc,
+        obstacle_range: range,
+        half_angle: check
+            .in_range(
+                "sensing.obstacle_half_angle_deg",
+                g.obstacle_half_angle_deg,
+                0.0,
+                180.0,
+            )?
+            .to_radians(),
+        mode,
+    })
+}
+
+/// The longest reach of a pair term (R_safe, the formation range), m: each
+/// UAV's work per step grows with the UAVs within it.
+pub(super) const MAX_REACH: f64 = 10_000.0;
+
+pub(super) fn fields(check: &Check, file: &ScenarioFile) -> Result<FieldParams, ScenarioError> {
+    let k = &file.fields;
+    let reach = |key: &str, v: f64| -> Result<f64, ScenarioError> {
+        let v = check.positive(key, v)?;
+        if v > MAX_REACH {
+            return Err(check.err(
+                key,
+                format!(
+                    "{v} m is more than {MAX_REACH} m: every UAV within it is a neighbour of every \
+                     other, so the work per step would grow with the square of the swarm"
+                ),
+            ));
+        }
+        Ok(v)
+    };
+    Ok(FieldParams {
+        goal_gain: check.positive("fields.goal_gain", k.goal_gain)?,
+        obstacle_gain: check.non_negative("fields.obstacle_gain", k.obstacle_gain)?,
+        obstacle_cap: check.positive("fields.obstacle_cap", k.obstacle_cap)?,
+        obstacle_min_distance: check
+            .positive("fields.obstacle_min_distance_m", k.obstacle_min_distance_m)?,
+        collision_gain: check.non_negative("fields.collision_gain", k.collision_gain)?,
+        safe_radius: reach("fields.safe_radius_m", k.safe_radius_m)?,
+        collision_cap: check.positive("fields.collision_cap", k.collision_cap)?,
+        formation_gain: check.non_negative("fields.formation_gain", k.formation_gain)?,
+        formation_radius: check.positive("fields.formation_radius_m", k.formation_radius_m)?,
+        formation_range: match k.formation_range_m {
+            Some(v) => reach("fields.formation_range_m", v)?,
+            None => (2.0 * k.formation_radius_m).min(MAX_REACH),
+        },
+        formation_refresh: formation_refresh(check, k.formation_refresh_m)?,
+    })
+}
+
+/// `fields.formation_refresh_m`: 0 (every step) or a distance up to [`MAX_REACH`].
+fn formation_refresh(check: &Check, v: f64) -> Result<f64, ScenarioError> {
+    const KEY: &str = "fields.formation_refresh_m";
+    let v = check.non_negative(KEY, v)?;
+    if v > MAX_REACH {
+        return Err(check.err(
+            KEY,
+            format!(
+                "{v} m is more than {MAX_REACH} m: a formation field held over that \
+                 distance no longer describes where the neighbours are (0 recomputes it every step)"
+            ),
+        ));
+    }
+    Ok(v)
+}
+
+/// The intervals, each one the scheme uses at least one step `dt` long (so a
+/// goal switches at most once per step); unset ones scale with the crossing
+/// time `width / speed`.
+pub(super) fn schedule(
+    check: &Check,
+    file: &ScenarioFile,
+    scheme: Scheme,
+    width: f64,
+    speed: f64,
+    dt: f64,
+) -> Result<ScheduleParams, ScenarioError> {
+    let sc = &file.schedule;
+    let defaults = ScheduleParams::for_crossing(width, speed);
+    let interval = |key: &str, set: Option<f64>, default: f64, rule: &str, used: bool| {
+        let v = match set {
+            Some(v) => check.positive(key, v)?,
+            None => default,
+        };
+        if used && v < dt {
+            let what = if set.is_some() {
+                format!("{v} s")
+            } else {
+                format!("defaults to {rule} = {} s, which", tidy(v))
+            };
+            return Err(check.err(
+                key,
+                format!(
+                    "{what} is shorter than the time step dt_s = {dt} s: the goal would switch more \
+                     than once per step{}",
+                    if set.is_some() {
+                        ""
+                    } else {
+                        " (set it, widen the ROI or lower the speed)"
+                    }
+                ),
+            ));
+        }
+        Ok(v)
+    };
+    let tf_rule = format!("{TO_AND_FRO_CROSSINGS} · W / v_c");
+    let q_rule = format!("{QUARTER_CROSSINGS} · W / v_c");
+    let to_and_fro = interval(
+        "schedule.to_and_fro_s",
+        sc.to_and_fro_s,
+        defaults.to_and_fro,
+        &tf_rule,
+        scheme == Scheme::ToAndFro || (scheme == Scheme::Composite && sc.composite_s.is_none()),
+    )?;
+    let quarter = interval(
+        "schedule.quarter_s",
+        sc.quarter_s,
+        defaults.quarter,
+        &q_rule,
+        scheme == Scheme::Quarter || (scheme == Scheme::Composite && sc.composite_s.is_none()),
+    )?;
+    let composite = match &sc.composite_s {
+        Some(v) => {
+            if v.len() != 6 {
+                return Err(check.err(
+                    "schedule.composite_s",
+                    format!("needs the six intervals t1..t6, got {}", v.len()),
+                ));
+            }
+            let mut out = [0.0; 6];
+            for (i, x) in v.iter().enumerate() {
+                out[i] = interval(
+                    &format!("schedule.composite_s[{i}]"),
+                    Some(*x),
+                    0.0,
+                    "",
+                    scheme == Scheme::Composite,
+                )?;
+            }
+            out
+        }
+        None => [quarter, quarter, quarter, quarter, to_and_fro, to_and_fro],
+    };
+    Ok(ScheduleParams {
+        to_and_fro,
+        quarter,
+        composite,
+        switch_on_arrival: sc.switch_on_arrival,
+        arrive_distance: check.positive("schedule.arrive_distance_m", sc.arrive_distance_m)?,
+        fixed_goal: match sc.fixed_goal {
+            Some([x, y]) => {
+                check.finite("schedule.fixed_goal", x)?;
+                check.finite("schedule.fixed_goal", y)?;
+                Some([x, y])
+            }
+            None => None,
+        },
+    })
+}
+
+pub(super) fn cells(
+    check: &Check,
+    file: &ScenarioFile,
+    fine: f64,
+) -> Result<CellParams, ScenarioError> {
+    let c = &file.cells;
+    Ok(CellParams {
+        size: match c.size_m {
+            Some(v) => {
+                let v = check.positive("cells.size_m", v)?;
+                if v < fine {
+                    return Err(check.err(
+                        "cells.size_m",
+                        format!("{v} m is smaller than a coverage cell (roi.cell_m = {fine} m)"),
+                    ));
+                }
+                Some(v)
+            }
+            None => None,
+        },
+        distance_weight: check.non_negative("cells.distance_weight", c.distance_weight)?,
+        cover_fraction: check.in_range("cells.cover_fraction", c.cover_fraction, 0.0, 1.0)?,
+        timeout_factor: check.positive("cells.timeout_factor", c.timeout_factor)?,
+        timeout_slack: check.non_negative("cells.timeout_slack_s", c.timeout_slack_s)?,
+    })
+}
+
+pub(super) fn metrics(
+    check: &Check,
+    file: &ScenarioFile,
+    dt: f64,
+) -> Result<MetricParams, ScenarioError> {
+    let m = &file.metrics;
+    let sample_every = check.positive("metrics.sample_every_s", m.sample_every_s)?;
+    check.whole_steps("metrics.sample_every_s", sample_every, dt)?;
+    Ok(MetricParams {
+        age_threshold: check.positive("metrics.age_threshold_s", m.age_threshold_s)?,
+        collide_distance: check.positive("metrics.collide_distance_m", m.collide_distance_m)?,
+        sample_every,
+        turn_rate_fraction: check.in_range(
+            "metrics.turn_rate_fraction",
+            m.turn_rate_fraction,
+            0.0,
+            1.0,
+        )?,
+        no_fly_grace: check.non_negative("metrics.no_fly_grace_s", m.no_fly_grace_s)?,
+        incident_window: check.positive("metrics.incident_window_s", m.incident_window_s)?,
+    })
+}
+
+pub(super) fn events(
+    check: &Check,
+    file: &ScenarioFile,
+    fields: &FieldParams,
+) -> Result<EventParams, ScenarioError> {
+    let e = &file.events;
+    Ok(EventParams {
+        near_miss: match e.near_miss_m {
+            Some(v) => {
+                let v = check.positive("events.near_miss_m", v)?;
+                if v > fields.safe_radius {
+                    return Err(check.err(
+                        "events.near_miss_m",
+                        format!(
+                            "{v} m is more than R_safe = {} m: a near miss is a pair inside the safety circle",
+                            fields.safe_radius
+                        ),
+                    ));
+                }
+                v
+            }
+            None => fields.safe_radius / 4.0,
+        },
+        stuck_window: check.positive("events.stuck_window_s", e.stuck_window_s)?,
+        stuck_progress: check.positive("events.stuck_progress_m", e.stuck_progress_m)?,
+        stuck_arrived: check.non_negative("events.stuck_arrived_m", e.stuck_arrived_m)?,
+        oscillation_window: check
+            .positive("events.oscillation_window_s", e.oscillation_window_s)?,
+        oscillation_flips: if e.oscillation_flips >= 2 {
+            e.oscillation_flips
+        } else {
+            return Err(check.err(
+                "events.oscillation_flips",
+                format!("must be at least 2, got {}", e.oscillation_flips),
+            ));
+        },
+        oscillation_min_bank: check.in_range(
+            "events.oscillation_min_bank_fraction",
+            e.oscillation_min_bank_fraction,
+            0.0,
+            1.0,
+        )?,
+        oscillation_min_hold: check
+            .non_negative("events.oscillation_min_hold_s", e.oscillation_min_hold_s)?,
+    })
+}

@@ -1,0 +1,127 @@
+//! Why a scenario was rejected ([`ScenarioError`]), and the line of the
+//! rejected key in the file's text (from the TOML parser's spans).
+
+/// Why a scenario was rejected: where, which key, what is wrong.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ScenarioError {
+    /// The text is not TOML of the scenario's shape (the message names the line).
+    #[error("{source_name}: {message}")]
+    Parse {
+        /// File name or built-in name.
+        source_name: String,
+        /// The parser's message, with line and column.
+        message: String,
+    },
+    /// A value is out of range or inconsistent.
+    #[error("{source_name}{}: `{key}`: {message}", .line.map(|l| format!(":{l}")).unwrap_or_default())]
+    Invalid {
+        /// File name or built-in name.
+        source_name: String,
+        /// Line of the key in the file, where it is written there.
+        line: Option<usize>,
+        /// Dotted key, e.g. `swarm.speed_mps` or `obstacles[2].vertices`.
+        key: String,
+        /// What is wrong, and what is allowed.
+        message: String,
+    },
+    /// No built-in scenario of that name.
+    #[error("no scenario file or built-in scenario named `{name}` (built-in: {known})")]
+    Unknown {
+        /// What was asked for.
+        name: String,
+        /// The built-in names, comma separated.
+        known: String,
+    },
+}
+
+impl ScenarioError {
+    /// The dotted key an `Invalid` error names.
+    pub fn key(&self) -> Option<&str> {
+        match self {
+            ScenarioError::Invalid { key, .. } => Some(key),
+            _ => None,
+        }
+    }
+
+    /// What an `Invalid` error says is wrong (without the file and key).
+    pub fn message(&self) -> String {
+        match self {
+            ScenarioError::Invalid { message, .. } | ScenarioError::Parse { message, .. } => {
+                message.clone()
+            }
+            other => other.to_string(),
+        }
+    }
+
+    /// Adds the line of the rejected key, found in the file's `text`, to an `Invalid` error.
+    pub fn with_line_from(self, text: &str) -> Self {
+        match self {
+            ScenarioError::Invalid {
+                source_name,
+                line: None,
+                key,
+                message,
+            } => {
+                let line = locate(text, &key);
+                ScenarioError::Invalid {
+                    source_name,
+                    line,
+                    key,
+                    message,
+                }
+            }
+            other => other,
+        }
+    }
+}
+
+/// The 1-based line where a dotted key (`swarm.speed_mps`, `obstacles[2].vertices`,
+/// `schedule.composite_s[1]`) is set in TOML text, from the parser's own spans:
+/// the key's line, or, where the key is not written (a default), the line of
+/// the nearest table above it that is.
+fn locate(text: &str, key: &str) -> Option<usize> {
+    use toml::de::{DeTable, DeValue};
+    let root = DeTable::parse(text).ok()?;
+    let mut table: &DeTable = root.get_ref();
+    let mut at: Option<usize> = None;
+    'segments: for segment in key.split('.') {
+        let mut parts = segment.split('[');
+        let name = parts.next()?;
+        let Some((k, mut value)) = table.iter().find(|(k, _)| k.get_ref().as_ref() == name) else {
+            break;
+        };
+        at = Some(k.span().start);
+        for index in parts {
+            let i: usize = index.trim_end_matches(']').parse().ok()?;
+            let DeValue::Array(items) = value.get_ref() else {
+                break 'segments;
+            };
+            let Some(item) = items.get(i) else {
+                break 'segments;
+            };
+            value = item;
+            at = Some(item.span().start);
+        }
+        match value.get_ref() {
+            DeValue::Table(t) => table = t,
+            _ => break,
+        }
+    }
+    at.map(|offset| text[..offset.min(text.len())].matches('\n').count() + 1)
+}
+
+/// Folds the TOML crate's multi-line report (with its source excerpt) into a short message.
+pub(super) fn one_paragraph(msg: &str) -> String {
+    let mut lines = msg.lines().filter(|l| !l.trim().is_empty());
+    let head = lines.next().unwrap_or("").trim().to_string();
+    let tail: Vec<&str> = lines
+        .filter(|l| !l.trim_start().starts_with('|') && !l.contains('^'))
+        .filter(|l| !l.trim_start().starts_with(char::is_numeric))
+        .map(str::trim)
+        .collect();
+    if tail.is_empty() {
+        head
+    } else {
+        format!("{head}: {}", tail.join(" "))
+    }
+}

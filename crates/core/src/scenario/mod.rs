@@ -1,0 +1,141 @@
+//! Scenarios: the TOML file form ([`file`]), its validation into a checked
+//! [`Scenario`] ([`check`], "parse, don't validate") with errors that name the
+//! line ([`error`]), the start layouts ([`starts`]) and the built-in scenarios
+//! ([`builtin`], [`stress`]). The model's parameter structs live beside the
+//! code they configure (`swarm`, `metrics`); this module only reads a file
+//! into them.
+
+pub mod builtin;
+mod check;
+mod error;
+pub mod file;
+mod shape;
+pub mod starts;
+pub mod stress;
+
+use crate::metrics::{EventParams, MetricParams};
+use crate::swarm::UavState;
+use crate::swarm::cells::CellParams;
+use crate::swarm::dynamics::DynamicsParams;
+use crate::swarm::fields::FieldParams;
+use crate::swarm::incidents::{Incident, IncidentKind};
+use crate::swarm::schedule::{ScheduleParams, Scheme};
+use crate::swarm::sensing::SensingParams;
+use crate::world::World;
+pub use error::ScenarioError;
+pub use file::ScenarioFile;
+
+/// Largest swarm a scenario may ask for.
+pub const MAX_UAVS: usize = 20_000;
+/// Largest coverage grid (cells) a scenario may ask for: 4 bytes a cell, so 200 MB.
+pub const MAX_CELLS: usize = 50_000_000;
+/// Most obstacles a scenario may hold.
+pub const MAX_OBSTACLES: usize = 10_000;
+/// Most vertices of one obstacle (its checks are quadratic in them).
+pub const MAX_VERTICES: usize = 1_000;
+/// Most integration steps of a run: the coverage bookkeeping counts steps in
+/// 32 bits (4·10⁹ steps of 0.1 s are 12.7 years).
+pub const MAX_STEPS: u64 = 4_000_000_000;
+/// Shortest time step, s.
+pub const MIN_DT: f64 = 1e-3;
+/// The cruise speeds a scenario may fly, m/s: fixed-wing UAVs of the article's
+/// class (it flies 5 to 20 m/s). The lower bound keeps the time-step rule's
+/// step at 0.01 s or more.
+pub const SPEED_RANGE: [f64; 2] = [1.0, 100.0];
+
+/// A checked scenario: every value finite and in range, obstacles decomposed,
+/// start positions computed and clear. Build one with [`Scenario::from_toml`]
+/// or [`Scenario::from_file`].
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    /// Name, for the viewer and the metrics.
+    pub name: String,
+    /// What it is for.
+    pub description: String,
+    /// The alterable field's scheme.
+    pub scheme: Scheme,
+    /// Simulated time T, s.
+    pub duration: f64,
+    /// Step h, s.
+    pub dt: f64,
+    /// Seed of the run's one RNG.
+    pub seed: u64,
+    /// ROI, entry side and obstacles.
+    pub world: World,
+    /// Every UAV's state at t = 0 (the line abreast, the grid or the file's starts).
+    pub starts: Vec<UavState>,
+    /// Dynamics.
+    pub dynamics: DynamicsParams,
+    /// Sensors.
+    pub sensing: SensingParams,
+    /// Fields.
+    pub fields: FieldParams,
+    /// Schedule.
+    pub schedule: ScheduleParams,
+    /// The cell-based planner.
+    pub cells: CellParams,
+    /// Metrics thresholds.
+    pub metrics: MetricParams,
+    /// Event thresholds.
+    pub events: EventParams,
+    /// What happens mid-mission, in time order (no-fly zones are among the
+    /// world's obstacles, with their windows).
+    pub incidents: Vec<Incident>,
+}
+
+impl Scenario {
+    /// Parses and validates TOML text; `source_name` (a path or a built-in name)
+    /// prefixes every error, and a rejected value names its line.
+    pub fn from_toml(text: &str, source_name: &str) -> Result<Self, ScenarioError> {
+        let file = ScenarioFile::from_toml(text, source_name)?;
+        Self::from_file(&file, source_name).map_err(|e| e.with_line_from(text))
+    }
+
+    /// Validates a parsed file.
+    pub fn from_file(file: &ScenarioFile, source_name: &str) -> Result<Self, ScenarioError> {
+        check::scenario(file, source_name)
+    }
+
+    /// Number of UAVs at the start.
+    pub fn uavs(&self) -> usize {
+        self.starts.len()
+    }
+
+    /// Number of UAV ids over the run: those that start and those that join.
+    pub fn uav_ids(&self) -> usize {
+        self.incidents
+            .iter()
+            .filter_map(|i| match i.kind {
+                IncidentKind::Join { uav, .. } => Some(uav + 1),
+                _ => None,
+            })
+            .fold(self.starts.len(), usize::max)
+    }
+
+    /// Number of integration steps: `round(T / h)`.
+    pub fn steps(&self) -> u64 {
+        (self.duration / self.dt).round() as u64
+    }
+}
+
+impl ScenarioFile {
+    /// Parses TOML text into the file form (types and unknown keys checked, values not yet).
+    pub fn from_toml(text: &str, source_name: &str) -> Result<Self, ScenarioError> {
+        if text.trim().is_empty() {
+            return Err(ScenarioError::Parse {
+                source_name: source_name.into(),
+                message: "the file is empty (a scenario needs at least `name = \"...\"`)".into(),
+            });
+        }
+        toml::from_str(text).map_err(|e| ScenarioError::Parse {
+            source_name: source_name.into(),
+            message: error::one_paragraph(&e.to_string()),
+        })
+    }
+
+    /// The file as TOML text.
+    pub fn to_toml(&self) -> String {
+        // Serialising plain data structs into TOML cannot fail: no maps with non-string keys.
+        toml::to_string_pretty(self).unwrap_or_default()
+    }
+}

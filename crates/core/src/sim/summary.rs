@@ -1,0 +1,137 @@
+//! The run's [`Summary`]: the metrics JSON of a simulation so far.
+
+use super::Simulation;
+use crate::coverage::CoverageGrid;
+use crate::metrics::summary::{IncidentRecord, PhaseSummary};
+use crate::metrics::{Summary, TimeSample, TurnCounter};
+use crate::named::Named;
+use crate::swarm::incidents::IncidentKind;
+use std::collections::BTreeMap;
+
+impl Simulation {
+    /// The run's summary so far, with no wall time: a caller that timed the
+    /// steps adds it with [`Summary::with_wall_time`].
+    pub fn summary(&self) -> Summary {
+        let sc = &self.sc;
+        let mut turns = self.stats.turns.clone();
+        turns.iter_mut().for_each(TurnCounter::finish);
+        let steps = self.model.step.max(1) as f64;
+        let ages = self.age_stats();
+        let grid = self.stats.coverage.as_ref();
+        let mut events = BTreeMap::new();
+        for e in &self.log.events {
+            *events.entry(e.kind.name().to_string()).or_insert(0) += 1;
+        }
+        let finite = |v: f64| v.is_finite().then_some(v);
+        Summary {
+            scenario: sc.name.clone(),
+            scheme: sc.scheme.name().into(),
+            uavs: sc.uavs(),
+            seed: sc.seed,
+            duration_s: self.time(),
+            dt_s: sc.dt,
+            rc_m: sc.sensing.rc,
+            speed_mps: sc.dynamics.cruise_speed,
+            coverage_final: grid.map_or(0.0, CoverageGrid::coverage),
+            time_to_90_s: self.stats.time_to_90,
+            sensed_area_mean_m2: self.stats.sensed_area_sum / steps,
+            age_mean_s: ages.mean,
+            age_max_s: ages.max,
+            age_mean_time_avg_s: self.stats.age_mean_sum / steps,
+            age_old_fraction: ages.old_fraction,
+            revisit_gap_max_s: grid.map_or(0.0, |g| g.gap_max(sc.dt)),
+            revisit_gap_p95_s: grid.map_or(0.0, |g| g.gap_p95(sc.dt)),
+            turns_90_per_uav: turns.iter().map(|c| c.turns_90).collect(),
+            turns_180_per_uav: turns.iter().map(|c| c.turns_180).collect(),
+            min_separation_m: finite(self.stats.safety.min_separation),
+            min_clearance_m: finite(self.stats.safety.min_clearance),
+            collisions: self.stats.safety.collisions,
+            incursions: self.stats.safety.incursions,
+            bank_saturation_fraction: self.stats.safety.saturation_fraction(),
+            max_turn_rate_ratio: self.stats.safety.max_turn_rate_ratio,
+            max_step_turn_ratio: self.stats.safety.max_step_turn_ratio,
+            events,
+            uavs_lost: self.stats.lost,
+            uavs_joined: self.stats.joined,
+            incidents: self.incident_records(),
+            phases: self
+                .stats
+                .phases
+                .all(self.time(), grid.map_or(0.0, CoverageGrid::coverage)),
+            uav_steps: self.model.step * self.model.states.len() as u64,
+            wall_time_s: 0.0,
+            uav_steps_per_s: 0.0,
+            interrupted: !self.finished(),
+        }
+    }
+}
+
+/// The swarm's work over `[from, to]` from the time series (`None` with fewer
+/// than two samples there): the mean of the samples, and the coverage growth
+/// between the first and the last.
+fn window(samples: &[TimeSample], from: f64, to: f64, uavs: usize) -> Option<PhaseSummary> {
+    const EPS: f64 = 1e-9;
+    let inside: Vec<&TimeSample> = samples
+        .iter()
+        .filter(|s| s.t_s >= from - EPS && s.t_s <= to + EPS)
+        .collect();
+    let (first, last) = (inside.first()?, inside.last()?);
+    if inside.len() < 2 || last.t_s <= first.t_s {
+        return None;
+    }
+    let n = inside.len() as f64;
+    Some(PhaseSummary {
+        from_s: first.t_s,
+        to_s: last.t_s,
+        uavs,
+        coverage_growth_per_h: (last.coverage - first.coverage) / (last.t_s - first.t_s) * 3600.0,
+        age_mean_s: inside.iter().map(|s| s.age_mean_s).sum::<f64>() / n,
+        sensed_area_mean_m2: inside.iter().map(|s| s.sensed_area_m2).sum::<f64>() / n,
+    })
+}
+
+impl Simulation {
+    /// The incidents as they happened, each with the swarm's work in the
+    /// `metrics.incident_window_s` before and after it.
+    fn incident_records(&self) -> Vec<IncidentRecord> {
+        let w = self.sc.metrics.incident_window;
+        let samples = &self.stats.samples;
+        let phases = self.stats.phases.all(self.time(), 0.0);
+        // UAVs flying just before and just after each incident, from the phases.
+        let flying = |t: f64, after: bool| {
+            phases
+                .iter()
+                .find(|p| {
+                    if after {
+                        p.from_s >= t - 1e-9
+                    } else {
+                        p.to_s >= t - 1e-9
+                    }
+                })
+                .map_or(self.model.states.len(), |p| p.uavs)
+        };
+        self.stats
+            .incidents
+            .iter()
+            .map(|&(t, kind)| {
+                let zone = |k: usize| Some(self.sc.world.obstacles[k].name.clone());
+                let (uav, zone) = match kind {
+                    IncidentKind::Lose { uav } | IncidentKind::Join { uav, .. } => {
+                        (Some(uav), None)
+                    }
+                    IncidentKind::ZoneOn { obstacle } | IncidentKind::ZoneOff { obstacle } => {
+                        (None, zone(obstacle))
+                    }
+                };
+                IncidentRecord {
+                    at_s: t,
+                    kind: kind.name().into(),
+                    uav,
+                    zone,
+                    before: window(samples, t - w, t, flying(t, false)),
+                    after: window(samples, t, t + w, flying(t, true)),
+                }
+            })
+            .collect()
+    }
+}

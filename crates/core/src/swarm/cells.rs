@@ -1,0 +1,247 @@
+//! The cell-based baseline of docs/MODEL.md §6, "Nigam-style": every UAV flies to
+//! the coarse cell it scores best, `age − w_d · distance / v_c`, under the same
+//! dynamics, collision-avoidance and obstacle fields as the potential-field
+//! schemes.
+//!
+//! What differs from Nigam et al.'s method: their UAVs have no obstacle
+//! avoidance and plan on the cell grid alone; here the goal field points at the
+//! target cell's centre and the obstacle and collision fields act as in every
+//! other scheme (without them the UAVs would fly through obstacles). Targets
+//! that the obstacle field keeps a UAV from reaching are dropped after
+//! `2 d / v_c + 60 s` and barred for τ_age, and a target counts as done when
+//! half of its cells are in some UAV's disk, so no UAV orbits a target forever.
+//! Every one of these numbers is a [`CellParams`] field (the scenario's `[cells]`).
+
+use crate::coverage::CoverageGrid;
+use crate::world::World;
+use glam::DVec2;
+
+/// The planner's constants (docs/MODEL.md §6). `Default` is docs/MODEL.md's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CellParams {
+    /// Side of a coarse cell, m (`None`: about Rc, `W / round(W / Rc)`).
+    pub size: Option<f64>,
+    /// Weight of the distance term, w_d (s of age per s of flight).
+    pub distance_weight: f64,
+    /// Fraction of a target's cells seen in one step that makes it done.
+    pub cover_fraction: f64,
+    /// A target not done within `timeout_factor · d / v_c + timeout_slack` is dropped.
+    pub timeout_factor: f64,
+    /// See `timeout_factor`, s.
+    pub timeout_slack: f64,
+}
+
+impl Default for CellParams {
+    fn default() -> Self {
+        Self {
+            size: None,
+            distance_weight: 1.0,
+            cover_fraction: 0.5,
+            timeout_factor: 2.0,
+            timeout_slack: 60.0,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Target {
+    cell: usize,
+    deadline: f64,
+}
+
+/// Coarse cells and every UAV's target.
+#[derive(Debug, Clone)]
+pub struct CellPlanner {
+    size: DVec2,
+    /// Cell centres.
+    centres: Vec<DVec2>,
+    /// Whether a cell may be a target (centre clear of obstacles, some surveyable fine cell).
+    open: Vec<bool>,
+    /// Fine (coverage-grid) cells of each coarse cell that are surveyable.
+    members: Vec<Vec<u32>>,
+    barred_until: Vec<f64>,
+    targets: Vec<Option<Target>>,
+    params: CellParams,
+    speed: f64,
+    tau_age: f64,
+    picks: u64,
+    drops: u64,
+}
+
+impl CellPlanner {
+    /// Coarse cells about `params.size` (default `rc`) wide over `world`
+    /// (`round(W / size)` per axis), for `n` UAVs flying at `speed`; `grid`
+    /// gives the fine cells; a dropped target is barred for `tau_age`.
+    pub fn new(
+        world: &World,
+        grid: &CoverageGrid,
+        params: CellParams,
+        rc: f64,
+        n: usize,
+        speed: f64,
+        tau_age: f64,
+    ) -> Self {
+        let (w, h) = (world.roi.width, world.roi.height);
+        let side = params.size.unwrap_or(rc);
+        let nx = ((w / side).round() as usize).max(1);
+        let ny = ((h / side).round() as usize).max(1);
+        let size = DVec2::new(w / nx as f64, h / ny as f64);
+        let mut centres = Vec::with_capacity(nx * ny);
+        let mut members = vec![Vec::new(); nx * ny];
+        for j in 0..ny {
+            for i in 0..nx {
+                centres.push(DVec2::new(
+                    (i as f64 + 0.5) * size.x,
+                    (j as f64 + 0.5) * size.y,
+                ));
+            }
+        }
+        let fine = grid.cell();
+        for fj in 0..grid.ny() {
+            for fi in 0..grid.nx() {
+                if grid.is_blocked(fi, fj) {
+                    continue;
+                }
+                let c = DVec2::new((fi as f64 + 0.5) * fine, (fj as f64 + 0.5) * fine);
+                let ci = ((c.x / size.x) as usize).min(nx - 1);
+                let cj = ((c.y / size.y) as usize).min(ny - 1);
+                members[cj * nx + ci].push((fj * grid.nx() + fi) as u32);
+            }
+        }
+        let open = centres
+            .iter()
+            .zip(&members)
+            .map(|(c, m)| {
+                !m.is_empty()
+                    && world
+                        .obstacles
+                        .iter()
+                        .all(|o| o.is_zone() || !o.contains(*c))
+            })
+            .collect();
+        Self {
+            size,
+            barred_until: vec![f64::NEG_INFINITY; centres.len()],
+            centres,
+            open,
+            members,
+            targets: vec![None; n],
+            params,
+            speed,
+            tau_age,
+            picks: 0,
+            drops: 0,
+        }
+    }
+
+    /// Whether coarse cell `c` may be a target.
+    pub fn is_open(&self, c: usize) -> bool {
+        self.open[c]
+    }
+    /// Number of coarse cells.
+    pub fn len(&self) -> usize {
+        self.centres.len()
+    }
+    /// Whether there are no coarse cells (never: a ROI has at least one).
+    pub fn is_empty(&self) -> bool {
+        self.centres.is_empty()
+    }
+    /// The surveyable fine cells (coverage-grid indices) of coarse cell `c`.
+    pub fn members(&self, c: usize) -> &[u32] {
+        &self.members[c]
+    }
+    /// Centre of coarse cell `c`.
+    pub fn centre(&self, c: usize) -> DVec2 {
+        self.centres[c]
+    }
+    /// UAV `i`'s target cell.
+    pub fn target(&self, i: usize) -> Option<usize> {
+        self.targets.get(i).copied().flatten().map(|t| t.cell)
+    }
+    /// Targets picked and targets dropped as unreachable, so far.
+    pub fn counts(&self) -> (u64, u64) {
+        (self.picks, self.drops)
+    }
+
+    /// Mean age (s) of coarse cell `c`'s surveyable fine cells.
+    pub fn age(&self, c: usize, grid: &CoverageGrid, dt: f64) -> f64 {
+        let m = &self.members[c];
+        let sum: u64 = m
+            .iter()
+            .map(|&k| u64::from(grid.age_steps(k as usize).unwrap_or(0)))
+            .sum();
+        sum as f64 * dt / m.len().max(1) as f64
+    }
+
+    fn covered_now(&self, c: usize, grid: &CoverageGrid) -> bool {
+        let m = &self.members[c];
+        let seen = m.iter().filter(|&&k| grid.inside_now(k as usize)).count();
+        seen as f64 >= self.params.cover_fraction * m.len() as f64
+    }
+
+    /// Updates the targets at time `t` (after the grid was stamped): finishes,
+    /// drops and re-picks them in UAV index order.
+    pub fn update(&mut self, t: f64, positions: &[DVec2], grid: &CoverageGrid, dt: f64) {
+        let reach = 0.5 * self.size.x.min(self.size.y);
+        for (i, &p) in positions.iter().enumerate() {
+            if let Some(tg) = self.targets[i] {
+                let done =
+                    p.distance(self.centres[tg.cell]) <= reach || self.covered_now(tg.cell, grid);
+                if done {
+                    self.targets[i] = None;
+                } else if t > tg.deadline {
+                    self.targets[i] = None;
+                    self.barred_until[tg.cell] = t + self.tau_age;
+                    self.drops += 1;
+                }
+            }
+        }
+        for (i, &p) in positions.iter().enumerate() {
+            if self.targets[i].is_some() {
+                continue;
+            }
+            let mut best: Option<(f64, usize)> = None;
+            for c in 0..self.centres.len() {
+                if !self.open[c]
+                    || self.barred_until[c] > t
+                    || self
+                        .targets
+                        .iter()
+                        .any(|tg| tg.is_some_and(|tg| tg.cell == c))
+                {
+                    continue;
+                }
+                let d = p.distance(self.centres[c]);
+                let score = self.age(c, grid, dt) - self.params.distance_weight * d / self.speed;
+                if best.is_none_or(|(s, _)| score > s) {
+                    best = Some((score, c));
+                }
+            }
+            if let Some((_, c)) = best {
+                let d = p.distance(self.centres[c]);
+                self.targets[i] = Some(Target {
+                    cell: c,
+                    deadline: t
+                        + self.params.timeout_factor * d / self.speed
+                        + self.params.timeout_slack,
+                });
+                self.picks += 1;
+            }
+        }
+    }
+
+    /// Forgets UAV `slot` (lost): its target is free again.
+    pub fn remove_slot(&mut self, slot: usize) {
+        self.targets.remove(slot);
+    }
+
+    /// Adds a UAV (joined) as the last slot, with no target yet.
+    pub fn add_slot(&mut self) {
+        self.targets.push(None);
+    }
+
+    /// UAV `i`'s goal point: its target's centre, or `fallback` with none.
+    pub fn goal(&self, i: usize, fallback: DVec2) -> DVec2 {
+        self.target(i).map_or(fallback, |c| self.centres[c])
+    }
+}

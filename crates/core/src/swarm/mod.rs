@@ -1,0 +1,49 @@
+//! The swarm core, the model of docs/MODEL.md §2–4 and §6: UAV state, the four
+//! potential fields, bank-to-turn dynamics with a joint RK4 step, the
+//! alterable-field schedule and its schemes, the forward sensor, the neighbour
+//! grid and pair list of large swarms and the cell-based planner. Each file owns the
+//! parameters of what it computes, with docs/MODEL.md's values as their `Default`.
+
+pub mod cells;
+pub mod dynamics;
+pub mod fields;
+pub mod incidents;
+pub mod near;
+pub mod neighbours;
+pub mod schedule;
+pub mod sensing;
+
+use glam::DVec2;
+
+/// State of one UAV, `g = (v, θ, x, y)`: speed (m/s), heading (rad, 0 along +x,
+/// counter-clockwise positive) and position (m).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct UavState {
+    /// Speed v.
+    pub v: f64,
+    /// Heading θ.
+    pub theta: f64,
+    /// x.
+    pub x: f64,
+    /// y.
+    pub y: f64,
+}
+
+impl UavState {
+    /// Position as a vector.
+    #[inline]
+    pub fn pos(&self) -> DVec2 {
+        DVec2::new(self.x, self.y)
+    }
+
+    /// `self + h · d`, component-wise (an RK4 stage).
+    #[inline]
+    pub fn add_scaled(&self, d: &UavState, h: f64) -> UavState {
+        UavState {
+            v: self.v + h * d.v,
+            theta: self.theta + h * d.theta,
+            x: self.x + h * d.x,
+            y: self.y + h * d.y,
+        }
+    }
+}

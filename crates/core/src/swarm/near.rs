@@ -1,0 +1,263 @@
+//! The swarm fields of large swarms (above [`ALL_PAIRS_MAX`] UAVs): the
+//! collision field from a Verlet list of close pairs, the formation field over
+//! the neighbour grid. Both call the pair terms of [`super::fields`].
+
+use super::fields::{FieldParams, Forces, capped, collision_pair, formation_pair};
+#[cfg(doc)]
+use super::neighbours::ALL_PAIRS_MAX;
+use super::neighbours::NeighbourGrid;
+use glam::DVec2;
+
+/// Every pair of UAVs within R_safe plus a skin, built from one set of
+/// positions and used for the steps the skin covers: a UAV flies at most
+/// `v_max · h` in a step (every RK4 stage included), so a pair within R_safe
+/// at any stage of the next `steps` steps was within `R_safe + 2 steps v_max h`
+/// when the list was built.
+#[derive(Debug, Clone, Default)]
+pub struct PairList {
+    /// `(a, b)` with `a < b`, ascending: the all-pairs loop's order.
+    pairs: Vec<(u32, u32)>,
+    /// How many UAVs the list was built for.
+    uavs: usize,
+    /// The safe radius it was built for.
+    radius: f64,
+    /// Steps the list stays valid for, and steps it has served.
+    valid: u64,
+    used: u64,
+    scratch: Vec<(usize, usize, f64)>,
+}
+
+impl PairList {
+    /// Makes the list valid for the step starting at `positions` (rebuilding it
+    /// over `grid`, built on those positions, when it is older than its
+    /// skin allows, was built for another swarm, or was invalidated), and counts the step.
+    /// `valid_steps` steps of at most `per_step` metres each follow a rebuild.
+    pub fn prepare(
+        &mut self,
+        grid: &NeighbourGrid,
+        positions: &[DVec2],
+        safe_radius: f64,
+        per_step: f64,
+        valid_steps: u64,
+    ) {
+        if self.used >= self.valid || self.uavs != positions.len() {
+            let skin = 2.0 * per_step * valid_steps as f64;
+            // A margin far above rounding: no pair is lost to the last bit.
+            let reach = (safe_radius + skin) * (1.0 + 1e-9);
+            grid.pairs_within(positions, reach, &mut self.scratch);
+            self.pairs.clear();
+            self.pairs
+                .extend(self.scratch.iter().map(|&(a, b, _)| (a as u32, b as u32)));
+            self.uavs = positions.len();
+            self.radius = safe_radius;
+            self.valid = valid_steps.max(1);
+            self.used = 0;
+        }
+        self.used += 1;
+    }
+
+    /// Forgets the list (the UAVs' slots changed): the next step rebuilds it.
+    pub fn invalidate(&mut self) {
+        self.uavs = usize::MAX;
+    }
+
+    /// The pairs, `(a, b)` with `a < b`, ascending, and the distance `r`
+    /// they cover, when the list was built for `uavs` UAVs and not
+    /// invalidated since: through the end of the step it was last prepared
+    /// for, every pair within `r` is among them.
+    pub fn covering(&self, uavs: usize) -> Option<(&[(u32, u32)], f64)> {
+        (self.uavs == uavs).then_some((&self.pairs, self.radius))
+    }
+
+    /// The pairs in the list.
+    pub fn len(&self) -> usize {
+        self.pairs.len()
+    }
+
+    /// Whether the list holds no pair.
+    pub fn is_empty(&self) -> bool {
+        self.pairs.is_empty()
+    }
+}
+
+/// The collision field of every UAV at `positions` from the pairs of `list`
+/// (valid for them): docs/MODEL.md §3's sum over the UAVs within R_safe, in the
+/// order of the all-pairs loop, capped. Writes `out[i].collision`.
+pub fn collision_from_pairs(
+    positions: &[DVec2],
+    list: &PairList,
+    params: &FieldParams,
+    out: &mut [Forces],
+) {
+    for f in out.iter_mut() {
+        f.collision = DVec2::ZERO;
+    }
+    let r_safe2 = params.safe_radius * params.safe_radius;
+    for &(a, b) in &list.pairs {
+        let (a, b) = (a as usize, b as usize);
+        let (pa, pb) = (positions[a], positions[b]);
+        let d2 = pa.distance_squared(pb);
+        if d2 < r_safe2 && d2 > 1e-18 {
+            let c = collision_pair(pa - pb, d2, params);
+            out[a].collision += c;
+            out[b].collision -= c;
+        }
+    }
+    for f in out.iter_mut() {
+        f.collision = capped(f.collision, params.collision_cap);
+    }
+}
+
+/// The formation field of the UAVs `i` in `first..first + out.len()` with
+/// `due(i)`, from `grid` built over `positions`; the others keep theirs.
+///
+/// docs/MODEL.md §3's sum taken over the `m_i` UAVs within `formation_range` of
+/// UAV i and divided by `m_i` instead of N − 1: a local cohesion, equal to the
+/// all-pairs field when the range spans the swarm. Each UAV's sum runs over
+/// its neighbours in the grid's fixed order, so the result does not depend on
+/// how the UAVs are split between threads.
+pub fn formation_near(
+    positions: &[DVec2],
+    params: &FieldParams,
+    grid: &NeighbourGrid,
+    first: usize,
+    out: &mut [Forces],
+    due: impl Fn(usize) -> bool,
+) {
+    let r_f2 = params.formation_radius * params.formation_radius;
+    let range2 = params.formation_range * params.formation_range;
+    for (offset, f) in out.iter_mut().enumerate() {
+        let i = first + offset;
+        if !due(i) {
+            continue;
+        }
+        let pi = positions[i];
+        let mut formation = DVec2::ZERO;
+        // Counts UAV i itself (d = 0), taken off below.
+        let mut m = 0u32;
+        grid.for_each_run(pi, params.formation_range, |_, near| {
+            for &pj in near {
+                let d2 = pi.distance_squared(pj);
+                if d2 <= range2 {
+                    m += 1;
+                    if d2 > r_f2 {
+                        formation += formation_pair(pj - pi, d2, params);
+                    }
+                }
+            }
+        });
+        let m = m.saturating_sub(1);
+        f.formation = if m > 0 {
+            formation / f64::from(m)
+        } else {
+            DVec2::ZERO
+        };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::swarm::fields::swarm_fields;
+
+    fn close(a: DVec2, b: DVec2) -> bool {
+        (a - b).length() <= 1e-9 * (1.0 + b.length())
+    }
+
+    #[test]
+    fn near_fields_equal_all_pairs_when_the_range_spans_the_swarm() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let k = FieldParams {
+            formation_range: 1.0e5,
+            ..FieldParams::default()
+        };
+        let pos: Vec<DVec2> = (0..300)
+            .map(|_| DVec2::new(rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)))
+            .collect();
+        let mut exact = vec![Forces::default(); pos.len()];
+        swarm_fields(&pos, &k, &mut exact);
+        let mut grid = NeighbourGrid::default();
+        grid.rebuild(&pos, k.safe_radius);
+        let mut list = PairList::default();
+        list.prepare(&grid, &pos, k.safe_radius, 1.4, 5);
+        let mut near = vec![Forces::default(); pos.len()];
+        collision_from_pairs(&pos, &list, &k, &mut near);
+        let (a, b) = near.split_at_mut(120);
+        formation_near(&pos, &k, &grid, 0, a, |_| true);
+        formation_near(&pos, &k, &grid, 120, b, |_| true);
+        for (e, n) in exact.iter().zip(&near) {
+            // The collision sum runs in the all-pairs order: the same bits.
+            assert_eq!(e.collision, n.collision);
+            assert!(close(n.formation, e.formation));
+        }
+        // Only the due UAVs' formation fields change.
+        let mut only = vec![Forces::default(); pos.len()];
+        formation_near(&pos, &k, &grid, 0, &mut only, |i| i % 2 == 0);
+        for (i, (e, n)) in exact.iter().zip(&only).enumerate() {
+            if i % 2 == 0 {
+                assert!(close(n.formation, e.formation));
+            } else {
+                assert_eq!(n.formation, DVec2::ZERO);
+            }
+        }
+        // A short range: only neighbours within it pull, divided by their number.
+        let k = FieldParams {
+            formation_range: 600.0,
+            ..FieldParams::default()
+        };
+        let pos = [DVec2::ZERO, DVec2::new(500.0, 0.0), DVec2::new(-700.0, 0.0)];
+        let mut out = vec![Forces::default(); 3];
+        grid.rebuild(&pos, k.safe_radius);
+        formation_near(&pos, &k, &grid, 0, &mut out, |_| true);
+        assert!(close(out[0].formation, DVec2::new(0.4, 0.0)));
+        assert_eq!(out[2].formation, DVec2::ZERO);
+    }
+
+    #[test]
+    fn the_pair_list_holds_every_close_pair_for_the_steps_its_skin_covers() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let k = FieldParams::default();
+        let (per_step, steps) = (1.4, 5);
+        let mut pos: Vec<DVec2> = (0..400)
+            .map(|_| DVec2::new(rng.random_range(0.0..2000.0), rng.random_range(0.0..2000.0)))
+            .collect();
+        let mut grid = NeighbourGrid::default();
+        grid.rebuild(&pos, k.safe_radius);
+        let mut list = PairList::default();
+        list.prepare(&grid, &pos, k.safe_radius, per_step, steps);
+        let built = list.len();
+        // Every UAV flies the longest step in its own direction, five times:
+        // the list still gives the exact collision field.
+        let heading: Vec<DVec2> = (0..pos.len())
+            .map(|_| DVec2::from_angle(rng.random_range(0.0..std::f64::consts::TAU)))
+            .collect();
+        for step in 1..steps {
+            for (p, d) in pos.iter_mut().zip(&heading) {
+                *p += *d * per_step;
+            }
+            list.prepare(&grid, &pos, k.safe_radius, per_step, steps);
+            assert_eq!(
+                (list.len(), list.used),
+                (built, step + 1),
+                "rebuilt within its skin"
+            );
+            let mut exact = vec![Forces::default(); pos.len()];
+            swarm_fields(&pos, &k, &mut exact);
+            let mut near = vec![Forces::default(); pos.len()];
+            collision_from_pairs(&pos, &list, &k, &mut near);
+            for (e, n) in exact.iter().zip(&near) {
+                assert_eq!(e.collision, n.collision, "step {step}");
+            }
+        }
+        // The sixth step rebuilds it; so does a change of slots.
+        grid.rebuild(&pos, k.safe_radius);
+        list.prepare(&grid, &pos, k.safe_radius, per_step, steps);
+        assert_eq!(list.used, 1);
+        list.prepare(&grid, &pos, k.safe_radius, per_step, steps);
+        list.invalidate();
+        list.prepare(&grid, &pos, k.safe_radius, per_step, steps);
+        assert_eq!(list.used, 1);
+    }
+}

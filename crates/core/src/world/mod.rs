@@ -1,0 +1,142 @@
+//! The world: the region of interest with its named sides, and obstacles as
+//! parry2d polygons (convex pieces for the fields, the outline for clearance).
+
+mod angle;
+mod index;
+mod obstacle;
+pub use angle::wrap_angle;
+pub use index::ObstacleIndex;
+pub use obstacle::{Obstacle, PolygonError};
+
+use glam::DVec2;
+
+/// A side of the ROI. Counter-clockwise order: south, east, north, west.
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Hash,
+    PartialOrd,
+    Ord,
+    strum::Display,
+    strum::IntoStaticStr,
+    strum::VariantArray,
+)]
+#[strum(serialize_all = "kebab-case")]
+pub enum Side {
+    /// y = 0.
+    South,
+    /// x = W.
+    East,
+    /// y = H.
+    North,
+    /// x = 0.
+    West,
+}
+
+impl crate::named::Named for Side {
+    const WHAT: &str = "side";
+}
+
+impl Side {
+    /// The next side counter-clockwise (west → south).
+    pub fn ccw_next(self) -> Side {
+        match self {
+            Side::South => Side::East,
+            Side::East => Side::North,
+            Side::North => Side::West,
+            Side::West => Side::South,
+        }
+    }
+
+    /// The side across the ROI.
+    pub fn opposite(self) -> Side {
+        self.ccw_next().ccw_next()
+    }
+
+    /// Unit normal pointing into the ROI.
+    pub fn inward(self) -> DVec2 {
+        match self {
+            Side::South => DVec2::Y,
+            Side::East => -DVec2::X,
+            Side::North => -DVec2::Y,
+            Side::West => DVec2::X,
+        }
+    }
+}
+
+/// The region of interest `[0, width] × [0, height]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Roi {
+    /// W, m.
+    pub width: f64,
+    /// H, m.
+    pub height: f64,
+}
+
+impl Roi {
+    /// The side's two ends, in counter-clockwise order around the ROI.
+    pub fn side_ends(&self, side: Side) -> (DVec2, DVec2) {
+        let (w, h) = (self.width, self.height);
+        match side {
+            Side::South => (DVec2::new(0.0, 0.0), DVec2::new(w, 0.0)),
+            Side::East => (DVec2::new(w, 0.0), DVec2::new(w, h)),
+            Side::North => (DVec2::new(w, h), DVec2::new(0.0, h)),
+            Side::West => (DVec2::new(0.0, h), DVec2::new(0.0, 0.0)),
+        }
+    }
+
+    /// The point a fraction `s ∈ [0, 1]` along the side (counter-clockwise).
+    pub fn point_on_side(&self, side: Side, s: f64) -> DVec2 {
+        let (a, b) = self.side_ends(side);
+        a.lerp(b, s)
+    }
+
+    /// The side's midpoint.
+    pub fn midpoint(&self, side: Side) -> DVec2 {
+        self.point_on_side(side, 0.5)
+    }
+
+    /// Distance from `p` to the line of the side (positive inside the ROI).
+    pub fn distance_to_side(&self, side: Side, p: DVec2) -> f64 {
+        match side {
+            Side::South => p.y,
+            Side::East => self.width - p.x,
+            Side::North => self.height - p.y,
+            Side::West => p.x,
+        }
+    }
+
+    /// Whether `p` lies in the closed rectangle.
+    pub fn contains(&self, p: DVec2) -> bool {
+        p.x >= 0.0 && p.y >= 0.0 && p.x <= self.width && p.y <= self.height
+    }
+}
+
+/// ROI, entry side and obstacles.
+#[derive(Debug, Clone)]
+pub struct World {
+    /// The rectangle.
+    pub roi: Roi,
+    /// Where the UAVs start (side *a*).
+    pub entry: Side,
+    /// Coverage cell side, m.
+    pub cell: f64,
+    /// Obstacles, in file order.
+    pub obstacles: Vec<Obstacle>,
+}
+
+impl World {
+    /// Signed clearance of `p` from the nearest obstacle (`f64::INFINITY` with none).
+    pub fn clearance(&self, p: DVec2) -> f64 {
+        self.obstacles
+            .iter()
+            .map(|o| o.signed_distance(p))
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+#[cfg(test)]
+mod tests;

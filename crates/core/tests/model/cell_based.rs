@@ -1,0 +1,127 @@
+//! The cell-based baseline (docs/MODEL.md §6), checked from outside the planner:
+//! every target it hands out is an open cell no other UAV holds; a target is
+//! given up only when the finish rule holds, measured from the UAVs'
+//! positions and the cells' centres alone, or after its deadline (and is then
+//! barred for τ_age); and it flies as safely as the other schemes.
+
+use crate::common;
+
+use glam::DVec2;
+use surveil_core::Simulation;
+
+#[test]
+fn targets_follow_the_planner_rules_measured_from_the_positions() {
+    let sc = common::scenario("paper-five-obstacles", |f| {
+        f.scheme = "cell-based".into();
+        f.duration_s = 1500.0;
+    });
+    let (w, h) = (sc.world.roi.width, sc.world.roi.height);
+    let rc = sc.sensing.rc;
+    let side = DVec2::new(w / (w / rc).round(), h / (h / rc).round());
+    let reach = 0.5 * side.x.min(side.y);
+    let cell = sc.world.cell;
+    let fine_centre = |k: u32| {
+        let nx = (w / cell).ceil() as u32;
+        DVec2::new(
+            (f64::from(k % nx) + 0.5) * cell,
+            (f64::from(k / nx) + 0.5) * cell,
+        )
+    };
+    let p = sc.cells;
+    let mut sim = Simulation::new(&sc);
+    let n = sc.uavs();
+    // Each UAV's target: (cell, picked at, distance at the pick).
+    let mut held: Vec<Option<(usize, f64, f64)>> = vec![None; n];
+    let mut barred: Vec<(usize, f64)> = Vec::new();
+    let (mut finished, mut dropped) = (0, 0);
+    while !sim.finished() {
+        sim.step();
+        let t = sim.time();
+        let planner = sim.planner().unwrap();
+        let pos: Vec<DVec2> = sim.states().iter().map(|s| s.pos()).collect();
+        for i in 0..n {
+            let now = planner.target(i);
+            if let Some((c, picked, d0)) = held[i]
+                && now != Some(c)
+            {
+                // Given up: done by the rule, seen from outside, or past its deadline.
+                let members = planner.members(c);
+                let seen = members
+                    .iter()
+                    .filter(|&&k| pos.iter().any(|q| q.distance(fine_centre(k)) <= rc))
+                    .count();
+                let done = pos[i].distance(planner.centre(c)) <= reach
+                    || seen as f64 >= p.cover_fraction * members.len() as f64;
+                if done {
+                    finished += 1;
+                } else {
+                    let deadline =
+                        picked + p.timeout_factor * d0 / sc.dynamics.cruise_speed + p.timeout_slack;
+                    assert!(
+                        t > deadline,
+                        "UAV {i} gave up cell {c} at {t} before its deadline {deadline}"
+                    );
+                    barred.push((c, t + sc.metrics.age_threshold));
+                    dropped += 1;
+                }
+            }
+            if let Some(c) = now {
+                if held[i].map(|h| h.0) != Some(c) {
+                    held[i] = Some((c, t, pos[i].distance(planner.centre(c))));
+                    assert!(
+                        !barred.iter().any(|&(b, until)| b == c && t < until),
+                        "UAV {i} picked cell {c}, barred after a drop"
+                    );
+                }
+                assert!(planner.is_open(c), "UAV {i} targets closed cell {c}");
+                let centre = planner.centre(c);
+                assert!(
+                    sc.world.obstacles.iter().all(|o| !o.contains(centre)),
+                    "UAV {i} targets cell {c}, whose centre is inside an obstacle"
+                );
+                assert!(
+                    (0..n).all(|j| j == i || planner.target(j) != Some(c)),
+                    "two UAVs hold cell {c}"
+                );
+            } else {
+                held[i] = None;
+            }
+        }
+    }
+    assert!(finished > 50, "only {finished} targets finished");
+    println!("{finished} targets finished, {dropped} dropped");
+    assert_eq!(
+        dropped as u64,
+        sim.planner().unwrap().counts().1,
+        "every drop was seen as one"
+    );
+    let s = sim.summary();
+    assert_eq!(s.collisions, 0);
+    assert_eq!(s.incursions, 0);
+    assert!(s.coverage_final > 0.5);
+}
+
+#[test]
+fn a_coarse_cell_wholly_under_the_disks_has_age_zero() {
+    let sc = common::scenario("paper-two-obstacles", |f| {
+        f.scheme = "cell-based".into();
+        f.duration_s = 600.0;
+        f.sensing.rc_m = 100.0;
+    });
+    let mut sim = Simulation::new(&sc);
+    let (mut whole, mut aged) = (0, 0);
+    while !sim.finished() {
+        sim.step();
+        let (planner, grid) = (sim.planner().unwrap(), sim.coverage().unwrap());
+        for c in 0..planner.len() {
+            let m = planner.members(c);
+            if m.iter().all(|&k| grid.inside_now(k as usize)) {
+                assert_eq!(planner.age(c, grid, sc.dt), 0.0, "cell {c}");
+                whole += 1;
+            } else if planner.age(c, grid, sc.dt) > 0.0 {
+                aged += 1;
+            }
+        }
+    }
+    assert!(whole > 10 && aged > 10, "{whole} whole, {aged} aged");
+}

@@ -1,0 +1,15 @@
+//! The model's tests, by capability: one test crate of the core, so that
+//! `cargo test -p surveil-core` runs them without building a viewer.
+
+mod architecture;
+mod cell_based;
+mod common;
+mod determinism;
+mod dynamics;
+mod events;
+mod incidents;
+mod large_swarms;
+mod layouts;
+mod paper_runs;
+mod properties;
+mod schemes;

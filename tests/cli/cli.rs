@@ -1,0 +1,260 @@
+//! The command line, end to end: `run --no-viz` with its outputs, `scenarios`, `validate`.
+
+use crate::common;
+
+use std::process::Command;
+
+#[test]
+fn run_no_viz_writes_metrics_json_and_timeseries_csv() {
+    let dir = common::tmp("cli-run");
+    let out = common::output(
+        &dir,
+        &[
+            "run",
+            "--no-viz",
+            "--duration",
+            "300",
+            "--uavs",
+            "3",
+            "--seed",
+            "4",
+            "--metrics",
+            "m.json",
+            "--timeseries",
+            "t.csv",
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    for row in [
+        "coverage",
+        "sensed area",
+        "time to 90 %",
+        "turns per UAV",
+        "min separation",
+        "collisions",
+    ] {
+        assert!(stdout.contains(row), "summary lacks {row}: {stdout}");
+    }
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();
+    let keys = [
+        "scenario",
+        "scheme",
+        "uavs",
+        "seed",
+        "duration_s",
+        "dt_s",
+        "rc_m",
+        "speed_mps",
+        "coverage_final",
+        "time_to_90_s",
+        "sensed_area_mean_m2",
+        "age_mean_s",
+        "age_max_s",
+        "revisit_gap_max_s",
+        "revisit_gap_p95_s",
+        "turns_90_per_uav",
+        "turns_180_per_uav",
+        "min_separation_m",
+        "min_clearance_m",
+        "collisions",
+        "incursions",
+        "bank_saturation_fraction",
+        "max_turn_rate_ratio",
+        "wall_time_s",
+        "uav_steps_per_s",
+    ];
+    for k in keys {
+        assert!(m.get(k).is_some(), "metrics lack {k}");
+    }
+    assert_eq!(m["scenario"], "paper-two-obstacles");
+    assert_eq!(m["scheme"], "composite");
+    assert_eq!(m["uavs"], 3);
+    assert_eq!(m["seed"], 4);
+    assert_eq!(m["duration_s"].as_f64().unwrap(), 300.0);
+    assert!(m["time_to_90_s"].is_null(), "300 s cannot reach 90 %");
+    assert_eq!(m["turns_90_per_uav"].as_array().unwrap().len(), 3);
+    let cov = m["coverage_final"].as_f64().unwrap();
+    assert!(cov > 0.05 && cov < 0.9, "{cov}");
+    assert!(m["uav_steps_per_s"].as_f64().unwrap() > 0.0);
+    assert_eq!(m["interrupted"], false);
+
+    let csv = std::fs::read_to_string(dir.join("t.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "t_s,coverage,sensed_area_m2,age_mean_s,age_max_s,min_separation_m,min_clearance_m"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 30, "a row every 10 s");
+    assert_eq!(rows.last().unwrap()[0], 300.0);
+    assert!((rows.last().unwrap()[1] - cov).abs() < 1e-12);
+    assert!(
+        rows.windows(2).all(|w| w[1][1] >= w[0][1]),
+        "coverage never falls"
+    );
+    assert!(
+        !dir.join("surveil.rrd").exists(),
+        "--no-viz writes no recording"
+    );
+}
+
+#[test]
+fn scenarios_lists_and_dumps_the_builtins() {
+    let dir = common::tmp("cli-scenarios");
+    let out = common::output(&dir, &["scenarios"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success());
+    assert!(text.contains("paper-two-obstacles") && text.contains("paper-five-obstacles"));
+    let out = common::output(&dir, &["scenarios", "--dump", "paper-five-obstacles"]);
+    assert!(out.status.success());
+    std::fs::write(dir.join("five.toml"), &out.stdout).unwrap();
+    let out = common::output(&dir, &["validate", "five.toml"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = common::output(&dir, &["scenarios", "--dump", "nope"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("paper-two-obstacles"));
+}
+
+#[test]
+fn validate_names_the_file_and_key_and_exits_1() {
+    let dir = common::tmp("cli-validate");
+    std::fs::write(
+        dir.join("bad.toml"),
+        "name = \"x\"\n[swarm]\nspeed_mps = -3.0\n",
+    )
+    .unwrap();
+    std::fs::write(dir.join("typo.toml"), "name = \"x\"\n[swarm]\nuavz = 3\n").unwrap();
+    let out = common::output(
+        &dir,
+        &["validate", "bad.toml", "typo.toml", "paper-two-obstacles"],
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("bad.toml:3: `swarm.speed_mps`: must be greater than 0"),
+        "{err}"
+    );
+    assert!(err.contains("typo.toml") && err.contains("uavz"), "{err}");
+    assert!(String::from_utf8_lossy(&out.stdout).contains("paper-two-obstacles: ok"));
+    let out = common::output(&dir, &["run", "--no-viz", "missing.toml"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("missing.toml: no such file"));
+}
+
+#[test]
+fn unwritable_outputs_fail_before_the_simulation() {
+    let dir = common::tmp("cli-unwritable");
+    let out = common::output(
+        &dir,
+        &["run", "--no-viz", "--metrics", "no/such/dir/m.json"],
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("cannot write no/such/dir/m.json"), "{err}");
+    assert!(
+        !String::from_utf8_lossy(&out.stdout).contains("coverage"),
+        "no simulation ran"
+    );
+}
+
+#[test]
+fn a_closed_pipe_ends_quietly_without_a_panic() {
+    let mut child = Command::new(common::bin())
+        .args(["sweep", "--seeds", "1..40", "--duration", "50", "-q"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+/// The article's speeds straight from the command line: the built-ins leave
+/// the time step to the rule, which picks 0.05 s at 5 m/s and 0.1 s above.
+#[test]
+fn the_articles_speeds_run_from_the_command_line() {
+    let dir = common::tmp("cli-speeds");
+    for (v, dt) in [("5", 0.05), ("20", 0.1)] {
+        let file = format!("m{v}.json");
+        common::surveil(
+            &dir,
+            &[
+                "run",
+                "--speed",
+                v,
+                "--duration",
+                "60",
+                "--no-viz",
+                "-q",
+                "--metrics",
+                &file,
+            ],
+        );
+        let m: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join(&file)).unwrap()).unwrap();
+        assert_eq!(m["dt_s"], dt, "{v} m/s");
+        assert_eq!(m["speed_mps"].as_f64().unwrap(), v.parse::<f64>().unwrap());
+    }
+    let out = common::surveil(
+        &dir,
+        &[
+            "compare",
+            "--speed",
+            "5",
+            "--duration",
+            "60",
+            "--no-viz",
+            "--metrics",
+            "c.jsonl",
+        ],
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("| composite |"));
+    let lines = std::fs::read_to_string(dir.join("c.jsonl")).unwrap();
+    assert!(
+        lines.lines().all(|l| l.contains("\"dt_s\":0.05")),
+        "{lines}"
+    );
+    // A file that pins a step too long for the flag's speed: the error names both.
+    std::fs::write(dir.join("pinned.toml"), "name = \"p\"\ndt_s = 0.1\n").unwrap();
+    let out = common::output(&dir, &["run", "pinned.toml", "--speed", "5", "--no-viz"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--speed 5: pinned.toml:2 pins dt_s = 0.1 s") && err.contains("--dt"),
+        "{err}"
+    );
+    let out = common::output(
+        &dir,
+        &[
+            "run",
+            "pinned.toml",
+            "--speed",
+            "5",
+            "--dt",
+            "0.05",
+            "--no-viz",
+            "-q",
+            "--duration",
+            "10",
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

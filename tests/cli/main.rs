@@ -1,0 +1,17 @@
+//! The command line and the viewer edge, by capability: one test crate that
+//! drives the built binary and the Rerun logging.
+
+mod bad_input;
+mod bounded;
+mod cli;
+mod common;
+mod compare;
+mod forces;
+mod incidents;
+mod pace;
+mod recording;
+mod reproduce;
+mod scale;
+mod size;
+mod sweep;
+mod terminal;

@@ -1,0 +1,50 @@
+//! Large swarms from the command line: `--threads` changes no metric, and
+//! `bench` prints its table and rejects bad sizes.
+
+use crate::common;
+
+/// `surveil run --threads`: the same metrics on one thread and on two.
+#[test]
+fn run_threads_flag_does_not_change_the_metrics() {
+    let dir = common::tmp("scale-threads");
+    let metrics = |threads: &str| {
+        let file = format!("m{threads}.json");
+        let args = "run stress-10k --uavs 1000 --duration 10 --no-viz -q --metrics";
+        let mut args: Vec<&str> = args.split(' ').collect();
+        args.extend([&file, "--threads", threads]);
+        common::surveil(&dir, &args);
+        let mut v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join(&file)).unwrap()).unwrap();
+        let m = v.as_object_mut().unwrap();
+        m.remove("wall_time_s");
+        m.remove("uav_steps_per_s");
+        v
+    };
+    let one = metrics("1");
+    assert_eq!(one["uavs"], 1000);
+    assert_eq!(one, metrics("2"));
+}
+
+/// `surveil bench` prints a row per size, coverage setting and thread count.
+#[test]
+fn bench_prints_its_table_and_rejects_bad_sizes() {
+    let args = "bench --sizes 6,100 --threads 1,2 --seconds 0.01 -q";
+    let out = common::surveil(&std::env::temp_dir(), &args.split(' ').collect::<Vec<_>>());
+    let table = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        table.contains("| UAVs | coverage | threads | UAV-steps/s |"),
+        "{table}"
+    );
+    let rows = table
+        .lines()
+        .filter(|l| l.starts_with("| 6 ") || l.starts_with("| 100 "))
+        .count();
+    assert_eq!(rows, 2 * 2 * 2, "{table}");
+    assert!(table.contains("| 100 | off | 2 |"), "{table}");
+    let bad = std::process::Command::new(common::bin())
+        .args(["bench", "--sizes", "0"])
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--sizes"));
+}
