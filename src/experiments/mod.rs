@@ -12,6 +12,7 @@ pub mod reproduce;
 pub mod sbatch;
 pub mod size;
 pub mod summarize;
+pub mod table;
 
 /// The sweep grid and its queue live in the core ([`surveil_core::batch`]).
 pub use surveil_core::batch::{queue, sweep};

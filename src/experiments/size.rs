@@ -236,17 +236,7 @@ pub struct Row {
 impl Row {
     /// Mean and sample standard deviation of the values (infinities kept).
     pub fn mean_sd(&self) -> (f64, f64) {
-        let n = self.values.len() as f64;
-        let m = self.values.iter().sum::<f64>() / n;
-        let var = self.values.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
-        (
-            m,
-            if self.values.len() > 1 {
-                var.sqrt()
-            } else {
-                0.0
-            },
-        )
+        crate::batch::stats::mean_sd(&self.values)
     }
 }
 

@@ -3,12 +3,12 @@
 //! plots of a metric against an axis, one line per scheme.
 
 use super::plots::{Series, line_chart};
+use super::table::Table;
 use crate::named::Named;
 use crate::swarm::schedule::Scheme;
 use crate::viz::colors;
 use serde_json::Value;
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::Path;
 
 /// The keys a group is told apart by (all but the seed), in the table's order.
@@ -58,13 +58,8 @@ pub fn stat(values: &[Option<f64>]) -> (f64, f64, usize) {
         .copied()
         .filter(|x| x.is_finite())
         .collect();
-    let n = v.len();
-    if n == 0 {
-        return (f64::NAN, f64::NAN, 0);
-    }
-    let m = v.iter().sum::<f64>() / n as f64;
-    let var = v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n as f64 - 1.0).max(1.0);
-    (m, if n > 1 { var.sqrt() } else { 0.0 }, n)
+    let (m, sd) = crate::batch::stats::mean_sd(&v);
+    (m, sd, v.len())
 }
 
 fn text(v: Option<&Value>) -> String {
@@ -104,30 +99,25 @@ fn values(g: &Group, metric: &str) -> Vec<Option<f64>> {
 
 /// The table as Markdown: one row per group, mean ± sd (n) of each metric.
 pub fn markdown(groups: &[Group]) -> String {
-    let mut s =
-        String::from("| scenario | scheme | UAVs | speed (m/s) | Rc (m) | duration (s) | runs |");
-    for (_, h) in METRICS {
-        s += &format!(" {h} |");
-    }
-    s += "\n|---|---|---:|---:|---:|---:|---:|";
-    s += &"---:|".repeat(METRICS.len());
-    s.push('\n');
+    let mut header = vec![
+        "scenario",
+        "scheme",
+        "UAVs>",
+        "speed (m/s)>",
+        "Rc (m)>",
+        "duration (s)>",
+        "runs>",
+    ];
+    let metric_heads: Vec<String> = METRICS.iter().map(|(_, h)| format!("{h}>")).collect();
+    header.extend(metric_heads.iter().map(String::as_str));
+    let mut t = Table::new(&header);
     for g in groups {
-        let _ = write!(
-            s,
-            "| {} | {} | {} | {} | {} | {} | {} |",
-            g.key[0],
-            g.key[1],
-            g.key[2],
-            g.key[3],
-            g.key[4],
-            g.key[5],
-            g.runs.len()
-        );
+        let mut row: Vec<String> = g.key[..6].to_vec();
+        row.push(g.runs.len().to_string());
         for (m, _) in METRICS {
             let v = values(g, m);
             let (mean, sd, n) = stat(&v);
-            let cell = if n == 0 {
+            row.push(if n == 0 {
                 "never".to_string()
             } else {
                 let digits = if mean.abs() < 10.0 { 3 } else { 0 };
@@ -136,42 +126,31 @@ pub fn markdown(groups: &[Group]) -> String {
                     c += &format!(" ({n} of {})", v.len());
                 }
                 c
-            };
-            let _ = write!(s, " {cell} |");
+            });
         }
-        s.push('\n');
+        t.row(row);
     }
-    s
+    t.markdown()
 }
 
 /// The table as CSV: the group's keys, n, then mean, sd and n of each metric.
 pub fn csv(groups: &[Group]) -> String {
-    let mut s = GROUP_KEYS.join(",") + ",runs";
+    let mut header: Vec<String> = GROUP_KEYS.iter().map(|k| k.to_string()).collect();
+    header.push("runs".into());
     for (m, _) in METRICS {
-        s += &format!(",{m}_mean,{m}_sd,{m}_n");
+        header.extend([format!("{m}_mean"), format!("{m}_sd"), format!("{m}_n")]);
     }
-    s.push('\n');
+    let mut t = Table::new(&header.iter().map(String::as_str).collect::<Vec<_>>());
     for g in groups {
-        let quoted: Vec<String> = g
-            .key
-            .iter()
-            .map(|k| {
-                if k.contains(',') {
-                    format!("\"{k}\"")
-                } else {
-                    k.clone()
-                }
-            })
-            .collect();
-        s += &quoted.join(",");
-        s += &format!(",{}", g.runs.len());
+        let mut row = g.key.clone();
+        row.push(g.runs.len().to_string());
         for (m, _) in METRICS {
             let (mean, sd, n) = stat(&values(g, m));
-            s += &format!(",{mean},{sd},{n}");
+            row.extend([mean.to_string(), sd.to_string(), n.to_string()]);
         }
-        s.push('\n');
+        t.row(row);
     }
-    s
+    t.csv()
 }
 
 /// Why a plot could not be drawn.

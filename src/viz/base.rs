@@ -24,7 +24,7 @@ pub fn set_time(rec: &RecordingStream, t: f64, step: u64) {
 }
 
 /// A point as Rerun takes it.
-pub fn f2(p: DVec2) -> [f32; 2] {
+pub fn to_point(p: DVec2) -> [f32; 2] {
     [p.x as f32, p.y as f32]
 }
 

@@ -2,7 +2,7 @@
 //! arrows, nearest-obstacle lines, the goal, the metric series, events and
 //! the heatmaps (the [`Logger`]'s helpers).
 
-use super::base::{VizError, closed, f2, set_time};
+use super::base::{VizError, closed, set_time, to_point};
 use super::colors;
 use super::logger::Logger;
 use super::{events, heatmap};
@@ -20,14 +20,14 @@ impl Logger {
         };
         let mut v = Vec::with_capacity(segs + 3);
         if !self.omni {
-            v.push(f2(apex));
+            v.push(to_point(apex));
         }
         for k in 0..=segs {
             let a = heading - half + 2.0 * half * k as f64 / segs as f64;
-            v.push(f2(apex + self.range * DVec2::from_angle(a)));
+            v.push(to_point(apex + self.range * DVec2::from_angle(a)));
         }
         if !self.omni {
-            v.push(f2(apex));
+            v.push(to_point(apex));
         }
         v
     }
@@ -82,7 +82,7 @@ impl Logger {
             .collect();
         self.rec.log(
             self.p.at("world/sensing/nearest"),
-            &rerun::LineStrips2D::new(near.iter().map(|(p, n)| [f2(*p), f2(n.point)]))
+            &rerun::LineStrips2D::new(near.iter().map(|(p, n)| [to_point(*p), to_point(n.point)]))
                 .with_colors([colors::SENSED])
                 .with_radii([rerun::Radius::new_ui_points(0.75)])
                 .with_labels(near.iter().map(|(_, n)| format!("{:.0} m", n.clearance)))
@@ -106,7 +106,7 @@ impl Logger {
         };
         self.rec.log(
             self.p.at("world/goal"),
-            &rerun::Points2D::new([f2(f.goal)])
+            &rerun::Points2D::new([to_point(f.goal)])
                 .with_colors([colors::GOAL])
                 .with_radii([rerun::Radius::new_ui_points(9.0)])
                 .with_labels([label])
@@ -114,7 +114,7 @@ impl Logger {
         )?;
         let side: Vec<[[f32; 2]; 2]> = if on_side {
             let (a, b) = self.roi.side_ends(f.target_side);
-            vec![[f2(a), f2(b)]]
+            vec![[to_point(a), to_point(b)]]
         } else {
             Vec::new()
         };
@@ -199,7 +199,7 @@ impl Logger {
         let mut lost_changed = false;
         for e in f.events.iter().filter(|e| e.kind.is_incident()) {
             if let (EventKind::UavLost { uav }, Some(at)) = (&e.kind, e.at) {
-                self.lost.push((*uav, f2(at), e.t));
+                self.lost.push((*uav, to_point(at), e.t));
                 lost_changed = true;
             }
             let label = events::label(&e.kind);

@@ -1,7 +1,7 @@
 //! The event log: each event as a line of text with its level, and a marker at
 //! its position under `world/events`.
 
-use super::base::{f2, set_time};
+use super::base::{set_time, to_point};
 use super::colors;
 use super::layout::Paths;
 use super::options::LARGE_SWARM;
@@ -196,7 +196,7 @@ pub fn log(
         if let Some(at) = e.at {
             rec.log(
                 p.at("world/events"),
-                &rerun::Points2D::new([f2(at)])
+                &rerun::Points2D::new([to_point(at)])
                     .with_colors([color(&e.kind)])
                     .with_radii([rerun::Radius::new_ui_points(7.0)])
                     .with_labels([label(&e.kind)])

@@ -1,6 +1,6 @@
 //! [`Logger`]: turns [`Frame`]s into Rerun archetypes under the layout of [`super::layout`].
 
-use super::base::{VizError, closed, f2, set_time};
+use super::base::{VizError, closed, set_time, to_point};
 use super::colors::{self, Rgba};
 use super::heatmap;
 use super::layout::Paths;
@@ -73,7 +73,7 @@ impl Logger {
             .world
             .obstacles
             .iter()
-            .map(|o| o.vertices.iter().map(|v| f2(*v)).collect())
+            .map(|o| o.vertices.iter().map(|v| to_point(*v)).collect())
             .collect();
         let large = sc.uavs() > LARGE_SWARM;
         let ids = sc.uav_ids();
@@ -180,7 +180,7 @@ impl Logger {
         self.log_events(f)?;
         self.set_time(f.t, f.step);
         let (rec, p) = (&self.rec, &self.p);
-        let pos: Vec<[f32; 2]> = f.states.iter().map(|s| f2(s.pos())).collect();
+        let pos: Vec<[f32; 2]> = f.states.iter().map(|s| to_point(s.pos())).collect();
         let uav_colors: Vec<Rgba> = if self.large {
             vec![colors::uav(0)]
         } else {
@@ -253,7 +253,7 @@ impl Logger {
             // The cell-based planner: each UAV's target cell centre, in its colour.
             self.rec.log(
                 self.p.at("world/targets"),
-                &rerun::Points2D::new(f.targets.iter().map(|&t| f2(t)))
+                &rerun::Points2D::new(f.targets.iter().map(|&t| to_point(t)))
                     .with_colors(uav_colors.iter().copied())
                     .with_radii([rerun::Radius::new_ui_points(4.0)])
                     .with_draw_order(38.0),

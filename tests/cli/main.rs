@@ -9,6 +9,7 @@ mod compare;
 mod forces;
 mod incidents;
 mod pace;
+mod readme;
 mod recording;
 mod reproduce;
 mod scale;

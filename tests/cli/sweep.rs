@@ -89,22 +89,14 @@ fn a_bad_run_in_the_grid_is_reported_before_any_is_flown() {
     assert!(out.stdout.is_empty(), "nothing flown");
 }
 
-/// The README's `sweep.toml`, as printed there.
-fn readme_grid() -> String {
-    let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
-    let after = readme
-        .split("with `sweep.toml` holding")
-        .nth(1)
-        .expect("the README shows sweep.toml");
-    let block = after.split("```toml\n").nth(1).unwrap();
-    block.split("```").next().unwrap().to_string()
-}
-
 #[test]
 fn the_readme_sweep_grid_runs_as_printed() {
     let dir = common::tmp("sweep-readme");
-    std::fs::write(dir.join("sweep.toml"), readme_grid()).unwrap();
+    std::fs::write(
+        dir.join("sweep.toml"),
+        crate::readme::file_block("sweep.toml"),
+    )
+    .unwrap();
     // Every one of its runs validates, the article's speeds 5 to 20 m/s among them.
     let out = common::surveil(&dir, &["sweep", "--grid", "sweep.toml", "--dry-run"]);
     let said = String::from_utf8_lossy(&out.stdout);

@@ -292,12 +292,19 @@ pub struct BenchArgs {
     /// thread and stress-10k on one thread and on all cores, each for --seconds.
     #[arg(long, conflicts_with = "pace")]
     pub targets: bool,
+    /// Measure all three (the targets, the sizes, the paces 10, 30, 100 unless
+    /// --pace says otherwise) into one Markdown document dated with the
+    /// machine it ran on: `surveil bench --markdown docs/PERFORMANCE.md`.
+    #[arg(long, value_name = "FILE", conflicts_with = "targets")]
+    pub markdown: Option<std::path::PathBuf>,
     /// No per-row progress on stderr.
     #[arg(long, short)]
     pub quiet: bool,
 }
 
+/// `--scheme` stays accepted only to say that `--schemes` is meant: hidden.
 #[derive(Debug, Clone, Args)]
+#[command(mut_arg("scheme", |a| a.hide(true)))]
 pub struct CompareArgs {
     /// A scenario file, or the name of a built-in scenario (default: the built-in default).
     #[arg(value_name = "SCENARIO")]
@@ -339,7 +346,9 @@ pub struct ReproduceArgs {
     pub quiet: bool,
 }
 
+/// `--uavs` stays accepted only to say that size chooses N: hidden.
 #[derive(Debug, Clone, Args)]
+#[command(mut_arg("uavs", |a| a.hide(true)))]
 pub struct SizeArgs {
     /// A scenario file, or the name of a built-in scenario (default: the built-in default).
     #[arg(value_name = "SCENARIO")]

@@ -4,14 +4,14 @@
 use super::ReproduceError;
 use super::claims::{self, CoverageRow, Turns};
 use super::runs::{
-    Cfg, FIG12_UAVS, LAYOUTS, LOSSES, RCS, Results, SCHEMES, SPEEDS, fig89, mean_sd,
+    FIG12_UAVS, LAYOUTS, LOSSES, RCS, Results, RunSpec, SCHEMES, SPEEDS, coverage_runs, mean_sd,
 };
 use crate::experiments::plots::{Series, line_chart};
+use crate::experiments::table::Table;
 use crate::named::Named;
 use crate::swarm::schedule::Scheme;
 use crate::viz::colors;
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::Path;
 
 pub(super) fn write(dir: &Path, name: &str, text: &str) -> Result<(), ReproduceError> {
@@ -50,13 +50,21 @@ impl Figures<'_> {
 
     /// Figures 8 and 9: coverage histories; returns the table of final coverage.
     pub(super) fn coverage(&self) -> Result<Vec<CoverageRow>, ReproduceError> {
-        let mut csv = String::from("layout,rc_m,uavs,scheme,t_s,coverage_mean,coverage_sd\n");
+        let mut csv = Table::new(&[
+            "layout",
+            "rc_m",
+            "uavs",
+            "scheme",
+            "t_s",
+            "coverage_mean",
+            "coverage_sd",
+        ]);
         for (layout, label) in LAYOUTS {
             for rc in RCS {
                 let mut series = Vec::new();
                 for uavs in [3, 6] {
                     for s in SCHEMES {
-                        let cfg = Cfg {
+                        let cfg = RunSpec {
                             layout,
                             scheme: s,
                             uavs,
@@ -66,7 +74,15 @@ impl Figures<'_> {
                         };
                         let h = self.r.history(cfg, |x| x.coverage);
                         for (t, m, sd) in &h {
-                            let _ = writeln!(csv, "{layout},{rc},{uavs},{s},{t},{m:.5},{sd:.5}");
+                            csv.row([
+                                layout.to_string(),
+                                rc.to_string(),
+                                uavs.to_string(),
+                                s.to_string(),
+                                t.to_string(),
+                                format!("{m:.5}"),
+                                format!("{sd:.5}"),
+                            ]);
                         }
                         series.push(Series {
                             label: format!("{s}, {uavs} UAVs"),
@@ -93,8 +109,8 @@ impl Figures<'_> {
                 )?;
             }
         }
-        write(self.dir, "fig8_9_coverage.csv", &csv)?;
-        let rows = fig89()
+        write(self.dir, "fig8_9_coverage.csv", &csv.csv())?;
+        let rows = coverage_runs()
             .chunks(3)
             .map(|c| CoverageRow {
                 layout: LAYOUTS
@@ -111,15 +127,27 @@ impl Figures<'_> {
 
     /// Figure 10: real-time sensed area; returns mean ± sd by (UAVs, scheme).
     pub(super) fn sensed(&self) -> Result<claims::Sensed, ReproduceError> {
-        let mut csv = String::from("uavs,scheme,t_s,sensed_area_m2_mean,sensed_area_m2_sd\n");
+        let mut csv = Table::new(&[
+            "uavs",
+            "scheme",
+            "t_s",
+            "sensed_area_m2_mean",
+            "sensed_area_m2_sd",
+        ]);
         let mut series = Vec::new();
         let mut out = BTreeMap::new();
         for uavs in [3, 6] {
             for s in SCHEMES {
-                let cfg = Cfg::base(s, uavs);
+                let cfg = RunSpec::base(s, uavs);
                 let h = self.r.history(cfg, |x| x.sensed_area_m2);
                 for (t, m, sd) in &h {
-                    let _ = writeln!(csv, "{uavs},{s},{t},{m:.1},{sd:.1}");
+                    csv.row([
+                        uavs.to_string(),
+                        s.to_string(),
+                        t.to_string(),
+                        format!("{m:.1}"),
+                        format!("{sd:.1}"),
+                    ]);
                 }
                 out.insert((uavs, s), self.r.stat(cfg, |o| o.sensed_area_mean_m2));
                 series.push(Series {
@@ -130,7 +158,7 @@ impl Figures<'_> {
                 });
             }
         }
-        write(self.dir, "fig10_sensed_area.csv", &csv)?;
+        write(self.dir, "fig10_sensed_area.csv", &csv.csv())?;
         self.plot(
             "fig10_sensed_area.png",
             "Real-time sensed area, two obstacles",
@@ -145,16 +173,22 @@ impl Figures<'_> {
     pub(super) fn time_to_90(
         &self,
     ) -> Result<BTreeMap<(Scheme, u32), Option<f64>>, ReproduceError> {
-        let mut csv =
-            String::from("speed_mps,scheme,runs,reached,time_to_90_s_mean,time_to_90_s_sd\n");
+        let mut csv = Table::new(&[
+            "speed_mps",
+            "scheme",
+            "runs",
+            "reached",
+            "time_to_90_s_mean",
+            "time_to_90_s_sd",
+        ]);
         let mut series = Vec::new();
         let mut out = BTreeMap::new();
         for s in SCHEMES {
             let mut pts = Vec::new();
             for v in SPEEDS {
-                let runs = self.r.select(Cfg {
+                let runs = self.r.select(RunSpec {
                     speed: v,
-                    ..Cfg::base(s, 6)
+                    ..RunSpec::base(s, 6)
                 });
                 let reached: Vec<f64> =
                     runs.iter().filter_map(|o| o.summary.time_to_90_s).collect();
@@ -164,12 +198,14 @@ impl Figures<'_> {
                 } else {
                     (f64::NAN, f64::NAN)
                 };
-                let _ = writeln!(
-                    csv,
-                    "{v},{s},{},{},{m:.1},{sd:.1}",
-                    runs.len(),
-                    reached.len()
-                );
+                csv.row([
+                    v.to_string(),
+                    s.to_string(),
+                    runs.len().to_string(),
+                    reached.len().to_string(),
+                    format!("{m:.1}"),
+                    format!("{sd:.1}"),
+                ]);
                 out.insert((s, v as u32), all.then_some(m));
                 pts.push((v, m));
             }
@@ -180,7 +216,7 @@ impl Figures<'_> {
                 markers: true,
             });
         }
-        write(self.dir, "fig11_time_to_90.csv", &csv)?;
+        write(self.dir, "fig11_time_to_90.csv", &csv.csv())?;
         self.plot(
             "fig11_time_to_90.png",
             "Time to 90 % coverage, two obstacles, 6 UAVs (missing: never reached)",
@@ -193,14 +229,21 @@ impl Figures<'_> {
 
     /// Figure 12: average real-time sensed area against the cell-based method.
     pub(super) fn versus_cell_based(&self) -> Result<BTreeMap<(Scheme, u32), f64>, ReproduceError> {
-        let mut csv = String::from("uavs,scheme,sensed_area_mean_m2,sd\n");
+        let mut csv = Table::new(&["uavs", "scheme", "sensed_area_mean_m2", "sd"]);
         let mut series = Vec::new();
         let mut out = BTreeMap::new();
         for s in SCHEMES.iter().copied().chain([Scheme::CellBased]) {
             let mut pts = Vec::new();
             for uavs in FIG12_UAVS {
-                let (m, sd) = self.r.stat(Cfg::base(s, uavs), |o| o.sensed_area_mean_m2);
-                let _ = writeln!(csv, "{uavs},{s},{m:.1},{sd:.1}");
+                let (m, sd) = self
+                    .r
+                    .stat(RunSpec::base(s, uavs), |o| o.sensed_area_mean_m2);
+                csv.row([
+                    uavs.to_string(),
+                    s.to_string(),
+                    format!("{m:.1}"),
+                    format!("{sd:.1}"),
+                ]);
                 out.insert((s, uavs), m);
                 pts.push((f64::from(uavs), m));
             }
@@ -211,7 +254,7 @@ impl Figures<'_> {
                 markers: true,
             });
         }
-        write(self.dir, "fig12_vs_cell_based.csv", &csv)?;
+        write(self.dir, "fig12_vs_cell_based.csv", &csv.csv())?;
         self.plot(
             "fig12_vs_cell_based.png",
             "Average real-time sensed area against the cell-based method",
@@ -226,11 +269,17 @@ impl Figures<'_> {
     /// quarter of the run, against 5 and 4 from the start; coverage and mean
     /// age over time, and the rows of claim 7.
     pub(super) fn robustness(&self, at: f64) -> Result<Vec<claims::Robust>, ReproduceError> {
-        let mut csv =
-            String::from("run,t_s,coverage_mean,coverage_sd,age_mean_s_mean,age_mean_s_sd\n");
+        let mut csv = Table::new(&[
+            "run",
+            "t_s",
+            "coverage_mean",
+            "coverage_sd",
+            "age_mean_s_mean",
+            "age_mean_s_sd",
+        ]);
         let (mut cov, mut age) = (Vec::new(), Vec::new());
         let mut rows = Vec::new();
-        let after = |cfg: Cfg| {
+        let after = |cfg: RunSpec| {
             // The time average of the mean age after the loss, per run, then over the seeds.
             let per_run: Vec<f64> = self
                 .r
@@ -251,9 +300,9 @@ impl Figures<'_> {
         for lost in LOSSES {
             for (cfg, label) in [
                 (
-                    Cfg {
+                    RunSpec {
                         lost,
-                        ..Cfg::base(Scheme::Composite, 6)
+                        ..RunSpec::base(Scheme::Composite, 6)
                     },
                     match lost {
                         0 => "6 UAVs, none lost".to_string(),
@@ -261,7 +310,7 @@ impl Figures<'_> {
                     },
                 ),
                 (
-                    Cfg::base(Scheme::Composite, 6 - lost),
+                    RunSpec::base(Scheme::Composite, 6 - lost),
                     format!("{} UAVs from the start", 6 - lost),
                 ),
             ] {
@@ -271,7 +320,14 @@ impl Figures<'_> {
                 let c = self.r.history(cfg, |x| x.coverage);
                 let a = self.r.history(cfg, |x| x.age_mean_s);
                 for ((t, cm, csd), (_, am, asd)) in c.iter().zip(&a) {
-                    let _ = writeln!(csv, "{label},{t},{cm:.5},{csd:.5},{am:.1},{asd:.1}");
+                    csv.row([
+                        label.to_string(),
+                        t.to_string(),
+                        format!("{cm:.5}"),
+                        format!("{csd:.5}"),
+                        format!("{am:.1}"),
+                        format!("{asd:.1}"),
+                    ]);
                 }
                 let color = colors::scheme(match (cfg.lost, cfg.uavs) {
                     (0, 6) => Scheme::Composite,
@@ -297,11 +353,11 @@ impl Figures<'_> {
                 });
             }
             if lost > 0 {
-                let lossy = Cfg {
+                let lossy = RunSpec {
                     lost,
-                    ..Cfg::base(Scheme::Composite, 6)
+                    ..RunSpec::base(Scheme::Composite, 6)
                 };
-                let fewer = Cfg::base(Scheme::Composite, 6 - lost);
+                let fewer = RunSpec::base(Scheme::Composite, 6 - lost);
                 rows.push(claims::Robust {
                     lost,
                     coverage: [lossy, fewer].map(|c| self.r.stat(c, |s| s.coverage_final).0),
@@ -315,7 +371,7 @@ impl Figures<'_> {
                 });
             }
         }
-        write(self.dir, "robustness.csv", &csv)?;
+        write(self.dir, "robustness.csv", &csv.csv())?;
         self.plot(
             "robustness_coverage.png",
             &format!("Coverage when UAVs are lost at {at:.0} s (composite, two obstacles)"),
@@ -335,12 +391,15 @@ impl Figures<'_> {
 
     /// Turns per UAV and goal switches, two obstacles, 6 UAVs.
     pub(super) fn turns(&self) -> Result<BTreeMap<Scheme, Turns>, ReproduceError> {
-        let mut csv = String::from(
-            "scheme,turns_90_per_uav_mean,turns_180_per_uav_mean,goal_switches_mean\n",
-        );
+        let mut csv = Table::new(&[
+            "scheme",
+            "turns_90_per_uav_mean",
+            "turns_180_per_uav_mean",
+            "goal_switches_mean",
+        ]);
         let mut out = BTreeMap::new();
         for s in SCHEMES {
-            let cfg = Cfg::base(s, 6);
+            let cfg = RunSpec::base(s, 6);
             let t = Turns {
                 t90: self.r.stat(cfg, |o| per_uav(&o.turns_90_per_uav)).0,
                 t180: self.r.stat(cfg, |o| per_uav(&o.turns_180_per_uav)).0,
@@ -352,10 +411,15 @@ impl Figures<'_> {
                     })
                     .0,
             };
-            let _ = writeln!(csv, "{s},{:.1},{:.1},{:.1}", t.t90, t.t180, t.switches);
+            csv.row([
+                s.to_string(),
+                format!("{:.1}", t.t90),
+                format!("{:.1}", t.t180),
+                format!("{:.1}", t.switches),
+            ]);
             out.insert(s, t);
         }
-        write(self.dir, "turns.csv", &csv)?;
+        write(self.dir, "turns.csv", &csv.csv())?;
         Ok(out)
     }
 }

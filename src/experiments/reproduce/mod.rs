@@ -13,7 +13,7 @@ mod runs;
 use crate::scenario::ScenarioError;
 use claims::Inputs;
 use figures::{Figures, write};
-use runs::{fig89, fly, loss_time};
+use runs::{coverage_runs, fly, loss_time};
 use std::path::{Path, PathBuf};
 
 /// Why a reproduction failed.
@@ -68,7 +68,10 @@ pub fn reproduce(
     let r = fly(plan, threads, stop, progress)?;
     let figs = Figures { dir, r: &r };
     let coverage = figs.coverage()?;
-    let fig89_runs: Vec<_> = fig89().into_iter().flat_map(|c| r.select(c)).collect();
+    let fig89_runs: Vec<_> = coverage_runs()
+        .into_iter()
+        .flat_map(|c| r.select(c))
+        .collect();
     let inputs = Inputs {
         duration: plan.duration,
         seeds: plan.seeds,

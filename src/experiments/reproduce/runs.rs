@@ -28,7 +28,7 @@ pub(super) const FIG12_UAVS: [u32; 4] = [3, 6, 9, 12];
 
 /// One configuration: everything but the seed.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(super) struct Cfg {
+pub(super) struct RunSpec {
     pub(super) layout: &'static str,
     pub(super) scheme: Scheme,
     pub(super) uavs: u32,
@@ -38,7 +38,7 @@ pub(super) struct Cfg {
     pub(super) lost: u32,
 }
 
-impl Cfg {
+impl RunSpec {
     /// The two-obstacle layout, Rc 70 m, 10 m/s: the defaults of Figures 10–12.
     pub(super) fn base(scheme: Scheme, uavs: u32) -> Self {
         Self {
@@ -63,23 +63,23 @@ pub(super) fn loss_time(plan: Plan) -> f64 {
 /// One run of the plan: a configuration and a seed.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Key {
-    pub(super) cfg: Cfg,
+    pub(super) cfg: RunSpec,
     pub(super) seed: u64,
 }
 
-pub(super) struct Outcome {
+pub(super) struct Measured {
     pub(super) summary: Summary,
     pub(super) samples: Vec<TimeSample>,
 }
 
 /// The configurations of Figures 8–9: both layouts, both Rc, 3 and 6 UAVs, the three schemes.
-pub(super) fn fig89() -> Vec<Cfg> {
+pub(super) fn coverage_runs() -> Vec<RunSpec> {
     let mut out = Vec::new();
     for (layout, _) in LAYOUTS {
         for rc in RCS {
             for uavs in [3, 6] {
                 for scheme in SCHEMES {
-                    out.push(Cfg {
+                    out.push(RunSpec {
                         layout,
                         scheme,
                         uavs,
@@ -96,7 +96,7 @@ pub(super) fn fig89() -> Vec<Cfg> {
 
 fn keys(plan: Plan) -> Vec<Key> {
     let mut out = Vec::new();
-    let mut add = |cfg: Cfg| {
+    let mut add = |cfg: RunSpec| {
         let seeds = if cfg.scheme == Scheme::Composite {
             plan.seeds
         } else {
@@ -109,27 +109,27 @@ fn keys(plan: Plan) -> Vec<Key> {
             }
         }
     };
-    fig89().into_iter().for_each(&mut add);
+    coverage_runs().into_iter().for_each(&mut add);
     for speed in SPEEDS {
         for s in SCHEMES {
-            add(Cfg {
+            add(RunSpec {
                 speed,
-                ..Cfg::base(s, 6)
+                ..RunSpec::base(s, 6)
             });
         }
     }
     for uavs in FIG12_UAVS {
         for s in SCHEMES.iter().copied().chain([Scheme::CellBased]) {
-            add(Cfg::base(s, uavs));
+            add(RunSpec::base(s, uavs));
         }
     }
     // Robustness: 6 composite UAVs losing 0, 1, 2, against 5 and 4 from the start.
     for lost in LOSSES {
-        add(Cfg {
+        add(RunSpec {
             lost,
-            ..Cfg::base(Scheme::Composite, 6)
+            ..RunSpec::base(Scheme::Composite, 6)
         });
-        add(Cfg::base(Scheme::Composite, 6 - lost));
+        add(RunSpec::base(Scheme::Composite, 6 - lost));
     }
     out
 }
@@ -152,25 +152,16 @@ fn scenario(k: &Key, plan: Plan) -> Result<Scenario, ScenarioError> {
     Scenario::from_file(&f, k.cfg.layout)
 }
 
-/// Mean and sample standard deviation (0 for one value; NaN for none).
-pub(super) fn mean_sd(v: &[f64]) -> (f64, f64) {
-    if v.is_empty() {
-        return (f64::NAN, f64::NAN);
-    }
-    let n = v.len() as f64;
-    let m = v.iter().sum::<f64>() / n;
-    let var = v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
-    (m, if v.len() > 1 { var.sqrt() } else { 0.0 })
-}
+pub(super) use crate::batch::stats::mean_sd;
 
 /// The runs, by key.
 pub(super) struct Results {
-    pub(super) runs: Vec<(Key, Outcome)>,
+    pub(super) runs: Vec<(Key, Measured)>,
 }
 
 impl Results {
     /// The runs (every seed) of one configuration.
-    pub(super) fn select(&self, cfg: Cfg) -> Vec<&Outcome> {
+    pub(super) fn select(&self, cfg: RunSpec) -> Vec<&Measured> {
         self.runs
             .iter()
             .filter(|(k, _)| k.cfg == cfg)
@@ -178,7 +169,7 @@ impl Results {
             .collect()
     }
     /// Mean ± sd of `f` over the seeds of one configuration.
-    pub(super) fn stat(&self, cfg: Cfg, f: impl Fn(&Summary) -> f64) -> (f64, f64) {
+    pub(super) fn stat(&self, cfg: RunSpec, f: impl Fn(&Summary) -> f64) -> (f64, f64) {
         let v: Vec<f64> = self
             .select(cfg)
             .into_iter()
@@ -187,7 +178,11 @@ impl Results {
         mean_sd(&v)
     }
     /// The mean time series of `f` over the seeds: (t, mean, sd).
-    pub(super) fn history(&self, cfg: Cfg, f: impl Fn(&TimeSample) -> f64) -> Vec<(f64, f64, f64)> {
+    pub(super) fn history(
+        &self,
+        cfg: RunSpec,
+        f: impl Fn(&TimeSample) -> f64,
+    ) -> Vec<(f64, f64, f64)> {
         let runs = self.select(cfg);
         let Some(first) = runs.first() else {
             return Vec::new();
@@ -218,11 +213,11 @@ pub(super) fn fly(
         .map(|k| scenario(k, plan))
         .collect::<Result<Vec<_>, _>>()?;
     let done = AtomicUsize::new(0);
-    let out: Mutex<Vec<Option<Outcome>>> = Mutex::new((0..keys.len()).map(|_| None).collect());
+    let out: Mutex<Vec<Option<Measured>>> = Mutex::new((0..keys.len()).map(|_| None).collect());
     crate::experiments::queue::run_indexed(scenarios.len(), threads, stop, &|i| {
         let mut sim = Simulation::new(&scenarios[i]);
         let Ok(_) = drive(&mut sim, &mut Drive::headless(stop), &mut NoFrames);
-        let o = Outcome {
+        let o = Measured {
             summary: sim.summary(),
             samples: sim.samples().to_vec(),
         };

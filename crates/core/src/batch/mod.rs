@@ -2,4 +2,5 @@
 //! ([`sweep`]), on a work queue of scoped threads ([`queue`]).
 
 pub mod queue;
+pub mod stats;
 pub mod sweep;

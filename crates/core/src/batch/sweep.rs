@@ -13,6 +13,7 @@ use crate::driver::{Drive, NoFrames, drive};
 use crate::metrics::Summary;
 use crate::scenario::{Scenario, ScenarioError, ScenarioFile};
 use crate::sim::Simulation;
+use itertools::iproduct;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::sync::Mutex;
@@ -125,39 +126,38 @@ impl Grid {
         let mut runs = Vec::new();
         for source in &scenarios {
             let base = load(source)?;
-            for scheme in axis(&self.schemes) {
-                for uavs in axis(&self.uavs) {
-                    for speed in axis(&self.speeds) {
-                        for rc in axis(&self.rc) {
-                            for seed in axis(&self.seeds) {
-                                let mut file = base.clone();
-                                if let Some(s) = &scheme {
-                                    file.scheme = s.clone();
-                                }
-                                if let Some(n) = uavs {
-                                    file.swarm.uavs = Some(n);
-                                }
-                                if let Some(v) = speed {
-                                    file.swarm.speed_mps = v;
-                                }
-                                if let Some(r) = rc {
-                                    file.sensing.rc_m = r;
-                                }
-                                if let Some(s) = seed {
-                                    file.seed = s;
-                                }
-                                if let Some(d) = self.duration {
-                                    file.duration_s = d;
-                                }
-                                runs.push(RunSpec {
-                                    index: runs.len(),
-                                    source: source.clone(),
-                                    file,
-                                });
-                            }
-                        }
-                    }
+            let axes = iproduct!(
+                axis(&self.schemes),
+                axis(&self.uavs),
+                axis(&self.speeds),
+                axis(&self.rc),
+                axis(&self.seeds)
+            );
+            for (scheme, uavs, speed, rc, seed) in axes {
+                let mut file = base.clone();
+                if let Some(s) = scheme {
+                    file.scheme = s;
                 }
+                if let Some(n) = uavs {
+                    file.swarm.uavs = Some(n);
+                }
+                if let Some(v) = speed {
+                    file.swarm.speed_mps = v;
+                }
+                if let Some(r) = rc {
+                    file.sensing.rc_m = r;
+                }
+                if let Some(s) = seed {
+                    file.seed = s;
+                }
+                if let Some(d) = self.duration {
+                    file.duration_s = d;
+                }
+                runs.push(RunSpec {
+                    index: runs.len(),
+                    source: source.clone(),
+                    file,
+                });
             }
         }
         Ok(runs)

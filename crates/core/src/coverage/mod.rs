@@ -18,11 +18,11 @@ use glam::DVec2;
 use spans::DiskSpans;
 
 /// One piece of a stamp's work, for a runner that may run several at once.
-pub type Job<'a> = &'a mut (dyn FnMut() + Send);
+pub type Task<'a> = &'a mut (dyn FnMut() + Send);
 
-/// Hands `jobs` to `run` as [`Job`]s.
-pub fn run_each<F: FnMut() + Send>(run: &dyn Fn(&mut [Job<'_>]), jobs: &mut [F]) {
-    run(&mut jobs.iter_mut().map(|j| j as Job<'_>).collect::<Vec<_>>());
+/// Hands `jobs` to `run` as [`Task`]s.
+pub fn run_each<F: FnMut() + Send>(run: &dyn Fn(&mut [Task<'_>]), jobs: &mut [F]) {
+    run(&mut jobs.iter_mut().map(|j| j as Task<'_>).collect::<Vec<_>>());
 }
 
 /// `last_seen` value of a blocked cell (or one whose centre is outside the ROI).
@@ -197,7 +197,7 @@ impl CoverageGrid {
         positions: &[DVec2],
         rc: f64,
         parts: usize,
-        run: &dyn Fn(&mut [Job<'_>]),
+        run: &dyn Fn(&mut [Task<'_>]),
     ) {
         debug_assert!(step > self.last_step);
         let prev_step = self.last_step;

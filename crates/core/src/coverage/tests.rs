@@ -234,7 +234,7 @@ fn stamping_in_parts_gives_the_grid_one_part_gives() {
         })
         .collect();
     // The jobs run backwards: their order must not matter.
-    let backwards = |jobs: &mut [Job<'_>]| jobs.iter_mut().rev().for_each(|job| job());
+    let backwards = |jobs: &mut [Task<'_>]| jobs.iter_mut().rev().for_each(|job| job());
     for step in 1..=400u32 {
         for p in &mut pos {
             *p += DVec2::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));

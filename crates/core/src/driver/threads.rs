@@ -6,16 +6,15 @@
 //! calls and, on two cores, take time from the serial part of the step
 //! (measured: 3.1 s against 2.6 s for 10 s of `stress-10k`).
 
-use crate::sim::{Executor, Job};
+use crate::sim::{Executor, Task};
 use crate::swarm::fields::Forces;
 
 /// The most threads any command starts.
 pub const MAX_THREADS: usize = 256;
 
-/// Chunks of at least this many UAVs, so that a chunk outweighs its dispatch:
-/// on the 2-core VM the project is measured on, a scoped spawn costs 16–60 µs,
-/// and a second thread slowed 1,000 UAVs down (0.88 → 0.64 M UAV-steps/s with
-/// chunks of 128) while it sped 10,000 up.
+/// Chunks of at least this many UAVs, so that a chunk outweighs its dispatch
+/// (a scoped spawn costs tens of microseconds: with chunks of 128 a second
+/// thread slows 1,000 UAVs down, while it speeds 10,000 up).
 pub const MIN_CHUNK: usize = 1024;
 
 /// The machine's cores (1 when it cannot tell).
@@ -62,12 +61,12 @@ impl Executor for Threads {
         self.n
     }
 
-    fn parts(&self, uavs: usize) -> usize {
+    fn chunks(&self, uavs: usize) -> usize {
         (uavs / self.min_chunk).clamp(1, self.n.max(1))
     }
 
     fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync)) {
-        let parts = self.parts(out.len());
+        let parts = self.chunks(out.len());
         if parts <= 1 {
             f(0, out);
             return;
@@ -85,7 +84,7 @@ impl Executor for Threads {
         });
     }
 
-    fn run_jobs(&self, jobs: &mut [Job<'_>]) {
+    fn run_jobs(&self, jobs: &mut [Task<'_>]) {
         let threads = self.threads().min(jobs.len());
         if threads <= 1 {
             jobs.iter_mut().for_each(|job| job());
@@ -112,10 +111,10 @@ mod tests {
     #[test]
     fn small_swarms_stay_on_one_thread_and_large_ones_split() {
         let t = Threads::new(2);
-        assert_eq!(t.parts(1000), 1);
-        assert_eq!(t.parts(2 * MIN_CHUNK), 2);
-        assert_eq!(t.parts(10_000), 2);
-        assert_eq!(Threads::with_min_chunk(8, 100).parts(350), 3);
-        assert_eq!(Threads::new(1).parts(10_000), 1);
+        assert_eq!(t.chunks(1000), 1);
+        assert_eq!(t.chunks(2 * MIN_CHUNK), 2);
+        assert_eq!(t.chunks(10_000), 2);
+        assert_eq!(Threads::with_min_chunk(8, 100).chunks(350), 3);
+        assert_eq!(Threads::new(1).chunks(10_000), 1);
     }
 }

@@ -1,9 +1,11 @@
 //! Run metrics beyond coverage: the turn counter, the safety monitor and the
 //! run summary written as the metrics JSON.
 
+pub mod clearance;
 pub mod event_kind;
 pub mod events;
 pub mod safety;
+pub mod separation;
 pub mod summary;
 pub mod turns;
 

@@ -148,29 +148,28 @@ pub struct TimeSample {
 }
 
 impl TimeSample {
-    /// The CSV header of DESIGN.md.
-    pub const CSV_HEADER: &'static str =
-        "t_s,coverage,sensed_area_m2,age_mean_s,age_max_s,min_separation_m,min_clearance_m";
+    /// The columns of the `--timeseries` CSV (DESIGN.md), in order.
+    pub const COLUMNS: [&'static str; 7] = [
+        "t_s",
+        "coverage",
+        "sensed_area_m2",
+        "age_mean_s",
+        "age_max_s",
+        "min_separation_m",
+        "min_clearance_m",
+    ];
 
-    /// One CSV line (no newline); infinities are written as empty fields.
-    pub fn csv_row(&self) -> String {
-        let f = |v: f64| {
-            if v.is_finite() {
-                format!("{v}")
-            } else {
-                String::new()
-            }
-        };
-        format!(
-            "{},{},{},{},{},{},{}",
-            f(self.t_s),
-            f(self.coverage),
-            f(self.sensed_area_m2),
-            f(self.age_mean_s),
-            f(self.age_max_s),
-            f(self.min_separation_m),
-            f(self.min_clearance_m)
-        )
+    /// The values of [`Self::COLUMNS`], in order.
+    pub fn values(&self) -> [f64; 7] {
+        [
+            self.t_s,
+            self.coverage,
+            self.sensed_area_m2,
+            self.age_mean_s,
+            self.age_max_s,
+            self.min_separation_m,
+            self.min_clearance_m,
+        ]
     }
 }
 

@@ -9,7 +9,7 @@
 use super::shape;
 use crate::metrics::{EventParams, MetricParams};
 use crate::named::Named;
-use crate::swarm::cells::CellParams;
+use crate::swarm::cell_based::CellParams;
 use crate::swarm::dynamics::{DynamicsParams, SPEED_FRACTIONS};
 use crate::swarm::fields::FieldParams;
 use crate::swarm::schedule::Scheme;

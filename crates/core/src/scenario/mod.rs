@@ -15,7 +15,7 @@ pub mod stress;
 
 use crate::metrics::{EventParams, MetricParams};
 use crate::swarm::UavState;
-use crate::swarm::cells::CellParams;
+use crate::swarm::cell_based::CellParams;
 use crate::swarm::dynamics::DynamicsParams;
 use crate::swarm::fields::FieldParams;
 use crate::swarm::incidents::{Incident, IncidentKind};

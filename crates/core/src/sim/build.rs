@@ -3,14 +3,14 @@
 //! the first step's preparation.
 
 use super::forces::Neighbours;
-use super::parts::{EventLog, Model, StageRecord, Stats, Work};
+use super::state::{EventLog, Model, StageRecord, Stats, Work};
 use super::{Event, Serial, SimOptions, Simulation, phases};
 use crate::coverage::CoverageGrid;
 use crate::metrics::events::DebugMonitor;
 use crate::metrics::{EventKind, SafetyMonitor, TurnCounter};
 use crate::scenario::Scenario;
 use crate::swarm::UavState;
-use crate::swarm::cells::CellPlanner;
+use crate::swarm::cell_based::CellPlanner;
 use crate::swarm::fields::Forces;
 use crate::swarm::schedule::{GoalSwitch, Schedule, Scheme};
 use crate::swarm::sensing::Sensed;

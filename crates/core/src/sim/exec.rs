@@ -2,7 +2,7 @@
 //! [`Serial`] in the core, or any [`Executor`] an edge supplies (the binary's
 //! runs them on threads).
 
-pub use crate::coverage::Job;
+pub use crate::coverage::Task;
 use crate::swarm::fields::Forces;
 
 /// Runs a per-UAV computation over disjoint chunks of its output.
@@ -16,13 +16,13 @@ pub trait Executor: Send + Sync {
     /// Into how many parts work over `uavs` UAVs is worth cutting (1 to
     /// [`threads`](Executor::threads)): below some size a thread costs more
     /// than it saves.
-    fn parts(&self, uavs: usize) -> usize;
+    fn chunks(&self, uavs: usize) -> usize;
     /// Calls `f(first, chunk)` for disjoint chunks that together cover `out`,
     /// where `first` is the index of the chunk's first element in `out`.
     fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync));
     /// Runs every job once, in any order, possibly at once (they touch
     /// disjoint data).
-    fn run_jobs(&self, jobs: &mut [Job<'_>]);
+    fn run_jobs(&self, jobs: &mut [Task<'_>]);
 }
 
 /// Everything on the calling thread, in one chunk.
@@ -33,13 +33,13 @@ impl Executor for Serial {
     fn threads(&self) -> usize {
         1
     }
-    fn parts(&self, _: usize) -> usize {
+    fn chunks(&self, _: usize) -> usize {
         1
     }
     fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync)) {
         f(0, out);
     }
-    fn run_jobs(&self, jobs: &mut [Job<'_>]) {
+    fn run_jobs(&self, jobs: &mut [Task<'_>]) {
         jobs.iter_mut().for_each(|job| job());
     }
 }

@@ -6,7 +6,7 @@
 use super::Executor;
 use crate::scenario::Scenario;
 use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields};
-use crate::swarm::near::{PairList, collision_from_pairs, formation_near};
+use crate::swarm::large_swarm::{PairList, collision_from_pairs, formation_near};
 use crate::swarm::neighbours::{ALL_PAIRS_MAX, NeighbourGrid};
 use crate::swarm::schedule::Schedule;
 use crate::swarm::sensing::Sensed;

@@ -175,7 +175,7 @@ impl super::Simulation {
             coverage: cov.map_or(0.0, CoverageGrid::coverage),
             sensed_area: cov.map_or(0.0, CoverageGrid::sensed_area),
             age_mean: cov.map_or(0.0, |g| g.mean_age(sc.dt)),
-            separation: self.stats.safety.separation_now,
+            separation: self.stats.safety.separation.now,
             clearance: self.clearance_now(),
             grid,
         };

@@ -84,7 +84,7 @@ impl Simulation {
         w.saturated.push(false);
         w.prev.push(start);
         w.forces.push(Forces::default());
-        self.stats.safety.add_slot();
+        self.stats.safety.clearance.add_slot();
         self.log.debug.add_slot();
         self.stats.joined += 1;
         self.work.near.pairs.invalidate();
@@ -97,11 +97,11 @@ impl Simulation {
         self.model.active[k] = on;
         let at = Some(self.sc.world.obstacles[k].centre);
         if !on {
-            self.stats.safety.zone_gone(k);
+            self.stats.safety.clearance.zone_gone(k);
             return (EventKind::ZoneOff { zone: k }, at);
         }
         let positions: Vec<_> = self.model.states.iter().map(|s| s.pos()).collect();
-        let caught = self.stats.safety.zone_appeared(
+        let caught = self.stats.safety.clearance.zone_appeared(
             &self.sc.world.obstacles[k],
             k,
             &positions,

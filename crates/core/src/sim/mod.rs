@@ -8,18 +8,18 @@ mod exec;
 mod forces;
 mod frame;
 mod incidents;
-mod parts;
 mod phases;
+mod state;
 mod summary;
 
-pub use exec::{Executor, Job, Serial};
+pub use exec::{Executor, Serial, Task};
 pub use frame::{Event, Frame, GridSnapshot, Nearest, SimOptions};
 
 use crate::coverage::{AgeStats, CoverageGrid};
 use crate::metrics::{EventKind, TimeSample};
 use crate::scenario::Scenario;
 use crate::swarm::UavState;
-use crate::swarm::cells::CellPlanner;
+use crate::swarm::cell_based::CellPlanner;
 use crate::swarm::dynamics::rk4_step;
 use crate::swarm::neighbours::ALL_PAIRS_MAX;
 use crate::swarm::schedule::Schedule;
@@ -27,7 +27,7 @@ use crate::swarm::sensing::Sight;
 use crate::world::{ObstacleIndex, wrap_angle};
 use forces::{FieldEnv, Refresh};
 use glam::DVec2;
-use parts::{EventLog, Model, StageRecord, Stats, Work};
+use state::{EventLog, Model, StageRecord, Stats, Work};
 use std::sync::Arc;
 
 /// A running simulation of one scenario.
@@ -52,9 +52,9 @@ impl Simulation {
 
     /// Into how many parts the work of `n` UAVs is cut: as many as the
     /// executor finds worth it above [`ALL_PAIRS_MAX`] UAVs, else one.
-    fn parts(&self, n: usize) -> usize {
+    fn chunks(&self, n: usize) -> usize {
         if n > ALL_PAIRS_MAX {
-            self.exec.parts(n)
+            self.exec.chunks(n)
         } else {
             1
         }
@@ -110,7 +110,7 @@ impl Simulation {
         self.stage0.evaluations
     }
 
-    /// Advances the swarm by one step h; the phases in order.
+    /// Advances the swarm by one step h; its stages in order.
     pub fn step(&mut self) {
         self.integrate();
         self.model.step += 1;
@@ -233,7 +233,7 @@ impl Simulation {
     /// averages and the cell-based planner's targets.
     fn stamp_coverage(&mut self) {
         let (t, h) = (self.time(), self.sc.dt);
-        let parts = self.parts(self.work.positions.len());
+        let parts = self.chunks(self.work.positions.len());
         let Some(grid) = &mut self.stats.coverage else {
             return;
         };
@@ -294,7 +294,7 @@ impl Simulation {
                 });
             }
         }
-        let parts = self.parts(states.len());
+        let parts = self.chunks(states.len());
         let exec = &*self.exec;
         let sight = Sight {
             obstacles: &sc.world.obstacles,
@@ -361,7 +361,7 @@ impl Simulation {
             sensed_area_m2: grid.map_or(0.0, CoverageGrid::sensed_area),
             age_mean_s: grid.map_or(0.0, |g| g.mean_age(self.sc.dt)),
             age_max_s: grid.map_or(0.0, |g| g.age_max(self.sc.dt)),
-            min_separation_m: self.stats.safety.separation_now,
+            min_separation_m: self.stats.safety.separation.now,
             min_clearance_m: self.clearance_now(),
         }
     }

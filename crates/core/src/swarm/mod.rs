@@ -4,11 +4,11 @@
 //! grid and pair list of large swarms and the cell-based planner. Each file owns the
 //! parameters of what it computes, with docs/MODEL.md's values as their `Default`.
 
-pub mod cells;
+pub mod cell_based;
 pub mod dynamics;
 pub mod fields;
 pub mod incidents;
-pub mod near;
+pub mod large_swarm;
 pub mod neighbours;
 pub mod schedule;
 pub mod sensing;

@@ -31,7 +31,7 @@ pub enum Scheme {
     /// b, c, d, a, c, a, repeated, with goal points drawn along each side.
     Composite,
     /// The baseline of docs/MODEL.md §6: each UAV flies to the coarse cell with the
-    /// best age-minus-distance score (Nigam-style; see [`super::cells`]).
+    /// best age-minus-distance score (Nigam-style; see [`super::cell_based`]).
     CellBased,
 }
 

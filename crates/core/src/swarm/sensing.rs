@@ -2,7 +2,7 @@
 //! obstacle sensor: which obstacles each UAV senses.
 
 use super::UavState;
-use crate::coverage::{Job, run_each};
+use crate::coverage::{Task, run_each};
 use crate::world::{Obstacle, ObstacleIndex};
 
 /// Which obstacles the forward sensor sees.
@@ -124,7 +124,7 @@ impl Sensed {
         states: &[UavState],
         sight: Sight<'_>,
         parts: usize,
-        run: &dyn Fn(&mut [Job<'_>]),
+        run: &dyn Fn(&mut [Task<'_>]),
     ) {
         let parts = parts.clamp(1, states.len().max(1));
         if parts == 1 {

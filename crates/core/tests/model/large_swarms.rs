@@ -20,7 +20,7 @@ fn parallel_and_serial_steps_are_identical_after_1000_steps() {
     let mut threaded = Simulation::with_options(&sc, SimOptions { coverage: true });
     // Chunks of 100 UAVs, so that 400 really run on three threads.
     let exec = Threads::with_min_chunk(3, 100);
-    assert_eq!(surveil_core::sim::Executor::parts(&exec, 400), 3);
+    assert_eq!(surveil_core::sim::Executor::chunks(&exec, 400), 3);
     threaded.set_executor(Arc::new(exec));
     for _ in 0..1000 {
         serial.step();
@@ -78,7 +78,7 @@ fn formation_range_changes_only_large_swarms() {
 /// the exact field at the same positions; and the largest exact field.
 fn held_formation_error(refresh_m: f64, steps: usize) -> (f64, f64) {
     use surveil_core::swarm::fields::Forces;
-    use surveil_core::swarm::near::formation_near;
+    use surveil_core::swarm::large_swarm::formation_near;
     use surveil_core::swarm::neighbours::NeighbourGrid;
     let sc = stress_scenario(300, |f| f.fields.formation_refresh_m = refresh_m);
     let mut sim = Simulation::with_options(&sc, SimOptions { coverage: false });
@@ -126,7 +126,7 @@ fn the_safety_monitor_finds_the_same_pairs_in_the_pair_list_as_in_its_grid() {
     use glam::DVec2;
     use rand::{Rng, SeedableRng};
     use surveil_core::metrics::SafetyMonitor;
-    use surveil_core::swarm::near::PairList;
+    use surveil_core::swarm::large_swarm::PairList;
     use surveil_core::swarm::neighbours::NeighbourGrid;
     use surveil_core::world::ObstacleIndex;
     // 300 UAVs packed into 600 m, each moving at most `per_step` a step, the
@@ -166,7 +166,7 @@ fn the_safety_monitor_finds_the_same_pairs_in_the_pair_list_as_in_its_grid() {
             &mut events_list,
         );
         assert_eq!(
-            by_grid.separation_now, by_list.separation_now,
+            by_grid.separation.now, by_list.separation.now,
             "step {step}"
         );
         assert!(
@@ -181,13 +181,13 @@ fn the_safety_monitor_finds_the_same_pairs_in_the_pair_list_as_in_its_grid() {
         .filter(|e| matches!(e, surveil_core::metrics::EventKind::NearMiss { .. }))
         .count();
     assert!(near > 100, "near misses happened: {near}");
-    assert!(by_grid.collisions > 0, "collisions happened too");
-    assert_eq!(by_grid.collisions, by_list.collisions);
+    assert!(by_grid.separation.collisions > 0, "collisions happened too");
+    assert_eq!(by_grid.separation.collisions, by_list.separation.collisions);
 }
 
 #[test]
 fn sensing_in_parts_lists_what_one_pass_lists() {
-    use surveil_core::coverage::Job;
+    use surveil_core::coverage::Task;
     use surveil_core::swarm::sensing::{Sensed, Sight};
     use surveil_core::world::ObstacleIndex;
     // 400 UAVs among stress-10k's obstacles, flown a while so that headings
@@ -211,7 +211,7 @@ fn sensing_in_parts_lists_what_one_pass_lists() {
     let sensing = (0..states.len()).filter(|&i| !one.of(i).is_empty()).count();
     assert!(sensing > 20, "{sensing} UAVs sense an obstacle");
     // The jobs run backwards: their order must not matter.
-    let backwards = |jobs: &mut [Job<'_>]| jobs.iter_mut().rev().for_each(|job| job());
+    let backwards = |jobs: &mut [Task<'_>]| jobs.iter_mut().rev().for_each(|job| job());
     let mut parts = Sensed::default();
     for k in [7, 2, 3, 1, 400, 999, 5] {
         parts.update_in_parts(states, sight, k, &backwards);

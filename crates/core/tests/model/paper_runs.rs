@@ -18,7 +18,7 @@ const EXPECTED: &str = include_str!("../expected/paper_runs.jsonl");
 const UNCOMPARED: [&str; 3] = ["wall_time_s", "uav_steps_per_s", "events"];
 
 /// Relative tolerance of the comparison (a change of floating-point order is
-/// allowed up to this; the runs have been bit-identical so far).
+/// allowed up to this).
 const TOLERANCE: f64 = 1e-9;
 
 /// The twelve runs' summaries.

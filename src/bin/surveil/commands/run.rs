@@ -8,6 +8,7 @@ use crate::sinks::Recording;
 use anyhow::{Result, bail};
 use std::sync::Arc;
 use surveil::driver::{Control, Pace};
+use surveil::experiments::table::Table;
 use surveil::metrics::{Summary, TimeSample};
 use surveil::session::{self, RunOptions};
 use surveil::viz::{VizOptions, default_log_every};
@@ -77,15 +78,20 @@ pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
     Ok(recording.serve_until_stopped(stop, 0))
 }
 
-/// The time series as CSV text.
+/// The time series as CSV text; infinities (no pair, no obstacle) are
+/// written as empty fields.
 pub fn csv(samples: &[TimeSample]) -> String {
-    let mut s = String::from(TimeSample::CSV_HEADER);
-    s.push('\n');
+    let mut t = Table::new(&TimeSample::COLUMNS);
     for row in samples {
-        s.push_str(&row.csv_row());
-        s.push('\n');
+        t.row(row.values().map(|v| {
+            if v.is_finite() {
+                v.to_string()
+            } else {
+                String::new()
+            }
+        }));
     }
-    s
+    t.csv()
 }
 
 fn opt(v: Option<f64>, unit: &str) -> String {

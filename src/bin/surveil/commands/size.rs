@@ -7,10 +7,10 @@ use crate::cli::SizeArgs;
 use crate::load;
 use crate::output::{Stop, check_writable, say, write_atomic};
 use anyhow::{Context, Result, bail};
-use std::fmt::Write as _;
 use surveil::experiments::plots::{Series, line_chart};
 use surveil::experiments::size::{Found, Row, Sizing};
 use surveil::experiments::sweep::Shard;
+use surveil::experiments::table::Table;
 use surveil::scenario::builtin;
 
 /// `surveil size`.
@@ -192,32 +192,46 @@ fn from_lines(sizing: &Sizing, files: &[std::path::PathBuf]) -> Result<Found> {
 /// The table on stdout, size.csv and size.png in --out, and the pick.
 fn report(sizing: &Sizing, found: &Found, args: &SizeArgs) -> Result<()> {
     let t = sizing.target;
-    let mut table = format!(
-        "| UAVs | {t}: mean ± sd | min | max | seeds meeting it |\n|---:|---:|---:|---:|---:|\n"
-    );
-    let mut csv = String::from("uavs,seeds,mean,sd,min,max,seeds_meeting,meets\n");
+    let metric = format!("{t}: mean ± sd>");
+    let mut table = Table::new(&["UAVs>", &metric, "min>", "max>", "seeds meeting it>"]);
+    let mut csv = Table::new(&[
+        "uavs",
+        "seeds",
+        "mean",
+        "sd",
+        "min",
+        "max",
+        "seeds_meeting",
+        "meets",
+    ]);
     for r in &found.rows {
         let (m, sd) = r.mean_sd();
         let lo = r.values.iter().copied().fold(f64::INFINITY, f64::min);
         let hi = r.values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        let _ = writeln!(
-            table,
-            "| {} | {m:.4} ± {sd:.4} | {lo:.4} | {hi:.4} | {} of {}{} |",
-            r.uavs,
-            r.met,
-            r.values.len(),
-            if r.meets { " ✓" } else { "" }
-        );
-        let _ = writeln!(
-            csv,
-            "{},{},{m},{sd},{lo},{hi},{},{}",
-            r.uavs,
-            r.values.len(),
-            r.met,
-            r.meets
-        );
+        table.row([
+            r.uavs.to_string(),
+            format!("{m:.4} ± {sd:.4}"),
+            format!("{lo:.4}"),
+            format!("{hi:.4}"),
+            format!(
+                "{} of {}{}",
+                r.met,
+                r.values.len(),
+                if r.meets { " ✓" } else { "" }
+            ),
+        ]);
+        csv.row([
+            r.uavs.to_string(),
+            r.values.len().to_string(),
+            m.to_string(),
+            sd.to_string(),
+            lo.to_string(),
+            hi.to_string(),
+            r.met.to_string(),
+            r.meets.to_string(),
+        ]);
     }
-    say!("{}", table.trim_end());
+    say!("{}", table.markdown().trim_end());
     let need = if sizing.share >= 1.0 {
         format!("all {} seeds", sizing.seeds.len())
     } else {
@@ -247,7 +261,7 @@ fn report(sizing: &Sizing, found: &Found, args: &SizeArgs) -> Result<()> {
     say!("\n{why} ({} runs).", found.runs);
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
-    write_atomic(&args.out.join("size.csv"), &csv)?;
+    write_atomic(&args.out.join("size.csv"), &csv.csv())?;
     let finite = |v: f64| v.is_finite().then_some(v);
     let pts = |f: &dyn Fn(&Row) -> f64| -> Vec<(f64, f64)> {
         found

@@ -6,7 +6,7 @@ use crate::metrics::{EventParams, MetricParams};
 use crate::named::Named;
 use crate::scenario::ScenarioError;
 use crate::scenario::file::ScenarioFile;
-use crate::swarm::cells::CellParams;
+use crate::swarm::cell_based::CellParams;
 use crate::swarm::fields::FieldParams;
 use crate::swarm::schedule::{QUARTER_CROSSINGS, ScheduleParams, Scheme, TO_AND_FRO_CROSSINGS};
 use crate::swarm::sensing::{ObstacleSensing, SensingParams};

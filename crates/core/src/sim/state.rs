@@ -8,7 +8,7 @@ use crate::coverage::CoverageGrid;
 use crate::metrics::events::DebugMonitor;
 use crate::metrics::{EventKind, SafetyMonitor, TimeSample, TurnCounter};
 use crate::swarm::UavState;
-use crate::swarm::cells::CellPlanner;
+use crate::swarm::cell_based::CellPlanner;
 use crate::swarm::dynamics::Rk4Scratch;
 use crate::swarm::fields::Forces;
 use crate::swarm::schedule::Schedule;

@@ -1,0 +1,148 @@
+//! UAV–UAV separation: the closest pair now and over the run, near misses
+//! and collisions as events (docs/MODEL.md §5).
+
+use super::event_kind::EventKind;
+use crate::swarm::neighbours::{ALL_PAIRS_MAX, NeighbourGrid, min_separation};
+use glam::DVec2;
+
+/// Running separation record of a run.
+#[derive(Debug, Clone)]
+pub struct Separation {
+    collide_distance: f64,
+    near_miss_distance: f64,
+    colliding: Vec<(usize, usize)>,
+    colliding_next: Vec<(usize, usize)>,
+    near: Vec<(usize, usize)>,
+    near_next: Vec<(usize, usize)>,
+    grid: NeighbourGrid,
+    pairs: Vec<(usize, usize, f64)>,
+    /// Smallest UAV–UAV distance seen, m (∞ with one UAV).
+    pub min: f64,
+    /// Smallest UAV–UAV distance after the last step, m (∞ with one UAV).
+    pub now: f64,
+    /// UAV–UAV collision events.
+    pub collisions: u64,
+}
+
+impl Separation {
+    /// A record that calls pairs closer than `collide_distance` a collision
+    /// and closer than `near_miss_distance` a near miss.
+    pub fn new(collide_distance: f64, near_miss_distance: f64) -> Self {
+        Self {
+            collide_distance,
+            near_miss_distance,
+            colliding: Vec::new(),
+            colliding_next: Vec::new(),
+            near: Vec::new(),
+            near_next: Vec::new(),
+            grid: NeighbourGrid::default(),
+            pairs: Vec::new(),
+            min: f64::INFINITY,
+            now: f64::INFINITY,
+            collisions: 0,
+        }
+    }
+
+    /// Forgets UAV `slot` (lost): the other pairs keep their records, renumbered.
+    pub fn remove_slot(&mut self, slot: usize) {
+        let renumber = |list: &mut Vec<(usize, usize)>| {
+            list.retain(|&(a, b)| a != slot && b != slot);
+            for (a, b) in list.iter_mut() {
+                *a -= usize::from(*a > slot);
+                *b -= usize::from(*b > slot);
+            }
+        };
+        renumber(&mut self.colliding);
+        renumber(&mut self.near);
+    }
+
+    /// Checks the swarm's positions after a step; appends new near misses
+    /// and collisions to `events`.
+    ///
+    /// Up to [`ALL_PAIRS_MAX`] UAVs every pair is checked; above, the pairs
+    /// within the near-miss distance come from a [`NeighbourGrid`] and the
+    /// separation from its exact search, in the same order and with the same
+    /// values as the double loop.
+    ///
+    /// `candidates`, above [`ALL_PAIRS_MAX`] UAVs, are pairs `(a, b)`,
+    /// `a < b`, ascending, that include every pair within the distance given
+    /// with them (a Verlet list of the collision field): when that covers the
+    /// near-miss and collision distances they take the grid's place, with the
+    /// same pairs in the same order.
+    pub fn observe(
+        &mut self,
+        positions: &[DVec2],
+        candidates: Option<(&[(u32, u32)], f64)>,
+        events: &mut Vec<EventKind>,
+    ) {
+        let n = positions.len();
+        let d2c = self.collide_distance * self.collide_distance;
+        let reach = self.near_miss_distance.max(self.collide_distance);
+        self.colliding_next.clear();
+        self.near_next.clear();
+        let separation = if n <= ALL_PAIRS_MAX {
+            self.pairs.clear();
+            let mut min_d2 = f64::INFINITY;
+            for a in 0..n {
+                for b in a + 1..n {
+                    let d2 = positions[a].distance_squared(positions[b]);
+                    min_d2 = min_d2.min(d2);
+                    if d2 <= reach * reach {
+                        self.pairs.push((a, b, d2));
+                    }
+                }
+            }
+            min_d2.sqrt()
+        } else {
+            if let Some((list, _)) = candidates.filter(|&(_, within)| reach <= within) {
+                let r2 = reach * reach;
+                self.pairs.clear();
+                self.pairs.extend(list.iter().filter_map(|&(a, b)| {
+                    let (a, b) = (a as usize, b as usize);
+                    let d2 = positions[a].distance_squared(positions[b]);
+                    (d2 <= r2).then_some((a, b, d2))
+                }));
+            } else {
+                self.grid.rebuild(positions, reach);
+                self.grid.pairs_within(positions, reach, &mut self.pairs);
+            }
+            let near = self.pairs.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
+            if near.is_finite() {
+                near.sqrt()
+            } else {
+                // No pair within reach: the exact, widening search (it
+                // builds its own grid).
+                min_separation(&mut self.grid, positions, 2.0 * reach)
+            }
+        };
+        let d2n = self.near_miss_distance * self.near_miss_distance;
+        for &(a, b, d2) in &self.pairs {
+            if d2 < d2n {
+                self.near_next.push((a, b));
+                if self.near.binary_search(&(a, b)).is_err() {
+                    events.push(EventKind::NearMiss {
+                        a,
+                        b,
+                        distance: d2.sqrt(),
+                    });
+                }
+            }
+            if d2 < d2c {
+                self.colliding_next.push((a, b));
+                if self.colliding.binary_search(&(a, b)).is_err() {
+                    self.collisions += 1;
+                    events.push(EventKind::Collision {
+                        a,
+                        b,
+                        distance: d2.sqrt(),
+                    });
+                }
+            }
+        }
+        // The pairs come in ascending order, so these lists stay sorted.
+        std::mem::swap(&mut self.colliding, &mut self.colliding_next);
+        std::mem::swap(&mut self.near, &mut self.near_next);
+        self.now = separation;
+        self.min = self.min.min(self.now);
+    }
+}
