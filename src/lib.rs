@@ -22,7 +22,7 @@
 //! let scenario = Scenario::from_file(&file, "example").unwrap();
 //! let mut sim = Simulation::new(&scenario);
 //! sim.run_to_end();
-//! assert_eq!(sim.summary().collisions, 0);
+//! assert_eq!(sim.summary().safety.collisions, 0);
 //! ```
 
 #![warn(missing_docs)]

@@ -81,16 +81,17 @@ pub fn summary_table(sc: &Scenario, rows: &[Summary]) -> String {
         let mean = |v: &[u32]| v.iter().map(|&x| f64::from(x)).sum::<f64>() / v.len().max(1) as f64;
         s += &format!(
             "| {} | {:.1} % | {} | {:.0} m² | {:.0} s | {} | {} | {:.1} / {:.1} |\n",
-            r.scheme,
-            100.0 * r.coverage_final,
-            r.time_to_90_s
+            r.run.scheme,
+            100.0 * r.cover.coverage_final,
+            r.cover
+                .time_to_90_s
                 .map_or("never".into(), |t| format!("{t:.0} s")),
-            r.sensed_area_mean_m2,
-            r.age_mean_time_avg_s,
-            r.collisions,
-            r.incursions,
-            mean(&r.turns_90_per_uav),
-            mean(&r.turns_180_per_uav),
+            r.cover.sensed_area_mean_m2,
+            r.cover.age_mean_time_avg_s,
+            r.safety.collisions,
+            r.safety.incursions,
+            mean(&r.turns.turns_90_per_uav),
+            mean(&r.turns.turns_180_per_uav),
         );
     }
     s

@@ -197,15 +197,15 @@ impl Target {
     pub fn read(&self, s: &Summary, samples: &[TimeSample]) -> f64 {
         match (self.metric, self.at) {
             (Metric::Coverage, Some(t)) => at_time(samples, t, |x| x.coverage),
-            (Metric::Coverage, None) => s.coverage_final,
-            (Metric::TimeTo90, _) => s.time_to_90_s.unwrap_or(f64::INFINITY),
-            (Metric::SensedArea, _) => s.sensed_area_mean_m2,
+            (Metric::Coverage, None) => s.cover.coverage_final,
+            (Metric::TimeTo90, _) => s.cover.time_to_90_s.unwrap_or(f64::INFINITY),
+            (Metric::SensedArea, _) => s.cover.sensed_area_mean_m2,
             (Metric::AgeMean, Some(t)) => at_time(samples, t, |x| x.age_mean_s),
-            (Metric::AgeMean, None) => s.age_mean_time_avg_s,
+            (Metric::AgeMean, None) => s.cover.age_mean_time_avg_s,
             (Metric::AgeMax, Some(t)) => at_time(samples, t, |x| x.age_max_s),
-            (Metric::AgeMax, None) => s.age_max_s,
-            (Metric::RevisitP95, _) => s.revisit_gap_p95_s,
-            (Metric::OldFraction, _) => s.age_old_fraction,
+            (Metric::AgeMax, None) => s.cover.age_max_s,
+            (Metric::RevisitP95, _) => s.cover.revisit_gap_p95_s,
+            (Metric::OldFraction, _) => s.cover.age_old_fraction,
         }
     }
 

@@ -13,20 +13,20 @@ use glam::DVec2;
 
 impl Logger {
     pub(super) fn sector(&self, apex: DVec2, heading: f64) -> Vec<[f32; 2]> {
-        let (half, segs) = if self.omni {
+        let (half, segs) = if self.scene.omni {
             (std::f64::consts::PI, 48)
         } else {
-            (self.half_angle, 16)
+            (self.scene.half_angle, 16)
         };
         let mut v = Vec::with_capacity(segs + 3);
-        if !self.omni {
+        if !self.scene.omni {
             v.push(to_point(apex));
         }
         for k in 0..=segs {
             let a = heading - half + 2.0 * half * k as f64 / segs as f64;
-            v.push(to_point(apex + self.range * DVec2::from_angle(a)));
+            v.push(to_point(apex + self.scene.range * DVec2::from_angle(a)));
         }
-        if !self.omni {
+        if !self.scene.omni {
             v.push(to_point(apex));
         }
         v
@@ -36,22 +36,22 @@ impl Logger {
         let mut ids: Vec<usize> = f.sensed.iter().flatten().copied().collect();
         ids.sort_unstable();
         ids.dedup();
-        if self.last_sensed.as_ref() == Some(&ids) {
+        if self.drawn.last_sensed.as_ref() == Some(&ids) {
             return Ok(());
         }
         self.rec.log(
             self.p.at("world/sensing/sensed_obstacles"),
-            &rerun::LineStrips2D::new(ids.iter().map(|&k| closed(&self.obstacles[k])))
+            &rerun::LineStrips2D::new(ids.iter().map(|&k| closed(&self.scene.obstacles[k])))
                 .with_colors([colors::SENSED])
                 .with_radii([rerun::Radius::new_ui_points(4.0)])
                 .with_draw_order(21.0),
         )?;
-        self.last_sensed = Some(ids);
+        self.drawn.last_sensed = Some(ids);
         Ok(())
     }
 
     pub(super) fn log_forces(&self, pos: &[[f32; 2]], forces: &[Forces]) -> Result<(), VizError> {
-        let arrows = super::forces::arrows(forces, self.force_scale);
+        let arrows = super::forces::arrows(forces, self.scene.force_scale);
         for ((path, color, _), vectors) in super::forces::KINDS.iter().zip(arrows) {
             self.rec.log(
                 self.p.at(path),
@@ -68,7 +68,15 @@ impl Logger {
     pub(super) fn log_focus(&self, f: &Frame, k: usize) -> Result<(), VizError> {
         // UAV id `k`, wherever it flies in the frame (nothing once it is lost).
         match f.ids.iter().position(|&id| id == k) {
-            Some(slot) => super::focus::log(&self.rec, &self.p, f, slot, k, self.rc, self.gravity),
+            Some(slot) => super::focus::log(
+                &self.rec,
+                &self.p,
+                f,
+                slot,
+                k,
+                self.scene.rc,
+                self.scene.gravity,
+            ),
             None => Ok(()),
         }
     }
@@ -93,12 +101,12 @@ impl Logger {
 
     pub(super) fn log_goal(&mut self, f: &Frame) -> Result<(), VizError> {
         // The cell-based scheme has per-UAV targets (`world/targets`), no shared goal.
-        if !f.targets.is_empty() || self.last_goal == Some((f.target_side, f.goal)) {
+        if !f.targets.is_empty() || self.drawn.last_goal == Some((f.target_side, f.goal)) {
             return Ok(());
         }
-        self.last_goal = Some((f.target_side, f.goal));
+        self.drawn.last_goal = Some((f.target_side, f.goal));
         // The target side is highlighted when the goal lies on it (not for a fixed goal inside the ROI).
-        let on_side = self.roi.distance_to_side(f.target_side, f.goal).abs() < 1e-6;
+        let on_side = self.scene.roi.distance_to_side(f.target_side, f.goal).abs() < 1e-6;
         let label = if on_side {
             format!("goal ({})", f.target_side)
         } else {
@@ -113,7 +121,7 @@ impl Logger {
                 .with_draw_order(50.0),
         )?;
         let side: Vec<[[f32; 2]; 2]> = if on_side {
-            let (a, b) = self.roi.side_ends(f.target_side);
+            let (a, b) = self.scene.roi.side_ends(f.target_side);
             vec![[to_point(a), to_point(b)]]
         } else {
             Vec::new()
@@ -145,20 +153,26 @@ impl Logger {
     }
 
     pub(super) fn log_events(&self, f: &Frame) -> Result<(), VizError> {
-        events::log(&self.rec, &self.p, f, &self.obstacle_names, self.large)?;
+        events::log(
+            &self.rec,
+            &self.p,
+            f,
+            &self.scene.obstacle_names,
+            self.sampling.large,
+        )?;
         Ok(())
     }
 
     pub(super) fn log_grid(&self, g: &GridSnapshot) -> Result<(), VizError> {
         let coarse;
-        let g = if self.block > 1 {
-            coarse = heatmap::downsample(g, self.block);
+        let g = if self.scene.block > 1 {
+            coarse = heatmap::downsample(g, self.scene.block);
             &coarse
         } else {
             g
         };
         let (w, h) = (g.nx as u32, g.ny as u32);
-        let (age, cov) = heatmap::images(g, self.age_full);
+        let (age, cov) = heatmap::images(g, self.scene.age_full);
         self.rec.log(
             self.p.at("world/age"),
             &rerun::Image::from_rgba32(age, [w, h]).with_draw_order(-20.0),
@@ -172,23 +186,25 @@ impl Logger {
 
     /// The no-fly zones there now, in their own colour, when the set changes.
     pub(super) fn log_zones(&mut self, f: &Frame) -> Result<(), VizError> {
-        if self.zones.as_ref() == Some(&f.zones) || (self.zones.is_none() && f.zones.is_empty()) {
-            self.zones.get_or_insert_with(Vec::new);
+        if self.drawn.zones.as_ref() == Some(&f.zones)
+            || (self.drawn.zones.is_none() && f.zones.is_empty())
+        {
+            self.drawn.zones.get_or_insert_with(Vec::new);
             return Ok(());
         }
         self.rec.log(
             self.p.at("world/no_fly"),
-            &rerun::LineStrips2D::new(f.zones.iter().map(|&k| closed(&self.obstacles[k])))
+            &rerun::LineStrips2D::new(f.zones.iter().map(|&k| closed(&self.scene.obstacles[k])))
                 .with_colors([colors::NO_FLY])
                 .with_radii([rerun::Radius::new_ui_points(3.0)])
                 .with_labels(
                     f.zones
                         .iter()
-                        .map(|&k| format!("no-fly: {}", self.obstacle_names[k])),
+                        .map(|&k| format!("no-fly: {}", self.scene.obstacle_names[k])),
                 )
                 .with_draw_order(22.0),
         )?;
-        self.zones = Some(f.zones.clone());
+        self.drawn.zones = Some(f.zones.clone());
         Ok(())
     }
 
@@ -199,12 +215,12 @@ impl Logger {
         let mut lost_changed = false;
         for e in f.events.iter().filter(|e| e.kind.is_incident()) {
             if let (EventKind::UavLost { uav }, Some(at)) = (&e.kind, e.at) {
-                self.lost.push((*uav, to_point(at), e.t));
+                self.drawn.lost.push((*uav, to_point(at), e.t));
                 lost_changed = true;
             }
             let label = events::label(&e.kind);
-            let n = self.incidents;
-            self.incidents += 1;
+            let n = self.drawn.incidents;
+            self.drawn.incidents += 1;
             set_time(&self.rec, e.t, e.step);
             for (plot, top) in [("coverage", 1.0), ("age_mean_s", f.age_mean.max(1.0))] {
                 let path = self.p.at(&format!("metrics/incidents/{plot}/{n}"));
@@ -223,11 +239,12 @@ impl Logger {
         if lost_changed {
             self.rec.log(
                 self.p.at("world/lost"),
-                &rerun::Points2D::new(self.lost.iter().map(|l| l.1))
+                &rerun::Points2D::new(self.drawn.lost.iter().map(|l| l.1))
                     .with_colors([colors::INCIDENT])
                     .with_radii([rerun::Radius::new_ui_points(6.0)])
                     .with_labels(
-                        self.lost
+                        self.drawn
+                            .lost
                             .iter()
                             .map(|(id, _, t)| format!("UAV {id} lost at {t:.0} s")),
                     )

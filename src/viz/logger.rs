@@ -29,6 +29,16 @@ pub struct Logger {
     pub(super) p: Paths,
     pub(super) opts: VizOptions,
     pub(super) trails: Trails,
+    /// What does not change during the run.
+    pub(super) scene: Scene,
+    /// What a large swarm leaves out.
+    pub(super) sampling: Sampling,
+    /// What was drawn last, to log only changes.
+    pub(super) drawn: Drawn,
+}
+
+/// The run's fixed scene, as the logger draws it.
+pub(super) struct Scene {
     pub(super) roi: Roi,
     pub(super) obstacles: Vec<Vec<[f32; 2]>>,
     pub(super) obstacle_names: Vec<String>,
@@ -40,14 +50,23 @@ pub struct Logger {
     pub(super) gravity: f64,
     /// Metres of arrow per m/s² of field.
     pub(super) force_scale: f32,
-    pub(super) last_goal: Option<(Side, DVec2)>,
-    pub(super) last_sensed: Option<Vec<usize>>,
+    /// Cells per heatmap pixel along each axis.
+    pub(super) block: usize,
+}
+
+/// How a large swarm is decimated.
+pub(super) struct Sampling {
     /// Decimated logging (more than [`LARGE_SWARM`] UAVs).
     pub(super) large: bool,
     /// The UAVs that get trails.
     pub(super) tracked: Vec<usize>,
-    /// Cells per heatmap pixel along each axis.
-    pub(super) block: usize,
+}
+
+/// What was last drawn of what changes.
+#[derive(Default)]
+pub(super) struct Drawn {
+    pub(super) last_goal: Option<(Side, DVec2)>,
+    pub(super) last_sensed: Option<Vec<usize>>,
     /// The no-fly zones last drawn (`None`: none drawn yet).
     pub(super) zones: Option<Vec<usize>>,
     /// Where each lost UAV was lost: (id, position, time).
@@ -87,24 +106,21 @@ impl Logger {
             p: Paths::new(root),
             opts,
             trails: Trails::new(tracked.len(), opts.trail_window),
-            roi: sc.world.roi,
-            obstacles,
-            obstacle_names: sc.world.obstacles.iter().map(|o| o.name.clone()).collect(),
-            rc: sc.sensing.rc as f32,
-            range: sc.sensing.obstacle_range,
-            half_angle: sc.sensing.half_angle,
-            omni: sc.sensing.mode == ObstacleSensing::Omni,
-            age_full: sc.metrics.age_threshold as f32,
-            gravity: sc.dynamics.gravity,
-            force_scale: Self::force_scale(sc),
-            last_goal: None,
-            last_sensed: None,
-            large,
-            tracked,
-            block: heatmap::block(sc),
-            zones: None,
-            lost: Vec::new(),
-            incidents: 0,
+            scene: Scene {
+                roi: sc.world.roi,
+                obstacles,
+                obstacle_names: sc.world.obstacles.iter().map(|o| o.name.clone()).collect(),
+                rc: sc.sensing.rc as f32,
+                range: sc.sensing.obstacle_range,
+                half_angle: sc.sensing.half_angle,
+                omni: sc.sensing.mode == ObstacleSensing::Omni,
+                age_full: sc.metrics.age_threshold as f32,
+                gravity: sc.dynamics.gravity,
+                force_scale: Self::force_scale(sc),
+                block: heatmap::block(sc),
+            },
+            sampling: Sampling { large, tracked },
+            drawn: Drawn::default(),
         };
         logger.log_static(sc)?;
         Ok(logger)
@@ -113,7 +129,7 @@ impl Logger {
     fn log_static(&self, sc: &Scenario) -> Result<(), VizError> {
         let (rec, p) = (&self.rec, &self.p);
         rec.log_static(p.world(), &rerun::Transform3D::from_scale([1.0, -1.0, 1.0]))?;
-        let (w, h) = (self.roi.width as f32, self.roi.height as f32);
+        let (w, h) = (self.scene.roi.width as f32, self.scene.roi.height as f32);
         rec.log_static(
             p.at("world/roi"),
             &rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
@@ -122,18 +138,18 @@ impl Logger {
                 .with_draw_order(10.0),
         )?;
         // The obstacles that are always there; no-fly zones come and go (`world/no_fly`).
-        let fixed: Vec<usize> = (0..self.obstacles.len())
+        let fixed: Vec<usize> = (0..self.scene.obstacles.len())
             .filter(|&k| !sc.world.obstacles[k].is_zone())
             .collect();
         rec.log_static(
             p.at("world/obstacles"),
-            &rerun::LineStrips2D::new(fixed.iter().map(|&k| closed(&self.obstacles[k])))
+            &rerun::LineStrips2D::new(fixed.iter().map(|&k| closed(&self.scene.obstacles[k])))
                 .with_colors([colors::OBSTACLE])
                 .with_radii([rerun::Radius::new_ui_points(2.0)])
-                .with_labels(fixed.iter().map(|&k| self.obstacle_names[k].clone()))
+                .with_labels(fixed.iter().map(|&k| self.scene.obstacle_names[k].clone()))
                 .with_draw_order(20.0),
         )?;
-        let cell = (sc.world.cell * self.block as f64) as f32;
+        let cell = (sc.world.cell * self.scene.block as f64) as f32;
         for name in ["world/coverage", "world/age"] {
             rec.log_static(
                 p.at(name),
@@ -143,9 +159,9 @@ impl Logger {
         let doc = format!(
             "Force arrows: {:.1} m of arrow per m/s² of field (the goal arrow, k_a = {} m/s², is {:.0} m). \
              Goal yellow, obstacle green, collision blue, formation pink, total white.",
-            self.force_scale,
+            self.scene.force_scale,
             sc.fields.goal_gain,
-            self.force_scale as f64 * sc.fields.goal_gain
+            self.scene.force_scale as f64 * sc.fields.goal_gain
         );
         rec.log_static(p.at("world/forces"), &rerun::TextDocument::new(doc))?;
         for (path, name) in SERIES {
@@ -181,24 +197,24 @@ impl Logger {
         self.set_time(f.t, f.step);
         let (rec, p) = (&self.rec, &self.p);
         let pos: Vec<[f32; 2]> = f.states.iter().map(|s| to_point(s.pos())).collect();
-        let uav_colors: Vec<Rgba> = if self.large {
+        let uav_colors: Vec<Rgba> = if self.sampling.large {
             vec![colors::uav(0)]
         } else {
             f.ids.iter().map(|&id| colors::uav(id)).collect()
         };
         let mut points = rerun::Points2D::new(pos.iter().copied())
             .with_colors(uav_colors.iter().copied())
-            .with_radii([rerun::Radius::new_ui_points(if self.large {
+            .with_radii([rerun::Radius::new_ui_points(if self.sampling.large {
                 2.0
             } else {
                 5.0
             })])
             .with_draw_order(40.0);
-        if !self.large {
+        if !self.sampling.large {
             points = points.with_labels(f.ids.iter().map(|id| format!("UAV {id}")));
         }
         rec.log(p.at("world/uavs"), &points)?;
-        let tracked = &self.tracked;
+        let tracked = &self.sampling.tracked;
         self.trails.push(
             f.t,
             f.ids
@@ -210,7 +226,7 @@ impl Logger {
         rec.log(
             p.at("world/paths"),
             &rerun::LineStrips2D::new(strips)
-                .with_colors(which.iter().map(|&k| colors::uav(self.tracked[k])))
+                .with_colors(which.iter().map(|&k| colors::uav(self.sampling.tracked[k])))
                 .with_radii([rerun::Radius::new_ui_points(1.0)])
                 .with_draw_order(30.0),
         )?;
@@ -218,13 +234,13 @@ impl Logger {
             p.at("world/sensing/disks"),
             &rerun::Ellipses2D::from_centers_and_half_sizes(
                 pos.iter().copied(),
-                [[self.rc, self.rc]],
+                [[self.scene.rc, self.scene.rc]],
             )
             .with_colors(uav_colors.iter().map(|c| [c[0], c[1], c[2], 160]))
             .with_line_radii([rerun::Radius::new_ui_points(0.75)])
             .with_draw_order(35.0),
         )?;
-        if !self.large {
+        if !self.sampling.large {
             let sectors = f.states.iter().map(|s| self.sector(s.pos(), s.theta));
             let sector_colors = f.sensed.iter().map(|ids| {
                 if ids.is_empty() {
@@ -245,11 +261,11 @@ impl Logger {
         self.log_zones(f)?;
         self.log_incidents(f)?;
         self.log_nearest(f)?;
-        if self.opts.forces && !self.large {
+        if self.opts.forces && !self.sampling.large {
             self.log_forces(&pos, &f.forces)?;
         }
         self.log_goal(f)?;
-        if !f.targets.is_empty() && !self.large {
+        if !f.targets.is_empty() && !self.sampling.large {
             // The cell-based planner: each UAV's target cell centre, in its colour.
             self.rec.log(
                 self.p.at("world/targets"),
@@ -275,7 +291,7 @@ impl Logger {
         self.rec.log(
             self.p.at("world/paths/full"),
             &rerun::LineStrips2D::new(self.trails.full().iter().cloned())
-                .with_colors(self.tracked.iter().map(|&i| {
+                .with_colors(self.sampling.tracked.iter().map(|&i| {
                     let c = colors::uav(i);
                     [c[0], c[1], c[2], 90]
                 }))

@@ -23,7 +23,7 @@ fn a_short_comparison_logs_every_scheme_root_and_the_summary() {
     let rows = compare(&sc, &DEFAULT_SCHEMES, Some(&rec), &opts, &|| false).unwrap();
     assert_eq!(rows.len(), 4);
     for (row, s) in rows.iter().zip(DEFAULT_SCHEMES) {
-        assert_eq!(row.scheme, s.name());
+        assert_eq!(row.run.scheme, s.name());
     }
     rec.flush_blocking().unwrap();
     let mut paths = BTreeSet::new();

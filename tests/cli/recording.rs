@@ -387,8 +387,8 @@ fn run_gives_the_same_metrics_on_one_thread_and_on_two() {
         .unwrap();
     let two = run(&sc, Some(rec), &opts, &|| false, &|_| {}).unwrap();
     let strip = |mut s: surveil::Summary| {
-        s.wall_time_s = 0.0;
-        s.uav_steps_per_s = 0.0;
+        s.timing.wall_time_s = 0.0;
+        s.timing.uav_steps_per_s = 0.0;
         s
     };
     assert_eq!(strip(one.summary), strip(two.summary));

@@ -21,8 +21,8 @@
 //! let mut sim = Simulation::new(&scenario);
 //! sim.run_to_end();
 //! let summary = sim.summary();
-//! assert_eq!(summary.collisions, 0);
-//! assert!(summary.coverage_final > 0.0);
+//! assert_eq!(summary.safety.collisions, 0);
+//! assert!(summary.cover.coverage_final > 0.0);
 //! ```
 //!
 //! [`driver`] is the one run loop (cadence, pace, stop, a sink trait, the

@@ -119,7 +119,7 @@ impl Figures<'_> {
                     .map_or("", |l| l.1),
                 rc: c[0].rc,
                 uavs: c[0].uavs,
-                coverage: [0, 1, 2].map(|k| self.r.stat(c[k], |s| s.coverage_final).0),
+                coverage: [0, 1, 2].map(|k| self.r.stat(c[k], |s| s.cover.coverage_final).0),
             })
             .collect();
         Ok(rows)
@@ -149,7 +149,7 @@ impl Figures<'_> {
                         format!("{sd:.1}"),
                     ]);
                 }
-                out.insert((uavs, s), self.r.stat(cfg, |o| o.sensed_area_mean_m2));
+                out.insert((uavs, s), self.r.stat(cfg, |o| o.cover.sensed_area_mean_m2));
                 series.push(Series {
                     label: format!("{s}, {uavs} UAVs"),
                     points: h.iter().map(|&(t, m, _)| (t, m)).collect(),
@@ -190,8 +190,10 @@ impl Figures<'_> {
                     speed: v,
                     ..RunSpec::base(s, 6)
                 });
-                let reached: Vec<f64> =
-                    runs.iter().filter_map(|o| o.summary.time_to_90_s).collect();
+                let reached: Vec<f64> = runs
+                    .iter()
+                    .filter_map(|o| o.summary.cover.time_to_90_s)
+                    .collect();
                 let all = reached.len() == runs.len() && !runs.is_empty();
                 let (m, sd) = if all {
                     mean_sd(&reached)
@@ -237,7 +239,7 @@ impl Figures<'_> {
             for uavs in FIG12_UAVS {
                 let (m, sd) = self
                     .r
-                    .stat(RunSpec::base(s, uavs), |o| o.sensed_area_mean_m2);
+                    .stat(RunSpec::base(s, uavs), |o| o.cover.sensed_area_mean_m2);
                 csv.row([
                     uavs.to_string(),
                     s.to_string(),
@@ -360,13 +362,13 @@ impl Figures<'_> {
                 let fewer = RunSpec::base(Scheme::Composite, 6 - lost);
                 rows.push(claims::Robust {
                     lost,
-                    coverage: [lossy, fewer].map(|c| self.r.stat(c, |s| s.coverage_final).0),
+                    coverage: [lossy, fewer].map(|c| self.r.stat(c, |s| s.cover.coverage_final).0),
                     age_after: [after(lossy), after(fewer)],
                     collisions: self
                         .r
                         .select(lossy)
                         .iter()
-                        .map(|o| o.summary.collisions)
+                        .map(|o| o.summary.safety.collisions)
                         .sum(),
                 });
             }
@@ -401,8 +403,8 @@ impl Figures<'_> {
         for s in SCHEMES {
             let cfg = RunSpec::base(s, 6);
             let t = Turns {
-                t90: self.r.stat(cfg, |o| per_uav(&o.turns_90_per_uav)).0,
-                t180: self.r.stat(cfg, |o| per_uav(&o.turns_180_per_uav)).0,
+                t90: self.r.stat(cfg, |o| per_uav(&o.turns.turns_90_per_uav)).0,
+                t180: self.r.stat(cfg, |o| per_uav(&o.turns.turns_180_per_uav)).0,
                 // The first goal is logged as a switch at t = 0: not a switch.
                 switches: self
                     .r

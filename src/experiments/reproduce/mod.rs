@@ -78,8 +78,8 @@ pub fn reproduce(
         coverage,
         safety: (
             fig89_runs.len(),
-            fig89_runs.iter().map(|o| o.summary.collisions).sum(),
-            fig89_runs.iter().map(|o| o.summary.incursions).sum(),
+            fig89_runs.iter().map(|o| o.summary.safety.collisions).sum(),
+            fig89_runs.iter().map(|o| o.summary.safety.incursions).sum(),
         ),
         sensed: figs.sensed()?,
         t90: figs.time_to_90()?,
@@ -89,7 +89,7 @@ pub fn reproduce(
         loss_at: loss_time(plan),
     };
     let steps: Vec<f64> = {
-        let mut v: Vec<f64> = r.runs.iter().map(|(_, o)| o.summary.dt_s).collect();
+        let mut v: Vec<f64> = r.runs.iter().map(|(_, o)| o.summary.run.dt_s).collect();
         v.sort_by(f64::total_cmp);
         v.dedup();
         v

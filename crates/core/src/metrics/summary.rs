@@ -4,9 +4,42 @@
 use serde::Serialize;
 use std::collections::BTreeMap;
 
-/// What a run measured. Serialises to the metrics JSON: SI units, fractions in 0..1.
+/// What a run measured. Serialises to the metrics JSON (DESIGN.md): one flat
+/// object, SI units, fractions in 0..1; the groups are flattened into it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
+    /// Which run: the scenario, the scheme and the values that set it up.
+    #[serde(flatten)]
+    pub run: RunId,
+    /// What the swarm saw: coverage, sensed area, the age map, revisit gaps (docs/MODEL.md §5).
+    #[serde(flatten)]
+    pub cover: CoverMetrics,
+    /// The ~90° and ~180° turns of each UAV (docs/MODEL.md §5).
+    #[serde(flatten)]
+    pub turns: TurnMetrics,
+    /// How safely it flew: separation, clearance, collisions, incursions, the bank and turn-rate records (docs/MODEL.md §5).
+    #[serde(flatten)]
+    pub safety: SafetyMetrics,
+    /// Events by kind.
+    pub events: BTreeMap<String, u64>,
+    /// UAVs lost during the run (incidents).
+    pub uavs_lost: u64,
+    /// UAVs that joined during the run (incidents).
+    pub uavs_joined: u64,
+    /// The incidents, in the order they happened.
+    pub incidents: Vec<IncidentRecord>,
+    /// The run cut at its incidents (one phase when there is none).
+    pub phases: Vec<PhaseSummary>,
+    /// How long it took (the only keys that differ between runs of the same model).
+    #[serde(flatten)]
+    pub timing: Timing,
+    /// The run was stopped before its end (Ctrl-C).
+    pub interrupted: bool,
+}
+
+/// Which run: the scenario, the scheme and the values that set it up.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunId {
     /// Scenario name.
     pub scenario: String,
     /// Scheme name.
@@ -23,6 +56,11 @@ pub struct Summary {
     pub rc_m: f64,
     /// Cruise speed, m/s.
     pub speed_mps: f64,
+}
+
+/// What the swarm saw: coverage, sensed area, the age map, revisit gaps (docs/MODEL.md §5).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CoverMetrics {
     /// Cumulative coverage at the end.
     pub coverage_final: f64,
     /// First time with coverage ≥ 90 %, s; `null` if never.
@@ -41,10 +79,20 @@ pub struct Summary {
     pub revisit_gap_max_s: f64,
     /// 95th percentile of the revisit gaps, s (0 with none).
     pub revisit_gap_p95_s: f64,
+}
+
+/// The ~90° and ~180° turns of each UAV (docs/MODEL.md §5).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TurnMetrics {
     /// ~90° maneuvers per UAV.
     pub turns_90_per_uav: Vec<u32>,
     /// ~180° maneuvers per UAV.
     pub turns_180_per_uav: Vec<u32>,
+}
+
+/// How safely it flew: separation, clearance, collisions, incursions, the bank and turn-rate records (docs/MODEL.md §5).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SafetyMetrics {
     /// Smallest UAV–UAV distance, m; `null` with one UAV.
     pub min_separation_m: Option<f64>,
     /// Smallest signed obstacle clearance (negative inside), m; `null` with no obstacle.
@@ -59,16 +107,11 @@ pub struct Summary {
     pub max_turn_rate_ratio: f64,
     /// Max over steps of the whole step's heading change against the step-start speed's limit.
     pub max_step_turn_ratio: f64,
-    /// Events by kind.
-    pub events: BTreeMap<String, u64>,
-    /// UAVs lost during the run (incidents).
-    pub uavs_lost: u64,
-    /// UAVs that joined during the run (incidents).
-    pub uavs_joined: u64,
-    /// The incidents, in the order they happened.
-    pub incidents: Vec<IncidentRecord>,
-    /// The run cut at its incidents (one phase when there is none).
-    pub phases: Vec<PhaseSummary>,
+}
+
+/// How long it took (the only keys that differ between runs of the same model).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Timing {
     /// UAV-steps simulated (not in the JSON: it gives `uav_steps_per_s`).
     #[serde(skip)]
     pub uav_steps: u64,
@@ -76,17 +119,16 @@ pub struct Summary {
     pub wall_time_s: f64,
     /// UAV-steps per wall-clock second.
     pub uav_steps_per_s: f64,
-    /// The run was stopped before its end (Ctrl-C).
-    pub interrupted: bool,
 }
 
 impl Summary {
     /// The summary with the wall-clock time the caller measured for its
     /// steps, and the throughput that follows from it.
     pub fn with_wall_time(mut self, wall_time_s: f64) -> Self {
-        self.wall_time_s = wall_time_s;
-        self.uav_steps_per_s = if wall_time_s > 0.0 {
-            self.uav_steps as f64 / wall_time_s
+        let t = &mut self.timing;
+        t.wall_time_s = wall_time_s;
+        t.uav_steps_per_s = if wall_time_s > 0.0 {
+            t.uav_steps as f64 / wall_time_s
         } else {
             0.0
         };

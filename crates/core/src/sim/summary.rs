@@ -2,6 +2,7 @@
 
 use super::Simulation;
 use crate::coverage::CoverageGrid;
+use crate::metrics::summary::{CoverMetrics, RunId, SafetyMetrics, Timing, TurnMetrics};
 use crate::metrics::summary::{IncidentRecord, PhaseSummary};
 use crate::metrics::{Summary, TimeSample, TurnCounter};
 use crate::named::Named;
@@ -24,32 +25,40 @@ impl Simulation {
         }
         let finite = |v: f64| v.is_finite().then_some(v);
         Summary {
-            scenario: sc.name.clone(),
-            scheme: sc.scheme.name().into(),
-            uavs: sc.uavs(),
-            seed: sc.seed,
-            duration_s: self.time(),
-            dt_s: sc.dt,
-            rc_m: sc.sensing.rc,
-            speed_mps: sc.dynamics.cruise_speed,
-            coverage_final: grid.map_or(0.0, CoverageGrid::coverage),
-            time_to_90_s: self.stats.time_to_90,
-            sensed_area_mean_m2: self.stats.sensed_area_sum / steps,
-            age_mean_s: ages.mean,
-            age_max_s: ages.max,
-            age_mean_time_avg_s: self.stats.age_mean_sum / steps,
-            age_old_fraction: ages.old_fraction,
-            revisit_gap_max_s: grid.map_or(0.0, |g| g.gap_max(sc.dt)),
-            revisit_gap_p95_s: grid.map_or(0.0, |g| g.gap_p95(sc.dt)),
-            turns_90_per_uav: turns.iter().map(|c| c.turns_90).collect(),
-            turns_180_per_uav: turns.iter().map(|c| c.turns_180).collect(),
-            min_separation_m: finite(self.stats.safety.separation.min),
-            min_clearance_m: finite(self.stats.safety.clearance.min),
-            collisions: self.stats.safety.separation.collisions,
-            incursions: self.stats.safety.clearance.incursions,
-            bank_saturation_fraction: self.stats.safety.saturation_fraction(),
-            max_turn_rate_ratio: self.stats.safety.max_turn_rate_ratio,
-            max_step_turn_ratio: self.stats.safety.max_step_turn_ratio,
+            run: RunId {
+                scenario: sc.name.clone(),
+                scheme: sc.scheme.name().into(),
+                uavs: sc.uavs(),
+                seed: sc.seed,
+                duration_s: self.time(),
+                dt_s: sc.dt,
+                rc_m: sc.sensing.rc,
+                speed_mps: sc.dynamics.cruise_speed,
+            },
+            cover: CoverMetrics {
+                coverage_final: grid.map_or(0.0, CoverageGrid::coverage),
+                time_to_90_s: self.stats.time_to_90,
+                sensed_area_mean_m2: self.stats.sensed_area_sum / steps,
+                age_mean_s: ages.mean,
+                age_max_s: ages.max,
+                age_mean_time_avg_s: self.stats.age_mean_sum / steps,
+                age_old_fraction: ages.old_fraction,
+                revisit_gap_max_s: grid.map_or(0.0, |g| g.gap_max(sc.dt)),
+                revisit_gap_p95_s: grid.map_or(0.0, |g| g.gap_p95(sc.dt)),
+            },
+            turns: TurnMetrics {
+                turns_90_per_uav: turns.iter().map(|c| c.turns_90).collect(),
+                turns_180_per_uav: turns.iter().map(|c| c.turns_180).collect(),
+            },
+            safety: SafetyMetrics {
+                min_separation_m: finite(self.stats.safety.separation.min),
+                min_clearance_m: finite(self.stats.safety.clearance.min),
+                collisions: self.stats.safety.separation.collisions,
+                incursions: self.stats.safety.clearance.incursions,
+                bank_saturation_fraction: self.stats.safety.saturation_fraction(),
+                max_turn_rate_ratio: self.stats.safety.max_turn_rate_ratio,
+                max_step_turn_ratio: self.stats.safety.max_step_turn_ratio,
+            },
             events,
             uavs_lost: self.stats.lost,
             uavs_joined: self.stats.joined,
@@ -58,10 +67,12 @@ impl Simulation {
                 .stats
                 .phases
                 .all(self.time(), grid.map_or(0.0, CoverageGrid::coverage)),
-            uav_steps: self.model.step * self.model.states.len() as u64,
-            wall_time_s: 0.0,
-            uav_steps_per_s: 0.0,
             interrupted: !self.finished(),
+            timing: Timing {
+                uav_steps: self.model.step * self.model.states.len() as u64,
+                wall_time_s: 0.0,
+                uav_steps_per_s: 0.0,
+            },
         }
     }
 }

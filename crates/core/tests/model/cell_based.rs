@@ -96,9 +96,9 @@ fn targets_follow_the_planner_rules_measured_from_the_positions() {
         "every drop was seen as one"
     );
     let s = sim.summary();
-    assert_eq!(s.collisions, 0);
-    assert_eq!(s.incursions, 0);
-    assert!(s.coverage_final > 0.5);
+    assert_eq!(s.safety.collisions, 0);
+    assert_eq!(s.safety.incursions, 0);
+    assert!(s.cover.coverage_final > 0.5);
 }
 
 #[test]

@@ -21,13 +21,28 @@ fn head_on_fires_a_near_miss_and_counts_it() {
     let s = sim.summary();
     let near = count(&sim, |k| matches!(k, EventKind::NearMiss { .. }));
     assert!(near >= 1, "no near miss in a head-on encounter");
-    assert_eq!(s.events.get("near_miss").copied(), Some(near as u64));
-    let collisions = count(&sim, |k| matches!(k, EventKind::Collision { .. }));
     assert_eq!(
-        s.collisions, collisions as u64,
-        "every collision is an event"
+        s.safety.collisions, 0,
+        "the collision field keeps them apart"
     );
-    assert_eq!(collisions, 0, "the collision field keeps them apart");
+    // Each near miss is a real approach: measured from the positions alone,
+    // the pair is within the near-miss distance at the event's time.
+    let sc = builtin::scenario("debug-head-on").unwrap();
+    let mut replay = Simulation::new(&sc);
+    for e in sim.events() {
+        if let EventKind::NearMiss { a, b, .. } = e.kind {
+            while replay.time() < e.t - 1e-9 {
+                replay.step();
+            }
+            let p = replay.states();
+            let d = p[a].pos().distance(p[b].pos());
+            assert!(
+                d < sc.events.near_miss,
+                "a near miss at {} s with the pair {d} m apart",
+                e.t
+            );
+        }
+    }
     let first = sim
         .events()
         .iter()
@@ -40,7 +55,6 @@ fn head_on_fires_a_near_miss_and_counts_it() {
         "a near miss before they met, at {}",
         first.t
     );
-    let sc = builtin::scenario("debug-head-on").unwrap();
     let mut sim = Simulation::new(&sc);
     let mut closest_first_pass = f64::INFINITY;
     while sim.time() < 40.0 {
@@ -91,7 +105,7 @@ fn narrow_gap_traps_its_uavs_and_dense_makes_fields_add_up() {
     // The gap: both UAVs end up stuck (or weaving) in front of the wall.
     let sim = run("debug-narrow-gap");
     let s = sim.summary();
-    assert_eq!((s.collisions, s.incursions), (0, 0));
+    assert_eq!((s.safety.collisions, s.safety.incursions), (0, 0));
     let trapped = count(&sim, |k| {
         matches!(k, EventKind::Stuck { .. } | EventKind::Oscillation { .. })
     });
@@ -112,7 +126,7 @@ fn narrow_gap_traps_its_uavs_and_dense_makes_fields_add_up() {
         }
     }
     let s = sim.summary();
-    assert_eq!((s.collisions, s.incursions), (0, 0));
+    assert_eq!((s.safety.collisions, s.safety.incursions), (0, 0));
     assert!(
         several > 10,
         "a sector held two obstacles or more only {several} times"

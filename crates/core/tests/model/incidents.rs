@@ -57,8 +57,8 @@ fn a_lost_uav_leaves_the_fields_and_the_formation_counts_the_rest() {
         assert!(a != Some(2) && b != Some(2), "{e:?}");
     }
     let s = sim.summary();
-    assert_eq!((s.uavs, s.uavs_lost, s.uavs_joined), (6, 1, 0));
-    assert_eq!(s.turns_90_per_uav.len(), 6);
+    assert_eq!((s.run.uavs, s.uavs_lost, s.uavs_joined), (6, 1, 0));
+    assert_eq!(s.turns.turns_90_per_uav.len(), 6);
     assert_eq!(s.incidents.len(), 1);
     let i = &s.incidents[0];
     assert_eq!((i.at_s, i.kind.as_str(), i.uav), (300.0, "lose", Some(2)));
@@ -93,8 +93,8 @@ fn a_replacement_joins_flies_and_is_counted() {
     assert_eq!(f.ids, [1, 2, 3, 4, 5, 6, 0]);
     let s = sim.summary();
     assert_eq!((s.uavs_lost, s.uavs_joined), (1, 2));
-    assert_eq!(s.turns_90_per_uav.len(), 7);
-    assert_eq!(s.collisions, 0);
+    assert_eq!(s.turns.turns_90_per_uav.len(), 7);
+    assert_eq!(s.safety.collisions, 0);
     // The replacement moved from its start.
     assert!(f.states[5].pos().distance(DVec2::new(10.0, 1000.0)) > 100.0);
     assert_eq!(
@@ -142,7 +142,7 @@ fn a_zone_over_the_swarm_pushes_its_uavs_out_within_the_grace() {
     }
     assert!(caught.len() >= 2, "the zone appears over UAVs: {caught:?}");
     let s = sim.summary();
-    assert_eq!(s.incursions, 0, "out within the grace: no incursion");
+    assert_eq!(s.safety.incursions, 0, "out within the grace: no incursion");
     let exits: Vec<usize> = sim
         .events()
         .iter()
@@ -164,5 +164,5 @@ fn a_zone_over_the_swarm_pushes_its_uavs_out_within_the_grace() {
         sim.run_to_end();
         sim.summary()
     };
-    assert_eq!(strict.incursions, caught.len() as u64);
+    assert_eq!(strict.safety.incursions, caught.len() as u64);
 }

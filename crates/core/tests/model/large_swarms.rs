@@ -31,8 +31,8 @@ fn parallel_and_serial_steps_are_identical_after_1000_steps() {
     assert_eq!(a.to_json(), b.to_json());
     assert_eq!(serial.events().len(), threaded.events().len());
     // The swarm really moved and interacted, so the comparison meant something.
-    assert!(a.coverage_final > 0.1);
-    assert!(a.min_separation_m.unwrap() < 150.0);
+    assert!(a.cover.coverage_final > 0.1);
+    assert!(a.safety.min_separation_m.unwrap() < 150.0);
 }
 
 #[test]
@@ -52,7 +52,7 @@ fn a_large_swarm_keeps_its_safety_record_through_the_grid() {
     let now = sim.samples().last().unwrap().min_separation_m;
     assert!((now - brute).abs() < 1e-9, "{now} vs {brute}");
     let s = sim.summary();
-    assert!(s.min_separation_m.unwrap() <= now);
+    assert!(s.safety.min_separation_m.unwrap() <= now);
 }
 
 #[test]

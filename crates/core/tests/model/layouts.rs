@@ -57,13 +57,13 @@ fn two_hundred_random_layouts_are_collision_free() {
         let mut sim = Simulation::new(&sc);
         sim.run_to_end();
         let s = sim.summary();
-        if s.collisions > 0 || s.incursions > 0 {
+        if s.safety.collisions > 0 || s.safety.incursions > 0 {
             failures.push(format!(
                 "seed {seed}: {} collisions, {} incursions, min sep {:?}, min clearance {:?}\n{}",
-                s.collisions,
-                s.incursions,
-                s.min_separation_m,
-                s.min_clearance_m,
+                s.safety.collisions,
+                s.safety.incursions,
+                s.safety.min_separation_m,
+                s.safety.min_clearance_m,
                 f.to_toml()
             ));
         }

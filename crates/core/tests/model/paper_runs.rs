@@ -90,19 +90,22 @@ fn twelve_paper_configurations_are_safe_and_keep_their_metrics() {
         println!(
             "{} {} {}: coverage {:.3}, collisions {}, incursions {}, min sep {:.1}, \
              min clearance {:.1}, step ratio {:.4}, events {:?}",
-            s.scenario,
-            s.scheme,
-            s.uavs,
-            s.coverage_final,
-            s.collisions,
-            s.incursions,
-            s.min_separation_m.unwrap_or(f64::NAN),
-            s.min_clearance_m.unwrap_or(f64::NAN),
-            s.max_step_turn_ratio,
+            s.run.scenario,
+            s.run.scheme,
+            s.run.uavs,
+            s.cover.coverage_final,
+            s.safety.collisions,
+            s.safety.incursions,
+            s.safety.min_separation_m.unwrap_or(f64::NAN),
+            s.safety.min_clearance_m.unwrap_or(f64::NAN),
+            s.safety.max_step_turn_ratio,
             s.events
         );
-        if s.collisions != 0 || s.incursions != 0 {
-            failures.push(format!("{} {} {}: unsafe", s.scenario, s.scheme, s.uavs));
+        if s.safety.collisions != 0 || s.safety.incursions != 0 {
+            failures.push(format!(
+                "{} {} {}: unsafe",
+                s.run.scenario, s.run.scheme, s.run.uavs
+            ));
         }
     }
     // The event log of healthy runs is quiet: the debug events' thresholds
@@ -129,7 +132,7 @@ fn twelve_paper_configurations_are_safe_and_keep_their_metrics() {
     );
     for (want, s) in expected.iter().zip(&runs) {
         let got: Value = serde_json::from_str(&s.to_json_line()).unwrap();
-        let name = format!("{} {} {}", s.scenario, s.scheme, s.uavs);
+        let name = format!("{} {} {}", s.run.scenario, s.run.scheme, s.run.uavs);
         differences(&name, want, &got, &mut failures);
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));

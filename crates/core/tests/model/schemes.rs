@@ -16,7 +16,7 @@ fn a_fixed_field_parks_the_swarm_on_the_far_side() {
         });
         let mut sim = Simulation::new(&sc);
         sim.run_to_end();
-        sim.summary().coverage_final
+        sim.summary().cover.coverage_final
     };
     let (fixed, quarter) = (cov("fixed"), cov("quarter"));
     assert!(fixed < 0.75 * quarter, "fixed {fixed} vs quarter {quarter}");

@@ -71,7 +71,7 @@ pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
     if out.summary.interrupted {
         eprintln!(
             "interrupted at t = {:.1} s; the outputs hold the run so far",
-            out.summary.duration_s
+            out.summary.run.duration_s
         );
         return Ok(stop.code());
     }
@@ -103,51 +103,54 @@ pub fn print_summary(s: &Summary) {
     let mean = |v: &[u32]| v.iter().sum::<u32>() as f64 / v.len().max(1) as f64;
     say!(
         "{} · {} · {} UAVs · {:.0} s · seed {}",
-        s.scenario,
-        s.scheme,
-        s.uavs,
-        s.duration_s,
-        s.seed
+        s.run.scenario,
+        s.run.scheme,
+        s.run.uavs,
+        s.run.duration_s,
+        s.run.seed
     );
     let rows = [
-        ("coverage", format!("{:.1} %", 100.0 * s.coverage_final)),
-        ("time to 90 %", opt(s.time_to_90_s, "s")),
+        (
+            "coverage",
+            format!("{:.1} %", 100.0 * s.cover.coverage_final),
+        ),
+        ("time to 90 %", opt(s.cover.time_to_90_s, "s")),
         (
             "sensed area (mean)",
-            format!("{:.0} m²", s.sensed_area_mean_m2),
+            format!("{:.0} m²", s.cover.sensed_area_mean_m2),
         ),
-        ("mean age (end)", format!("{:.0} s", s.age_mean_s)),
+        ("mean age (end)", format!("{:.0} s", s.cover.age_mean_s)),
         (
             "revisit gap max / p95",
             format!(
                 "{:.0} s / {:.0} s",
-                s.revisit_gap_max_s, s.revisit_gap_p95_s
+                s.cover.revisit_gap_max_s, s.cover.revisit_gap_p95_s
             ),
         ),
         (
             "turns per UAV ~90° / ~180°",
             format!(
                 "{:.1} / {:.1}",
-                mean(&s.turns_90_per_uav),
-                mean(&s.turns_180_per_uav)
+                mean(&s.turns.turns_90_per_uav),
+                mean(&s.turns.turns_180_per_uav)
             ),
         ),
-        ("min separation", opt(s.min_separation_m, "m")),
-        ("min clearance", opt(s.min_clearance_m, "m")),
+        ("min separation", opt(s.safety.min_separation_m, "m")),
+        ("min clearance", opt(s.safety.min_clearance_m, "m")),
         (
             "collisions / incursions",
-            format!("{} / {}", s.collisions, s.incursions),
+            format!("{} / {}", s.safety.collisions, s.safety.incursions),
         ),
         (
             "max turn-rate ratio",
-            format!("{:.3}", s.max_turn_rate_ratio),
+            format!("{:.3}", s.safety.max_turn_rate_ratio),
         ),
         (
             "speed",
             format!(
                 "{:.2} M UAV-steps/s ({:.2} s wall)",
-                s.uav_steps_per_s / 1e6,
-                s.wall_time_s
+                s.timing.uav_steps_per_s / 1e6,
+                s.timing.wall_time_s
             ),
         ),
     ];
