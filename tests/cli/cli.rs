@@ -258,3 +258,55 @@ fn the_articles_speeds_run_from_the_command_line() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+#[test]
+fn params_fly_a_scenario_under_a_profile() {
+    let dir = common::tmp("cli-params");
+    let metrics = |extra: &[&str], out: &str| {
+        let mut args = vec![
+            "run",
+            "--duration",
+            "600",
+            "--no-viz",
+            "-q",
+            "--metrics",
+            out,
+        ];
+        args.extend(extra);
+        common::surveil(&dir, &args);
+        let mut v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join(out)).unwrap()).unwrap();
+        let m = v.as_object_mut().unwrap();
+        m.remove("wall_time_s");
+        m.remove("uav_steps_per_s");
+        v
+    };
+    let plain = metrics(&[], "a.json");
+    // The built-in reconstruction names the defaults: the same run.
+    assert_eq!(plain, metrics(&["--params", "reconstruction"], "b.json"));
+    // A profile file replaces the scenario's keys, and a flag beats the profile.
+    std::fs::write(
+        dir.join("lanes.toml"),
+        "[schedule]\ncomposite_goal = \"lanes\"\nquarter_crossings = 1.8\n",
+    )
+    .unwrap();
+    let lanes = metrics(&["--params", "lanes.toml"], "c.json");
+    assert_ne!(plain["coverage_final"], lanes["coverage_final"]);
+    let seeded = metrics(&["--params", "lanes.toml", "--seed", "7"], "d.json");
+    assert_eq!(seeded["seed"], 7);
+    // A section a profile may not set, and an unknown name, are refused.
+    std::fs::write(dir.join("bad.toml"), "[roi]\nwidth_m = 10.0\n").unwrap();
+    let out = common::output(&dir, &["run", "--params", "bad.toml", "--no-viz"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("`roi` is not a section a profile sets"),
+        "{err}"
+    );
+    let out = common::output(&dir, &["run", "--params", "nope", "--no-viz"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--params nope: no such file, nor a built-in profile"),
+        "{err}"
+    );
+}

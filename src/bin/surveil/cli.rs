@@ -73,6 +73,11 @@ pub enum OnOff {
 /// Flags that override a scenario's values.
 #[derive(Debug, Clone, Args, Default)]
 pub struct Overrides {
+    /// A parameter profile: a TOML file of model sections ([schedule],
+    /// [fields], …) whose keys replace the scenario's, or a built-in profile's
+    /// name (`reconstruction`); the other flags apply on top of it.
+    #[arg(long, value_name = "FILE|NAME")]
+    pub params: Option<String>,
     /// Scheme: fixed, to-and-fro, quarter, composite or cell-based.
     #[arg(long, value_parser = parse_scheme)]
     pub scheme: Option<surveil::Scheme>,
@@ -230,6 +235,9 @@ pub struct SweepArgs {
     /// Seeds, comma separated, or a range FIRST..LAST (inclusive).
     #[arg(long, value_name = "S,.. | A..B")]
     pub seeds: Option<String>,
+    /// A parameter profile every run flies under (a file or a built-in name).
+    #[arg(long, value_name = "FILE|NAME")]
+    pub params: Option<String>,
     /// Simulated time of every run, s.
     #[arg(long, value_name = "S")]
     pub duration: Option<f64>,

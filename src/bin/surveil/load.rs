@@ -10,6 +10,7 @@ use std::path::Path;
 use surveil::named::Named;
 use surveil::scenario::builtin;
 use surveil::scenario::file::IncidentFile;
+use surveil::scenario::profile::Profile;
 use surveil::{Scenario, ScenarioError, ScenarioFile};
 
 /// A scenario as read: its file form, the name it was given by, and its text
@@ -60,9 +61,33 @@ struct Set {
     flag: String,
 }
 
-/// Applies the overrides to `file`; returns which flag set which key.
-/// Fails where the file's content would override a flag.
+/// A parameter profile: a file, or a built-in profile's name.
+pub fn profile(name: &str) -> Result<Profile> {
+    let path = Path::new(name);
+    if path.is_file() {
+        let text = std::fs::read_to_string(path).map_err(|e| anyhow!("cannot read {name}: {e}"))?;
+        return Ok(Profile::from_toml(&text, name)?);
+    }
+    if let Some(p) = Profile::builtin(name) {
+        return Ok(p?);
+    }
+    let known: Vec<&str> = surveil::scenario::profile::BUILTIN
+        .iter()
+        .map(|(n, _)| *n)
+        .collect();
+    bail!(
+        "--params {name}: no such file, nor a built-in profile (built-in: {})",
+        known.join(", ")
+    )
+}
+
+/// Applies the overrides to `file`: the profile first, then the flags;
+/// returns which flag set which key. Fails where the file's content would
+/// override a flag.
 fn apply(file: &mut ScenarioFile, source: &str, o: &Overrides) -> Result<Vec<Set>> {
+    if let Some(name) = &o.params {
+        *file = profile(name)?.apply(file)?;
+    }
     let mut set = Vec::new();
     let mut note = |key: &str, flag: String| {
         set.push(Set {

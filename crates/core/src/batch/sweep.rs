@@ -37,6 +37,9 @@ pub struct Grid {
     pub seeds: Vec<u64>,
     /// Simulated time of every run, s (default: each scenario's).
     pub duration: Option<f64>,
+    /// A parameter profile every run flies under (a file or a built-in
+    /// name), applied by the caller's loader before the axes.
+    pub params: Option<String>,
 }
 
 /// One run of the grid, before validation.
@@ -239,6 +242,7 @@ mod tests {
             rc: vec![70.0, 100.0],
             seeds: vec![1, 2, 3],
             duration: Some(60.0),
+            params: None,
         }
     }
 

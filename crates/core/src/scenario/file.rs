@@ -259,6 +259,11 @@ pub struct FieldsFile {
     /// Above 64 UAVs each UAV's formation field is recomputed once per this
     /// distance flown at the top speed, and held in between (0: every step), m.
     pub formation_refresh_m: f64,
+    /// `pull` (attraction beyond R_f) or `spring` (rest length R_f).
+    pub formation_law: String,
+    /// Within this distance of its goal the goal field falls linearly to 0
+    /// (0: constant everywhere), m.
+    pub goal_near_m: f64,
 }
 
 impl Default for FieldsFile {
@@ -276,6 +281,8 @@ impl Default for FieldsFile {
             formation_radius_m: d.formation_radius,
             formation_range_m: None,
             formation_refresh_m: d.formation_refresh,
+            formation_law: d.formation_law.name().into(),
+            goal_near_m: d.goal_near,
         }
     }
 }
@@ -284,12 +291,26 @@ impl Default for FieldsFile {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ScheduleFile {
-    /// τ_tf; default 0.925 · W / v_c.
+    /// τ_tf, s; default `to_and_fro_crossings` · W / v_c.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub to_and_fro_s: Option<f64>,
-    /// τ_q; default 0.65 · W / v_c.
+    /// τ_q, s; default `quarter_crossings` · W / v_c.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub quarter_s: Option<f64>,
+    /// τ_tf in crossings of the ROI (W / v_c), when `to_and_fro_s` is unset.
+    pub to_and_fro_crossings: f64,
+    /// τ_q in crossings of the ROI (W / v_c), when `quarter_s` is unset.
+    pub quarter_crossings: f64,
+    /// Where the to-and-fro goal lies on its side: `midpoint`, `lanes`,
+    /// `per-uav` or `shared-random`.
+    pub to_and_fro_goal: String,
+    /// Where the quarter goal lies on its side.
+    pub quarter_goal: String,
+    /// Where the composite goal lies on its side.
+    pub composite_goal: String,
+    /// The quarter and composite schemes' first target: `neighbour` (side b)
+    /// or `far` (side c).
+    pub first_target: String,
     /// t1..t6 of the composite scheme; default [τ_q ×4, τ_tf ×2].
     #[serde(skip_serializing_if = "Option::is_none")]
     pub composite_s: Option<Vec<f64>>,
@@ -311,6 +332,12 @@ impl Default for ScheduleFile {
         Self {
             to_and_fro_s: None,
             quarter_s: None,
+            to_and_fro_crossings: crate::swarm::schedule::TO_AND_FRO_CROSSINGS,
+            quarter_crossings: crate::swarm::schedule::QUARTER_CROSSINGS,
+            to_and_fro_goal: d.goal_rules[0].name().into(),
+            quarter_goal: d.goal_rules[1].name().into(),
+            composite_goal: d.goal_rules[2].name().into(),
+            first_target: d.first_target.name().into(),
             composite_s: None,
             switch_on_arrival: d.switch_on_arrival,
             arrive_distance_m: d.arrive_distance,
@@ -334,6 +361,12 @@ pub struct CellsFile {
     pub timeout_factor: f64,
     /// See `timeout_factor`.
     pub timeout_slack_s: f64,
+    /// The UAVs repel each other.
+    pub uav_repulsion: bool,
+    /// Every UAV picks its target anew at every step.
+    pub repick_every_step: bool,
+    /// A UAV may pick a cell another UAV already targets.
+    pub shared_targets: bool,
 }
 
 impl Default for CellsFile {
@@ -345,6 +378,9 @@ impl Default for CellsFile {
             cover_fraction: d.cover_fraction,
             timeout_factor: d.timeout_factor,
             timeout_slack_s: d.timeout_slack,
+            uav_repulsion: d.uav_repulsion,
+            repick_every_step: d.repick_every_step,
+            shared_targets: d.shared_targets,
         }
     }
 }

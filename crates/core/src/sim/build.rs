@@ -86,9 +86,10 @@ impl Simulation {
             goal: schedule.goal(),
             on_arrival: false,
         };
-        let goals = planner.as_ref().map_or_else(Vec::new, |p| {
-            (0..n).map(|i| p.goal(i, schedule.goal())).collect()
-        });
+        let goals = match &planner {
+            Some(p) => (0..n).map(|i| p.goal(i, schedule.goal())).collect(),
+            None => schedule.own_goals(n, &mut rng),
+        };
         let mut sim = Self {
             index: ObstacleIndex::new(&sc.world.obstacles),
             model: Model {

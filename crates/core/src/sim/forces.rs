@@ -9,7 +9,9 @@ use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields};
 use crate::swarm::large_swarm::{PairList, collision_from_pairs, formation_near};
 use crate::swarm::neighbours::{ALL_PAIRS_MAX, NeighbourGrid};
 use crate::swarm::schedule::Schedule;
+use crate::swarm::schedule::{GoalRule, Scheme};
 use crate::swarm::sensing::Sensed;
+use crate::world::Side;
 use glam::DVec2;
 
 /// Whose formation fields a stage computes above [`ALL_PAIRS_MAX`] UAVs; the
@@ -59,8 +61,15 @@ pub(super) struct FieldEnv<'a> {
     pub(super) sc: &'a Scenario,
     pub(super) sensed: &'a Sensed,
     pub(super) goal: DVec2,
-    /// Per-UAV goals (the cell-based planner's), or empty: `goal` for all.
+    /// Per-UAV goals (the cell-based planner's, or one point per UAV), or
+    /// empty: `goal` for all.
     pub(super) goals: &'a [DVec2],
+    /// The side a lane field points at (each UAV's goal its own projection
+    /// onto it), if the goal rule is `lanes`.
+    pub(super) lanes: Option<Side>,
+    /// The cell-based planner's UAVs do not repel each other
+    /// (`cells.uav_repulsion = false`): no collision field.
+    pub(super) no_repulsion: bool,
     pub(super) exec: &'a dyn Executor,
 }
 
@@ -79,6 +88,8 @@ impl<'a> FieldEnv<'a> {
             sensed,
             goal: schedule.goal(),
             goals,
+            lanes: (schedule.rule() == GoalRule::Lanes).then(|| schedule.side()),
+            no_repulsion: sc.scheme == Scheme::CellBased && !sc.cells.uav_repulsion,
             exec,
         }
     }
@@ -127,8 +138,14 @@ impl<'a> FieldEnv<'a> {
     #[inline]
     fn point_fields(&self, i: usize, p: DVec2, f: &mut Forces) {
         let (world, fields) = (&self.sc.world, &self.sc.fields);
-        let goal = self.goals.get(i).copied().unwrap_or(self.goal);
-        f.goal = goal_field(p, goal, fields.goal_gain);
+        let goal = match self.lanes {
+            Some(side) => world.roi.project_to_side(side, p),
+            None => self.goals.get(i).copied().unwrap_or(self.goal),
+        };
+        f.goal = goal_field(p, goal, fields.goal_gain, fields.goal_near);
+        if self.no_repulsion {
+            f.collision = DVec2::ZERO;
+        }
         let ids = self.sensed.of(i);
         f.obstacle = if ids.is_empty() {
             DVec2::ZERO

@@ -22,6 +22,7 @@ use crate::swarm::UavState;
 use crate::swarm::cell_based::CellPlanner;
 use crate::swarm::dynamics::rk4_step;
 use crate::swarm::neighbours::ALL_PAIRS_MAX;
+use crate::swarm::schedule::GoalRule;
 use crate::swarm::schedule::Schedule;
 use crate::swarm::sensing::Sight;
 use crate::world::{ObstacleIndex, wrap_angle};
@@ -285,6 +286,10 @@ impl Simulation {
             let centroid = states.iter().map(UavState::pos).sum::<DVec2>() / states.len() as f64;
             let t = self.time();
             if let Some(sw) = self.model.schedule.update(t, centroid, &mut self.model.rng) {
+                if self.model.schedule.rule() == GoalRule::PerUav {
+                    let n = self.model.states.len();
+                    self.model.goals = self.model.schedule.own_goals(n, &mut self.model.rng);
+                }
                 self.log.debug.reset();
                 self.log.events.push(Event {
                     t: sw.t,

@@ -29,6 +29,13 @@ pub struct CellParams {
     pub timeout_factor: f64,
     /// See `timeout_factor`, s.
     pub timeout_slack: f64,
+    /// The UAVs repel each other (the collision field acts).
+    pub uav_repulsion: bool,
+    /// Every UAV picks its target anew at every step, not only when its
+    /// target is done.
+    pub repick_every_step: bool,
+    /// A UAV may pick a cell another UAV already targets.
+    pub shared_targets: bool,
 }
 
 impl Default for CellParams {
@@ -39,6 +46,9 @@ impl Default for CellParams {
             cover_fraction: 0.5,
             timeout_factor: 2.0,
             timeout_slack: 60.0,
+            uav_repulsion: true,
+            repick_every_step: false,
+            shared_targets: false,
         }
     }
 }
@@ -183,6 +193,9 @@ impl CellPlanner {
     /// drops and re-picks them in UAV index order.
     pub fn update(&mut self, t: f64, positions: &[DVec2], grid: &CoverageGrid, dt: f64) {
         let reach = 0.5 * self.size.x.min(self.size.y);
+        if self.params.repick_every_step {
+            self.targets.iter_mut().for_each(|tg| *tg = None);
+        }
         for (i, &p) in positions.iter().enumerate() {
             if let Some(tg) = self.targets[i] {
                 let done =
@@ -204,10 +217,11 @@ impl CellPlanner {
             for c in 0..self.centres.len() {
                 if !self.open[c]
                     || self.barred_until[c] > t
-                    || self
-                        .targets
-                        .iter()
-                        .any(|tg| tg.is_some_and(|tg| tg.cell == c))
+                    || !self.params.shared_targets
+                        && self
+                            .targets
+                            .iter()
+                            .any(|tg| tg.is_some_and(|tg| tg.cell == c))
                 {
                     continue;
                 }

@@ -41,6 +41,51 @@ pub struct FieldParams {
     /// formation field is recomputed once per this distance flown at the top
     /// speed and held in between (0: every step), m.
     pub formation_refresh: f64,
+    /// The formation field's law (docs/MODEL.md §3).
+    pub formation_law: FormationLaw,
+    /// Within this distance of its goal the goal field falls linearly to 0
+    /// (0: constant magnitude everywhere), m (docs/MODEL.md §3).
+    pub goal_near: f64,
+}
+
+/// How the formation field acts between two UAVs (docs/MODEL.md §3).
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Hash,
+    PartialOrd,
+    Ord,
+    strum::Display,
+    strum::IntoStaticStr,
+    strum::VariantArray,
+)]
+#[strum(serialize_all = "kebab-case")]
+pub enum FormationLaw {
+    /// Attraction beyond R_f only: `k_f (d − R_f)` for `d > R_f`.
+    Pull,
+    /// A spring of rest length R_f: attraction beyond, repulsion inside (down
+    /// to R_safe, where the collision field takes over).
+    Spring,
+}
+
+impl crate::named::Named for FormationLaw {
+    const WHAT: &str = "formation law";
+}
+
+impl FieldParams {
+    /// The squared distance beyond which the formation term acts: R_f² for
+    /// the pull, 0 for the spring (inside R_safe the collision term acts
+    /// instead).
+    #[inline]
+    pub fn formation_from2(&self) -> f64 {
+        match self.formation_law {
+            FormationLaw::Pull => self.formation_radius * self.formation_radius,
+            FormationLaw::Spring => 0.0,
+        }
+    }
 }
 
 impl Default for FieldParams {
@@ -57,6 +102,8 @@ impl Default for FieldParams {
             formation_radius: 400.0,
             formation_range: 800.0,
             formation_refresh: 10.0,
+            formation_law: FormationLaw::Pull,
+            goal_near: 0.0,
         }
     }
 }
@@ -95,11 +142,13 @@ pub fn capped(f: DVec2, cap: f64) -> DVec2 {
 
 /// `k_a (p_g − p) / |p_g − p|`, zero within 1e-9 m of the goal.
 #[inline]
-pub fn goal_field(p: DVec2, goal: DVec2, k_a: f64) -> DVec2 {
+pub fn goal_field(p: DVec2, goal: DVec2, k_a: f64, near: f64) -> DVec2 {
     let d = goal - p;
     let len = d.length();
     if len < 1e-9 {
         DVec2::ZERO
+    } else if len < near {
+        d * (k_a / near)
     } else {
         d * (k_a / len)
     }
@@ -187,7 +236,7 @@ pub fn swarm_fields(positions: &[DVec2], params: &FieldParams, out: &mut [Forces
         f.formation = DVec2::ZERO;
     }
     let r_safe2 = params.safe_radius * params.safe_radius;
-    let r_f2 = params.formation_radius * params.formation_radius;
+    let r_f2 = params.formation_from2();
     for i in 0..n {
         let pi = positions[i];
         for j in i + 1..n {
@@ -232,11 +281,11 @@ mod tests {
 
     #[test]
     fn goal_field_has_constant_magnitude() {
-        let f = goal_field(DVec2::new(0.0, 0.0), DVec2::new(3.0, 4.0), 2.0);
+        let f = goal_field(DVec2::new(0.0, 0.0), DVec2::new(3.0, 4.0), 2.0, 0.0);
         assert!(close(f, DVec2::new(1.2, 1.6), 1e-12));
-        let far = goal_field(DVec2::new(0.0, 0.0), DVec2::new(3000.0, 4000.0), 2.0);
+        let far = goal_field(DVec2::new(0.0, 0.0), DVec2::new(3000.0, 4000.0), 2.0, 0.0);
         assert!(close(far, f, 1e-12));
-        assert_eq!(goal_field(DVec2::ONE, DVec2::ONE, 2.0), DVec2::ZERO);
+        assert_eq!(goal_field(DVec2::ONE, DVec2::ONE, 2.0, 0.0), DVec2::ZERO);
     }
 
     #[test]

@@ -124,7 +124,7 @@ pub fn formation_near(
     out: &mut [Forces],
     due: impl Fn(usize) -> bool,
 ) {
-    let r_f2 = params.formation_radius * params.formation_radius;
+    let r_f2 = params.formation_from2();
     let range2 = params.formation_range * params.formation_range;
     for (offset, f) in out.iter_mut().enumerate() {
         let i = first + offset;

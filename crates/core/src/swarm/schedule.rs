@@ -39,6 +39,65 @@ impl crate::named::Named for Scheme {
     const WHAT: &str = "scheme";
 }
 
+/// Where on the target side a scheme's goal lies (docs/MODEL.md §4).
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Hash,
+    PartialOrd,
+    Ord,
+    strum::Display,
+    strum::IntoStaticStr,
+    strum::VariantArray,
+)]
+#[strum(serialize_all = "kebab-case")]
+pub enum GoalRule {
+    /// One goal for the swarm: the side's midpoint.
+    Midpoint,
+    /// A uniform field perpendicular to the side: each UAV's goal is its own
+    /// projection onto the side, so each keeps its lane.
+    Lanes,
+    /// One point per UAV, drawn uniformly along the side at every switch.
+    PerUav,
+    /// One point for the swarm, drawn uniformly along the side at every switch.
+    SharedRandom,
+}
+
+impl crate::named::Named for GoalRule {
+    const WHAT: &str = "goal rule";
+}
+
+/// Which side the first leg of the quarter and composite schemes targets
+/// (docs/MODEL.md §4).
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Hash,
+    PartialOrd,
+    Ord,
+    strum::Display,
+    strum::IntoStaticStr,
+    strum::VariantArray,
+)]
+#[strum(serialize_all = "kebab-case")]
+pub enum FirstTarget {
+    /// Side b, the entry side's counter-clockwise neighbour (the quarter
+    /// scheme's own example).
+    Neighbour,
+    /// Side c, the side opposite the entry side (the flowchart's "far away").
+    Far,
+}
+
+impl crate::named::Named for FirstTarget {
+    const WHAT: &str = "first target";
+}
+
 /// τ_tf as a fraction of the crossing time W / v_c (docs/MODEL.md §4).
 pub const TO_AND_FRO_CROSSINGS: f64 = 0.925;
 /// τ_q as a fraction of the crossing time W / v_c.
@@ -60,6 +119,10 @@ pub struct ScheduleParams {
     pub arrive_distance: f64,
     /// Goal of the fixed scheme (`None`: the opposite side's midpoint).
     pub fixed_goal: Option<[f64; 2]>,
+    /// Where the goal lies on the side: to-and-fro, quarter, composite.
+    pub goal_rules: [GoalRule; 3],
+    /// The quarter and composite schemes' first target.
+    pub first_target: FirstTarget,
 }
 
 impl Default for ScheduleParams {
@@ -72,11 +135,13 @@ impl ScheduleParams {
     /// docs/MODEL.md's intervals for a ROI `width` m wide flown at `speed` m/s:
     /// τ_tf = 0.925 · W / v_c, τ_q = 0.65 · W / v_c, composite [τ_q ×4, τ_tf ×2].
     pub fn for_crossing(width: f64, speed: f64) -> Self {
+        Self::for_crossings(width, speed, TO_AND_FRO_CROSSINGS, QUARTER_CROSSINGS)
+    }
+
+    /// The intervals `tf` and `q` crossings long (a crossing: `width / speed`).
+    pub fn for_crossings(width: f64, speed: f64, tf: f64, q: f64) -> Self {
         let crossing = width / speed;
-        let (tf, q) = (
-            TO_AND_FRO_CROSSINGS * crossing,
-            QUARTER_CROSSINGS * crossing,
-        );
+        let (tf, q) = (tf * crossing, q * crossing);
         Self {
             to_and_fro: tf,
             quarter: q,
@@ -84,6 +149,22 @@ impl ScheduleParams {
             switch_on_arrival: false,
             arrive_distance: 100.0,
             fixed_goal: None,
+            goal_rules: [
+                GoalRule::Midpoint,
+                GoalRule::Midpoint,
+                GoalRule::SharedRandom,
+            ],
+            first_target: FirstTarget::Neighbour,
+        }
+    }
+
+    /// The goal rule of `scheme` (the midpoint for the schemes without one).
+    pub fn goal_rule(&self, scheme: Scheme) -> GoalRule {
+        match scheme {
+            Scheme::ToAndFro => self.goal_rules[0],
+            Scheme::Quarter => self.goal_rules[1],
+            Scheme::Composite => self.goal_rules[2],
+            Scheme::Fixed | Scheme::CellBased => GoalRule::Midpoint,
         }
     }
 
@@ -125,7 +206,7 @@ pub struct GoalSwitch {
 pub struct Schedule {
     scheme: Scheme,
     cycle: Vec<Leg>,
-    random_goals: bool,
+    rule: GoalRule,
     switch_on_arrival: bool,
     arrive_distance: f64,
     roi: Roi,
@@ -150,31 +231,33 @@ impl Schedule {
         let c = b.ccw_next();
         let d = c.ccw_next();
         let leg = |side, duration| Leg { side, duration };
+        // The quarter legs from the first target on, counter-clockwise.
+        let q = match p.first_target {
+            FirstTarget::Neighbour => [b, c, d, a],
+            FirstTarget::Far => [c, d, a, b],
+        };
         let cycle = match scheme {
             // The cell-based planner sets per-UAV goals; its schedule never switches.
             Scheme::Fixed | Scheme::CellBased => vec![leg(c, f64::INFINITY)],
             Scheme::ToAndFro => vec![leg(c, p.to_and_fro), leg(a, p.to_and_fro)],
-            Scheme::Quarter => vec![
-                leg(b, p.quarter),
-                leg(c, p.quarter),
-                leg(d, p.quarter),
-                leg(a, p.quarter),
-            ],
+            Scheme::Quarter => q.iter().map(|&s| leg(s, p.quarter)).collect(),
             Scheme::Composite => {
+                // A quarter period, then a to-and-fro period from where it ended.
                 let t = p.composite;
+                let last = q[3];
                 vec![
-                    leg(b, t[0]),
-                    leg(c, t[1]),
-                    leg(d, t[2]),
-                    leg(a, t[3]),
-                    leg(c, t[4]),
-                    leg(a, t[5]),
+                    leg(q[0], t[0]),
+                    leg(q[1], t[1]),
+                    leg(q[2], t[2]),
+                    leg(last, t[3]),
+                    leg(last.opposite(), t[4]),
+                    leg(last, t[5]),
                 ]
             }
         };
         let mut s = Self {
             scheme,
-            random_goals: scheme == Scheme::Composite,
+            rule: p.goal_rule(scheme),
             switch_on_arrival: p.switch_on_arrival
                 && !matches!(scheme, Scheme::Fixed | Scheme::CellBased),
             arrive_distance: p.arrive_distance,
@@ -202,7 +285,7 @@ impl Schedule {
         if let Some([x, y]) = self.fixed_goal {
             return DVec2::new(x, y);
         }
-        if self.random_goals {
+        if self.rule == GoalRule::SharedRandom {
             self.roi.point_on_side(side, rng.random::<f64>())
         } else {
             self.roi.midpoint(side)
@@ -212,6 +295,22 @@ impl Schedule {
     /// The scheme.
     pub fn scheme(&self) -> Scheme {
         self.scheme
+    }
+    /// Where the goal lies on the side.
+    pub fn rule(&self) -> GoalRule {
+        self.rule
+    }
+    /// Under the `per-uav` rule, one goal point for each of `n` UAVs, drawn
+    /// uniformly along the current side in UAV order; empty under the others
+    /// (the swarm shares [`goal`](Self::goal)).
+    pub fn own_goals(&self, n: usize, rng: &mut impl Rng) -> Vec<DVec2> {
+        if self.rule != GoalRule::PerUav {
+            return Vec::new();
+        }
+        let side = self.side();
+        (0..n)
+            .map(|_| self.roi.point_on_side(side, rng.random::<f64>()))
+            .collect()
     }
     /// The current target side.
     pub fn side(&self) -> Side {

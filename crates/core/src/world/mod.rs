@@ -99,6 +99,18 @@ impl Roi {
         self.point_on_side(side, 0.5)
     }
 
+    /// The point of the side nearest `p`: its foot on the side's line, kept
+    /// within the side's ends.
+    pub fn project_to_side(&self, side: Side, p: DVec2) -> DVec2 {
+        let (x, y) = (p.x.clamp(0.0, self.width), p.y.clamp(0.0, self.height));
+        match side {
+            Side::South => DVec2::new(x, 0.0),
+            Side::East => DVec2::new(self.width, y),
+            Side::North => DVec2::new(x, self.height),
+            Side::West => DVec2::new(0.0, y),
+        }
+    }
+
     /// Distance from `p` to the line of the side (positive inside the ROI).
     pub fn distance_to_side(&self, side: Side, p: DVec2) -> f64 {
         match side {

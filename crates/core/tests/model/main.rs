@@ -3,6 +3,7 @@
 
 mod architecture;
 mod cell_based;
+mod choices;
 mod common;
 mod determinism;
 mod dynamics;

@@ -64,6 +64,9 @@ pub fn grid(args: &SweepArgs) -> Result<Grid> {
     if args.duration.is_some() {
         grid.duration = args.duration;
     }
+    if args.params.is_some() {
+        grid.params = args.params.clone();
+    }
     Ok(grid)
 }
 
@@ -76,7 +79,17 @@ pub fn sweep(args: &SweepArgs, stop: &Stop) -> Result<i32> {
             grid.count()
         );
     }
-    let all = grid.expand(|name| load::load(name).map(|l| l.file), builtin::DEFAULT)?;
+    let profile = grid.params.as_deref().map(load::profile).transpose()?;
+    let all = grid.expand(
+        |name| -> Result<_> {
+            let file = load::load(name)?.file;
+            match &profile {
+                Some(p) => Ok(p.apply(&file)?),
+                None => Ok(file),
+            }
+        },
+        builtin::DEFAULT,
+    )?;
     let shard = args.shard.unwrap_or(Shard::ALL);
     let mine: Vec<_> = all.into_iter().filter(|r| shard.holds(r.index)).collect();
     let runs = sweep::check_all(&mine)?;

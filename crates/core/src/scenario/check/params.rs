@@ -8,7 +8,8 @@ use crate::scenario::ScenarioError;
 use crate::scenario::file::ScenarioFile;
 use crate::swarm::cell_based::CellParams;
 use crate::swarm::fields::FieldParams;
-use crate::swarm::schedule::{QUARTER_CROSSINGS, ScheduleParams, Scheme, TO_AND_FRO_CROSSINGS};
+use crate::swarm::fields::FormationLaw;
+use crate::swarm::schedule::{FirstTarget, GoalRule, ScheduleParams, Scheme};
 use crate::swarm::sensing::{ObstacleSensing, SensingParams};
 
 pub(super) fn sensing(
@@ -86,7 +87,19 @@ pub(super) fn fields(check: &Check, file: &ScenarioFile) -> Result<FieldParams, 
             None => (2.0 * k.formation_radius_m).min(MAX_REACH),
         },
         formation_refresh: formation_refresh(check, k.formation_refresh_m)?,
+        formation_law: FormationLaw::parse(&k.formation_law)
+            .map_err(|m| check.err("fields.formation_law", m))?,
+        goal_near: reach_or_zero(check, "fields.goal_near_m", k.goal_near_m)?,
     })
+}
+
+/// A distance that may be 0, up to [`MAX_REACH`].
+fn reach_or_zero(check: &Check, key: &str, v: f64) -> Result<f64, ScenarioError> {
+    let v = check.non_negative(key, v)?;
+    if v > MAX_REACH {
+        return Err(check.err(key, format!("{v} m is more than {MAX_REACH} m")));
+    }
+    Ok(v)
 }
 
 /// `fields.formation_refresh_m`: 0 (every step) or a distance up to [`MAX_REACH`].
@@ -117,7 +130,19 @@ pub(super) fn schedule(
     dt: f64,
 ) -> Result<ScheduleParams, ScenarioError> {
     let sc = &file.schedule;
-    let defaults = ScheduleParams::for_crossing(width, speed);
+    let crossings = |key: &str, v: f64| -> Result<f64, ScenarioError> {
+        let v = check.positive(key, v)?;
+        if v > MAX_CROSSINGS {
+            return Err(check.err(
+                key,
+                format!("{v} crossings is more than {MAX_CROSSINGS}: one leg longer than a day"),
+            ));
+        }
+        Ok(v)
+    };
+    let tf_crossings = crossings("schedule.to_and_fro_crossings", sc.to_and_fro_crossings)?;
+    let q_crossings = crossings("schedule.quarter_crossings", sc.quarter_crossings)?;
+    let defaults = ScheduleParams::for_crossings(width, speed, tf_crossings, q_crossings);
     let interval = |key: &str, set: Option<f64>, default: f64, rule: &str, used: bool| {
         let v = match set {
             Some(v) => check.positive(key, v)?,
@@ -144,8 +169,9 @@ pub(super) fn schedule(
         }
         Ok(v)
     };
-    let tf_rule = format!("{TO_AND_FRO_CROSSINGS} · W / v_c");
-    let q_rule = format!("{QUARTER_CROSSINGS} · W / v_c");
+    let tf_rule = format!("{tf_crossings} · W / v_c");
+    let q_rule = format!("{q_crossings} · W / v_c");
+    let rule = |key: &str, v: &str| GoalRule::parse(v).map_err(|m| check.err(key, m));
     let to_and_fro = interval(
         "schedule.to_and_fro_s",
         sc.to_and_fro_s,
@@ -196,8 +222,19 @@ pub(super) fn schedule(
             }
             None => None,
         },
+        goal_rules: [
+            rule("schedule.to_and_fro_goal", &sc.to_and_fro_goal)?,
+            rule("schedule.quarter_goal", &sc.quarter_goal)?,
+            rule("schedule.composite_goal", &sc.composite_goal)?,
+        ],
+        first_target: FirstTarget::parse(&sc.first_target)
+            .map_err(|m| check.err("schedule.first_target", m))?,
     })
 }
+
+/// The most crossings of the ROI a leg may last (a 1 km ROI at 100 m/s
+/// crossed this often takes a day).
+const MAX_CROSSINGS: f64 = 8640.0;
 
 pub(super) fn cells(
     check: &Check,
@@ -223,6 +260,9 @@ pub(super) fn cells(
         cover_fraction: check.in_range("cells.cover_fraction", c.cover_fraction, 0.0, 1.0)?,
         timeout_factor: check.positive("cells.timeout_factor", c.timeout_factor)?,
         timeout_slack: check.non_negative("cells.timeout_slack_s", c.timeout_slack_s)?,
+        uav_repulsion: c.uav_repulsion,
+        repick_every_step: c.repick_every_step,
+        shared_targets: c.shared_targets,
     })
 }
 
