@@ -7,6 +7,7 @@
 pub mod bench;
 pub mod compare;
 pub mod merge;
+pub mod performance;
 pub mod plots;
 pub mod reproduce;
 pub mod sbatch;

@@ -1,6 +1,7 @@
 //! Many runs flown headless: the sweep grid, its shards and its lines
 //! ([`sweep`]), on a work queue of scoped threads ([`queue`]).
 
+pub mod morris;
 pub mod queue;
 pub mod stats;
 pub mod sweep;

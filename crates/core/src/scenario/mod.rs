@@ -9,6 +9,7 @@ pub mod builtin;
 mod check;
 mod error;
 pub mod file;
+mod incident_file;
 pub mod profile;
 mod shape;
 pub mod starts;

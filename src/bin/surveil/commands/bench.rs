@@ -6,7 +6,8 @@ use crate::cli::{BenchArgs, OnOff};
 use crate::output::{Stop, say, write_atomic};
 use anyhow::{Result, bail};
 use surveil::driver::threads;
-use surveil::experiments::bench::{self, Target};
+use surveil::experiments::bench;
+use surveil::experiments::performance::{self as report, Target};
 
 /// `surveil bench`.
 pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
@@ -17,7 +18,7 @@ pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
         );
     }
     let section = if let Some(path) = &args.markdown {
-        let mut doc = bench::document_head(&bench::machine());
+        let mut doc = report::document_head(&report::machine());
         for part in [targets(args, stop)?, sizes(args, stop)?, pace(args, stop)?] {
             let Some(part) = part else {
                 return Ok(stop.code());
@@ -87,7 +88,7 @@ fn sizes(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
             }
         }
     }
-    Ok(Some(bench::sizes_section(&rows, args.seconds, all)))
+    Ok(Some(report::sizes_section(&rows, args.seconds, all)))
 }
 
 /// The pacing table over `--pace` (the document's default paces when none).
@@ -97,7 +98,7 @@ fn pace(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
         bail!("--pace {x}: a pace is from {lo} to {hi} sim seconds per wall second");
     }
     let paces = if args.pace.is_empty() {
-        bench::DOCUMENT_PACES.to_vec()
+        report::DOCUMENT_PACES.to_vec()
     } else {
         args.pace.clone()
     };
@@ -113,7 +114,7 @@ fn pace(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
         }
         rows.push(row);
     }
-    Ok(Some(bench::pace_section(&rows, &sc.name, args.seconds)))
+    Ok(Some(report::pace_section(&rows, &sc.name, args.seconds)))
 }
 
 /// The speed targets, each measured (`None`: stopped).
@@ -121,7 +122,7 @@ fn targets(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
     // The paper run, the whole process as a user starts it.
     let exe = std::env::current_exe()?;
     let mut best = f64::INFINITY;
-    for _ in 0..bench::PAPER_RUN_TRIES {
+    for _ in 0..report::PAPER_RUN_TRIES {
         if stop.any() {
             return Ok(None);
         }
@@ -142,7 +143,7 @@ fn targets(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
         }
         let (uavs, t) = target.swarm();
         let t = t.unwrap_or_else(threads::available);
-        let sc = bench::stress(uavs)?;
+        let sc = report::stress(uavs)?;
         let row = bench::measure(&sc, true, t, args.seconds, 10);
         if !args.quiet {
             eprintln!(
@@ -153,5 +154,5 @@ fn targets(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
         }
         measured.push((target, target.figure(&row)));
     }
-    Ok(Some(bench::targets_section(&measured, args.seconds)))
+    Ok(Some(report::targets_section(&measured, args.seconds)))
 }

@@ -1,0 +1,127 @@
+//! The schedules' legs, switches and goals.
+
+use super::*;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+fn params() -> ScheduleParams {
+    ScheduleParams::default()
+}
+
+#[test]
+fn default_intervals_are_model_section_4() {
+    let p = params();
+    assert!((p.to_and_fro - 185.0).abs() < 1e-9 && (p.quarter - 130.0).abs() < 1e-9);
+    assert_eq!(p.composite[..4], [p.quarter; 4]);
+    assert_eq!(p.composite[4..], [p.to_and_fro; 2]);
+    assert_eq!((p.switch_on_arrival, p.arrive_distance), (false, 100.0));
+}
+
+#[test]
+fn a_leg_shorter_than_the_step_switches_once_per_update_and_never_loops() {
+    // Far below the step: 1 ms legs updated every 0.1 s. The schedule falls
+    // behind the clock rather than switching a hundred times in one call.
+    let mut p = params();
+    p.quarter = 1e-3;
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let mut s = Schedule::new(Scheme::Quarter, &p, ROI, Side::West, &mut rng);
+    let switches = (1..=1000)
+        .filter(|k| s.update(*k as f64 * 0.1, DVec2::ZERO, &mut rng).is_some())
+        .count();
+    assert_eq!(switches, 1000);
+    assert_eq!(s.leg(), 1000);
+}
+const ROI: Roi = Roi {
+    width: 2000.0,
+    height: 2000.0,
+};
+
+fn run(scheme: Scheme, seed: u64) -> (Vec<Side>, Vec<f64>, Vec<DVec2>) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut s = Schedule::new(scheme, &params(), ROI, Side::West, &mut rng);
+    let mut sides = vec![s.side()];
+    let mut times = vec![0.0];
+    let mut goals = vec![s.goal()];
+    for k in 1..=50_000 {
+        let t = k as f64 * 0.1;
+        if let Some(sw) = s.update(t, DVec2::new(1000.0, 1000.0), &mut rng) {
+            sides.push(sw.side);
+            times.push(sw.t);
+            goals.push(sw.goal);
+        }
+    }
+    (sides, times, goals)
+}
+
+#[test]
+fn each_scheme_visits_its_sides_on_time_over_5000_s() {
+    use Side::*;
+    let (sides, times, goals) = run(Scheme::Fixed, 1);
+    assert_eq!((sides, times), (vec![East], vec![0.0]));
+    assert_eq!(goals[0], DVec2::new(2000.0, 1000.0));
+
+    let (sides, times, goals) = run(Scheme::ToAndFro, 1);
+    assert_eq!(sides.len(), 1 + (5000.0f64 / 185.0).floor() as usize);
+    for (i, side) in sides.iter().enumerate() {
+        assert_eq!(*side, if i % 2 == 0 { East } else { West });
+        assert!((times[i] - 185.0 * i as f64).abs() < 1e-9);
+    }
+    assert_eq!(goals[1], DVec2::new(0.0, 1000.0));
+
+    let (sides, times, _) = run(Scheme::Quarter, 1);
+    assert_eq!(&sides[..6], &[South, East, North, West, South, East]);
+    assert_eq!(sides.len(), 1 + (5000.0f64 / 130.0).floor() as usize);
+    assert!(
+        times
+            .iter()
+            .enumerate()
+            .all(|(i, t)| (t - 130.0 * i as f64).abs() < 1e-9)
+    );
+
+    let (sides, times, _) = run(Scheme::Composite, 1);
+    assert_eq!(
+        &sides[..9],
+        &[South, East, North, West, East, West, South, East, North]
+    );
+    let cycle = [130.0, 130.0, 130.0, 130.0, 185.0, 185.0];
+    let mut t = 0.0;
+    for (i, ti) in times.iter().enumerate() {
+        assert!((ti - t).abs() < 1e-9, "switch {i} at {ti}, expected {t}");
+        t += cycle[i % 6];
+    }
+    assert!(t > 5000.0 && t - cycle[(times.len() - 1) % 6] <= 5000.0);
+}
+
+#[test]
+fn composite_goals_are_seeded_and_lie_on_the_target_side() {
+    let (sides, _, a) = run(Scheme::Composite, 7);
+    let (_, _, b) = run(Scheme::Composite, 7);
+    let (_, _, c) = run(Scheme::Composite, 8);
+    assert_eq!(a, b);
+    assert_ne!(a, c);
+    for (side, g) in sides.iter().zip(&a) {
+        assert!(ROI.distance_to_side(*side, *g).abs() < 1e-9);
+    }
+    // Not all at the midpoint.
+    assert!(
+        a.iter()
+            .zip(&sides)
+            .any(|(g, s)| g.distance(ROI.midpoint(*s)) > 50.0)
+    );
+}
+
+#[test]
+fn arrival_switches_early() {
+    let mut p = params();
+    p.switch_on_arrival = true;
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let mut s = Schedule::new(Scheme::ToAndFro, &p, ROI, Side::West, &mut rng);
+    assert!(
+        s.update(10.0, DVec2::new(1000.0, 1000.0), &mut rng)
+            .is_none()
+    );
+    let sw = s
+        .update(10.1, DVec2::new(1950.0, 1000.0), &mut rng)
+        .unwrap();
+    assert!(sw.on_arrival && sw.side == Side::West && sw.t == 10.1);
+}

@@ -1,0 +1,194 @@
+//! `docs/PERFORMANCE.md`: the speed targets, and the document `surveil
+//! bench --markdown` writes from the measurements, dated with the machine.
+
+use super::bench::{BenchRow, PaceRow, pace_table, table};
+use super::table::Table;
+use crate::scenario::{Scenario, ScenarioError};
+
+/// How many times the paper run is timed as a whole process (the best counts).
+pub const PAPER_RUN_TRIES: usize = 5;
+
+/// The paces the document measures when none is asked for.
+pub const DOCUMENT_PACES: [f64; 3] = [10.0, 30.0, 100.0];
+
+/// A speed target: what is measured, and the figure it must reach.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Target {
+    /// The paper run (6 UAVs, 4800 s) as a whole process, seconds.
+    PaperRun,
+    /// stress-10k with 1,000 UAVs on one thread, UAV-steps per second.
+    Thousand,
+    /// stress-10k, 10,000 UAVs on every core, times real time.
+    TenThousand,
+}
+
+impl Target {
+    /// The swarm size (`None`: stress-10k's own) and the thread count
+    /// (`None`: every core) of a stress target.
+    pub fn swarm(self) -> (Option<u32>, Option<usize>) {
+        match self {
+            Target::PaperRun => (None, Some(1)),
+            Target::Thousand => (Some(1000), Some(1)),
+            Target::TenThousand => (None, None),
+        }
+    }
+
+    /// The figure of a stress target's row.
+    pub fn figure(self, row: &BenchRow) -> f64 {
+        match self {
+            Target::Thousand => row.uav_steps_per_s(),
+            _ => row.realtime(),
+        }
+    }
+
+    /// What is measured, for the table.
+    fn what(self) -> &'static str {
+        match self {
+            Target::PaperRun => {
+                "the paper run (6 UAVs, 4800 s), whole process: `surveil run --no-viz -q`, best of 5"
+            }
+            Target::Thousand => "stress-10k with 1,000 UAVs, 1 thread, coverage on",
+            Target::TenThousand => "stress-10k (10,000 UAVs), every core, coverage on",
+        }
+    }
+
+    /// The figure as the table prints it, the target, and whether it is met.
+    fn judge(self, figure: f64) -> (String, &'static str, bool) {
+        match self {
+            Target::PaperRun => (format!("{figure:.3} s"), "≤ 0.1 s", figure <= 0.1),
+            Target::Thousand => (
+                format!("{:.2} M UAV-steps/s", figure / 1e6),
+                "≥ 1.2 M UAV-steps/s",
+                figure >= 1.2e6,
+            ),
+            Target::TenThousand => (
+                format!("{figure:.1}× real time"),
+                "≥ 12× real time",
+                figure >= 12.0,
+            ),
+        }
+    }
+}
+
+/// stress-10k, with `uavs` UAVs where given.
+pub fn stress(uavs: Option<u32>) -> Result<Scenario, ScenarioError> {
+    let text = crate::scenario::builtin::text("stress-10k").unwrap_or_default();
+    let mut file = crate::ScenarioFile::from_toml(text, "stress-10k")?;
+    if let Some(n) = uavs {
+        file.swarm.uavs = Some(n);
+    }
+    Scenario::from_file(&file, "stress-10k")
+}
+
+/// This machine in one line: the processor, its cores, its memory (Linux;
+/// "unknown" where it cannot tell).
+pub fn machine() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split_once(':'))
+                .map(|(_, v)| v.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown processor".into());
+    let mem = std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|s| {
+            let kb: f64 = s
+                .lines()
+                .find(|l| l.starts_with("MemTotal:"))?
+                .split_whitespace()
+                .nth(1)?
+                .parse()
+                .ok()?;
+            Some(format!("{:.0} GiB", kb / (1024.0 * 1024.0)))
+        })
+        .unwrap_or_else(|| "unknown memory".into());
+    format!(
+        "{cpu}, {} cores, {mem}",
+        crate::driver::threads::available()
+    )
+}
+
+/// Today's date (UTC), `YYYY-MM-DD`.
+pub fn today() -> String {
+    let days = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs() / 86_400) as i64;
+    // Civil date from days since 1970-01-01 (Howard Hinnant's algorithm).
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    format!("{year:04}-{month:02}-{day:02}")
+}
+
+/// The dating line under each table.
+fn dated(machine: &str) -> String {
+    format!("Measured {} on {machine}.\n\n", today())
+}
+
+/// The document's head: what it is and how it is regenerated.
+pub fn document_head(machine: &str) -> String {
+    format!(
+        "# How fast surveil runs\n\n\
+         Written by `surveil bench --markdown docs/PERFORMANCE.md` (every figure \
+         below is measured by that command; none is edited by hand), on {machine}. \
+         A virtual machine's speed drifts between runs minutes apart, so compare \
+         rows of one document. `cargo bench` measures the step and the logging \
+         with criterion.\n\n"
+    )
+}
+
+/// The targets table: each figure against its target.
+pub fn targets_section(measured: &[(Target, f64)], seconds: f64) -> String {
+    let machine = machine();
+    let mut s = format!(
+        "## Speed targets\n\n`surveil bench --targets --seconds {seconds}`: each stress row \
+         steps for at least {seconds} s of wall time.\n\n{}",
+        dated(&machine)
+    );
+    let mut t = Table::new(&["measure", "figure>", "target>", "met"]);
+    for &(target, figure) in measured {
+        let (shown, goal, met) = target.judge(figure);
+        t.row([
+            target.what().to_string(),
+            shown,
+            goal.to_string(),
+            if met { "yes" } else { "**no**" }.to_string(),
+        ]);
+    }
+    s += &t.markdown();
+    s + "\n"
+}
+
+/// The throughput table, with what it measures.
+pub fn sizes_section(rows: &[BenchRow], seconds: f64, cores: usize) -> String {
+    format!(
+        "## Throughput against swarm size\n\n`surveil bench --seconds {seconds}`: each \
+         row steps the swarm for at least {seconds} s (and 10 steps) after 5 untimed \
+         steps, on {cores} cores. N = 6 is the paper's default scenario; larger N are \
+         generated at stress-10k's density (100 UAVs and 2 obstacles per km²), so the \
+         cost per UAV-step should not grow with N.\n\n{}{}\n",
+        dated(&machine()),
+        table(rows)
+    )
+}
+
+/// The pacing table, with what it measures.
+pub fn pace_section(rows: &[PaceRow], scenario: &str, seconds: f64) -> String {
+    format!(
+        "## Keeping the pace of a live run\n\n`surveil bench --pace X,..`: {scenario} \
+         played at each pace for {seconds} s of wall time, a frame every 2 sim s; the \
+         gaps are between two frames, and a 1 ms sleeper's largest gap is the \
+         machine's own stall over the same time.\n\n{}{}\n",
+        dated(&machine()),
+        pace_table(rows)
+    )
+}
