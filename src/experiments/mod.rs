@@ -11,6 +11,7 @@ pub mod performance;
 pub mod plots;
 pub mod reproduce;
 pub mod sbatch;
+pub mod sensitivity;
 pub mod size;
 pub mod summarize;
 pub mod table;

@@ -125,3 +125,72 @@ pub fn line_chart(
     root.present().map_err(|e| err(&e))?;
     Ok(())
 }
+
+/// A tick label without spurious decimals: `5000`, not `5000.0`; `0.25`.
+fn tick(v: &f64) -> String {
+    let s = format!("{v:.4}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
+/// One labelled point of a scatter chart.
+pub struct Labelled {
+    /// Its label, drawn beside it.
+    pub label: String,
+    /// x.
+    pub x: f64,
+    /// y.
+    pub y: f64,
+}
+
+/// Draws labelled points into a 1000 × 620 PNG at `path`, both axes from 0.
+pub fn scatter(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    points: &[Labelled],
+) -> Result<(), String> {
+    fonts();
+    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let finite = points.iter().filter(|p| p.x.is_finite() && p.y.is_finite());
+    let (x1, y1) = finite.fold((0.0f64, 0.0f64), |(x, y), p| (x.max(p.x), y.max(p.y)));
+    // Room on the right for the last point's label.
+    let (x1, y1) = (
+        if x1 > 0.0 { x1 * 1.35 } else { 1.0 },
+        if y1 > 0.0 { y1 * 1.15 } else { 1.0 },
+    );
+    let root = BitMapBackend::new(path, (1000, 620)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 26))
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(80)
+        .build_cartesian_2d(0.0..x1, 0.0..y1)
+        .map_err(|e| err(&e))?;
+    chart
+        .configure_mesh()
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .label_style(("sans-serif", 16))
+        .axis_desc_style(("sans-serif", 18))
+        .draw()
+        .map_err(|e| err(&e))?;
+    let blue = RGBColor(31, 119, 180);
+    for p in points.iter().filter(|p| p.x.is_finite() && p.y.is_finite()) {
+        chart
+            .draw_series([Circle::new((p.x, p.y), 5, blue.filled())])
+            .map_err(|e| err(&e))?;
+        chart
+            .draw_series([Text::new(
+                format!("  {}", p.label),
+                (p.x, p.y),
+                ("sans-serif", 15).into_font(),
+            )])
+            .map_err(|e| err(&e))?;
+    }
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}

@@ -13,6 +13,7 @@ mod readme;
 mod recording;
 mod reproduce;
 mod scale;
+mod sensitivity;
 mod size;
 mod sweep;
 mod terminal;

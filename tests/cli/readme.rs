@@ -1,6 +1,7 @@
 //! The README says what the program does: every command line in its `sh`
-//! blocks runs as printed (in order, in one folder, with the files its
-//! `<!-- file: NAME -->` blocks hold), its synopses name exactly the flags
+//! blocks runs as printed (in order, in one folder that sees the
+//! repository's `scenarios/`, with the files its `<!-- file: NAME -->`
+//! blocks hold), its synopses name exactly the flags
 //! of each command's `--help`, its table lists exactly the built-in
 //! scenarios, and it stays short enough to read in ten minutes.
 
@@ -124,6 +125,12 @@ fn serve(dir: &std::path::Path, args: &[String]) {
 #[test]
 fn every_command_line_runs_as_printed() {
     let dir = common::tmp("readme");
+    // As from the repository's top: its scenario files are where the lines say.
+    std::os::unix::fs::symlink(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"),
+        dir.join("scenarios"),
+    )
+    .unwrap();
     for name in file_names() {
         std::fs::write(dir.join(&name), file_block(&name)).unwrap();
     }

@@ -41,6 +41,10 @@ pub enum Command {
     /// scheme (over several seeds): grows N, then bisects; prints the table,
     /// writes it as CSV and a PNG curve with the target line.
     Size(Box<SizeArgs>),
+    /// Screen which parameters move which metrics (Morris elementary
+    /// effects) over a sweep grid: the design, its runs (shardable), the
+    /// table of μ*, μ and σ per metric, and a μ*–σ chart per metric.
+    Sensitivity(SensitivityArgs),
     /// Measure the step's throughput against swarm size (UAV-steps/s and
     /// real-time factor), with and without coverage, on 1 and all threads.
     Bench(BenchArgs),
@@ -270,6 +274,30 @@ pub struct SweepArgs {
     /// CPUs per array task [default: --threads, else 2].
     #[arg(long, value_name = "N", requires = "sbatch")]
     pub cpus_per_task: Option<usize>,
+    /// No progress bar.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct SensitivityArgs {
+    /// The study: a TOML file with its [grid], [[parameter]]s and [[metric]]s.
+    #[arg(value_name = "SPEC.toml")]
+    pub spec: std::path::PathBuf,
+    /// Folder for design.csv, runs.jsonl, sensitivity.md, sensitivity.csv
+    /// and the charts.
+    #[arg(long, value_name = "DIR", default_value = "sensitivity")]
+    pub out: std::path::PathBuf,
+    /// Worker threads (default: one per core).
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// Fly only shard K of N of the runs into DIR/runs-K.jsonl, and stop
+    /// (analyse with --from once every shard is flown).
+    #[arg(long, value_name = "K/N", conflicts_with = "from")]
+    pub shard: Option<surveil::experiments::sweep::Shard>,
+    /// Analyse these lines (the shards') instead of flying.
+    #[arg(long, value_name = "FILE.jsonl", num_args = 1..)]
+    pub from: Vec<std::path::PathBuf>,
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,

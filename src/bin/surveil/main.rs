@@ -56,6 +56,7 @@ fn main() {
         Command::Compare(args) => compare::compare(&args, &stop),
         Command::Reproduce(args) => reproduce::reproduce(&args, &stop),
         Command::Size(args) => size::size(&args, &stop),
+        Command::Sensitivity(args) => sensitivity::sensitivity(&args, &stop),
         Command::Merge(args) => merge::merge(&args),
         Command::Summarize(args) => summarize::summarize(&args),
         Command::Scenarios { dump } => scenarios::scenarios(dump.as_deref()),

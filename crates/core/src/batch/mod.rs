@@ -3,5 +3,6 @@
 
 pub mod morris;
 pub mod queue;
+pub mod sensitivity;
 pub mod stats;
 pub mod sweep;

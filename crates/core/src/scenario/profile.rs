@@ -55,6 +55,15 @@ impl Profile {
         Ok(profile)
     }
 
+    /// A profile of `table` (sections of keys) as it is; [`apply`](Self::apply)
+    /// checks its keys.
+    pub fn from_table(table: toml::Table, source: &str) -> Self {
+        Self {
+            source: source.to_string(),
+            table,
+        }
+    }
+
     /// The built-in profile `name`, if there is one.
     pub fn builtin(name: &str) -> Option<Result<Self, ScenarioError>> {
         BUILTIN

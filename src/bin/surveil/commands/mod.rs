@@ -6,6 +6,7 @@ pub mod merge;
 pub mod reproduce;
 pub mod run;
 pub mod scenarios;
+pub mod sensitivity;
 pub mod size;
 pub mod summarize;
 pub mod sweep;

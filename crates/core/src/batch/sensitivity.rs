@@ -1,0 +1,305 @@
+//! A sensitivity study: which of the declared parameters move the declared
+//! metrics, by Morris screening ([`super::morris`]) over a sweep grid. Every
+//! point of the design flies the whole grid (the same scenarios, schemes,
+//! swarm sizes and seeds: common random numbers), with the point's values in
+//! place of the scenario's; a metric of a point is the mean of a key over
+//! the point's runs that pass its filter, or the margin between two such
+//! means (`S̄(composite) − S̄(to-and-fro)`).
+//!
+//! The three steps are apart: [`Study::runs`] gives every run (so a shard
+//! can fly part of them), and [`Study::analyse`] reads the flown lines back.
+
+use super::morris::{self, Design, Effects, Factor, Kind, Value};
+use super::sweep::{Grid, RunSpec};
+use crate::scenario::profile::Profile;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::Deserialize;
+use serde_json::Value as Json;
+
+/// A study as its TOML file writes it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudyFile {
+    /// The runs every point flies.
+    pub grid: Grid,
+    /// Levels of the Morris grid (even; default 4).
+    #[serde(default = "d_levels")]
+    pub levels: usize,
+    /// Trajectories (default 10).
+    #[serde(default = "d_trajectories")]
+    pub trajectories: usize,
+    /// Seed of the design's own RNG (the points; the runs keep the grid's seeds).
+    #[serde(default = "d_seed")]
+    pub design_seed: u64,
+    /// Bootstrap draws for μ*'s interval (default 1000).
+    #[serde(default = "d_bootstrap")]
+    pub bootstrap: usize,
+    /// The parameters screened.
+    #[serde(rename = "parameter")]
+    pub parameters: Vec<ParameterFile>,
+    /// The metrics they are screened on.
+    #[serde(rename = "metric")]
+    pub metrics: Vec<MetricFile>,
+}
+
+fn d_levels() -> usize {
+    4
+}
+fn d_trajectories() -> usize {
+    10
+}
+fn d_seed() -> u64 {
+    1
+}
+fn d_bootstrap() -> usize {
+    1000
+}
+
+/// A parameter: a scenario key (`section.key`) and its range or values.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParameterFile {
+    /// `section.key` of the scenario file, e.g. `schedule.quarter_s`.
+    pub key: String,
+    /// Lower bound (numbers).
+    pub lo: Option<f64>,
+    /// Upper bound (numbers).
+    pub hi: Option<f64>,
+    /// Levels even in the logarithm.
+    #[serde(default)]
+    pub log: bool,
+    /// Whole numbers only.
+    #[serde(default)]
+    pub integer: bool,
+    /// The values of a categorical parameter.
+    pub values: Option<Vec<String>>,
+}
+
+/// Which runs of a point a mean takes.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Filter {
+    /// Only this scheme.
+    pub scheme: Option<String>,
+    /// Only this swarm size.
+    pub uavs: Option<u64>,
+    /// Only this scenario (its name in the metrics).
+    pub scenario: Option<String>,
+}
+
+/// A metric: the mean of a metrics-JSON key over the runs its filter keeps,
+/// minus, for a margin, the mean over the runs `minus` keeps.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MetricFile {
+    /// Its name in the tables.
+    pub name: String,
+    /// The metrics-JSON key averaged (a number; `null`s count as missing).
+    pub key: String,
+    /// Only this scheme's runs.
+    pub scheme: Option<String>,
+    /// Only this swarm size's runs.
+    pub uavs: Option<u64>,
+    /// Only this scenario's runs.
+    pub scenario: Option<String>,
+    /// For a margin: the runs whose mean is taken off.
+    pub minus: Option<Filter>,
+}
+
+impl MetricFile {
+    /// The runs the metric's mean takes.
+    pub fn filter(&self) -> Filter {
+        Filter {
+            scheme: self.scheme.clone(),
+            uavs: self.uavs,
+            scenario: self.scenario.clone(),
+        }
+    }
+}
+
+/// Why a study cannot be set up.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StudyError {
+    /// The design is not one.
+    #[error(transparent)]
+    Design(#[from] morris::DesignError),
+    /// A parameter is not declared right.
+    #[error("parameter `{0}`: {1}")]
+    Parameter(String, String),
+    /// No metric.
+    #[error("a study needs at least one [[metric]]")]
+    NoMetric,
+    /// Too many runs.
+    #[error("the study flies {0} runs, more than the limit of {1}")]
+    TooMany(usize, usize),
+}
+
+/// A checked study: its design, its points and its grid.
+#[derive(Debug, Clone)]
+pub struct Study {
+    /// The file.
+    pub file: StudyFile,
+    /// The Morris design.
+    pub design: Design,
+    /// The design's points in the unit cube, in order.
+    pub points: Vec<Vec<f64>>,
+}
+
+impl Study {
+    /// Checks `file` and draws its design.
+    pub fn new(file: StudyFile) -> Result<Self, StudyError> {
+        let mut factors = Vec::new();
+        for p in &file.parameters {
+            let bad = |why: &str| StudyError::Parameter(p.key.clone(), why.into());
+            let mut parts = p.key.split('.');
+            let (Some(section), Some(_), None) = (parts.next(), parts.next(), parts.next()) else {
+                return Err(bad("a key of a section, `section.key`"));
+            };
+            if !crate::scenario::profile::SECTIONS.contains(&section) {
+                return Err(bad("not a section of the model's parameters"));
+            }
+            let kind = match (&p.values, p.lo, p.hi) {
+                (Some(values), None, None) => Kind::Choice(values.clone()),
+                (None, Some(lo), Some(hi)) if p.integer => Kind::Integer {
+                    lo: lo.round() as i64,
+                    hi: hi.round() as i64,
+                },
+                (None, Some(lo), Some(hi)) => Kind::Real { lo, hi, log: p.log },
+                _ => return Err(bad("give `lo` and `hi`, or `values`")),
+            };
+            factors.push(Factor {
+                key: p.key.clone(),
+                kind,
+            });
+        }
+        if file.metrics.is_empty() {
+            return Err(StudyError::NoMetric);
+        }
+        let design = Design {
+            factors,
+            levels: file.levels,
+            trajectories: file.trajectories,
+        };
+        design.check()?;
+        let runs = design
+            .trajectories
+            .saturating_mul(design.trajectory_len())
+            .saturating_mul(file.grid.count());
+        if runs > super::sweep::MAX_RUNS {
+            return Err(StudyError::TooMany(runs, super::sweep::MAX_RUNS));
+        }
+        let points = morris::sample(&design, &mut ChaCha8Rng::seed_from_u64(file.design_seed))?;
+        Ok(Self {
+            file,
+            design,
+            points,
+        })
+    }
+
+    /// Runs per point: the grid's.
+    pub fn per_point(&self) -> usize {
+        self.file.grid.count()
+    }
+
+    /// The profile of point `k`: its parameters' values as scenario keys.
+    pub fn profile(&self, k: usize) -> Profile {
+        let mut table = toml::Table::new();
+        for (f, &u) in self.design.factors.iter().zip(&self.points[k]) {
+            let (section, key) = f.key.split_once('.').unwrap_or((&f.key, ""));
+            let value = match f.value(u) {
+                Value::Real(v) => toml::Value::Float(v),
+                Value::Integer(v) => toml::Value::Integer(v),
+                Value::Choice(v) => toml::Value::String(v),
+            };
+            let entry = table
+                .entry(section.to_string())
+                .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+            if let Some(t) = entry.as_table_mut() {
+                t.insert(key.to_string(), value);
+            }
+        }
+        Profile::from_table(table, &format!("point {k}"))
+    }
+
+    /// Every run of the study, in index order: point after point, each the
+    /// whole grid (`grid_runs`, from [`Grid::expand`]) under the point's values.
+    pub fn runs(&self, grid_runs: &[RunSpec]) -> Result<Vec<RunSpec>, crate::ScenarioError> {
+        let n = grid_runs.len();
+        let mut out = Vec::with_capacity(self.points.len() * n);
+        for k in 0..self.points.len() {
+            let profile = self.profile(k);
+            for r in grid_runs {
+                out.push(RunSpec {
+                    index: k * n + r.index,
+                    source: r.source.clone(),
+                    file: profile.apply(&r.file)?,
+                });
+            }
+        }
+        Ok(out)
+    }
+
+    /// The metrics of every point from the flown lines (JSON objects with
+    /// their `run` index), in the points' order; a point with no run its
+    /// filter keeps gets NaN.
+    pub fn metric_values(&self, lines: &[Json]) -> Vec<Vec<f64>> {
+        let n = self.per_point().max(1);
+        let mut by_point: Vec<Vec<&Json>> = vec![Vec::new(); self.points.len()];
+        for l in lines {
+            if let Some(run) = l["run"].as_u64()
+                && let Some(v) = by_point.get_mut(run as usize / n)
+            {
+                v.push(l);
+            }
+        }
+        let mean = |runs: &[&Json], key: &str, f: &Filter| {
+            let keep = |r: &&&Json| {
+                f.scheme.as_deref().is_none_or(|s| r["scheme"] == s)
+                    && f.uavs.is_none_or(|u| r["uavs"] == u)
+                    && f.scenario.as_deref().is_none_or(|s| r["scenario"] == s)
+            };
+            let v: Vec<f64> = runs
+                .iter()
+                .filter(keep)
+                .filter_map(|r| r[key].as_f64())
+                .collect();
+            super::stats::mean_sd(&v).0
+        };
+        self.file
+            .metrics
+            .iter()
+            .map(|m| {
+                by_point
+                    .iter()
+                    .map(|runs| {
+                        let a = mean(runs, &m.key, &m.filter());
+                        match &m.minus {
+                            Some(minus) => a - mean(runs, &m.key, minus),
+                            None => a,
+                        }
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The screening of each metric: its name and each parameter's effects.
+    pub fn analyse(&self, lines: &[Json]) -> Vec<(String, Vec<Effects>)> {
+        let mut rng = ChaCha8Rng::seed_from_u64(self.file.design_seed ^ 0x5eed);
+        self.metric_values(lines)
+            .into_iter()
+            .zip(&self.file.metrics)
+            .map(|(y, m)| {
+                let e = morris::analyse(
+                    &self.design,
+                    &self.points,
+                    &y,
+                    self.file.bootstrap,
+                    &mut rng,
+                );
+                (m.name.clone(), e)
+            })
+            .collect()
+    }
+}

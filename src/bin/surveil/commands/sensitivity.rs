@@ -1,0 +1,133 @@
+//! `surveil sensitivity SPEC.toml`: the design, its runs, the screening.
+
+use crate::cli::SensitivityArgs;
+use crate::load;
+use crate::output::{Stop, say, write_atomic};
+use anyhow::{Context, Result, bail};
+use surveil::batch::sensitivity::{Study, StudyFile};
+use surveil::batch::sweep::{self, Shard};
+use surveil::experiments::sensitivity as report;
+use surveil::scenario::builtin;
+
+/// `surveil sensitivity`.
+pub fn sensitivity(args: &SensitivityArgs, stop: &Stop) -> Result<i32> {
+    let name = args.spec.display().to_string();
+    let text =
+        std::fs::read_to_string(&args.spec).with_context(|| format!("cannot read {name}"))?;
+    let file: StudyFile = toml::from_str(&text).map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
+    let study = Study::new(file).map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
+    let grid = &study.file.grid;
+    let profile = grid.params.as_deref().map(load::profile).transpose()?;
+    let grid_runs = grid.expand(
+        |s| -> Result<_> {
+            let f = load::load(s)?.file;
+            match &profile {
+                Some(p) => Ok(p.apply(&f)?),
+                None => Ok(f),
+            }
+        },
+        builtin::DEFAULT,
+    )?;
+    let all = study.runs(&grid_runs)?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create {}", args.out.display()))?;
+    write_atomic(&args.out.join("design.csv"), &report::design_csv(&study))?;
+    let lines = if args.from.is_empty() {
+        let shard = args.shard.unwrap_or(Shard::ALL);
+        let mine: Vec<_> = all.into_iter().filter(|r| shard.holds(r.index)).collect();
+        // Every run is checked before any is flown.
+        let runs = sweep::check_all(&mine)?;
+        let flown = fly(args, &runs, stop)?;
+        let Some(flown) = flown else {
+            return Ok(stop.code());
+        };
+        let text: String = flown.iter().map(|l| l.to_string() + "\n").collect();
+        if shard != Shard::ALL {
+            let path = args.out.join(format!("runs-{}.jsonl", shard.k));
+            write_atomic(&path, &text)?;
+            say!(
+                "{} runs (shard {}/{}) written to {}; analyse with --from once every shard is flown",
+                flown.len(),
+                shard.k,
+                shard.count,
+                path.display()
+            );
+            return Ok(0);
+        }
+        write_atomic(&args.out.join("runs.jsonl"), &text)?;
+        flown
+    } else {
+        read_lines(&args.from, all.len())?
+    };
+    let values = study.metric_values(&lines);
+    write_atomic(
+        &args.out.join("outputs.csv"),
+        &report::outputs_csv(&study, &values),
+    )?;
+    let results = study.analyse(&lines);
+    let md = report::markdown(&study, &results);
+    write_atomic(&args.out.join("sensitivity.md"), &md)?;
+    write_atomic(&args.out.join("sensitivity.csv"), &report::csv(&results))?;
+    report::plots(&args.out, &results).map_err(anyhow::Error::msg)?;
+    say!("{}", md.trim_end());
+    Ok(0)
+}
+
+/// Flies `runs` with a progress bar; `None` when stopped.
+fn fly(
+    args: &SensitivityArgs,
+    runs: &[(usize, String, surveil::Scenario)],
+    stop: &Stop,
+) -> Result<Option<Vec<serde_json::Value>>> {
+    let threads = super::threads(args.threads.unwrap_or(0));
+    let pb = indicatif::ProgressBar::new(runs.len() as u64);
+    if args.quiet {
+        pb.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    } else {
+        pb.set_style(
+            indicatif::ProgressStyle::with_template(
+                "sensitivity [{bar:30}] {pos}/{len} runs, eta {eta}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+            .progress_chars("=> "),
+        );
+    }
+    let mut out = Vec::with_capacity(runs.len());
+    let mut on_line = |line: &sweep::SweepLine| {
+        out.push(serde_json::to_value(line).unwrap_or_default());
+        pb.inc(1);
+    };
+    sweep::fly(runs, threads, &|| stop.any(), &mut on_line);
+    pb.finish_and_clear();
+    Ok((!stop.any()).then_some(out))
+}
+
+/// The lines of `files`, which must hold every one of the `count` runs once.
+fn read_lines(files: &[std::path::PathBuf], count: usize) -> Result<Vec<serde_json::Value>> {
+    let mut lines = Vec::new();
+    let mut seen = vec![false; count];
+    for f in files {
+        let text =
+            std::fs::read_to_string(f).with_context(|| format!("cannot read {}", f.display()))?;
+        for (i, l) in text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty())
+        {
+            let v: serde_json::Value = serde_json::from_str(l)
+                .with_context(|| format!("{}:{}: not a JSON line", f.display(), i + 1))?;
+            let Some(run) = v["run"].as_u64().map(|r| r as usize).filter(|&r| r < count) else {
+                bail!("{}:{}: no run index of this study", f.display(), i + 1);
+            };
+            if std::mem::replace(&mut seen[run], true) {
+                bail!("{}:{}: run {run} is there twice", f.display(), i + 1);
+            }
+            lines.push(v);
+        }
+    }
+    let missing = seen.iter().filter(|s| !**s).count();
+    if missing > 0 {
+        bail!("{missing} of the study's {count} runs are missing from the --from files");
+    }
+    Ok(lines)
+}

@@ -1,0 +1,79 @@
+//! `surveil sensitivity`: a small study writes its design, runs, table and
+//! charts; shards analysed with `--from` give the very table one process
+//! gives; a bad study is refused with its reason.
+
+use crate::common;
+
+const SPEC: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/studies/small.toml");
+
+#[test]
+fn a_small_study_screens_its_parameters_and_shards_agree() {
+    let dir = common::tmp("sensitivity");
+    common::surveil(&dir, &["sensitivity", SPEC, "--out", "one", "-q"]);
+    for f in [
+        "design.csv",
+        "runs.jsonl",
+        "outputs.csv",
+        "sensitivity.md",
+        "sensitivity.csv",
+        "coverage.png",
+    ] {
+        assert!(dir.join("one").join(f).exists(), "{f}");
+    }
+    let table = std::fs::read_to_string(dir.join("one/sensitivity.csv")).unwrap();
+    // Two metrics × three parameters, and the design's 4 × (3 + 1) points × 2 runs flown.
+    assert_eq!(table.lines().count(), 1 + 2 * 3, "{table}");
+    let runs = std::fs::read_to_string(dir.join("one/runs.jsonl")).unwrap();
+    assert_eq!(runs.lines().count(), 4 * 4 * 2);
+    for k in ["1/2", "2/2"] {
+        common::surveil(
+            &dir,
+            &["sensitivity", SPEC, "--out", "sh", "--shard", k, "-q"],
+        );
+    }
+    common::surveil(
+        &dir,
+        &[
+            "sensitivity",
+            SPEC,
+            "--out",
+            "sh",
+            "--from",
+            "sh/runs-1.jsonl",
+            "sh/runs-2.jsonl",
+            "-q",
+        ],
+    );
+    let sharded = std::fs::read_to_string(dir.join("sh/sensitivity.csv")).unwrap();
+    assert_eq!(table, sharded);
+    // One shard alone is not the study.
+    let out = common::output(
+        &dir,
+        &[
+            "sensitivity",
+            SPEC,
+            "--out",
+            "sh",
+            "--from",
+            "sh/runs-1.jsonl",
+        ],
+    );
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("runs are missing"));
+}
+
+#[test]
+fn a_parameter_outside_the_model_is_refused() {
+    let dir = common::tmp("sensitivity-bad");
+    let spec = std::fs::read_to_string(SPEC)
+        .unwrap()
+        .replace("key = \"fields.goal_gain\"", "key = \"roi.width_m\"");
+    std::fs::write(dir.join("bad.toml"), spec).unwrap();
+    let out = common::output(&dir, &["sensitivity", "bad.toml", "-q"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("parameter `roi.width_m`: not a section of the model's parameters"),
+        "{err}"
+    );
+}
