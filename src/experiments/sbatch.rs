@@ -70,6 +70,51 @@ cd {dir}
     )
 }
 
+/// A sensitivity study's job array: task K of N flies shard K/N of
+/// `study.toml`'s runs into `runs-K.jsonl` in the job's folder.
+pub fn sensitivity_script(job: &Job) -> String {
+    let (dir, surveil) = (sh(job.dir), sh(job.surveil));
+    format!(
+        "#!/bin/bash
+# A surveil sensitivity study of {runs} runs in {n} shards, one Slurm array task each.
+# Written by `surveil sensitivity ... --sbatch {n}`; the study is study.toml beside it.
+# Submit both jobs (the analysis runs once every shard succeeded):
+#   jid=$(sbatch --parsable {dir}/study.sbatch) && sbatch --dependency=afterok:$jid {dir}/analyse.sbatch
+#SBATCH --job-name=surveil-study
+#SBATCH --array=1-{n}
+#SBATCH --cpus-per-task={cpus}
+#SBATCH --output={log}/slurm-study-%a.out
+set -euo pipefail
+cd {dir}
+exec {surveil} sensitivity study.toml --out . --threads \"$SLURM_CPUS_PER_TASK\" \\
+    --shard \"$SLURM_ARRAY_TASK_ID/{n}\" -q
+",
+        runs = job.runs,
+        n = job.shards,
+        cpus = job.cpus,
+        log = job.dir.display(),
+    )
+}
+
+/// The analysis job: the shards' lines into the screening (it fails, saying
+/// how many runs are missing, when a shard is).
+pub fn analyse_script(job: &Job) -> String {
+    let (dir, surveil) = (sh(job.dir), sh(job.surveil));
+    format!(
+        "#!/bin/bash
+# Analyses the {n} shards of study.sbatch: sensitivity.md, sensitivity.csv, the charts.
+#SBATCH --job-name=surveil-analyse
+#SBATCH --cpus-per-task=1
+#SBATCH --output={log}/slurm-analyse.out
+set -euo pipefail
+cd {dir}
+{surveil} sensitivity study.toml --out . --from runs-*.jsonl -q > /dev/null
+",
+        n = job.shards,
+        log = job.dir.display(),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

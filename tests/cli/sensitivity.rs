@@ -77,3 +77,41 @@ fn a_parameter_outside_the_model_is_refused() {
         "{err}"
     );
 }
+
+#[test]
+fn the_slurm_job_array_and_its_analysis_give_the_same_screening() {
+    let dir = common::tmp("sensitivity-sbatch");
+    common::surveil(&dir, &["sensitivity", SPEC, "--out", "one", "-q"]);
+    let out = common::surveil(
+        &dir,
+        &[
+            "sensitivity",
+            SPEC,
+            "--sbatch",
+            "3",
+            "--sbatch-dir",
+            "job",
+            "--cpus-per-task",
+            "1",
+        ],
+    );
+    let script = String::from_utf8_lossy(&out.stdout);
+    assert!(script.contains("#SBATCH --array=1-3"), "{script}");
+    // The array's tasks and then the analysis, as Slurm would run them.
+    for k in 1..=3 {
+        let status = std::process::Command::new("bash")
+            .arg(dir.join("job/study.sbatch"))
+            .env("SLURM_ARRAY_TASK_ID", k.to_string())
+            .env("SLURM_CPUS_PER_TASK", "1")
+            .status()
+            .unwrap();
+        assert!(status.success(), "task {k}");
+    }
+    let status = std::process::Command::new("bash")
+        .arg(dir.join("job/analyse.sbatch"))
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let read = |p: &str| std::fs::read_to_string(dir.join(p)).unwrap();
+    assert_eq!(read("job/sensitivity.csv"), read("one/sensitivity.csv"));
+}

@@ -298,6 +298,17 @@ pub struct SensitivityArgs {
     /// Analyse these lines (the shards') instead of flying.
     #[arg(long, value_name = "FILE.jsonl", num_args = 1..)]
     pub from: Vec<std::path::PathBuf>,
+    /// Write a Slurm job array of this many shards and the analysis job
+    /// into --sbatch-dir instead of flying.
+    #[arg(long, value_name = "SHARDS", conflicts_with_all = ["shard", "from"])]
+    pub sbatch: Option<usize>,
+    /// The job's folder (created): the study, the scripts, the shards' lines,
+    /// the logs and the results.
+    #[arg(long, value_name = "DIR", default_value = "study-job")]
+    pub sbatch_dir: std::path::PathBuf,
+    /// CPUs per array task (default: --threads, or 2).
+    #[arg(long, value_name = "N")]
+    pub cpus_per_task: Option<usize>,
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,

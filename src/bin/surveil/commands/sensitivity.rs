@@ -29,6 +29,11 @@ pub fn sensitivity(args: &SensitivityArgs, stop: &Stop) -> Result<i32> {
         builtin::DEFAULT,
     )?;
     let all = study.runs(&grid_runs)?;
+    if let Some(shards) = args.sbatch {
+        // Every run is checked before the job is written.
+        sweep::check_all(&all)?;
+        return sbatch(args, &text, shards, all.len());
+    }
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
     write_atomic(&args.out.join("design.csv"), &report::design_csv(&study))?;
@@ -70,6 +75,56 @@ pub fn sensitivity(args: &SensitivityArgs, stop: &Stop) -> Result<i32> {
     write_atomic(&args.out.join("sensitivity.csv"), &report::csv(&results))?;
     report::plots(&args.out, &results).map_err(anyhow::Error::msg)?;
     say!("{}", md.trim_end());
+    Ok(0)
+}
+
+/// `--sbatch N`: the study (its scenario files by absolute path), the job
+/// array and the analysis job in `--sbatch-dir`.
+fn sbatch(args: &SensitivityArgs, text: &str, shards: usize, runs: usize) -> Result<i32> {
+    use surveil::experiments::sbatch::{Job, analyse_script, sensitivity_script};
+    if shards == 0 || shards > runs.max(1) {
+        bail!("--sbatch {shards}: from 1 to the study's {runs} runs");
+    }
+    let dir = &args.sbatch_dir;
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let dir =
+        std::fs::canonicalize(dir).with_context(|| format!("cannot find {}", dir.display()))?;
+    let mut table: toml::Table = toml::from_str(text)?;
+    if let Some(toml::Value::Array(list)) =
+        table.get_mut("grid").and_then(|g| g.get_mut("scenarios"))
+    {
+        for s in list.iter_mut() {
+            if let Some(name) = s.as_str()
+                && std::path::Path::new(name).is_file()
+            {
+                *s = toml::Value::String(std::fs::canonicalize(name)?.display().to_string());
+            }
+        }
+    }
+    let surveil = std::env::current_exe().context("cannot find the surveil binary")?;
+    let job = Job {
+        shards,
+        cpus: args.cpus_per_task.or(args.threads).unwrap_or(2).max(1),
+        dir: &dir,
+        surveil: &surveil,
+        runs,
+    };
+    write_atomic(
+        &dir.join("study.toml"),
+        &format!(
+            "# The study of study.sbatch ({runs} runs).\n{}",
+            toml::to_string(&table)?
+        ),
+    )?;
+    let script = sensitivity_script(&job);
+    write_atomic(&dir.join("study.sbatch"), &script)?;
+    write_atomic(&dir.join("analyse.sbatch"), &analyse_script(&job))?;
+    say!("{}", script.trim_end());
+    eprintln!(
+        "wrote {d}/study.toml, {d}/study.sbatch and {d}/analyse.sbatch; submit with\n  \
+         jid=$(sbatch --parsable {d}/study.sbatch) && sbatch --dependency=afterok:$jid {d}/analyse.sbatch",
+        d = args.sbatch_dir.display()
+    );
     Ok(0)
 }
 
