@@ -5,6 +5,7 @@
 //! ([`merge`]) and read ([`summarize`]).
 
 pub mod bench;
+pub mod calibrate;
 pub mod compare;
 pub mod merge;
 pub mod performance;

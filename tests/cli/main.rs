@@ -3,6 +3,7 @@
 
 mod bad_input;
 mod bounded;
+mod calibrate;
 mod cli;
 mod common;
 mod compare;

@@ -45,6 +45,12 @@ pub enum Command {
     /// effects) over a sweep grid: the design, its runs (shardable), the
     /// table of μ*, μ and σ per metric, and a μ*–σ chart per metric.
     Sensitivity(SensitivityArgs),
+    /// Fit the declared parameters to the article's numbers (the `fit`
+    /// targets; `holdout` ones are judged on the answer only): a Nelder–Mead
+    /// search, resumable from its journal, the leaders flown again on more
+    /// seeds; writes the answer as a profile for --params, the history, a
+    /// convergence chart and a report.
+    Calibrate(CalibrateArgs),
     /// Measure the step's throughput against swarm size (UAV-steps/s and
     /// real-time factor), with and without coverage, on 1 and all threads.
     Bench(BenchArgs),
@@ -275,6 +281,24 @@ pub struct SweepArgs {
     #[arg(long, value_name = "N", requires = "sbatch")]
     pub cpus_per_task: Option<usize>,
     /// No progress bar.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct CalibrateArgs {
+    /// The calibration: a TOML file with its [grid], leader_seeds,
+    /// [[parameter]]s and [[target]]s.
+    #[arg(value_name = "SPEC.toml")]
+    pub spec: std::path::PathBuf,
+    /// Folder for journal.jsonl (the resumable record), best.toml, history.csv,
+    /// convergence.png and report.md.
+    #[arg(long, value_name = "DIR", default_value = "calibration")]
+    pub out: std::path::PathBuf,
+    /// Worker threads (default: one per core).
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// No progress line.
     #[arg(long, short)]
     pub quiet: bool,
 }

@@ -57,6 +57,7 @@ fn main() {
         Command::Reproduce(args) => reproduce::reproduce(&args, &stop),
         Command::Size(args) => size::size(&args, &stop),
         Command::Sensitivity(args) => sensitivity::sensitivity(&args, &stop),
+        Command::Calibrate(args) => calibrate::calibrate(&args, &stop),
         Command::Merge(args) => merge::merge(&args),
         Command::Summarize(args) => summarize::summarize(&args),
         Command::Scenarios { dump } => scenarios::scenarios(dump.as_deref()),

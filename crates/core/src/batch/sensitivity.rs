@@ -146,33 +146,79 @@ pub struct Study {
     pub points: Vec<Vec<f64>>,
 }
 
+/// The factors of declared parameters: `section.key` of a model section,
+/// and a range (`lo`, `hi`, optionally `log` or `integer`) or `values`.
+pub fn factors(parameters: &[ParameterFile]) -> Result<Vec<Factor>, StudyError> {
+    let mut factors = Vec::new();
+    for p in parameters {
+        let bad = |why: &str| StudyError::Parameter(p.key.clone(), why.into());
+        let mut parts = p.key.split('.');
+        let (Some(section), Some(_), None) = (parts.next(), parts.next(), parts.next()) else {
+            return Err(bad("a key of a section, `section.key`"));
+        };
+        if !crate::scenario::profile::SECTIONS.contains(&section) {
+            return Err(bad("not a section of the model's parameters"));
+        }
+        let kind = match (&p.values, p.lo, p.hi) {
+            (Some(values), None, None) => Kind::Choice(values.clone()),
+            (None, Some(lo), Some(hi)) if p.integer => Kind::Integer {
+                lo: lo.round() as i64,
+                hi: hi.round() as i64,
+            },
+            (None, Some(lo), Some(hi)) => Kind::Real { lo, hi, log: p.log },
+            _ => return Err(bad("give `lo` and `hi`, or `values`")),
+        };
+        factors.push(Factor {
+            key: p.key.clone(),
+            kind,
+        });
+    }
+    Ok(factors)
+}
+
+/// The profile that sets each factor to its value at unit coordinate `u[i]`.
+pub fn profile_of(factors: &[Factor], u: &[f64], source: &str) -> Profile {
+    let mut table = toml::Table::new();
+    for (f, &x) in factors.iter().zip(u) {
+        let (section, key) = f.key.split_once('.').unwrap_or((&f.key, ""));
+        let value = match f.value(x) {
+            Value::Real(v) => toml::Value::Float(v),
+            Value::Integer(v) => toml::Value::Integer(v),
+            Value::Choice(v) => toml::Value::String(v),
+        };
+        let entry = table
+            .entry(section.to_string())
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        if let Some(t) = entry.as_table_mut() {
+            t.insert(key.to_string(), value);
+        }
+    }
+    Profile::from_table(table, source)
+}
+
+/// The mean of `key` over the `runs` (metrics-JSON objects) that `f` keeps;
+/// a key holding a list (turns per UAV) counts as its mean. NaN with none.
+pub fn mean_over(runs: &[&Json], key: &str, f: &Filter) -> f64 {
+    let keep = |r: &&&Json| {
+        f.scheme.as_deref().is_none_or(|s| r["scheme"] == s)
+            && f.uavs.is_none_or(|u| r["uavs"] == u)
+            && f.scenario.as_deref().is_none_or(|s| r["scenario"] == s)
+    };
+    let value = |r: &&Json| match &r[key] {
+        Json::Array(list) => {
+            let v: Vec<f64> = list.iter().filter_map(Json::as_f64).collect();
+            (!v.is_empty()).then(|| super::stats::mean_sd(&v).0)
+        }
+        v => v.as_f64(),
+    };
+    let v: Vec<f64> = runs.iter().filter(keep).filter_map(value).collect();
+    super::stats::mean_sd(&v).0
+}
+
 impl Study {
     /// Checks `file` and draws its design.
     pub fn new(file: StudyFile) -> Result<Self, StudyError> {
-        let mut factors = Vec::new();
-        for p in &file.parameters {
-            let bad = |why: &str| StudyError::Parameter(p.key.clone(), why.into());
-            let mut parts = p.key.split('.');
-            let (Some(section), Some(_), None) = (parts.next(), parts.next(), parts.next()) else {
-                return Err(bad("a key of a section, `section.key`"));
-            };
-            if !crate::scenario::profile::SECTIONS.contains(&section) {
-                return Err(bad("not a section of the model's parameters"));
-            }
-            let kind = match (&p.values, p.lo, p.hi) {
-                (Some(values), None, None) => Kind::Choice(values.clone()),
-                (None, Some(lo), Some(hi)) if p.integer => Kind::Integer {
-                    lo: lo.round() as i64,
-                    hi: hi.round() as i64,
-                },
-                (None, Some(lo), Some(hi)) => Kind::Real { lo, hi, log: p.log },
-                _ => return Err(bad("give `lo` and `hi`, or `values`")),
-            };
-            factors.push(Factor {
-                key: p.key.clone(),
-                kind,
-            });
-        }
+        let factors = factors(&file.parameters)?;
         if file.metrics.is_empty() {
             return Err(StudyError::NoMetric);
         }
@@ -204,22 +250,7 @@ impl Study {
 
     /// The profile of point `k`: its parameters' values as scenario keys.
     pub fn profile(&self, k: usize) -> Profile {
-        let mut table = toml::Table::new();
-        for (f, &u) in self.design.factors.iter().zip(&self.points[k]) {
-            let (section, key) = f.key.split_once('.').unwrap_or((&f.key, ""));
-            let value = match f.value(u) {
-                Value::Real(v) => toml::Value::Float(v),
-                Value::Integer(v) => toml::Value::Integer(v),
-                Value::Choice(v) => toml::Value::String(v),
-            };
-            let entry = table
-                .entry(section.to_string())
-                .or_insert_with(|| toml::Value::Table(toml::Table::new()));
-            if let Some(t) = entry.as_table_mut() {
-                t.insert(key.to_string(), value);
-            }
-        }
-        Profile::from_table(table, &format!("point {k}"))
+        profile_of(&self.design.factors, &self.points[k], &format!("point {k}"))
     }
 
     /// Every run of the study, in index order: point after point, each the
@@ -253,19 +284,7 @@ impl Study {
                 v.push(l);
             }
         }
-        let mean = |runs: &[&Json], key: &str, f: &Filter| {
-            let keep = |r: &&&Json| {
-                f.scheme.as_deref().is_none_or(|s| r["scheme"] == s)
-                    && f.uavs.is_none_or(|u| r["uavs"] == u)
-                    && f.scenario.as_deref().is_none_or(|s| r["scenario"] == s)
-            };
-            let v: Vec<f64> = runs
-                .iter()
-                .filter(keep)
-                .filter_map(|r| r[key].as_f64())
-                .collect();
-            super::stats::mean_sd(&v).0
-        };
+        let mean = mean_over;
         self.file
             .metrics
             .iter()

@@ -1,6 +1,7 @@
 //! The commands, one file each; each returns the process's exit code.
 
 pub mod bench;
+pub mod calibrate;
 pub mod compare;
 pub mod merge;
 pub mod reproduce;

@@ -1,0 +1,351 @@
+//! `surveil calibrate`: the parameters, within their declared ranges, that
+//! bring the model's numbers nearest the article's. The fit targets alone
+//! make the objective (the mean squared error in tolerances); holdout targets
+//! are computed only for the report, on the parameters found. A Nelder–Mead
+//! search (argmin) in the parameters' unit cube; every evaluation flies the
+//! grid (the same seeds every time) and is written to a journal, so a run
+//! stopped by Ctrl-C resumes where it was: the search is deterministic, and
+//! evaluations in the journal are read back, not flown again. The best few
+//! are then flown again on more seeds, and the best of those is the answer.
+
+use crate::batch::morris::Factor;
+use crate::batch::sensitivity::{ParameterFile, factors, profile_of};
+use crate::batch::sweep::{self, Grid, RunSpec};
+use crate::scenario::ScenarioFile;
+use crate::scenario::profile::Profile;
+use argmin::core::{CostFunction, Executor};
+use argmin::solver::neldermead::NelderMead;
+use serde::{Deserialize, Serialize};
+use serde_json::Value as Json;
+use std::collections::BTreeMap;
+
+mod exact;
+mod target;
+
+use std::sync::Mutex;
+pub use target::{Label, TargetFile, report};
+
+/// A calibration as its TOML file writes it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CalibrationFile {
+    /// The runs every evaluation flies (its seeds: the fit's).
+    pub grid: Grid,
+    /// The seeds the leaders are flown again on.
+    pub leader_seeds: Vec<u64>,
+    /// How many of the best evaluations are flown again (default 3).
+    #[serde(default = "d_leaders")]
+    pub leaders: usize,
+    /// Nelder–Mead iterations (default 40).
+    #[serde(default = "d_iterations")]
+    pub iterations: u64,
+    /// The parameters fitted (as `surveil sensitivity` declares them).
+    #[serde(rename = "parameter")]
+    pub parameters: Vec<ParameterFile>,
+    /// The article's numbers.
+    #[serde(rename = "target")]
+    pub targets: Vec<TargetFile>,
+}
+
+fn d_leaders() -> usize {
+    3
+}
+fn d_iterations() -> u64 {
+    40
+}
+
+/// Why a calibration cannot run.
+#[derive(Debug, thiserror::Error)]
+pub enum CalibrateError {
+    /// A parameter or the file is not right.
+    #[error("{0}")]
+    Spec(String),
+    /// A run's scenario is not valid.
+    #[error(transparent)]
+    Scenario(#[from] crate::ScenarioError),
+    /// The search stopped (Ctrl-C): the journal holds what was done.
+    #[error("stopped")]
+    Stopped,
+    /// The optimiser failed.
+    #[error("the search failed: {0}")]
+    Search(String),
+}
+
+/// One evaluation: where, on which seeds, and what came out. Its numbers
+/// are journaled as the shortest text that reads back to the same bits, so
+/// a resumed search sees exactly what it saw.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Evaluation {
+    /// `fit` (the grid's seeds) or `leader` (the leaders' seeds).
+    pub phase: String,
+    /// The unit coordinates.
+    #[serde(with = "exact::list")]
+    pub x: Vec<f64>,
+    /// The mean squared error over the fit targets, in tolerances.
+    #[serde(with = "exact::one")]
+    pub objective: f64,
+    /// Every target's model value (holdout ones only for leaders).
+    #[serde(with = "exact::map")]
+    pub values: BTreeMap<String, f64>,
+}
+
+/// The search's state: the spec, the factors, the grid's runs, the journal.
+pub struct Calibration<'a> {
+    /// The file.
+    pub file: CalibrationFile,
+    /// The parameters' factors.
+    pub factors: Vec<Factor>,
+    fit_runs: Vec<RunSpec>,
+    leader_runs: Vec<RunSpec>,
+    threads: usize,
+    stop: &'a (dyn Fn() -> bool + Sync),
+    journal: Mutex<Journal<'a>>,
+}
+
+/// What is known, and where each new evaluation goes.
+struct Journal<'a> {
+    known: BTreeMap<(String, Vec<u64>), Evaluation>,
+    order: Vec<Evaluation>,
+    write: Box<dyn FnMut(&Evaluation) + Send + 'a>,
+}
+
+impl<'a> Calibration<'a> {
+    /// A calibration of `file` over the grid's runs (`fit_runs`, and the same
+    /// grid on the leaders' seeds), resuming from `journal`'s evaluations;
+    /// `write` appends each new one.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        file: CalibrationFile,
+        fit_runs: Vec<RunSpec>,
+        leader_runs: Vec<RunSpec>,
+        journal: Vec<Evaluation>,
+        write: Box<dyn FnMut(&Evaluation) + Send + 'a>,
+        threads: usize,
+        stop: &'a (dyn Fn() -> bool + Sync),
+    ) -> Result<Self, CalibrateError> {
+        let factors = factors(&file.parameters).map_err(|e| CalibrateError::Spec(e.to_string()))?;
+        if factors.is_empty() {
+            return Err(CalibrateError::Spec(
+                "a calibration needs a [[parameter]]".into(),
+            ));
+        }
+        if !file.targets.iter().any(|t| t.label == Label::Fit) {
+            return Err(CalibrateError::Spec(
+                "a calibration needs a `fit` [[target]]".into(),
+            ));
+        }
+        if let Some(t) = file.targets.iter().find(|t| {
+            t.tolerance.is_nan() || t.tolerance <= 0.0 || (t.share_of_disks && t.uavs.is_none())
+        }) {
+            return Err(CalibrateError::Spec(format!(
+                "target `{}`: a tolerance above 0, and `uavs` for a share of disks",
+                t.name
+            )));
+        }
+        let known = journal
+            .iter()
+            .map(|e| ((e.phase.clone(), bits(&e.x)), e.clone()))
+            .collect();
+        Ok(Self {
+            file,
+            factors,
+            fit_runs,
+            leader_runs,
+            threads,
+            stop,
+            journal: Mutex::new(Journal {
+                known,
+                order: Vec::new(),
+                write,
+            }),
+        })
+    }
+
+    /// The evaluation at `x` (clamped into the unit cube) on `phase`'s runs:
+    /// from the journal if it is there, else flown and journaled.
+    pub fn evaluate(&self, phase: &str, x: &[f64]) -> Result<Evaluation, CalibrateError> {
+        let x: Vec<f64> = x.iter().map(|v| v.clamp(0.0, 1.0)).collect();
+        let key = (phase.to_string(), bits(&x));
+        if let Ok(j) = self.journal.lock()
+            && let Some(e) = j.known.get(&key)
+        {
+            let e = e.clone();
+            drop(j);
+            self.record(&e, false);
+            return Ok(e);
+        }
+        if (self.stop)() {
+            return Err(CalibrateError::Stopped);
+        }
+        let profile = profile_of(&self.factors, &x, "calibration");
+        let runs = if phase == "fit" {
+            &self.fit_runs
+        } else {
+            &self.leader_runs
+        };
+        let lines = fly(&profile, runs, self.threads, self.stop)?;
+        let refs: Vec<&Json> = lines.iter().collect();
+        let mut values = BTreeMap::new();
+        let mut sum = 0.0;
+        let mut n = 0usize;
+        for t in &self.file.targets {
+            // The search reads only the fit targets; the leaders' holdouts are for the report.
+            if t.label == Label::Holdout && phase == "fit" {
+                continue;
+            }
+            let v = t.model(&refs);
+            values.insert(t.name.clone(), v);
+            if t.label == Label::Fit {
+                let e = t.error(v);
+                sum += if e.is_finite() { e * e } else { 1e6 };
+                n += 1;
+            }
+        }
+        let e = Evaluation {
+            phase: phase.to_string(),
+            x,
+            objective: sum / n.max(1) as f64,
+            values,
+        };
+        self.record(&e, true);
+        Ok(e)
+    }
+
+    fn record(&self, e: &Evaluation, new: bool) {
+        if let Ok(mut j) = self.journal.lock() {
+            if new {
+                (j.write)(e);
+                j.known.insert((e.phase.clone(), bits(&e.x)), e.clone());
+            }
+            j.order.push(e.clone());
+        }
+    }
+
+    /// The evaluations in the order the search asked for them.
+    pub fn history(&self) -> Vec<Evaluation> {
+        self.journal
+            .lock()
+            .map(|j| j.order.clone())
+            .unwrap_or_default()
+    }
+
+    /// The search, then the leaders flown again: the best leader.
+    pub fn run(&self) -> Result<Evaluation, CalibrateError> {
+        let k = self.factors.len();
+        let mut simplex = vec![vec![0.5; k]];
+        for i in 0..k {
+            let mut v = vec![0.5; k];
+            v[i] = 0.75;
+            simplex.push(v);
+        }
+        let solver = NelderMead::new(simplex)
+            .with_sd_tolerance(1e-6)
+            .map_err(|e| CalibrateError::Search(e.to_string()))?;
+        let problem = Objective(self);
+        let result = Executor::new(problem, solver)
+            .configure(|s| s.max_iters(self.file.iterations))
+            .run();
+        if (self.stop)() {
+            return Err(CalibrateError::Stopped);
+        }
+        result.map_err(|e| CalibrateError::Search(e.to_string()))?;
+        // The best distinct fit evaluations, flown again on the leaders' seeds.
+        let mut fits: Vec<Evaluation> = self
+            .history()
+            .into_iter()
+            .filter(|e| e.phase == "fit")
+            .collect();
+        fits.sort_by(|a, b| a.objective.total_cmp(&b.objective));
+        fits.dedup_by(|a, b| a.x == b.x);
+        let mut best: Option<Evaluation> = None;
+        for e in fits.iter().take(self.file.leaders.max(1)) {
+            let again = self.evaluate("leader", &e.x)?;
+            if best.as_ref().is_none_or(|b| again.objective < b.objective) {
+                best = Some(again);
+            }
+        }
+        best.ok_or_else(|| CalibrateError::Search("no evaluation".into()))
+    }
+
+    /// The profile of `x`, as a file that every command takes (`--params`).
+    pub fn profile_text(&self, x: &[f64], header: &str) -> String {
+        let mut out = String::new();
+        for line in header.lines() {
+            out += &format!("# {line}\n");
+        }
+        let mut table = toml::Table::new();
+        let p = profile_of(&self.factors, x, "best");
+        for f in &self.factors {
+            let (section, key) = f.key.split_once('.').unwrap_or((&f.key, ""));
+            let file = p.apply(&crate::scenario::builtin::default_file()).ok();
+            let value = file
+                .and_then(|f: ScenarioFile| toml::Table::try_from(&f).ok())
+                .and_then(|t| t.get(section).and_then(|s| s.get(key)).cloned());
+            if let Some(v) = value {
+                let entry = table
+                    .entry(section.to_string())
+                    .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+                if let Some(t) = entry.as_table_mut() {
+                    t.insert(key.to_string(), v);
+                }
+            }
+        }
+        out + &toml::to_string(&table).unwrap_or_default()
+    }
+}
+
+/// The bits of the coordinates: the journal's key.
+fn bits(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|v| v.to_bits()).collect()
+}
+
+/// Flies `runs` under `profile`; the lines in order.
+fn fly(
+    profile: &Profile,
+    runs: &[RunSpec],
+    threads: usize,
+    stop: &(dyn Fn() -> bool + Sync),
+) -> Result<Vec<Json>, CalibrateError> {
+    let applied: Vec<RunSpec> = runs
+        .iter()
+        .map(|r| {
+            Ok(RunSpec {
+                index: r.index,
+                source: r.source.clone(),
+                file: profile.apply(&r.file)?,
+            })
+        })
+        .collect::<Result<_, crate::ScenarioError>>()?;
+    let checked = sweep::check_all(&applied)?;
+    let mut lines = Vec::with_capacity(checked.len());
+    let mut on_line =
+        |l: &sweep::SweepLine| lines.push(serde_json::to_value(l).unwrap_or_default());
+    sweep::fly(&checked, threads, stop, &mut on_line);
+    if lines.len() < checked.len() {
+        return Err(CalibrateError::Stopped);
+    }
+    Ok(lines)
+}
+
+/// The objective argmin minimises.
+struct Objective<'c, 'a>(&'c Calibration<'a>);
+
+impl CostFunction for Objective<'_, '_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+
+    fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        self.0
+            .evaluate("fit", x)
+            .map(|e| e.objective)
+            .map_err(|e| argmin::core::Error::msg(e.to_string()))
+    }
+}
+
+/// Every run of `grid` with its seeds replaced by `seeds`.
+pub fn with_seeds(grid: &Grid, seeds: &[u64]) -> Grid {
+    Grid {
+        seeds: seeds.to_vec(),
+        ..grid.clone()
+    }
+}
