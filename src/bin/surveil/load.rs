@@ -237,3 +237,21 @@ pub fn with_overrides(name: &str, o: &Overrides) -> Result<ScenarioFile> {
     Scenario::from_file(&file, &loaded.source).map_err(|e| blame(e, &set, &loaded))?;
     Ok(file)
 }
+
+/// Every run of a sweep grid, each scenario under the grid's profile if it
+/// names one (`params`).
+pub fn grid_runs(
+    grid: &surveil::batch::sweep::Grid,
+) -> Result<Vec<surveil::batch::sweep::RunSpec>> {
+    let profile = grid.params.as_deref().map(profile).transpose()?;
+    grid.expand(
+        |name| -> Result<_> {
+            let file = load(name)?.file;
+            match &profile {
+                Some(p) => Ok(p.apply(&file)?),
+                None => Ok(file),
+            }
+        },
+        builtin::DEFAULT,
+    )
+}

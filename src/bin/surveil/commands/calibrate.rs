@@ -10,7 +10,6 @@ use surveil::experiments::calibrate::{
 };
 use surveil::experiments::plots::{Series, line_chart};
 use surveil::experiments::table::Table;
-use surveil::scenario::builtin;
 
 /// `surveil calibrate`.
 pub fn calibrate(args: &CalibrateArgs, stop: &Stop) -> Result<i32> {
@@ -19,21 +18,8 @@ pub fn calibrate(args: &CalibrateArgs, stop: &Stop) -> Result<i32> {
         std::fs::read_to_string(&args.spec).with_context(|| format!("cannot read {name}"))?;
     let file: CalibrationFile =
         toml::from_str(&text).map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
-    let profile = file.grid.params.as_deref().map(load::profile).transpose()?;
-    let expand = |grid: &surveil::batch::sweep::Grid| {
-        grid.expand(
-            |s| -> Result<_> {
-                let f = load::load(s)?.file;
-                match &profile {
-                    Some(p) => Ok(p.apply(&f)?),
-                    None => Ok(f),
-                }
-            },
-            builtin::DEFAULT,
-        )
-    };
-    let fit_runs = expand(&file.grid)?;
-    let leader_runs = expand(&with_seeds(&file.grid, &file.leader_seeds))?;
+    let fit_runs = load::grid_runs(&file.grid)?;
+    let leader_runs = load::grid_runs(&with_seeds(&file.grid, &file.leader_seeds))?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
     let journal_path = args.out.join("journal.jsonl");

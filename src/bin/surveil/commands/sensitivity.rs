@@ -7,7 +7,6 @@ use anyhow::{Context, Result, bail};
 use surveil::batch::sensitivity::{Study, StudyFile};
 use surveil::batch::sweep::{self, Shard};
 use surveil::experiments::sensitivity as report;
-use surveil::scenario::builtin;
 
 /// `surveil sensitivity`.
 pub fn sensitivity(args: &SensitivityArgs, stop: &Stop) -> Result<i32> {
@@ -16,18 +15,7 @@ pub fn sensitivity(args: &SensitivityArgs, stop: &Stop) -> Result<i32> {
         std::fs::read_to_string(&args.spec).with_context(|| format!("cannot read {name}"))?;
     let file: StudyFile = toml::from_str(&text).map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
     let study = Study::new(file).map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
-    let grid = &study.file.grid;
-    let profile = grid.params.as_deref().map(load::profile).transpose()?;
-    let grid_runs = grid.expand(
-        |s| -> Result<_> {
-            let f = load::load(s)?.file;
-            match &profile {
-                Some(p) => Ok(p.apply(&f)?),
-                None => Ok(f),
-            }
-        },
-        builtin::DEFAULT,
-    )?;
+    let grid_runs = load::grid_runs(&study.file.grid)?;
     let all = study.runs(&grid_runs)?;
     if let Some(shards) = args.sbatch {
         // Every run is checked before the job is written.

@@ -79,17 +79,7 @@ pub fn sweep(args: &SweepArgs, stop: &Stop) -> Result<i32> {
             grid.count()
         );
     }
-    let profile = grid.params.as_deref().map(load::profile).transpose()?;
-    let all = grid.expand(
-        |name| -> Result<_> {
-            let file = load::load(name)?.file;
-            match &profile {
-                Some(p) => Ok(p.apply(&file)?),
-                None => Ok(file),
-            }
-        },
-        builtin::DEFAULT,
-    )?;
+    let all = load::grid_runs(&grid)?;
     let shard = args.shard.unwrap_or(Shard::ALL);
     let mine: Vec<_> = all.into_iter().filter(|r| shard.holds(r.index)).collect();
     let runs = sweep::check_all(&mine)?;
