@@ -135,3 +135,20 @@ pub fn hint(e: &anyhow::Error) -> String {
         _ => String::new(),
     }
 }
+
+/// A progress bar over `runs` runs, labelled `what`; hidden when `quiet`.
+pub fn runs_bar(what: &str, runs: usize, quiet: bool) -> indicatif::ProgressBar {
+    let pb = indicatif::ProgressBar::new(runs as u64);
+    if quiet {
+        pb.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    } else {
+        pb.set_style(
+            indicatif::ProgressStyle::with_template(&format!(
+                "{what} [{{bar:30}}] {{pos}}/{{len}} runs, eta {{eta}}"
+            ))
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+            .progress_chars("=> "),
+        );
+    }
+    pb
+}

@@ -2,7 +2,7 @@
 //! each one's fit error or verdict.
 
 use super::Evaluation;
-use crate::batch::sensitivity::{Filter, mean_over};
+use crate::batch::sensitivity::{Filter, margin};
 use serde::{Deserialize, Serialize};
 use serde_json::Value as Json;
 
@@ -55,10 +55,7 @@ impl TargetFile {
             uavs: self.uavs,
             scenario: self.scenario.clone(),
         };
-        let mut v = mean_over(runs, &self.key, &filter);
-        if let Some(m) = &self.minus {
-            v -= mean_over(runs, &self.key, m);
-        }
+        let mut v = margin(runs, &self.key, &filter, self.minus.as_ref());
         if self.share_of_disks {
             let rc = runs
                 .first()

@@ -215,6 +215,17 @@ pub fn mean_over(runs: &[&Json], key: &str, f: &Filter) -> f64 {
     super::stats::mean_sd(&v).0
 }
 
+/// The mean of `key` over the runs `f` keeps, minus the mean over the runs
+/// `minus` keeps when there is one (a margin such as S̄(composite) −
+/// S̄(to-and-fro)).
+pub fn margin(runs: &[&Json], key: &str, f: &Filter, minus: Option<&Filter>) -> f64 {
+    let a = mean_over(runs, key, f);
+    match minus {
+        Some(m) => a - mean_over(runs, key, m),
+        None => a,
+    }
+}
+
 impl Study {
     /// Checks `file` and draws its design.
     pub fn new(file: StudyFile) -> Result<Self, StudyError> {
@@ -284,20 +295,13 @@ impl Study {
                 v.push(l);
             }
         }
-        let mean = mean_over;
         self.file
             .metrics
             .iter()
             .map(|m| {
                 by_point
                     .iter()
-                    .map(|runs| {
-                        let a = mean(runs, &m.key, &m.filter());
-                        match &m.minus {
-                            Some(minus) => a - mean(runs, &m.key, minus),
-                            None => a,
-                        }
-                    })
+                    .map(|runs| margin(runs, &m.key, &m.filter(), m.minus.as_ref()))
                     .collect()
             })
             .collect()

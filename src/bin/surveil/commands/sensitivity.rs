@@ -123,18 +123,7 @@ fn fly(
     stop: &Stop,
 ) -> Result<Option<Vec<serde_json::Value>>> {
     let threads = super::threads(args.threads.unwrap_or(0));
-    let pb = indicatif::ProgressBar::new(runs.len() as u64);
-    if args.quiet {
-        pb.set_draw_target(indicatif::ProgressDrawTarget::hidden());
-    } else {
-        pb.set_style(
-            indicatif::ProgressStyle::with_template(
-                "sensitivity [{bar:30}] {pos}/{len} runs, eta {eta}",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-            .progress_chars("=> "),
-        );
-    }
+    let pb = crate::output::runs_bar("sensitivity", runs.len(), args.quiet);
     let mut out = Vec::with_capacity(runs.len());
     let mut on_line = |line: &sweep::SweepLine| {
         out.push(serde_json::to_value(line).unwrap_or_default());

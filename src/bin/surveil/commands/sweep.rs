@@ -110,16 +110,7 @@ pub fn sweep(args: &SweepArgs, stop: &Stop) -> Result<i32> {
         bail!("--threads must be at least 1");
     }
     let threads = super::threads(args.threads.unwrap_or(0));
-    let pb = indicatif::ProgressBar::new(runs.len() as u64);
-    if args.quiet {
-        pb.set_draw_target(indicatif::ProgressDrawTarget::hidden());
-    } else {
-        pb.set_style(
-            indicatif::ProgressStyle::with_template("sweep [{bar:30}] {pos}/{len} runs, eta {eta}")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-                .progress_chars("=> "),
-        );
-    }
+    let pb = crate::output::runs_bar("sweep", runs.len(), args.quiet);
     let mut text = String::new();
     let mut on_line = |line: &sweep::SweepLine| {
         let json = serde_json::to_string(line).unwrap_or_default();
