@@ -27,6 +27,8 @@ pub struct MetricParams {
     /// A step turns when its rate exceeds this fraction of the largest
     /// ([`turns::TURNING_FRACTION`]).
     pub turn_rate_fraction: f64,
+    /// A maneuver ends after this long below the threshold, s (0: at once).
+    pub turn_merge: f64,
     /// A UAV inside a no-fly zone when it appears has this long (s) to get
     /// out before it counts as an incursion.
     pub no_fly_grace: f64,
@@ -41,6 +43,7 @@ impl Default for MetricParams {
             collide_distance: 5.0,
             sample_every: 10.0,
             turn_rate_fraction: turns::TURNING_FRACTION,
+            turn_merge: 0.0,
             no_fly_grace: 60.0,
             incident_window: 600.0,
         }

@@ -3,7 +3,10 @@
 //! A maneuver is a maximal run of steps whose turn rate `|Δθ / h|` exceeds a
 //! fraction (`metrics.turn_rate_fraction`, 0.2) of the largest rate at the
 //! step-start speed; its net (unwrapped) heading change Δ is classed ~90° for
-//! 45° ≤ |Δ| < 135° and ~180° for 135° ≤ |Δ| < 270°.
+//! 45° ≤ |Δ| < 135° and ~180° for 135° ≤ |Δ| < 270°. With a merge time
+//! (`metrics.turn_merge_s`, default 0) a maneuver ends only once the rate has
+//! stayed below the threshold that long: a turn broken by a short straight
+//! (an obstacle's nudge, a 180° flown as two 90° arcs) counts once.
 
 /// docs/MODEL.md's fraction of the largest turn rate above which a step counts as turning.
 pub const TURNING_FRACTION: f64 = 0.2;
@@ -12,6 +15,8 @@ pub const TURNING_FRACTION: f64 = 0.2;
 #[derive(Debug, Clone, PartialEq)]
 pub struct TurnCounter {
     fraction: f64,
+    merge: f64,
+    quiet: f64,
     in_turn: bool,
     net: f64,
     /// Completed ~90° maneuvers.
@@ -29,8 +34,15 @@ impl Default for TurnCounter {
 impl TurnCounter {
     /// A counter for which a step turns when its rate exceeds `fraction` of the limit.
     pub fn new(fraction: f64) -> Self {
+        Self::merging(fraction, 0.0)
+    }
+
+    /// A counter whose maneuver ends only after `merge` seconds below the threshold.
+    pub fn merging(fraction: f64, merge: f64) -> Self {
         Self {
             fraction,
+            merge,
+            quiet: 0.0,
             in_turn: false,
             net: 0.0,
             turns_90: 0,
@@ -43,9 +55,14 @@ impl TurnCounter {
     pub fn observe(&mut self, dtheta: f64, rate_limit: f64, h: f64) {
         if (dtheta / h).abs() > self.fraction * rate_limit {
             self.in_turn = true;
+            self.quiet = 0.0;
             self.net += dtheta;
         } else if self.in_turn {
-            self.close();
+            self.quiet += h;
+            // With no merge time the first quiet step ends the maneuver.
+            if self.quiet >= self.merge {
+                self.close();
+            }
         }
     }
 
@@ -64,6 +81,7 @@ impl TurnCounter {
             self.turns_180 += 1;
         }
         self.in_turn = false;
+        self.quiet = 0.0;
         self.net = 0.0;
     }
 }
@@ -77,7 +95,10 @@ mod tests {
 
     /// Feeds a heading trace given as a list of (rate, seconds) pieces.
     fn feed(pieces: &[(f64, f64)]) -> TurnCounter {
-        let mut c = TurnCounter::default();
+        feed_into(TurnCounter::default(), pieces)
+    }
+
+    fn feed_into(mut c: TurnCounter, pieces: &[(f64, f64)]) -> TurnCounter {
         for &(rate, secs) in pieces {
             for _ in 0..(secs / H).round() as usize {
                 c.observe(rate * H, LIMIT, H);
@@ -113,5 +134,19 @@ mod tests {
         // An S without a straight: left then right with no pause nets ~0: not counted.
         let c = feed(&[(0.4, q), (-0.4, q)]);
         assert_eq!((c.turns_90, c.turns_180), (0, 0));
+    }
+
+    #[test]
+    fn a_merge_time_joins_two_arcs_with_a_short_straight_into_one_turn() {
+        let q = std::f64::consts::FRAC_PI_2 / 0.4;
+        let arcs = [(0.4, q), (0.0, 3.0), (0.4, q), (0.0, 30.0)];
+        let apart = feed(&arcs);
+        assert_eq!((apart.turns_90, apart.turns_180), (2, 0));
+        let joined = feed_into(TurnCounter::merging(TURNING_FRACTION, 5.0), &arcs);
+        assert_eq!((joined.turns_90, joined.turns_180), (0, 1));
+        // A straight longer than the merge time still parts them.
+        let long = [(0.4, q), (0.0, 8.0), (0.4, q), (0.0, 30.0)];
+        let c = feed_into(TurnCounter::merging(TURNING_FRACTION, 5.0), &long);
+        assert_eq!((c.turns_90, c.turns_180), (2, 0));
     }
 }

@@ -159,6 +159,10 @@ pub struct SensingFile {
     pub rc_m: f64,
     /// Forward sensor radius R_sensing (also the obstacle field's ρ0).
     pub obstacle_range_m: f64,
+    /// When above 0: the forward sensor's reach follows the speed, ρ0 =
+    /// max(`obstacle_range_m`, this many minimum turn radii at v_c), the
+    /// obstacle gain η scaled by the cube of the ratio.
+    pub obstacle_range_turn_radii: f64,
     /// Forward sector half angle α_s.
     pub obstacle_half_angle_deg: f64,
     /// `sector` (default) or `omni` (a full disk).
@@ -171,6 +175,7 @@ impl Default for SensingFile {
         Self {
             rc_m: d.rc,
             obstacle_range_m: d.obstacle_range,
+            obstacle_range_turn_radii: 0.0,
             obstacle_half_angle_deg: 60.0,
             obstacle_sensing: d.mode.name().into(),
         }
@@ -193,6 +198,10 @@ pub struct FieldsFile {
     pub collision_gain: f64,
     /// R_safe, m.
     pub safe_radius_m: f64,
+    /// When above 0: the collision field's reach follows the speed, R_safe =
+    /// max(`safe_radius_m`, this many minimum turn radii at v_c), its gain B
+    /// scaled by the cube of the ratio (the same field in units of R_safe).
+    pub safe_radius_turn_radii: f64,
     /// Cap of the summed collision field, m/s².
     pub collision_cap: f64,
     /// k_f, 1/s².
@@ -223,6 +232,7 @@ impl Default for FieldsFile {
             obstacle_min_distance_m: d.obstacle_min_distance,
             collision_gain: d.collision_gain,
             safe_radius_m: d.safe_radius,
+            safe_radius_turn_radii: 0.0,
             collision_cap: d.collision_cap,
             formation_gain: d.formation_gain,
             formation_radius_m: d.formation_radius,
@@ -344,6 +354,9 @@ pub struct MetricsFile {
     pub sample_every_s: f64,
     /// A step turns when its rate exceeds this fraction of the largest.
     pub turn_rate_fraction: f64,
+    /// A maneuver ends only after this long below the threshold (0: at once),
+    /// so that a turn broken by a short straight counts once.
+    pub turn_merge_s: f64,
     /// A UAV inside a no-fly zone when it appears has this long to get out
     /// before it counts as an incursion.
     pub no_fly_grace_s: f64,
@@ -359,6 +372,7 @@ impl Default for MetricsFile {
             collide_distance_m: d.collide_distance,
             sample_every_s: d.sample_every,
             turn_rate_fraction: d.turn_rate_fraction,
+            turn_merge_s: d.turn_merge,
             no_fly_grace_s: d.no_fly_grace,
             incident_window_s: d.incident_window,
         }

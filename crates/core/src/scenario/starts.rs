@@ -23,6 +23,10 @@ use glam::DVec2;
 pub enum StartLayout {
     /// The line abreast of docs/MODEL.md §7 along the entry side.
     Line,
+    /// The line abreast spread over the whole entry side: each UAV at the
+    /// middle of its own 1/n of the side ("the UAVs tend to survey different
+    /// regions").
+    Spread,
     /// A square lattice over the whole ROI, lattice points within R_safe of an
     /// obstacle left out, heading into the ROI from the entry side.
     Grid,
@@ -61,6 +65,17 @@ pub fn line(world: &World, n: usize, spacing: f64, inset: f64, speed: f64) -> Ve
             }
         })
         .collect()
+}
+
+/// The `spread` layout: [`line`] with the spacing of the side's length over `n`.
+pub fn spread(world: &World, n: usize, inset: f64, speed: f64) -> Vec<UavState> {
+    line(world, n, spread_spacing(world, n), inset, speed)
+}
+
+/// The spacing of the `spread` layout: the entry side's length over `n`.
+pub fn spread_spacing(world: &World, n: usize) -> f64 {
+    let (a, b) = world.roi.side_ends(world.entry);
+    a.distance(b) / n.max(1) as f64
 }
 
 /// Most lattice points tried per UAV before [`grid`] gives up.

@@ -123,7 +123,13 @@ impl Simulation {
             },
             stats: Stats {
                 coverage,
-                turns: vec![TurnCounter::new(sc.metrics.turn_rate_fraction); sc.uav_ids()],
+                turns: vec![
+                    TurnCounter::merging(
+                        sc.metrics.turn_rate_fraction,
+                        sc.metrics.turn_merge
+                    );
+                    sc.uav_ids()
+                ],
                 lost: 0,
                 joined: 0,
                 phases: phases::Phases::new(n),

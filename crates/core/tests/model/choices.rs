@@ -223,3 +223,45 @@ fn the_cell_based_options_change_what_the_planner_does() {
         "repulsion {collision}, without {off}"
     );
 }
+
+#[test]
+fn a_spread_entry_gives_each_uav_the_middle_of_its_part_of_the_side() {
+    for n in [3u32, 6] {
+        let sc = common::scenario("paper-two-obstacles", |f| {
+            f.swarm.uavs = Some(n);
+            f.swarm.start = "spread".into();
+        });
+        let mut ys: Vec<f64> = sc.starts.iter().map(|s| s.y).collect();
+        ys.sort_by(f64::total_cmp);
+        let part = 2000.0 / f64::from(n);
+        for (k, y) in ys.iter().enumerate() {
+            assert!(
+                (y - part * (k as f64 + 0.5)).abs() < 1e-9,
+                "{n} UAVs: {ys:?}"
+            );
+        }
+        assert!(
+            sc.starts
+                .iter()
+                .all(|s| (s.x - 10.0).abs() < 1e-9 && s.theta == 0.0)
+        );
+    }
+    // A line abreast keeps R_safe between neighbours about the midpoint.
+    let line = common::scenario("paper-two-obstacles", |_| {});
+    let mut ys: Vec<f64> = line.starts.iter().map(|s| s.y).collect();
+    ys.sort_by(f64::total_cmp);
+    assert!(
+        (ys[1] - ys[0] - line.fields.safe_radius).abs() < 1e-9,
+        "{ys:?}"
+    );
+    // Too many UAVs for the side: refused, naming the count.
+    let mut f = common::file("paper-two-obstacles", |f| {
+        f.swarm.uavs = Some(1000);
+        f.swarm.start = "spread".into();
+    });
+    f.name = "spread".into();
+    let err = surveil_core::Scenario::from_file(&f, "spread")
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("swarm.uavs"), "{err}");
+}

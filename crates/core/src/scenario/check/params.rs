@@ -37,6 +37,13 @@ pub(super) fn sensing(
             format!("{range} m is more than {MAX_REACH} m"),
         ));
     }
+    let (range, _) = follow_speed(
+        check,
+        file,
+        "sensing.obstacle_range_turn_radii",
+        range,
+        g.obstacle_range_turn_radii,
+    )?;
     Ok(SensingParams {
         rc,
         obstacle_range: range,
@@ -71,14 +78,33 @@ pub(super) fn fields(check: &Check, file: &ScenarioFile) -> Result<FieldParams, 
         }
         Ok(v)
     };
+    let base_radius = reach("fields.safe_radius_m", k.safe_radius_m)?;
+    let (safe_radius, ratio) = follow_speed(
+        check,
+        file,
+        "fields.safe_radius_turn_radii",
+        base_radius,
+        k.safe_radius_turn_radii,
+    )?;
+    let collision_gain =
+        check.non_negative("fields.collision_gain", k.collision_gain)? * ratio.powi(3);
+    // The obstacle field's ρ0 is the forward sensor's reach (`sensing`); its gain follows it.
+    let (_, obstacle_ratio) = follow_speed(
+        check,
+        file,
+        "sensing.obstacle_range_turn_radii",
+        file.sensing.obstacle_range_m,
+        file.sensing.obstacle_range_turn_radii,
+    )?;
     Ok(FieldParams {
         goal_gain: check.positive("fields.goal_gain", k.goal_gain)?,
-        obstacle_gain: check.non_negative("fields.obstacle_gain", k.obstacle_gain)?,
+        obstacle_gain: check.non_negative("fields.obstacle_gain", k.obstacle_gain)?
+            * obstacle_ratio.powi(3),
         obstacle_cap: check.positive("fields.obstacle_cap", k.obstacle_cap)?,
         obstacle_min_distance: check
             .positive("fields.obstacle_min_distance_m", k.obstacle_min_distance_m)?,
-        collision_gain: check.non_negative("fields.collision_gain", k.collision_gain)?,
-        safe_radius: reach("fields.safe_radius_m", k.safe_radius_m)?,
+        collision_gain,
+        safe_radius,
         collision_cap: check.positive("fields.collision_cap", k.collision_cap)?,
         formation_gain: check.non_negative("fields.formation_gain", k.formation_gain)?,
         formation_radius: check.positive("fields.formation_radius_m", k.formation_radius_m)?,
@@ -91,6 +117,37 @@ pub(super) fn fields(check: &Check, file: &ScenarioFile) -> Result<FieldParams, 
             .map_err(|m| check.err("fields.formation_law", m))?,
         goal_near: reach_or_zero(check, "fields.goal_near_m", k.goal_near_m)?,
     })
+}
+
+/// A reach that follows the speed (docs/MODEL.md §3): `base`, or `turns`
+/// minimum turn radii at v_c when that is more (`turns` 0: off); with the
+/// ratio of the reach to `base`, by whose cube the field's gain grows.
+fn follow_speed(
+    check: &Check,
+    file: &ScenarioFile,
+    key: &str,
+    base: f64,
+    turns: f64,
+) -> Result<(f64, f64), ScenarioError> {
+    let turns = check.non_negative(key, turns)?;
+    // R_min at v_c, as the dynamics define it (v² / (g tan γ_max)).
+    let s = &file.swarm;
+    let r_min = s.speed_mps.powi(2) / (s.gravity_mps2 * s.bank_max_deg.to_radians().tan());
+    let r = turns * r_min;
+    // NaN (an invalid speed, checked with the swarm) keeps the base reach.
+    if turns == 0.0 || r.is_nan() || r <= base {
+        return Ok((base, 1.0));
+    }
+    if r > MAX_REACH {
+        return Err(check.err(
+            key,
+            format!(
+                "{turns} turn radii of {r_min:.1} m at {} m/s reach {r:.0} m, more than {MAX_REACH} m",
+                s.speed_mps
+            ),
+        ));
+    }
+    Ok((r, r / base))
 }
 
 /// A distance that may be 0, up to [`MAX_REACH`].
@@ -284,6 +341,7 @@ pub(super) fn metrics(
             0.0,
             1.0,
         )?,
+        turn_merge: check.non_negative("metrics.turn_merge_s", m.turn_merge_s)?,
         no_fly_grace: check.non_negative("metrics.no_fly_grace_s", m.no_fly_grace_s)?,
         incident_window: check.positive("metrics.incident_window_s", m.incident_window_s)?,
     })
@@ -310,7 +368,8 @@ pub(super) fn events(
                 }
                 v
             }
-            None => fields.safe_radius / 4.0,
+            // The file's R_safe: a safety circle that follows the speed keeps the warning's distance.
+            None => file.fields.safe_radius_m / 4.0,
         },
         stuck_window: check.positive("events.stuck_window_s", e.stuck_window_s)?,
         stuck_progress: check.positive("events.stuck_progress_m", e.stuck_progress_m)?,

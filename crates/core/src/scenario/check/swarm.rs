@@ -51,6 +51,7 @@ pub(super) fn starts(
     metrics: &MetricParams,
 ) -> Result<Vec<UavState>, ScenarioError> {
     let s = &file.swarm;
+    let file_safe_radius = file.fields.safe_radius_m;
     let layout = StartLayout::parse(&s.start).map_err(|m| check.err("swarm.start", m))?;
     let speed = dynamics.cruise_speed;
     let states = match &s.starts {
@@ -93,14 +94,24 @@ pub(super) fn starts(
             }
             let spacing = match s.spacing_m {
                 Some(v) => check.positive("swarm.spacing_m", v)?,
-                None => fields.safe_radius,
+                // The file's R_safe: a reach that follows the speed does not move the starts.
+                None => file_safe_radius,
             };
             let inset = check.non_negative("swarm.inset_m", s.inset_m)?;
+            let spacing = match layout {
+                StartLayout::Spread => starts::spread_spacing(world, n),
+                _ => spacing,
+            };
             match layout {
-                StartLayout::Line => {
+                StartLayout::Line | StartLayout::Spread => {
                     if n > 1 && spacing <= metrics.collide_distance {
+                        let key = if layout == StartLayout::Spread {
+                            "swarm.uavs"
+                        } else {
+                            "swarm.spacing_m"
+                        };
                         return Err(check.err(
-                            "swarm.spacing_m",
+                            key,
                             format!(
                                 "start spacing {spacing} m puts UAVs within the collision distance {} m \
                                  of each other",
@@ -116,7 +127,15 @@ pub(super) fn starts(
         }
     };
     let explicit = s.starts.is_some();
-    clear_of_everything(check, &states, explicit, layout, world, fields, metrics)?;
+    clear_of_everything(
+        check,
+        &states,
+        explicit,
+        layout,
+        world,
+        file_safe_radius,
+        metrics,
+    )?;
     Ok(states)
 }
 
@@ -126,7 +145,7 @@ fn clear_of_everything(
     explicit: bool,
     layout: StartLayout,
     world: &World,
-    fields: &FieldParams,
+    safe_radius: f64,
     metrics: &MetricParams,
 ) -> Result<(), ScenarioError> {
     let roi = world.roi;
@@ -158,10 +177,10 @@ fn clear_of_everything(
                 )
             });
         }
-        index.near(p, fields.safe_radius, &mut near);
+        index.near(p, safe_radius, &mut near);
         for &k in &near {
             let o = &world.obstacles[k];
-            if o.distance_lower_bound(p) >= fields.safe_radius {
+            if o.distance_lower_bound(p) >= safe_radius {
                 continue;
             }
             let key = format!("obstacles[{k}]");
@@ -175,13 +194,13 @@ fn clear_of_everything(
                     ),
                 ));
             }
-            if d < fields.safe_radius {
+            if d < safe_radius {
                 return Err(check.err(
                     &key,
                     format!(
                         "`{}` is {d:.1} m from UAV {i}'s start ({:.1}, {:.1}); starts must be clear \
                          of obstacles by R_safe = {} m",
-                        o.name, p.x, p.y, fields.safe_radius
+                        o.name, p.x, p.y, safe_radius
                     ),
                 ));
             }
