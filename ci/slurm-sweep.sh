@@ -7,8 +7,10 @@
 # array that `surveil sweep --sbatch 4` writes for a small grid (2 scenarios
 # x 3 schemes x 2 seeds x 300 s) and its merge job, waits for both, checks
 # that the merged lines equal a one-process `surveil sweep` of the same grid
-# (every key but the timing), summarizes them, and stops every daemon it
-# started by its PID, whether it passed or failed. Skips (exit 0) only where
+# (every key but the timing), summarizes them; then runs a small calibration
+# as a job array (`surveil calibrate --sbatch 2`) and checks its answer
+# against a one-process calibration; and stops every daemon it started by its
+# PID, whether it passed or failed. Skips (exit 0) only where
 # no package manager can install Slurm.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -124,4 +126,27 @@ print(f"slurm-sweep: the merged sweep equals the one-process sweep ({len(a)} run
 PY
 "$bin" summarize job/runs.jsonl --csv summary.csv --plot coverage_final:uavs --plot-dir . >/dev/null 2>&1
 [ -s summary.csv ] && [ -s job/summary.md ] && [ -s coverage_final-vs-uavs.png ] || { echo "slurm-sweep: summarize wrote nothing" >&2; exit 1; }
+say "the sweep passed"
+
+# A calibration as a job array: one task per start (calibrate-small has two,
+# one per reading of the to-and-fro goal), then the final job that reads both
+# journals and flies the leaders; its answer must be the one-process answer.
+"$bin" calibrate "$root/scenarios/studies/calibrate-small.toml" --sbatch 2 --sbatch-dir cal \
+  --cpus-per-task 1 >/dev/null 2>&1
+cjid=$(sbatch --parsable cal/calibrate.sbatch)
+bjid=$(sbatch --parsable --dependency=afterok:"$cjid" cal/best.sbatch)
+say "submitted the calibration's array $cjid and its final job $bjid"
+for _ in $(seq 1800); do
+  [ -z "$(squeue -h -j "$cjid,$bjid" 2>/dev/null)" ] && break
+  sleep 0.1
+done
+[ -z "$(squeue -h -j "$cjid,$bjid" 2>/dev/null)" ] || { echo "slurm-sweep: the calibration jobs did not finish in 3 min" >&2; exit 1; }
+[ -s cal/best.toml ] && [ -s cal/report.md ] && [ -s cal/journal-1.jsonl ] && [ -s cal/journal-2.jsonl ] \
+  || { echo "slurm-sweep: the calibration jobs wrote no answer" >&2; cat cal/slurm-*.out >&2 || true; exit 1; }
+"$bin" calibrate "$root/scenarios/studies/calibrate-small.toml" --out cal-one -q >/dev/null 2>&1
+if ! diff <(grep -v '^#' cal/best.toml) <(grep -v '^#' cal-one/best.toml) >&2; then
+  echo "slurm-sweep: the cluster's calibration differs from the one-process calibration" >&2
+  exit 1
+fi
+say "the calibration's array and final job reached the one-process answer"
 say "passed"

@@ -115,6 +115,52 @@ cd {dir}
     )
 }
 
+/// A calibration's job array: task K of N searches the starts of shard K/N
+/// of `calibration.toml`, journaled in `journal-K.jsonl` in the job's folder.
+pub fn calibrate_script(job: &Job) -> String {
+    let (dir, surveil) = (sh(job.dir), sh(job.surveil));
+    format!(
+        "#!/bin/bash
+# A surveil calibration of {runs} starts in {n} shards, one Slurm array task each.
+# Written by `surveil calibrate ... --sbatch {n}`; the calibration is calibration.toml beside it.
+# Submit both jobs (the final one runs once every shard succeeded):
+#   jid=$(sbatch --parsable {dir}/calibrate.sbatch) && sbatch --dependency=afterok:$jid {dir}/best.sbatch
+#SBATCH --job-name=surveil-calibrate
+#SBATCH --array=1-{n}
+#SBATCH --cpus-per-task={cpus}
+#SBATCH --output={log}/slurm-calibrate-%a.out
+set -euo pipefail
+cd {dir}
+exec {surveil} calibrate calibration.toml --out . --threads \"$SLURM_CPUS_PER_TASK\" \\
+    --shard \"$SLURM_ARRAY_TASK_ID/{n}\" -q
+",
+        runs = job.runs,
+        n = job.shards,
+        cpus = job.cpus,
+        log = job.dir.display(),
+    )
+}
+
+/// The final job of a calibration: every shard's journal read back (no
+/// search flown again), the leaders flown, best.toml and report.md written.
+pub fn best_script(job: &Job) -> String {
+    let (dir, surveil) = (sh(job.dir), sh(job.surveil));
+    format!(
+        "#!/bin/bash
+# Reads the {n} journals of calibrate.sbatch, flies the leaders: best.toml, report.md.
+#SBATCH --job-name=surveil-best
+#SBATCH --cpus-per-task={cpus}
+#SBATCH --output={log}/slurm-best.out
+set -euo pipefail
+cd {dir}
+{surveil} calibrate calibration.toml --out . --threads \"$SLURM_CPUS_PER_TASK\" -q > /dev/null
+",
+        n = job.shards,
+        cpus = job.cpus,
+        log = job.dir.display(),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

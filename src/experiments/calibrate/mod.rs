@@ -10,16 +10,15 @@
 
 use crate::batch::morris::Factor;
 use crate::batch::sensitivity::{ParameterFile, factors, profile_of};
-use crate::batch::sweep::{self, Grid, RunSpec};
+use crate::batch::sweep::{self, Grid, RunSpec, Shard};
 use crate::scenario::ScenarioFile;
 use crate::scenario::profile::Profile;
-use argmin::core::{CostFunction, Executor};
-use argmin::solver::neldermead::NelderMead;
 use serde::{Deserialize, Serialize};
 use serde_json::Value as Json;
 use std::collections::BTreeMap;
 
 mod exact;
+mod search;
 mod target;
 
 use std::sync::Mutex;
@@ -45,6 +44,10 @@ pub struct CalibrationFile {
     /// The article's numbers.
     #[serde(rename = "target")]
     pub targets: Vec<TargetFile>,
+    /// Keys every evaluation sets and the answer keeps, as a profile writes
+    /// them (`[fixed.fields]` …): choices made by rule, not fitted.
+    #[serde(default)]
+    pub fixed: toml::Table,
 }
 
 fn d_leaders() -> usize {
@@ -129,6 +132,14 @@ impl<'a> Calibration<'a> {
                 "a calibration needs a [[parameter]]".into(),
             ));
         }
+        let starts = search::count_starts(&factors);
+        if starts > search::MAX_STARTS {
+            return Err(CalibrateError::Spec(format!(
+                "the categorical parameters' values make {starts} combinations, each a search of its \
+                 own: at most {} (declare fewer values)",
+                search::MAX_STARTS
+            )));
+        }
         if !file.targets.iter().any(|t| t.label == Label::Fit) {
             return Err(CalibrateError::Spec(
                 "a calibration needs a `fit` [[target]]".into(),
@@ -142,6 +153,8 @@ impl<'a> Calibration<'a> {
                 t.name
             )));
         }
+        Profile::from_toml(&toml::to_string(&file.fixed).unwrap_or_default(), "[fixed]")
+            .map_err(|e| CalibrateError::Spec(e.to_string()))?;
         let known = journal
             .iter()
             .map(|e| ((e.phase.clone(), bits(&e.x)), e.clone()))
@@ -177,7 +190,7 @@ impl<'a> Calibration<'a> {
         if (self.stop)() {
             return Err(CalibrateError::Stopped);
         }
-        let profile = profile_of(&self.factors, &x, "calibration");
+        let profile = self.profile_at(&x, "calibration");
         let runs = if phase == "fit" {
             &self.fit_runs
         } else {
@@ -229,27 +242,31 @@ impl<'a> Calibration<'a> {
             .unwrap_or_default()
     }
 
-    /// The search, then the leaders flown again: the best leader.
+    /// The search over every start, then the leaders flown again: the best leader.
     pub fn run(&self) -> Result<Evaluation, CalibrateError> {
-        let k = self.factors.len();
-        let mut simplex = vec![vec![0.5; k]];
-        for i in 0..k {
-            let mut v = vec![0.5; k];
-            v[i] = 0.75;
-            simplex.push(v);
+        self.search(Shard::ALL)?;
+        self.leaders()
+    }
+
+    /// The searches of the starts that `shard` holds (start `i` is in shard
+    /// `i mod N + 1`), journaled; no leaders.
+    pub fn search(&self, shard: Shard) -> Result<(), CalibrateError> {
+        for (i, start) in self.starts().iter().enumerate() {
+            if shard.holds(i) {
+                search::nelder_mead(self, start)?;
+            }
         }
-        let solver = NelderMead::new(simplex)
-            .with_sd_tolerance(1e-6)
-            .map_err(|e| CalibrateError::Search(e.to_string()))?;
-        let problem = Objective(self);
-        let result = Executor::new(problem, solver)
-            .configure(|s| s.max_iters(self.file.iterations))
-            .run();
-        if (self.stop)() {
-            return Err(CalibrateError::Stopped);
-        }
-        result.map_err(|e| CalibrateError::Search(e.to_string()))?;
-        // The best distinct fit evaluations, flown again on the leaders' seeds.
+        Ok(())
+    }
+
+    /// The starts: one per combination of the categorical parameters' values
+    /// (each fixed at its value's unit centre; `None` for a searched one).
+    pub fn starts(&self) -> Vec<Vec<Option<f64>>> {
+        search::starts(&self.factors)
+    }
+
+    /// The best distinct fit evaluations, flown again on the leaders' seeds: the best of them.
+    pub fn leaders(&self) -> Result<Evaluation, CalibrateError> {
         let mut fits: Vec<Evaluation> = self
             .history()
             .into_iter()
@@ -267,14 +284,30 @@ impl<'a> Calibration<'a> {
         best.ok_or_else(|| CalibrateError::Search("no evaluation".into()))
     }
 
+    /// The profile of `x`: the fixed keys, and the factors' values at `x`.
+    fn profile_at(&self, x: &[f64], source: &str) -> Profile {
+        let mut table = self.file.fixed.clone();
+        let mut fitted =
+            toml::Table::try_from(profile_of(&self.factors, x, source).table()).unwrap_or_default();
+        for (section, keys) in std::mem::take(&mut fitted) {
+            let into = table
+                .entry(section)
+                .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+            if let (Some(into), toml::Value::Table(keys)) = (into.as_table_mut(), keys) {
+                into.extend(keys);
+            }
+        }
+        Profile::from_table(table, source)
+    }
+
     /// The profile of `x`, as a file that every command takes (`--params`).
     pub fn profile_text(&self, x: &[f64], header: &str) -> String {
         let mut out = String::new();
         for line in header.lines() {
             out += &format!("# {line}\n");
         }
-        let mut table = toml::Table::new();
-        let p = profile_of(&self.factors, x, "best");
+        let mut table = self.file.fixed.clone();
+        let p = self.profile_at(x, "best");
         for f in &self.factors {
             let (section, key) = f.key.split_once('.').unwrap_or((&f.key, ""));
             let file = p.apply(&crate::scenario::builtin::default_file()).ok();
@@ -327,19 +360,10 @@ fn fly(
     Ok(lines)
 }
 
-/// The objective argmin minimises.
-struct Objective<'c, 'a>(&'c Calibration<'a>);
-
-impl CostFunction for Objective<'_, '_> {
-    type Param = Vec<f64>;
-    type Output = f64;
-
-    fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
-        self.0
-            .evaluate("fit", x)
-            .map(|e| e.objective)
-            .map_err(|e| argmin::core::Error::msg(e.to_string()))
-    }
+/// How many starts (combinations of the categorical parameters' values) `file` makes.
+pub fn starts_of(file: &CalibrationFile) -> Result<usize, CalibrateError> {
+    let factors = factors(&file.parameters).map_err(|e| CalibrateError::Spec(e.to_string()))?;
+    Ok(search::count_starts(&factors))
 }
 
 /// Every run of `grid` with its seeds replaced by `seeds`.

@@ -18,6 +18,23 @@ pub struct CalibrateArgs {
     /// Worker threads (default: one per core).
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
+    /// Search only the starts of shard K of N (a start is one combination of
+    /// the categorical parameters' values), journaled in DIR/journal-K.jsonl,
+    /// and stop; the same command without --shard then reads every journal in
+    /// DIR, flies the leaders and reports.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<surveil::experiments::sweep::Shard>,
+    /// Write a Slurm job array of this many shards and the final job into
+    /// --sbatch-dir instead of searching.
+    #[arg(long, value_name = "SHARDS", conflicts_with = "shard")]
+    pub sbatch: Option<usize>,
+    /// The job's folder (created): the calibration, the scripts, the journals,
+    /// the logs and the results.
+    #[arg(long, value_name = "DIR", default_value = "calibration-job")]
+    pub sbatch_dir: std::path::PathBuf,
+    /// CPUs per array task (default: --threads, or 2).
+    #[arg(long, value_name = "N")]
+    pub cpus_per_task: Option<usize>,
     /// No progress line.
     #[arg(long, short)]
     pub quiet: bool,

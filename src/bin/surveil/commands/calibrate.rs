@@ -5,6 +5,7 @@ use crate::load;
 use crate::output::{Stop, say, write_atomic};
 use anyhow::{Context, Result};
 use std::io::Write;
+use std::path::{Path, PathBuf};
 use surveil::experiments::calibrate::{
     CalibrateError, Calibration, CalibrationFile, Evaluation, report, with_seeds,
 };
@@ -20,11 +21,22 @@ pub fn calibrate(args: &CalibrateArgs, stop: &Stop) -> Result<i32> {
         toml::from_str(&text).map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
     let fit_runs = load::grid_runs(&file.grid)?;
     let leader_runs = load::grid_runs(&with_seeds(&file.grid, &file.leader_seeds))?;
+    if let Some(shards) = args.sbatch {
+        return sbatch(args, &text, shards, &file);
+    }
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
-    let journal_path = args.out.join("journal.jsonl");
+    // A shard journals into its own file; the whole search reads them all.
+    let journal_path = match args.shard {
+        Some(s) => args.out.join(format!("journal-{}.jsonl", s.k)),
+        None => args.out.join("journal.jsonl"),
+    };
     let mut journal = Vec::new();
-    if let Ok(text) = std::fs::read_to_string(&journal_path) {
+    for path in journals(&args.out, &journal_path)? {
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            continue;
+        };
+        let before = journal.len();
         for (i, line) in text
             .lines()
             .enumerate()
@@ -35,16 +47,16 @@ pub fn calibrate(args: &CalibrateArgs, stop: &Stop) -> Result<i32> {
                 Ok(e) => journal.push(e),
                 Err(_) => eprintln!(
                     "note: {}:{}: an unfinished line, left out",
-                    journal_path.display(),
+                    path.display(),
                     i + 1
                 ),
             }
         }
-        if !journal.is_empty() {
+        if journal.len() > before {
             eprintln!(
                 "resuming: {} evaluations in {}",
-                journal.len(),
-                journal_path.display()
+                journal.len() - before,
+                path.display()
             );
         }
     }
@@ -75,6 +87,31 @@ pub fn calibrate(args: &CalibrateArgs, stop: &Stop) -> Result<i32> {
     let threads = super::threads(args.threads.unwrap_or(0));
     let any = || stop.any();
     let cal = Calibration::new(file, fit_runs, leader_runs, journal, write, threads, &any)?;
+    if let Some(shard) = args.shard {
+        let starts = cal.starts().len();
+        if shard.count > starts {
+            anyhow::bail!(
+                "--shard {}/{}: the calibration has {starts} start(s)",
+                shard.k,
+                shard.count
+            );
+        }
+        let found = cal.search(shard);
+        pb.finish_and_clear();
+        return match found {
+            Ok(()) => {
+                eprintln!(
+                    "searched the starts of shard {}/{} into {}; run without --shard to report",
+                    shard.k,
+                    shard.count,
+                    journal_path.display()
+                );
+                Ok(0)
+            }
+            Err(CalibrateError::Stopped) => Ok(stop.code()),
+            Err(e) => Err(e.into()),
+        };
+    }
     let found = cal.run();
     pb.finish_and_clear();
     let best = match found {
@@ -133,11 +170,70 @@ pub fn calibrate(args: &CalibrateArgs, stop: &Stop) -> Result<i32> {
             points,
             color: [31, 119, 180, 255],
             markers: false,
+            line: true,
         }],
     )
     .map_err(anyhow::Error::msg)?;
     let md = report(&cal.file, &best, &command);
     write_atomic(&args.out.join("report.md"), &md)?;
     say!("{}", md.trim_end());
+    Ok(0)
+}
+
+/// The journals to read: `own` first, then the shards' (`journal-K.jsonl`) in `dir`.
+fn journals(dir: &Path, own: &Path) -> Result<Vec<PathBuf>> {
+    let mut out = vec![own.to_path_buf()];
+    let mut shards: Vec<PathBuf> = std::fs::read_dir(dir)
+        .with_context(|| format!("cannot read {}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.starts_with("journal-") && n.ends_with(".jsonl"))
+        })
+        .filter(|p| p != own)
+        .collect();
+    shards.sort();
+    out.extend(shards);
+    Ok(out)
+}
+
+/// `--sbatch N`: the calibration (its scenario files by absolute path), the
+/// job array of the starts' searches and the final job in `--sbatch-dir`.
+fn sbatch(args: &CalibrateArgs, text: &str, shards: usize, file: &CalibrationFile) -> Result<i32> {
+    use surveil::experiments::sbatch::{Job, best_script, calibrate_script};
+    let starts = surveil::experiments::calibrate::starts_of(file)?;
+    if shards == 0 || shards > starts {
+        anyhow::bail!("--sbatch {shards}: from 1 to the calibration's {starts} start(s)");
+    }
+    let dir = &args.sbatch_dir;
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let dir =
+        std::fs::canonicalize(dir).with_context(|| format!("cannot find {}", dir.display()))?;
+    let table = super::sensitivity::job_spec(text)?;
+    let surveil = std::env::current_exe().context("cannot find the surveil binary")?;
+    let job = Job {
+        shards,
+        cpus: args.cpus_per_task.or(args.threads).unwrap_or(2).max(1),
+        dir: &dir,
+        surveil: &surveil,
+        runs: starts,
+    };
+    write_atomic(
+        &dir.join("calibration.toml"),
+        &format!(
+            "# The calibration of calibrate.sbatch ({starts} starts).\n{}",
+            toml::to_string(&table)?
+        ),
+    )?;
+    let script = calibrate_script(&job);
+    write_atomic(&dir.join("calibrate.sbatch"), &script)?;
+    write_atomic(&dir.join("best.sbatch"), &best_script(&job))?;
+    say!("{}", script.trim_end());
+    eprintln!(
+        "wrote {d}/calibration.toml, {d}/calibrate.sbatch and {d}/best.sbatch; submit with\n  \
+         jid=$(sbatch --parsable {d}/calibrate.sbatch) && sbatch --dependency=afterok:$jid {d}/best.sbatch",
+        d = args.sbatch_dir.display()
+    );
     Ok(0)
 }

@@ -77,18 +77,7 @@ fn sbatch(args: &SensitivityArgs, text: &str, shards: usize, runs: usize) -> Res
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let dir =
         std::fs::canonicalize(dir).with_context(|| format!("cannot find {}", dir.display()))?;
-    let mut table: toml::Table = toml::from_str(text)?;
-    if let Some(toml::Value::Array(list)) =
-        table.get_mut("grid").and_then(|g| g.get_mut("scenarios"))
-    {
-        for s in list.iter_mut() {
-            if let Some(name) = s.as_str()
-                && std::path::Path::new(name).is_file()
-            {
-                *s = toml::Value::String(std::fs::canonicalize(name)?.display().to_string());
-            }
-        }
-    }
+    let table = job_spec(text)?;
     let surveil = std::env::current_exe().context("cannot find the surveil binary")?;
     let job = Job {
         shards,
@@ -114,6 +103,24 @@ fn sbatch(args: &SensitivityArgs, text: &str, shards: usize, runs: usize) -> Res
         d = args.sbatch_dir.display()
     );
     Ok(0)
+}
+
+/// A study's or calibration's text for a job's folder: its grid's scenario
+/// files by absolute path, so the jobs run from anywhere.
+pub(crate) fn job_spec(text: &str) -> Result<toml::Table> {
+    let mut table: toml::Table = toml::from_str(text)?;
+    if let Some(toml::Value::Array(list)) =
+        table.get_mut("grid").and_then(|g| g.get_mut("scenarios"))
+    {
+        for s in list.iter_mut() {
+            if let Some(name) = s.as_str()
+                && std::path::Path::new(name).is_file()
+            {
+                *s = toml::Value::String(std::fs::canonicalize(name)?.display().to_string());
+            }
+        }
+    }
+    Ok(table)
 }
 
 /// Flies `runs` with a progress bar; `None` when stopped.
