@@ -16,6 +16,8 @@ pub struct Series {
     pub color: [u8; 4],
     /// Draw markers at the points (for sparse data).
     pub markers: bool,
+    /// Join the points with a line (off: markers alone, crosses when `markers`).
+    pub line: bool,
 }
 
 fn fonts() {
@@ -85,6 +87,7 @@ pub fn line_chart(
         .configure_mesh()
         .x_labels(x_labels)
         .x_label_formatter(&x_format)
+        .y_label_formatter(&tick)
         .x_desc(x_label)
         .y_desc(y_label)
         .label_style(("sans-serif", 16))
@@ -99,6 +102,18 @@ pub fn line_chart(
             .copied()
             .filter(|p| p.1.is_finite())
             .collect();
+        if !s.line {
+            // Markers alone: a cross at each point (e.g. "never reached").
+            let drawn = chart
+                .draw_series(pts.iter().map(|&p| Cross::new(p, 7, color.stroke_width(3))))
+                .map_err(|e| err(&e))?;
+            if !s.label.is_empty() {
+                drawn
+                    .label(s.label.clone())
+                    .legend(move |(x, y)| Cross::new((x + 12, y), 6, color.stroke_width(3)));
+            }
+            continue;
+        }
         let drawn = chart
             .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
             .map_err(|e| err(&e))?;

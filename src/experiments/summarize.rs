@@ -251,6 +251,7 @@ fn plot_series<'a>(
                 points: points.into_values().map(|(x, v)| (x, stat(&v).0)).collect(),
                 color,
                 markers: true,
+                line: true,
             }
         })
         .collect();

@@ -1,63 +1,139 @@
-//! `surveil reproduce --quick` writes every figure, CSV and the report.
+//! `surveil reproduce --quick` writes every figure and CSV under both
+//! profiles, and the report that judges each claim under each side by side.
 
 use crate::common;
 
 #[test]
 fn quick_reproduce_writes_every_figure_csv_and_the_report() {
     let dir = common::tmp("reproduce");
-    common::surveil(&dir, &["reproduce", "--quick", "-q", "--out", "."]);
-    for name in [
-        "fig8_coverage_two-obstacles_rc70.png",
-        "fig8_coverage_two-obstacles_rc100.png",
-        "fig9_coverage_five-obstacles_rc70.png",
-        "fig9_coverage_five-obstacles_rc100.png",
-        "fig10_sensed_area.png",
-        "fig11_time_to_90.png",
-        "fig12_vs_cell_based.png",
-        "robustness_coverage.png",
-        "robustness_age.png",
-    ] {
-        let bytes = std::fs::read(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+    std::fs::write(
+        dir.join("mine.toml"),
+        "[schedule]\nto_and_fro_goal = \"per-uav\"\n",
+    )
+    .unwrap();
+    common::surveil(
+        &dir,
+        &[
+            "reproduce",
+            "--quick",
+            "-q",
+            "--out",
+            ".",
+            "--params",
+            "mine.toml",
+        ],
+    );
+    for profile in ["reconstruction", "mine"] {
+        let sub = dir.join(profile);
+        for name in [
+            "fig8_coverage_two-obstacles_rc70.png",
+            "fig8_coverage_five-obstacles_rc70.png",
+            "fig9_coverage_two-obstacles_rc100.png",
+            "fig9_coverage_five-obstacles_rc100.png",
+            "fig10_sensed_area_two-obstacles.png",
+            "fig10_sensed_area_five-obstacles.png",
+            "fig11_time_to_90_two-obstacles.png",
+            "fig11_time_to_90_five-obstacles.png",
+            "fig12_vs_cell_based_two-obstacles.png",
+            "fig12_vs_cell_based_five-obstacles.png",
+            "robustness_coverage.png",
+            "robustness_age.png",
+        ] {
+            let bytes = std::fs::read(sub.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert!(
+                bytes.starts_with(b"\x89PNG") && bytes.len() > 10_000,
+                "{name}"
+            );
+        }
+        for (name, header) in [
+            ("fig8_9_coverage.csv", "layout,rc_m,uavs,scheme,t_s"),
+            ("fig10_sensed_area.csv", "layout,uavs,scheme,t_s"),
+            ("fig11_time_to_90.csv", "layout,uavs,speed_mps,scheme"),
+            ("fig12_vs_cell_based.csv", "layout,uavs,scheme"),
+            ("turns.csv", "scheme,"),
+            ("robustness.csv", "run,t_s,coverage_mean"),
+        ] {
+            let text = std::fs::read_to_string(sub.join(name)).unwrap();
+            assert!(text.starts_with(header), "{name}");
+            assert!(text.lines().count() > 3, "{name}");
+        }
+        // Figure 10 is flown at Rc 100 m on both layouts.
+        let fig10 = std::fs::read_to_string(sub.join("fig10_sensed_area.csv")).unwrap();
         assert!(
-            bytes.starts_with(b"\x89PNG") && bytes.len() > 10_000,
-            "{name}"
+            fig10.contains("\npaper-five-obstacles,6,composite,"),
+            "{profile}"
         );
-    }
-    for (name, header) in [
-        ("fig8_9_coverage.csv", "layout,rc_m,uavs,scheme,t_s"),
-        ("fig10_sensed_area.csv", "uavs,scheme,t_s"),
-        ("fig11_time_to_90.csv", "speed_mps,scheme"),
-        ("fig12_vs_cell_based.csv", "uavs,scheme"),
-        ("turns.csv", "scheme,"),
-        ("robustness.csv", "run,t_s,coverage_mean"),
-    ] {
-        let text = std::fs::read_to_string(dir.join(name)).unwrap();
-        assert!(text.starts_with(header), "{name}");
-        assert!(text.lines().count() > 3, "{name}");
     }
     let report = std::fs::read_to_string(dir.join("REPORT.md")).unwrap();
-    for claim in 1..=7 {
-        assert!(
-            report.contains(&format!("\n{claim}. *")),
-            "claim {claim} missing"
+    // Each profile's paragraphs: seven claims each.
+    for profile in ["reconstruction", "mine"] {
+        let section = report
+            .split(&format!("## The claims under `{profile}`\n"))
+            .nth(1)
+            .unwrap_or_else(|| panic!("no section for {profile}"));
+        for claim in 1..=7 {
+            assert!(
+                section.contains(&format!("\n{claim}. *")),
+                "{profile}: claim {claim} missing"
+            );
+        }
+    }
+    // The header says what was flown: --quick is 300 s and one seed;
+    // Figure 11 four times as long, and Figure 10 at Rc 100 m.
+    assert!(
+        report.contains("runs under 2 profiles (`reconstruction` and `mine`"),
+        "{report}"
+    );
+    assert!(report.contains("composite over 1 seed(s)"), "{report}");
+    // Each profile's cruise speed is stated (the file sets none: the built-in's 10 m/s).
+    assert!(
+        report.contains("`reconstruction` 10 m/s, `mine` 10 m/s"),
+        "{report}"
+    );
+    assert!(report.contains("runs of 1200 s (4 × 300 s"), "{report}");
+    assert!(
+        report.contains("3 and 6 UAVs, v, 300 s, Rc = 100 m: six disks"),
+        "{report}"
+    );
+    // The table: every part once, with its role and a verdict per profile.
+    let rows: Vec<&str> = report
+        .lines()
+        .filter(|l| l.starts_with("| ") && (l.contains("| fit |") || l.contains("| held out |")))
+        .collect();
+    assert_eq!(rows.len(), 17, "{report}");
+    for r in &rows {
+        assert_eq!(
+            r.matches("holds").count() + r.matches("**no**").count(),
+            2,
+            "{r}"
         );
     }
-    // The header says what was flown: --quick is 300 s and one seed.
-    assert!(
-        report.contains("runs of 300 s each; composite over 1 seed(s)"),
-        "{report}"
-    );
-    assert!(!report.contains("4800 s each"));
-    // Claim 1 sums the 24 runs of Figures 8–9 (2 × 2 × 2 × 3, one seed), not every 10 m/s run.
-    assert!(
-        report.contains("over the 24 runs of Figures 8–9"),
-        "{report}"
-    );
-    // Every claim has a verdict (the verdicts themselves are tested on
-    // made-up inputs in src/experiments/reproduce/claims.rs, both ways).
+    // Every part of every claim has a verdict in each profile's paragraphs.
     let verdicts =
         report.matches("**holds**").count() + report.matches("**does not hold**").count();
-    assert_eq!(verdicts, 1 + 2 + 2 + 2 + 1 + 2 + 1, "{report}");
+    assert_eq!(verdicts, 2 * 17, "{report}");
+    // The runs count every profile's: 96 configurations-and-seeds each at one seed.
+    let runs: usize = report
+        .split(" runs under")
+        .next()
+        .and_then(|h| h.rsplit('\n').next())
+        .and_then(|n| n.trim().parse().ok())
+        .unwrap_or(0);
+    assert_eq!(runs, 2 * 96, "{report}");
     // The losses happen at a quarter of the run: 75 s of --quick's 300.
     assert!(report.contains("lose 1 or 2 at 75 s"), "{report}");
+}
+
+#[test]
+fn reproduce_rejects_reconstruction_as_the_other_profile_and_a_missing_one() {
+    let dir = common::tmp("reproduce-bad");
+    for (arg, want) in [
+        ("reconstruction", "reconstruction is flown anyway"),
+        ("nope.toml", "no such file, nor a built-in profile"),
+    ] {
+        let out = common::output(&dir, &["reproduce", "--quick", "--params", arg]);
+        assert_eq!(out.status.code(), Some(1), "{arg}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(want), "{arg}: {err}");
+    }
 }

@@ -1,15 +1,20 @@
 //! `REPORT.md`'s verdicts: each claim of docs/MODEL.md §8 judged on numbers
-//! gathered from the runs ([`Inputs`]). Every sentence about the runs is
-//! computed from them; the tests judge made-up inputs and flip each verdict.
+//! gathered from the runs ([`Inputs`]), each part marked `fit` (the
+//! calibration saw its numbers) or `held out` (it did not). Every sentence
+//! about the runs is computed from them; the tests judge made-up inputs and
+//! flip each verdict.
 
-use crate::swarm::schedule::{ScheduleParams, Scheme};
+use crate::swarm::schedule::Scheme;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
+
+/// A layout's label: "two obstacles" or "five obstacles".
+pub(super) type Layout = &'static str;
 
 /// One row of Figures 8–9: a layout, Rc and swarm size, and each scheme's mean final coverage.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct CoverageRow {
-    pub(super) layout: &'static str,
+    pub(super) layout: Layout,
     pub(super) rc: f64,
     pub(super) uavs: u32,
     /// To-and-fro, quarter, composite.
@@ -25,8 +30,20 @@ pub(super) struct Turns {
     pub(super) switches: f64,
 }
 
-/// Mean ± sd real-time sensed area by (UAVs, scheme).
-pub(super) type Sensed = BTreeMap<(u32, Scheme), (f64, f64)>;
+/// Mean ± sd real-time sensed area by (layout, UAVs, scheme), Rc 100 m.
+pub(super) type Sensed = BTreeMap<(Layout, u32, Scheme), (f64, f64)>;
+
+/// One cell of Figure 11.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct T90 {
+    /// The mean time to 90 %, when every run reached it.
+    pub(super) time: Option<f64>,
+    /// The mean final coverage.
+    pub(super) coverage: f64,
+}
+
+/// Figure 11 by (layout, UAVs, scheme, speed in m/s).
+pub(super) type Fig11 = BTreeMap<(Layout, u32, Scheme, u32), T90>;
 
 /// One row of the robustness claim: 6 UAVs with `lost` of them lost, against
 /// `6 − lost` from the start.
@@ -45,33 +62,68 @@ pub(super) struct Robust {
 /// swarm and still count as not affecting it: 0.01 of final coverage, 5 % of mean age.
 pub(super) const ROBUST_TOLERANCE: (f64, f64) = (0.01, 0.05);
 
+/// The safety of every run of the reproduction.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub(super) struct Safety {
+    pub(super) runs: usize,
+    pub(super) collisions: u64,
+    pub(super) incursions: u64,
+    /// The largest turn-rate ratio of any RK4 stage (≤ 1: the turn radius is respected).
+    pub(super) max_turn_ratio: f64,
+    /// The configurations with a collision or an incursion, as text.
+    pub(super) unsafe_runs: Vec<String>,
+    /// Collisions of the cell-based baseline's runs (not the claim's).
+    pub(super) baseline_collisions: u64,
+}
+
 /// What the claims are judged on.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Inputs {
-    /// Simulated seconds per run.
+    /// Simulated seconds per run, and of Figure 11's runs.
     pub(super) duration: f64,
+    pub(super) fig11_duration: f64,
     /// Composite seeds.
     pub(super) seeds: u64,
-    /// Figures 8–9, and their runs' safety: (runs, collisions, incursions).
+    /// Figures 8–9.
     pub(super) coverage: Vec<CoverageRow>,
-    pub(super) safety: (usize, u64, u64),
-    /// Figure 10: mean ± sd real-time sensed area by (UAVs, scheme), two obstacles.
+    /// Every run's safety.
+    pub(super) safety: Safety,
+    /// Figure 10.
     pub(super) sensed: Sensed,
-    /// Figure 11: mean time to 90 % by (scheme, speed), `None` where a run never reached it.
-    pub(super) t90: BTreeMap<(Scheme, u32), Option<f64>>,
-    /// Figure 12: mean sensed area by (scheme, UAVs).
-    pub(super) fig12: BTreeMap<(Scheme, u32), f64>,
-    /// Turns by scheme: two obstacles, 6 UAVs, 10 m/s.
+    /// Figure 11.
+    pub(super) t90: Fig11,
+    /// Figure 12: mean sensed area by (layout, scheme, UAVs).
+    pub(super) fig12: BTreeMap<(Layout, Scheme, u32), f64>,
+    /// Turns by scheme: two obstacles, 6 UAVs, the profile's speed.
     pub(super) turns: BTreeMap<Scheme, Turns>,
     /// The robustness runs, and when their UAVs were lost.
     pub(super) robustness: Vec<Robust>,
     pub(super) loss_at: f64,
 }
 
-/// A claim's verdicts (each part of it, holds or not) and its paragraph.
+/// Whether a calibration saw a part's numbers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Role {
+    /// Its numbers are calibration targets (scenarios/studies/article.toml).
+    Fit,
+    /// The calibration never read them.
+    Holdout,
+}
+
+impl Role {
+    pub(super) fn name(self) -> &'static str {
+        match self {
+            Role::Fit => "fit",
+            Role::Holdout => "held out",
+        }
+    }
+}
+
+/// A claim: its title, its parts' verdicts, and its paragraph.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Claim {
-    pub(super) verdicts: Vec<(&'static str, bool)>,
+    pub(super) title: &'static str,
+    pub(super) verdicts: Vec<(&'static str, Role, bool)>,
     pub(super) text: String,
 }
 
@@ -80,24 +132,47 @@ fn verdict(ok: bool) -> &'static str {
 }
 
 const THREE: [Scheme; 3] = [Scheme::ToAndFro, Scheme::Quarter, Scheme::Composite];
+/// The layouts' labels.
+pub(super) const LAYOUT_NAMES: [Layout; 2] = ["two obstacles", "five obstacles"];
 
-/// Claim 1: all three schemes give collision-free paths.
+/// Claim 1: all three schemes give collision-free paths, and respect the turn radius.
 pub(super) fn collision_free(i: &Inputs) -> Claim {
-    let (runs, col, inc) = i.safety;
-    let ok = col == 0 && inc == 0;
+    let s = &i.safety;
+    let ok = s.collisions == 0 && s.incursions == 0 && s.runs > 0;
+    let radius = s.max_turn_ratio <= 1.0 + 1e-9 && s.runs > 0;
+    let which = if s.unsafe_runs.is_empty() {
+        String::new()
+    } else {
+        format!(
+            " Runs with a collision or an incursion: {}.",
+            s.unsafe_runs.join("; ")
+        )
+    };
     Claim {
-        verdicts: vec![("collision-free", ok)],
+        title: "collision-free paths within the turn radius",
+        verdicts: vec![
+            ("no collision, no incursion", Role::Holdout, ok),
+            ("the turn radius respected", Role::Holdout, radius),
+        ],
         text: format!(
-            "*All three schemes give collision-free paths with 2 and 5 obstacles, 3 and 6 UAVs*: {}. \
-             {col} collisions and {inc} incursions over the {runs} runs of Figures 8–9 (two layouts \
-             × Rc 70 and 100 m × 3 and 6 UAVs × three schemes at 10 m/s; composite over {} seed(s)).\n",
+            "*All three schemes give collision-free paths with 2 and 5 obstacles, 3 and 6 UAVs* \
+             (Figures 5-6): {}. {} collisions and {} incursions over all {} runs of the three \
+             schemes in this report (every figure, speeds 5 to 20 m/s).{which} *All UAVs respect the turn radius \
+             constraint* (l.74): {}; the largest turn rate of any RK4 stage is {:.4} of g tan γ_max / v. \
+             (The cell-based baseline's runs, which the claim is not about: {} collisions.)\n",
             verdict(ok),
-            i.seeds
+            s.collisions,
+            s.incursions,
+            s.runs,
+            verdict(radius),
+            s.max_turn_ratio,
+            s.baseline_collisions
         ),
     }
 }
 
-/// Claim 2: coverage: composite best, to-and-fro worst; 6 UAVs better than 3.
+/// Claim 2: coverage: composite best, to-and-fro worst; 6 UAVs better than 3;
+/// composite with 3 above to-and-fro with 6 at Rc 100 m.
 pub(super) fn coverage_order(i: &Inputs) -> Claim {
     let rows = &i.coverage;
     let ordered = |r: &CoverageRow| {
@@ -105,7 +180,7 @@ pub(super) fn coverage_order(i: &Inputs) -> Claim {
         c > q && c > tf && tf < q
     };
     let order_n = rows.iter().filter(|r| ordered(r)).count();
-    let (mut more, mut pairs) = (0, 0);
+    let (mut more, mut pairs, mut cross, mut cross_n) = (0, 0, 0, 0);
     let mut table = String::from(
         "| layout | Rc (m) | UAVs | to-and-fro | quarter | composite |\n|---|---:|---:|---:|---:|---:|\n",
     );
@@ -125,167 +200,35 @@ pub(super) fn coverage_order(i: &Inputs) -> Claim {
                 pairs += 1;
                 more += usize::from(r.coverage[k] > three.coverage[k]);
             }
+            if r.rc == 100.0 {
+                cross_n += 1;
+                cross += usize::from(three.coverage[2] > r.coverage[0]);
+            }
         }
     }
-    let (a, b) = (
-        order_n == rows.len() && !rows.is_empty(),
-        more == pairs && pairs > 0,
-    );
+    let a = order_n == rows.len() && !rows.is_empty();
+    let b = more == pairs && pairs > 0;
+    let c = cross == cross_n && cross_n > 0;
     Claim {
+        title: "cumulative coverage (Figures 8-9)",
         verdicts: vec![
-            ("composite best, to-and-fro worst", a),
-            ("6 better than 3", b),
+            ("composite best, to-and-fro worst", Role::Holdout, a),
+            ("6 UAVs better than 3", Role::Holdout, b),
+            (
+                "composite with 3 above to-and-fro with 6, Rc 100 m",
+                Role::Holdout,
+                c,
+            ),
         ],
         text: format!(
-            "*Cumulative coverage: composite best, to-and-fro worst*: {} (in {order_n} of {} \
+            "*Cumulative coverage: composite best, to-and-fro worst* (l.78): {} (in {order_n} of {} \
              configurations); *6 UAVs better than 3*: {} (in {more} of {pairs} layout, Rc and \
-             scheme pairs).\n\n{table}",
+             scheme pairs); *composite with three UAVs better than to-and-fro with six* at Rc = \
+             100 m (l.78): {} (in {cross} of {cross_n} layouts).\n\n{table}",
             verdict(a),
             rows.len(),
-            verdict(b)
-        ),
-    }
-}
-
-/// The schemes of `values` from the largest value to the smallest, as `a (x) > b (y) > …`.
-fn ranking(values: &[(Scheme, f64)], unit: &str) -> String {
-    let mut v = values.to_vec();
-    v.sort_by(|a, b| b.1.total_cmp(&a.1));
-    v.iter()
-        .map(|(s, x)| format!("{s} ({x:.0}{unit})"))
-        .collect::<Vec<_>>()
-        .join(" > ")
-}
-
-/// Claim 3: real-time sensed area, two obstacles: composite > quarter > to-and-fro, for 6 and for 3 UAVs.
-pub(super) fn sensed_order(i: &Inputs) -> Claim {
-    let get = |u: u32, s: Scheme| i.sensed.get(&(u, s)).copied().unwrap_or((f64::NAN, 0.0));
-    let holds = |u| {
-        get(u, Scheme::Composite).0 > get(u, Scheme::Quarter).0
-            && get(u, Scheme::Quarter).0 > get(u, Scheme::ToAndFro).0
-    };
-    let mut table =
-        String::from("| UAVs | to-and-fro | quarter | composite |\n|---:|---:|---:|---:|\n");
-    let mut orders = String::new();
-    for u in [6, 3] {
-        let f = |s| {
-            let (m, sd) = get(u, s);
-            format!("{m:.0} ± {sd:.0}")
-        };
-        let _ = writeln!(
-            table,
-            "| {u} | {} | {} | {} |",
-            f(Scheme::ToAndFro),
-            f(Scheme::Quarter),
-            f(Scheme::Composite)
-        );
-        let values: Vec<_> = THREE.iter().map(|&s| (s, get(u, s).0)).collect();
-        let _ = write!(orders, " With {u} UAVs: {}.", ranking(&values, " m²"));
-    }
-    let (six, three) = (holds(6), holds(3));
-    Claim {
-        verdicts: vec![("6 UAVs", six), ("3 UAVs", three)],
-        text: format!(
-            "*Average real-time sensed area, 2 obstacles: composite > quarter > to-and-fro, with 6 \
-             and with 3 UAVs* (m², Figure 10): 6 UAVs {}, 3 UAVs {}.{orders}\n\n{table}",
-            verdict(six),
-            verdict(three)
-        ),
-    }
-}
-
-/// Claim 4: time to 90 % falls as speed rises; composite is fastest at every speed.
-pub(super) fn time_to_90(i: &Inputs) -> Claim {
-    let speeds: Vec<u32> = {
-        let mut v: Vec<u32> = i.t90.keys().map(|k| k.1).collect();
-        v.sort_unstable();
-        v.dedup();
-        v
-    };
-    let at = |s: Scheme, v: u32| i.t90.get(&(s, v)).copied().flatten();
-    let composite: Vec<Option<f64>> = speeds.iter().map(|&v| at(Scheme::Composite, v)).collect();
-    let falls = composite.iter().all(Option::is_some)
-        && composite.windows(2).all(|w| w[1] < w[0])
-        && !composite.is_empty();
-    let fastest = speeds.iter().all(|&v| {
-        at(Scheme::Composite, v).is_some_and(|c| {
-            [Scheme::ToAndFro, Scheme::Quarter]
-                .iter()
-                .all(|&s| at(s, v).is_none_or(|o| c < o))
-        })
-    }) && !speeds.is_empty();
-    let mut table =
-        String::from("| speed (m/s) | to-and-fro | quarter | composite |\n|---:|---:|---:|---:|\n");
-    let mut never = Vec::new();
-    for &v in &speeds {
-        let mut f = |s| match at(s, v) {
-            Some(x) => format!("{x:.0} s"),
-            None => {
-                never.push(format!("{s} at {v} m/s"));
-                "never".into()
-            }
-        };
-        let row = [
-            f(Scheme::ToAndFro),
-            f(Scheme::Quarter),
-            f(Scheme::Composite),
-        ];
-        let _ = writeln!(table, "| {v} | {} | {} | {} |", row[0], row[1], row[2]);
-    }
-    let reached = if never.is_empty() {
-        "Every scheme reached 90 % at every speed.".to_string()
-    } else {
-        format!(
-            "Not every run reached 90 % within {} s: {}.",
-            i.duration,
-            never.join(", ")
-        )
-    };
-    Claim {
-        verdicts: vec![("falls with speed", falls), ("composite fastest", fastest)],
-        text: format!(
-            "*Time to 90 % coverage falls as speed rises*: {} (composite); *composite is fastest at \
-             every speed*: {} (Figure 11; \"never\" means some run of that scheme did not reach \
-             90 %). {reached}\n\n{table}",
-            verdict(falls),
-            verdict(fastest)
-        ),
-    }
-}
-
-/// Claim 5: the potential-field schemes sense more area than the cell-based method.
-pub(super) fn versus_cell_based(i: &Inputs) -> Claim {
-    let sizes: Vec<u32> = {
-        let mut v: Vec<u32> = i.fig12.keys().map(|k| k.1).collect();
-        v.sort_unstable();
-        v.dedup();
-        v
-    };
-    let g = |s: Scheme, u: u32| i.fig12.get(&(s, u)).copied().unwrap_or(f64::NAN);
-    let mut table = String::from(
-        "| UAVs | to-and-fro | quarter | composite | cell-based |\n|---:|---:|---:|---:|---:|\n",
-    );
-    let mut beat = 0;
-    for &u in &sizes {
-        beat += usize::from(THREE.iter().all(|&s| g(s, u) > g(Scheme::CellBased, u)));
-        let _ = writeln!(
-            table,
-            "| {u} | {:.0} | {:.0} | {:.0} | {:.0} |",
-            g(Scheme::ToAndFro, u),
-            g(Scheme::Quarter, u),
-            g(Scheme::Composite, u),
-            g(Scheme::CellBased, u)
-        );
-    }
-    let ok = beat == sizes.len() && !sizes.is_empty();
-    Claim {
-        verdicts: vec![("more than cell-based", ok)],
-        text: format!(
-            "*The potential-field schemes have a larger average real-time covered area than the \
-             cell-based method*: {} (m², Figure 12): every potential-field scheme senses more at \
-             {beat} of {} swarm sizes.\n\n{table}",
-            verdict(ok),
-            sizes.len()
+            verdict(b),
+            verdict(c)
         ),
     }
 }
@@ -297,35 +240,17 @@ pub(super) const ARTICLE_TURNS: [(Scheme, f64, f64); 3] = [
     (Scheme::Composite, 8.0, 4.0),
 ];
 
-/// Goal switches of `scheme` in `t` seconds under docs/MODEL.md's default intervals.
-pub(super) fn model_switches(scheme: Scheme, t: f64) -> f64 {
-    let p = ScheduleParams::default();
-    let legs: Vec<f64> = match scheme {
-        Scheme::ToAndFro => vec![p.to_and_fro],
-        Scheme::Quarter => vec![p.quarter],
-        Scheme::Composite => p.composite.to_vec(),
-        Scheme::Fixed | Scheme::CellBased => return 0.0,
-    };
-    let (mut elapsed, mut n) = (0.0, 0.0);
-    for leg in legs.iter().cycle() {
-        elapsed += leg;
-        if elapsed > t + 1e-9 {
-            return n;
-        }
-        n += 1.0;
-    }
-    n
-}
+/// How far from the article's a turn count may be: ±2 turns per UAV.
+pub(super) const TURN_TOLERANCE: f64 = 2.0;
 
-/// Claim 6, turns per UAV: the mix of ~90° and ~180° turns of each scheme
-/// against the article's, and the turns per goal switch against the article's
-/// counts over the switches docs/MODEL.md's intervals make in 4800 s (within a factor 2).
+/// Claim 6, turns per UAV: the mix of ~90° and ~180° turns of each scheme as
+/// the article's, and each count within ±2 of the article's.
 pub(super) fn turns(i: &Inputs) -> Claim {
     let mut table = String::from(
-        "| scheme | ours, ~90° / ~180° per UAV | goal switches | per switch | article, ~90° / ~180° | article per switch |\n\
-         |---|---:|---:|---:|---:|---:|\n",
+        "| scheme | ours, ~90° / ~180° per UAV | goal switches | the article, ~90° / ~180° |\n\
+         |---|---:|---:|---:|\n",
     );
-    let (mut mix_ok, mut rate_ok) = (true, true);
+    let (mut mix_ok, mut count_ok) = (true, true);
     for (s, a90, a180) in ARTICLE_TURNS {
         let t = i.turns.get(&s).copied().unwrap_or(Turns {
             t90: f64::NAN,
@@ -338,30 +263,30 @@ pub(super) fn turns(i: &Inputs) -> Claim {
         } else {
             t.t90 > t.t180
         } && (a180 == 0.0 || t.t180 > 0.0);
-        let ours = (t.t90 + t.t180) / t.switches.max(1.0);
-        let theirs = (a90 + a180) / model_switches(s, 4800.0);
-        let rate = ours >= theirs / 2.0 && ours <= theirs * 2.0;
+        let near = |ours: f64, theirs: f64| (ours - theirs).abs() <= TURN_TOLERANCE;
+        // A kind the article does not count for a scheme is not judged.
+        let count = (a90 == 0.0 || near(t.t90, a90)) && (a180 == 0.0 || near(t.t180, a180));
         mix_ok &= mix;
-        rate_ok &= rate;
+        count_ok &= count;
         let _ = writeln!(
             table,
-            "| {s} | {:.1} / {:.1} | {:.0} | {ours:.2} | {a90} / {a180} | {theirs:.2} |",
+            "| {s} | {:.1} / {:.1} | {:.0} | {a90} / {a180} |",
             t.t90, t.t180, t.switches
         );
     }
     Claim {
-        verdicts: vec![("mix", mix_ok), ("rate per switch", rate_ok)],
+        title: "turns per UAV (l.74)",
+        verdicts: vec![
+            ("each scheme's dominant kind of turn", Role::Fit, mix_ok),
+            ("each count within ±2", Role::Fit, count_ok),
+        ],
         text: format!(
             "*Turns per UAV in 4800 s: to-and-fro ≈ 8–9 of ~180°; quarter ≈ 13 of ~90°; composite \
-             ≈ 8 of ~90° and 4 of ~180°* (two obstacles, 6 UAVs, 10 m/s; a turn as docs/MODEL.md §5 \
-             counts it). The mix (each scheme's dominant kind of turn as the article's): {}; the \
-             turns per goal switch within a factor 2 of the article's counts over the {} / {} / {} \
-             switches docs/MODEL.md's intervals make in 4800 s: {}.\n\n{table}",
+             ≈ 8 of ~90° and 4 of ~180°* (two obstacles, 6 UAVs, at v; a turn as docs/MODEL.md §5 \
+             counts it). The mix (each scheme's dominant kind of turn as the article's): {}; each \
+             count the article gives within ±{TURN_TOLERANCE} of it: {}.\n\n{table}",
             verdict(mix_ok),
-            model_switches(Scheme::ToAndFro, 4800.0),
-            model_switches(Scheme::Quarter, 4800.0),
-            model_switches(Scheme::Composite, 4800.0),
-            verdict(rate_ok)
+            verdict(count_ok)
         ),
     }
 }
@@ -407,13 +332,14 @@ pub(super) fn robustness(i: &Inputs) -> Claim {
         )
     };
     Claim {
-        verdicts: vec![("a loss costs no more than flying fewer", ok)],
+        title: "robustness to losses (introduction)",
+        verdicts: vec![("a loss costs no more than flying fewer", Role::Holdout, ok)],
         text: format!(
             "*The loss or damage of individual UAV does not affect the performance of the system* \
-             (the article's introduction; robustness figures): {}. Judged as: 6 composite UAVs that \
-             lose 1 or 2 at {} s end with a final coverage within {dc} of, and a mean age after \
-             the loss within {:.0} % of, a swarm that flew 5 or 4 from the start, without a \
-             collision. {outcome}\n\n{table}",
+             (the article's introduction): {}. Judged as: 6 composite UAVs that lose 1 or 2 at {} \
+             s end with a final coverage within {dc} of, and a mean age after the loss within \
+             {:.0} % of, a swarm that flew 5 or 4 from the start, without a collision. \
+             {outcome}\n\n{table}",
             verdict(ok),
             i.loss_at,
             100.0 * da
@@ -434,14 +360,82 @@ pub(super) fn all(i: &Inputs) -> Vec<Claim> {
     ]
 }
 
-/// The report's claims section.
+/// The side-by-side verdicts of every profile.
+pub(super) struct SideBySide {
+    /// The Markdown table: a row per part, its role and a verdict per profile.
+    pub(super) table: String,
+    /// Per profile, how many held-out parts hold.
+    pub(super) held: Vec<usize>,
+    /// The held-out parts.
+    pub(super) parts: usize,
+    /// The parts (`claim. title: part`) that hold under no profile.
+    pub(super) nowhere: Vec<String>,
+}
+
+/// The table of every part of every claim under each profile: its role and
+/// its verdict per profile; how many held-out parts hold under each; and
+/// which parts hold under none.
+pub(super) fn side_by_side(names: &[&str], inputs: &[Inputs]) -> SideBySide {
+    let claims: Vec<Vec<Claim>> = inputs.iter().map(all).collect();
+    let mut out = SideBySide {
+        table: format!(
+            "| claim | part | | {} |\n|---|---|---|{}\n",
+            names.join(" | "),
+            "---|".repeat(names.len())
+        ),
+        held: vec![0; names.len()],
+        parts: 0,
+        nowhere: Vec::new(),
+    };
+    let Some(first) = claims.first() else {
+        return out;
+    };
+    for (c, claim) in first.iter().enumerate() {
+        for (p, (part, role, _)) in claim.verdicts.iter().enumerate() {
+            let oks: Vec<bool> = claims.iter().map(|cs| cs[c].verdicts[p].2).collect();
+            if *role == Role::Holdout {
+                out.parts += 1;
+                for (k, ok) in oks.iter().enumerate() {
+                    out.held[k] += usize::from(*ok);
+                }
+            }
+            if !oks.iter().any(|&ok| ok) {
+                out.nowhere
+                    .push(format!("{}. {}: {part}", c + 1, claim.title));
+            }
+            let cells: Vec<&str> = oks
+                .iter()
+                .map(|&ok| if ok { "holds" } else { "**no**" })
+                .collect();
+            let _ = writeln!(
+                out.table,
+                "| {}. {} | {part} | {} | {} |",
+                c + 1,
+                claim.title,
+                role.name(),
+                cells.join(" | ")
+            );
+        }
+    }
+    out
+}
+
+/// The report's claims section under one profile.
 pub(super) fn section(i: &Inputs) -> String {
-    let mut out = String::from("## The claims of docs/MODEL.md §8\n\n");
+    let mut out = String::new();
     for (n, c) in all(i).iter().enumerate() {
         let _ = writeln!(out, "{}. {}", n + 1, c.text);
     }
     out
 }
+
+mod area;
+mod time;
+
+#[cfg(test)]
+use area::ARTICLE_SENSED;
+use area::{sensed_order, versus_cell_based};
+use time::time_to_90;
 
 #[cfg(test)]
 mod tests;

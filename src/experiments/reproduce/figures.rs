@@ -3,8 +3,10 @@
 
 use super::ReproduceError;
 use super::claims::{self, CoverageRow, Turns};
+use super::claims::{Fig11, T90};
 use super::runs::{
-    FIG12_UAVS, LAYOUTS, LOSSES, RCS, Results, RunSpec, SCHEMES, SPEEDS, coverage_runs, mean_sd,
+    FIG11_LENGTH, FIG12_UAVS, LAYOUTS, RC_AREA, RCS, Results, RunSpec, SCHEMES, SPEEDS,
+    coverage_runs, mean_sd,
 };
 use crate::experiments::plots::{Series, line_chart};
 use crate::experiments::table::Table;
@@ -30,10 +32,17 @@ fn per_uav(v: &[u32]) -> f64 {
     v.iter().map(|&x| f64::from(x)).sum::<f64>() / v.len().max(1) as f64
 }
 
+/// The short name of a layout in file names: `two-obstacles`.
+fn short(layout: &str) -> &str {
+    layout.trim_start_matches("paper-")
+}
+
 /// Writes the figures and CSVs into `dir`, one after the other.
 pub(super) struct Figures<'a> {
     pub(super) dir: &'a Path,
     pub(super) r: &'a Results,
+    /// Simulated seconds of a run (Figure 11's: [`FIG11_LENGTH`] times it).
+    pub(super) duration: f64,
 }
 
 impl Figures<'_> {
@@ -69,8 +78,9 @@ impl Figures<'_> {
                             scheme: s,
                             uavs,
                             rc,
-                            speed: 10.0,
+                            speed: None,
                             lost: 0,
+                            long: false,
                         };
                         let h = self.r.history(cfg, |x| x.coverage);
                         for (t, m, sd) in &h {
@@ -86,25 +96,20 @@ impl Figures<'_> {
                         }
                         series.push(Series {
                             label: format!("{s}, {uavs} UAVs"),
-                            points: h.iter().map(|&(t, m, _)| (t, m)).collect(),
+                            points: h.iter().map(|&(t, m, _)| (t, 100.0 * m)).collect(),
                             color: color(s, uavs),
                             markers: false,
+                            line: true,
                         });
                     }
                 }
-                let fig = if layout == LAYOUTS[0].0 {
-                    "fig8"
-                } else {
-                    "fig9"
-                };
+                // The article's Figure 8 is Rc = 70 m, Figure 9 Rc = 100 m, each (a) and (b) the layouts.
+                let fig = if rc == RCS[0] { "fig8" } else { "fig9" };
                 self.plot(
-                    &format!(
-                        "{fig}_coverage_{}_rc{rc}.png",
-                        layout.trim_start_matches("paper-")
-                    ),
+                    &format!("{fig}_coverage_{}_rc{rc}.png", short(layout)),
                     &format!("Cumulative coverage, {label}, Rc = {rc} m"),
                     "time (s)",
-                    "coverage (fraction)",
+                    "coverage (%)",
                     &series,
                 )?;
             }
@@ -125,270 +130,193 @@ impl Figures<'_> {
         Ok(rows)
     }
 
-    /// Figure 10: real-time sensed area; returns mean ± sd by (UAVs, scheme).
+    /// Figure 10, at Rc 100 m on each layout: real-time sensed area; returns
+    /// mean ± sd by (layout, UAVs, scheme).
     pub(super) fn sensed(&self) -> Result<claims::Sensed, ReproduceError> {
         let mut csv = Table::new(&[
+            "layout",
             "uavs",
             "scheme",
             "t_s",
             "sensed_area_m2_mean",
             "sensed_area_m2_sd",
         ]);
-        let mut series = Vec::new();
         let mut out = BTreeMap::new();
-        for uavs in [3, 6] {
-            for s in SCHEMES {
-                let cfg = RunSpec::base(s, uavs);
-                let h = self.r.history(cfg, |x| x.sensed_area_m2);
-                for (t, m, sd) in &h {
-                    csv.row([
-                        uavs.to_string(),
-                        s.to_string(),
-                        t.to_string(),
-                        format!("{m:.1}"),
-                        format!("{sd:.1}"),
-                    ]);
+        for (layout, label) in LAYOUTS {
+            let mut series = Vec::new();
+            for uavs in [3, 6] {
+                for s in SCHEMES {
+                    let cfg = RunSpec::area(layout, s, uavs);
+                    let h = self.r.history(cfg, |x| x.sensed_area_m2);
+                    for (t, m, sd) in &h {
+                        csv.row([
+                            layout.to_string(),
+                            uavs.to_string(),
+                            s.to_string(),
+                            t.to_string(),
+                            format!("{m:.1}"),
+                            format!("{sd:.1}"),
+                        ]);
+                    }
+                    out.insert(
+                        (label, uavs, s),
+                        self.r.stat(cfg, |o| o.cover.sensed_area_mean_m2),
+                    );
+                    series.push(Series {
+                        label: format!("{s}, {uavs} UAVs"),
+                        points: h.iter().map(|&(t, m, _)| (t, m)).collect(),
+                        color: color(s, uavs),
+                        markers: false,
+                        line: true,
+                    });
                 }
-                out.insert((uavs, s), self.r.stat(cfg, |o| o.cover.sensed_area_mean_m2));
-                series.push(Series {
-                    label: format!("{s}, {uavs} UAVs"),
-                    points: h.iter().map(|&(t, m, _)| (t, m)).collect(),
-                    color: color(s, uavs),
-                    markers: false,
-                });
             }
+            self.plot(
+                &format!("fig10_sensed_area_{}.png", short(layout)),
+                &format!("Real-time sensed area, {label}, Rc = {RC_AREA} m"),
+                "time (s)",
+                "real-time sensed area (m²)",
+                &series,
+            )?;
         }
         write(self.dir, "fig10_sensed_area.csv", &csv.csv())?;
-        self.plot(
-            "fig10_sensed_area.png",
-            "Real-time sensed area, two obstacles",
-            "time (s)",
-            "sensed area (m²)",
-            &series,
-        )?;
         Ok(out)
     }
 
-    /// Figure 11: time to 90 % against speed; `None` where some run never reached it.
-    pub(super) fn time_to_90(
-        &self,
-    ) -> Result<BTreeMap<(Scheme, u32), Option<f64>>, ReproduceError> {
+    /// Figure 11, on each layout with 3 and 6 UAVs: time to 90 % against
+    /// speed. A cell some run of which never reached 90 % is drawn at the
+    /// runs' length, with a black cross, and reported with its coverage.
+    pub(super) fn time_to_90(&self) -> Result<Fig11, ReproduceError> {
+        let cap = self.duration * FIG11_LENGTH;
         let mut csv = Table::new(&[
+            "layout",
+            "uavs",
             "speed_mps",
             "scheme",
             "runs",
             "reached",
             "time_to_90_s_mean",
             "time_to_90_s_sd",
+            "coverage_final_mean",
         ]);
-        let mut series = Vec::new();
         let mut out = BTreeMap::new();
-        for s in SCHEMES {
-            let mut pts = Vec::new();
-            for v in SPEEDS {
-                let runs = self.r.select(RunSpec {
-                    speed: v,
-                    ..RunSpec::base(s, 6)
-                });
-                let reached: Vec<f64> = runs
-                    .iter()
-                    .filter_map(|o| o.summary.cover.time_to_90_s)
-                    .collect();
-                let all = reached.len() == runs.len() && !runs.is_empty();
-                let (m, sd) = if all {
-                    mean_sd(&reached)
-                } else {
-                    (f64::NAN, f64::NAN)
-                };
-                csv.row([
-                    v.to_string(),
-                    s.to_string(),
-                    runs.len().to_string(),
-                    reached.len().to_string(),
-                    format!("{m:.1}"),
-                    format!("{sd:.1}"),
-                ]);
-                out.insert((s, v as u32), all.then_some(m));
-                pts.push((v, m));
+        for (layout, label) in LAYOUTS {
+            let (mut series, mut never) = (Vec::new(), Vec::new());
+            for uavs in [3, 6] {
+                for s in SCHEMES {
+                    let mut pts = Vec::new();
+                    for v in SPEEDS {
+                        let cfg = RunSpec::fig11(layout, s, uavs, v);
+                        let runs = self.r.select(cfg);
+                        let reached: Vec<f64> = runs
+                            .iter()
+                            .filter_map(|o| o.summary.cover.time_to_90_s)
+                            .collect();
+                        let all = reached.len() == runs.len() && !runs.is_empty();
+                        let (m, sd) = if all {
+                            mean_sd(&reached)
+                        } else {
+                            (f64::NAN, f64::NAN)
+                        };
+                        let coverage = self.r.stat(cfg, |o| o.cover.coverage_final).0;
+                        csv.row([
+                            layout.to_string(),
+                            uavs.to_string(),
+                            v.to_string(),
+                            s.to_string(),
+                            runs.len().to_string(),
+                            reached.len().to_string(),
+                            format!("{m:.1}"),
+                            format!("{sd:.1}"),
+                            format!("{coverage:.4}"),
+                        ]);
+                        out.insert(
+                            (label, uavs, s, v as u32),
+                            T90 {
+                                time: all.then_some(m),
+                                coverage,
+                            },
+                        );
+                        if all {
+                            pts.push((v, m));
+                        } else {
+                            pts.push((v, cap));
+                            never.push((v, cap));
+                        }
+                    }
+                    series.push(Series {
+                        label: format!("{s}, {uavs} UAVs"),
+                        points: pts,
+                        color: color(s, uavs),
+                        markers: true,
+                        line: true,
+                    });
+                }
             }
-            series.push(Series {
-                label: s.name().into(),
-                points: pts,
-                color: color(s, 6),
-                markers: true,
-            });
+            if !never.is_empty() {
+                series.push(Series {
+                    label: format!("never reached in {cap} s (drawn at {cap} s)"),
+                    points: never,
+                    color: [0, 0, 0, 255],
+                    markers: true,
+                    line: false,
+                });
+            }
+            self.plot(
+                &format!("fig11_time_to_90_{}.png", short(layout)),
+                &format!("Time to 90 % coverage, {label}, Rc = {} m", RCS[0]),
+                "velocity (m/s)",
+                "time to 90 % coverage (s)",
+                &series,
+            )?;
         }
         write(self.dir, "fig11_time_to_90.csv", &csv.csv())?;
-        self.plot(
-            "fig11_time_to_90.png",
-            "Time to 90 % coverage, two obstacles, 6 UAVs (missing: never reached)",
-            "speed (m/s)",
-            "time to 90 % (s)",
-            &series,
-        )?;
         Ok(out)
     }
 
-    /// Figure 12: average real-time sensed area against the cell-based method.
-    pub(super) fn versus_cell_based(&self) -> Result<BTreeMap<(Scheme, u32), f64>, ReproduceError> {
-        let mut csv = Table::new(&["uavs", "scheme", "sensed_area_mean_m2", "sd"]);
-        let mut series = Vec::new();
+    /// Figure 12, at Rc 100 m on each layout: average real-time sensed area
+    /// against the number of UAVs, the cell-based method beside the schemes.
+    pub(super) fn versus_cell_based(
+        &self,
+    ) -> Result<BTreeMap<(claims::Layout, Scheme, u32), f64>, ReproduceError> {
+        let mut csv = Table::new(&["layout", "uavs", "scheme", "sensed_area_mean_m2", "sd"]);
         let mut out = BTreeMap::new();
-        for s in SCHEMES.iter().copied().chain([Scheme::CellBased]) {
-            let mut pts = Vec::new();
-            for uavs in FIG12_UAVS {
-                let (m, sd) = self
-                    .r
-                    .stat(RunSpec::base(s, uavs), |o| o.cover.sensed_area_mean_m2);
-                csv.row([
-                    uavs.to_string(),
-                    s.to_string(),
-                    format!("{m:.1}"),
-                    format!("{sd:.1}"),
-                ]);
-                out.insert((s, uavs), m);
-                pts.push((f64::from(uavs), m));
+        for (layout, label) in LAYOUTS {
+            let mut series = Vec::new();
+            for s in SCHEMES.iter().copied().chain([Scheme::CellBased]) {
+                let mut pts = Vec::new();
+                for uavs in FIG12_UAVS {
+                    let (m, sd) = self.r.stat(RunSpec::area(layout, s, uavs), |o| {
+                        o.cover.sensed_area_mean_m2
+                    });
+                    csv.row([
+                        layout.to_string(),
+                        uavs.to_string(),
+                        s.to_string(),
+                        format!("{m:.1}"),
+                        format!("{sd:.1}"),
+                    ]);
+                    out.insert((label, s, uavs), m);
+                    pts.push((f64::from(uavs), m));
+                }
+                series.push(Series {
+                    label: s.name().into(),
+                    points: pts,
+                    color: color(s, 6),
+                    markers: true,
+                    line: true,
+                });
             }
-            series.push(Series {
-                label: s.name().into(),
-                points: pts,
-                color: color(s, 6),
-                markers: true,
-            });
+            self.plot(
+                &format!("fig12_vs_cell_based_{}.png", short(layout)),
+                &format!("Average real-time covered area, {label}, Rc = {RC_AREA} m"),
+                "number of UAVs",
+                "average real-time covered area (m²)",
+                &series,
+            )?;
         }
         write(self.dir, "fig12_vs_cell_based.csv", &csv.csv())?;
-        self.plot(
-            "fig12_vs_cell_based.png",
-            "Average real-time sensed area against the cell-based method",
-            "UAVs",
-            "mean sensed area (m²)",
-            &series,
-        )?;
         Ok(out)
-    }
-
-    /// The robustness figure: 6 composite UAVs losing none, one and two at a
-    /// quarter of the run, against 5 and 4 from the start; coverage and mean
-    /// age over time, and the rows of claim 7.
-    pub(super) fn robustness(&self, at: f64) -> Result<Vec<claims::Robust>, ReproduceError> {
-        let mut csv = Table::new(&[
-            "run",
-            "t_s",
-            "coverage_mean",
-            "coverage_sd",
-            "age_mean_s_mean",
-            "age_mean_s_sd",
-        ]);
-        let (mut cov, mut age) = (Vec::new(), Vec::new());
-        let mut rows = Vec::new();
-        let after = |cfg: RunSpec| {
-            // The time average of the mean age after the loss, per run, then over the seeds.
-            let per_run: Vec<f64> = self
-                .r
-                .select(cfg)
-                .iter()
-                .map(|o| {
-                    let later: Vec<f64> = o
-                        .samples
-                        .iter()
-                        .filter(|s| s.t_s >= at)
-                        .map(|s| s.age_mean_s)
-                        .collect();
-                    mean_sd(&later).0
-                })
-                .collect();
-            mean_sd(&per_run).0
-        };
-        for lost in LOSSES {
-            for (cfg, label) in [
-                (
-                    RunSpec {
-                        lost,
-                        ..RunSpec::base(Scheme::Composite, 6)
-                    },
-                    match lost {
-                        0 => "6 UAVs, none lost".to_string(),
-                        n => format!("6 UAVs, {n} lost at {at:.0} s"),
-                    },
-                ),
-                (
-                    RunSpec::base(Scheme::Composite, 6 - lost),
-                    format!("{} UAVs from the start", 6 - lost),
-                ),
-            ] {
-                if lost == 0 && cfg.lost == 0 && label.contains("from the start") {
-                    continue; // the same runs as "6 UAVs, 0 lost"
-                }
-                let c = self.r.history(cfg, |x| x.coverage);
-                let a = self.r.history(cfg, |x| x.age_mean_s);
-                for ((t, cm, csd), (_, am, asd)) in c.iter().zip(&a) {
-                    csv.row([
-                        label.to_string(),
-                        t.to_string(),
-                        format!("{cm:.5}"),
-                        format!("{csd:.5}"),
-                        format!("{am:.1}"),
-                        format!("{asd:.1}"),
-                    ]);
-                }
-                let color = colors::scheme(match (cfg.lost, cfg.uavs) {
-                    (0, 6) => Scheme::Composite,
-                    (_, 6) => Scheme::ToAndFro,
-                    _ => Scheme::Quarter,
-                });
-                let color = if lost == 2 {
-                    colors::lighter(color)
-                } else {
-                    color
-                };
-                cov.push(Series {
-                    label: label.clone(),
-                    points: c.iter().map(|&(t, m, _)| (t, m)).collect(),
-                    color,
-                    markers: false,
-                });
-                age.push(Series {
-                    label,
-                    points: a.iter().map(|&(t, m, _)| (t, m)).collect(),
-                    color,
-                    markers: false,
-                });
-            }
-            if lost > 0 {
-                let lossy = RunSpec {
-                    lost,
-                    ..RunSpec::base(Scheme::Composite, 6)
-                };
-                let fewer = RunSpec::base(Scheme::Composite, 6 - lost);
-                rows.push(claims::Robust {
-                    lost,
-                    coverage: [lossy, fewer].map(|c| self.r.stat(c, |s| s.cover.coverage_final).0),
-                    age_after: [after(lossy), after(fewer)],
-                    collisions: self
-                        .r
-                        .select(lossy)
-                        .iter()
-                        .map(|o| o.summary.safety.collisions)
-                        .sum(),
-                });
-            }
-        }
-        write(self.dir, "robustness.csv", &csv.csv())?;
-        self.plot(
-            "robustness_coverage.png",
-            &format!("Coverage when UAVs are lost at {at:.0} s (composite, two obstacles)"),
-            "time (s)",
-            "coverage (fraction)",
-            &cov,
-        )?;
-        self.plot(
-            "robustness_age.png",
-            &format!("Mean cell age when UAVs are lost at {at:.0} s (composite, two obstacles)"),
-            "time (s)",
-            "mean age (s)",
-            &age,
-        )?;
-        Ok(rows)
     }
 
     /// Turns per UAV and goal switches, two obstacles, 6 UAVs.
@@ -425,3 +353,5 @@ impl Figures<'_> {
         Ok(out)
     }
 }
+
+mod robustness;

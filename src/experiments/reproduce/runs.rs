@@ -6,6 +6,7 @@ use crate::driver::{Drive, NoFrames, drive};
 use crate::metrics::{Summary, TimeSample};
 use crate::named::Named;
 use crate::scenario::file::IncidentFile;
+use crate::scenario::profile::Profile;
 use crate::scenario::{Scenario, ScenarioError, ScenarioFile, builtin};
 use crate::sim::Simulation;
 use crate::swarm::schedule::Scheme;
@@ -25,6 +26,15 @@ pub(super) const RCS: [f64; 2] = [70.0, 100.0];
 pub(super) const SPEEDS: [f64; 4] = [5.0, 10.0, 15.0, 20.0];
 /// The swarm sizes of Figure 12.
 pub(super) const FIG12_UAVS: [u32; 4] = [3, 6, 9, 12];
+/// The downward sensor radius of Figures 10 and 12, m: the radius the
+/// article names for Figure 9 (l.78); at its stated 70 m six disks cover at
+/// most 92,363 m², less than Figure 10's 124,450 m² (docs/MODEL.md §8).
+pub(super) const RC_AREA: f64 = 100.0;
+/// Figure 11's runs fly this many times the plan's duration, so that a
+/// scheme has the time to reach 90 % (the article gives a time for every
+/// scheme at every speed); a run that does not is reported as never, with
+/// the coverage it reached.
+pub(super) const FIG11_LENGTH: f64 = 4.0;
 
 /// One configuration: everything but the seed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,21 +43,45 @@ pub(super) struct RunSpec {
     pub(super) scheme: Scheme,
     pub(super) uavs: u32,
     pub(super) rc: f64,
-    pub(super) speed: f64,
+    /// Cruise speed, m/s: Figure 11's own; `None` for the profile's (the
+    /// speed of the other figures is not stated, so a profile may set it).
+    pub(super) speed: Option<f64>,
     /// UAVs lost at a quarter of the run (the robustness figure): UAV 2, then UAV 3.
     pub(super) lost: u32,
+    /// Flown [`FIG11_LENGTH`] times the plan's duration (Figure 11).
+    pub(super) long: bool,
 }
 
 impl RunSpec {
-    /// The two-obstacle layout, Rc 70 m, 10 m/s: the defaults of Figures 10–12.
+    /// The two-obstacle layout, Rc 70 m, at the profile's speed.
     pub(super) fn base(scheme: Scheme, uavs: u32) -> Self {
         Self {
             layout: LAYOUTS[0].0,
             scheme,
             uavs,
             rc: 70.0,
-            speed: 10.0,
+            speed: None,
             lost: 0,
+            long: false,
+        }
+    }
+
+    /// The same at Rc [`RC_AREA`] on `layout` (Figures 10 and 12).
+    pub(super) fn area(layout: &'static str, scheme: Scheme, uavs: u32) -> Self {
+        Self {
+            layout,
+            rc: RC_AREA,
+            ..Self::base(scheme, uavs)
+        }
+    }
+
+    /// A run of Figure 11: `layout`, Rc 70 m, at `speed`, long.
+    pub(super) fn fig11(layout: &'static str, scheme: Scheme, uavs: u32, speed: f64) -> Self {
+        Self {
+            layout,
+            speed: Some(speed),
+            long: true,
+            ..Self::base(scheme, uavs)
         }
     }
 }
@@ -60,9 +94,10 @@ pub(super) fn loss_time(plan: Plan) -> f64 {
     plan.duration / 4.0
 }
 
-/// One run of the plan: a configuration and a seed.
+/// One run of the plan: a profile (its index), a configuration and a seed.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Key {
+    pub(super) profile: usize,
     pub(super) cfg: RunSpec,
     pub(super) seed: u64,
 }
@@ -84,8 +119,9 @@ pub(super) fn coverage_runs() -> Vec<RunSpec> {
                         scheme,
                         uavs,
                         rc,
-                        speed: 10.0,
+                        speed: None,
                         lost: 0,
+                        long: false,
                     });
                 }
             }
@@ -94,33 +130,28 @@ pub(super) fn coverage_runs() -> Vec<RunSpec> {
     out
 }
 
-fn keys(plan: Plan) -> Vec<Key> {
-    let mut out = Vec::new();
+/// Every configuration of the plan, each once.
+pub(super) fn configs() -> Vec<RunSpec> {
+    let mut out: Vec<RunSpec> = Vec::new();
     let mut add = |cfg: RunSpec| {
-        let seeds = if cfg.scheme == Scheme::Composite {
-            plan.seeds
-        } else {
-            1
-        };
-        for seed in 1..=seeds {
-            let k = Key { cfg, seed };
-            if !out.contains(&k) {
-                out.push(k);
-            }
+        if !out.contains(&cfg) {
+            out.push(cfg);
         }
     };
+    // Figures 8-9, and Figure 10 (their Rc 100 m runs).
     coverage_runs().into_iter().for_each(&mut add);
-    for speed in SPEEDS {
-        for s in SCHEMES {
-            add(RunSpec {
-                speed,
-                ..RunSpec::base(s, 6)
-            });
+    for (layout, _) in LAYOUTS {
+        for uavs in [3, 6] {
+            for speed in SPEEDS {
+                for s in SCHEMES {
+                    add(RunSpec::fig11(layout, s, uavs, speed));
+                }
+            }
         }
-    }
-    for uavs in FIG12_UAVS {
-        for s in SCHEMES.iter().copied().chain([Scheme::CellBased]) {
-            add(RunSpec::base(s, uavs));
+        for uavs in FIG12_UAVS {
+            for s in SCHEMES.iter().copied().chain([Scheme::CellBased]) {
+                add(RunSpec::area(layout, s, uavs));
+            }
         }
     }
     // Robustness: 6 composite UAVs losing 0, 1, 2, against 5 and 4 from the start.
@@ -134,14 +165,33 @@ fn keys(plan: Plan) -> Vec<Key> {
     out
 }
 
-fn scenario(k: &Key, plan: Plan) -> Result<Scenario, ScenarioError> {
-    let mut f: ScenarioFile = builtin::file(k.cfg.layout)?;
+fn keys(plan: Plan, profiles: usize) -> Vec<Key> {
+    let mut out = Vec::new();
+    for profile in 0..profiles {
+        for cfg in configs() {
+            let seeds = if cfg.scheme == Scheme::Composite {
+                plan.seeds
+            } else {
+                1
+            };
+            for seed in 1..=seeds {
+                out.push(Key { profile, cfg, seed });
+            }
+        }
+    }
+    out
+}
+
+fn scenario(k: &Key, plan: Plan, profiles: &[Profile]) -> Result<Scenario, ScenarioError> {
+    let mut f: ScenarioFile = profiles[k.profile].apply(&builtin::file(k.cfg.layout)?)?;
     f.scheme = k.cfg.scheme.name().into();
     f.swarm.uavs = Some(k.cfg.uavs);
     f.sensing.rc_m = k.cfg.rc;
-    f.swarm.speed_mps = k.cfg.speed;
+    if let Some(v) = k.cfg.speed {
+        f.swarm.speed_mps = v;
+    }
     f.seed = k.seed;
-    f.duration_s = plan.duration;
+    f.duration_s = plan.duration * if k.cfg.long { FIG11_LENGTH } else { 1.0 };
     for uav in (2..).take(k.cfg.lost as usize) {
         f.incidents.push(IncidentFile::Lose {
             at_s: loss_time(plan),
@@ -154,7 +204,7 @@ fn scenario(k: &Key, plan: Plan) -> Result<Scenario, ScenarioError> {
 
 pub(super) use crate::batch::stats::mean_sd;
 
-/// The runs, by key.
+/// The runs of one profile, by key.
 pub(super) struct Results {
     pub(super) runs: Vec<(Key, Measured)>,
 }
@@ -201,16 +251,18 @@ impl Results {
     }
 }
 
+/// Flies every run of the plan under each profile; the results per profile, in order.
 pub(super) fn fly(
     plan: Plan,
+    profiles: &[Profile],
     threads: usize,
     stop: &(dyn Fn() -> bool + Sync),
     progress: &(dyn Fn(usize, usize) + Sync),
-) -> Result<Results, ReproduceError> {
-    let keys = keys(plan);
+) -> Result<Vec<Results>, ReproduceError> {
+    let keys = keys(plan, profiles.len());
     let scenarios = keys
         .iter()
-        .map(|k| scenario(k, plan))
+        .map(|k| scenario(k, plan, profiles))
         .collect::<Result<Vec<_>, _>>()?;
     let done = AtomicUsize::new(0);
     let out: Mutex<Vec<Option<Measured>>> = Mutex::new((0..keys.len()).map(|_| None).collect());
@@ -230,11 +282,13 @@ pub(super) fn fly(
         return Err(ReproduceError::Interrupted);
     }
     let outcomes = out.into_inner().unwrap_or_default();
-    Ok(Results {
-        runs: keys
-            .into_iter()
-            .zip(outcomes)
-            .filter_map(|(k, o)| o.map(|o| (k, o)))
-            .collect(),
-    })
+    let mut per: Vec<Results> = (0..profiles.len())
+        .map(|_| Results { runs: Vec::new() })
+        .collect();
+    for (k, o) in keys.into_iter().zip(outcomes) {
+        if let Some(o) = o {
+            per[k.profile].runs.push((k, o));
+        }
+    }
+    Ok(per)
 }

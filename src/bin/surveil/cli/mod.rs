@@ -324,6 +324,10 @@ pub struct ReproduceArgs {
     /// 300 s runs with one composite seed (a smoke test), instead of 4800 s and five seeds.
     #[arg(long)]
     pub quick: bool,
+    /// The profile flown beside `reconstruction` (a file, or a built-in name;
+    /// e.g. a calibration's best.toml).
+    #[arg(long, value_name = "FILE|NAME", default_value = "article")]
+    pub params: String,
     /// Worker threads [default: all cores].
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,

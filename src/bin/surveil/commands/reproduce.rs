@@ -3,7 +3,7 @@
 use crate::cli::ReproduceArgs;
 use crate::output::{Stop, say};
 use anyhow::{Context, Result, bail};
-use surveil::experiments::reproduce::{self as repro, Plan, ReproduceError};
+use surveil::experiments::reproduce::{self as repro, Flown, Plan, ReproduceError};
 
 /// `surveil reproduce`.
 pub fn reproduce(args: &ReproduceArgs, stop: &Stop) -> Result<i32> {
@@ -22,7 +22,30 @@ pub fn reproduce(args: &ReproduceArgs, stop: &Stop) -> Result<i32> {
             );
         }
     };
-    match repro::reproduce(&args.out, plan, threads, &|| stop.any(), &progress) {
+    let other = crate::load::profile(&args.params)?;
+    // A file's profile is named by its stem (best.toml: `best`), a built-in by its name.
+    let path = std::path::Path::new(&args.params);
+    let name = match path.file_stem().and_then(|s| s.to_str()) {
+        Some(stem) if path.is_file() => stem.to_string(),
+        _ => args.params.clone(),
+    };
+    if name == "reconstruction" {
+        bail!(
+            "--params {}: reconstruction is flown anyway; name another profile",
+            args.params
+        );
+    }
+    let flown = [
+        Flown {
+            name: "reconstruction".into(),
+            profile: crate::load::profile("reconstruction")?,
+        },
+        Flown {
+            name,
+            profile: other,
+        },
+    ];
+    match repro::reproduce(&args.out, plan, &flown, threads, &|| stop.any(), &progress) {
         Ok(_) => {}
         Err(ReproduceError::Interrupted) => {
             eprintln!("interrupted; nothing written to {}", args.out.display());

@@ -280,24 +280,28 @@ fn report(sizing: &Sizing, found: &Found, args: &SizeArgs) -> Result<()> {
             points: pts(&|r| r.mean_sd().0),
             color: [40, 100, 200, 255],
             markers: true,
+            line: true,
         },
         Series {
             label: "± 1 sd".into(),
             points: pts(&|r| r.mean_sd().0 + r.mean_sd().1),
             color: [150, 180, 230, 255],
             markers: false,
+            line: true,
         },
         Series {
             label: String::new(),
             points: pts(&|r| r.mean_sd().0 - r.mean_sd().1),
             color: [150, 180, 230, 255],
             markers: false,
+            line: true,
         },
         Series {
             label: format!("target {t}"),
             points: vec![(x0, t.value), (x1, t.value)],
             color: [214, 69, 50, 255],
             markers: false,
+            line: true,
         },
     ];
     line_chart(
