@@ -12,10 +12,16 @@ pub const SECTIONS: [&str; 7] = [
 ];
 
 /// (name, TOML text) of every built-in profile.
-pub const BUILTIN: &[(&str, &str)] = &[(
-    "reconstruction",
-    include_str!("../../../../scenarios/params/reconstruction.toml"),
-)];
+pub const BUILTIN: &[(&str, &str)] = &[
+    (
+        "reconstruction",
+        include_str!("../../../../scenarios/params/reconstruction.toml"),
+    ),
+    (
+        "article",
+        include_str!("../../../../scenarios/params/article.toml"),
+    ),
+];
 
 /// A parsed profile.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,6 +68,11 @@ impl Profile {
             source: source.to_string(),
             table,
         }
+    }
+
+    /// The sections of keys it sets.
+    pub fn table(&self) -> &toml::Table {
+        &self.table
     }
 
     /// The built-in profile `name`, if there is one.

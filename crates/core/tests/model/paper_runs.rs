@@ -1,17 +1,32 @@
 //! The twelve paper configurations (docs/MODEL.md §7–8): three schemes × 3 and 6 UAVs
-//! × two and five obstacles, 4800 s each: collision-free, no incursion, a
+//! × two and five obstacles, 4800 s each, under each built-in profile of the
+//! paper (`reconstruction` and `article`): collision-free, no incursion, a
 //! quiet event log, and every metric equal to the committed values in
-//! `crates/core/tests/expected/paper_runs.jsonl` (so a refactor that changes a
-//! result fails here). `SURVEIL_BLESS=1 cargo test --release` rewrites that
-//! file: only for a change of the model itself, said in its commit. The turn
-//! bound, measured from the ground track, is `dynamics`'s.
+//! `crates/core/tests/expected/paper_runs.jsonl` (reconstruction) and
+//! `paper_runs_article.jsonl` (so a refactor that changes a result fails
+//! here). `SURVEIL_BLESS=1 cargo test --release` rewrites those files: only
+//! for a change of the model itself, said in its commit. The turn bound,
+//! measured from the ground track, is `dynamics`'s.
 
 use crate::common;
 
 use serde_json::Value;
 use surveil_core::Simulation;
+use surveil_core::scenario::profile::Profile;
 
-const EXPECTED: &str = include_str!("../expected/paper_runs.jsonl");
+/// (profile, its expected file's name, the file's text).
+const PROFILES: [(&str, &str, &str); 2] = [
+    (
+        "reconstruction",
+        "paper_runs.jsonl",
+        include_str!("../expected/paper_runs.jsonl"),
+    ),
+    (
+        "article",
+        "paper_runs_article.jsonl",
+        include_str!("../expected/paper_runs_article.jsonl"),
+    ),
+];
 
 /// Keys that may differ between runs of the same model: timing, and the debug
 /// events whose thresholds were calibrated after the file was written.
@@ -21,16 +36,17 @@ const UNCOMPARED: [&str; 3] = ["wall_time_s", "uav_steps_per_s", "events"];
 /// allowed up to this).
 const TOLERANCE: f64 = 1e-9;
 
-/// The twelve runs' summaries.
-fn paper_runs() -> Vec<surveil_core::Summary> {
+/// The twelve runs' summaries under the built-in profile `profile`.
+fn paper_runs(profile: &str) -> Vec<surveil_core::Summary> {
+    let profile = Profile::builtin(profile).unwrap().unwrap();
     let mut out = Vec::new();
     for layout in ["paper-two-obstacles", "paper-five-obstacles"] {
         for uavs in [3u32, 6] {
             for scheme in ["to-and-fro", "quarter", "composite"] {
-                let sc = common::scenario(layout, |f| {
-                    f.scheme = scheme.into();
-                    f.swarm.uavs = Some(uavs);
-                });
+                let mut f = profile.apply(&common::file(layout, |_| {})).unwrap();
+                f.scheme = scheme.into();
+                f.swarm.uavs = Some(uavs);
+                let sc = surveil_core::Scenario::from_file(&f, layout).unwrap();
                 let mut sim = Simulation::new(&sc);
                 sim.run_to_end();
                 out.push(sim.summary());
@@ -74,14 +90,35 @@ fn differences(path: &str, want: &Value, got: &Value, out: &mut Vec<String>) {
 }
 
 #[test]
-fn twelve_paper_configurations_are_safe_and_keep_their_metrics() {
-    let runs = paper_runs();
+fn twelve_paper_configurations_are_safe_and_keep_their_metrics_under_the_reconstruction() {
+    check(PROFILES[0]);
+}
+
+#[test]
+fn twelve_paper_configurations_are_safe_and_keep_their_metrics_under_the_article_profile() {
+    check(PROFILES[1]);
+}
+
+/// The paper's built-in scenarios keep the first reconstruction's choices:
+/// `surveil reproduce` found the `article` profile to hold as many held-out
+/// claims as `reconstruction`, not more (docs/MODEL.md §9a), so the default
+/// did not move; `reconstruction` changes nothing in them and `article` does.
+#[test]
+fn the_paper_built_ins_keep_the_reconstruction_by_default() {
+    let article = Profile::builtin("article").unwrap().unwrap();
+    let recon = Profile::builtin("reconstruction").unwrap().unwrap();
+    for layout in ["paper-two-obstacles", "paper-five-obstacles"] {
+        let f = common::file(layout, |_| {});
+        assert_eq!(recon.apply(&f).unwrap(), f, "{layout}");
+        assert_ne!(article.apply(&f).unwrap(), f, "{layout}");
+    }
+}
+
+fn check((profile, name, expected): (&str, &str, &str)) {
+    let runs = paper_runs(profile);
     if std::env::var_os("SURVEIL_BLESS").is_some() {
         let text: String = runs.iter().map(|s| s.to_json_line() + "\n").collect();
-        let path = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/tests/expected/paper_runs.jsonl"
-        );
+        let path = format!("{}/tests/expected/{name}", env!("CARGO_MANIFEST_DIR"));
         std::fs::write(path, text).unwrap();
         return;
     }
@@ -121,7 +158,7 @@ fn twelve_paper_configurations_are_safe_and_keep_their_metrics() {
             "{warnings} warnings in the twelve paper runs (at most 24)"
         ));
     }
-    let expected: Vec<Value> = EXPECTED
+    let expected: Vec<Value> = expected
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
