@@ -134,11 +134,31 @@ pub fn line_chart(
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font(("sans-serif", 16))
-        .position(SeriesLabelPosition::LowerRight)
+        .position(legend_corner(series, (x0, x1), y1))
         .draw()
         .map_err(|e| err(&e))?;
     root.present().map_err(|e| err(&e))?;
     Ok(())
+}
+
+/// The corner of the plot whose quarter holds the fewest points, for the
+/// legend (the lower right on a tie): the legend covers as little as it can.
+fn legend_corner(series: &[Series], (x0, x1): (f64, f64), y1: f64) -> SeriesLabelPosition {
+    let (xm, ym) = ((x0 + x1) / 2.0, y1 / 2.0);
+    let mut count = [0usize; 4]; // lower right, upper right, lower left, upper left
+    for &(x, y) in series.iter().flat_map(|s| s.points.iter()) {
+        if y.is_finite() {
+            count[usize::from(x < xm) * 2 + usize::from(y >= ym)] += 1;
+        }
+    }
+    let best = (0..4).min_by_key(|&k| count[k]).unwrap_or(0);
+    [
+        SeriesLabelPosition::LowerRight,
+        SeriesLabelPosition::UpperRight,
+        SeriesLabelPosition::LowerLeft,
+        SeriesLabelPosition::UpperLeft,
+    ][best]
+        .clone()
 }
 
 /// A tick label without spurious decimals: `5000`, not `5000.0`; `0.25`.

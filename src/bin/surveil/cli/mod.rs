@@ -50,9 +50,10 @@ pub enum Command {
     Sensitivity(SensitivityArgs),
     /// Fit the declared parameters to the article's numbers (the `fit`
     /// targets; `holdout` ones are judged on the answer only): a Nelder–Mead
-    /// search, resumable from its journal, the leaders flown again on more
-    /// seeds; writes the answer as a profile for --params, the history, a
-    /// convergence chart and a report.
+    /// search per combination of the categorical parameters' values,
+    /// resumable from its journal and shardable by those combinations, the
+    /// leaders flown again on more seeds; writes the answer as a profile for
+    /// --params, the history, a convergence chart and a report.
     Calibrate(CalibrateArgs),
     /// Measure the step's throughput against swarm size (UAV-steps/s and
     /// real-time factor), with and without coverage, on 1 and all threads.
