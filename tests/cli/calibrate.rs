@@ -208,3 +208,23 @@ fn fixed_keys_are_flown_by_every_evaluation_and_kept_in_the_answer() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+#[test]
+fn a_journal_of_another_spec_is_not_read_back() {
+    let dir = common::tmp("calibrate-stale");
+    let a = spec(&dir, "a.toml", |t| {
+        t.replace("iterations = 6", "iterations = 2")
+    });
+    // The same search with a fit target's value changed: every objective differs.
+    let b = spec(&dir, "b.toml", |t| {
+        t.replace("iterations = 6", "iterations = 2")
+            .replace("value = 0.695", "value = 0.75")
+    });
+    common::surveil(&dir, &["calibrate", &a, "--out", "d", "-q"]);
+    let out = common::surveil(&dir, &["calibrate", &b, "--out", "d", "-q"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("left out"), "{err}");
+    common::surveil(&dir, &["calibrate", &b, "--out", "fresh", "-q"]);
+    let read = |p: &str| std::fs::read_to_string(dir.join(p)).unwrap();
+    assert_eq!(read("d/history.csv"), read("fresh/history.csv"));
+}

@@ -90,6 +90,42 @@ pub struct Evaluation {
     /// Every target's model value (holdout ones only for leaders).
     #[serde(with = "exact::map")]
     pub values: BTreeMap<String, f64>,
+    /// The fingerprint of what it was flown and scored under ([`fingerprint`]):
+    /// a journal line of another grid, fixed keys, parameters or fit targets
+    /// is not read back.
+    #[serde(default)]
+    pub spec: String,
+}
+
+/// A fingerprint of what an evaluation depends on: the grid, the leaders'
+/// seeds, the fixed keys, the parameters, and the targets (a holdout's
+/// value and tolerance left out: the search never reads them); not the
+/// iterations or the number of leaders, so that a longer search resumes.
+pub fn fingerprint(file: &CalibrationFile) -> String {
+    let targets: Vec<String> = file
+        .targets
+        .iter()
+        .map(|t| {
+            let scored = match t.label {
+                Label::Fit => format!("{:?} {:?}", t.value, t.tolerance),
+                Label::Holdout => String::new(),
+            };
+            format!(
+                "{:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {scored}",
+                t.name, t.key, t.scheme, t.uavs, t.scenario, t.minus, t.share_of_disks, t.label
+            )
+        })
+        .collect();
+    let text = format!(
+        "{:?}|{:?}|{:?}|{:?}|{targets:?}",
+        file.grid, file.leader_seeds, file.fixed, file.parameters
+    );
+    // FNV-1a, 64 bits: the same text gives the same fingerprint on any build.
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h = (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("{h:016x}")
 }
 
 /// The search's state: the spec, the factors, the grid's runs, the journal.
@@ -103,6 +139,9 @@ pub struct Calibration<'a> {
     threads: usize,
     stop: &'a (dyn Fn() -> bool + Sync),
     journal: Mutex<Journal<'a>>,
+    spec: String,
+    /// Journal lines left out because another spec flew them.
+    pub stale: usize,
 }
 
 /// What is known, and where each new evaluation goes.
@@ -155,6 +194,10 @@ impl<'a> Calibration<'a> {
         }
         Profile::from_toml(&toml::to_string(&file.fixed).unwrap_or_default(), "[fixed]")
             .map_err(|e| CalibrateError::Spec(e.to_string()))?;
+        let spec = fingerprint(&file);
+        let before = journal.len();
+        let journal: Vec<Evaluation> = journal.into_iter().filter(|e| e.spec == spec).collect();
+        let stale = before - journal.len();
         let known = journal
             .iter()
             .map(|e| ((e.phase.clone(), bits(&e.x)), e.clone()))
@@ -171,6 +214,8 @@ impl<'a> Calibration<'a> {
                 order: Vec::new(),
                 write,
             }),
+            spec,
+            stale,
         })
     }
 
@@ -219,6 +264,7 @@ impl<'a> Calibration<'a> {
             x,
             objective: sum / n.max(1) as f64,
             values,
+            spec: self.spec.clone(),
         };
         self.record(&e, true);
         Ok(e)

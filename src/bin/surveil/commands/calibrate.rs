@@ -87,6 +87,13 @@ pub fn calibrate(args: &CalibrateArgs, stop: &Stop) -> Result<i32> {
     let threads = super::threads(args.threads.unwrap_or(0));
     let any = || stop.any();
     let cal = Calibration::new(file, fit_runs, leader_runs, journal, write, threads, &any)?;
+    if cal.stale > 0 {
+        eprintln!(
+            "note: {} journal line(s) of another grid, fixed keys, parameters or fit targets left out; \
+             they are flown again under this spec",
+            cal.stale
+        );
+    }
     if let Some(shard) = args.shard {
         let starts = cal.starts().len();
         if shard.count > starts {
