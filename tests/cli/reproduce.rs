@@ -120,6 +120,13 @@ fn quick_reproduce_writes_every_figure_csv_and_the_report() {
         .and_then(|n| n.trim().parse().ok())
         .unwrap_or(0);
     assert_eq!(runs, 2 * 96, "{report}");
+    // The parts no profile holds are named, and the specification's evidence quoted.
+    assert!(report.contains("Under no profile flown here: "), "{report}");
+    assert!(
+        report.contains("## What no profile reproduces (quoted from docs/MODEL.md §8a")
+            && report.contains("The turn counts within ±2"),
+        "{report}"
+    );
     // The losses happen at a quarter of the run: 75 s of --quick's 300.
     assert!(report.contains("lose 1 or 2 at 75 s"), "{report}");
 }

@@ -168,6 +168,23 @@ fn header(plan: Plan, runs: usize, flown: &[Flown], steps: &[f64]) -> String {
     )
 }
 
+/// docs/MODEL.md §8a, the sensitivity evidence on the claims no profile
+/// reproduces, as the report's last section: quoted from the specification
+/// (its own study and date), not computed from this report's runs.
+fn findings() -> String {
+    const MODEL: &str = include_str!("../../../docs/MODEL.md");
+    let Some(start) = MODEL.find("## 8a.") else {
+        return String::new();
+    };
+    let body = &MODEL[start..];
+    let end = body[1..].find("\n## ").map_or(body.len(), |i| i + 1);
+    let (_, text) = body[..end].split_once('\n').unwrap_or(("", ""));
+    format!(
+        "## What no profile reproduces (quoted from docs/MODEL.md §8a; its own runs, not this \
+         report's)\n{text}"
+    )
+}
+
 /// Runs the plan under each profile on `threads` threads and writes the
 /// figures and CSVs (a folder per profile) and `REPORT.md` into `dir`;
 /// returns the report's text.
@@ -216,14 +233,17 @@ pub fn reproduce(
     );
     if !sbs.nowhere.is_empty() {
         report += &format!(
-            "Under no profile flown here: {}. docs/MODEL.md §8a gives, for each, what the \
-             sensitivity study shows of the choices that move it.\n\n",
+            "Under no profile flown here: {}. The sensitivity study of what would move them is \
+             docs/MODEL.md §8a, quoted at the end of this report.\n\n",
             sbs.nowhere.join("; ")
         );
     }
     for (f, i) in flown.iter().zip(&inputs) {
         report += &format!("## The claims under `{}`\n\n", f.name);
         report += &claims::section(i);
+    }
+    if !sbs.nowhere.is_empty() {
+        report += &findings();
     }
     write(dir, "REPORT.md", &report)?;
     Ok(report)
