@@ -208,39 +208,25 @@ fn journals(dir: &Path, own: &Path) -> Result<Vec<PathBuf>> {
 /// `--sbatch N`: the calibration (its scenario files by absolute path), the
 /// job array of the starts' searches and the final job in `--sbatch-dir`.
 fn sbatch(args: &CalibrateArgs, text: &str, shards: usize, file: &CalibrationFile) -> Result<i32> {
-    use surveil::experiments::sbatch::{Job, best_script, calibrate_script};
+    use super::sensitivity::{JobFiles, write_job};
+    use surveil::experiments::sbatch::{best_script, calibrate_script};
     let starts = surveil::experiments::calibrate::starts_of(file)?;
     if shards == 0 || shards > starts {
         anyhow::bail!("--sbatch {shards}: from 1 to the calibration's {starts} start(s)");
     }
-    let dir = &args.sbatch_dir;
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let dir =
-        std::fs::canonicalize(dir).with_context(|| format!("cannot find {}", dir.display()))?;
-    let table = super::sensitivity::job_spec(text)?;
-    let surveil = std::env::current_exe().context("cannot find the surveil binary")?;
-    let job = Job {
-        shards,
-        cpus: args.cpus_per_task.or(args.threads).unwrap_or(2).max(1),
-        dir: &dir,
-        surveil: &surveil,
-        runs: starts,
-    };
-    write_atomic(
-        &dir.join("calibration.toml"),
-        &format!(
-            "# The calibration of calibrate.sbatch ({starts} starts).\n{}",
-            toml::to_string(&table)?
-        ),
-    )?;
-    let script = calibrate_script(&job);
-    write_atomic(&dir.join("calibrate.sbatch"), &script)?;
-    write_atomic(&dir.join("best.sbatch"), &best_script(&job))?;
-    say!("{}", script.trim_end());
-    eprintln!(
-        "wrote {d}/calibration.toml, {d}/calibrate.sbatch and {d}/best.sbatch; submit with\n  \
-         jid=$(sbatch --parsable {d}/calibrate.sbatch) && sbatch --dependency=afterok:$jid {d}/best.sbatch",
-        d = args.sbatch_dir.display()
-    );
-    Ok(0)
+    write_job(
+        &JobFiles {
+            dir: &args.sbatch_dir,
+            cpus: args.cpus_per_task.or(args.threads),
+            shards,
+            count: starts,
+            spec: (
+                "calibration.toml",
+                format!("The calibration of calibrate.sbatch ({starts} starts)."),
+            ),
+            array: ("calibrate.sbatch", calibrate_script),
+            last: ("best.sbatch", best_script),
+        },
+        text,
+    )
 }

@@ -69,38 +69,78 @@ pub fn sensitivity(args: &SensitivityArgs, stop: &Stop) -> Result<i32> {
 /// `--sbatch N`: the study (its scenario files by absolute path), the job
 /// array and the analysis job in `--sbatch-dir`.
 fn sbatch(args: &SensitivityArgs, text: &str, shards: usize, runs: usize) -> Result<i32> {
-    use surveil::experiments::sbatch::{Job, analyse_script, sensitivity_script};
+    use surveil::experiments::sbatch::{analyse_script, sensitivity_script};
     if shards == 0 || shards > runs.max(1) {
         bail!("--sbatch {shards}: from 1 to the study's {runs} runs");
     }
-    let dir = &args.sbatch_dir;
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    write_job(
+        &JobFiles {
+            dir: &args.sbatch_dir,
+            cpus: args.cpus_per_task.or(args.threads),
+            shards,
+            count: runs,
+            spec: (
+                "study.toml",
+                format!("The study of study.sbatch ({runs} runs)."),
+            ),
+            array: ("study.sbatch", sensitivity_script),
+            last: ("analyse.sbatch", analyse_script),
+        },
+        text,
+    )
+}
+
+/// The files of a job array and the job that runs after it.
+pub(crate) struct JobFiles<'a> {
+    /// `--sbatch-dir`.
+    pub(crate) dir: &'a std::path::Path,
+    /// CPUs per task (`--cpus-per-task`, else `--threads`; default 2).
+    pub(crate) cpus: Option<usize>,
+    /// Array tasks.
+    pub(crate) shards: usize,
+    /// What the shards split (runs, starts), for the scripts' comments.
+    pub(crate) count: usize,
+    /// The spec's file name in the folder, and its first comment line.
+    pub(crate) spec: (&'a str, String),
+    /// The array's script: its name and how it is written.
+    pub(crate) array: (&'a str, fn(&surveil::experiments::sbatch::Job) -> String),
+    /// The job after it (`--dependency=afterok`).
+    pub(crate) last: (&'a str, fn(&surveil::experiments::sbatch::Job) -> String),
+}
+
+/// Writes a job's folder: the spec (its scenario files by absolute path),
+/// the array and the job after it; says how to submit them.
+pub(crate) fn write_job(f: &JobFiles, text: &str) -> Result<i32> {
+    let shown = f.dir;
+    std::fs::create_dir_all(shown).with_context(|| format!("cannot create {}", shown.display()))?;
     let dir =
-        std::fs::canonicalize(dir).with_context(|| format!("cannot find {}", dir.display()))?;
+        std::fs::canonicalize(shown).with_context(|| format!("cannot find {}", shown.display()))?;
     let table = job_spec(text)?;
     let surveil = std::env::current_exe().context("cannot find the surveil binary")?;
-    let job = Job {
-        shards,
-        cpus: args.cpus_per_task.or(args.threads).unwrap_or(2).max(1),
+    let job = surveil::experiments::sbatch::Job {
+        shards: f.shards,
+        cpus: f.cpus.unwrap_or(2).max(1),
         dir: &dir,
         surveil: &surveil,
-        runs,
+        runs: f.count,
     };
     write_atomic(
-        &dir.join("study.toml"),
-        &format!(
-            "# The study of study.sbatch ({runs} runs).\n{}",
-            toml::to_string(&table)?
-        ),
+        &dir.join(f.spec.0),
+        &format!("# {}\n{}", f.spec.1, toml::to_string(&table)?),
     )?;
-    let script = sensitivity_script(&job);
-    write_atomic(&dir.join("study.sbatch"), &script)?;
-    write_atomic(&dir.join("analyse.sbatch"), &analyse_script(&job))?;
+    let script = (f.array.1)(&job);
+    write_atomic(&dir.join(f.array.0), &script)?;
+    write_atomic(&dir.join(f.last.0), &(f.last.1)(&job))?;
     say!("{}", script.trim_end());
     eprintln!(
-        "wrote {d}/study.toml, {d}/study.sbatch and {d}/analyse.sbatch; submit with\n  \
-         jid=$(sbatch --parsable {d}/study.sbatch) && sbatch --dependency=afterok:$jid {d}/analyse.sbatch",
-        d = args.sbatch_dir.display()
+        "wrote {d}/{}, {d}/{} and {d}/{}; submit with\n  \
+         jid=$(sbatch --parsable {d}/{}) && sbatch --dependency=afterok:$jid {d}/{}",
+        f.spec.0,
+        f.array.0,
+        f.last.0,
+        f.array.0,
+        f.last.0,
+        d = shown.display()
     );
     Ok(0)
 }
