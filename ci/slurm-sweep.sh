@@ -95,17 +95,23 @@ done
 [ "$state" = idle ] || { echo "slurm-sweep: the node is not idle: '$state'" >&2; exit 1; }
 say "slurm is up"
 
+# wait_jobs IDS WHAT: waits up to 3 min for the comma-separated jobs to leave the queue.
+wait_jobs() {
+  for _ in $(seq 1800); do
+    [ -z "$(squeue -h -j "$1" 2>/dev/null)" ] && return 0
+    sleep 0.1
+  done
+  echo "slurm-sweep: $2 did not finish in 3 min" >&2
+  exit 1
+}
+
 cd "$work"
 "$bin" sweep paper-two-obstacles paper-five-obstacles --schemes to-and-fro,quarter,composite \
   --seeds 1..2 --duration 300 --sbatch 4 --sbatch-dir job --cpus-per-task 1 >/dev/null 2>&1
 jid=$(sbatch --parsable job/sweep.sbatch)
 mjid=$(sbatch --parsable --dependency=afterok:"$jid" job/merge.sbatch)
 say "submitted the array $jid and the merge $mjid"
-for _ in $(seq 1800); do
-  [ -z "$(squeue -h -j "$jid,$mjid" 2>/dev/null)" ] && break
-  sleep 0.1
-done
-[ -z "$(squeue -h -j "$jid,$mjid" 2>/dev/null)" ] || { echo "slurm-sweep: the jobs did not finish in 3 min" >&2; exit 1; }
+wait_jobs "$jid,$mjid" "the jobs"
 [ -s job/runs.jsonl ] || { echo "slurm-sweep: the merge job wrote no runs.jsonl" >&2; cat job/slurm-*.out >&2 || true; exit 1; }
 say "the array and the merge ran ($(wc -l < job/runs.jsonl) runs)"
 
@@ -136,11 +142,7 @@ say "the sweep passed"
 cjid=$(sbatch --parsable cal/calibrate.sbatch)
 bjid=$(sbatch --parsable --dependency=afterok:"$cjid" cal/best.sbatch)
 say "submitted the calibration's array $cjid and its final job $bjid"
-for _ in $(seq 1800); do
-  [ -z "$(squeue -h -j "$cjid,$bjid" 2>/dev/null)" ] && break
-  sleep 0.1
-done
-[ -z "$(squeue -h -j "$cjid,$bjid" 2>/dev/null)" ] || { echo "slurm-sweep: the calibration jobs did not finish in 3 min" >&2; exit 1; }
+wait_jobs "$cjid,$bjid" "the calibration jobs"
 [ -s cal/best.toml ] && [ -s cal/report.md ] && [ -s cal/journal-1.jsonl ] && [ -s cal/journal-2.jsonl ] \
   || { echo "slurm-sweep: the calibration jobs wrote no answer" >&2; cat cal/slurm-*.out >&2 || true; exit 1; }
 "$bin" calibrate "$root/scenarios/studies/calibrate-small.toml" --out cal-one -q >/dev/null 2>&1

@@ -10,6 +10,14 @@ const SPEC: &str = concat!(
     "/scenarios/studies/calibrate-small.toml"
 );
 
+/// A profile's keys without its comment lines (the header names the folder).
+fn body(text: &str) -> String {
+    text.lines()
+        .filter(|l| !l.starts_with('#'))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
 fn spec(dir: &std::path::Path, name: &str, edit: impl Fn(String) -> String) -> String {
     let text = edit(std::fs::read_to_string(SPEC).unwrap());
     std::fs::write(dir.join(name), text).unwrap();
@@ -30,13 +38,7 @@ fn a_holdout_target_never_moves_the_answer() {
     common::surveil(&dir, &["calibrate", &a, "--out", "a", "-q"]);
     common::surveil(&dir, &["calibrate", &b, "--out", "b", "-q"]);
     let read = |p: &str| std::fs::read_to_string(dir.join(p)).unwrap();
-    let body = |p: &str| {
-        read(p)
-            .lines()
-            .filter(|l| !l.starts_with('#'))
-            .collect::<Vec<_>>()
-            .join("\n")
-    };
+    let body = |p: &str| body(&read(p));
     assert_eq!(body("a/best.toml"), body("b/best.toml"));
     assert_eq!(read("a/history.csv"), read("b/history.csv"));
     // The report judges the holdout against each its own value.
@@ -65,13 +67,7 @@ fn a_stopped_search_resumes_to_the_same_answer() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("resuming:"), "{err}");
     let read = |p: &str| std::fs::read_to_string(dir.join(p)).unwrap();
-    let body = |p: &str| {
-        read(p)
-            .lines()
-            .filter(|l| !l.starts_with('#'))
-            .collect::<Vec<_>>()
-            .join("\n")
-    };
+    let body = |p: &str| body(&read(p));
     assert_eq!(body("one/best.toml"), body("two/best.toml"));
     assert_eq!(read("one/history.csv"), read("two/history.csv"));
     // Only what the journal did not hold was flown: the search's evaluations
@@ -116,13 +112,7 @@ fn shards_search_their_starts_and_the_whole_search_reads_them_back() {
             .lines()
             .all(|l| l.contains("\"phase\":\"leader\""))
     );
-    let body = |p: &str| {
-        read(p)
-            .lines()
-            .filter(|l| !l.starts_with('#'))
-            .collect::<Vec<_>>()
-            .join("\n")
-    };
+    let body = |p: &str| body(&read(p));
     assert_eq!(body("one/best.toml"), body("two/best.toml"));
     assert_eq!(read("one/history.csv"), read("two/history.csv"));
     // Both readings were searched: the history's to-and-fro goal takes both units.

@@ -333,9 +333,8 @@ impl<'a> Calibration<'a> {
     /// The profile of `x`: the fixed keys, and the factors' values at `x`.
     fn profile_at(&self, x: &[f64], source: &str) -> Profile {
         let mut table = self.file.fixed.clone();
-        let mut fitted =
-            toml::Table::try_from(profile_of(&self.factors, x, source).table()).unwrap_or_default();
-        for (section, keys) in std::mem::take(&mut fitted) {
+        let fitted = profile_of(&self.factors, x, source);
+        for (section, keys) in fitted.table().clone() {
             let into = table
                 .entry(section)
                 .or_insert_with(|| toml::Value::Table(toml::Table::new()));
