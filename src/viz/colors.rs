@@ -36,6 +36,8 @@ pub fn scheme(s: Scheme) -> Rgba {
         Scheme::Quarter => [50, 120, 200, 255],
         Scheme::Composite => [40, 160, 70, 255],
         Scheme::CellBased => [220, 150, 20, 255],
+        Scheme::AgeSeeking => [150, 70, 180, 255],
+        Scheme::External => [20, 170, 170, 255],
     }
 }
 

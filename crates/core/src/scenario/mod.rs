@@ -10,6 +10,7 @@ mod check;
 mod error;
 pub mod file;
 mod incident_file;
+pub mod overrides;
 pub mod profile;
 mod shape;
 pub mod starts;

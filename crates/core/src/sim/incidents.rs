@@ -20,22 +20,28 @@ impl Simulation {
                 return;
             }
             self.model.next_incident += 1;
-            let (kind, at) = match incident.kind {
-                IncidentKind::Lose { uav } => self.lose(uav),
-                IncidentKind::Join { uav, start } => (self.join(uav, start), Some(start.pos())),
-                IncidentKind::ZoneOn { obstacle } => self.zone(obstacle, true),
-                IncidentKind::ZoneOff { obstacle } => self.zone(obstacle, false),
-            };
-            self.log.events.push(Event {
-                t,
-                step: self.model.step,
-                kind,
-                at,
-            });
-            self.stats.incidents.push((t, incident.kind));
-            let coverage = self.stats.coverage.as_ref().map_or(0.0, |g| g.coverage());
-            self.stats.phases.cut(t, coverage, self.model.states.len());
+            self.apply_incident(incident.kind);
         }
+    }
+
+    /// Applies one incident now: its event, and a new phase.
+    pub(super) fn apply_incident(&mut self, incident: IncidentKind) {
+        let t = self.time();
+        let (kind, at) = match incident {
+            IncidentKind::Lose { uav } => self.lose(uav),
+            IncidentKind::Join { uav, start } => (self.join(uav, start), Some(start.pos())),
+            IncidentKind::ZoneOn { obstacle } => self.zone(obstacle, true),
+            IncidentKind::ZoneOff { obstacle } => self.zone(obstacle, false),
+        };
+        self.log.events.push(Event {
+            t,
+            step: self.model.step,
+            kind,
+            at,
+        });
+        self.stats.incidents.push((t, incident));
+        let coverage = self.stats.coverage.as_ref().map_or(0.0, |g| g.coverage());
+        self.stats.phases.cut(t, coverage, self.model.states.len());
     }
 
     /// UAV `uav` leaves: its slot goes from every per-UAV record. The event
@@ -52,6 +58,9 @@ impl Simulation {
         m.ids.remove(slot);
         if let Some(p) = &mut m.planner {
             p.remove_slot(slot);
+        }
+        // Own goals (the planner's, the per-UAV rule's, the caller's) follow their UAV.
+        if slot < m.goals.len() {
             m.goals.remove(slot);
         }
         self.stage0.forces.remove(slot);
@@ -75,6 +84,8 @@ impl Simulation {
         m.ids.push(uav);
         if let Some(p) = &mut m.planner {
             p.add_slot();
+        }
+        if !m.goals.is_empty() {
             m.goals.push(m.schedule.goal());
         }
         self.stage0.forces.push(Forces::default());

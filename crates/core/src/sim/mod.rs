@@ -10,10 +10,12 @@ mod frame;
 mod incidents;
 mod phases;
 mod state;
+mod steering;
 mod summary;
 
 pub use exec::{Executor, Serial, Task};
 pub use frame::{Event, Frame, GridSnapshot, Nearest, SimOptions};
+pub use steering::SteerError;
 
 use crate::coverage::{AgeStats, CoverageGrid};
 use crate::metrics::{EventKind, TimeSample};
@@ -22,12 +24,10 @@ use crate::swarm::UavState;
 use crate::swarm::cell_based::CellPlanner;
 use crate::swarm::dynamics::rk4_step;
 use crate::swarm::neighbours::ALL_PAIRS_MAX;
-use crate::swarm::schedule::GoalRule;
-use crate::swarm::schedule::Schedule;
+use crate::swarm::schedule::{GoalRule, Schedule, Scheme};
 use crate::swarm::sensing::Sight;
 use crate::world::{ObstacleIndex, wrap_angle};
 use forces::{FieldEnv, Refresh};
-use glam::DVec2;
 use state::{EventLog, Model, StageRecord, Stats, Work};
 use std::sync::Arc;
 
@@ -280,12 +280,14 @@ impl Simulation {
     /// fields at the current states.
     fn prepare_next_step(&mut self) {
         self.apply_incidents();
-        let sc = &self.sc;
-        let states = &self.model.states;
         if !self.finished() {
-            let centroid = states.iter().map(UavState::pos).sum::<DVec2>() / states.len() as f64;
-            let t = self.time();
-            if let Some(sw) = self.model.schedule.update(t, centroid, &mut self.model.rng) {
+            let (t, centroid) = (self.time(), self.centroid());
+            let switch = if self.sc.scheme == Scheme::AgeSeeking {
+                self.age_seeking_switch(t, centroid)
+            } else {
+                self.model.schedule.update(t, centroid, &mut self.model.rng)
+            };
+            if let Some(sw) = switch {
                 if self.model.schedule.rule() == GoalRule::PerUav {
                     let n = self.model.states.len();
                     self.model.goals = self.model.schedule.own_goals(n, &mut self.model.rng);
@@ -299,6 +301,14 @@ impl Simulation {
                 });
             }
         }
+        self.refresh_stage0();
+    }
+
+    /// The next step's first stage from the current states: the obstacles
+    /// each UAV senses and the fields.
+    fn refresh_stage0(&mut self) {
+        let sc = &self.sc;
+        let states = &self.model.states;
         let parts = self.chunks(states.len());
         let exec = &*self.exec;
         let sight = Sight {

@@ -4,6 +4,7 @@
 //! grid and pair list of large swarms and the cell-based planner. Each file owns the
 //! parameters of what it computes, with docs/MODEL.md's values as their `Default`.
 
+pub mod age_seeking;
 pub mod cell_based;
 pub mod dynamics;
 pub mod fields;

@@ -92,7 +92,9 @@ pub struct Overrides {
     /// name (`reconstruction`); the other flags apply on top of it.
     #[arg(long, value_name = "FILE|NAME")]
     pub params: Option<String>,
-    /// Scheme: fixed, to-and-fro, quarter, composite or cell-based.
+    /// Scheme: fixed, to-and-fro, quarter, composite, cell-based, age-seeking
+    /// (beyond the article: the oldest band of the map) or external (a goal set
+    /// from outside: the Python package, `surveil replay`).
     #[arg(long, value_parser = parse_scheme)]
     pub scheme: Option<surveil::Scheme>,
     /// Number of UAVs.

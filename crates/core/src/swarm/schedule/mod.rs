@@ -33,6 +33,13 @@ pub enum Scheme {
     /// The baseline of docs/MODEL.md §6: each UAV flies to the coarse cell with the
     /// best age-minus-distance score (Nigam-style; see [`super::cell_based`]).
     CellBased,
+    /// Beyond the article (docs/MODEL.md §4b): at each decision the swarm goes
+    /// to the side whose band of the age map is oldest, at the oldest third of
+    /// it; a decision when the swarm arrives or the leg has lasted τ_tf.
+    AgeSeeking,
+    /// The goal is set by the caller between steps (the Python package, a
+    /// replayed action log); until it is, the opposite side's midpoint.
+    External,
 }
 
 impl crate::named::Named for Scheme {
@@ -164,15 +171,17 @@ impl ScheduleParams {
             Scheme::ToAndFro => self.goal_rules[0],
             Scheme::Quarter => self.goal_rules[1],
             Scheme::Composite => self.goal_rules[2],
-            Scheme::Fixed | Scheme::CellBased => GoalRule::Midpoint,
+            Scheme::Fixed | Scheme::CellBased | Scheme::AgeSeeking | Scheme::External => {
+                GoalRule::Midpoint
+            }
         }
     }
 
     /// The shortest interval of `scheme` (∞ for the schemes that never switch).
     pub fn shortest(&self, scheme: Scheme) -> f64 {
         match scheme {
-            Scheme::Fixed | Scheme::CellBased => f64::INFINITY,
-            Scheme::ToAndFro => self.to_and_fro,
+            Scheme::Fixed | Scheme::CellBased | Scheme::External => f64::INFINITY,
+            Scheme::ToAndFro | Scheme::AgeSeeking => self.to_and_fro,
             Scheme::Quarter => self.quarter,
             Scheme::Composite => self.composite.iter().copied().fold(f64::INFINITY, f64::min),
         }
@@ -214,6 +223,8 @@ pub struct Schedule {
     leg_start: f64,
     goal: DVec2,
     fixed_goal: Option<[f64; 2]>,
+    /// The leg chosen from outside the cycle ([`retarget`](Self::retarget)).
+    chosen: Option<Leg>,
 }
 
 impl Schedule {
@@ -238,7 +249,9 @@ impl Schedule {
         };
         let cycle = match scheme {
             // The cell-based planner sets per-UAV goals; its schedule never switches.
-            Scheme::Fixed | Scheme::CellBased => vec![leg(c, f64::INFINITY)],
+            Scheme::Fixed | Scheme::CellBased | Scheme::External => vec![leg(c, f64::INFINITY)],
+            // Nothing is known at the start: the first leg crosses the ROI.
+            Scheme::AgeSeeking => vec![leg(c, p.to_and_fro)],
             Scheme::ToAndFro => vec![leg(c, p.to_and_fro), leg(a, p.to_and_fro)],
             Scheme::Quarter => q.iter().map(|&s| leg(s, p.quarter)).collect(),
             Scheme::Composite => {
@@ -258,8 +271,9 @@ impl Schedule {
         let mut s = Self {
             scheme,
             rule: p.goal_rule(scheme),
-            switch_on_arrival: p.switch_on_arrival
-                && !matches!(scheme, Scheme::Fixed | Scheme::CellBased),
+            switch_on_arrival: scheme == Scheme::AgeSeeking
+                || p.switch_on_arrival
+                    && !matches!(scheme, Scheme::Fixed | Scheme::CellBased | Scheme::External),
             arrive_distance: p.arrive_distance,
             cycle,
             roi,
@@ -271,13 +285,15 @@ impl Schedule {
             } else {
                 None
             },
+            chosen: None,
         };
         s.goal = s.draw_goal(rng);
         s
     }
 
     fn current(&self) -> Leg {
-        self.cycle[self.leg % self.cycle.len()]
+        self.chosen
+            .unwrap_or_else(|| self.cycle[self.leg % self.cycle.len()])
     }
 
     fn draw_goal(&self, rng: &mut impl Rng) -> DVec2 {
@@ -327,34 +343,70 @@ impl Schedule {
 
     /// Advances the schedule to time `t` given the swarm's centroid: switches
     /// the goal when the leg's interval has elapsed (or the swarm arrived) and
-    /// returns the switch.
+    /// returns the switch. The schemes whose next leg is chosen elsewhere
+    /// (`age-seeking`, `external`) never switch here: see [`due`](Self::due)
+    /// and [`retarget`](Self::retarget).
     ///
     /// At most one switch per call, by construction: called once per step, a
     /// leg shorter than the step would fall behind the clock (never loop), and
     /// scenario validation rejects intervals shorter than the step.
     pub fn update(&mut self, t: f64, centroid: DVec2, rng: &mut impl Rng) -> Option<GoalSwitch> {
-        const EPS: f64 = 1e-9;
-        let leg = self.current();
-        let due = self.leg_start + leg.duration;
-        let on_arrival = t + EPS < due;
-        if !on_arrival {
-            self.leg_start = due;
-        } else if self.switch_on_arrival
-            && self.roi.distance_to_side(leg.side, centroid) <= self.arrive_distance
-        {
-            self.leg_start = t;
-        } else {
+        if matches!(self.scheme, Scheme::AgeSeeking | Scheme::External) {
             return None;
         }
+        let on_arrival = self.due(t, centroid)?;
+        self.leg_start = self.next_start(t, on_arrival);
         self.leg += 1;
         self.goal = self.draw_goal(rng);
-        Some(GoalSwitch {
+        Some(self.switch(on_arrival))
+    }
+
+    /// Whether the current leg ends at `t`: `Some(false)` when its interval
+    /// has elapsed, `Some(true)` when the swarm arrived first (where the
+    /// scheme switches on arrival), `None` while it goes on.
+    pub fn due(&self, t: f64, centroid: DVec2) -> Option<bool> {
+        const EPS: f64 = 1e-9;
+        let leg = self.current();
+        let early = t + EPS < self.leg_start + leg.duration;
+        if !early {
+            return Some(false);
+        }
+        (self.switch_on_arrival
+            && self.roi.distance_to_side(leg.side, centroid) <= self.arrive_distance)
+            .then_some(true)
+    }
+
+    /// When the next leg starts: now if the swarm arrived (or the leg had no
+    /// end); else where the leg's interval ran out, on the clock's grid.
+    fn next_start(&self, t: f64, on_arrival: bool) -> f64 {
+        let end = self.leg_start + self.current().duration;
+        if on_arrival || !end.is_finite() {
+            t
+        } else {
+            end
+        }
+    }
+
+    fn switch(&self, on_arrival: bool) -> GoalSwitch {
+        GoalSwitch {
             t: self.leg_start,
             leg: self.leg,
             side: self.side(),
             goal: self.goal,
             on_arrival,
-        })
+        }
+    }
+
+    /// A new leg chosen outside the cycle: toward `goal` on `side`, from `t`,
+    /// as long as the scheme's interval (τ_tf for `age-seeking`, no end for
+    /// `external`); returns the switch for the event log.
+    pub fn retarget(&mut self, t: f64, side: Side, goal: DVec2, on_arrival: bool) -> GoalSwitch {
+        self.leg_start = self.next_start(t, on_arrival);
+        let duration = self.cycle[0].duration;
+        self.chosen = Some(Leg { side, duration });
+        self.leg += 1;
+        self.goal = goal;
+        self.switch(on_arrival)
     }
 }
 

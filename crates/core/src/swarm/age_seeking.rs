@@ -1,0 +1,144 @@
+//! The `age-seeking` scheme's choice (docs/MODEL.md §4b): which side's band
+//! of the age map is oldest, and which third of that band. A scheme beyond
+//! the article, on the same fields and dynamics as its three.
+
+use crate::coverage::CoverageGrid;
+use crate::world::{Roi, Side};
+use glam::DVec2;
+
+/// How deep a side's band reaches into the ROI, as a fraction of the ROI's
+/// extent across that side.
+pub const BAND_DEPTH: f64 = 0.25;
+/// Into how many equal segments a band is cut along its side.
+pub const SEGMENTS: usize = 3;
+
+/// The sides considered at a decision, after the swarm flew toward
+/// `current`: the three others, counter-clockwise from its neighbour (ties go
+/// to the first).
+pub fn candidates(current: Side) -> [Side; 3] {
+    let b = current.ccw_next();
+    [b, b.ccw_next(), b.ccw_next().ccw_next()]
+}
+
+/// Where a point lies along `side`, as a fraction in `[0, 1]` counter-clockwise
+/// (the parameter of [`Roi::point_on_side`]).
+fn along(roi: &Roi, side: Side, p: DVec2) -> f64 {
+    let s = match side {
+        Side::South => p.x / roi.width,
+        Side::East => p.y / roi.height,
+        Side::North => (roi.width - p.x) / roi.width,
+        Side::West => (roi.height - p.y) / roi.height,
+    };
+    s.clamp(0.0, 1.0)
+}
+
+/// The ROI's extent across `side` (the distance to the opposite side).
+fn across(roi: &Roi, side: Side) -> f64 {
+    match side {
+        Side::South | Side::North => roi.height,
+        Side::East | Side::West => roi.width,
+    }
+}
+
+/// The next target: among the sides other than `current`, the one whose band
+/// has the greatest mean age (over its surveyable cells), and the fraction
+/// along it of the centre of its oldest segment. With no surveyable cell in
+/// any band: the first candidate's midpoint.
+pub fn choose(grid: &CoverageGrid, roi: &Roi, current: Side) -> (Side, f64) {
+    let sides = candidates(current);
+    // (sum of ages in steps, cells) per side and segment.
+    let mut tally = [[(0.0_f64, 0_u64); SEGMENTS]; 3];
+    let cell = grid.cell();
+    for j in 0..grid.ny() {
+        for i in 0..grid.nx() {
+            let idx = j * grid.nx() + i;
+            let Some(age) = grid.age_steps(idx) else {
+                continue;
+            };
+            let c = DVec2::new((i as f64 + 0.5) * cell, (j as f64 + 0.5) * cell);
+            for (k, &side) in sides.iter().enumerate() {
+                if roi.distance_to_side(side, c) < BAND_DEPTH * across(roi, side) {
+                    let seg = ((along(roi, side, c) * SEGMENTS as f64) as usize).min(SEGMENTS - 1);
+                    let t = &mut tally[k][seg];
+                    t.0 += f64::from(age);
+                    t.1 += 1;
+                }
+            }
+        }
+    }
+    let mean = |(sum, n): (f64, u64)| (n > 0).then(|| sum / n as f64);
+    let band = |k: usize| {
+        let (sum, n) = tally[k]
+            .iter()
+            .fold((0.0, 0), |(s, m), &(a, b)| (s + a, m + b));
+        mean((sum, n))
+    };
+    let mut best: Option<(usize, f64)> = None;
+    for k in 0..3 {
+        if let Some(a) = band(k)
+            && best.is_none_or(|(_, b)| a > b)
+        {
+            best = Some((k, a));
+        }
+    }
+    let Some((k, _)) = best else {
+        return (sides[0], 0.5);
+    };
+    let mut seg: Option<(usize, f64)> = None;
+    for (m, &t) in tally[k].iter().enumerate() {
+        if let Some(a) = mean(t)
+            && seg.is_none_or(|(_, b)| a > b)
+        {
+            seg = Some((m, a));
+        }
+    }
+    let m = seg.map_or(1, |(m, _)| m);
+    (sides[k], (m as f64 + 0.5) / SEGMENTS as f64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::World;
+
+    fn world() -> World {
+        World {
+            roi: Roi {
+                width: 2000.0,
+                height: 2000.0,
+            },
+            entry: Side::South,
+            cell: 100.0,
+            obstacles: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn the_band_the_swarm_last_saw_is_not_chosen_and_the_oldest_third_is() {
+        let w = world();
+        let mut grid = CoverageGrid::new(&w);
+        let (wd, ht) = (w.roi.width, w.roi.height);
+        // At step 100 the swarm sees the whole south half and the east
+        // side's northern end: the north band is the oldest, then the west
+        // band's northern two thirds.
+        let mut seen = Vec::new();
+        let mut y = 50.0;
+        while y < ht / 2.0 {
+            let mut x = 50.0;
+            while x < wd {
+                seen.push(DVec2::new(x, y));
+                x += 100.0;
+            }
+            y += 100.0;
+        }
+        grid.stamp(100, &seen, 60.0);
+        grid.stamp(150, &[DVec2::new(wd - 50.0, ht - 50.0)], 60.0);
+        let (side, s) = choose(&grid, &w.roi, Side::South);
+        assert_eq!(side, Side::North);
+        // North runs from (W, H) to (0, H): its eastern third was just seen.
+        assert!(s > 1.0 / 3.0, "{s}");
+        // Flown toward the north, the choice is among the other three.
+        let (side, _) = choose(&grid, &w.roi, Side::North);
+        assert_eq!(side, Side::West);
+    }
+}
