@@ -7,6 +7,7 @@ use crate::driver::threads::Threads;
 use crate::driver::{Cadence, Control, Drive, FrameSink, NoFrames, Pace, Progress, drive};
 use crate::metrics::{Summary, TimeSample};
 use crate::scenario::Scenario;
+use crate::sim::actions::{LogError, Replayer};
 use crate::sim::{Frame, Simulation};
 use crate::viz::{Logger, VizError, VizOptions, layout};
 use rerun::RecordingStream;
@@ -21,6 +22,9 @@ pub enum RunError {
     /// Logging failed.
     #[error(transparent)]
     Viz(#[from] VizError),
+    /// A replayed action log could not be flown.
+    #[error("the action log, {0}")]
+    Replay(#[from] LogError),
     /// The simulation thread panicked.
     #[error(
         "the simulation thread panicked (a bug in surveil: please report it with the scenario and the command line)"
@@ -51,6 +55,9 @@ pub struct RunOptions {
     pub pace: Pace,
     /// Pause, pace and quit from a terminal.
     pub control: Option<Arc<Control>>,
+    /// An action log to fly (scheme `external`): its orders at their steps,
+    /// and the run ends where the episode did.
+    pub replay: Option<Replayer>,
 }
 
 impl Default for RunOptions {
@@ -60,6 +67,7 @@ impl Default for RunOptions {
             threads: 1,
             pace: Pace::Max,
             control: None,
+            replay: None,
         }
     }
 }
@@ -109,15 +117,28 @@ pub fn run(
         sim.set_executor(Arc::new(Threads::new(opts.threads)));
     }
     let mut report = |p: &Progress| progress(p);
+    let mut replayer = opts.replay.clone();
+    let mut refused = None;
+    let mut steer = |sim: &mut Simulation| match replayer.as_mut().map(|r| r.before_step(sim)) {
+        None | Some(Ok(true)) => true,
+        Some(Ok(false)) => false,
+        Some(Err(e)) => {
+            refused = Some(e);
+            false
+        }
+    };
     let mut how = Drive {
         cadence: None,
         pace: opts.pace,
         stop,
         control: opts.control.as_deref(),
         progress: Some(&mut report),
+        steer: opts.replay.is_some().then_some(&mut steer as _),
     };
     let Some(rec) = rec else {
         let Ok(done) = drive(&mut sim, &mut how, &mut NoFrames);
+        drop(how);
+        replayed(refused, replayer.as_ref())?;
         return Ok(output(&sim, done.busy_s));
     };
 
@@ -154,5 +175,21 @@ pub fn run(
         }
     });
     crate::viz::stream::finish(&rec);
+    replayed(refused, replayer.as_ref())?;
     result
+}
+
+/// How a replay ended: an order refused, or orders left beyond the run's end.
+fn replayed(refused: Option<LogError>, replayer: Option<&Replayer>) -> Result<(), RunError> {
+    if let Some(e) = refused {
+        return Err(e.into());
+    }
+    if let Some(line) = replayer.and_then(Replayer::unflown) {
+        return Err(LogError::Line {
+            line,
+            message: "an order after the end of the scenario's run (its duration_s)".into(),
+        }
+        .into());
+    }
+    Ok(())
 }

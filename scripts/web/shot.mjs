@@ -4,13 +4,17 @@
 // viewer did not come up, the page made no stream connection, or the two
 // screenshots are the same (nothing moved).
 //
-// node shot.mjs URL GRPC_PORT OUT_DIR [SETTLE_S]
+// With MODE `still` (a recording served by `surveil view`), the screenshots
+// need not differ; the last must not be blank.
+//
+// node shot.mjs URL GRPC_PORT OUT_DIR [SETTLE_S] [moving|still]
 import puppeteer from 'puppeteer-core';
 import fs from 'node:fs';
 import path from 'node:path';
 import os from 'node:os';
 
-const [url, grpcPort, outDir, settleArg] = process.argv.slice(2);
+const [url, grpcPort, outDir, settleArg, modeArg] = process.argv.slice(2);
+const still = modeArg === 'still';
 if (!url || !grpcPort || !outDir) {
   console.error('usage: node shot.mjs URL GRPC_PORT OUT_DIR [SETTLE_S]');
   process.exit(2);
@@ -60,5 +64,7 @@ try {
   await browser.close();
 }
 console.log(JSON.stringify(verdict));
-const ok = verdict.viewer && verdict.stream_ok && verdict.differ && verdict.shots.every((s) => s.bytes > 50000);
+// A blank 1600×1000 page compresses to a few kB; the viewer with data is far larger.
+const drawn = verdict.shots.every((s) => s.bytes > 50000);
+const ok = verdict.viewer && verdict.stream_ok && drawn && (still || verdict.differ);
 process.exit(ok ? 0 : 1);

@@ -189,6 +189,7 @@ pub fn pace(
         stop,
         control: None,
         progress: None,
+        steer: None,
     };
     let mut sink = Arrivals::default();
     let started = Instant::now();

@@ -136,6 +136,7 @@ pub fn compare(
                         stop,
                         control: opts.control,
                         progress: None,
+                        steer: None,
                     };
                     let busy = match rec {
                         Some(rec) => {

@@ -14,6 +14,7 @@ pub mod heatmap;
 pub mod layout;
 pub mod logger;
 pub mod options;
+pub mod serve;
 pub mod stream;
 pub mod trails;
 

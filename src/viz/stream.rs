@@ -245,7 +245,7 @@ pub fn finish(rec: &RecordingStream) {
 }
 
 #[cfg(feature = "web")]
-mod web {
+pub(crate) mod web {
     //! The web viewer from the binary: its page (wasm and HTML from the
     //! `re_web_viewer_server` crate, nothing downloaded at run time) and a
     //! gRPC server the page connects to, buffering the whole run so that a
@@ -257,7 +257,7 @@ mod web {
 
     /// The gRPC server's sink, the page's server, and the page's URL with
     /// the stream's address in its `?url=` (so it connects by itself).
-    pub(super) fn serve(
+    pub(crate) fn serve(
         w: &WebOptions,
     ) -> Result<(Box<dyn LogSink>, WebViewerServer, String), StreamError> {
         let grpc_addr = format!("{}:{}", w.bind, w.grpc_port);

@@ -51,6 +51,8 @@ fn main() {
     use commands::*;
     let code = match cli.command {
         Command::Run(args) => run::run(&args, &stop),
+        Command::Replay(args) => run::replay(&args, &stop),
+        Command::View(args) => view::view(&args, &stop),
         Command::Sweep(args) => sweep::sweep(&args, &stop),
         Command::Bench(args) => bench::bench(&args, &stop),
         Command::Compare(args) => compare::compare(&args, &stop),

@@ -83,6 +83,9 @@ pub struct Drive<'a> {
     pub control: Option<&'a Control>,
     /// Called every few hundred steps and while paused.
     pub progress: Option<&'a mut (dyn FnMut(&Progress) + Send)>,
+    /// Called before every step, with the simulation (a replayed action
+    /// log gives its orders); false ends the run there.
+    pub steer: Option<&'a mut (dyn FnMut(&mut Simulation) -> bool + Send)>,
 }
 
 impl<'a> Drive<'a> {
@@ -94,6 +97,7 @@ impl<'a> Drive<'a> {
             stop,
             control: None,
             progress: None,
+            steer: None,
         }
     }
 }
@@ -137,6 +141,11 @@ pub fn drive<S: FrameSink>(
     }
     let mut last_report = Instant::now();
     while !sim.finished() && !halted() {
+        if let Some(steer) = how.steer.as_mut()
+            && !steer(sim)
+        {
+            break;
+        }
         sim.step();
         if paced {
             pacer.wait(sim.time(), control, &halted);

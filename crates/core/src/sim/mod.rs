@@ -3,6 +3,7 @@
 //! the last step computed, `summary()` reports the run. This is the only core
 //! module that reads a `Scenario`.
 
+pub mod actions;
 mod build;
 mod exec;
 mod forces;

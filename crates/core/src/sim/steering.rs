@@ -33,6 +33,9 @@ pub enum SteerError {
         /// H, m.
         h: f64,
     },
+    /// Not a side's name.
+    #[error("`{0}` is not a side (south, east, north, west)")]
+    Side(String),
     /// A position along a side outside `[0, 1]`.
     #[error("position {0} along the side is not in [0, 1]")]
     Along(f64),

@@ -23,6 +23,13 @@ pub enum Command {
     /// Run one scenario; by default the paper's two-obstacle layout, 6 UAVs,
     /// composite scheme, writing `surveil.rrd`.
     Run(Box<RunArgs>),
+    /// Fly an action log again (an episode of the Python package), bit for
+    /// bit, into a recording with the usual layout (default: replay.rrd), and
+    /// its metrics.
+    Replay(Box<ReplayArgs>),
+    /// Serve a recording (.rrd) to the Rerun web viewer this binary carries:
+    /// prints the URL to open; the page stays up until Ctrl-C.
+    View(ViewArgs),
     /// Run a grid of scenarios × schemes × UAV counts × speeds × Rc × seeds in
     /// parallel, one JSON line of metrics per run.
     Sweep(Box<SweepArgs>),
@@ -191,6 +198,41 @@ pub struct RunArgs {
     pub scenario: Option<String>,
     #[command(flatten)]
     pub overrides: Overrides,
+    #[command(flatten)]
+    pub flight: FlightArgs,
+}
+
+/// `surveil replay`'s arguments.
+#[derive(Debug, Clone, Args)]
+pub struct ReplayArgs {
+    /// The action log (JSON lines), as the Python package writes it
+    /// (`Simulation.save_actions`, the environments' `save_actions`).
+    #[arg(value_name = "LOG.jsonl")]
+    pub log: PathBuf,
+    #[command(flatten)]
+    pub flight: FlightArgs,
+}
+
+/// `surveil view`'s arguments.
+#[derive(Debug, Clone, Args)]
+pub struct ViewArgs {
+    /// The recording to serve.
+    #[arg(value_name = "FILE.rrd")]
+    pub file: PathBuf,
+    /// Port of the web viewer's page.
+    #[arg(long, value_name = "PORT", default_value_t = 9090)]
+    pub web_port: u16,
+    /// Port of the stream the page connects to.
+    #[arg(long, value_name = "PORT", default_value_t = 9877)]
+    pub web_grpc_port: u16,
+    /// Address the web viewer listens on (0.0.0.0: every interface).
+    #[arg(long, value_name = "ADDRESS", default_value = "127.0.0.1")]
+    pub web_bind: String,
+}
+
+/// How a run is flown and what it writes (`run`, `replay`).
+#[derive(Debug, Clone, Args)]
+pub struct FlightArgs {
     #[command(flatten)]
     pub sinks: SinkArgs,
     #[command(flatten)]

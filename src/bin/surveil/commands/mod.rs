@@ -12,6 +12,7 @@ pub mod size;
 pub mod summarize;
 pub mod sweep;
 pub mod validate;
+pub mod view;
 
 use surveil::driver::threads::{self as pool, MAX_THREADS};
 

@@ -1,21 +1,52 @@
 //! `surveil run`: one scenario, with its recording, metrics and time series.
 
-use crate::cli::{OnOff, RunArgs};
+use crate::cli::{FlightArgs, OnOff, ReplayArgs, RunArgs};
 use crate::live::{Keys, ProgressLine};
 use crate::load;
 use crate::output::{Stop, positive, say, write_atomic};
 use crate::sinks::Recording;
-use anyhow::{Result, bail};
+use anyhow::{Result, anyhow, bail};
 use std::sync::Arc;
+use surveil::Scenario;
 use surveil::driver::{Control, Pace};
 use surveil::experiments::table::Table;
 use surveil::metrics::{Summary, TimeSample};
 use surveil::session::{self, RunOptions};
+use surveil::sim::actions::{ActionLog, Replayer};
 use surveil::viz::{VizOptions, default_log_every};
 
 /// `surveil run`.
 pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
     let sc = load::scenario(args.scenario.as_deref(), &args.overrides)?;
+    fly(&sc, &args.flight, "surveil.rrd", None, stop)
+}
+
+/// `surveil replay`: the log's scenario, its orders at their steps, to the
+/// step its episode ended at.
+pub fn replay(args: &ReplayArgs, stop: &Stop) -> Result<i32> {
+    let name = args.log.display().to_string();
+    let text =
+        std::fs::read_to_string(&args.log).map_err(|e| anyhow!("cannot read {name}: {e}"))?;
+    let log = ActionLog::parse(&text).map_err(|e| anyhow!("{name}: {e}"))?;
+    let sc = log.scenario().map_err(|e| anyhow!("{name}: {e}"))?;
+    fly(
+        &sc,
+        &args.flight,
+        "replay.rrd",
+        Some(Replayer::new(log)),
+        stop,
+    )
+    .map_err(|e| anyhow!("{name}: {e}"))
+}
+
+/// Flies `sc` (with `replay`'s orders, if any) into the sinks of `args`.
+fn fly(
+    sc: &Scenario,
+    args: &FlightArgs,
+    default_file: &str,
+    replay: Option<Replayer>,
+    stop: &Stop,
+) -> Result<i32> {
     if let Some(k) = args.focus
         && k >= sc.uavs()
     {
@@ -24,7 +55,7 @@ pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
     let recording = Recording::open(
         &args.sinks,
         "surveil",
-        "surveil.rrd",
+        default_file,
         &[&args.metrics, &args.timeseries],
     )?;
     let viz = VizOptions {
@@ -51,8 +82,9 @@ pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
         threads,
         pace,
         control,
+        replay,
     };
-    let out = session::run(&sc, recording.rec(), &opts, &|| stop.any(), &|p| {
+    let out = session::run(sc, recording.rec(), &opts, &|| stop.any(), &|p| {
         bar.update(p)
     });
     drop(keys);
