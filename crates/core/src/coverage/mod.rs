@@ -10,6 +10,7 @@
 //! its area; the tests check it against a full scan of every disk.
 
 mod bands;
+mod blocks;
 pub mod spans;
 
 use crate::world::World;

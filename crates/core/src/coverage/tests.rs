@@ -271,3 +271,41 @@ fn stamping_in_parts_gives_the_grid_one_part_gives() {
         one.gap_count()
     );
 }
+
+#[test]
+fn block_ages_are_the_means_of_the_cells_ages_block_by_block() {
+    let sq = Obstacle::new(
+        "sq",
+        &[[410.0, 0.0], [590.0, 0.0], [590.0, 330.0], [410.0, 330.0]],
+    )
+    .unwrap();
+    let mut g = CoverageGrid::new(&world(vec![sq]));
+    g.stamp(10, &[DVec2::new(300.0, 300.0)], 150.0);
+    g.stamp(25, &[DVec2::new(700.0, 800.0)], 200.0);
+    let dt = 0.5;
+    for k in [1, 3, 4, 7] {
+        let blocks = g.block_ages(k, dt);
+        let (mut sum, mut n) = (vec![0.0; k * k], vec![0u32; k * k]);
+        for j in 0..g.ny() {
+            for i in 0..g.nx() {
+                if let Some(a) = g.age_steps(j * g.nx() + i) {
+                    let b = (j * k / g.ny()) * k + i * k / g.nx();
+                    sum[b] += f64::from(a) * dt;
+                    n[b] += 1;
+                }
+            }
+        }
+        for b in 0..k * k {
+            let want = if n[b] > 0 {
+                sum[b] / f64::from(n[b])
+            } else {
+                0.0
+            };
+            assert!(
+                (blocks[b] - want).abs() < 1e-9,
+                "k {k} block {b}: {} vs {want}",
+                blocks[b]
+            );
+        }
+    }
+}

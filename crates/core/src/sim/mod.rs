@@ -106,6 +106,11 @@ impl Simulation {
     pub fn samples(&self) -> &[TimeSample] {
         &self.stats.samples
     }
+    /// The sensed area summed over the steps flown, m² (the metrics' mean
+    /// sensed area is it over the steps).
+    pub fn sensed_area_sum(&self) -> f64 {
+        self.stats.sensed_area_sum
+    }
     /// How many times the swarm's fields have been evaluated: once per RK4
     /// stage (four per step), and once at the start. Frames add none.
     pub fn field_evaluations(&self) -> u64 {

@@ -1,0 +1,60 @@
+//! Sweeps from Python: a grid (the sweep file's keys) flown on threads with
+//! the GIL released, one dict of metrics per run in grid order.
+
+use crate::errors::ScenarioError;
+use crate::scenario::read;
+use pyo3::prelude::*;
+use surveil_core::batch::sweep::{self, Grid};
+use surveil_core::scenario::builtin;
+use surveil_core::scenario::profile::Profile;
+
+/// Flies the grid given as JSON (the sweep file's keys) on `threads` threads
+/// (0: one per core); returns the JSON lines, in grid order.
+#[pyfunction]
+#[pyo3(signature = (grid_json, threads = 0))]
+pub(crate) fn sweep_json(py: Python<'_>, grid_json: &str, threads: usize) -> PyResult<Vec<String>> {
+    let err = |m: String| ScenarioError::new_err(m);
+    let grid: Grid = serde_json::from_str(grid_json).map_err(|e| err(format!("grid: {e}")))?;
+    if grid.count() > sweep::MAX_RUNS {
+        return Err(err(format!(
+            "the grid holds {} runs, more than the limit of {}",
+            grid.count(),
+            sweep::MAX_RUNS
+        )));
+    }
+    let profile = match &grid.params {
+        Some(name) => Some(match Profile::builtin(name) {
+            Some(p) => p.map_err(|e| err(e.to_string()))?,
+            None => {
+                let text = std::fs::read_to_string(name)
+                    .map_err(|e| err(format!("--params {name}: {e}")))?;
+                Profile::from_toml(&text, name).map_err(|e| err(e.to_string()))?
+            }
+        }),
+        None => None,
+    };
+    let runs = grid.expand(
+        |name| -> PyResult<_> {
+            let file = read(name)?.file;
+            match &profile {
+                Some(p) => p.apply(&file).map_err(|e| err(e.to_string())),
+                None => Ok(file),
+            }
+        },
+        builtin::DEFAULT,
+    )?;
+    let runs = sweep::check_all(&runs).map_err(|e| err(e.to_string()))?;
+    let threads = if threads == 0 {
+        std::thread::available_parallelism().map_or(1, usize::from)
+    } else {
+        threads
+    };
+    Ok(py.detach(|| {
+        let mut lines = Vec::with_capacity(runs.len());
+        let mut on_line = |l: &sweep::SweepLine| {
+            lines.push(serde_json::to_string(l).unwrap_or_default());
+        };
+        sweep::fly(&runs, threads, &|| false, &mut on_line);
+        lines
+    }))
+}

@@ -1,0 +1,372 @@
+//! Scenarios from Python: a built-in name, a TOML file or a dict, under a
+//! parameter profile and the CLI's overrides, validated by the core with the
+//! CLI's messages ([`surveil_core::scenario::overrides`]).
+
+use crate::errors::ScenarioError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::Path;
+use surveil_core::named::Named;
+use surveil_core::scenario::builtin;
+use surveil_core::scenario::overrides::{self, Overrides, Source};
+use surveil_core::scenario::profile::{self, Profile};
+use surveil_core::{ScenarioFile, Scheme};
+
+/// A scenario as read: where from, its text, its file form.
+pub(crate) struct Read {
+    pub(crate) source: String,
+    pub(crate) text: String,
+    pub(crate) file: ScenarioFile,
+}
+
+fn err(message: impl Into<String>) -> PyErr {
+    ScenarioError::new_err(message.into())
+}
+
+/// A scenario file or built-in name, read as `surveil run` reads it.
+pub(crate) fn read(name: &str) -> PyResult<Read> {
+    let path = Path::new(name);
+    if path.is_file() {
+        let bytes = std::fs::read(path).map_err(|e| err(format!("cannot read {name}: {e}")))?;
+        let text = String::from_utf8(bytes).map_err(|_| {
+            err(format!(
+                "{name}: not a text file (not UTF-8): a scenario is TOML text"
+            ))
+        })?;
+        let file = ScenarioFile::from_toml(&text, name).map_err(|e| err(e.to_string()))?;
+        return Ok(Read {
+            source: name.into(),
+            text,
+            file,
+        });
+    }
+    if let Some(text) = builtin::text(name) {
+        let file = builtin::file(name).map_err(|e| err(e.to_string()))?;
+        return Ok(Read {
+            source: name.into(),
+            text: text.into(),
+            file,
+        });
+    }
+    if name.ends_with(".toml") || name.contains('/') {
+        return Err(err(format!("{name}: no such file")));
+    }
+    Err(err(format!(
+        "no scenario file or built-in scenario named `{name}` (built-in: {})",
+        builtin::names()
+    )))
+}
+
+/// A profile file or built-in profile name, read as `--params` reads it.
+fn read_profile(name: &str) -> PyResult<Profile> {
+    let path = Path::new(name);
+    if path.is_file() {
+        let text =
+            std::fs::read_to_string(path).map_err(|e| err(format!("cannot read {name}: {e}")))?;
+        return Profile::from_toml(&text, name).map_err(|e| err(e.to_string()));
+    }
+    if let Some(p) = Profile::builtin(name) {
+        return p.map_err(|e| err(e.to_string()));
+    }
+    let known: Vec<&str> = profile::BUILTIN.iter().map(|(n, _)| *n).collect();
+    Err(err(format!(
+        "--params {name}: no such file, nor a built-in profile (built-in: {})",
+        known.join(", ")
+    )))
+}
+
+/// The built-in scenarios' names.
+#[pyfunction]
+pub(crate) fn builtin_names() -> Vec<String> {
+    builtin::names().split(", ").map(str::to_string).collect()
+}
+
+/// A validated scenario.
+///
+/// ``Scenario(source="default", *, params=None, scheme=None, uavs=None,
+/// rc=None, speed=None, dt=None, duration=None, seed=None, lose=())``:
+/// ``source`` is a built-in scenario's name, a TOML file's path, or a dict of
+/// the file's tables; the keywords override its values as the CLI's flags do
+/// (``params`` is ``--params``: a profile file or a built-in profile's name;
+/// ``lose`` a list of ``(uav, seconds)``). A bad scenario raises
+/// :class:`ScenarioError` with the CLI's message.
+#[pyclass(module = "surveil._core", frozen, from_py_object)]
+#[derive(Clone)]
+pub struct Scenario {
+    pub(crate) source: String,
+    pub(crate) text: String,
+    pub(crate) base: ScenarioFile,
+    pub(crate) profile: Option<String>,
+    pub(crate) overrides: Overrides,
+    pub(crate) resolved: overrides::Resolved,
+}
+
+impl Scenario {
+    /// `self` with other overrides (the same source and profile).
+    pub(crate) fn with(&self, o: Overrides) -> PyResult<Self> {
+        build(
+            Read {
+                source: self.source.clone(),
+                text: self.text.clone(),
+                file: self.base.clone(),
+            },
+            self.profile.clone(),
+            o,
+        )
+    }
+}
+
+fn build(read: Read, profile: Option<String>, o: Overrides) -> PyResult<Scenario> {
+    let p = profile.as_deref().map(read_profile).transpose()?;
+    let src = Source {
+        name: &read.source,
+        text: &read.text,
+        file: &read.file,
+    };
+    let resolved = overrides::resolve(src, p.as_ref(), &o).map_err(|e| err(e.0))?;
+    Ok(Scenario {
+        source: read.source,
+        text: read.text,
+        base: read.file,
+        profile,
+        overrides: o,
+        resolved,
+    })
+}
+
+#[pymethods]
+impl Scenario {
+    #[new]
+    #[pyo3(signature = (source = None, *, params = None, scheme = None, uavs = None, rc = None, speed = None, dt = None, duration = None, seed = None, lose = Vec::new()))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        source: Option<&Bound<'_, PyAny>>,
+        params: Option<String>,
+        scheme: Option<String>,
+        uavs: Option<u32>,
+        rc: Option<f64>,
+        speed: Option<f64>,
+        dt: Option<f64>,
+        duration: Option<f64>,
+        seed: Option<u64>,
+        lose: Vec<(u32, f64)>,
+    ) -> PyResult<Self> {
+        let read = match source {
+            None => read(builtin::DEFAULT)?,
+            Some(s) if s.is_instance_of::<PyDict>() => {
+                let json: String = s
+                    .py()
+                    .import("json")?
+                    .call_method1("dumps", (s,))?
+                    .extract()?;
+                let file: ScenarioFile =
+                    serde_json::from_str(&json).map_err(|e| err(format!("dict: {e}")))?;
+                Read {
+                    source: "dict".into(),
+                    text: String::new(),
+                    file,
+                }
+            }
+            Some(s) => {
+                let name: String = match s.extract::<String>() {
+                    Ok(n) => n,
+                    Err(_) => s.str()?.extract()?,
+                };
+                read(&name)?
+            }
+        };
+        let scheme = scheme
+            .map(|s| Scheme::parse(&s).map_err(|e| err(format!("--scheme {s}: {e}"))))
+            .transpose()?;
+        let o = Overrides {
+            scheme,
+            uavs,
+            rc,
+            speed,
+            dt,
+            duration,
+            seed,
+            lose,
+        };
+        build(read, params, o)
+    }
+
+    /// The scenario's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.resolved.scenario.name.clone()
+    }
+    /// Where it came from (a path, a built-in name, ``"dict"``).
+    #[getter]
+    fn source(&self) -> String {
+        self.source.clone()
+    }
+    /// The scheme's name.
+    #[getter]
+    fn scheme(&self) -> String {
+        self.resolved.scenario.scheme.name().into()
+    }
+    /// UAVs at the start.
+    #[getter]
+    fn uavs(&self) -> usize {
+        self.resolved.scenario.uavs()
+    }
+    /// UAV ids over the run (those that start and those that join).
+    #[getter]
+    fn uav_ids(&self) -> usize {
+        self.resolved.scenario.uav_ids()
+    }
+    /// Simulated time, s.
+    #[getter]
+    fn duration(&self) -> f64 {
+        self.resolved.scenario.duration
+    }
+    /// Time step h, s.
+    #[getter]
+    fn dt(&self) -> f64 {
+        self.resolved.scenario.dt
+    }
+    /// The RNG's seed.
+    #[getter]
+    fn seed(&self) -> u64 {
+        self.resolved.scenario.seed
+    }
+    /// The ROI's width and height, m.
+    #[getter]
+    fn roi(&self) -> (f64, f64) {
+        let r = self.resolved.scenario.world.roi;
+        (r.width, r.height)
+    }
+    /// The entry side's name.
+    #[getter]
+    fn entry(&self) -> String {
+        self.resolved.scenario.world.entry.name().into()
+    }
+    /// Downward sensor radius Rc, m.
+    #[getter]
+    fn rc(&self) -> f64 {
+        self.resolved.scenario.sensing.rc
+    }
+    /// Cruise speed, m/s.
+    #[getter]
+    fn speed(&self) -> f64 {
+        self.resolved.scenario.dynamics.cruise_speed
+    }
+    /// The schedule's intervals, s: (τ_tf, τ_q).
+    #[getter]
+    fn intervals(&self) -> (f64, f64) {
+        let s = &self.resolved.scenario.schedule;
+        (s.to_and_fro, s.quarter)
+    }
+    /// How close to a side the swarm's centroid counts as arrived, m.
+    #[getter]
+    fn arrive_distance(&self) -> f64 {
+        self.resolved.scenario.schedule.arrive_distance
+    }
+    /// Coverage cell side, m.
+    #[getter]
+    fn cell(&self) -> f64 {
+        self.resolved.scenario.world.cell
+    }
+    /// The file form, every override applied, as TOML text.
+    fn to_toml(&self) -> String {
+        self.resolved.file.to_toml()
+    }
+    /// This scenario with more overrides (the same keywords as the constructor).
+    #[pyo3(signature = (*, scheme = None, uavs = None, rc = None, speed = None, dt = None, duration = None, seed = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn replace(
+        &self,
+        scheme: Option<String>,
+        uavs: Option<u32>,
+        rc: Option<f64>,
+        speed: Option<f64>,
+        dt: Option<f64>,
+        duration: Option<f64>,
+        seed: Option<u64>,
+    ) -> PyResult<Self> {
+        let mut o = self.overrides.clone();
+        if let Some(s) = scheme {
+            o.scheme = Some(Scheme::parse(&s).map_err(|e| err(format!("--scheme {s}: {e}")))?);
+        }
+        o.uavs = uavs.or(o.uavs);
+        o.rc = rc.or(o.rc);
+        o.speed = speed.or(o.speed);
+        o.dt = dt.or(o.dt);
+        o.duration = duration.or(o.duration);
+        o.seed = seed.or(o.seed);
+        self.with(o)
+    }
+    fn __copy__(&self) -> Self {
+        self.clone()
+    }
+    fn __deepcopy__(&self, _memo: &Bound<'_, PyAny>) -> Self {
+        self.clone()
+    }
+    /// Pickled as what it was read from and the overrides (read again, and
+    /// checked again, when unpickled).
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let restore = py.get_type::<Scenario>().getattr("_restore")?;
+        let o = &self.overrides;
+        let args = (
+            self.source.clone(),
+            self.text.clone(),
+            self.base.to_toml(),
+            self.profile.clone(),
+            o.scheme.map(|s| s.name().to_string()),
+            o.uavs,
+            o.rc,
+            o.speed,
+            o.dt,
+            o.duration,
+            o.seed,
+            o.lose.clone(),
+        )
+            .into_pyobject(py)?
+            .into_any();
+        Ok((restore, args))
+    }
+    #[staticmethod]
+    #[allow(clippy::too_many_arguments)]
+    fn _restore(
+        source: String,
+        text: String,
+        base: String,
+        profile: Option<String>,
+        scheme: Option<String>,
+        uavs: Option<u32>,
+        rc: Option<f64>,
+        speed: Option<f64>,
+        dt: Option<f64>,
+        duration: Option<f64>,
+        seed: Option<u64>,
+        lose: Vec<(u32, f64)>,
+    ) -> PyResult<Self> {
+        let file = ScenarioFile::from_toml(&base, &source).map_err(|e| err(e.to_string()))?;
+        let scheme = scheme
+            .map(|s| Scheme::parse(&s).map_err(|e| err(format!("--scheme {s}: {e}"))))
+            .transpose()?;
+        let o = Overrides {
+            scheme,
+            uavs,
+            rc,
+            speed,
+            dt,
+            duration,
+            seed,
+            lose,
+        };
+        build(Read { source, text, file }, profile, o)
+    }
+    fn __repr__(&self) -> String {
+        let sc = &self.resolved.scenario;
+        format!(
+            "Scenario({:?}: {}, {} UAVs, {} s, seed {})",
+            self.source,
+            sc.scheme.name(),
+            sc.uavs(),
+            sc.duration,
+            sc.seed
+        )
+    }
+}

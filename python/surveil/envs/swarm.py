@@ -1,0 +1,194 @@
+"""``surveil/Swarm-v0``: a PettingZoo ``ParallelEnv`` with one agent per
+UAV, each choosing its own goal point: a per-UAV alterable field, while the
+collision, obstacle and formation fields still act. Each step flies
+``decision_s`` seconds of simulated time.
+
+Spaces (k: ``grid``):
+
+- action (per agent): ``Box(0, 1, (2,))``, the goal as fractions of the
+  ROI's width and height.
+- observation (per agent): ``Box(low, high, (5 + k·k,))``: its x / W, y / H
+  (each clipped to -1..2), cos θ, sin θ, v / v_cruise (0..10), then the age
+  map in k × k blocks (row 0 at y = 0) as fractions of the run's duration.
+- reward (shared by the agents): minus the change in mean age over the step,
+  s, or another of :mod:`surveil.envs.common`'s rewards.
+- A UAV lost through an incident (the scenario's, or :meth:`SwarmEnv.lose`)
+  is ``terminated`` and leaves ``agents``; at the scenario's duration every
+  agent is ``truncated``, and its ``info`` holds the episode's metrics.
+"""
+
+from __future__ import annotations
+
+import functools
+from typing import Any, Optional
+
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+
+from .. import Simulation
+from .common import (
+    POSITION_RANGE,
+    SPEED_RANGE,
+    ScenarioLike,
+    episode_info,
+    external,
+    frame,
+    reward_fn,
+    snapshot,
+)
+
+
+def parallel_env(**kwargs: Any) -> "SwarmEnv":
+    """PettingZoo's constructor name for :class:`SwarmEnv`."""
+    return SwarmEnv(**kwargs)
+
+
+class SwarmEnv(ParallelEnv):
+    """One agent per UAV, each choosing its own goal (see the module's doc)."""
+
+    metadata = {"render_modes": ["rgb_array"], "name": "surveil/Swarm-v0", "render_fps": 10}
+
+    def __init__(
+        self,
+        scenario: ScenarioLike = None,
+        decision_s: float = 1.0,
+        reward: Any = "age",
+        grid: int = 4,
+        render_mode: Optional[str] = None,
+    ):
+        self.scenario = external(scenario)
+        dt = self.scenario.dt
+        self.steps_per_decision = max(1, int(round(float(decision_s) / dt)))
+        if not (np.isfinite(decision_s) and decision_s > 0):
+            raise ValueError(f"decision_s = {decision_s}: a positive number of seconds")
+        if not (isinstance(grid, int) and 1 <= grid <= 64):
+            raise ValueError(f"grid = {grid!r}: from 1 to 64 blocks a side")
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode {render_mode!r}: None or 'rgb_array'")
+        self.render_mode = render_mode
+        self.reward_fn = reward_fn(reward)
+        self.grid = grid
+        ids = self.scenario.uav_ids
+        self.possible_agents = [f"uav_{i}" for i in range(ids)]
+        self._ids = {a: i for i, a in enumerate(self.possible_agents)}
+        self.agents: list[str] = []
+        self._flying: set = set()
+        w, h = self.scenario.roi
+        self._roi = np.array([w, h])
+        self._scale = np.array([1.0 / w, 1.0 / h])
+        low = np.array([POSITION_RANGE[0]] * 2 + [-1.0, -1.0, SPEED_RANGE[0]] + [0.0] * grid * grid)
+        high = np.array([POSITION_RANGE[1]] * 2 + [1.0, 1.0, SPEED_RANGE[1]] + [1.0] * grid * grid)
+        self._obs_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
+        self._low, self._high = low[:5], high[:5]
+        self._act_space = spaces.Box(0.0, 1.0, shape=(2,), dtype=np.float32)
+        self.sim: Optional[Simulation] = None
+        self._rng = np.random.default_rng()
+
+    @functools.lru_cache(maxsize=None)
+    def observation_space(self, agent: str) -> spaces.Box:
+        return self._obs_space
+
+    @functools.lru_cache(maxsize=None)
+    def action_space(self, agent: str) -> spaces.Box:
+        return self._act_space
+
+    def _observations(self) -> dict:
+        sim = self.sim
+        ages = np.clip(sim.coarse_ages(self.grid).reshape(-1) / self.scenario.duration, 0.0, 1.0)
+        s = sim.state()
+        own = np.empty((len(s), 5))
+        own[:, 0] = s[:, 2] * self._scale[0]
+        own[:, 1] = s[:, 3] * self._scale[1]
+        own[:, 2] = np.cos(s[:, 1])
+        own[:, 3] = np.sin(s[:, 1])
+        own[:, 4] = s[:, 0] / self.scenario.speed
+        np.clip(own, self._low, self._high, out=own)
+        rows = np.empty((len(s), 5 + ages.size), dtype=np.float32)
+        rows[:, :5] = own
+        rows[:, 5:] = ages
+        names = self.possible_agents
+        return {names[u]: rows[k] for k, u in enumerate(sim.uav_ids)}
+
+    def reset(self, seed: Optional[int] = None, options: Optional[dict] = None):
+        if seed is not None:
+            self._rng = np.random.default_rng(seed)
+        run_seed = seed if seed is not None else int(self._rng.integers(0, 2**63 - 1))
+        for a in self.possible_agents:
+            self.action_space(a).seed(None if seed is None else seed + self._ids[a])
+        self.sim = Simulation(self.scenario, seed=run_seed)
+        self.agents = [self.possible_agents[u] for u in self.sim.uav_ids]
+        self._flying = set(self.agents)
+        self._before = snapshot(self.sim)
+        obs = self._observations()
+        return obs, {a: {} for a in self.agents}
+
+    def step(self, actions: dict):
+        if self.sim is None:
+            raise RuntimeError("call reset() before step()")
+        sim = self.sim
+        names = list(actions)
+        for agent in names:
+            if agent not in self._flying:
+                raise ValueError(f"{agent!r} is not an agent of this step: {self.agents}")
+        if names:
+            try:
+                arr = np.asarray([actions[a] for a in names], dtype=np.float64)
+            except (TypeError, ValueError):
+                arr = None
+            if arr is None or arr.shape != (len(names), 2) or not (
+                np.all(arr >= 0.0) and np.all(arr <= 1.0)
+            ):
+                bad = next(
+                    (a for a in names if not self._act_space.contains(np.asarray(actions[a], np.float32))),
+                    names[0],
+                )
+                raise ValueError(
+                    f"{bad}'s action {actions[bad]!r} is not in its action space {self._act_space}: "
+                    "the goal as two fractions of the ROI's width and height, each in [0, 1]"
+                )
+            xy = arr * self._roi
+            ids = self._ids
+            sim.set_uav_goals([(ids[a], x, y) for a, (x, y) in zip(names, xy.tolist())])
+        before = self._before
+        sim.step(self.steps_per_decision)
+        after = snapshot(sim)
+        self._before = after
+        r = float(self.reward_fn(sim, before, after))
+        now = [self.possible_agents[u] for u in sim.uav_ids]
+        flying = set(now)
+        done = sim.finished
+        obs = self._observations()
+        blank = np.zeros(self._obs_space.shape, dtype=np.float32)
+        seen = self.agents + [a for a in now if a not in self._flying]
+        rewards = dict.fromkeys(seen, r)
+        terms = {a: a not in flying for a in seen}
+        truncs = {a: done and a in flying for a in seen}
+        infos = {a: {} for a in seen}
+        for a in seen:
+            if a not in obs:
+                obs[a] = blank
+        if done:
+            info = episode_info(sim)
+            for a in seen:
+                infos[a] = info
+        self.agents = [] if done else now
+        self._flying = set(self.agents)
+        return obs, rewards, terms, truncs, infos
+
+    def lose(self, agent: str) -> None:
+        """The agent's UAV leaves the swarm now (an incident; it is
+        ``terminated`` at the next step)."""
+        self.sim.lose(self._ids[agent])
+
+    def render(self):
+        if self.render_mode == "rgb_array" and self.sim is not None:
+            return frame(self.sim)
+        return None
+
+    def save_actions(self, path) -> None:
+        """Writes the episode's action log, for ``surveil replay``."""
+        self.sim.save_actions(path)
+
+    def close(self) -> None:
+        pass
