@@ -17,12 +17,14 @@ use crate::viz::layout::{Paths, SIM_TIME, window, world_view};
 use crate::viz::{Logger, VizError, VizOptions};
 use rerun::RecordingStream;
 
-/// The schemes compared by default: the article's three and the baseline.
-pub const DEFAULT_SCHEMES: [Scheme; 4] = [
+/// The schemes compared by default: the article's three, the baseline, and
+/// age-seeking (beyond the article, docs/MODEL.md §4b).
+pub const DEFAULT_SCHEMES: [Scheme; 5] = [
     Scheme::ToAndFro,
     Scheme::Quarter,
     Scheme::Composite,
     Scheme::CellBased,
+    Scheme::AgeSeeking,
 ];
 
 /// `sc` with `scheme`, named for the comparison.

@@ -12,6 +12,7 @@ mod incidents;
 mod pace;
 mod readme;
 mod recording;
+mod replay;
 mod reproduce;
 mod scale;
 mod sensitivity;

@@ -127,10 +127,13 @@ class SwarmEnv(ParallelEnv):
         if self.sim is None:
             raise RuntimeError("call reset() before step()")
         sim = self.sim
-        names = list(actions)
-        for agent in names:
+        for agent in actions:
             if agent not in self._flying:
                 raise ValueError(f"{agent!r} is not an agent of this step: {self.agents}")
+        # An agent lost since the last step (lose()) is still an agent of
+        # this one, to be told it terminated; its action goes nowhere.
+        up = set(sim.uav_ids)
+        names = [a for a in actions if self._ids[a] in up]
         if names:
             try:
                 arr = np.asarray([actions[a] for a in names], dtype=np.float64)

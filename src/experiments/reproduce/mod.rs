@@ -10,6 +10,7 @@
 //! schemes are deterministic. `--quick` flies 300 s with one seed (for the
 //! tests), the full set 4800 s with five.
 
+mod beyond;
 mod claims;
 mod figures;
 mod runs;
@@ -85,7 +86,12 @@ fn judge(dir: &Path, plan: Plan, r: &Results) -> Result<Inputs, ReproduceError> 
     };
     for (k, o) in &r.runs {
         let s = &o.summary.safety;
-        // The claim is the three schemes': the cell-based baseline is counted apart.
+        // The claim is the three schemes': the cell-based baseline is counted
+        // apart, and age-seeking (beyond the article) in its own section.
+        if k.cfg.scheme == crate::swarm::schedule::Scheme::AgeSeeking {
+            safety.runs -= 1;
+            continue;
+        }
         if k.cfg.scheme == crate::swarm::schedule::Scheme::CellBased {
             safety.runs -= 1;
             safety.baseline_collisions += s.collisions;
@@ -241,6 +247,10 @@ pub fn reproduce(
     for (f, i) in flown.iter().zip(&inputs) {
         report += &format!("## The claims under `{}`\n\n", f.name);
         report += &claims::section(i);
+    }
+    report += beyond::INTRO;
+    for (f, r) in flown.iter().zip(&results) {
+        report += &beyond::section(&dir.join(&f.name), &f.name, r)?;
     }
     if !sbs.nowhere.is_empty() {
         report += &findings();

@@ -154,6 +154,8 @@ pub(super) fn configs() -> Vec<RunSpec> {
             }
         }
     }
+    // Beyond the article: age-seeking beside the Figure 8 runs.
+    super::beyond::runs().into_iter().for_each(&mut add);
     // Robustness: 6 composite UAVs losing 0, 1, 2, against 5 and 4 from the start.
     for lost in LOSSES {
         add(RunSpec {

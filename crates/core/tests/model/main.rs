@@ -14,3 +14,4 @@ mod layouts;
 mod paper_runs;
 mod properties;
 mod schemes;
+mod steering;

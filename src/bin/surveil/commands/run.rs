@@ -77,6 +77,7 @@ fn fly(
         Some(c) if recording.live() => Keys::start(Arc::clone(c), stop, Arc::clone(&bar)),
         _ => None,
     };
+    let replayed = replay.is_some();
     let opts = RunOptions {
         viz,
         threads,
@@ -100,7 +101,8 @@ fn fly(
         print_summary(&out.summary);
     }
     recording.report();
-    if out.summary.interrupted {
+    // A replayed episode may end before the scenario's duration, by itself.
+    if out.summary.interrupted && (!replayed || stop.any()) {
         eprintln!(
             "interrupted at t = {:.1} s; the outputs hold the run so far",
             out.summary.run.duration_s

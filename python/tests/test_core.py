@@ -1,0 +1,141 @@
+"""The core from Python: scenarios, simulations, sweeps, against the CLI."""
+
+from __future__ import annotations
+
+import json
+import math
+import unittest
+
+import numpy as np
+
+import surveil
+from helpers import read_json, surveil as cli, tmpdir, untimed
+
+
+class ScenarioTests(unittest.TestCase):
+    def test_a_bad_file_raises_the_clis_message(self):
+        d = tmpdir()
+        bad = d / "bad.toml"
+        bad.write_text('name = "bad"\nscheme = "composite"\n\n[swarm]\nuavs = 6\nspeed_mps = 500\n')
+        with self.assertRaises(surveil.ScenarioError) as e:
+            surveil.Scenario(str(bad))
+        run = cli("run", str(bad), "--no-viz", check=False)
+        self.assertNotEqual(run.returncode, 0)
+        self.assertIn(f"error: {e.exception}", run.stderr)
+        self.assertIn("bad.toml:6", str(e.exception))
+        self.assertIn("swarm.speed_mps", str(e.exception))
+
+    def test_a_bad_override_names_the_flag_as_the_cli_does(self):
+        with self.assertRaises(surveil.ScenarioError) as e:
+            surveil.Scenario("paper-two-obstacles", speed=1000)
+        run = cli("run", "paper-two-obstacles", "--speed", "1000", "--no-viz", check=False)
+        self.assertIn(f"error: {e.exception}", run.stderr)
+        self.assertTrue(str(e.exception).startswith("--speed 1000: "))
+
+    def test_unknown_names_list_the_built_ins(self):
+        with self.assertRaises(surveil.ScenarioError) as e:
+            surveil.Scenario("no-such-layout")
+        self.assertIn("paper-two-obstacles", str(e.exception))
+        with self.assertRaises(surveil.ScenarioError):
+            surveil.Scenario("paper-two-obstacles", scheme="spiral")
+
+    def test_a_dict_is_a_scenario_file(self):
+        sc = surveil.Scenario({"name": "mine", "scheme": "quarter", "duration_s": 120, "swarm": {"uavs": 3}})
+        self.assertEqual((sc.name, sc.scheme, sc.uavs, sc.duration), ("mine", "quarter", 3, 120.0))
+        with self.assertRaises(surveil.ScenarioError) as e:
+            surveil.Scenario({"name": "mine", "swarm": {"uavs": 0}})
+        self.assertIn("swarm.uavs", str(e.exception))
+
+
+class SimulationTests(unittest.TestCase):
+    def test_the_same_scenario_and_seed_give_the_cli_metrics(self):
+        d = tmpdir()
+        for scheme in ("composite", "age-seeking", "cell-based"):
+            sim = surveil.Simulation(surveil.Scenario("paper-two-obstacles", duration=300, scheme=scheme), seed=7)
+            while not sim.finished:
+                sim.step(777)
+            cli("run", "paper-two-obstacles", "--duration", "300", "--scheme", scheme, "--seed", "7",
+                "--no-viz", "-q", "--metrics", str(d / "m.json"))
+            self.assertEqual(untimed(sim.metrics()), untimed(read_json(d / "m.json")), scheme)
+
+    def test_state_and_ages_are_copies_of_the_right_shape(self):
+        sim = surveil.Simulation(surveil.Scenario("paper-five-obstacles", duration=60))
+        sim.step(100)
+        s = sim.state()
+        self.assertEqual(s.shape, (6, 4))
+        s[:] = 0.0
+        self.assertFalse(np.all(sim.state() == 0.0))
+        a = sim.ages()
+        blocked = int(np.isnan(a).sum())
+        self.assertGreater(blocked, 0)
+        self.assertTrue(np.all(a[~np.isnan(a)] >= 0))
+        self.assertAlmostEqual(float(np.nanmean(a)), sim.mean_age(), places=3)
+        a[:] = 1e9
+        self.assertLess(np.nanmax(sim.ages()), 1e9)
+        c = sim.coarse_ages(4)
+        self.assertEqual(c.shape, (4, 4))
+
+    def test_events_and_losses(self):
+        sim = surveil.Simulation(surveil.Scenario("paper-two-obstacles", duration=120))
+        sim.step(100)
+        sim.lose(2)
+        self.assertEqual(sim.uav_ids, [0, 1, 3, 4, 5])
+        self.assertEqual(sim.state().shape, (5, 4))
+        with self.assertRaises(surveil.SteerError):
+            sim.lose(2)
+        sim.step(10_000)
+        kinds = [e["kind"] for e in sim.events()]
+        self.assertIn("uav_lost", kinds)
+        self.assertEqual(sim.metrics()["uavs_lost"], 1)
+        self.assertTrue(sim.finished)
+
+    def test_the_goal_is_set_only_under_external_and_inside_the_roi(self):
+        sim = surveil.Simulation(surveil.Scenario("paper-two-obstacles", duration=60))
+        with self.assertRaises(surveil.SteerError) as e:
+            sim.set_goal(100, 100)
+        self.assertIn("external", str(e.exception))
+        ext = surveil.Simulation(surveil.Scenario("paper-two-obstacles", duration=60, scheme="external"))
+        with self.assertRaises(surveil.SteerError):
+            ext.set_goal(-5, 100)
+        with self.assertRaises(surveil.SteerError):
+            ext.set_goal(math.nan, 100)
+        with self.assertRaises(surveil.SteerError):
+            ext.set_goal_on_side("up", 0.5)
+        ext.set_goal_on_side("north", 0.25)
+        w, h = ext.scenario.roi
+        self.assertEqual(ext.goal, (w * 0.75, h))
+        self.assertEqual(ext.side, "north")
+
+    def test_an_external_goal_steers_the_swarm(self):
+        sc = surveil.Scenario("paper-two-obstacles", duration=600, scheme="external")
+        w, h = sc.roi
+        for side, (gx, gy) in (("north", (w / 2, h)), ("south", (w / 2, 0.0))):
+            sim = surveil.Simulation(sc)
+            sim.set_goal(gx, gy)
+            steps, arrived = sim.fly_leg(500)
+            self.assertTrue(arrived, side)
+            centroid = sim.state()[:, 2:].mean(axis=0)
+            self.assertLess(abs(centroid[1] - gy), sc.arrive_distance + 1e-9, side)
+
+
+class SweepTests(unittest.TestCase):
+    def test_a_sweep_gives_the_clis_lines(self):
+        grid = {"scenarios": ["paper-two-obstacles"], "schemes": ["quarter", "age-seeking"],
+                "seeds": [1, 2], "duration": 120}
+        rows = surveil.sweep(grid, threads=2)
+        self.assertEqual([r["run"] for r in rows], [0, 1, 2, 3])
+        d = tmpdir()
+        cli("sweep", "paper-two-obstacles", "--schemes", "quarter,age-seeking", "--seeds", "1,2",
+            "--duration", "120", "-q", "--out", str(d / "runs.jsonl"))
+        theirs = surveil.read_runs(d / "runs.jsonl")
+        self.assertEqual([untimed(r) for r in rows], [untimed(r) for r in theirs])
+        try:
+            import pandas  # noqa: F401
+        except ImportError:
+            return
+        df = surveil.read_runs(d / "runs.jsonl", as_frame=True)
+        self.assertEqual(list(df["scheme"]), ["quarter", "quarter", "age-seeking", "age-seeking"])
+
+
+if __name__ == "__main__":
+    unittest.main()
