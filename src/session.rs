@@ -137,7 +137,6 @@ pub fn run(
     };
     let Some(rec) = rec else {
         let Ok(done) = drive(&mut sim, &mut how, &mut NoFrames);
-        drop(how);
         replayed(refused, replayer.as_ref())?;
         return Ok(output(&sim, done.busy_s));
     };

@@ -129,6 +129,24 @@ pub fn today() -> String {
     format!("{year:04}-{month:02}-{day:02}")
 }
 
+/// The heading of the section `python/bench.py` writes into the document.
+pub const PYTHON_SECTION: &str = "## The Python environments";
+
+/// The section of `old` under `heading` (to the next `## ` heading), kept
+/// when the document is written again; empty if there is none.
+pub fn kept_section(old: &str, heading: &str) -> String {
+    let Some(start) = old.find(&format!("{heading}\n")) else {
+        return String::new();
+    };
+    let body = &old[start..];
+    let end = body[heading.len()..]
+        .find("\n## ")
+        .map_or(body.len(), |i| i + heading.len() + 1);
+    let mut s = format!("\n{}", body[..end].trim_end());
+    s.push('\n');
+    s
+}
+
 /// The dating line under each table.
 fn dated(machine: &str) -> String {
     format!("Measured {} on {machine}.\n\n", today())
@@ -191,4 +209,27 @@ pub fn pace_section(rows: &[PaceRow], scenario: &str, seconds: f64) -> String {
         dated(&machine()),
         pace_table(rows)
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_python_section_is_kept_to_the_next_heading() {
+        let old = "# Doc\n\n## Speed targets\n\nold table\n\n## The Python environments\n\n| a | b |\n\n## Later\n\nx\n";
+        assert_eq!(
+            kept_section(old, PYTHON_SECTION),
+            "\n## The Python environments\n\n| a | b |\n"
+        );
+        let last = "# Doc\n\n## The Python environments\n\nrows\n";
+        assert_eq!(
+            kept_section(last, PYTHON_SECTION),
+            "\n## The Python environments\n\nrows\n"
+        );
+        assert_eq!(
+            kept_section("# Doc\n\n## Speed targets\n", PYTHON_SECTION),
+            ""
+        );
+    }
 }

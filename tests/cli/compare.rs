@@ -21,7 +21,8 @@ fn a_short_comparison_logs_every_scheme_root_and_the_summary() {
         control: None,
     };
     let rows = compare(&sc, &DEFAULT_SCHEMES, Some(&rec), &opts, &|| false).unwrap();
-    assert_eq!(rows.len(), 4);
+    assert_eq!(rows.len(), DEFAULT_SCHEMES.len());
+    assert!(DEFAULT_SCHEMES.contains(&surveil::Scheme::AgeSeeking));
     for (row, s) in rows.iter().zip(DEFAULT_SCHEMES) {
         assert_eq!(row.run.scheme, s.name());
     }

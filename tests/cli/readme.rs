@@ -149,6 +149,25 @@ fn every_command_line_runs_as_printed() {
                 assert!(ci.contains(&command), ".ci/run does not run `{command}`");
                 continue;
             }
+            // The Python package's lines: CI installs it as the README does,
+            // and the package's tests run the example the README runs.
+            ["python3", "-m", "venv", ..] => {
+                assert!(line.contains("pip install './python[all]'"), "{line}");
+                assert!(ci.contains("python3 -m venv") && ci.contains("'./python[all]'"));
+                continue;
+            }
+            [".venv/bin/python", script, ..] => {
+                let root = env!("CARGO_MANIFEST_DIR");
+                assert!(
+                    std::path::Path::new(root).join(script).is_file(),
+                    "{script}"
+                );
+                let tests = std::fs::read_to_string(format!("{root}/python/tests/test_example.py"))
+                    .unwrap();
+                let name = script.rsplit('/').next().unwrap_or(script);
+                assert!(tests.contains(name), "no Python test runs {script}");
+                continue;
+            }
             ["cargo", "run", "--release", "--", ..] => w[4..].to_vec(),
             ["surveil", ..] => w[1..].to_vec(),
             _ => panic!("a README command line this test cannot run: {line}"),

@@ -112,14 +112,14 @@ fn quick_reproduce_writes_every_figure_csv_and_the_report() {
     let verdicts =
         report.matches("**holds**").count() + report.matches("**does not hold**").count();
     assert_eq!(verdicts, 2 * 17, "{report}");
-    // The runs count every profile's: 96 configurations-and-seeds each at one seed.
+    // The runs count every profile's: 100 configurations-and-seeds each at one seed.
     let runs: usize = report
         .split(" runs under")
         .next()
         .and_then(|h| h.rsplit('\n').next())
         .and_then(|n| n.trim().parse().ok())
         .unwrap_or(0);
-    assert_eq!(runs, 2 * 96, "{report}");
+    assert_eq!(runs, 2 * 100, "{report}");
     // The parts no profile holds are named, and the specification's evidence quoted.
     assert!(report.contains("Under no profile flown here: "), "{report}");
     assert!(
@@ -129,6 +129,58 @@ fn quick_reproduce_writes_every_figure_csv_and_the_report() {
     );
     // The losses happen at a quarter of the run: 75 s of --quick's 300.
     assert!(report.contains("lose 1 or 2 at 75 s"), "{report}");
+    beyond_the_article(&dir, &report);
+}
+
+/// The age-seeking section: a table per profile (also its CSV), and a
+/// verdict against composite that its own table's numbers give.
+fn beyond_the_article(dir: &std::path::Path, report: &str) {
+    assert!(
+        report.contains("## Beyond the article: age-seeking"),
+        "{report}"
+    );
+    for profile in ["reconstruction", "mine"] {
+        let head = format!("### Under `{profile}`");
+        let at = report
+            .find(&head)
+            .unwrap_or_else(|| panic!("{head}: {report}"));
+        let section = &report[at..];
+        let verdict = section
+            .lines()
+            .find(|l| l.starts_with("Age-seeking against composite"))
+            .unwrap();
+        let csv = std::fs::read_to_string(dir.join(profile).join("beyond.csv")).unwrap();
+        let rows: Vec<Vec<String>> = csv
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(str::to_string).collect())
+            .collect();
+        assert_eq!(rows.len(), 2 * 2 * 3, "{csv}");
+        let mean = |cell: &str| -> f64 { cell.split(" ± ").next().unwrap().parse().unwrap() };
+        for (metric, lower_wins) in [("mean age (s)", true), ("coverage", false)] {
+            let wins = rows
+                .iter()
+                .filter(|r| r[2] == metric)
+                .filter(|r| {
+                    let (composite, ours) = (mean(&r[5]), mean(&r[6]));
+                    if lower_wins {
+                        ours < composite
+                    } else {
+                        ours > composite
+                    }
+                })
+                .count();
+            let better = if lower_wins { "lower" } else { "higher" };
+            assert!(
+                verdict.contains(&format!("{metric} {better} in {wins} of 4")),
+                "{verdict} / {csv}"
+            );
+        }
+        assert!(
+            verdict.contains("Its 4 runs had 0 collision(s)"),
+            "{verdict}"
+        );
+    }
 }
 
 #[test]

@@ -25,6 +25,10 @@ pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
             };
             doc += &part;
         }
+        // The Python package's section (python/bench.py writes it) is kept.
+        if let Ok(old) = std::fs::read_to_string(path) {
+            doc += &report::kept_section(&old, report::PYTHON_SECTION);
+        }
         write_atomic(path, &doc)?;
         say!("wrote {}", path.display());
         return Ok(0);
