@@ -2,11 +2,10 @@
 //! the GIL released, one dict of metrics per run in grid order.
 
 use crate::errors::ScenarioError;
-use crate::scenario::read;
+use crate::scenario::{read, read_profile};
 use pyo3::prelude::*;
 use surveil_core::batch::sweep::{self, Grid};
 use surveil_core::scenario::builtin;
-use surveil_core::scenario::profile::Profile;
 
 /// Flies the grid given as JSON (the sweep file's keys) on `threads` threads
 /// (0: one per core); returns the JSON lines, in grid order.
@@ -22,17 +21,7 @@ pub(crate) fn sweep_json(py: Python<'_>, grid_json: &str, threads: usize) -> PyR
             sweep::MAX_RUNS
         )));
     }
-    let profile = match &grid.params {
-        Some(name) => Some(match Profile::builtin(name) {
-            Some(p) => p.map_err(|e| err(e.to_string()))?,
-            None => {
-                let text = std::fs::read_to_string(name)
-                    .map_err(|e| err(format!("--params {name}: {e}")))?;
-                Profile::from_toml(&text, name).map_err(|e| err(e.to_string()))?
-            }
-        }),
-        None => None,
-    };
+    let profile = grid.params.as_deref().map(read_profile).transpose()?;
     let runs = grid.expand(
         |name| -> PyResult<_> {
             let file = read(name)?.file;

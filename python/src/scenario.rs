@@ -9,70 +9,56 @@ use std::path::Path;
 use surveil_core::named::Named;
 use surveil_core::scenario::builtin;
 use surveil_core::scenario::overrides::{self, Overrides, Source};
-use surveil_core::scenario::profile::{self, Profile};
+use surveil_core::scenario::profile::Profile;
+use surveil_core::scenario::source::{self, Loaded};
 use surveil_core::{ScenarioFile, Scheme};
-
-/// A scenario as read: where from, its text, its file form.
-pub(crate) struct Read {
-    pub(crate) source: String,
-    pub(crate) text: String,
-    pub(crate) file: ScenarioFile,
-}
 
 fn err(message: impl Into<String>) -> PyErr {
     ScenarioError::new_err(message.into())
 }
 
-/// A scenario file or built-in name, read as `surveil run` reads it.
-pub(crate) fn read(name: &str) -> PyResult<Read> {
+/// Reads `name` from the file system: `None` when it is not a file.
+fn disk(name: &str) -> Option<Result<Vec<u8>, String>> {
     let path = Path::new(name);
-    if path.is_file() {
-        let bytes = std::fs::read(path).map_err(|e| err(format!("cannot read {name}: {e}")))?;
-        let text = String::from_utf8(bytes).map_err(|_| {
-            err(format!(
-                "{name}: not a text file (not UTF-8): a scenario is TOML text"
-            ))
-        })?;
-        let file = ScenarioFile::from_toml(&text, name).map_err(|e| err(e.to_string()))?;
-        return Ok(Read {
-            source: name.into(),
-            text,
-            file,
-        });
-    }
-    if let Some(text) = builtin::text(name) {
-        let file = builtin::file(name).map_err(|e| err(e.to_string()))?;
-        return Ok(Read {
-            source: name.into(),
-            text: text.into(),
-            file,
-        });
-    }
-    if name.ends_with(".toml") || name.contains('/') {
-        return Err(err(format!("{name}: no such file")));
-    }
-    Err(err(format!(
-        "no scenario file or built-in scenario named `{name}` (built-in: {})",
-        builtin::names()
-    )))
+    path.is_file()
+        .then(|| std::fs::read(path).map_err(|e| e.to_string()))
+}
+
+/// A scenario file or built-in name, read as `surveil run` reads it.
+pub(crate) fn read(name: &str) -> PyResult<Loaded> {
+    source::scenario(name, &disk).map_err(|e| err(e.0))
 }
 
 /// A profile file or built-in profile name, read as `--params` reads it.
-fn read_profile(name: &str) -> PyResult<Profile> {
-    let path = Path::new(name);
-    if path.is_file() {
-        let text =
-            std::fs::read_to_string(path).map_err(|e| err(format!("cannot read {name}: {e}")))?;
-        return Profile::from_toml(&text, name).map_err(|e| err(e.to_string()));
-    }
-    if let Some(p) = Profile::builtin(name) {
-        return p.map_err(|e| err(e.to_string()));
-    }
-    let known: Vec<&str> = profile::BUILTIN.iter().map(|(n, _)| *n).collect();
-    Err(err(format!(
-        "--params {name}: no such file, nor a built-in profile (built-in: {})",
-        known.join(", ")
-    )))
+pub(crate) fn read_profile(name: &str) -> PyResult<Profile> {
+    source::profile(name, &disk).map_err(|e| err(e.0))
+}
+
+/// The overrides the keywords give (`scheme` by its name).
+#[allow(clippy::too_many_arguments)]
+fn overrides(
+    scheme: Option<String>,
+    uavs: Option<u32>,
+    rc: Option<f64>,
+    speed: Option<f64>,
+    dt: Option<f64>,
+    duration: Option<f64>,
+    seed: Option<u64>,
+    lose: Vec<(u32, f64)>,
+) -> PyResult<Overrides> {
+    let scheme = scheme
+        .map(|s| Scheme::parse(&s).map_err(|e| err(format!("--scheme {s}: {e}"))))
+        .transpose()?;
+    Ok(Overrides {
+        scheme,
+        uavs,
+        rc,
+        speed,
+        dt,
+        duration,
+        seed,
+        lose,
+    })
 }
 
 /// The built-in scenarios' names.
@@ -105,7 +91,7 @@ impl Scenario {
     /// `self` with other overrides (the same source and profile).
     pub(crate) fn with(&self, o: Overrides) -> PyResult<Self> {
         build(
-            Read {
+            Loaded {
                 source: self.source.clone(),
                 text: self.text.clone(),
                 file: self.base.clone(),
@@ -116,7 +102,7 @@ impl Scenario {
     }
 }
 
-fn build(read: Read, profile: Option<String>, o: Overrides) -> PyResult<Scenario> {
+fn build(read: Loaded, profile: Option<String>, o: Overrides) -> PyResult<Scenario> {
     let p = profile.as_deref().map(read_profile).transpose()?;
     let src = Source {
         name: &read.source,
@@ -161,7 +147,7 @@ impl Scenario {
                     .extract()?;
                 let file: ScenarioFile =
                     serde_json::from_str(&json).map_err(|e| err(format!("dict: {e}")))?;
-                Read {
+                Loaded {
                     source: "dict".into(),
                     text: String::new(),
                     file,
@@ -175,19 +161,7 @@ impl Scenario {
                 read(&name)?
             }
         };
-        let scheme = scheme
-            .map(|s| Scheme::parse(&s).map_err(|e| err(format!("--scheme {s}: {e}"))))
-            .transpose()?;
-        let o = Overrides {
-            scheme,
-            uavs,
-            rc,
-            speed,
-            dt,
-            duration,
-            seed,
-            lose,
-        };
+        let o = overrides(scheme, uavs, rc, speed, dt, duration, seed, lose)?;
         build(read, params, o)
     }
 
@@ -343,20 +317,8 @@ impl Scenario {
         lose: Vec<(u32, f64)>,
     ) -> PyResult<Self> {
         let file = ScenarioFile::from_toml(&base, &source).map_err(|e| err(e.to_string()))?;
-        let scheme = scheme
-            .map(|s| Scheme::parse(&s).map_err(|e| err(format!("--scheme {s}: {e}"))))
-            .transpose()?;
-        let o = Overrides {
-            scheme,
-            uavs,
-            rc,
-            speed,
-            dt,
-            duration,
-            seed,
-            lose,
-        };
-        build(Read { source, text, file }, profile, o)
+        let o = overrides(scheme, uavs, rc, speed, dt, duration, seed, lose)?;
+        build(Loaded { source, text, file }, profile, o)
     }
     fn __repr__(&self) -> String {
         let sc = &self.resolved.scenario;

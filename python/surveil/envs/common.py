@@ -34,6 +34,14 @@ POSITION_RANGE = (-1.0, 2.0)
 SPEED_RANGE = (0.0, 10.0)
 
 
+def check_options(grid, render_mode) -> None:
+    """The options both environments take: the age map's blocks a side, the render mode."""
+    if not (isinstance(grid, int) and 1 <= grid <= 64):
+        raise ValueError(f"grid = {grid!r}: from 1 to 64 blocks a side")
+    if render_mode not in (None, "rgb_array"):
+        raise ValueError(f"render_mode {render_mode!r}: None or 'rgb_array'")
+
+
 def episode_info(sim: Simulation) -> dict:
     """The episode's metrics for ``info``: ``metrics`` (every key of
     ``--metrics`` but the timing ones) and ``episode`` (those of

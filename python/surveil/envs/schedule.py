@@ -37,6 +37,7 @@ from .common import (
     POSITION_RANGE,
     SPEED_RANGE,
     ScenarioLike,
+    check_options,
     episode_info,
     external,
     frame,
@@ -64,10 +65,7 @@ class ScheduleEnv(gym.Env):
         self.leg_s = float(tf if leg_s is None else leg_s)
         if not (np.isfinite(self.leg_s) and self.leg_s > 0):
             raise ValueError(f"leg_s = {leg_s}: a positive number of seconds")
-        if not (isinstance(grid, int) and 1 <= grid <= 64):
-            raise ValueError(f"grid = {grid!r}: from 1 to 64 blocks a side")
-        if render_mode not in (None, "rgb_array"):
-            raise ValueError(f"render_mode {render_mode!r}: None or 'rgb_array'")
+        check_options(grid, render_mode)
         self.render_mode = render_mode
         self.reward_fn = reward_fn(reward)
         self.grid = grid

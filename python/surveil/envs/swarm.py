@@ -31,6 +31,7 @@ from .common import (
     POSITION_RANGE,
     SPEED_RANGE,
     ScenarioLike,
+    check_options,
     episode_info,
     external,
     frame,
@@ -62,10 +63,7 @@ class SwarmEnv(ParallelEnv):
         self.steps_per_decision = max(1, int(round(float(decision_s) / dt)))
         if not (np.isfinite(decision_s) and decision_s > 0):
             raise ValueError(f"decision_s = {decision_s}: a positive number of seconds")
-        if not (isinstance(grid, int) and 1 <= grid <= 64):
-            raise ValueError(f"grid = {grid!r}: from 1 to 64 blocks a side")
-        if render_mode not in (None, "rgb_array"):
-            raise ValueError(f"render_mode {render_mode!r}: None or 'rgb_array'")
+        check_options(grid, render_mode)
         self.render_mode = render_mode
         self.reward_fn = reward_fn(reward)
         self.grid = grid

@@ -4,71 +4,29 @@
 //! flag, not a line of a file the user may never have opened).
 
 use crate::cli::Overrides;
-use anyhow::{Result, anyhow, bail};
+use anyhow::Result;
 use std::path::Path;
 use surveil::scenario::builtin;
 use surveil::scenario::overrides;
 use surveil::scenario::profile::Profile;
+use surveil::scenario::source::{self, Loaded};
 use surveil::{Scenario, ScenarioFile};
 
-/// A scenario as read: its file form, the name it was given by, and its text
-/// (for the line numbers of errors).
-pub struct Loaded {
-    /// The file form.
-    pub file: ScenarioFile,
-    /// The path or built-in name.
-    pub source: String,
-    /// The TOML text.
-    pub text: String,
+/// Reads `name` from the file system: `None` when it is not a file.
+fn disk(name: &str) -> Option<Result<Vec<u8>, String>> {
+    let path = Path::new(name);
+    path.is_file()
+        .then(|| std::fs::read(path).map_err(|e| e.to_string()))
 }
 
 /// Reads a scenario file or a built-in scenario's file form.
 pub fn load(name: &str) -> Result<Loaded> {
-    let path = Path::new(name);
-    if path.is_file() {
-        let bytes = std::fs::read(path).map_err(|e| anyhow!("cannot read {name}: {e}"))?;
-        let text = String::from_utf8(bytes)
-            .map_err(|_| anyhow!("{name}: not a text file (not UTF-8): a scenario is TOML text"))?;
-        return Ok(Loaded {
-            file: ScenarioFile::from_toml(&text, name)?,
-            source: name.to_string(),
-            text,
-        });
-    }
-    if let Some(text) = builtin::text(name) {
-        return Ok(Loaded {
-            file: builtin::file(name)?,
-            source: name.to_string(),
-            text: text.to_string(),
-        });
-    }
-    if name.ends_with(".toml") || name.contains('/') {
-        bail!("{name}: no such file");
-    }
-    bail!(
-        "no scenario file or built-in scenario named `{name}` (built-in: {})",
-        builtin::names()
-    )
+    Ok(source::scenario(name, &disk)?)
 }
 
 /// A parameter profile: a file, or a built-in profile's name.
 pub fn profile(name: &str) -> Result<Profile> {
-    let path = Path::new(name);
-    if path.is_file() {
-        let text = std::fs::read_to_string(path).map_err(|e| anyhow!("cannot read {name}: {e}"))?;
-        return Ok(Profile::from_toml(&text, name)?);
-    }
-    if let Some(p) = Profile::builtin(name) {
-        return Ok(p?);
-    }
-    let known: Vec<&str> = surveil::scenario::profile::BUILTIN
-        .iter()
-        .map(|(n, _)| *n)
-        .collect();
-    bail!(
-        "--params {name}: no such file, nor a built-in profile (built-in: {})",
-        known.join(", ")
-    )
+    Ok(source::profile(name, &disk)?)
 }
 
 /// The core's overrides of the command line's flags (the profile apart).

@@ -13,6 +13,7 @@ mod incident_file;
 pub mod overrides;
 pub mod profile;
 mod shape;
+pub mod source;
 pub mod starts;
 pub mod stress;
 

@@ -1,0 +1,125 @@
+//! Where a scenario or a profile comes from: a file, else a built-in name,
+//! with the messages both edges (the binary, the Python package) give when
+//! it is neither. The core reads no file itself: the caller hands it a
+//! [`Files`] function that does.
+
+use super::profile::{self, Profile};
+use super::{ScenarioFile, builtin};
+
+/// How a caller reads a file: `None` when `name` is not a file; else its
+/// bytes, or why they cannot be read.
+pub type Files<'a> = &'a dyn Fn(&str) -> Option<Result<Vec<u8>, String>>;
+
+/// A scenario as read: its file form, the name it was given by, and its text
+/// (for the line numbers of errors).
+#[derive(Debug, Clone)]
+pub struct Loaded {
+    /// The file form.
+    pub file: ScenarioFile,
+    /// The path or built-in name.
+    pub source: String,
+    /// The TOML text.
+    pub text: String,
+}
+
+/// Why a name could not be read: the message a user reads.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct SourceError(pub String);
+
+/// A scenario file (read by `files`) or a built-in scenario's file form.
+pub fn scenario(name: &str, files: Files<'_>) -> Result<Loaded, SourceError> {
+    let fail = |m: String| SourceError(m);
+    if let Some(bytes) = files(name) {
+        let bytes = bytes.map_err(|e| fail(format!("cannot read {name}: {e}")))?;
+        let text = String::from_utf8(bytes).map_err(|_| {
+            fail(format!(
+                "{name}: not a text file (not UTF-8): a scenario is TOML text"
+            ))
+        })?;
+        let file = ScenarioFile::from_toml(&text, name).map_err(|e| fail(e.to_string()))?;
+        return Ok(Loaded {
+            file,
+            source: name.to_string(),
+            text,
+        });
+    }
+    if let Some(text) = builtin::text(name) {
+        return Ok(Loaded {
+            file: builtin::file(name).map_err(|e| fail(e.to_string()))?,
+            source: name.to_string(),
+            text: text.to_string(),
+        });
+    }
+    if name.ends_with(".toml") || name.contains('/') {
+        return Err(fail(format!("{name}: no such file")));
+    }
+    Err(fail(format!(
+        "no scenario file or built-in scenario named `{name}` (built-in: {})",
+        builtin::names()
+    )))
+}
+
+/// A parameter profile: a file (read by `files`), or a built-in profile's name.
+pub fn profile(name: &str, files: Files<'_>) -> Result<Profile, SourceError> {
+    let fail = |m: String| SourceError(m);
+    if let Some(bytes) = files(name) {
+        let bytes = bytes.map_err(|e| fail(format!("cannot read {name}: {e}")))?;
+        let text = String::from_utf8_lossy(&bytes);
+        return Profile::from_toml(&text, name).map_err(|e| fail(e.to_string()));
+    }
+    if let Some(p) = Profile::builtin(name) {
+        return p.map_err(|e| fail(e.to_string()));
+    }
+    let known: Vec<&str> = profile::BUILTIN.iter().map(|(n, _)| *n).collect();
+    Err(fail(format!(
+        "--params {name}: no such file, nor a built-in profile (built-in: {})",
+        known.join(", ")
+    )))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn none(_: &str) -> Option<Result<Vec<u8>, String>> {
+        None
+    }
+
+    #[test]
+    fn a_name_is_a_file_first_then_a_built_in() {
+        let mine =
+            |n: &str| (n == "paper-two-obstacles").then(|| Ok(b"name = \"mine\"\n".to_vec()));
+        assert_eq!(
+            scenario("paper-two-obstacles", &mine).unwrap().file.name,
+            "mine"
+        );
+        assert_eq!(
+            scenario("paper-two-obstacles", &none).unwrap().file.name,
+            "paper-two-obstacles"
+        );
+        let e = scenario("nope", &none).unwrap_err().0;
+        assert!(
+            e.contains("built-in: ") && e.contains("paper-five-obstacles"),
+            "{e}"
+        );
+        assert_eq!(
+            scenario("a/b.toml", &none).unwrap_err().0,
+            "a/b.toml: no such file"
+        );
+        let bad = |_: &str| Some(Ok(vec![0xff, 0xfe]));
+        assert!(scenario("x", &bad).unwrap_err().0.contains("not UTF-8"));
+        let denied = |_: &str| Some(Err("permission denied".to_string()));
+        assert_eq!(
+            scenario("x", &denied).unwrap_err().0,
+            "cannot read x: permission denied"
+        );
+        assert!(profile("article", &none).is_ok());
+        assert!(
+            profile("nope", &none)
+                .unwrap_err()
+                .0
+                .contains("nor a built-in profile")
+        );
+    }
+}
