@@ -129,7 +129,7 @@ pub fn today() -> String {
     format!("{year:04}-{month:02}-{day:02}")
 }
 
-/// The heading of the section `python/bench.py` writes into the document.
+/// The heading of the section `python/benches/envs.py` writes into the document.
 pub const PYTHON_SECTION: &str = "## The Python environments";
 
 /// The section of `old` under `heading` (to the next `## ` heading), kept

@@ -25,7 +25,7 @@ pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
             };
             doc += &part;
         }
-        // The Python package's section (python/bench.py writes it) is kept.
+        // The Python package's section (python/benches/envs.py writes it) is kept.
         if let Ok(old) = std::fs::read_to_string(path) {
             doc += &report::kept_section(&old, report::PYTHON_SECTION);
         }

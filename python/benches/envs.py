@@ -1,7 +1,7 @@
 """The Python environments' speed: writes the section "The Python
 environments" of docs/PERFORMANCE.md (``surveil bench --markdown`` keeps it).
 
-    python python/bench.py [--markdown docs/PERFORMANCE.md] [--seconds 5] [--bin target/release/surveil]
+    python python/benches/envs.py [--markdown docs/PERFORMANCE.md] [--seconds 5] [--bin target/release/surveil]
 
 - ``surveil/Swarm-v0``, 6 UAVs on paper-two-obstacles, a decision every
   simulated second (10 RK4 steps of 0.1 s): environment steps per second of
@@ -33,7 +33,7 @@ from surveil.envs.schedule import ScheduleEnv
 from surveil.envs.swarm import SwarmEnv
 
 HEADING = "## The Python environments"
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def machine() -> str:
@@ -102,7 +102,7 @@ def main(argv=None) -> int:
     today = datetime.datetime.now(datetime.timezone.utc).date().isoformat()
     section = (
         f"{HEADING}\n\n"
-        "`python python/bench.py --markdown docs/PERFORMANCE.md` (in a virtual environment with "
+        "`python python/benches/envs.py --markdown docs/PERFORMANCE.md` (in a virtual environment with "
         "`./python[all]` installed): `surveil/Swarm-v0` with 6 UAVs on paper-two-obstacles and a "
         "decision every simulated second (10 RK4 steps), stepped for "
         f"{a.seconds:g} s of wall time on one core, the policy's time left out; "
