@@ -4,6 +4,8 @@
 use crate::errors::ScenarioError;
 use crate::scenario::{read, read_profile};
 use pyo3::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
 use surveil_core::batch::sweep::{self, Grid};
 use surveil_core::scenario::builtin;
 
@@ -38,12 +40,31 @@ pub(crate) fn sweep_json(py: Python<'_>, grid_json: &str, threads: usize) -> PyR
     } else {
         threads
     };
-    Ok(py.detach(|| {
-        let mut lines = Vec::with_capacity(runs.len());
-        let mut on_line = |l: &sweep::SweepLine| {
-            lines.push(serde_json::to_string(l).unwrap_or_default());
-        };
-        sweep::fly(&runs, threads, &|| false, &mut on_line);
-        lines
-    }))
+    // The runs fly on their own threads; this one, between naps without
+    // the GIL, lets Python see Ctrl-C, which stops the sweep (no new run
+    // starts, the runs in flight end) and is raised here.
+    let stop = AtomicBool::new(false);
+    let done = AtomicBool::new(false);
+    let mut lines = Vec::with_capacity(runs.len());
+    let mut interrupted = None;
+    std::thread::scope(|s| {
+        s.spawn(|| {
+            let mut on_line = |l: &sweep::SweepLine| {
+                lines.push(serde_json::to_string(l).unwrap_or_default());
+            };
+            sweep::fly(&runs, threads, &|| stop.load(Ordering::SeqCst), &mut on_line);
+            done.store(true, Ordering::SeqCst);
+        });
+        while !done.load(Ordering::SeqCst) {
+            py.detach(|| std::thread::sleep(Duration::from_millis(50)));
+            if let Err(e) = py.check_signals() {
+                stop.store(true, Ordering::SeqCst);
+                interrupted = Some(e);
+            }
+        }
+    });
+    match interrupted {
+        Some(e) => Err(e),
+        None => Ok(lines),
+    }
 }

@@ -137,5 +137,30 @@ class SweepTests(unittest.TestCase):
         self.assertEqual(list(df["scheme"]), ["quarter", "quarter", "age-seeking", "age-seeking"])
 
 
+class InterruptTests(unittest.TestCase):
+    def test_ctrl_c_stops_a_sweep_without_waiting_for_its_runs(self):
+        import signal
+        import time
+
+        raised = {}
+
+        def handler(signum, frame):
+            raised["at"] = time.monotonic()
+            raise KeyboardInterrupt
+
+        old = signal.signal(signal.SIGALRM, handler)
+        try:
+            signal.setitimer(signal.ITIMER_REAL, 0.3)
+            # About 40 s of runs on two cores: far longer than the margin below.
+            grid = {"scenarios": ["paper-two-obstacles"], "schemes": ["composite"], "seeds": list(range(400))}
+            with self.assertRaises(KeyboardInterrupt):
+                surveil.sweep(grid, threads=2)
+            # Raised while the sweep ran, not after it ended (the runs in flight finish first).
+            self.assertLess(time.monotonic() - raised["at"], 5.0)
+        finally:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, old)
+
+
 if __name__ == "__main__":
     unittest.main()
