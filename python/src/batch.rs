@@ -52,7 +52,12 @@ pub(crate) fn sweep_json(py: Python<'_>, grid_json: &str, threads: usize) -> PyR
             let mut on_line = |l: &sweep::SweepLine| {
                 lines.push(serde_json::to_string(l).unwrap_or_default());
             };
-            sweep::fly(&runs, threads, &|| stop.load(Ordering::SeqCst), &mut on_line);
+            sweep::fly(
+                &runs,
+                threads,
+                &|| stop.load(Ordering::SeqCst),
+                &mut on_line,
+            );
             done.store(true, Ordering::SeqCst);
         });
         while !done.load(Ordering::SeqCst) {
