@@ -75,6 +75,12 @@ class ScheduleTests(unittest.TestCase):
         cli("replay", str(d / "ep.jsonl"), "-q", "--save", str(d / "ep.rrd"))
         self.assertGreater((d / "ep.rrd").stat().st_size, 100_000)
 
+    def test_bad_options_are_refused(self):
+        for kw in ({"leg_s": 0}, {"leg_s": float("nan")}, {"leg_s": "long"}, {"grid": 0},
+                   {"reward": "fun"}, {"render_mode": "ansi"}):
+            with self.assertRaises(ValueError, msg=str(kw)):
+                gymnasium.make("surveil/Schedule-v0", scenario=short(), **kw).unwrapped
+
     def test_reset_is_deterministic(self):
         env = gymnasium.make("surveil/Schedule-v0", scenario=short()).unwrapped
         a = {"side": 1, "position": np.array([0.3], np.float32)}
@@ -98,6 +104,11 @@ class SwarmTests(unittest.TestCase):
         parallel_api_test(self.make(scenario=short(duration=120)), num_cycles=200)
         parallel_api_test(self.make(scenario=surveil.Scenario("incident-loss", duration=1900)), num_cycles=2000)
         parallel_seed_test(lambda: self.make(scenario=short(duration=60)))
+
+    def test_bad_options_are_refused(self):
+        for kw in ({"decision_s": 0}, {"decision_s": float("nan")}, {"grid": 65}, {"render_mode": "ansi"}):
+            with self.assertRaises(ValueError, msg=str(kw)):
+                self.make(scenario=short(duration=60), **kw)
 
     def test_a_lost_uav_leaves_the_agents(self):
         env = self.make(scenario=short(duration=100))

@@ -62,9 +62,11 @@ class ScheduleEnv(gym.Env):
     ):
         self.scenario = external(scenario)
         tf, _ = self.scenario.intervals
+        if leg_s is not None and not isinstance(leg_s, (int, float)):
+            raise ValueError(f"leg_s = {leg_s!r}: a positive number of seconds")
         self.leg_s = float(tf if leg_s is None else leg_s)
         if not (np.isfinite(self.leg_s) and self.leg_s > 0):
-            raise ValueError(f"leg_s = {leg_s}: a positive number of seconds")
+            raise ValueError(f"leg_s = {leg_s!r}: a positive number of seconds")
         check_options(grid, render_mode)
         self.render_mode = render_mode
         self.reward_fn = reward_fn(reward)

@@ -59,10 +59,10 @@ class SwarmEnv(ParallelEnv):
         render_mode: Optional[str] = None,
     ):
         self.scenario = external(scenario)
-        dt = self.scenario.dt
-        self.steps_per_decision = max(1, int(round(float(decision_s) / dt)))
-        if not (np.isfinite(decision_s) and decision_s > 0):
-            raise ValueError(f"decision_s = {decision_s}: a positive number of seconds")
+        if not (isinstance(decision_s, (int, float)) and np.isfinite(decision_s) and decision_s > 0):
+            raise ValueError(f"decision_s = {decision_s!r}: a positive number of seconds")
+        # At least one step; the run's end bounds a long decision.
+        self.steps_per_decision = max(1, int(round(float(decision_s) / self.scenario.dt)))
         check_options(grid, render_mode)
         self.render_mode = render_mode
         self.reward_fn = reward_fn(reward)
