@@ -76,3 +76,36 @@ fn compare_runs_from_the_command_line_and_checks_its_flags() {
     assert_eq!(bad.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("unknown scheme `spiral`"));
 }
+
+#[test]
+fn compare_flies_the_default_schemes_age_seeking_among_them() {
+    let dir = common::tmp("compare-default");
+    common::surveil(
+        &dir,
+        &[
+            "compare",
+            "--duration",
+            "60",
+            "--no-viz",
+            "-q",
+            "--metrics",
+            "m.jsonl",
+        ],
+    );
+    let lines = std::fs::read_to_string(dir.join("m.jsonl")).unwrap();
+    let flown: Vec<String> = lines
+        .lines()
+        .map(|l| {
+            serde_json::from_str::<serde_json::Value>(l).unwrap()["scheme"]
+                .as_str()
+                .unwrap()
+                .to_string()
+        })
+        .collect();
+    let want: Vec<String> = DEFAULT_SCHEMES
+        .iter()
+        .map(|s| s.name().to_string())
+        .collect();
+    assert_eq!(flown, want);
+    assert!(flown.iter().any(|s| s == "age-seeking"), "{flown:?}");
+}

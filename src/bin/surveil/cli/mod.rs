@@ -79,6 +79,15 @@ pub enum Command {
     },
 }
 
+/// `compare`'s schemes when `--schemes` is not given: the library's list.
+fn default_schemes() -> Vec<String> {
+    use surveil::named::Named;
+    surveil::experiments::compare::DEFAULT_SCHEMES
+        .iter()
+        .map(|s| s.name().to_string())
+        .collect()
+}
+
 fn parse_scheme(s: &str) -> Result<surveil::Scheme, String> {
     use surveil::named::Named;
     surveil::Scheme::parse(s)
@@ -341,8 +350,7 @@ pub struct CompareArgs {
     #[arg(value_name = "SCENARIO")]
     pub scenario: Option<String>,
     /// Schemes, comma separated.
-    #[arg(long, value_delimiter = ',', value_name = "A,B,..",
-          default_values_t = ["to-and-fro".to_string(), "quarter".into(), "composite".into(), "cell-based".into()])]
+    #[arg(long, value_delimiter = ',', value_name = "A,B,..", default_values_t = default_schemes())]
     pub schemes: Vec<String>,
     #[command(flatten)]
     pub overrides: Overrides,
