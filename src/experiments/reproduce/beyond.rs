@@ -5,30 +5,12 @@
 
 use super::ReproduceError;
 use super::figures::write;
-use super::runs::{LAYOUTS, Results, RunSpec, SCHEMES};
+use super::runs::{BEYOND_UAVS as UAVS, LAYOUTS, Results, RunSpec, SCHEMES};
 use crate::experiments::table::Table;
 use crate::metrics::Summary;
 use crate::named::Named;
 use crate::swarm::schedule::Scheme;
 use std::path::Path;
-
-/// The swarm sizes flown.
-pub(super) const UAVS: [u32; 2] = [3, 6];
-
-/// The configurations of the section: age-seeking on both layouts, 3 and 6
-/// UAVs, Rc 70 m (the article's three schemes fly these for Figure 8).
-pub(super) fn runs() -> Vec<RunSpec> {
-    let mut out = Vec::new();
-    for (layout, _) in LAYOUTS {
-        for uavs in UAVS {
-            out.push(RunSpec {
-                layout,
-                ..RunSpec::base(Scheme::AgeSeeking, uavs)
-            });
-        }
-    }
-    out
-}
 
 /// A metric of the table: its heading, how it is read, whether less is better.
 struct Metric {

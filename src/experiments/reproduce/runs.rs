@@ -86,6 +86,9 @@ impl RunSpec {
     }
 }
 
+/// The swarm sizes of the section beyond the article (age-seeking).
+pub(super) const BEYOND_UAVS: [u32; 2] = [3, 6];
+
 /// The robustness figure's losses: none, one and two of 6 UAVs.
 pub(super) const LOSSES: [u32; 3] = [0, 1, 2];
 
@@ -154,8 +157,15 @@ pub(super) fn configs() -> Vec<RunSpec> {
             }
         }
     }
-    // Beyond the article: age-seeking beside the Figure 8 runs.
-    super::beyond::runs().into_iter().for_each(&mut add);
+    // Beyond the article: age-seeking beside the Figure 8 runs (Rc 70 m).
+    for (layout, _) in LAYOUTS {
+        for uavs in BEYOND_UAVS {
+            add(RunSpec {
+                layout,
+                ..RunSpec::base(Scheme::AgeSeeking, uavs)
+            });
+        }
+    }
     // Robustness: 6 composite UAVs losing 0, 1, 2, against 5 and 4 from the start.
     for lost in LOSSES {
         add(RunSpec {
