@@ -27,10 +27,13 @@ pub const DEFAULT_SCHEMES: [Scheme; 5] = [
     Scheme::AgeSeeking,
 ];
 
-/// `sc` with `scheme`, named for the comparison.
+/// `sc` with `scheme` (every group's, where it has groups), named for the comparison.
 pub fn with_scheme(sc: &Scenario, scheme: Scheme) -> Scenario {
     let mut s = sc.clone();
     s.scheme = scheme;
+    for g in &mut s.groups {
+        g.scheme = scheme;
+    }
     s
 }
 

@@ -3,6 +3,8 @@
 //! of contiguous cells.
 
 use super::{BLOCKED, CoverageGrid};
+use crate::world::Region;
+use glam::DVec2;
 
 impl CoverageGrid {
     /// The mean age (s) of the surveyable cells of each of `k × k` blocks,
@@ -38,5 +40,29 @@ impl CoverageGrid {
             .zip(&count)
             .map(|(&s, &c)| if c > 0 { s as f64 * dt / c as f64 } else { 0.0 })
             .collect()
+    }
+
+    /// The coverage (fraction of surveyable cells ever seen) and the mean age
+    /// (s) of the cells whose centres lie in `region` (0 and 0 with none).
+    pub fn region_stats(&self, region: &Region, dt: f64) -> (f64, f64) {
+        let (mut seen, mut n, mut age) = (0u64, 0u64, 0u64);
+        for j in 0..self.ny {
+            for i in 0..self.nx {
+                let c = DVec2::new((i as f64 + 0.5) * self.cell, (j as f64 + 0.5) * self.cell);
+                if !region.contains(c) {
+                    continue;
+                }
+                let idx = j * self.nx + i;
+                if let Some(a) = self.age_steps(idx) {
+                    n += 1;
+                    age += u64::from(a);
+                    seen += u64::from(self.was_seen(idx));
+                }
+            }
+        }
+        if n == 0 {
+            return (0.0, 0.0);
+        }
+        (seen as f64 / n as f64, age as f64 * dt / n as f64)
     }
 }

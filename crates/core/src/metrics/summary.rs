@@ -30,11 +30,30 @@ pub struct Summary {
     pub incidents: Vec<IncidentRecord>,
     /// The run cut at its incidents (one phase when there is none).
     pub phases: Vec<PhaseSummary>,
+    /// Each declared group's region and what it saw there (absent for a
+    /// scenario without `[[groups]]`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub groups: Vec<GroupSummary>,
     /// How long it took (the only keys that differ between runs of the same model).
     #[serde(flatten)]
     pub timing: Timing,
     /// The run was stopped before its end (Ctrl-C).
     pub interrupted: bool,
+}
+
+/// One group's region and its cells at the end (docs/MODEL.md §4c).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GroupSummary {
+    /// Its name.
+    pub name: String,
+    /// UAVs that started in it.
+    pub uavs: usize,
+    /// Its region `[x0, y0, x1, y1]`, m.
+    pub region_m: [f64; 4],
+    /// Fraction of the region's surveyable cells ever seen (by any UAV).
+    pub coverage_final: f64,
+    /// Mean age of the region's surveyable cells at the end, s.
+    pub age_mean_s: f64,
 }
 
 /// Which run: the scenario, the scheme and the values that set it up.

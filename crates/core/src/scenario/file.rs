@@ -69,6 +69,34 @@ pub struct ScenarioFile {
     /// What happens mid-mission: UAVs lost or joining, no-fly zones.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub incidents: Vec<IncidentFile>,
+    /// Groups, each with its own region and schedule (none: one swarm over
+    /// the whole ROI).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub groups: Vec<GroupFile>,
+}
+
+/// `[[groups]]`: a group of UAVs with its own region and schedule
+/// (docs/MODEL.md §4c).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GroupFile {
+    /// Its name (default `group K`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// How many UAVs start in it.
+    pub uavs: u32,
+    /// Its rectangle `[x0, y0, x1, y1]` in m, inside the ROI (default: the whole ROI).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub region: Option<[f64; 4]>,
+    /// The side of its region it enters from (default: `roi.entry_side`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub entry_side: Option<String>,
+    /// Its scheme (default: the scenario's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scheme: Option<String>,
+    /// Its own `[schedule]` section, whole (default: the scenario's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub schedule: Option<ScheduleFile>,
 }
 
 /// `[roi]`: the rectangle `[0, width] × [0, height]`.

@@ -22,6 +22,7 @@ use crate::swarm::UavState;
 use crate::swarm::cell_based::CellParams;
 use crate::swarm::dynamics::DynamicsParams;
 use crate::swarm::fields::FieldParams;
+use crate::swarm::groups::Group;
 use crate::swarm::incidents::{Incident, IncidentKind};
 use crate::swarm::schedule::{ScheduleParams, Scheme};
 use crate::swarm::sensing::SensingParams;
@@ -85,6 +86,10 @@ pub struct Scenario {
     /// What happens mid-mission, in time order (no-fly zones are among the
     /// world's obstacles, with their windows).
     pub incidents: Vec<Incident>,
+    /// The groups the file declares (docs/MODEL.md §4c); none: one swarm
+    /// over the whole ROI with the scenario's scheme and schedule
+    /// ([`Scenario::flown_groups`]).
+    pub groups: Vec<Group>,
 }
 
 impl Scenario {
@@ -114,6 +119,22 @@ impl Scenario {
                 _ => None,
             })
             .fold(self.starts.len(), usize::max)
+    }
+
+    /// The groups as flown: the declared ones, or one group of every UAV
+    /// over the whole ROI with the scenario's scheme, entry and schedule.
+    pub fn flown_groups(&self) -> Vec<Group> {
+        if !self.groups.is_empty() {
+            return self.groups.clone();
+        }
+        vec![Group {
+            name: "swarm".into(),
+            uavs: 0..self.uav_ids(),
+            region: crate::world::Region::whole(self.world.roi),
+            entry: self.world.entry,
+            scheme: self.scheme,
+            schedule: self.schedule.clone(),
+        }]
     }
 
     /// Number of integration steps: `round(T / h)`.

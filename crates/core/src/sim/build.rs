@@ -12,7 +12,8 @@ use crate::scenario::Scenario;
 use crate::swarm::UavState;
 use crate::swarm::cell_based::CellPlanner;
 use crate::swarm::fields::Forces;
-use crate::swarm::schedule::{GoalSwitch, Schedule, Scheme};
+use crate::swarm::groups::group_of;
+use crate::swarm::schedule::{GoalRule, GoalSwitch, Schedule, Scheme};
 use crate::swarm::sensing::Sensed;
 use crate::world::ObstacleIndex;
 use glam::DVec2;
@@ -42,6 +43,43 @@ fn neighbours(sc: &Scenario) -> Neighbours {
     }
 }
 
+/// Each slot's own goal when some group draws one per UAV (its group's
+/// schedule draws them, group by group; the other groups' slots hold their
+/// group's goal), else none. One group: its schedule's `own_goals`.
+pub(super) fn own_goals(
+    schedules: &[Schedule],
+    group_of: &[usize],
+    rng: &mut ChaCha8Rng,
+) -> Vec<DVec2> {
+    if let [one] = schedules {
+        return one.own_goals(group_of.len(), rng);
+    }
+    if !schedules.iter().any(|s| s.rule() == GoalRule::PerUav) {
+        return Vec::new();
+    }
+    let mut goals = vec![DVec2::ZERO; group_of.len()];
+    for g in 0..schedules.len() {
+        set_group_goals(&mut goals, schedules, group_of, g, rng);
+    }
+    goals
+}
+
+/// Group `g`'s slots of `goals`: its own draws (the per-UAV rule), or its goal.
+pub(super) fn set_group_goals(
+    goals: &mut [DVec2],
+    schedules: &[Schedule],
+    group_of: &[usize],
+    g: usize,
+    rng: &mut ChaCha8Rng,
+) {
+    let slots: Vec<usize> = (0..group_of.len()).filter(|&i| group_of[i] == g).collect();
+    let s = &schedules[g];
+    let own = s.own_goals(slots.len(), rng);
+    for (k, &slot) in slots.iter().enumerate() {
+        goals[slot] = own.get(k).copied().unwrap_or(s.goal());
+    }
+}
+
 impl Simulation {
     /// A simulation at t = 0 with every UAV at its start, coverage on.
     pub fn new(scenario: &Scenario) -> Self {
@@ -52,15 +90,14 @@ impl Simulation {
     pub fn with_options(scenario: &Scenario, opts: SimOptions) -> Self {
         let sc = scenario.clone();
         let mut rng = ChaCha8Rng::seed_from_u64(sc.seed);
-        let schedule = Schedule::new(
-            sc.scheme,
-            &sc.schedule,
-            sc.world.roi,
-            sc.world.entry,
-            &mut rng,
-        );
+        let groups = sc.flown_groups();
+        let schedules: Vec<Schedule> = groups
+            .iter()
+            .map(|g| Schedule::new(g.scheme, &g.schedule, g.region, g.entry, &mut rng))
+            .collect();
         let states = sc.starts.clone();
         let n = states.len();
+        let group_of: Vec<usize> = (0..n).map(|id| group_of(&groups, id)).collect();
         let coverage = opts.coverage.then(|| CoverageGrid::new(&sc.world));
         let planner = match (&coverage, sc.scheme) {
             (Some(grid), Scheme::CellBased) => {
@@ -79,16 +116,27 @@ impl Simulation {
             }
             _ => None,
         };
-        let first = GoalSwitch {
-            t: 0.0,
-            leg: 0,
-            side: schedule.side(),
-            goal: schedule.goal(),
-            on_arrival: false,
-        };
+        let first: Vec<Event> = schedules
+            .iter()
+            .map(|s| {
+                let sw = GoalSwitch {
+                    t: 0.0,
+                    leg: 0,
+                    side: s.side(),
+                    goal: s.goal(),
+                    on_arrival: false,
+                };
+                Event {
+                    t: 0.0,
+                    step: 0,
+                    at: Some(sw.goal),
+                    kind: EventKind::SchemeSwitch(sw),
+                }
+            })
+            .collect();
         let goals = match &planner {
-            Some(p) => (0..n).map(|i| p.goal(i, schedule.goal())).collect(),
-            None => schedule.own_goals(n, &mut rng),
+            Some(p) => (0..n).map(|i| p.goal(i, schedules[0].goal())).collect(),
+            None => own_goals(&schedules, &group_of, &mut rng),
         };
         let mut sim = Self {
             index: ObstacleIndex::new(&sc.world.obstacles),
@@ -102,7 +150,12 @@ impl Simulation {
                 formation_every: formation_every(&sc),
                 step: 0,
                 rng,
-                schedule,
+                group_sizes: (0..schedules.len())
+                    .map(|g| group_of.iter().filter(|&&k| k == g).count())
+                    .collect(),
+                schedules,
+                groups,
+                group_of,
                 planner,
                 goals,
             },
@@ -143,12 +196,7 @@ impl Simulation {
             },
             log: EventLog {
                 debug: DebugMonitor::new(n, sc.events),
-                events: vec![Event {
-                    t: 0.0,
-                    step: 0,
-                    at: Some(first.goal),
-                    kind: EventKind::SchemeSwitch(first),
-                }],
+                events: first,
                 sent: 0,
                 found: Vec::new(),
             },

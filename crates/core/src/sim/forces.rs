@@ -5,8 +5,12 @@
 
 use super::Executor;
 use crate::scenario::Scenario;
-use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields};
-use crate::swarm::large_swarm::{PairList, collision_from_pairs, formation_near};
+use crate::swarm::fields::{
+    Forces, goal_field, obstacle_field, swarm_fields, swarm_fields_grouped,
+};
+use crate::swarm::large_swarm::{
+    PairList, collision_from_pairs, formation_near, formation_near_within,
+};
 use crate::swarm::neighbours::{ALL_PAIRS_MAX, NeighbourGrid};
 use crate::swarm::schedule::Schedule;
 use crate::swarm::schedule::{GoalRule, Scheme};
@@ -67,28 +71,48 @@ pub(super) struct FieldEnv<'a> {
     /// The side a lane field points at (each UAV's goal its own projection
     /// onto it), if the goal rule is `lanes`.
     pub(super) lanes: Option<Side>,
+    /// With several groups (docs/MODEL.md §4c): their schedules, the group
+    /// of each slot and the groups' sizes; `None` for one swarm.
+    pub(super) grouped: Option<Grouped<'a>>,
     /// The cell-based planner's UAVs do not repel each other
     /// (`cells.uav_repulsion = false`): no collision field.
     pub(super) no_repulsion: bool,
     pub(super) exec: &'a dyn Executor,
 }
 
+/// The groups of a swarm in several (docs/MODEL.md §4c).
+#[derive(Clone, Copy)]
+pub(super) struct Grouped<'a> {
+    pub(super) schedules: &'a [Schedule],
+    pub(super) group_of: &'a [usize],
+    pub(super) sizes: &'a [usize],
+}
+
 impl<'a> FieldEnv<'a> {
-    /// The fields under `sc`'s parameters toward the `schedule`'s goal (or
-    /// each UAV's own in `goals`), repelled by the `sensed` obstacles.
+    /// The fields under `sc`'s parameters toward each group's goal (or each
+    /// UAV's own in `goals`), repelled by the `sensed` obstacles; `sizes` is
+    /// the UAVs of each group now.
     pub(super) fn new(
         sc: &'a Scenario,
         sensed: &'a Sensed,
-        schedule: &Schedule,
+        schedules: &'a [Schedule],
+        group_of: &'a [usize],
+        sizes: &'a [usize],
         goals: &'a [DVec2],
         exec: &'a dyn Executor,
     ) -> Self {
+        let first = &schedules[0];
         Self {
             sc,
             sensed,
-            goal: schedule.goal(),
+            goal: first.goal(),
             goals,
-            lanes: (schedule.rule() == GoalRule::Lanes).then(|| schedule.side()),
+            lanes: (first.rule() == GoalRule::Lanes).then(|| first.side()),
+            grouped: (schedules.len() > 1).then_some(Grouped {
+                schedules,
+                group_of,
+                sizes,
+            }),
             no_repulsion: sc.scheme == Scheme::CellBased && !sc.cells.uav_repulsion,
             exec,
         }
@@ -109,7 +133,10 @@ impl<'a> FieldEnv<'a> {
     ) {
         let params = &self.sc.fields;
         if positions.len() <= ALL_PAIRS_MAX {
-            swarm_fields(positions, params, out);
+            match &self.grouped {
+                None => swarm_fields(positions, params, out),
+                Some(g) => swarm_fields_grouped(positions, g.group_of, g.sizes, params, out),
+            }
             for (i, f) in out.iter_mut().enumerate() {
                 self.point_fields(i, positions[i], f);
             }
@@ -126,7 +153,15 @@ impl<'a> FieldEnv<'a> {
         let grid = &near.grid;
         self.exec.for_chunks(out, &|first, chunk| {
             if first_stage {
-                formation_near(positions, params, grid, first, chunk, |i| refresh.due(i));
+                let due = |i| refresh.due(i);
+                match &self.grouped {
+                    None => formation_near(positions, params, grid, first, chunk, due),
+                    Some(g) => {
+                        formation_near_within(positions, params, grid, first, chunk, due, |i, j| {
+                            g.group_of[i] == g.group_of[j]
+                        })
+                    }
+                }
             }
             for (o, f) in chunk.iter_mut().enumerate() {
                 self.point_fields(first + o, positions[first + o], f);
@@ -138,9 +173,18 @@ impl<'a> FieldEnv<'a> {
     #[inline]
     fn point_fields(&self, i: usize, p: DVec2, f: &mut Forces) {
         let (world, fields) = (&self.sc.world, &self.sc.fields);
-        let goal = match self.lanes {
-            Some(side) => world.roi.project_to_side(side, p),
-            None => self.goals.get(i).copied().unwrap_or(self.goal),
+        let goal = match (&self.grouped, self.lanes) {
+            (Some(g), _) => {
+                let s = &g.schedules[g.group_of[i]];
+                if s.rule() == GoalRule::Lanes {
+                    let r = s.region();
+                    r.global(r.roi.project_to_side(s.side(), r.local(p)))
+                } else {
+                    self.goals.get(i).copied().unwrap_or(s.goal())
+                }
+            }
+            (None, Some(side)) => world.roi.project_to_side(side, p),
+            (None, None) => self.goals.get(i).copied().unwrap_or(self.goal),
         };
         f.goal = goal_field(p, goal, fields.goal_gain, fields.goal_near);
         if self.no_repulsion {

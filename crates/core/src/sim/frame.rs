@@ -164,9 +164,9 @@ impl super::Simulation {
                 .collect(),
             forces: forces.clone(),
             bank,
-            goal: self.model.schedule.goal(),
+            goal: self.model.schedules[0].goal(),
             targets: self.model.goals.clone(),
-            target_side: self.model.schedule.side(),
+            target_side: self.model.schedules[0].side(),
             sensed: (0..states.len())
                 .map(|i| self.stage0.sensed.of(i).to_vec())
                 .collect(),

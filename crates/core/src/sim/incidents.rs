@@ -56,6 +56,8 @@ impl Simulation {
         let m = &mut self.model;
         m.states.remove(slot);
         m.ids.remove(slot);
+        let g = m.group_of.remove(slot);
+        m.group_sizes[g] -= 1;
         if let Some(p) = &mut m.planner {
             p.remove_slot(slot);
         }
@@ -82,11 +84,14 @@ impl Simulation {
         let m = &mut self.model;
         m.states.push(start);
         m.ids.push(uav);
+        let g = crate::swarm::groups::group_of(&m.groups, uav);
+        m.group_of.push(g);
+        m.group_sizes[g] += 1;
         if let Some(p) = &mut m.planner {
             p.add_slot();
         }
         if !m.goals.is_empty() {
-            m.goals.push(m.schedule.goal());
+            m.goals.push(m.schedules[g].goal());
         }
         self.stage0.forces.push(Forces::default());
         let w = &mut self.work;

@@ -94,9 +94,21 @@ impl Simulation {
     pub fn planner(&self) -> Option<&CellPlanner> {
         self.model.planner.as_ref()
     }
-    /// The schedule.
+    /// The schedule (the first group's, with several).
     pub fn schedule(&self) -> &Schedule {
-        &self.model.schedule
+        &self.model.schedules[0]
+    }
+    /// Every group's schedule, in the groups' order (docs/MODEL.md §4c).
+    pub fn schedules(&self) -> &[Schedule] {
+        &self.model.schedules
+    }
+    /// The groups as flown.
+    pub fn groups(&self) -> &[crate::swarm::groups::Group] {
+        &self.model.groups
+    }
+    /// The group of each flying UAV, slot by slot.
+    pub fn group_of(&self) -> &[usize] {
+        &self.model.group_of
     }
     /// Every event so far.
     pub fn events(&self) -> &[Event] {
@@ -147,7 +159,9 @@ impl Simulation {
         let env = FieldEnv::new(
             sc,
             &self.stage0.sensed,
-            &self.model.schedule,
+            &self.model.schedules,
+            &self.model.group_of,
+            &self.model.group_sizes,
             &self.model.goals,
             &*self.exec,
         );
@@ -219,18 +233,25 @@ impl Simulation {
         );
         let to_goal = &mut self.work.to_goal;
         to_goal.clear();
-        let (roi, schedule) = (&self.sc.world.roi, &self.model.schedule);
-        let on_side = roi.distance_to_side(schedule.side(), schedule.goal()).abs() < 1e-6;
-        to_goal.extend(
-            positions
-                .iter()
-                .enumerate()
-                .map(|(i, &p)| match self.model.goals.get(i) {
-                    Some(&own) => p.distance(own),
-                    None if on_side => roi.distance_to_side(schedule.side(), p).abs(),
-                    None => p.distance(schedule.goal()),
-                }),
-        );
+        let m = &self.model;
+        let on_side: Vec<bool> = m
+            .schedules
+            .iter()
+            .map(|s| {
+                let r = s.region();
+                r.roi.distance_to_side(s.side(), r.local(s.goal())).abs() < 1e-6
+            })
+            .collect();
+        to_goal.extend(positions.iter().enumerate().map(|(i, &p)| {
+            let g = m.group_of.get(i).copied().unwrap_or(0);
+            let s = &m.schedules[g];
+            let r = s.region();
+            match m.goals.get(i) {
+                Some(&own) => p.distance(own),
+                None if on_side[g] => r.roi.distance_to_side(s.side(), r.local(p)).abs(),
+                None => p.distance(s.goal()),
+            }
+        }));
         log.debug
             .observe(t, positions, &self.work.bank, to_goal, &mut log.found);
         log.record_found(t, self.model.step, positions, &self.model.ids);
@@ -266,7 +287,7 @@ impl Simulation {
         }
         if let Some(planner) = &mut self.model.planner {
             planner.update(t, &self.work.positions, grid, h);
-            let fallback = self.model.schedule.goal();
+            let fallback = self.model.schedules[0].goal();
             for (i, g) in self.model.goals.iter_mut().enumerate() {
                 *g = planner.goal(i, fallback);
             }
@@ -287,27 +308,46 @@ impl Simulation {
     fn prepare_next_step(&mut self) {
         self.apply_incidents();
         if !self.finished() {
-            let (t, centroid) = (self.time(), self.centroid());
-            let switch = if self.sc.scheme == Scheme::AgeSeeking {
-                self.age_seeking_switch(t, centroid)
-            } else {
-                self.model.schedule.update(t, centroid, &mut self.model.rng)
-            };
-            if let Some(sw) = switch {
-                if self.model.schedule.rule() == GoalRule::PerUav {
-                    let n = self.model.states.len();
-                    self.model.goals = self.model.schedule.own_goals(n, &mut self.model.rng);
-                }
-                self.log.debug.reset();
-                self.log.events.push(Event {
-                    t: sw.t,
-                    step: self.model.step,
-                    kind: EventKind::SchemeSwitch(sw),
-                    at: Some(sw.goal),
-                });
+            let t = self.time();
+            for g in 0..self.model.schedules.len() {
+                self.advance_group(g, t);
             }
         }
         self.refresh_stage0();
+    }
+
+    /// Advances group `g`'s schedule to `t` from its UAVs' centroid (a group
+    /// with none left keeps its goal); a switch is an event, and under the
+    /// per-UAV rule draws its UAVs' goals.
+    fn advance_group(&mut self, g: usize, t: f64) {
+        let Some(centroid) = self.centroid_of(g) else {
+            return;
+        };
+        let switch = if self.model.schedules[g].scheme() == Scheme::AgeSeeking {
+            self.age_seeking_switch(g, t, centroid)
+        } else {
+            let m = &mut self.model;
+            m.schedules[g].update(t, centroid, &mut m.rng)
+        };
+        let Some(sw) = switch else {
+            return;
+        };
+        let m = &mut self.model;
+        if m.schedules.len() == 1 {
+            if m.schedules[0].rule() == GoalRule::PerUav {
+                let n = m.states.len();
+                m.goals = m.schedules[0].own_goals(n, &mut m.rng);
+            }
+        } else if !m.goals.is_empty() {
+            build::set_group_goals(&mut m.goals, &m.schedules, &m.group_of, g, &mut m.rng);
+        }
+        self.log.debug.reset();
+        self.log.events.push(Event {
+            t: sw.t,
+            step: self.model.step,
+            kind: EventKind::SchemeSwitch(sw),
+            at: Some(sw.goal),
+        });
     }
 
     /// The next step's first stage from the current states: the obstacles
@@ -329,7 +369,9 @@ impl Simulation {
         let env = FieldEnv::new(
             sc,
             &self.stage0.sensed,
-            &self.model.schedule,
+            &self.model.schedules,
+            &self.model.group_of,
+            &self.model.group_sizes,
             &self.model.goals,
             &*self.exec,
         );

@@ -11,6 +11,7 @@ use crate::swarm::UavState;
 use crate::swarm::cell_based::CellPlanner;
 use crate::swarm::dynamics::Rk4Scratch;
 use crate::swarm::fields::Forces;
+use crate::swarm::groups::Group;
 use crate::swarm::schedule::Schedule;
 use crate::swarm::sensing::Sensed;
 use glam::DVec2;
@@ -34,9 +35,16 @@ pub(super) struct Model {
     pub(super) step: u64,
     pub(super) total_steps: u64,
     pub(super) rng: ChaCha8Rng,
-    pub(super) schedule: Schedule,
+    /// One schedule per group (docs/MODEL.md §4c), in the groups' order.
+    pub(super) schedules: Vec<Schedule>,
+    /// The groups as flown (their regions), the group of each slot, and the
+    /// UAVs flying in each group.
+    pub(super) groups: Vec<Group>,
+    pub(super) group_of: Vec<usize>,
+    pub(super) group_sizes: Vec<usize>,
     pub(super) planner: Option<CellPlanner>,
-    /// Each UAV's own goal (the planner's targets), or empty: the schedule's goal for all.
+    /// Each UAV's own goal (the planner's targets, the per-UAV rule's, the
+    /// caller's), or empty: each group's goal for its UAVs.
     pub(super) goals: Vec<DVec2>,
 }
 

@@ -61,18 +61,24 @@ impl Simulation {
         &self.model.ids
     }
 
-    /// The `age-seeking` scheme's next leg, when the current one is due.
-    pub(super) fn age_seeking_switch(&mut self, t: f64, centroid: DVec2) -> Option<GoalSwitch> {
-        let on_arrival = self.model.schedule.due(t, centroid)?;
-        let roi = self.sc.world.roi;
-        let current = self.model.schedule.side();
+    /// Group `g`'s `age-seeking` next leg, when its current one is due.
+    pub(super) fn age_seeking_switch(
+        &mut self,
+        g: usize,
+        t: f64,
+        centroid: DVec2,
+    ) -> Option<GoalSwitch> {
+        let schedule = &self.model.schedules[g];
+        let on_arrival = schedule.due(t, centroid)?;
+        let region = schedule.region();
+        let current = schedule.side();
         let (side, s) = match &self.stats.coverage {
-            Some(grid) => age_seeking::choose(grid, &roi, current),
+            Some(grid) => age_seeking::choose(grid, &region, current),
             // With no age map, the sides in turn.
             None => (age_seeking::candidates(current)[0], 0.5),
         };
-        let goal = roi.point_on_side(side, s);
-        Some(self.model.schedule.retarget(t, side, goal, on_arrival))
+        let goal = region.global(region.roi.point_on_side(side, s));
+        Some(self.model.schedules[g].retarget(t, side, goal, on_arrival))
     }
 
     fn steerable(&self) -> Result<(), SteerError> {
@@ -130,7 +136,7 @@ impl Simulation {
 
     fn retarget(&mut self, side: Side, goal: DVec2) {
         let t = self.time();
-        let sw = self.model.schedule.retarget(t, side, goal, false);
+        let sw = self.model.schedules[0].retarget(t, side, goal, false);
         self.model.goals.clear();
         self.log.debug.reset();
         self.log.events.push(Event {
@@ -159,7 +165,7 @@ impl Simulation {
         }
         let n = self.model.states.len();
         if self.model.goals.len() != n {
-            self.model.goals = vec![self.model.schedule.goal(); n];
+            self.model.goals = vec![self.model.schedules[0].goal(); n];
         }
         for (slot, goal) in slots {
             self.model.goals[slot] = goal;
@@ -204,5 +210,21 @@ impl Simulation {
     pub(super) fn centroid(&self) -> DVec2 {
         let states = &self.model.states;
         states.iter().map(UavState::pos).sum::<DVec2>() / states.len() as f64
+    }
+
+    /// The centroid of group `g`'s UAVs (`None` when none is left). One
+    /// group: the swarm's.
+    pub(super) fn centroid_of(&self, g: usize) -> Option<DVec2> {
+        let m = &self.model;
+        if m.schedules.len() == 1 {
+            return (!m.states.is_empty()).then(|| self.centroid());
+        }
+        let (sum, n) = m
+            .states
+            .iter()
+            .zip(&m.group_of)
+            .filter(|&(_, &k)| k == g)
+            .fold((DVec2::ZERO, 0usize), |(s, n), (u, _)| (s + u.pos(), n + 1));
+        (n > 0).then(|| sum / n as f64)
     }
 }

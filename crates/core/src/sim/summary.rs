@@ -3,7 +3,7 @@
 use super::Simulation;
 use crate::coverage::CoverageGrid;
 use crate::metrics::summary::{CoverMetrics, RunId, SafetyMetrics, Timing, TurnMetrics};
-use crate::metrics::summary::{IncidentRecord, PhaseSummary};
+use crate::metrics::summary::{GroupSummary, IncidentRecord, PhaseSummary};
 use crate::metrics::{Summary, TimeSample, TurnCounter};
 use crate::named::Named;
 use crate::swarm::incidents::IncidentKind;
@@ -67,6 +67,7 @@ impl Simulation {
                 .stats
                 .phases
                 .all(self.time(), grid.map_or(0.0, CoverageGrid::coverage)),
+            groups: self.group_summaries(),
             interrupted: !self.finished(),
             timing: Timing {
                 uav_steps: self.model.step * self.model.states.len() as u64,
@@ -74,6 +75,32 @@ impl Simulation {
                 uav_steps_per_s: 0.0,
             },
         }
+    }
+}
+
+impl Simulation {
+    /// Each declared group's region and its cells now (none without `[[groups]]`).
+    fn group_summaries(&self) -> Vec<GroupSummary> {
+        let dt = self.sc.dt;
+        self.sc
+            .groups
+            .iter()
+            .map(|g| {
+                let (coverage, age) = self
+                    .stats
+                    .coverage
+                    .as_ref()
+                    .map_or((0.0, 0.0), |grid| grid.region_stats(&g.region, dt));
+                let (o, r) = (g.region.origin, g.region.roi);
+                GroupSummary {
+                    name: g.name.clone(),
+                    uavs: g.uavs.len(),
+                    region_m: [o.x, o.y, o.x + r.width, o.y + r.height],
+                    coverage_final: coverage,
+                    age_mean_s: age,
+                }
+            })
+            .collect()
     }
 }
 

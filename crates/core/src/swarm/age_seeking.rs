@@ -3,7 +3,7 @@
 //! the article, on the same fields and dynamics as its three.
 
 use crate::coverage::CoverageGrid;
-use crate::world::{Roi, Side};
+use crate::world::{Region, Roi, Side};
 use glam::DVec2;
 
 /// How deep a side's band reaches into the ROI, as a fraction of the ROI's
@@ -40,11 +40,13 @@ fn across(roi: &Roi, side: Side) -> f64 {
     }
 }
 
-/// The next target: among the sides other than `current`, the one whose band
-/// has the greatest mean age (over its surveyable cells), and the fraction
-/// along it of the centre of its oldest segment. With no surveyable cell in
-/// any band: the first candidate's midpoint.
-pub fn choose(grid: &CoverageGrid, roi: &Roi, current: Side) -> (Side, f64) {
+/// The next target of a swarm keeping `region` (the ROI, or a group's) under
+/// watch: among its sides other than `current`, the one whose band has the
+/// greatest mean age (over its surveyable cells), and the fraction along it
+/// of the centre of its oldest segment. With no surveyable cell in any band:
+/// the first candidate's midpoint.
+pub fn choose(grid: &CoverageGrid, region: &Region, current: Side) -> (Side, f64) {
+    let roi = &region.roi;
     let sides = candidates(current);
     // (sum of ages in steps, cells) per side and segment.
     let mut tally = [[(0.0_f64, 0_u64); SEGMENTS]; 3];
@@ -56,6 +58,10 @@ pub fn choose(grid: &CoverageGrid, roi: &Roi, current: Side) -> (Side, f64) {
                 continue;
             };
             let c = DVec2::new((i as f64 + 0.5) * cell, (j as f64 + 0.5) * cell);
+            if !region.contains(c) {
+                continue;
+            }
+            let c = region.local(c);
             for (k, &side) in sides.iter().enumerate() {
                 if roi.distance_to_side(side, c) < BAND_DEPTH * across(roi, side) {
                     let seg = ((along(roi, side, c) * SEGMENTS as f64) as usize).min(SEGMENTS - 1);
@@ -133,12 +139,12 @@ mod tests {
         }
         grid.stamp(100, &seen, 60.0);
         grid.stamp(150, &[DVec2::new(wd - 50.0, ht - 50.0)], 60.0);
-        let (side, s) = choose(&grid, &w.roi, Side::South);
+        let (side, s) = choose(&grid, &Region::whole(w.roi), Side::South);
         assert_eq!(side, Side::North);
         // North runs from (W, H) to (0, H): its eastern third was just seen.
         assert!(s > 1.0 / 3.0, "{s}");
         // Flown toward the north, the choice is among the other three.
-        let (side, _) = choose(&grid, &w.roi, Side::North);
+        let (side, _) = choose(&grid, &Region::whole(w.roi), Side::North);
         assert_eq!(side, Side::West);
     }
 }

@@ -260,6 +260,47 @@ pub fn swarm_fields(positions: &[DVec2], params: &FieldParams, out: &mut [Forces
     }
 }
 
+/// [`swarm_fields`] for a swarm in groups (docs/MODEL.md §4c): the collision
+/// field over every pair, the formation field over the pairs of one group,
+/// divided by the group's size less one. `group[i]` is UAV `i`'s group,
+/// `sizes[g]` the UAVs of group `g`.
+pub fn swarm_fields_grouped(
+    positions: &[DVec2],
+    group: &[usize],
+    sizes: &[usize],
+    params: &FieldParams,
+    out: &mut [Forces],
+) {
+    let n = positions.len();
+    for f in out.iter_mut() {
+        f.collision = DVec2::ZERO;
+        f.formation = DVec2::ZERO;
+    }
+    let r_safe2 = params.safe_radius * params.safe_radius;
+    let r_f2 = params.formation_from2();
+    for i in 0..n {
+        let pi = positions[i];
+        for j in i + 1..n {
+            let pj = positions[j];
+            let d2 = pi.distance_squared(pj);
+            if d2 < r_safe2 && d2 > 1e-18 {
+                let c = collision_pair(pi - pj, d2, params);
+                out[i].collision += c;
+                out[j].collision -= c;
+            } else if d2 > r_f2 && group[i] == group[j] {
+                let f = formation_pair(pj - pi, d2, params);
+                out[i].formation += f;
+                out[j].formation -= f;
+            }
+        }
+    }
+    for (i, f) in out.iter_mut().enumerate() {
+        let m = sizes[group[i]];
+        f.collision = capped(f.collision, params.collision_cap);
+        f.formation *= if m > 1 { 1.0 / (m - 1) as f64 } else { 0.0 };
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

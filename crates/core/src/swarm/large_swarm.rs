@@ -124,6 +124,20 @@ pub fn formation_near(
     out: &mut [Forces],
     due: impl Fn(usize) -> bool,
 ) {
+    formation_near_within(positions, params, grid, first, out, due, |_, _| true);
+}
+
+/// [`formation_near`] over the UAVs `j` with `same(i, j)` only (UAV `i`'s
+/// group, docs/MODEL.md §4c).
+pub fn formation_near_within(
+    positions: &[DVec2],
+    params: &FieldParams,
+    grid: &NeighbourGrid,
+    first: usize,
+    out: &mut [Forces],
+    due: impl Fn(usize) -> bool,
+    same: impl Fn(usize, usize) -> bool,
+) {
     let r_f2 = params.formation_from2();
     let range2 = params.formation_range * params.formation_range;
     for (offset, f) in out.iter_mut().enumerate() {
@@ -135,10 +149,10 @@ pub fn formation_near(
         let mut formation = DVec2::ZERO;
         // Counts UAV i itself (d = 0), taken off below.
         let mut m = 0u32;
-        grid.for_each_run(pi, params.formation_range, |_, near| {
-            for &pj in near {
+        grid.for_each_run(pi, params.formation_range, |items, near| {
+            for (&j, &pj) in items.iter().zip(near) {
                 let d2 = pi.distance_squared(pj);
-                if d2 <= range2 {
+                if d2 <= range2 && same(i, j as usize) {
                     m += 1;
                     if d2 > r_f2 {
                         formation += formation_pair(pj - pi, d2, params);
@@ -162,6 +176,50 @@ mod tests {
 
     fn close(a: DVec2, b: DVec2) -> bool {
         (a - b).length() <= 1e-9 * (1.0 + b.length())
+    }
+
+    #[test]
+    fn grouped_near_formation_equals_the_grouped_all_pairs_sum() {
+        use crate::swarm::fields::swarm_fields_grouped;
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let k = FieldParams {
+            formation_range: 1.0e5,
+            ..FieldParams::default()
+        };
+        let pos: Vec<DVec2> = (0..200)
+            .map(|_| DVec2::new(rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)))
+            .collect();
+        let group: Vec<usize> = (0..pos.len()).map(|i| (i * 7) % 3).collect();
+        let sizes: Vec<usize> = (0..3)
+            .map(|g| group.iter().filter(|&&x| x == g).count())
+            .collect();
+        let mut exact = vec![Forces::default(); pos.len()];
+        swarm_fields_grouped(&pos, &group, &sizes, &k, &mut exact);
+        let mut grid = NeighbourGrid::default();
+        grid.rebuild(&pos, k.safe_radius);
+        let mut near = vec![Forces::default(); pos.len()];
+        formation_near_within(
+            &pos,
+            &k,
+            &grid,
+            0,
+            &mut near,
+            |_| true,
+            |i, j| group[i] == group[j],
+        );
+        for (i, (a, b)) in near.iter().zip(&exact).enumerate() {
+            assert!(
+                close(a.formation, b.formation),
+                "UAV {i}: {:?} vs {:?}",
+                a.formation,
+                b.formation
+            );
+        }
+        // And the groups' sums differ from the whole swarm's.
+        let mut whole = vec![Forces::default(); pos.len()];
+        swarm_fields(&pos, &k, &mut whole);
+        assert!(!close(whole[0].formation, exact[0].formation));
     }
 
     #[test]

@@ -8,6 +8,7 @@ pub mod age_seeking;
 pub mod cell_based;
 pub mod dynamics;
 pub mod fields;
+pub mod groups;
 pub mod incidents;
 pub mod large_swarm;
 pub mod neighbours;

@@ -127,6 +127,40 @@ impl Roi {
     }
 }
 
+/// A rectangle of the ROI that a group of UAVs keeps under watch
+/// (docs/MODEL.md §4c): its own sides, in its own coordinates from `origin`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Region {
+    /// The corner nearest (0, 0), in the ROI's coordinates.
+    pub origin: DVec2,
+    /// Its width and height; its sides are named as the ROI's.
+    pub roi: Roi,
+}
+
+impl Region {
+    /// The whole ROI.
+    pub fn whole(roi: Roi) -> Self {
+        Self {
+            origin: DVec2::ZERO,
+            roi,
+        }
+    }
+    /// `p` (ROI coordinates) in the region's own.
+    #[inline]
+    pub fn local(&self, p: DVec2) -> DVec2 {
+        p - self.origin
+    }
+    /// `p` (the region's coordinates) in the ROI's.
+    #[inline]
+    pub fn global(&self, p: DVec2) -> DVec2 {
+        p + self.origin
+    }
+    /// Whether `p` (ROI coordinates) lies in the closed rectangle.
+    pub fn contains(&self, p: DVec2) -> bool {
+        self.roi.contains(self.local(p))
+    }
+}
+
 /// ROI, entry side and obstacles.
 #[derive(Debug, Clone)]
 pub struct World {

@@ -8,6 +8,7 @@ mod common;
 mod determinism;
 mod dynamics;
 mod events;
+mod groups;
 mod incidents;
 mod large_swarms;
 mod layouts;

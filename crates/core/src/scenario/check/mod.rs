@@ -21,6 +21,7 @@
 //! [`MAX_OBSTACLES`]: super::MAX_OBSTACLES
 //! [`MAX_VERTICES`]: super::MAX_VERTICES
 
+mod groups;
 mod incidents;
 mod params;
 mod rules;
@@ -100,7 +101,19 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         cell: roi.cell,
         obstacles,
     };
-    let starts = swarm::starts(&check, file, &world, &dynamics, &fields, &metrics)?;
+    let (groups, starts) = if file.groups.is_empty() {
+        let starts = swarm::starts(&check, file, &world, &dynamics, &fields, &metrics)?;
+        (Vec::new(), starts)
+    } else {
+        let cx = groups::Context {
+            world: &world,
+            scheme,
+            dynamics: &dynamics,
+            metrics: &metrics,
+            dt,
+        };
+        groups::groups(&check, file, &cx)?
+    };
     let checked = incidents::incidents(
         &check,
         file,
@@ -127,5 +140,6 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         metrics,
         events,
         incidents: checked.incidents,
+        groups,
     })
 }

@@ -5,7 +5,7 @@ use super::rules::{Check, tidy};
 use crate::metrics::{EventParams, MetricParams};
 use crate::named::Named;
 use crate::scenario::ScenarioError;
-use crate::scenario::file::ScenarioFile;
+use crate::scenario::file::{ScenarioFile, ScheduleFile};
 use crate::swarm::cell_based::CellParams;
 use crate::swarm::fields::FieldParams;
 use crate::swarm::fields::FormationLaw;
@@ -186,7 +186,20 @@ pub(super) fn schedule(
     speed: f64,
     dt: f64,
 ) -> Result<ScheduleParams, ScenarioError> {
-    let sc = &file.schedule;
+    schedule_section(check, &file.schedule, "schedule", scheme, width, speed, dt)
+}
+
+/// A `[schedule]` section (the scenario's, or a group's under `key`).
+pub(super) fn schedule_section(
+    check: &Check,
+    sc: &ScheduleFile,
+    key: &str,
+    scheme: Scheme,
+    width: f64,
+    speed: f64,
+    dt: f64,
+) -> Result<ScheduleParams, ScenarioError> {
+    let k = |name: &str| format!("{key}.{name}");
     let crossings = |key: &str, v: f64| -> Result<f64, ScenarioError> {
         let v = check.positive(key, v)?;
         if v > MAX_CROSSINGS {
@@ -197,8 +210,8 @@ pub(super) fn schedule(
         }
         Ok(v)
     };
-    let tf_crossings = crossings("schedule.to_and_fro_crossings", sc.to_and_fro_crossings)?;
-    let q_crossings = crossings("schedule.quarter_crossings", sc.quarter_crossings)?;
+    let tf_crossings = crossings(&k("to_and_fro_crossings"), sc.to_and_fro_crossings)?;
+    let q_crossings = crossings(&k("quarter_crossings"), sc.quarter_crossings)?;
     let defaults = ScheduleParams::for_crossings(width, speed, tf_crossings, q_crossings);
     let interval = |key: &str, set: Option<f64>, default: f64, rule: &str, used: bool| {
         let v = match set {
@@ -230,14 +243,15 @@ pub(super) fn schedule(
     let q_rule = format!("{q_crossings} · W / v_c");
     let rule = |key: &str, v: &str| GoalRule::parse(v).map_err(|m| check.err(key, m));
     let to_and_fro = interval(
-        "schedule.to_and_fro_s",
+        &k("to_and_fro_s"),
         sc.to_and_fro_s,
         defaults.to_and_fro,
         &tf_rule,
-        scheme == Scheme::ToAndFro || (scheme == Scheme::Composite && sc.composite_s.is_none()),
+        matches!(scheme, Scheme::ToAndFro | Scheme::AgeSeeking)
+            || (scheme == Scheme::Composite && sc.composite_s.is_none()),
     )?;
     let quarter = interval(
-        "schedule.quarter_s",
+        &k("quarter_s"),
         sc.quarter_s,
         defaults.quarter,
         &q_rule,
@@ -247,14 +261,14 @@ pub(super) fn schedule(
         Some(v) => {
             if v.len() != 6 {
                 return Err(check.err(
-                    "schedule.composite_s",
+                    &k("composite_s"),
                     format!("needs the six intervals t1..t6, got {}", v.len()),
                 ));
             }
             let mut out = [0.0; 6];
             for (i, x) in v.iter().enumerate() {
                 out[i] = interval(
-                    &format!("schedule.composite_s[{i}]"),
+                    &format!("{key}.composite_s[{i}]"),
                     Some(*x),
                     0.0,
                     "",
@@ -270,22 +284,22 @@ pub(super) fn schedule(
         quarter,
         composite,
         switch_on_arrival: sc.switch_on_arrival,
-        arrive_distance: check.positive("schedule.arrive_distance_m", sc.arrive_distance_m)?,
+        arrive_distance: check.positive(&k("arrive_distance_m"), sc.arrive_distance_m)?,
         fixed_goal: match sc.fixed_goal {
             Some([x, y]) => {
-                check.finite("schedule.fixed_goal", x)?;
-                check.finite("schedule.fixed_goal", y)?;
+                check.finite(&k("fixed_goal"), x)?;
+                check.finite(&k("fixed_goal"), y)?;
                 Some([x, y])
             }
             None => None,
         },
         goal_rules: [
-            rule("schedule.to_and_fro_goal", &sc.to_and_fro_goal)?,
-            rule("schedule.quarter_goal", &sc.quarter_goal)?,
-            rule("schedule.composite_goal", &sc.composite_goal)?,
+            rule(&k("to_and_fro_goal"), &sc.to_and_fro_goal)?,
+            rule(&k("quarter_goal"), &sc.quarter_goal)?,
+            rule(&k("composite_goal"), &sc.composite_goal)?,
         ],
         first_target: FirstTarget::parse(&sc.first_target)
-            .map_err(|m| check.err("schedule.first_target", m))?,
+            .map_err(|m| check.err(&k("first_target"), m))?,
     })
 }
 

@@ -139,7 +139,7 @@ pub(super) fn starts(
     Ok(states)
 }
 
-fn clear_of_everything(
+pub(super) fn clear_of_everything(
     check: &Check,
     states: &[UavState],
     explicit: bool,

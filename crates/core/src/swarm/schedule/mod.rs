@@ -1,7 +1,7 @@
 //! The alterable attractive field (docs/MODEL.md §4): the schemes, their
 //! intervals, which side the goal is on, and when it switches.
 
-use crate::world::{Roi, Side};
+use crate::world::{Region, Side};
 use glam::DVec2;
 use rand::Rng;
 
@@ -218,7 +218,8 @@ pub struct Schedule {
     rule: GoalRule,
     switch_on_arrival: bool,
     arrive_distance: f64,
-    roi: Roi,
+    /// Where the sides are: the ROI, or a group's region.
+    region: Region,
     leg: usize,
     leg_start: f64,
     goal: DVec2,
@@ -228,12 +229,13 @@ pub struct Schedule {
 }
 
 impl Schedule {
-    /// The schedule of `scheme` for a swarm entering from `entry` (side *a*);
-    /// draws the first goal from `rng` for the composite scheme.
+    /// The schedule of `scheme` for a swarm entering `region` (the ROI, or a
+    /// group's) from `entry` (side *a*); draws the first goal from `rng` for
+    /// the composite scheme.
     pub fn new(
         scheme: Scheme,
         p: &ScheduleParams,
-        roi: Roi,
+        region: Region,
         entry: Side,
         rng: &mut impl Rng,
     ) -> Self {
@@ -276,7 +278,7 @@ impl Schedule {
                     && !matches!(scheme, Scheme::Fixed | Scheme::CellBased | Scheme::External),
             arrive_distance: p.arrive_distance,
             cycle,
-            roi,
+            region,
             leg: 0,
             leg_start: 0.0,
             goal: DVec2::ZERO,
@@ -301,11 +303,13 @@ impl Schedule {
         if let Some([x, y]) = self.fixed_goal {
             return DVec2::new(x, y);
         }
-        if self.rule == GoalRule::SharedRandom {
-            self.roi.point_on_side(side, rng.random::<f64>())
+        let roi = self.region.roi;
+        let local = if self.rule == GoalRule::SharedRandom {
+            roi.point_on_side(side, rng.random::<f64>())
         } else {
-            self.roi.midpoint(side)
-        }
+            roi.midpoint(side)
+        };
+        self.region.global(local)
     }
 
     /// The scheme.
@@ -325,8 +329,15 @@ impl Schedule {
         }
         let side = self.side();
         (0..n)
-            .map(|_| self.roi.point_on_side(side, rng.random::<f64>()))
+            .map(|_| {
+                let local = self.region.roi.point_on_side(side, rng.random::<f64>());
+                self.region.global(local)
+            })
             .collect()
+    }
+    /// Where its sides are.
+    pub fn region(&self) -> Region {
+        self.region
     }
     /// The current target side.
     pub fn side(&self) -> Side {
@@ -372,7 +383,11 @@ impl Schedule {
             return Some(false);
         }
         (self.switch_on_arrival
-            && self.roi.distance_to_side(leg.side, centroid) <= self.arrive_distance)
+            && self
+                .region
+                .roi
+                .distance_to_side(leg.side, self.region.local(centroid))
+                <= self.arrive_distance)
             .then_some(true)
     }
 

@@ -1,6 +1,7 @@
 //! The schedules' legs, switches and goals.
 
 use super::*;
+use crate::world::Roi;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -24,7 +25,13 @@ fn a_leg_shorter_than_the_step_switches_once_per_update_and_never_loops() {
     let mut p = params();
     p.quarter = 1e-3;
     let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let mut s = Schedule::new(Scheme::Quarter, &p, ROI, Side::West, &mut rng);
+    let mut s = Schedule::new(
+        Scheme::Quarter,
+        &p,
+        Region::whole(ROI),
+        Side::West,
+        &mut rng,
+    );
     let switches = (1..=1000)
         .filter(|k| s.update(*k as f64 * 0.1, DVec2::ZERO, &mut rng).is_some())
         .count();
@@ -38,7 +45,7 @@ const ROI: Roi = Roi {
 
 fn run(scheme: Scheme, seed: u64) -> (Vec<Side>, Vec<f64>, Vec<DVec2>) {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut s = Schedule::new(scheme, &params(), ROI, Side::West, &mut rng);
+    let mut s = Schedule::new(scheme, &params(), Region::whole(ROI), Side::West, &mut rng);
     let mut sides = vec![s.side()];
     let mut times = vec![0.0];
     let mut goals = vec![s.goal()];
@@ -115,7 +122,13 @@ fn arrival_switches_early() {
     let mut p = params();
     p.switch_on_arrival = true;
     let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let mut s = Schedule::new(Scheme::ToAndFro, &p, ROI, Side::West, &mut rng);
+    let mut s = Schedule::new(
+        Scheme::ToAndFro,
+        &p,
+        Region::whole(ROI),
+        Side::West,
+        &mut rng,
+    );
     assert!(
         s.update(10.0, DVec2::new(1000.0, 1000.0), &mut rng)
             .is_none()

@@ -1,0 +1,208 @@
+//! `[[groups]]` (docs/MODEL.md §4c): each group's count, region, entry side,
+//! scheme and schedule, and its UAVs' starts on its own entry side. With no
+//! groups the scenario keeps none, and flies as one swarm over the whole ROI.
+
+use super::params::schedule_section;
+use super::rules::Check;
+use super::swarm::clear_of_everything;
+use crate::metrics::MetricParams;
+use crate::named::Named;
+use crate::scenario::file::{IncidentFile, ScenarioFile};
+use crate::scenario::starts::{self, StartLayout};
+use crate::scenario::{MAX_UAVS, ScenarioError};
+use crate::swarm::UavState;
+use crate::swarm::dynamics::DynamicsParams;
+use crate::swarm::groups::Group;
+use crate::swarm::schedule::Scheme;
+use crate::world::{Region, Roi, Side, World};
+use glam::DVec2;
+
+/// The most groups a scenario may declare.
+pub const MAX_GROUPS: usize = 10_000;
+
+/// What the groups need from the rest of the scenario.
+pub(super) struct Context<'a> {
+    pub(super) world: &'a World,
+    pub(super) scheme: Scheme,
+    pub(super) dynamics: &'a DynamicsParams,
+    pub(super) metrics: &'a MetricParams,
+    pub(super) dt: f64,
+}
+
+/// The declared groups and every UAV's start, group after group.
+pub(super) fn groups(
+    check: &Check,
+    file: &ScenarioFile,
+    cx: &Context<'_>,
+) -> Result<(Vec<Group>, Vec<UavState>), ScenarioError> {
+    let n_groups = file.groups.len();
+    if n_groups > MAX_GROUPS {
+        return Err(check.err(
+            "groups",
+            format!("{n_groups} groups, more than the limit of {MAX_GROUPS}"),
+        ));
+    }
+    if file.swarm.starts.is_some() {
+        return Err(check.err(
+            "swarm.starts",
+            "explicit starts and [[groups]] do not go together: each group starts on its own \
+             entry side",
+        ));
+    }
+    let layout = StartLayout::parse(&file.swarm.start).map_err(|m| check.err("swarm.start", m))?;
+    if layout == StartLayout::Grid {
+        return Err(check.err(
+            "swarm.start",
+            "the grid layout is not available with [[groups]]: each group starts in a line on \
+             its entry side (`line` or `spread`)",
+        ));
+    }
+    if n_groups > 1
+        && let Some(k) = file
+            .incidents
+            .iter()
+            .position(|i| matches!(i, IncidentFile::Join { .. }))
+    {
+        return Err(check.err(
+            &format!("incidents[{k}].kind"),
+            "a UAV joining is not available with several [[groups]]: which group it joins is not said",
+        ));
+    }
+    let roi = cx.world.roi;
+    let mut groups = Vec::with_capacity(n_groups);
+    let mut states = Vec::new();
+    for (k, g) in file.groups.iter().enumerate() {
+        let key = |name: &str| format!("groups[{k}].{name}");
+        let n = g.uavs as usize;
+        if n == 0 || states.len() + n > MAX_UAVS {
+            return Err(check.err(
+                &key("uavs"),
+                format!(
+                    "must be at least 1, and all groups at most {MAX_UAVS} UAVs, got {n} (after {})",
+                    states.len()
+                ),
+            ));
+        }
+        let region = match g.region {
+            None => Region::whole(roi),
+            Some([x0, y0, x1, y1]) => {
+                for v in [x0, y0, x1, y1] {
+                    check.finite(&key("region"), v)?;
+                }
+                let min = 2.0 * cx.world.cell;
+                if !(x0 >= 0.0 && y0 >= 0.0 && x1 <= roi.width && y1 <= roi.height)
+                    || x1 - x0 < min
+                    || y1 - y0 < min
+                {
+                    return Err(check.err(
+                        &key("region"),
+                        format!(
+                            "[{x0}, {y0}, {x1}, {y1}] must be [x0, y0, x1, y1] inside the ROI [0, {}] × \
+                             [0, {}], at least {min} m (two coverage cells) on a side",
+                            roi.width, roi.height
+                        ),
+                    ));
+                }
+                Region {
+                    origin: DVec2::new(x0, y0),
+                    roi: Roi {
+                        width: x1 - x0,
+                        height: y1 - y0,
+                    },
+                }
+            }
+        };
+        let entry = match &g.entry_side {
+            Some(s) => Side::parse(s).map_err(|m| check.err(&key("entry_side"), m))?,
+            None => cx.world.entry,
+        };
+        let scheme = match &g.scheme {
+            Some(s) => Scheme::parse(s).map_err(|m| check.err(&key("scheme"), m))?,
+            None => cx.scheme,
+        };
+        if n_groups > 1 && matches!(scheme, Scheme::CellBased | Scheme::External) {
+            return Err(check.err(
+                &key("scheme"),
+                format!(
+                    "`{scheme}` steers the whole swarm: with several [[groups]], a group flies \
+                     fixed, to-and-fro, quarter, composite or age-seeking"
+                ),
+            ));
+        }
+        let (section, skey) = match &g.schedule {
+            Some(s) => (s, key("schedule")),
+            None => (&file.schedule, "schedule".to_string()),
+        };
+        let speed = cx.dynamics.cruise_speed;
+        let schedule = schedule_section(
+            check,
+            section,
+            &skey,
+            scheme,
+            region.roi.width,
+            speed,
+            cx.dt,
+        )?;
+        // The group's line on its own entry side, in its region's coordinates.
+        let local = World {
+            roi: region.roi,
+            entry,
+            cell: cx.world.cell,
+            obstacles: Vec::new(),
+        };
+        let spacing = match (layout, file.swarm.spacing_m) {
+            (StartLayout::Spread, _) => starts::spread_spacing(&local, n),
+            (_, Some(v)) => check.positive("swarm.spacing_m", v)?,
+            (_, None) => file.fields.safe_radius_m,
+        };
+        if n > 1 && spacing <= cx.metrics.collide_distance {
+            return Err(check.err(
+                &key("uavs"),
+                format!(
+                    "start spacing {spacing} m puts UAVs within the collision distance {} m of each other",
+                    cx.metrics.collide_distance
+                ),
+            ));
+        }
+        let inset = check.non_negative("swarm.inset_m", file.swarm.inset_m)?;
+        let first = states.len();
+        states.extend(
+            starts::line(&local, n, spacing, inset, speed)
+                .into_iter()
+                .map(|mut s| {
+                    let p = region.global(s.pos());
+                    (s.x, s.y) = (p.x, p.y);
+                    s
+                }),
+        );
+        groups.push(Group {
+            name: g.name.clone().unwrap_or_else(|| format!("group {k}")),
+            uavs: first..states.len(),
+            region,
+            entry,
+            scheme,
+            schedule,
+        });
+    }
+    if let Some(n) = file.swarm.uavs
+        && n as usize != states.len()
+    {
+        return Err(check.err(
+            "swarm.uavs",
+            format!(
+                "is {n}, but the [[groups]] hold {} UAVs: give one of the two",
+                states.len()
+            ),
+        ));
+    }
+    clear_of_everything(
+        check,
+        &states,
+        false,
+        layout,
+        cx.world,
+        file.fields.safe_radius_m,
+        cx.metrics,
+    )?;
+    Ok((groups, states))
+}
