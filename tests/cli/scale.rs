@@ -48,3 +48,23 @@ fn bench_prints_its_table_and_rejects_bad_sizes() {
     assert_eq!(bad.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--sizes"));
 }
+
+/// `stress-10k` flies as a mission of groups: with 1,000 UAVs its 100 groups
+/// of 10 fly 300 s with no collision and no incursion, and every group's
+/// square is being covered (the whole 10,000: docs/PERFORMANCE.md's run).
+#[test]
+fn stress_flies_as_groups_safely_covering_every_square() {
+    let dir = common::tmp("scale-groups");
+    let args = "run stress-10k --uavs 1000 --duration 300 --no-viz -q --metrics m.json";
+    common::surveil(&dir, &args.split(' ').collect::<Vec<_>>());
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();
+    assert_eq!(m["collisions"], 0);
+    assert_eq!(m["incursions"], 0);
+    let groups = m["groups"].as_array().unwrap();
+    assert_eq!(groups.len(), 100);
+    for g in groups {
+        assert_eq!(g["uavs"], 10, "{g}");
+        assert!(g["coverage_final"].as_f64().unwrap() > 0.1, "{g}");
+    }
+}

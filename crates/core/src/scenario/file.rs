@@ -73,6 +73,20 @@ pub struct ScenarioFile {
     /// the whole ROI).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub groups: Vec<GroupFile>,
+    /// Groups made by tiling the ROI instead of declaring them.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub split: Option<SplitFile>,
+}
+
+/// `[split]`: the ROI tiled into `groups` equal rectangles (rows × columns,
+/// as square as the count allows), the UAVs shared among them as evenly as
+/// they go, each group with the scenario's scheme, entry side and schedule
+/// (docs/MODEL.md §4c).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SplitFile {
+    /// How many groups.
+    pub groups: u32,
 }
 
 /// `[[groups]]`: a group of UAVs with its own region and schedule

@@ -2,7 +2,7 @@
 //! ROI for large swarms, or a file's explicit starts.
 
 use crate::swarm::UavState;
-use crate::world::{ObstacleIndex, World};
+use crate::world::{ObstacleIndex, Region, Side, World};
 use glam::DVec2;
 
 /// Where the UAVs start when the scenario lists no explicit starts.
@@ -96,8 +96,24 @@ pub fn grid(
     clearance: f64,
     speed: f64,
 ) -> Result<Vec<UavState>, String> {
-    let roi = world.roi;
-    let theta = inward_heading(world);
+    let whole = Region::whole(world.roi);
+    grid_in(world, whole, world.entry, n, inset, clearance, speed)
+}
+
+/// [`grid`] over `region` (a group's), heading into it from `entry`; the
+/// obstacles are `world`'s.
+pub fn grid_in(
+    world: &World,
+    region: Region,
+    entry: Side,
+    n: usize,
+    inset: f64,
+    clearance: f64,
+    speed: f64,
+) -> Result<Vec<UavState>, String> {
+    let roi = region.roi;
+    let inward = entry.inward();
+    let theta = inward.y.atan2(inward.x);
     let index = ObstacleIndex::new(&world.obstacles);
     let margin = inset.max(1.0);
     let (w, h) = (
@@ -124,9 +140,9 @@ pub fn grid(
             ));
         }
         points.clear();
-        // Centre the lattice in the ROI.
-        let x0 = margin + (w - (cols - 1) as f64 * spacing) / 2.0;
-        let y0 = margin + (h - (rows - 1) as f64 * spacing) / 2.0;
+        // Centre the lattice in the region.
+        let x0 = region.origin.x + (margin + (w - (cols - 1) as f64 * spacing) / 2.0);
+        let y0 = region.origin.y + (margin + (h - (rows - 1) as f64 * spacing) / 2.0);
         for r in 0..rows {
             for c in 0..cols {
                 let p = DVec2::new(x0 + c as f64 * spacing, y0 + r as f64 * spacing);

@@ -81,6 +81,36 @@ pub fn toml(n: usize) -> String {
     text
 }
 
+/// UAVs per group of the missions ([`mission_toml`]).
+pub const GROUP_SIZE: usize = 100;
+
+/// [`toml(n)`](toml) flown as a mission: the ROI tiled into `n / 100` groups
+/// of 100 UAVs, each keeping its own square (1 km² at the generator's
+/// density) under watch from a lattice over it (docs/MODEL.md §4c). The
+/// built-in `stress-10k` is `mission_toml(10_000)`: 100 groups of 100.
+pub fn mission_toml(n: usize) -> String {
+    let groups = (n / GROUP_SIZE).max(1);
+    toml(n)
+        .replacen(
+            &format!("stress::toml({n})"),
+            &format!("stress::mission_toml({n})"),
+            1,
+        )
+        .replacen(
+            "convex obstacles; the formation field acts within formation_range_m.",
+            &format!(
+                "convex obstacles, flown as {groups} groups of {GROUP_SIZE}, each keeping its own \
+                 square of the ROI under watch ([split])."
+            ),
+            1,
+        )
+        .replacen(
+            "start = \"grid\"\n",
+            &format!("start = \"grid\"\n\n[split]\ngroups = {groups}\n"),
+            1,
+        )
+}
+
 /// The scenario the benchmarks use at `n` UAVs: the paper's default scenario
 /// for 6, else [`toml(n)`](toml). `n` is checked first (1 to
 /// [`MAX_UAVS`](super::MAX_UAVS)), before any layout is built.
@@ -114,12 +144,17 @@ mod tests {
                 env!("CARGO_MANIFEST_DIR"),
                 "/../../scenarios/stress-10k.toml"
             );
-            std::fs::write(path, toml(10_000)).unwrap();
+            std::fs::write(path, mission_toml(10_000)).unwrap();
             return;
         }
-        assert_eq!(builtin::text("stress-10k"), Some(toml(10_000).as_str()));
+        assert_eq!(
+            builtin::text("stress-10k"),
+            Some(mission_toml(10_000).as_str())
+        );
         let s = builtin::scenario("stress-10k").unwrap();
         assert_eq!(s.uavs(), 10_000);
+        assert_eq!(s.groups.len(), 100);
+        assert!(s.groups.iter().all(|g| g.uavs.len() == 100));
         assert_eq!(s.world.obstacles.len(), 200);
         assert_eq!(s.world.roi.width, 10_000.0);
     }

@@ -4,7 +4,7 @@
 
 use super::common::file;
 use glam::DVec2;
-use surveil_core::scenario::file::GroupFile;
+use surveil_core::scenario::file::{GroupFile, SplitFile};
 use surveil_core::{Scenario, ScenarioFile, Simulation};
 
 fn group(uavs: u32, region: Option<[f64; 4]>) -> GroupFile {
@@ -183,9 +183,17 @@ fn bad_groups_are_refused_with_their_key() {
         (
             Box::new(|f| {
                 f.groups = vec![group(3, None)];
-                f.swarm.start = "grid".into();
+                f.split = Some(SplitFile { groups: 2 });
             }),
-            "swarm.start",
+            "split",
+        ),
+        (
+            Box::new(|f| f.split = Some(SplitFile { groups: 0 })),
+            "split.groups",
+        ),
+        (
+            Box::new(|f| f.split = Some(SplitFile { groups: 7 })),
+            "split.groups",
         ),
     ];
     for (edit, key) in cases {
@@ -234,4 +242,46 @@ fn large_groups_fly_on_the_neighbour_grid_without_collisions() {
             u.x
         );
     }
+}
+
+#[test]
+fn a_split_tiles_the_roi_and_shares_the_uavs() {
+    let f = file("paper-two-obstacles", |f| {
+        f.swarm.uavs = Some(14);
+        f.swarm.start = "grid".into();
+        f.duration_s = 300.0;
+        f.split = Some(SplitFile { groups: 6 });
+    });
+    let sc = check(&f);
+    assert_eq!(sc.groups.len(), 6);
+    // 6 = 2 rows × 3 columns; 14 UAVs: 3, 3, 2, 2, 2, 2.
+    let counts: Vec<usize> = sc.groups.iter().map(|g| g.uavs.len()).collect();
+    assert_eq!(counts, [3, 3, 2, 2, 2, 2]);
+    let area: f64 = sc
+        .groups
+        .iter()
+        .map(|g| g.region.roi.width * g.region.roi.height)
+        .sum();
+    assert!((area - 2000.0 * 2000.0).abs() < 1e-6, "{area}");
+    for g in &sc.groups {
+        assert!((g.region.roi.width - 2000.0 / 3.0).abs() < 1e-9);
+        assert!((g.region.roi.height - 1000.0).abs() < 1e-9);
+        // Each group starts on a lattice inside its own tile.
+        for id in g.uavs.clone() {
+            assert!(
+                g.region.contains(sc.starts[id].pos()),
+                "{} UAV {id}",
+                g.name
+            );
+        }
+    }
+    let mut sim = Simulation::new(&sc);
+    sim.run_to_end();
+    let s = sim.summary();
+    assert_eq!(s.safety.collisions, 0);
+    assert!(
+        s.groups.iter().all(|g| g.coverage_final > 0.05),
+        "{:?}",
+        s.groups
+    );
 }

@@ -7,7 +7,7 @@ use super::rules::Check;
 use super::swarm::clear_of_everything;
 use crate::metrics::MetricParams;
 use crate::named::Named;
-use crate::scenario::file::{IncidentFile, ScenarioFile};
+use crate::scenario::file::{GroupFile, IncidentFile, ScenarioFile};
 use crate::scenario::starts::{self, StartLayout};
 use crate::scenario::{MAX_UAVS, ScenarioError};
 use crate::swarm::UavState;
@@ -27,15 +27,78 @@ pub(super) struct Context<'a> {
     pub(super) dynamics: &'a DynamicsParams,
     pub(super) metrics: &'a MetricParams,
     pub(super) dt: f64,
+    /// R_safe as flown (the grid layout keeps its lattice this far from obstacles).
+    pub(super) safe_radius: f64,
 }
 
 /// The declared groups and every UAV's start, group after group.
+/// The groups of `[split]`: the ROI in `count` tiles, rows × columns with
+/// rows the largest divisor of `count` not above its square root, the `n`
+/// UAVs shared out (the first tiles take one more when they do not divide).
+fn tiles(count: usize, n: usize, roi: Roi) -> Vec<GroupFile> {
+    let rows = (1..=count)
+        .take_while(|r| r * r <= count)
+        .filter(|r| count.is_multiple_of(*r))
+        .last()
+        .unwrap_or(1);
+    let cols = count / rows;
+    let (w, h) = (roi.width / cols as f64, roi.height / rows as f64);
+    (0..count)
+        .map(|k| {
+            let (r, c) = (k / cols, k % cols);
+            GroupFile {
+                name: Some(format!("tile {r},{c}")),
+                uavs: (n / count + usize::from(k < n % count)) as u32,
+                region: Some([
+                    c as f64 * w,
+                    r as f64 * h,
+                    if c + 1 == cols {
+                        roi.width
+                    } else {
+                        (c + 1) as f64 * w
+                    },
+                    if r + 1 == rows {
+                        roi.height
+                    } else {
+                        (r + 1) as f64 * h
+                    },
+                ]),
+                entry_side: None,
+                scheme: None,
+                schedule: None,
+            }
+        })
+        .collect()
+}
+
 pub(super) fn groups(
     check: &Check,
     file: &ScenarioFile,
     cx: &Context<'_>,
 ) -> Result<(Vec<Group>, Vec<UavState>), ScenarioError> {
-    let n_groups = file.groups.len();
+    let split = file.split.as_ref();
+    let tiled;
+    let declared: &[GroupFile] = match split {
+        None => &file.groups,
+        Some(sp) => {
+            if !file.groups.is_empty() {
+                return Err(check.err("split", "declare [[groups]] or ask for a [split], not both"));
+            }
+            let n = file.swarm.uavs.unwrap_or(6) as usize;
+            let count = sp.groups as usize;
+            if count == 0 || count > MAX_GROUPS.min(n) {
+                return Err(check.err(
+                    "split.groups",
+                    format!(
+                        "must be from 1 to the number of UAVs ({n}) and at most {MAX_GROUPS}, got {count}"
+                    ),
+                ));
+            }
+            tiled = tiles(count, n, cx.world.roi);
+            &tiled
+        }
+    };
+    let n_groups = declared.len();
     if n_groups > MAX_GROUPS {
         return Err(check.err(
             "groups",
@@ -50,13 +113,6 @@ pub(super) fn groups(
         ));
     }
     let layout = StartLayout::parse(&file.swarm.start).map_err(|m| check.err("swarm.start", m))?;
-    if layout == StartLayout::Grid {
-        return Err(check.err(
-            "swarm.start",
-            "the grid layout is not available with [[groups]]: each group starts in a line on \
-             its entry side (`line` or `spread`)",
-        ));
-    }
     if n_groups > 1
         && let Some(k) = file
             .incidents
@@ -71,8 +127,12 @@ pub(super) fn groups(
     let roi = cx.world.roi;
     let mut groups = Vec::with_capacity(n_groups);
     let mut states = Vec::new();
-    for (k, g) in file.groups.iter().enumerate() {
-        let key = |name: &str| format!("groups[{k}].{name}");
+    for (k, g) in declared.iter().enumerate() {
+        // A tile's errors are the split's.
+        let key = |name: &str| match split {
+            Some(_) => "split.groups".to_string(),
+            None => format!("groups[{k}].{name}"),
+        };
         let n = g.uavs as usize;
         if n == 0 || states.len() + n > MAX_UAVS {
             return Err(check.err(
@@ -155,7 +215,7 @@ pub(super) fn groups(
             (_, Some(v)) => check.positive("swarm.spacing_m", v)?,
             (_, None) => file.fields.safe_radius_m,
         };
-        if n > 1 && spacing <= cx.metrics.collide_distance {
+        if layout != StartLayout::Grid && n > 1 && spacing <= cx.metrics.collide_distance {
             return Err(check.err(
                 &key("uavs"),
                 format!(
@@ -166,15 +226,23 @@ pub(super) fn groups(
         }
         let inset = check.non_negative("swarm.inset_m", file.swarm.inset_m)?;
         let first = states.len();
-        states.extend(
-            starts::line(&local, n, spacing, inset, speed)
-                .into_iter()
-                .map(|mut s| {
-                    let p = region.global(s.pos());
-                    (s.x, s.y) = (p.x, p.y);
-                    s
-                }),
-        );
+        if layout == StartLayout::Grid {
+            // A lattice over the group's region, clear of the world's obstacles.
+            let clearance = cx.safe_radius;
+            let lattice = starts::grid_in(cx.world, region, entry, n, inset, clearance, speed)
+                .map_err(|m| check.err(&key("uavs"), m))?;
+            states.extend(lattice);
+        } else {
+            states.extend(
+                starts::line(&local, n, spacing, inset, speed)
+                    .into_iter()
+                    .map(|mut s| {
+                        let p = region.global(s.pos());
+                        (s.x, s.y) = (p.x, p.y);
+                        s
+                    }),
+            );
+        }
         groups.push(Group {
             name: g.name.clone().unwrap_or_else(|| format!("group {k}")),
             uavs: first..states.len(),

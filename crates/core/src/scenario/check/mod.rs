@@ -101,7 +101,7 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         cell: roi.cell,
         obstacles,
     };
-    let (groups, starts) = if file.groups.is_empty() {
+    let (groups, starts) = if file.groups.is_empty() && file.split.is_none() {
         let starts = swarm::starts(&check, file, &world, &dynamics, &fields, &metrics)?;
         (Vec::new(), starts)
     } else {
@@ -111,6 +111,7 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
             dynamics: &dynamics,
             metrics: &metrics,
             dt,
+            safe_radius: fields.safe_radius,
         };
         groups::groups(&check, file, &cx)?
     };
