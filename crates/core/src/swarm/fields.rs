@@ -231,33 +231,7 @@ pub fn formation_pair(toward: DVec2, d2: f64, params: &FieldParams) -> DVec2 {
 /// and `out[i].formation`.
 pub fn swarm_fields(positions: &[DVec2], params: &FieldParams, out: &mut [Forces]) {
     let n = positions.len();
-    for f in out.iter_mut() {
-        f.collision = DVec2::ZERO;
-        f.formation = DVec2::ZERO;
-    }
-    let r_safe2 = params.safe_radius * params.safe_radius;
-    let r_f2 = params.formation_from2();
-    for i in 0..n {
-        let pi = positions[i];
-        for j in i + 1..n {
-            let pj = positions[j];
-            let d2 = pi.distance_squared(pj);
-            if d2 < r_safe2 && d2 > 1e-18 {
-                let c = collision_pair(pi - pj, d2, params);
-                out[i].collision += c;
-                out[j].collision -= c;
-            } else if d2 > r_f2 {
-                let f = formation_pair(pj - pi, d2, params);
-                out[i].formation += f;
-                out[j].formation -= f;
-            }
-        }
-    }
-    let norm = if n > 1 { 1.0 / (n - 1) as f64 } else { 0.0 };
-    for f in out.iter_mut() {
-        f.collision = capped(f.collision, params.collision_cap);
-        f.formation *= norm;
-    }
+    swarm_fields_within(positions, params, out, |_, _| true, |_| n);
 }
 
 /// [`swarm_fields`] for a swarm in groups (docs/MODEL.md §4c): the collision
@@ -270,6 +244,25 @@ pub fn swarm_fields_grouped(
     sizes: &[usize],
     params: &FieldParams,
     out: &mut [Forces],
+) {
+    swarm_fields_within(
+        positions,
+        params,
+        out,
+        |i, j| group[i] == group[j],
+        |i| sizes[group[i]],
+    );
+}
+
+/// The collision field over every pair, the formation field over the pairs
+/// with `same(i, j)`, UAV `i`'s divided by `size(i) − 1` (its swarm's or its
+/// group's size).
+fn swarm_fields_within(
+    positions: &[DVec2],
+    params: &FieldParams,
+    out: &mut [Forces],
+    same: impl Fn(usize, usize) -> bool,
+    size: impl Fn(usize) -> usize,
 ) {
     let n = positions.len();
     for f in out.iter_mut() {
@@ -287,7 +280,7 @@ pub fn swarm_fields_grouped(
                 let c = collision_pair(pi - pj, d2, params);
                 out[i].collision += c;
                 out[j].collision -= c;
-            } else if d2 > r_f2 && group[i] == group[j] {
+            } else if d2 > r_f2 && same(i, j) {
                 let f = formation_pair(pj - pi, d2, params);
                 out[i].formation += f;
                 out[j].formation -= f;
@@ -295,9 +288,10 @@ pub fn swarm_fields_grouped(
         }
     }
     for (i, f) in out.iter_mut().enumerate() {
-        let m = sizes[group[i]];
+        let m = size(i);
+        let norm = if m > 1 { 1.0 / (m - 1) as f64 } else { 0.0 };
         f.collision = capped(f.collision, params.collision_cap);
-        f.formation *= if m > 1 { 1.0 / (m - 1) as f64 } else { 0.0 };
+        f.formation *= norm;
     }
 }
 
