@@ -47,7 +47,9 @@ impl Paths {
 /// (Points2D, where UAVs were lost) and `metrics/incidents/{coverage,age_mean_s}/K`
 /// (Scalars, a vertical mark per incident); a swarm of more than
 /// [`LARGE_SWARM`](super::options::LARGE_SWARM) UAVs leaves out the sectors and
-/// the force arrows; `compare` adds `summary` (TextDocument) at the top.
+/// the force arrows; a scenario with groups logs `world/groups/K`
+/// (LineStrips2D, group K's region) and `metrics/groups/K/coverage` (Scalars,
+/// at each heatmap); `compare` adds `summary` (TextDocument) at the top.
 pub const ENTITIES: &[(&str, &str)] = &[
     ("world", "Transform3D"),
     ("world/roi", "LineStrips2D"),
@@ -170,7 +172,16 @@ pub fn send_run_blueprint(
     let p = Paths::new("");
     let title = format!("{} · {} · {} UAVs", sc.name, sc.scheme, sc.uavs());
     let window = window(sc, viz.live);
-    let right = Node::vertical(plots(&p, window), vec![1.0, 1.0, 1.0, 1.0, 1.3]);
+    let mut plots = plots(&p, window);
+    let mut heights = vec![1.0, 1.0, 1.0, 1.0, 1.3];
+    if !sc.groups.is_empty() {
+        plots.insert(
+            1,
+            Node::time_series("Coverage by group", vec![p.at("metrics/groups/**")], window),
+        );
+        heights.insert(1, 1.0);
+    }
+    let right = Node::vertical(plots, heights);
     let world = Node::tabs(vec![
         world_view(&title, &p, sc),
         paths_view("Full paths", &p, sc),

@@ -35,6 +35,8 @@ pub struct Logger {
     pub(super) sampling: Sampling,
     /// What was drawn last, to log only changes.
     pub(super) drawn: Drawn,
+    /// The declared groups (none without `[[groups]]`).
+    pub(super) groups: Option<super::groups::GroupView>,
 }
 
 /// The run's fixed scene, as the logger draws it.
@@ -121,6 +123,7 @@ impl Logger {
             },
             sampling: Sampling { large, tracked },
             drawn: Drawn::default(),
+            groups: super::groups::GroupView::new(sc),
         };
         logger.log_static(sc)?;
         Ok(logger)
@@ -170,6 +173,9 @@ impl Logger {
         if self.opts.focus.is_some() {
             super::focus::log_static(rec, p)?;
         }
+        if let Some(g) = &self.groups {
+            g.log_static(rec, p)?;
+        }
         Ok(())
     }
 
@@ -197,10 +203,11 @@ impl Logger {
         self.set_time(f.t, f.step);
         let (rec, p) = (&self.rec, &self.p);
         let pos: Vec<[f32; 2]> = f.states.iter().map(|s| to_point(s.pos())).collect();
-        let uav_colors: Vec<Rgba> = if self.sampling.large {
-            vec![colors::uav(0)]
-        } else {
-            f.ids.iter().map(|&id| colors::uav(id)).collect()
+        let uav_colors: Vec<Rgba> = match (&self.groups, self.sampling.large) {
+            // Groups told apart by colour, at any size.
+            (Some(g), _) => f.ids.iter().map(|&id| g.color(id)).collect(),
+            (None, true) => vec![colors::uav(0)],
+            (None, false) => f.ids.iter().map(|&id| colors::uav(id)).collect(),
         };
         let mut points = rerun::Points2D::new(pos.iter().copied())
             .with_colors(uav_colors.iter().copied())
@@ -281,6 +288,9 @@ impl Logger {
         }
         if let Some(grid) = &f.grid {
             self.log_grid(grid)?;
+            if let Some(g) = &self.groups {
+                g.log_coverage(&self.rec, &self.p, grid)?;
+            }
         }
         Ok(())
     }

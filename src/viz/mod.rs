@@ -10,6 +10,7 @@ pub mod draw;
 pub mod events;
 pub mod focus;
 pub mod forces;
+pub mod groups;
 pub mod heatmap;
 pub mod layout;
 pub mod logger;

@@ -634,3 +634,30 @@ fn incidents_are_drawn_lost_uavs_leave_and_zones_come_and_go() {
     let (_, fixed) = rows_of::<rerun::components::LineStrip2D>(&msgs, "/world/obstacles", strips);
     assert_eq!(fixed, 0, "the zone is not drawn among the obstacles");
 }
+
+#[test]
+fn groups_are_outlined_and_their_coverage_plotted() {
+    let sc = common::scenario("paper-two-obstacles", |f| {
+        f.duration_s = 120.0;
+        f.split = Some(surveil::scenario::file::SplitFile { groups: 2 });
+        f.roi.entry_side = "south".into();
+    });
+    let (_, msgs) = record(&sc, VizOptions::default(), 1);
+    let inv = inventory(msgs);
+    check_layout(&inv);
+    for k in 0..2 {
+        let (a, _) = &inv[&format!("world/groups/{k}")];
+        assert!(a.iter().any(|a| a == "LineStrips2D"), "{a:?}");
+        // Heatmaps every 30 s: t = 0, 30, 60, 90 and the final frame.
+        let (a, rows) = &inv[&format!("metrics/groups/{k}/coverage")];
+        assert!(a.iter().any(|a| a == "Scalars"), "{a:?}");
+        assert_eq!(*rows, 5);
+    }
+    // A scenario without groups logs none.
+    let (_, msgs) = record(&short_run(), VizOptions::default(), 1);
+    assert!(
+        !inventory(msgs)
+            .keys()
+            .any(|k| k.starts_with("world/groups"))
+    );
+}
