@@ -234,21 +234,11 @@ impl Simulation {
         let to_goal = &mut self.work.to_goal;
         to_goal.clear();
         let m = &self.model;
-        let on_side: Vec<bool> = m
-            .schedules
-            .iter()
-            .map(|s| {
-                let r = s.region();
-                r.roi.distance_to_side(s.side(), r.local(s.goal())).abs() < 1e-6
-            })
-            .collect();
         to_goal.extend(positions.iter().enumerate().map(|(i, &p)| {
-            let g = m.group_of.get(i).copied().unwrap_or(0);
-            let s = &m.schedules[g];
-            let r = s.region();
+            let s = &m.schedules[m.group_of.get(i).copied().unwrap_or(0)];
             match m.goals.get(i) {
                 Some(&own) => p.distance(own),
-                None if on_side[g] => r.roi.distance_to_side(s.side(), r.local(p)).abs(),
+                None if s.goal_on_side() => s.distance_to_side(p).abs(),
                 None => p.distance(s.goal()),
             }
         }));

@@ -382,13 +382,27 @@ impl Schedule {
         if !early {
             return Some(false);
         }
-        (self.switch_on_arrival
-            && self
-                .region
-                .roi
-                .distance_to_side(leg.side, self.region.local(centroid))
-                <= self.arrive_distance)
-            .then_some(true)
+        (self.switch_on_arrival && self.arrived(centroid)).then_some(true)
+    }
+
+    /// Whether a swarm centred at `centroid` has arrived at the target side:
+    /// within `arrive_distance` of its line (docs/MODEL.md §4).
+    pub fn arrived(&self, centroid: DVec2) -> bool {
+        self.distance_to_side(centroid) <= self.arrive_distance
+    }
+
+    /// Distance from `p` (ROI coordinates) to the target side's line, positive
+    /// inside the region.
+    pub fn distance_to_side(&self, p: DVec2) -> f64 {
+        self.region
+            .roi
+            .distance_to_side(self.side(), self.region.local(p))
+    }
+
+    /// Whether the goal lies on the target side (the schemes' goals do; a
+    /// caller's may be any point).
+    pub fn goal_on_side(&self) -> bool {
+        self.distance_to_side(self.goal).abs() < 1e-6
     }
 
     /// When the next leg starts: now if the swarm arrived (or the leg had no
