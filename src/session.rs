@@ -183,12 +183,6 @@ fn replayed(refused: Option<LogError>, replayer: Option<&Replayer>) -> Result<()
     if let Some(e) = refused {
         return Err(e.into());
     }
-    if let Some(line) = replayer.and_then(Replayer::unflown) {
-        return Err(LogError::Line {
-            line,
-            message: "an order after the end of the scenario's run (its duration_s)".into(),
-        }
-        .into());
-    }
+    replayer.map_or(Ok(()), Replayer::finished)?;
     Ok(())
 }

@@ -5,8 +5,8 @@
 
 use crate::errors::{ActionLogError, SteerError};
 use crate::scenario::Scenario;
+use numpy::PyArray2;
 use numpy::ndarray::Array2;
-use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::time::Instant;
@@ -50,13 +50,11 @@ impl Simulation {
     fn centroid_arrived(&self) -> bool {
         let sim = self.sim();
         let states = sim.states();
-        let n = states.len() as f64;
         let c = states
             .iter()
             .fold(glam::DVec2::ZERO, |acc, s| acc + s.pos())
-            / n;
-        let sc = sim.scenario();
-        sc.world.roi.distance_to_side(sim.schedule().side(), c) <= sc.schedule.arrive_distance
+            / states.len() as f64;
+        sim.schedule().arrived(c)
     }
 }
 
@@ -246,23 +244,6 @@ impl Simulation {
     fn sensed_area(&self) -> f64 {
         self.sim().coverage().map_or(0.0, |g| g.sensed_area())
     }
-    /// The distance of each flying UAV to its nearest neighbour, m (∞ alone).
-    fn nearest<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        let s = self.sim().states();
-        let d: Vec<f64> = s
-            .iter()
-            .enumerate()
-            .map(|(i, a)| {
-                s.iter()
-                    .enumerate()
-                    .filter(|&(j, _)| j != i)
-                    .map(|(_, b)| a.pos().distance(b.pos()))
-                    .fold(f64::INFINITY, f64::min)
-            })
-            .collect();
-        PyArray1::from_vec(py, d)
-    }
-
     /// The run's metrics so far: the keys of ``surveil run --metrics``.
     fn metrics<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         json_to_py(
@@ -357,18 +338,9 @@ pub(crate) fn replay_json<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'p
     let sc = log.scenario().map_err(|e| fail(&e))?;
     let json = py.detach(|| -> Result<String, String> {
         let mut sim = Sim::new(&sc);
-        let mut r = Replayer::new(log);
-        while !sim.finished() {
-            if !r.before_step(&mut sim).map_err(|e| e.to_string())? {
-                break;
-            }
-            sim.step();
-        }
-        if let Some(line) = r.unflown() {
-            return Err(format!(
-                "line {line}: an order after the end of the scenario's run"
-            ));
-        }
+        Replayer::new(log)
+            .fly(&mut sim)
+            .map_err(|e| e.to_string())?;
         Ok(sim.summary().to_json())
     });
     json_to_py(py, &json.map_err(|e| fail(&e))?)

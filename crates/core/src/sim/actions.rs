@@ -268,6 +268,26 @@ impl Replayer {
         let a = self.log.actions.get(self.next)?;
         (a.order != Order::End).then(|| self.lines[self.next])
     }
+
+    /// After the run: an error at the first order left beyond its end.
+    pub fn finished(&self) -> Result<(), LogError> {
+        match self.unflown() {
+            Some(line) => Err(LogError::Line {
+                line,
+                message: "an order after the end of the scenario's run (its duration_s)".into(),
+            }),
+            None => Ok(()),
+        }
+    }
+
+    /// Flies `sim` through the log: each order before its step, to the step
+    /// the episode ended at (or the run's end).
+    pub fn fly(&mut self, sim: &mut Simulation) -> Result<(), LogError> {
+        while !sim.finished() && self.before_step(sim)? {
+            sim.step();
+        }
+        self.finished()
+    }
 }
 
 /// A simulation that logs every order given to it.
