@@ -6,6 +6,7 @@
 use super::base::to_point;
 use super::colors::{self, Rgba};
 use super::layout::Paths;
+use crate::coverage::region_cells;
 use crate::scenario::Scenario;
 use crate::sim::GridSnapshot;
 use crate::swarm::groups::group_of;
@@ -78,17 +79,11 @@ impl GroupView {
         g: &GridSnapshot,
     ) -> rerun::RecordingStreamResult<()> {
         for (k, r) in self.regions.iter().enumerate() {
-            let cols = index_range(r.origin.x, r.roi.width, g.cell, g.nx);
-            let rows = index_range(r.origin.y, r.roi.height, g.cell, g.ny);
             let (mut seen, mut n) = (0u64, 0u64);
-            for j in rows {
-                for i in cols.clone() {
-                    let c = DVec2::new((i as f64 + 0.5) * g.cell, (j as f64 + 0.5) * g.cell);
-                    let idx = j * g.nx + i;
-                    if r.contains(c) && !g.ages[idx].is_nan() {
-                        n += 1;
-                        seen += u64::from(g.seen[idx]);
-                    }
+            for (idx, _) in region_cells(r, g.cell, g.nx, g.ny) {
+                if !g.ages[idx].is_nan() {
+                    n += 1;
+                    seen += u64::from(g.seen[idx]);
                 }
             }
             if n > 0 {
@@ -100,12 +95,4 @@ impl GroupView {
         }
         Ok(())
     }
-}
-
-/// The cells (of side `cell`, `count` of them) whose centres may lie in
-/// `[from, from + len]`.
-fn index_range(from: f64, len: f64, cell: f64, count: usize) -> std::ops::Range<usize> {
-    let lo = ((from / cell).floor().max(0.0) as usize).min(count);
-    let hi = (((from + len) / cell).ceil().max(0.0) as usize).min(count);
-    lo..hi
 }

@@ -46,18 +46,11 @@ impl CoverageGrid {
     /// (s) of the cells whose centres lie in `region` (0 and 0 with none).
     pub fn region_stats(&self, region: &Region, dt: f64) -> (f64, f64) {
         let (mut seen, mut n, mut age) = (0u64, 0u64, 0u64);
-        for j in 0..self.ny {
-            for i in 0..self.nx {
-                let c = DVec2::new((i as f64 + 0.5) * self.cell, (j as f64 + 0.5) * self.cell);
-                if !region.contains(c) {
-                    continue;
-                }
-                let idx = j * self.nx + i;
-                if let Some(a) = self.age_steps(idx) {
-                    n += 1;
-                    age += u64::from(a);
-                    seen += u64::from(self.was_seen(idx));
-                }
+        for (idx, _) in region_cells(region, self.cell, self.nx, self.ny) {
+            if let Some(a) = self.age_steps(idx) {
+                n += 1;
+                age += u64::from(a);
+                seen += u64::from(self.was_seen(idx));
             }
         }
         if n == 0 {
@@ -65,4 +58,28 @@ impl CoverageGrid {
         }
         (seen as f64 / n as f64, age as f64 * dt / n as f64)
     }
+}
+
+/// The cells of an `nx × ny` grid of side `cell` whose centres lie in
+/// `region`: each cell's index (row-major from y = 0) and centre, row by
+/// row; only the rows and columns that can hold such a centre are visited.
+pub fn region_cells(
+    region: &Region,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+) -> impl Iterator<Item = (usize, DVec2)> + '_ {
+    let span = |from: f64, len: f64, count: usize| {
+        let lo = ((from / cell).floor().max(0.0) as usize).min(count);
+        let hi = (((from + len) / cell).ceil().max(0.0) as usize).min(count);
+        lo..hi
+    };
+    let cols = span(region.origin.x, region.roi.width, nx);
+    let rows = span(region.origin.y, region.roi.height, ny);
+    rows.flat_map(move |j| cols.clone().map(move |i| (i, j)))
+        .map(move |(i, j)| {
+            let c = DVec2::new((i as f64 + 0.5) * cell, (j as f64 + 0.5) * cell);
+            (j * nx + i, c)
+        })
+        .filter(move |(_, c)| region.contains(*c))
 }

@@ -11,6 +11,7 @@
 
 mod bands;
 mod blocks;
+pub use blocks::region_cells;
 pub mod spans;
 
 use crate::world::World;

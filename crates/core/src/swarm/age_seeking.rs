@@ -2,7 +2,7 @@
 //! of the age map is oldest, and which third of that band. A scheme beyond
 //! the article, on the same fields and dynamics as its three.
 
-use crate::coverage::CoverageGrid;
+use crate::coverage::{CoverageGrid, region_cells};
 use crate::world::{Region, Roi, Side};
 use glam::DVec2;
 
@@ -50,25 +50,17 @@ pub fn choose(grid: &CoverageGrid, region: &Region, current: Side) -> (Side, f64
     let sides = candidates(current);
     // (sum of ages in steps, cells) per side and segment.
     let mut tally = [[(0.0_f64, 0_u64); SEGMENTS]; 3];
-    let cell = grid.cell();
-    for j in 0..grid.ny() {
-        for i in 0..grid.nx() {
-            let idx = j * grid.nx() + i;
-            let Some(age) = grid.age_steps(idx) else {
-                continue;
-            };
-            let c = DVec2::new((i as f64 + 0.5) * cell, (j as f64 + 0.5) * cell);
-            if !region.contains(c) {
-                continue;
-            }
-            let c = region.local(c);
-            for (k, &side) in sides.iter().enumerate() {
-                if roi.distance_to_side(side, c) < BAND_DEPTH * across(roi, side) {
-                    let seg = ((along(roi, side, c) * SEGMENTS as f64) as usize).min(SEGMENTS - 1);
-                    let t = &mut tally[k][seg];
-                    t.0 += f64::from(age);
-                    t.1 += 1;
-                }
+    for (idx, c) in region_cells(region, grid.cell(), grid.nx(), grid.ny()) {
+        let Some(age) = grid.age_steps(idx) else {
+            continue;
+        };
+        let c = region.local(c);
+        for (k, &side) in sides.iter().enumerate() {
+            if roi.distance_to_side(side, c) < BAND_DEPTH * across(roi, side) {
+                let seg = ((along(roi, side, c) * SEGMENTS as f64) as usize).min(SEGMENTS - 1);
+                let t = &mut tally[k][seg];
+                t.0 += f64::from(age);
+                t.1 += 1;
             }
         }
     }
