@@ -4,11 +4,11 @@
 
 use super::params::schedule_section;
 use super::rules::Check;
-use super::swarm::clear_of_everything;
+use super::swarm::{Place, clear_of_everything, layout_starts};
 use crate::metrics::MetricParams;
 use crate::named::Named;
 use crate::scenario::file::{GroupFile, IncidentFile, ScenarioFile};
-use crate::scenario::starts::{self, StartLayout};
+use crate::scenario::starts::StartLayout;
 use crate::scenario::{MAX_UAVS, ScenarioError};
 use crate::swarm::UavState;
 use crate::swarm::dynamics::DynamicsParams;
@@ -203,46 +203,25 @@ pub(super) fn groups(
             speed,
             cx.dt,
         )?;
-        // The group's line on its own entry side, in its region's coordinates.
-        let local = World {
-            roi: region.roi,
-            entry,
-            cell: cx.world.cell,
-            obstacles: Vec::new(),
-        };
-        let spacing = match (layout, file.swarm.spacing_m) {
-            (StartLayout::Spread, _) => starts::spread_spacing(&local, n),
-            (_, Some(v)) => check.positive("swarm.spacing_m", v)?,
-            (_, None) => file.fields.safe_radius_m,
-        };
-        if layout != StartLayout::Grid && n > 1 && spacing <= cx.metrics.collide_distance {
-            return Err(check.err(
-                &key("uavs"),
-                format!(
-                    "start spacing {spacing} m puts UAVs within the collision distance {} m of each other",
-                    cx.metrics.collide_distance
-                ),
-            ));
-        }
-        let inset = check.non_negative("swarm.inset_m", file.swarm.inset_m)?;
         let first = states.len();
-        if layout == StartLayout::Grid {
-            // A lattice over the group's region, clear of the world's obstacles.
-            let clearance = cx.safe_radius;
-            let lattice = starts::grid_in(cx.world, region, entry, n, inset, clearance, speed)
-                .map_err(|m| check.err(&key("uavs"), m))?;
-            states.extend(lattice);
-        } else {
-            states.extend(
-                starts::line(&local, n, spacing, inset, speed)
-                    .into_iter()
-                    .map(|mut s| {
-                        let p = region.global(s.pos());
-                        (s.x, s.y) = (p.x, p.y);
-                        s
-                    }),
-            );
-        }
+        let (count_key, spacing_key) = (key("uavs"), key("uavs"));
+        let place = Place {
+            world: cx.world,
+            region,
+            entry,
+            n,
+            count_key: &count_key,
+            spacing_key: &spacing_key,
+        };
+        states.extend(layout_starts(
+            check,
+            file,
+            layout,
+            &place,
+            cx.metrics,
+            cx.safe_radius,
+            speed,
+        )?);
         groups.push(Group {
             name: g.name.clone().unwrap_or_else(|| format!("group {k}")),
             uavs: first..states.len(),

@@ -10,7 +10,7 @@ use crate::swarm::UavState;
 use crate::swarm::dynamics::DynamicsParams;
 use crate::swarm::fields::FieldParams;
 use crate::swarm::neighbours::NeighbourGrid;
-use crate::world::{ObstacleIndex, World};
+use crate::world::{ObstacleIndex, Region, Side, World};
 
 pub(super) fn dynamics(
     check: &Check,
@@ -92,38 +92,23 @@ pub(super) fn starts(
                     format!("must be from 1 to {MAX_UAVS}, got {n}"),
                 ));
             }
-            let spacing = match s.spacing_m {
-                Some(v) => check.positive("swarm.spacing_m", v)?,
-                // The file's R_safe: a reach that follows the speed does not move the starts.
-                None => file_safe_radius,
+            let place = Place {
+                world,
+                region: Region::whole(world.roi),
+                entry: world.entry,
+                n,
+                count_key: "swarm.uavs",
+                spacing_key: "swarm.spacing_m",
             };
-            let inset = check.non_negative("swarm.inset_m", s.inset_m)?;
-            let spacing = match layout {
-                StartLayout::Spread => starts::spread_spacing(world, n),
-                _ => spacing,
-            };
-            match layout {
-                StartLayout::Line | StartLayout::Spread => {
-                    if n > 1 && spacing <= metrics.collide_distance {
-                        let key = if layout == StartLayout::Spread {
-                            "swarm.uavs"
-                        } else {
-                            "swarm.spacing_m"
-                        };
-                        return Err(check.err(
-                            key,
-                            format!(
-                                "start spacing {spacing} m puts UAVs within the collision distance {} m \
-                                 of each other",
-                                metrics.collide_distance
-                            ),
-                        ));
-                    }
-                    starts::line(world, n, spacing, inset, speed)
-                }
-                StartLayout::Grid => starts::grid(world, n, inset, fields.safe_radius, speed)
-                    .map_err(|m| check.err("swarm.uavs", m))?,
-            }
+            layout_starts(
+                check,
+                file,
+                layout,
+                &place,
+                metrics,
+                fields.safe_radius,
+                speed,
+            )?
         }
     };
     let explicit = s.starts.is_some();
@@ -137,6 +122,86 @@ pub(super) fn starts(
         metrics,
     )?;
     Ok(states)
+}
+
+/// Where `n` UAVs of the layout start: in `region` (the ROI, or a group's),
+/// from `entry`; errors under `count_key` (the count) and `spacing_key`.
+pub(super) struct Place<'a> {
+    pub(super) world: &'a World,
+    pub(super) region: Region,
+    pub(super) entry: Side,
+    pub(super) n: usize,
+    pub(super) count_key: &'a str,
+    pub(super) spacing_key: &'a str,
+}
+
+/// The line, the spread line or the lattice of `place`'s UAVs (the file's
+/// `swarm.spacing_m` and `inset_m`; a lattice clear of the obstacles by
+/// `safe_radius`).
+pub(super) fn layout_starts(
+    check: &Check,
+    file: &ScenarioFile,
+    layout: StartLayout,
+    place: &Place<'_>,
+    metrics: &MetricParams,
+    safe_radius: f64,
+    speed: f64,
+) -> Result<Vec<UavState>, ScenarioError> {
+    let (s, n, region) = (&file.swarm, place.n, place.region);
+    let spacing = match s.spacing_m {
+        Some(v) => check.positive("swarm.spacing_m", v)?,
+        // The file's R_safe: a reach that follows the speed does not move the starts.
+        None => file.fields.safe_radius_m,
+    };
+    let inset = check.non_negative("swarm.inset_m", s.inset_m)?;
+    // The line in the region's own coordinates.
+    let local = World {
+        roi: region.roi,
+        entry: place.entry,
+        cell: place.world.cell,
+        obstacles: Vec::new(),
+    };
+    let spacing = match layout {
+        StartLayout::Spread => starts::spread_spacing(&local, n),
+        _ => spacing,
+    };
+    match layout {
+        StartLayout::Line | StartLayout::Spread => {
+            if n > 1 && spacing <= metrics.collide_distance {
+                let key = if layout == StartLayout::Spread {
+                    place.count_key
+                } else {
+                    place.spacing_key
+                };
+                return Err(check.err(
+                    key,
+                    format!(
+                        "start spacing {spacing} m puts UAVs within the collision distance {} m \
+                         of each other",
+                        metrics.collide_distance
+                    ),
+                ));
+            }
+            Ok(starts::line(&local, n, spacing, inset, speed)
+                .into_iter()
+                .map(|mut u| {
+                    let p = region.global(u.pos());
+                    (u.x, u.y) = (p.x, p.y);
+                    u
+                })
+                .collect())
+        }
+        StartLayout::Grid => starts::grid_in(
+            place.world,
+            region,
+            place.entry,
+            n,
+            inset,
+            safe_radius,
+            speed,
+        )
+        .map_err(|m| check.err(place.count_key, m)),
+    }
 }
 
 pub(super) fn clear_of_everything(
