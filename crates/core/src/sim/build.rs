@@ -171,6 +171,7 @@ impl Simulation {
                 saturated: vec![false; n],
                 bank: vec![0.0; n],
                 to_goal: vec![0.0; n],
+                centroids: Vec::new(),
                 near: neighbours(&sc),
                 ..Work::default()
             },

@@ -29,6 +29,7 @@ use crate::swarm::schedule::{GoalRule, Schedule, Scheme};
 use crate::swarm::sensing::Sight;
 use crate::world::{ObstacleIndex, wrap_angle};
 use forces::{FieldEnv, Refresh};
+use glam::DVec2;
 use state::{EventLog, Model, StageRecord, Stats, Work};
 use std::sync::Arc;
 
@@ -299,9 +300,12 @@ impl Simulation {
         self.apply_incidents();
         if !self.finished() {
             let t = self.time();
-            for g in 0..self.model.schedules.len() {
-                self.advance_group(g, t);
+            let mut centroids = std::mem::take(&mut self.work.centroids);
+            self.centroids(&mut centroids);
+            for (g, &centroid) in centroids.iter().enumerate() {
+                self.advance_group(g, t, centroid);
             }
+            self.work.centroids = centroids;
         }
         self.refresh_stage0();
     }
@@ -309,8 +313,8 @@ impl Simulation {
     /// Advances group `g`'s schedule to `t` from its UAVs' centroid (a group
     /// with none left keeps its goal); a switch is an event, and under the
     /// per-UAV rule draws its UAVs' goals.
-    fn advance_group(&mut self, g: usize, t: f64) {
-        let Some(centroid) = self.centroid_of(g) else {
+    fn advance_group(&mut self, g: usize, t: f64, centroid: Option<DVec2>) {
+        let Some(centroid) = centroid else {
             return;
         };
         let switch = if self.model.schedules[g].scheme() == Scheme::AgeSeeking {

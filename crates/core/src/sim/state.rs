@@ -76,6 +76,8 @@ pub(super) struct Work {
     pub(super) bank: Vec<f64>,
     /// Each UAV's distance to its goal (to the goal's side, where it lies on one).
     pub(super) to_goal: Vec<f64>,
+    /// Each group's centroid at the step's end.
+    pub(super) centroids: Vec<Option<DVec2>>,
 }
 
 /// The metric accumulators: coverage, turns, safety, time averages, samples.

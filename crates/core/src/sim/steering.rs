@@ -212,19 +212,23 @@ impl Simulation {
         states.iter().map(UavState::pos).sum::<DVec2>() / states.len() as f64
     }
 
-    /// The centroid of group `g`'s UAVs (`None` when none is left). One
-    /// group: the swarm's.
-    pub(super) fn centroid_of(&self, g: usize) -> Option<DVec2> {
+    /// The centroid of each group's UAVs (`None` for a group with none
+    /// left), in one pass over the swarm, into `out`. One group: the swarm's.
+    /// Each group's sum runs in slot order, as a pass over that group alone
+    /// would.
+    pub(super) fn centroids(&self, out: &mut Vec<Option<DVec2>>) {
         let m = &self.model;
+        out.clear();
         if m.schedules.len() == 1 {
-            return (!m.states.is_empty()).then(|| self.centroid());
+            out.push((!m.states.is_empty()).then(|| self.centroid()));
+            return;
         }
-        let (sum, n) = m
-            .states
-            .iter()
-            .zip(&m.group_of)
-            .filter(|&(_, &k)| k == g)
-            .fold((DVec2::ZERO, 0usize), |(s, n), (u, _)| (s + u.pos(), n + 1));
-        (n > 0).then(|| sum / n as f64)
+        let mut sums = vec![(DVec2::ZERO, 0usize); m.schedules.len()];
+        for (u, &k) in m.states.iter().zip(&m.group_of) {
+            let (s, n) = &mut sums[k];
+            *s += u.pos();
+            *n += 1;
+        }
+        out.extend(sums.into_iter().map(|(s, n)| (n > 0).then(|| s / n as f64)));
     }
 }

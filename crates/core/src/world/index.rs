@@ -1,6 +1,8 @@
-//! [`ObstacleIndex`]: a bounding-volume hierarchy (parry's [`Bvh`]) over the
-//! obstacles' boxes, so that a UAV's queries touch only the obstacles near it
-//! and hundreds of obstacles cost little more than a few.
+//! [`ObstacleIndex`]: the obstacles' boxes bucketed on a uniform grid (for
+//! the box queries every UAV makes every step) and in a bounding-volume
+//! hierarchy (parry's [`Bvh`], for the nearest obstacle), so that a UAV's
+//! queries touch only the obstacles near it and thousands of obstacles cost
+//! little more than a few.
 
 use super::obstacle::Obstacle;
 use glam::DVec2;
@@ -11,11 +13,101 @@ use parry2d_f64::query::PointProjection;
 /// Up to this many obstacles a scan of their boxes is as quick as the tree.
 const SCAN_MAX: usize = 8;
 
-/// The obstacles' axis-aligned boxes, in a tree when there are many.
+/// The obstacles' axis-aligned boxes, in buckets and a tree when there are many.
 #[derive(Clone)]
 pub struct ObstacleIndex {
     boxes: Vec<Aabb>,
     bvh: Option<Bvh>,
+    buckets: Option<Buckets>,
+}
+
+/// A uniform grid over the boxes' bounds, about one bucket per obstacle;
+/// each bucket lists, ascending, the obstacles whose box meets it.
+#[derive(Clone)]
+struct Buckets {
+    lo: DVec2,
+    inv: f64,
+    nx: usize,
+    ny: usize,
+    /// Bucket `b`'s obstacles are `items[starts[b]..starts[b + 1]]`.
+    starts: Vec<usize>,
+    items: Vec<usize>,
+    /// Each box's lowest bucket, column and row.
+    first: Vec<(usize, usize)>,
+}
+
+impl Buckets {
+    fn new(boxes: &[Aabb]) -> Self {
+        let (lo, hi) = boxes.iter().fold(
+            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+            |(lo, hi), b| (lo.min(b.mins), hi.max(b.maxs)),
+        );
+        let size = hi - lo;
+        // About one bucket per obstacle, never more than 4 per obstacle.
+        let side = (size.x * size.y / boxes.len() as f64)
+            .sqrt()
+            .max(size.max_element() / (2 * boxes.len()) as f64)
+            .max(1e-9);
+        let count = |len: f64| ((len / side).ceil() as usize).clamp(1, 2 * boxes.len());
+        let mut b = Self {
+            lo,
+            inv: 1.0 / side,
+            nx: count(size.x),
+            ny: count(size.y),
+            starts: Vec::new(),
+            items: Vec::new(),
+            first: Vec::with_capacity(boxes.len()),
+        };
+        let mut lists = vec![Vec::new(); b.nx * b.ny];
+        for (k, a) in boxes.iter().enumerate() {
+            let (c0, c1) = (b.cell(a.mins), b.cell(a.maxs));
+            b.first.push(c0);
+            for j in c0.1..=c1.1 {
+                for i in c0.0..=c1.0 {
+                    lists[j * b.nx + i].push(k);
+                }
+            }
+        }
+        b.starts.push(0);
+        for list in lists {
+            b.items.extend(list);
+            b.starts.push(b.items.len());
+        }
+        b
+    }
+
+    /// The bucket of `p`, clamped to the grid (infinite coordinates too).
+    #[inline]
+    fn cell(&self, p: DVec2) -> (usize, usize) {
+        let at = (p - self.lo) * self.inv;
+        (
+            at.x.clamp(0.0, (self.nx - 1) as f64) as usize,
+            at.y.clamp(0.0, (self.ny - 1) as f64) as usize,
+        )
+    }
+
+    /// Every box meeting `query`, once each: a box is taken in the first
+    /// bucket of the query's range that it meets.
+    fn query(&self, boxes: &[Aabb], query: &Aabb, out: &mut Vec<usize>) {
+        let (c0, c1) = (self.cell(query.mins), self.cell(query.maxs));
+        for j in c0.1..=c1.1 {
+            for i in c0.0..=c1.0 {
+                let b = j * self.nx + i;
+                for &k in &self.items[self.starts[b]..self.starts[b + 1]] {
+                    let (fi, fj) = self.first[k];
+                    if (fi.max(c0.0), fj.max(c0.1)) == (i, j) && meets(&boxes[k], query) {
+                        out.push(k);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Whether two boxes meet (touching counts).
+#[inline]
+fn meets(a: &Aabb, b: &Aabb) -> bool {
+    a.mins.cmple(b.maxs).all() && b.mins.cmple(a.maxs).all()
 }
 
 impl std::fmt::Debug for ObstacleIndex {
@@ -40,9 +132,14 @@ impl ObstacleIndex {
                 Aabb::new(lo, hi)
             })
             .collect();
-        let bvh =
-            (boxes.len() > SCAN_MAX).then(|| Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes));
-        Self { boxes, bvh }
+        let many = boxes.len() > SCAN_MAX;
+        let bvh = many.then(|| Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes));
+        let buckets = many.then(|| Buckets::new(&boxes));
+        Self {
+            boxes,
+            bvh,
+            buckets,
+        }
     }
 
     /// Writes into `out`, ascending, every obstacle whose box comes within the
@@ -51,18 +148,16 @@ impl ObstacleIndex {
     pub fn near(&self, p: DVec2, r: f64, out: &mut Vec<usize>) {
         out.clear();
         let query = Aabb::new(p - DVec2::splat(r), p + DVec2::splat(r));
-        match &self.bvh {
-            Some(bvh) => {
-                out.extend(bvh.intersect_aabb(&query).map(|k| k as usize));
+        match &self.buckets {
+            Some(buckets) => {
+                buckets.query(&self.boxes, &query, out);
                 out.sort_unstable();
             }
             None => out.extend(
                 self.boxes
                     .iter()
                     .enumerate()
-                    .filter(|(_, b)| {
-                        b.mins.cmple(query.maxs).all() && query.mins.cmple(b.maxs).all()
-                    })
+                    .filter(|(_, b)| meets(b, &query))
                     .map(|(k, _)| k),
             ),
         }
@@ -128,7 +223,7 @@ mod tests {
     #[test]
     fn tree_queries_equal_a_scan_of_every_obstacle() {
         let mut rng = ChaCha8Rng::seed_from_u64(11);
-        for m in [0, 3, 9, 200] {
+        for m in [0, 3, 9, 200, 2000] {
             let obs = obstacles(&mut rng, m);
             let index = ObstacleIndex::new(&obs);
             let mut got = Vec::new();
@@ -137,8 +232,16 @@ mod tests {
                     rng.random_range(-500.0..5500.0),
                     rng.random_range(-500.0..5500.0),
                 );
-                let r = rng.random_range(0.0..400.0);
+                let r = if rng.random_bool(0.05) {
+                    f64::INFINITY
+                } else {
+                    rng.random_range(0.0..400.0)
+                };
                 index.near(p, r, &mut got);
+                // Exactly the boxes a scan of them all finds, once each.
+                let q = Aabb::new(p - DVec2::splat(r), p + DVec2::splat(r));
+                let scan: Vec<usize> = (0..m).filter(|&k| meets(&index.boxes[k], &q)).collect();
+                assert_eq!(got, scan, "m {m} at {p} r {r}");
                 for (k, o) in obs.iter().enumerate() {
                     // Everything within r is a candidate.
                     if o.signed_distance(p) <= r {

@@ -195,7 +195,7 @@ impl Obstacle {
             && self
                 .pieces
                 .iter()
-                .any(|c| c.distance_to_local_point(apex, true) <= r)
+                .any(|c| convex_within(c.points(), apex, r))
     }
 
     /// Whether the polygon meets the sector of radius `r` and half angle
@@ -250,7 +250,7 @@ impl Obstacle {
                 convex_polygons_intersection_points(&tri, piece.points(), &mut clipped);
                 if clipped.len() >= 3 {
                     if let Some(q) = ConvexPolygon::from_convex_polyline(clipped.clone())
-                        && q.distance_to_local_point(apex, true) <= r
+                        && convex_within(q.points(), apex, r)
                     {
                         return true;
                     }
@@ -261,6 +261,34 @@ impl Obstacle {
         }
         false
     }
+}
+
+/// Whether the convex polygon `pts` comes within `r` of `p`: `p` inside it
+/// (on no edge's outer side, either winding), or an edge within `r`. Parry's
+/// `distance_to_local_point(p, true) <= r` answers the same (the test
+/// checks it away from exact ties) through GJK, several times slower on
+/// these few edges; squared distances need no root.
+#[inline]
+fn convex_within(pts: &[DVec2], p: DVec2, r: f64) -> bool {
+    let r2 = r * r;
+    let (mut lo, mut hi) = (0.0_f64, 0.0_f64);
+    for (k, &a) in pts.iter().enumerate() {
+        let e = pts[(k + 1) % pts.len()] - a;
+        let w = p - a;
+        let side = e.perp_dot(w);
+        lo = lo.min(side);
+        hi = hi.max(side);
+        let e2 = e.length_squared();
+        let t = if e2 > 0.0 {
+            (w.dot(e) / e2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        if (w - e * t).length_squared() <= r2 {
+            return true;
+        }
+    }
+    !pts.is_empty() && (lo >= 0.0 || hi <= 0.0)
 }
 
 /// Whether a counter-clockwise polygon is convex (no reflex vertex).

@@ -90,3 +90,58 @@ fn sector_sees_ahead_not_behind_nor_beyond_range() {
     assert!(!far.intersects_sector(apex, half, 150.0, 0.01));
     assert!(far.intersects_sector(apex, half, 152.0, 0.01));
 }
+
+#[test]
+fn disk_overlap_answers_as_parrys_distance_does() {
+    use parry2d_f64::query::PointQuery;
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    let mut shapes = vec![l_shape()];
+    for k in 0..40 {
+        let c = DVec2::new(rng.random_range(0.0..2000.0), rng.random_range(0.0..2000.0));
+        let sides = rng.random_range(3..9);
+        let r = rng.random_range(20.0..200.0);
+        let v: Vec<[f64; 2]> = (0..sides)
+            .map(|i| {
+                let a =
+                    std::f64::consts::TAU * (i as f64 + rng.random_range(-0.3..0.3)) / sides as f64;
+                [c.x + r * a.cos(), c.y + r * a.sin()]
+            })
+            .collect();
+        shapes.push(Obstacle::new(format!("o{k}"), &v).unwrap());
+    }
+    let (mut met, mut missed, mut inside) = (0, 0, 0);
+    for o in &shapes {
+        for _ in 0..400 {
+            let apex = o.centre
+                + DVec2::new(
+                    rng.random_range(-400.0..400.0),
+                    rng.random_range(-400.0..400.0),
+                );
+            let r = rng.random_range(0.0..250.0);
+            // parry's GJK distance to the nearest piece, the reference.
+            let d = o
+                .pieces
+                .iter()
+                .map(|c| c.distance_to_local_point(apex, true))
+                .fold(f64::INFINITY, f64::min);
+            if (d - r).abs() < 1e-7 {
+                continue;
+            }
+            assert_eq!(
+                o.intersects_disk(apex, r),
+                d <= r,
+                "{} at {apex} r {r}: d {d}",
+                o.name
+            );
+            met += usize::from(d <= r);
+            missed += usize::from(d > r);
+            inside += usize::from(d == 0.0);
+        }
+    }
+    // Every branch was taken: inside, an edge within r, none within r.
+    assert!(
+        met > 1000 && missed > 1000 && inside > 100,
+        "{met} {missed} {inside}"
+    );
+}
