@@ -101,6 +101,9 @@ impl Logger {
 
     pub(super) fn log_goal(&mut self, f: &Frame) -> Result<(), VizError> {
         // The cell-based scheme has per-UAV targets (`world/targets`), no shared goal.
+        if !f.group_goals.is_empty() {
+            return self.log_group_goals(f);
+        }
         if !f.targets.is_empty() || self.drawn.last_goal == Some((f.target_side, f.goal)) {
             return Ok(());
         }
@@ -136,6 +139,35 @@ impl Logger {
         Ok(())
     }
 
+    /// Every group's goal, and the side it lies on drawn along its own
+    /// region, in the group's colour (when one changed).
+    fn log_group_goals(&mut self, f: &Frame) -> Result<(), VizError> {
+        let Some(groups) = &self.groups else {
+            return Ok(());
+        };
+        if self.drawn.group_goals == f.group_goals {
+            return Ok(());
+        }
+        self.drawn.group_goals.clone_from(&f.group_goals);
+        let marks = groups.goal_marks(&f.group_goals);
+        self.rec.log(
+            self.p.at("world/goal"),
+            &rerun::Points2D::new(marks.iter().map(|m| to_point(m.goal)))
+                .with_colors(marks.iter().map(|m| m.color))
+                .with_radii([rerun::Radius::new_ui_points(5.0)])
+                .with_draw_order(50.0),
+        )?;
+        let sides = marks.iter().filter_map(|m| m.side);
+        self.rec.log(
+            self.p.at("world/goal/side"),
+            &rerun::LineStrips2D::new(sides.map(|(a, b)| [to_point(a), to_point(b)]))
+                .with_colors(marks.iter().filter(|m| m.side.is_some()).map(|m| m.color))
+                .with_radii([rerun::Radius::new_ui_points(3.0)])
+                .with_draw_order(15.0),
+        )?;
+        Ok(())
+    }
+
     pub(super) fn log_metrics(&self, f: &Frame) -> Result<(), VizError> {
         let values = [
             ("metrics/coverage", f.coverage),
@@ -158,7 +190,7 @@ impl Logger {
             &self.p,
             f,
             &self.scene.obstacle_names,
-            self.sampling.large,
+            (self.sampling.large, self.groups.is_some()),
         )?;
         Ok(())
     }

@@ -143,38 +143,54 @@ pub fn is_routine(kind: &EventKind) -> bool {
     )
 }
 
-/// The summary line of a frame's routine events, e.g. `"12 near misses, 3 stuck"`.
+/// Whether a large swarm logs `kind` as a count: the routine warnings, and
+/// with several groups their goal switches (a hundred groups switch in the
+/// same frame).
+pub fn is_counted(kind: &EventKind, grouped: bool) -> bool {
+    is_routine(kind) || (grouped && matches!(kind, EventKind::SchemeSwitch(_)))
+}
+
+/// The summary line of a frame's counted events, e.g. `"12 near misses, 3 stuck"`.
 pub fn summarise<'a>(events: impl IntoIterator<Item = &'a Event>) -> String {
-    let mut counts = [0usize; 4];
+    let mut counts = [0usize; 5];
     for e in events {
         match e.kind {
             EventKind::NearMiss { .. } => counts[0] += 1,
             EventKind::Stuck { .. } => counts[1] += 1,
             EventKind::Escape { .. } => counts[2] += 1,
             EventKind::Oscillation { .. } => counts[3] += 1,
+            EventKind::SchemeSwitch(_) => counts[4] += 1,
             _ => {}
         }
     }
-    ["near misses", "stuck", "escapes", "oscillations"]
-        .iter()
-        .zip(counts)
-        .filter(|(_, c)| *c > 0)
-        .map(|(name, c)| format!("{c} {name}"))
-        .collect::<Vec<_>>()
-        .join(", ")
+    [
+        "near misses",
+        "stuck",
+        "escapes",
+        "oscillations",
+        "group goal switches",
+    ]
+    .iter()
+    .zip(counts)
+    .filter(|(_, c)| *c > 0)
+    .map(|(name, c)| format!("{c} {name}"))
+    .collect::<Vec<_>>()
+    .join(", ")
 }
 
 /// Logs a frame's events into the text log and as markers; a `large` swarm's
-/// routine events as one count line (see [`is_routine`]).
+/// counted events (see [`is_counted`]; `grouped`: it flies several groups)
+/// as one count line.
 pub fn log(
     rec: &RecordingStream,
     p: &Paths,
     f: &Frame,
     obstacles: &[String],
-    large: bool,
+    (large, grouped): (bool, bool),
 ) -> Result<(), rerun::RecordingStreamError> {
+    let counted = |e: &Event| large && is_counted(&e.kind, grouped);
     if large {
-        let routine: Vec<&Event> = f.events.iter().filter(|e| is_routine(&e.kind)).collect();
+        let routine: Vec<&Event> = f.events.iter().filter(|e| counted(e)).collect();
         if !routine.is_empty() {
             set_time(rec, f.t, f.step);
             let text = format!(
@@ -189,7 +205,7 @@ pub fn log(
             )?;
         }
     }
-    for e in f.events.iter().filter(|e| !(large && is_routine(&e.kind))) {
+    for e in f.events.iter().filter(|e| !counted(e)) {
         let (level, text) = describe(e, obstacles);
         set_time(rec, e.t, e.step);
         rec.log(p.at("events"), &rerun::TextLog::new(text).with_level(level))?;

@@ -10,9 +10,21 @@ use crate::coverage::region_cells;
 use crate::scenario::Scenario;
 use crate::sim::GridSnapshot;
 use crate::swarm::groups::group_of;
-use crate::world::Region;
+use crate::world::{Region, Side};
 use glam::DVec2;
 use rerun::RecordingStream;
+
+/// A group's goal as drawn: the point, the side it lies on (its ends, in
+/// the ROI's coordinates) and the group's colour.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GoalMark {
+    /// The goal point.
+    pub goal: DVec2,
+    /// The group's target side, when the goal lies on it.
+    pub side: Option<(DVec2, DVec2)>,
+    /// The group's colour.
+    pub color: Rgba,
+}
 
 /// The declared groups, as the logger draws them.
 pub struct GroupView {
@@ -40,6 +52,26 @@ impl GroupView {
     /// The colour of UAV `id`: its group's.
     pub fn color(&self, id: usize) -> Rgba {
         colors::uav(self.of_id.get(id).copied().unwrap_or(0))
+    }
+
+    /// Where each group's goal is drawn, from each group's (side, goal): the
+    /// goal in the group's colour, and the target side along the group's own
+    /// region when the goal lies on it.
+    pub fn goal_marks(&self, goals: &[(Side, DVec2)]) -> Vec<GoalMark> {
+        goals
+            .iter()
+            .zip(&self.regions)
+            .enumerate()
+            .map(|(k, (&(side, goal), r))| {
+                let on_side = r.roi.distance_to_side(side, r.local(goal)).abs() < 1e-6;
+                let (a, b) = r.roi.side_ends(side);
+                GoalMark {
+                    goal,
+                    side: on_side.then(|| (r.global(a), r.global(b))),
+                    color: colors::uav(k),
+                }
+            })
+            .collect()
     }
 
     /// Each group's outline, and the names of its coverage series.
@@ -94,5 +126,47 @@ impl GroupView {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::Roi;
+
+    #[test]
+    fn a_goal_on_its_side_is_drawn_along_its_own_region() {
+        let half = Roi {
+            width: 1000.0,
+            height: 2000.0,
+        };
+        let view = GroupView {
+            names: vec!["a".into(), "b".into()],
+            regions: vec![
+                Region::whole(half),
+                Region {
+                    origin: DVec2::new(1000.0, 0.0),
+                    roi: half,
+                },
+            ],
+            of_id: vec![0, 1],
+        };
+        let marks = view.goal_marks(&[
+            (Side::North, DVec2::new(500.0, 2000.0)),
+            // Inside the region, not on its east side: no side drawn.
+            (Side::East, DVec2::new(1500.0, 700.0)),
+        ]);
+        let (a, b) = marks[0].side.unwrap();
+        assert_eq!((a.y, b.y), (2000.0, 2000.0));
+        assert_eq!((a.x.min(b.x), a.x.max(b.x)), (0.0, 1000.0));
+        assert_eq!(marks[1].side, None);
+        assert_ne!(marks[0].color, marks[1].color);
+        let east = view.goal_marks(&[
+            (Side::North, DVec2::new(500.0, 2000.0)),
+            (Side::East, DVec2::new(2000.0, 700.0)),
+        ]);
+        let (a, b) = east[1].side.unwrap();
+        assert_eq!((a.x, b.x), (2000.0, 2000.0));
+        assert_eq!((a.y.min(b.y), a.y.max(b.y)), (0.0, 2000.0));
     }
 }

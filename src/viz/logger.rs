@@ -68,6 +68,8 @@ pub(super) struct Sampling {
 #[derive(Default)]
 pub(super) struct Drawn {
     pub(super) last_goal: Option<(Side, DVec2)>,
+    /// Each group's side and goal, as last drawn.
+    pub(super) group_goals: Vec<(Side, DVec2)>,
     pub(super) last_sensed: Option<Vec<usize>>,
     /// The no-fly zones last drawn (`None`: none drawn yet).
     pub(super) zones: Option<Vec<usize>>,
@@ -233,7 +235,12 @@ impl Logger {
         rec.log(
             p.at("world/paths"),
             &rerun::LineStrips2D::new(strips)
-                .with_colors(which.iter().map(|&k| colors::uav(self.sampling.tracked[k])))
+                .with_colors(which.iter().map(|&k| {
+                    let id = self.sampling.tracked[k];
+                    self.groups
+                        .as_ref()
+                        .map_or(colors::uav(id), |g| g.color(id))
+                }))
                 .with_radii([rerun::Radius::new_ui_points(1.0)])
                 .with_draw_order(30.0),
         )?;

@@ -100,12 +100,12 @@ const CASES: &[(&str, &str, &str)] = &[
     (
         "zero uavs",
         "name = \"t\"\n[swarm]\nuavs = 0\n",
-        "`swarm.uavs`: must be from 1 to 20000",
+        "`swarm.uavs`: must be from 1 to 100000",
     ),
     (
         "too many uavs",
-        "name = \"t\"\n[swarm]\nuavs = 50000\n",
-        "must be from 1 to 20000",
+        "name = \"t\"\n[swarm]\nuavs = 500000\n",
+        "must be from 1 to 100000",
     ),
     (
         "unknown scheme",

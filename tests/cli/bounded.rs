@@ -143,7 +143,7 @@ const CASES: &[(&str, &str, Option<&str>, Expect)] = &[
         "bench sizes beyond the limit, before any layout is built",
         "bench --sizes 6,5000000 -q --seconds 0.01",
         None,
-        Rejected(&["--sizes: 5000000 is not a swarm size: from 1 to 20000"]),
+        Rejected(&["--sizes: 5000000 is not a swarm size: from 1 to 100000"]),
     ),
     (
         "bench for a billion seconds a row",

@@ -643,6 +643,13 @@ fn groups_are_outlined_and_their_coverage_plotted() {
         f.roi.entry_side = "south".into();
     });
     let (_, msgs) = record(&sc, VizOptions::default(), 1);
+    // Each group's goal, and its target side drawn along its own half.
+    let points = rerun::Points2D::descriptor_positions().component;
+    let (_, goals) = rows_of::<rerun::components::Position2D>(&msgs, "/world/goal", points);
+    assert_eq!(goals, 2, "a goal per group");
+    let strips = rerun::LineStrips2D::descriptor_strips().component;
+    let (_, sides) = rows_of::<rerun::components::LineStrip2D>(&msgs, "/world/goal/side", strips);
+    assert_eq!(sides, 2, "a target side per group");
     let inv = inventory(msgs);
     check_layout(&inv);
     for k in 0..2 {

@@ -16,6 +16,8 @@ pub(super) struct Tally {
     pub(super) inside_now: i64,
     pub(super) covered: u64,
     pub(super) sum_outside: i64,
+    /// Cells whose visit ended (last seen at the previous stamp).
+    pub(super) left: u64,
     /// The revisit gaps that ended, in steps.
     pub(super) gaps: Vec<u32>,
 }
@@ -91,6 +93,7 @@ impl Band<'_> {
             cell.last_seen = prev;
             self.tally.inside_now -= 1;
             self.tally.sum_outside += i64::from(prev);
+            self.tally.left += 1;
         }
     }
 }

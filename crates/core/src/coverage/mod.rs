@@ -72,6 +72,12 @@ pub struct CoverageGrid {
     /// Each band's list of gaps, kept between stamps.
     band_gaps: Vec<Vec<u32>>,
     last_step: u32,
+    /// How many surveyable cells outside every disk were last seen at each
+    /// step from `seen_from` on (none before it): the oldest cell's step is
+    /// `seen_from`, which only moves forward, so the samples' age max needs
+    /// no scan of the grid.
+    outside_by_seen: std::collections::VecDeque<u32>,
+    seen_from: u32,
 }
 
 impl CoverageGrid {
@@ -130,6 +136,8 @@ impl CoverageGrid {
             next: Vec::new(),
             band_gaps: Vec::new(),
             last_step: 0,
+            outside_by_seen: [surveyable as u32].into(),
+            seen_from: 0,
         }
     }
 
@@ -222,6 +230,88 @@ impl CoverageGrid {
         };
         let old_disks = std::mem::take(&mut self.disks);
         let mut gaps = std::mem::take(&mut self.band_gaps);
+        if parts == 1 {
+            // One band over the whole grid, with nothing to allocate.
+            advance(0, &mut next, &old_disks);
+            let mut tally_gaps = gaps.pop().unwrap_or_default();
+            tally_gaps.clear();
+            let mut band = Band {
+                row0: 0,
+                rows: ny as i64,
+                nx: nx as i64,
+                cells: &mut self.cells,
+                tally: Tally {
+                    gaps: tally_gaps,
+                    ..Tally::default()
+                },
+            };
+            band.stamp(&next, &old_disks, step, prev_step);
+            let tally = band.tally;
+            gaps.clear();
+            gaps.push(self.absorb(tally, step, prev_step));
+        } else {
+            self.stamp_bands(&mut gaps, parts, &mut next, &old_disks, step, run, &advance);
+        }
+        self.band_gaps = gaps;
+        next.truncate(positions.len());
+        self.disks = next;
+        self.next = old_disks;
+        self.last_step = step;
+        // The oldest step still held by a cell outside every disk.
+        while self.seen_from < step && self.outside_by_seen.front().is_none_or(|&n| n == 0) {
+            self.outside_by_seen.pop_front();
+            self.seen_from += 1;
+        }
+    }
+
+    /// The count of cells outside every disk last seen at `step`.
+    fn outside_seen_at(&mut self, step: u32) -> &mut u32 {
+        let k = (step - self.seen_from) as usize;
+        if self.outside_by_seen.len() <= k {
+            self.outside_by_seen.resize(k + 1, 0);
+        }
+        &mut self.outside_by_seen[k]
+    }
+
+    /// Adds a band's tally of the stamp at `step` (after `prev`) to the
+    /// grid's; hands back its gap list, to reuse.
+    fn absorb(&mut self, t: Tally, step: u32, prev: u32) -> Vec<u32> {
+        self.inside_now = (self.inside_now as i64 + t.inside_now) as usize;
+        self.sum_outside = (self.sum_outside as i64 + t.sum_outside) as u64;
+        self.covered += t.covered as usize;
+        // Cells that entered a disk leave their step's count, those that left
+        // join the previous stamp's.
+        if t.covered > 0 {
+            *self.outside_seen_at(0) -= t.covered as u32;
+        }
+        *self.outside_seen_at(prev) += t.left as u32;
+        for &gap in &t.gaps {
+            *self.outside_seen_at(step - gap) -= 1;
+            let gap = gap as usize;
+            if self.gaps.len() <= gap {
+                self.gaps.resize(gap + 1, 0);
+            }
+            self.gaps[gap] += 1;
+        }
+        self.gap_count += t.gaps.len() as u64;
+        t.gaps
+    }
+
+    /// The stamp cut into `parts` jobs for `run`: the disks advanced in
+    /// chunks, then the cells stamped in bands of rows.
+    #[allow(clippy::too_many_arguments)]
+    fn stamp_bands(
+        &mut self,
+        gaps: &mut Vec<Vec<u32>>,
+        parts: usize,
+        next: &mut [DiskSpans],
+        old_disks: &[DiskSpans],
+        step: u32,
+        run: &dyn Fn(&mut [Task<'_>]),
+        advance: &(dyn Fn(usize, &mut [DiskSpans], &[DiskSpans]) + Sync),
+    ) {
+        let (nx, ny, n) = (self.nx, self.ny, next.len());
+        let prev_step = self.last_step;
         gaps.resize_with(parts, Vec::new);
         let rows = ny.div_ceil(parts);
         let mut bands: Vec<Band<'_>> = self
@@ -243,45 +333,25 @@ impl CoverageGrid {
                 }
             })
             .collect();
-        if parts == 1 {
-            advance(0, &mut next, &old_disks);
-            bands[0].stamp(&next, &old_disks, step, prev_step);
-        } else {
-            let chunk = n.div_ceil(parts);
-            let mut jobs: Vec<_> = next
-                .chunks_mut(chunk)
-                .zip(old_disks.chunks(chunk))
-                .enumerate()
-                .map(|(k, (new, old))| move || advance(k * chunk, new, old))
-                .collect();
-            run_each(run, &mut jobs);
-            let (new, old) = (&next, &old_disks);
-            let mut jobs: Vec<_> = bands
-                .iter_mut()
-                .map(|band| move || band.stamp(new, old, step, prev_step))
-                .collect();
-            run_each(run, &mut jobs);
+        let chunk = n.div_ceil(parts);
+        let mut jobs: Vec<_> = next
+            .chunks_mut(chunk)
+            .zip(old_disks.chunks(chunk))
+            .enumerate()
+            .map(|(k, (new, old))| move || advance(k * chunk, new, old))
+            .collect();
+        run_each(run, &mut jobs);
+        let new = &*next;
+        let mut jobs: Vec<_> = bands
+            .iter_mut()
+            .map(|band| move || band.stamp(new, old_disks, step, prev_step))
+            .collect();
+        run_each(run, &mut jobs);
+        let tallies: Vec<Tally> = bands.into_iter().map(|b| b.tally).collect();
+        for t in tallies {
+            let list = self.absorb(t, step, prev_step);
+            gaps.push(list);
         }
-        for band in bands {
-            let t = band.tally;
-            self.inside_now = (self.inside_now as i64 + t.inside_now) as usize;
-            self.sum_outside = (self.sum_outside as i64 + t.sum_outside) as u64;
-            self.covered += t.covered as usize;
-            for &gap in &t.gaps {
-                let gap = gap as usize;
-                if self.gaps.len() <= gap {
-                    self.gaps.resize(gap + 1, 0);
-                }
-                self.gaps[gap] += 1;
-            }
-            self.gap_count += t.gaps.len() as u64;
-            gaps.push(t.gaps);
-        }
-        self.band_gaps = gaps;
-        next.truncate(positions.len());
-        self.disks = next;
-        self.next = old_disks;
-        self.last_step = step;
     }
 
     /// Cells seen in the last stamped step.
@@ -331,10 +401,20 @@ impl CoverageGrid {
         }
     }
 
-    /// The largest age at the last stamped step, s (one branch-free pass for
-    /// the oldest cell outside every disk; a blocked cell's [`BLOCKED`] never
-    /// wins): what the time samples read, and [`age_stats`](Self::age_stats)'s `max`.
+    /// The largest age at the last stamped step, s: the age of the oldest
+    /// cell outside every disk (0 with none), from the counts kept by step,
+    /// with no pass over the grid. What the time samples read, and
+    /// [`age_stats`](Self::age_stats)'s `max`.
     pub fn age_max(&self, dt: f64) -> f64 {
+        if self.inside_now >= self.surveyable {
+            return 0.0;
+        }
+        f64::from(self.last_step - self.seen_from) * dt
+    }
+
+    /// [`age_max`](Self::age_max) by a pass over every cell, for the tests.
+    #[cfg(test)]
+    fn age_max_by_scan(&self, dt: f64) -> f64 {
         let oldest = self
             .cells
             .iter()

@@ -110,25 +110,33 @@ impl DiskSpans {
             prev.rows()
                 .filter(|&j| (j < g.j0 || j > g.j1) && !is_empty(prev.row(j))),
         );
-        for j in g.j0..=g.j1 {
-            let (a, b) = prev.row(j);
+        let rows = (g.j1 - g.j0 + 1).max(0) as usize;
+        self.spans.resize(rows, (1, 0));
+        // Row j of `prev` is its span k = j − prev.j0 (empty outside).
+        let offset = g.j0 - prev.j0;
+        for (k, span) in self.spans.iter_mut().enumerate() {
+            let j = g.j0 + k as i64;
+            let (a, b) = usize::try_from(offset + k as i64)
+                .ok()
+                .and_then(|k| prev.spans.get(k).copied())
+                .unwrap_or((1, 0));
             // Squared half-chord of the row: the end cells are inside when
             // their dx² is below it, their outer neighbours outside above it.
+            // The tests are and-ed without branches: most rows keep.
             let half2 = g.rc2 - dy * dy;
             let (inside, outside) = (half2 - margin, half2 + margin);
             let xa = (a as f64 + 0.5) * cell - p.x;
             let xb = (b as f64 + 0.5) * cell - p.x;
             let (xl, xr) = (xa - cell, xb + cell);
-            let keep = a <= b
-                && xa * xa <= inside
-                && xb * xb <= inside
-                && (a == 0 || xl * xl >= outside)
-                && (b == last || xr * xr >= outside);
-            let span = if keep { (a, b) } else { g.span(j) };
-            if span != (a, b) && !(is_empty(span) && a > b) {
+            let keep = (a <= b)
+                & (xa * xa <= inside)
+                & (xb * xb <= inside)
+                & ((a == 0) | (xl * xl >= outside))
+                & ((b == last) | (xr * xr >= outside));
+            *span = if keep { (a, b) } else { g.span(j) };
+            if !keep && *span != (a, b) && !(is_empty(*span) && a > b) {
                 self.changed.push(j);
             }
-            self.spans.push(span);
             kept += usize::from(keep);
             dy += cell;
         }

@@ -249,8 +249,10 @@ fn stamping_in_parts_gives_the_grid_one_part_gives() {
         assert_eq!(one.coverage(), parts.coverage());
         assert_eq!(one.mean_age(0.1), parts.mean_age(0.1));
         assert_eq!(one.gap_count(), parts.gap_count());
-        // The oldest cell, three ways: the samples' pass, the summary's, each cell's age.
-        assert_eq!(one.age_max(0.1), one.age_stats(0.1, 60.0).max);
+        // The oldest cell, three ways: from the counts by step (one part and
+        // several), a pass over the cells, each cell's age.
+        assert_eq!(one.age_max(0.1), one.age_max_by_scan(0.1), "step {step}");
+        assert_eq!(parts.age_max(0.1), one.age_max_by_scan(0.1), "step {step}");
         if step % 50 == 0 {
             let oldest = one
                 .ages(0.1)
@@ -308,4 +310,40 @@ fn block_ages_are_the_means_of_the_cells_ages_block_by_block() {
             );
         }
     }
+}
+
+#[test]
+fn the_oldest_cell_is_followed_by_its_step_without_a_scan() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+    let w = world(vec![]);
+    let (mut one, mut parts) = (CoverageGrid::new(&w), CoverageGrid::new(&w));
+    let serial = |jobs: &mut [Task<'_>]| jobs.iter_mut().for_each(|job| job());
+    let (mut younger, mut all_inside) = (0, 0);
+    for step in 1..=400u32 {
+        // Disks that jump anywhere: every cell is seen within a few steps,
+        // then the oldest keeps changing. A while every cell lies in one
+        // huge disk, then in none.
+        let (pos, rc): (Vec<DVec2>, f64) = match step {
+            200..=209 => (vec![DVec2::splat(500.0)], 2000.0),
+            210..=219 => (Vec::new(), 70.0),
+            _ => (
+                (0..60)
+                    .map(|_| {
+                        DVec2::new(rng.random_range(0.0..1000.0), rng.random_range(0.0..1000.0))
+                    })
+                    .collect(),
+                70.0,
+            ),
+        };
+        one.stamp(step, &pos, rc);
+        parts.stamp_with(step, &pos, rc, 3, &serial);
+        let want = one.age_max_by_scan(0.1);
+        assert_eq!(one.age_max(0.1), want, "step {step}");
+        assert_eq!(parts.age_max(0.1), want, "step {step}");
+        younger += usize::from(want > 0.0 && want < f64::from(step) * 0.1 - 1e-9);
+        all_inside += usize::from(one.seen_now() == one.surveyable());
+    }
+    assert!(younger > 300, "{younger}");
+    assert_eq!(all_inside, 10);
 }

@@ -119,6 +119,11 @@ pub struct Outcome {
 /// Steps between progress calls.
 const PROGRESS_STEPS: u64 = 256;
 
+/// Steps a headless run takes between two looks at its stop signal and
+/// progress ([`Simulation::advance`], which pipelines the coverage): about
+/// 25 ms of the paper run.
+const HEADLESS_STEPS: u64 = 32 * PROGRESS_STEPS;
+
 /// Runs `sim` to its end (or until stopped), handing due frames to `sink`
 /// after their step, and the last frame (with the grid) after the loop. A
 /// sink error stops the run and is returned.
@@ -140,13 +145,19 @@ pub fn drive<S: FrameSink>(
         frames += 1;
     }
     let mut last_report = Instant::now();
+    // Nothing looks at the run between its steps: they may go in batches.
+    let batched = how.cadence.is_none() && how.steer.is_none() && !paced;
     while !sim.finished() && !halted() {
         if let Some(steer) = how.steer.as_mut()
             && !steer(sim)
         {
             break;
         }
-        sim.step();
+        if batched {
+            sim.advance(HEADLESS_STEPS);
+        } else {
+            sim.step();
+        }
         if paced {
             pacer.wait(sim.time(), control, &halted);
         }
@@ -157,7 +168,8 @@ pub fn drive<S: FrameSink>(
             sink.frame(sim.frame(c.grid_due(frames)))?;
             frames += 1;
         }
-        let due = sim.step_count().is_multiple_of(PROGRESS_STEPS)
+        let due = batched
+            || sim.step_count().is_multiple_of(PROGRESS_STEPS)
             || (paced && last_report.elapsed() > Duration::from_millis(250));
         if due && let Some(progress) = how.progress.as_mut() {
             last_report = Instant::now();

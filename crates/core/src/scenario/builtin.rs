@@ -22,6 +22,7 @@ pub const BUILTIN: &[(&str, &str)] = builtin![
     "incident-loss",
     "incident-no-fly",
     "stress-10k",
+    "stress-100k",
 ];
 
 /// The TOML text of a built-in scenario.

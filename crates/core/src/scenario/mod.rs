@@ -31,7 +31,7 @@ pub use error::ScenarioError;
 pub use file::ScenarioFile;
 
 /// Largest swarm a scenario may ask for.
-pub const MAX_UAVS: usize = 20_000;
+pub const MAX_UAVS: usize = 100_000;
 /// Largest coverage grid (cells) a scenario may ask for: 4 bytes a cell, so 200 MB.
 pub const MAX_CELLS: usize = 50_000_000;
 /// Most obstacles a scenario may hold.

@@ -1,6 +1,7 @@
 //! Generated scale scenarios: `N` UAVs on a lattice over a square ROI sized
 //! for 100 UAVs per km² (10 km for 10,000), with one random convex obstacle
-//! per 50 UAVs. The built-in `stress-10k` is [`toml(10_000)`](toml); the
+//! per 50 UAVs. The built-ins `stress-10k` and `stress-100k` are
+//! [`mission_toml`] at 10,000 and 100,000 (groups of 100); the
 //! benchmarks use the same generator at every N, so the density, and with it
 //! the neighbours per UAV, is the same at every size.
 
@@ -157,6 +158,30 @@ mod tests {
         assert!(s.groups.iter().all(|g| g.uavs.len() == 100));
         assert_eq!(s.world.obstacles.len(), 200);
         assert_eq!(s.world.roi.width, 10_000.0);
+    }
+
+    /// `stress-100k` is the generator's mission at 100,000 UAVs: 1,000
+    /// groups of 100 over a 31.6 km square.
+    #[test]
+    fn stress_100k_is_the_generator_output() {
+        if std::env::var_os("SURVEIL_BLESS").is_some() {
+            let path = concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../scenarios/stress-100k.toml"
+            );
+            std::fs::write(path, mission_toml(100_000)).unwrap();
+            return;
+        }
+        assert_eq!(
+            builtin::text("stress-100k"),
+            Some(mission_toml(100_000).as_str())
+        );
+        let s = builtin::scenario("stress-100k").unwrap();
+        assert_eq!(s.uavs(), 100_000);
+        assert_eq!(s.groups.len(), 1000);
+        assert!(s.groups.iter().all(|g| g.uavs.len() == 100));
+        assert_eq!(s.world.obstacles.len(), 2000);
+        assert_eq!(s.world.roi.width, 31_623.0);
     }
 
     #[test]

@@ -3,8 +3,9 @@
 //! the first step's preparation.
 
 use super::forces::Neighbours;
+use super::pipeline::CoverSums;
 use super::state::{EventLog, Model, StageRecord, Stats, Work};
-use super::{Event, Serial, SimOptions, Simulation, phases};
+use super::{Event, Serial, SimOptions, Simulation};
 use crate::coverage::CoverageGrid;
 use crate::metrics::events::DebugMonitor;
 use crate::metrics::{EventKind, SafetyMonitor, TurnCounter};
@@ -186,12 +187,10 @@ impl Simulation {
                 ],
                 lost: 0,
                 joined: 0,
-                phases: phases::Phases::new(n),
                 incidents: Vec::new(),
                 safety: SafetyMonitor::new(n, sc.metrics.collide_distance, sc.events.near_miss),
-                sensed_area_sum: 0.0,
-                age_mean_sum: 0.0,
-                time_to_90: None,
+                cover: CoverSums::new(n),
+                pipelined_steps: 0,
                 sample_steps: ((sc.metrics.sample_every / sc.dt).round() as u64).max(1),
                 samples: Vec::new(),
             },

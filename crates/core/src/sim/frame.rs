@@ -74,6 +74,9 @@ pub struct Frame {
     pub targets: Vec<DVec2>,
     /// Current target side.
     pub target_side: Side,
+    /// Each group's target side and goal, in the groups' order (empty for
+    /// one swarm: `target_side` and `goal` are its).
+    pub group_goals: Vec<(Side, DVec2)>,
     /// Obstacles sensed by each UAV.
     pub sensed: Vec<Vec<usize>>,
     /// Each UAV's nearest obstacle within the sensing range.
@@ -167,6 +170,15 @@ impl super::Simulation {
             goal: self.model.schedules[0].goal(),
             targets: self.model.goals.clone(),
             target_side: self.model.schedules[0].side(),
+            group_goals: if self.model.schedules.len() > 1 {
+                self.model
+                    .schedules
+                    .iter()
+                    .map(|s| (s.side(), s.goal()))
+                    .collect()
+            } else {
+                Vec::new()
+            },
             sensed: (0..states.len())
                 .map(|i| self.stage0.sensed.of(i).to_vec())
                 .collect(),

@@ -41,7 +41,10 @@ impl Simulation {
         });
         self.stats.incidents.push((t, incident));
         let coverage = self.stats.coverage.as_ref().map_or(0.0, |g| g.coverage());
-        self.stats.phases.cut(t, coverage, self.model.states.len());
+        self.stats
+            .cover
+            .phases
+            .cut(t, coverage, self.model.states.len());
     }
 
     /// UAV `uav` leaves: its slot goes from every per-UAV record. The event

@@ -10,6 +10,7 @@ mod forces;
 mod frame;
 mod incidents;
 mod phases;
+mod pipeline;
 mod state;
 mod steering;
 mod summary;
@@ -122,7 +123,7 @@ impl Simulation {
     /// The sensed area summed over the steps flown, m² (the metrics' mean
     /// sensed area is it over the steps).
     pub fn sensed_area_sum(&self) -> f64 {
-        self.stats.sensed_area_sum
+        self.stats.cover.sensed_area_sum
     }
     /// How many times the swarm's fields have been evaluated: once per RK4
     /// stage (four per step), and once at the start. Frames add none.
@@ -256,11 +257,11 @@ impl Simulation {
         let Some(grid) = &mut self.stats.coverage else {
             return;
         };
-        // Validation bounds a run to MAX_STEPS < u32::MAX steps.
-        let step = u32::try_from(self.model.step).unwrap_or(u32::MAX - 1);
         let exec = &*self.exec;
-        grid.stamp_with(
-            step,
+        self.stats.cover.stamp(
+            grid,
+            self.model.step,
+            h,
             &self.work.positions,
             self.sc.sensing.rc,
             parts,
@@ -268,14 +269,6 @@ impl Simulation {
                 exec.run_jobs(jobs);
             },
         );
-        self.stats.sensed_area_sum += grid.sensed_area();
-        self.stats.age_mean_sum += grid.mean_age(h);
-        self.stats
-            .phases
-            .observe(grid.sensed_area(), grid.mean_age(h));
-        if self.stats.time_to_90.is_none() && grid.coverage() >= 0.9 {
-            self.stats.time_to_90 = Some(t);
-        }
         if let Some(planner) = &mut self.model.planner {
             planner.update(t, &self.work.positions, grid, h);
             let fallback = self.model.schedules[0].goal();

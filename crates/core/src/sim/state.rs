@@ -88,14 +88,13 @@ pub(super) struct Stats {
     /// UAVs lost and joined so far.
     pub(super) lost: u64,
     pub(super) joined: u64,
-    /// The run cut at each incident.
-    pub(super) phases: super::phases::Phases,
     /// The incidents that happened, with when they took effect.
     pub(super) incidents: Vec<(f64, crate::swarm::incidents::IncidentKind)>,
     pub(super) safety: SafetyMonitor,
-    pub(super) sensed_area_sum: f64,
-    pub(super) age_mean_sum: f64,
-    pub(super) time_to_90: Option<f64>,
+    /// The coverage grid's time averages, phases and time to 90 %.
+    pub(super) cover: super::pipeline::CoverSums,
+    /// Steps whose coverage was stamped beside the next batch's flight.
+    pub(super) pipelined_steps: u64,
     /// Steps between time-series samples.
     pub(super) sample_steps: u64,
     pub(super) samples: Vec<TimeSample>,

@@ -37,11 +37,11 @@ impl Simulation {
             },
             cover: CoverMetrics {
                 coverage_final: grid.map_or(0.0, CoverageGrid::coverage),
-                time_to_90_s: self.stats.time_to_90,
-                sensed_area_mean_m2: self.stats.sensed_area_sum / steps,
+                time_to_90_s: self.stats.cover.time_to_90,
+                sensed_area_mean_m2: self.stats.cover.sensed_area_sum / steps,
                 age_mean_s: ages.mean,
                 age_max_s: ages.max,
-                age_mean_time_avg_s: self.stats.age_mean_sum / steps,
+                age_mean_time_avg_s: self.stats.cover.age_mean_sum / steps,
                 age_old_fraction: ages.old_fraction,
                 revisit_gap_max_s: grid.map_or(0.0, |g| g.gap_max(sc.dt)),
                 revisit_gap_p95_s: grid.map_or(0.0, |g| g.gap_p95(sc.dt)),
@@ -65,6 +65,7 @@ impl Simulation {
             incidents: self.incident_records(),
             phases: self
                 .stats
+                .cover
                 .phases
                 .all(self.time(), grid.map_or(0.0, CoverageGrid::coverage)),
             groups: self.group_summaries(),
@@ -134,7 +135,7 @@ impl Simulation {
     fn incident_records(&self) -> Vec<IncidentRecord> {
         let w = self.sc.metrics.incident_window;
         let samples = &self.stats.samples;
-        let phases = self.stats.phases.all(self.time(), 0.0);
+        let phases = self.stats.cover.phases.all(self.time(), 0.0);
         // UAVs flying just before and just after each incident, from the phases.
         let flying = |t: f64, after: bool| {
             phases

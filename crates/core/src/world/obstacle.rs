@@ -169,7 +169,7 @@ impl Obstacle {
         if p.distance_squared(self.centre) > self.radius * self.radius {
             return false;
         }
-        self.pieces.iter().any(|c| c.contains_local_point(p))
+        self.pieces.iter().any(|c| convex_contains(c.points(), p))
     }
 
     /// Distance from `p` to the polygon's boundary, negative inside.
@@ -243,7 +243,7 @@ impl Obstacle {
                 apex + reach * DVec2::from_angle(a0 + step),
             ];
             for piece in &self.pieces {
-                if piece.contains_local_point(apex) {
+                if convex_contains(piece.points(), apex) {
                     return true;
                 }
                 clipped.clear();
@@ -261,6 +261,19 @@ impl Obstacle {
         }
         false
     }
+}
+
+/// Whether the convex polygon `pts` holds `p` (on no edge's outer side,
+/// either winding): what parry's `contains_local_point` answers through GJK.
+#[inline]
+fn convex_contains(pts: &[DVec2], p: DVec2) -> bool {
+    let (mut lo, mut hi) = (0.0_f64, 0.0_f64);
+    for (k, &a) in pts.iter().enumerate() {
+        let side = (pts[(k + 1) % pts.len()] - a).perp_dot(p - a);
+        lo = lo.min(side);
+        hi = hi.max(side);
+    }
+    !pts.is_empty() && (lo >= 0.0 || hi <= 0.0)
 }
 
 /// Whether the convex polygon `pts` comes within `r` of `p`: `p` inside it
