@@ -6,7 +6,7 @@ use super::angle::wrap_angle;
 use glam::DVec2;
 use parry2d_f64::query::PointQuery;
 use parry2d_f64::shape::{ConvexPolygon, Polyline, TriMesh};
-use parry2d_f64::transformation::{convex_polygons_intersection_points, hertel_mehlhorn};
+use parry2d_f64::transformation::hertel_mehlhorn;
 
 /// Why a polygon cannot be an obstacle.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -201,9 +201,8 @@ impl Obstacle {
     /// Whether the polygon meets the sector of radius `r` and half angle
     /// `half_angle` (≤ π) about `heading`, with its apex at `apex`.
     ///
-    /// Exact: the sector is split into wedges of at most 60°, each enclosed by a
-    /// triangle; a piece meets the sector when its intersection with a wedge
-    /// triangle comes within `r` of the apex.
+    /// Exact: a vertex of the polygon in the sector, the apex in the polygon,
+    /// or the outline crossing one of the sector's radial edges or its arc.
     pub fn intersects_sector(&self, apex: DVec2, heading: f64, r: f64, half_angle: f64) -> bool {
         if !self.intersects_disk(apex, r) {
             return false;
@@ -229,38 +228,45 @@ impl Obstacle {
                 return false;
             }
         }
-        let wedges = ((2.0 * half_angle) / (std::f64::consts::PI / 3.0))
-            .ceil()
-            .max(1.0) as usize;
-        let step = 2.0 * half_angle / wedges as f64;
-        let reach = r / (step / 2.0).cos() * 1.001;
-        let mut clipped = Vec::new();
-        for k in 0..wedges {
-            let a0 = heading - half_angle + step * k as f64;
-            let tri = [
-                apex,
-                apex + reach * DVec2::from_angle(a0),
-                apex + reach * DVec2::from_angle(a0 + step),
-            ];
-            for piece in &self.pieces {
-                if convex_contains(piece.points(), apex) {
-                    return true;
-                }
-                clipped.clear();
-                convex_polygons_intersection_points(&tri, piece.points(), &mut clipped);
-                if clipped.len() >= 3 {
-                    if let Some(q) = ConvexPolygon::from_convex_polyline(clipped.clone())
-                        && convex_within(q.points(), apex, r)
-                    {
-                        return true;
-                    }
-                } else if clipped.iter().any(|p| p.distance(apex) <= r) {
-                    return true;
-                }
-            }
+        // Neither holds a vertex of the other (the sector's are its apex and
+        // the arc's ends, which lie on its boundary): they meet where the
+        // outline crosses the sector's boundary, its radial edges or its arc.
+        if self
+            .pieces
+            .iter()
+            .any(|c| convex_contains(c.points(), apex))
+        {
+            return true;
         }
-        false
+        let (u0, u1) = (
+            DVec2::from_angle(heading - half_angle),
+            DVec2::from_angle(heading + half_angle),
+        );
+        let (e0, e1) = (apex + r * u0, apex + r * u1);
+        let n = self.vertices.len();
+        (0..n).any(|k| {
+            let (a, b) = (self.vertices[k], self.vertices[(k + 1) % n]);
+            segments_cross(a, b, apex, e0)
+                || segments_cross(a, b, apex, e1)
+                || crosses_arc(a - apex, b - apex, r, |q| q.dot(dir) >= cos_half * r)
+        })
     }
+}
+
+/// Whether the segment from `a` to `b` (about the circle's centre) meets the
+/// circle of radius `r` at a point `q` with `on_arc(q)`.
+#[inline]
+fn crosses_arc(a: DVec2, b: DVec2, r: f64, on_arc: impl Fn(DVec2) -> bool) -> bool {
+    let d = b - a;
+    let (qa, qb, qc) = (d.dot(d), 2.0 * a.dot(d), a.dot(a) - r * r);
+    let disc = qb * qb - 4.0 * qa * qc;
+    if qa == 0.0 || disc < 0.0 {
+        return false;
+    }
+    let root = disc.sqrt();
+    [(-qb - root) / (2.0 * qa), (-qb + root) / (2.0 * qa)]
+        .into_iter()
+        .any(|t| (0.0..=1.0).contains(&t) && on_arc(a + d * t))
 }
 
 /// Whether the convex polygon `pts` holds `p` (on no edge's outer side,

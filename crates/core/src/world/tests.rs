@@ -145,3 +145,108 @@ fn disk_overlap_answers_as_parrys_distance_does() {
         "{met} {missed} {inside}"
     );
 }
+
+/// The sector test as it was before the analytic one: the sector cut into
+/// wedges of at most 60°, each wedge's triangle clipped against each piece.
+fn sector_by_clipping(o: &Obstacle, apex: DVec2, heading: f64, r: f64, half_angle: f64) -> bool {
+    use parry2d_f64::query::PointQuery;
+    use parry2d_f64::shape::ConvexPolygon;
+    use parry2d_f64::transformation::convex_polygons_intersection_points;
+    let wedges = ((2.0 * half_angle) / (std::f64::consts::PI / 3.0))
+        .ceil()
+        .max(1.0) as usize;
+    let step = 2.0 * half_angle / wedges as f64;
+    let reach = r / (step / 2.0).cos() * 1.001;
+    let mut clipped = Vec::new();
+    for k in 0..wedges {
+        let a0 = heading - half_angle + step * k as f64;
+        let tri = [
+            apex,
+            apex + reach * DVec2::from_angle(a0),
+            apex + reach * DVec2::from_angle(a0 + step),
+        ];
+        for piece in &o.pieces {
+            if piece.contains_local_point(apex) {
+                return true;
+            }
+            clipped.clear();
+            convex_polygons_intersection_points(&tri, piece.points(), &mut clipped);
+            if clipped.len() >= 3 {
+                if let Some(q) = ConvexPolygon::from_convex_polyline(clipped.clone())
+                    && q.distance_to_local_point(apex, true) <= r
+                {
+                    return true;
+                }
+            } else if clipped.iter().any(|p| p.distance(apex) <= r) {
+                return true;
+            }
+        }
+    }
+    false
+}
+
+#[test]
+fn the_sector_test_answers_as_clipping_wedges_did() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);
+    let mut shapes = vec![l_shape()];
+    for k in 0..30 {
+        let c = DVec2::new(rng.random_range(0.0..2000.0), rng.random_range(0.0..2000.0));
+        let sides = rng.random_range(3..8);
+        let size = rng.random_range(20.0..200.0);
+        let v: Vec<[f64; 2]> = (0..sides)
+            .map(|i| {
+                let a =
+                    std::f64::consts::TAU * (i as f64 + rng.random_range(-0.3..0.3)) / sides as f64;
+                [c.x + size * a.cos(), c.y + size * a.sin()]
+            })
+            .collect();
+        shapes.push(Obstacle::new(format!("o{k}"), &v).unwrap());
+    }
+    let (mut seen, mut unseen, mut by_edges) = (0, 0, 0);
+    for o in &shapes {
+        for _ in 0..500 {
+            let apex = o.centre
+                + DVec2::new(
+                    rng.random_range(-350.0..350.0),
+                    rng.random_range(-350.0..350.0),
+                );
+            let heading = rng.random_range(-4.0..4.0);
+            let r = rng.random_range(10.0..250.0);
+            let half =
+                [0.3, 60f64.to_radians(), 1.5, 2.5, std::f64::consts::PI][rng.random_range(0..5)];
+            let want = sector_by_clipping(o, apex, heading, r, half);
+            // Away from ties: the reference keeps its answer a hair either way.
+            let tie = [
+                (1.0 + 1e-6, 0.0),
+                (1.0 - 1e-6, 0.0),
+                (1.0, 1e-6),
+                (1.0, -1e-6),
+            ]
+            .iter()
+            .any(|&(k, dh)| sector_by_clipping(o, apex, heading + dh, r * k, half) != want);
+            if !o.intersects_disk(apex, r) || tie {
+                continue;
+            }
+            let got = o.intersects_sector(apex, heading, r, half);
+            assert_eq!(
+                got, want,
+                "{} apex {apex} heading {heading} r {r} half {half}",
+                o.name
+            );
+            seen += usize::from(want);
+            unseen += usize::from(!want);
+            // Met with no vertex in the sector and the apex outside: the edge tests decided.
+            let dir = DVec2::from_angle(heading);
+            let vertex_in = o.vertices.iter().any(|&v| {
+                let d = v - apex;
+                d.length() <= r && d.dot(dir) >= half.cos() * d.length()
+            });
+            by_edges += usize::from(want && !vertex_in && !o.contains(apex));
+        }
+    }
+    assert!(
+        seen > 1000 && unseen > 500 && by_edges > 100,
+        "{seen} {unseen} {by_edges}"
+    );
+}
