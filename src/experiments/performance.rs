@@ -20,16 +20,33 @@ pub enum Target {
     Thousand,
     /// stress-10k, 10,000 UAVs on every core, times real time.
     TenThousand,
+    /// stress-100k, 100,000 UAVs on every core, times real time.
+    HundredThousand,
+    /// The peak resident memory of the process while stress-100k was built
+    /// and stepped, bytes.
+    HundredThousandMemory,
+    /// stress-100k's wall time per UAV-step over stress-10k's.
+    CostRatio,
 }
 
 impl Target {
-    /// The swarm size (`None`: stress-10k's own) and the thread count
-    /// (`None`: every core) of a stress target.
-    pub fn swarm(self) -> (Option<u32>, Option<usize>) {
+    /// The targets measured by stepping a stress scenario, in order.
+    pub const STRESS: [Target; 3] = [
+        Target::Thousand,
+        Target::TenThousand,
+        Target::HundredThousand,
+    ];
+
+    /// The scenario of a stress target (`None` for the others) and its
+    /// thread count (`None`: every core).
+    pub fn swarm(self) -> Option<(Result<Scenario, ScenarioError>, Option<usize>)> {
         match self {
-            Target::PaperRun => (None, Some(1)),
-            Target::Thousand => (Some(1000), Some(1)),
-            Target::TenThousand => (None, None),
+            Target::Thousand => Some((stress(Some(1000)), Some(1))),
+            Target::TenThousand => Some((stress(None), None)),
+            Target::HundredThousand => {
+                Some((crate::scenario::builtin::scenario("stress-100k"), None))
+            }
+            _ => None,
         }
     }
 
@@ -49,6 +66,11 @@ impl Target {
             }
             Target::Thousand => "stress-10k with 1,000 UAVs, 1 thread, coverage on",
             Target::TenThousand => "stress-10k (10,000 UAVs), every core, coverage on",
+            Target::HundredThousand => "stress-100k (100,000 UAVs), every core, coverage on",
+            Target::HundredThousandMemory => {
+                "stress-100k: peak resident memory of the process, built and stepped"
+            }
+            Target::CostRatio => "stress-100k's µs per UAV-step over stress-10k's",
         }
     }
 
@@ -66,6 +88,17 @@ impl Target {
                 "≥ 12× real time",
                 figure >= 12.0,
             ),
+            Target::HundredThousand => (
+                format!("{figure:.2}× real time"),
+                "≥ 1× real time",
+                figure >= 1.0,
+            ),
+            Target::HundredThousandMemory => (
+                format!("{:.2} GB", figure / 1e9),
+                "≤ 1.5 GB",
+                figure <= 1.5e9,
+            ),
+            Target::CostRatio => (format!("{figure:.2}×"), "≤ 1.5×", figure <= 1.5),
         }
     }
 }

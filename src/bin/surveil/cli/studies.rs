@@ -97,7 +97,8 @@ pub struct BenchArgs {
     pub pace: Vec<f64>,
     /// Measure the speed targets instead: the paper run as a whole process
     /// (`surveil run --no-viz`, best of 5), stress-10k with 1000 UAVs on one
-    /// thread and stress-10k on one thread and on all cores, each for --seconds.
+    /// thread, stress-10k and stress-100k on all cores (each for --seconds),
+    /// stress-100k's peak memory and its cost per UAV-step over stress-10k's.
     #[arg(long, conflicts_with = "pace")]
     pub targets: bool,
     /// Measure all three (the targets, the sizes, the paces 10, 30, 100 unless

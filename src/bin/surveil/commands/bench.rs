@@ -141,22 +141,36 @@ fn targets(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
         best = best.min(started.elapsed().as_secs_f64());
     }
     let mut measured = vec![(Target::PaperRun, best)];
-    for target in [Target::Thousand, Target::TenThousand] {
+    let mut cost = Vec::new();
+    for target in Target::STRESS {
         if stop.any() {
             return Ok(None);
         }
-        let (uavs, t) = target.swarm();
+        let Some((sc, t)) = target.swarm() else {
+            continue;
+        };
         let t = t.unwrap_or_else(threads::available);
-        let sc = report::stress(uavs)?;
+        // The memory mark covers building the simulation too.
+        bench::reset_peak_rss();
+        let sc = sc?;
         let row = bench::measure(&sc, true, t, args.seconds, 10);
         if !args.quiet {
             eprintln!(
-                "  stress-10k, {} UAVs, {t} thread(s): {:.2} M UAV-steps/s",
+                "  {}, {} UAVs, {t} thread(s): {:.2} M UAV-steps/s",
+                sc.name,
                 sc.uavs(),
                 row.uav_steps_per_s() / 1e6
             );
         }
         measured.push((target, target.figure(&row)));
+        cost.push(row.us_per_uav_step());
+        if target == Target::HundredThousand {
+            if let Some(rss) = bench::peak_rss() {
+                measured.push((Target::HundredThousandMemory, rss as f64));
+            }
+            // The 10,000- and the 100,000-UAV rows, both on every core.
+            measured.push((Target::CostRatio, cost[2] / cost[1]));
+        }
     }
     Ok(Some(report::targets_section(&measured, args.seconds)))
 }
