@@ -90,6 +90,13 @@ impl Buckets {
     /// bucket of the query's range that it meets.
     fn query(&self, boxes: &[Aabb], query: &Aabb, out: &mut Vec<usize>) {
         let (c0, c1) = (self.cell(query.mins), self.cell(query.maxs));
+        if c0 == c1 {
+            // One bucket (the usual query): each box is listed in it once.
+            let b = c0.1 * self.nx + c0.0;
+            let listed = &self.items[self.starts[b]..self.starts[b + 1]];
+            out.extend(listed.iter().filter(|&&k| meets(&boxes[k], query)));
+            return;
+        }
         for j in c0.1..=c1.1 {
             for i in c0.0..=c1.0 {
                 let b = j * self.nx + i;
@@ -151,7 +158,9 @@ impl ObstacleIndex {
         match &self.buckets {
             Some(buckets) => {
                 buckets.query(&self.boxes, &query, out);
-                out.sort_unstable();
+                if out.len() > 1 {
+                    out.sort_unstable();
+                }
             }
             None => out.extend(
                 self.boxes
