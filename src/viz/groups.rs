@@ -6,6 +6,7 @@
 use super::base::to_point;
 use super::colors::{self, Rgba};
 use super::layout::Paths;
+use super::options::NAMED_GROUPS_MAX;
 use crate::coverage::region_cells;
 use crate::scenario::Scenario;
 use crate::sim::GridSnapshot;
@@ -85,14 +86,15 @@ impl GroupView {
                 o + DVec2::new(0.0, h),
                 o,
             ];
-            rec.log_static(
-                p.at(&format!("world/groups/{k}")),
-                &rerun::LineStrips2D::new([corners.map(to_point)])
-                    .with_colors([colors::uav(k)])
-                    .with_radii([rerun::Radius::new_ui_points(1.0)])
-                    .with_labels([name.clone()])
-                    .with_draw_order(12.0),
-            )?;
+            let mut outline = rerun::LineStrips2D::new([corners.map(to_point)])
+                .with_colors([colors::uav(k)])
+                .with_radii([rerun::Radius::new_ui_points(1.0)])
+                .with_draw_order(12.0);
+            // A thousand names hide the map (the view's note says so).
+            if self.names.len() <= NAMED_GROUPS_MAX {
+                outline = outline.with_labels([name.clone()]);
+            }
+            rec.log_static(p.at(&format!("world/groups/{k}")), &outline)?;
             rec.log_static(
                 p.at(&format!("metrics/groups/{k}/coverage")),
                 &rerun::SeriesLines::new()

@@ -47,9 +47,12 @@ impl Paths {
 /// (Points2D, where UAVs were lost) and `metrics/incidents/{coverage,age_mean_s}/K`
 /// (Scalars, a vertical mark per incident); a swarm of more than
 /// [`LARGE_SWARM`](super::options::LARGE_SWARM) UAVs leaves out the sectors and
-/// the force arrows; a scenario with groups logs `world/groups/K`
-/// (LineStrips2D, group K's region) and `metrics/groups/K/coverage` (Scalars,
-/// at each heatmap); `compare` adds `summary` (TextDocument) at the top.
+/// the force arrows, one of more than [`HUGE_SWARM`](super::options::HUGE_SWARM)
+/// the sensing disks too, and says so in `events` at t = 0; a scenario with
+/// groups logs `world/groups/K` (LineStrips2D, group K's region) and
+/// `metrics/groups/K/coverage` (Scalars, at each heatmap), and draws each
+/// group's goal and target side in `world/goal`; `compare` adds `summary`
+/// (TextDocument) at the top.
 pub const ENTITIES: &[(&str, &str)] = &[
     ("world", "Transform3D"),
     ("world/roi", "LineStrips2D"),

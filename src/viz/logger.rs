@@ -4,7 +4,7 @@ use super::base::{VizError, closed, set_time, to_point};
 use super::colors::{self, Rgba};
 use super::heatmap;
 use super::layout::Paths;
-use super::options::{LARGE_SWARM, TRACKED_MAX, VizOptions};
+use super::options::{HUGE_SWARM, LARGE_SWARM, TRACKED_MAX, VizOptions, decimation_note};
 use super::trails::Trails;
 use crate::driver::FrameSink;
 use crate::scenario::Scenario;
@@ -62,6 +62,8 @@ pub(super) struct Sampling {
     pub(super) large: bool,
     /// The UAVs that get trails.
     pub(super) tracked: Vec<usize>,
+    /// Draw the sensing disks (up to [`HUGE_SWARM`] UAVs).
+    pub(super) disks: bool,
 }
 
 /// What was last drawn of what changes.
@@ -123,11 +125,23 @@ impl Logger {
                 force_scale: Self::force_scale(sc),
                 block: heatmap::block(sc),
             },
-            sampling: Sampling { large, tracked },
+            sampling: Sampling {
+                large,
+                tracked,
+                disks: sc.uavs() <= HUGE_SWARM,
+            },
             drawn: Drawn::default(),
             groups: super::groups::GroupView::new(sc),
         };
         logger.log_static(sc)?;
+        // What a large swarm's recording leaves out, said at its start.
+        if let Some(note) = decimation_note(sc.uavs(), sc.groups.len()) {
+            set_time(&logger.rec, 0.0, 0);
+            logger.rec.log(
+                logger.p.at("events"),
+                &rerun::TextLog::new(note).with_level(rerun::TextLogLevel::INFO),
+            )?;
+        }
         Ok(logger)
     }
 
@@ -244,16 +258,18 @@ impl Logger {
                 .with_radii([rerun::Radius::new_ui_points(1.0)])
                 .with_draw_order(30.0),
         )?;
-        rec.log(
-            p.at("world/sensing/disks"),
-            &rerun::Ellipses2D::from_centers_and_half_sizes(
-                pos.iter().copied(),
-                [[self.scene.rc, self.scene.rc]],
-            )
-            .with_colors(uav_colors.iter().map(|c| [c[0], c[1], c[2], 160]))
-            .with_line_radii([rerun::Radius::new_ui_points(0.75)])
-            .with_draw_order(35.0),
-        )?;
+        if self.sampling.disks {
+            rec.log(
+                p.at("world/sensing/disks"),
+                &rerun::Ellipses2D::from_centers_and_half_sizes(
+                    pos.iter().copied(),
+                    [[self.scene.rc, self.scene.rc]],
+                )
+                .with_colors(uav_colors.iter().map(|c| [c[0], c[1], c[2], 160]))
+                .with_line_radii([rerun::Radius::new_ui_points(0.75)])
+                .with_draw_order(35.0),
+            )?;
+        }
         if !self.sampling.large {
             let sectors = f.states.iter().map(|s| self.sector(s.pos(), s.theta));
             let sector_colors = f.sensed.iter().map(|ids| {

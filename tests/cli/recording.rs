@@ -151,6 +151,23 @@ fn a_large_swarm_is_logged_decimated() {
         (1..=surveil::viz::options::TRACKED_MAX).contains(&strips),
         "{strips} trails"
     );
+    assert!(inv.contains_key("world/sensing/disks"));
+    assert!(inv["events"].1 >= 1, "the note of what is left out");
+
+    // Above HUGE_SWARM UAVs the disks go too.
+    let n = surveil::viz::options::HUGE_SWARM + 1;
+    let mut f =
+        surveil::ScenarioFile::from_toml(&surveil::scenario::stress::toml(n), "stress").unwrap();
+    f.duration_s = 0.3;
+    let sc = surveil::Scenario::from_file(&f, "stress").unwrap();
+    let opts = VizOptions {
+        log_every: 0.1,
+        ..VizOptions::default()
+    };
+    let (_, msgs) = record(&sc, opts, 2);
+    let inv = inventory(msgs);
+    assert!(inv["world/uavs"].1 >= 3);
+    assert!(!inv.contains_key("world/sensing/disks"));
 }
 
 /// Starts a run far longer than the test, in a fresh folder, with `outputs` flags.

@@ -253,7 +253,7 @@ pub struct FlightArgs {
     #[arg(long, value_name = "FILE.csv")]
     pub timeseries: Option<PathBuf>,
     /// Sim seconds between logged frames (the physics step never changes)
-    /// [default: 2; 10 above 1000 UAVs].
+    /// [default: 2; 10 above 1000 UAVs, 30 above 20,000].
     #[arg(long, value_name = "SECONDS")]
     pub log_every: Option<f64>,
     /// Sim seconds between coverage/age heatmaps.
