@@ -165,6 +165,11 @@ pub fn today() -> String {
 /// The heading of the section `python/benches/envs.py` writes into the document.
 pub const PYTHON_SECTION: &str = "## The Python environments";
 
+/// The heading of the profile (where the time goes, from `perf record`),
+/// written by hand and kept, like the Python section, when the command
+/// writes the document again.
+pub const PROFILE_SECTION: &str = "## Where the time goes";
+
 /// The section of `old` under `heading` (to the next `## ` heading), kept
 /// when the document is written again; empty if there is none.
 pub fn kept_section(old: &str, heading: &str) -> String {

@@ -79,7 +79,7 @@ pub struct SensitivityArgs {
 pub struct BenchArgs {
     /// Swarm sizes, comma separated. 6 is the paper's default scenario; the
     /// others are generated at 100 UAVs and 2 obstacles per km² (stress-10k's density).
-    #[arg(long, value_delimiter = ',', value_name = "N,..", default_values_t = [6, 100, 1000, 10000])]
+    #[arg(long, value_delimiter = ',', value_name = "N,..", default_values_t = [6, 100, 1000, 10000, 100000])]
     pub sizes: Vec<u32>,
     /// Thread counts, comma separated (0: all cores) [default: 1 and all cores].
     #[arg(long, value_delimiter = ',', value_name = "T,..")]

@@ -25,9 +25,12 @@ pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
             };
             doc += &part;
         }
-        // The Python package's section (python/benches/envs.py writes it) is kept.
+        // The Python package's section (python/benches/envs.py writes it)
+        // and the profile (perf's, by hand) are kept.
         if let Ok(old) = std::fs::read_to_string(path) {
-            doc += &report::kept_section(&old, report::PYTHON_SECTION);
+            for heading in [report::PYTHON_SECTION, report::PROFILE_SECTION] {
+                doc += &report::kept_section(&old, heading);
+            }
         }
         write_atomic(path, &doc)?;
         say!("wrote {}", path.display());
