@@ -27,6 +27,9 @@ pub fn run_each<F: FnMut() + Send>(run: &dyn Fn(&mut [Task<'_>]), jobs: &mut [F]
     run(&mut jobs.iter_mut().map(|j| j as Task<'_>).collect::<Vec<_>>());
 }
 
+/// Advances the disks `first..` of a chunk: `(first, new spans, old spans)`.
+type Advance<'a> = dyn Fn(usize, &mut [DiskSpans], &[DiskSpans]) + Sync + 'a;
+
 /// `last_seen` value of a blocked cell (or one whose centre is outside the ROI).
 const BLOCKED: u32 = u32::MAX;
 
@@ -308,7 +311,7 @@ impl CoverageGrid {
         old_disks: &[DiskSpans],
         step: u32,
         run: &dyn Fn(&mut [Task<'_>]),
-        advance: &(dyn Fn(usize, &mut [DiskSpans], &[DiskSpans]) + Sync),
+        advance: &Advance<'_>,
     ) {
         let (nx, ny, n) = (self.nx, self.ny, next.len());
         let prev_step = self.last_step;
