@@ -119,10 +119,17 @@ pub struct Outcome {
 /// Steps between progress calls.
 const PROGRESS_STEPS: u64 = 256;
 
-/// Steps a headless run takes between two looks at its stop signal and
-/// progress ([`Simulation::advance`], which pipelines the coverage): about
-/// 25 ms of the paper run.
-const HEADLESS_STEPS: u64 = 32 * PROGRESS_STEPS;
+/// UAV-steps a headless run takes between two looks at its stop signal and
+/// progress ([`Simulation::advance`], which pipelines the coverage and
+/// drains the pipeline at the end of each call): about 50 ms of work at any
+/// swarm size (16,384 steps of the paper run, one step of 100,000 UAVs), so
+/// that Ctrl-C is heard at once.
+const HEADLESS_UAV_STEPS: u64 = 96 * 1024;
+
+/// Steps between two looks at the stop signal of a headless run of `uavs` UAVs.
+fn headless_steps(uavs: usize) -> u64 {
+    (HEADLESS_UAV_STEPS / uavs.max(1) as u64).clamp(1, 64 * PROGRESS_STEPS)
+}
 
 /// Runs `sim` to its end (or until stopped), handing due frames to `sink`
 /// after their step, and the last frame (with the grid) after the loop. A
@@ -154,7 +161,7 @@ pub fn drive<S: FrameSink>(
             break;
         }
         if batched {
-            sim.advance(HEADLESS_STEPS);
+            sim.advance(headless_steps(sim.states().len()));
         } else {
             sim.step();
         }
@@ -192,4 +199,17 @@ pub fn drive<S: FrameSink>(
         frames,
         stopped: !sim.finished(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_headless_run_looks_at_its_stop_signal_every_50_ms_of_work() {
+        assert_eq!(headless_steps(6), 64 * PROGRESS_STEPS);
+        assert_eq!(headless_steps(1000), 98);
+        assert_eq!(headless_steps(100_000), 1);
+        assert_eq!(headless_steps(0), 64 * PROGRESS_STEPS);
+    }
 }
