@@ -6,6 +6,11 @@ use super::event_kind::EventKind;
 use crate::world::{ObstacleIndex, World};
 use glam::DVec2;
 
+/// How far (m, along each axis) a UAV may move from where its clearance
+/// query met no obstacle before it asks again: a query reaches this much
+/// beyond the clearance so far.
+pub const CLEAR_MARGIN: f64 = 50.0;
+
 /// Running clearance record of a run.
 #[derive(Debug, Clone)]
 pub struct Clearance {
@@ -13,6 +18,9 @@ pub struct Clearance {
     /// A UAV caught inside a zone when it appeared: (zone, grace ends, since).
     caught: Vec<Option<(usize, f64, f64)>>,
     near_obstacles: Vec<usize>,
+    /// Where each UAV's last query, of half side the clearance then plus
+    /// [`CLEAR_MARGIN`], met no obstacle's box (`None`: it met one).
+    clear_from: Vec<Option<DVec2>>,
     /// Smallest signed obstacle clearance seen, m (∞ with no obstacle).
     pub min: f64,
     /// Obstacle incursion events.
@@ -26,6 +34,7 @@ impl Clearance {
             inside: vec![None; n],
             caught: vec![None; n],
             near_obstacles: Vec::new(),
+            clear_from: vec![None; n],
             min: f64::INFINITY,
             incursions: 0,
         }
@@ -35,12 +44,14 @@ impl Clearance {
     pub fn remove_slot(&mut self, slot: usize) {
         self.inside.remove(slot);
         self.caught.remove(slot);
+        self.clear_from.remove(slot);
     }
 
     /// Adds a UAV (joined) as the last slot.
     pub fn add_slot(&mut self) {
         self.inside.push(None);
         self.caught.push(None);
+        self.clear_from.push(None);
     }
 
     /// Zone `zone` appeared at `t`: every UAV inside it has until `t + grace`
@@ -116,7 +127,21 @@ impl Clearance {
             } else {
                 f64::INFINITY
             };
-            index.near(p, r, &mut self.near_obstacles);
+            // No box within the clearance plus the margin of where the UAV
+            // was, and it moved less than the margin since (along each
+            // axis, as the boxes are squares): none within the clearance
+            // now, which only shrinks. Nothing to look at.
+            if let Some(p0) = self.clear_from[i]
+                && (p - p0).abs().max_element() < CLEAR_MARGIN
+            {
+                self.inside[i] = None;
+                continue;
+            }
+            let reach = if r.is_finite() { r + CLEAR_MARGIN } else { r };
+            index.near(p, reach, &mut self.near_obstacles);
+            // The boxes between r and r + margin change nothing below: their
+            // obstacles lie farther than the clearance, and outside.
+            self.clear_from[i] = (r.is_finite() && self.near_obstacles.is_empty()).then_some(p);
             let mut now_inside = None;
             for &k in &self.near_obstacles {
                 if !on(k) || excused == Some(k) {
@@ -142,5 +167,73 @@ impl Clearance {
             }
             self.inside[i] = now_inside;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::{Obstacle, Roi, Side};
+    use rand::{Rng, SeedableRng};
+
+    /// UAVs on random walks through forty obstacles (the bucket index): the
+    /// record's clearance and incursions equal a scan of every obstacle at
+    /// every step, though most steps skip the query.
+    #[test]
+    fn the_record_equals_a_scan_of_every_obstacle_at_every_step() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
+        let obstacles: Vec<Obstacle> = (0..40)
+            .map(|k| {
+                let c = DVec2::new(rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0));
+                let r = rng.random_range(30.0..120.0);
+                let v: Vec<[f64; 2]> = (0..5)
+                    .map(|i| {
+                        let a = std::f64::consts::TAU * i as f64 / 5.0;
+                        [c.x + r * a.cos(), c.y + r * a.sin()]
+                    })
+                    .collect();
+                Obstacle::new(format!("o{k}"), &v).unwrap()
+            })
+            .collect();
+        let world = World {
+            roi: Roi {
+                width: 3000.0,
+                height: 3000.0,
+            },
+            entry: Side::West,
+            cell: 10.0,
+            obstacles,
+        };
+        let index = ObstacleIndex::new(&world.obstacles);
+        let n = 30;
+        let mut pos: Vec<DVec2> = (0..n)
+            .map(|_| DVec2::new(rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)))
+            .collect();
+        let mut heading: Vec<f64> = (0..n).map(|_| rng.random_range(0.0..6.3)).collect();
+        let mut record = Clearance::new(n);
+        let (mut min, mut inside, mut incursions) = (f64::INFINITY, vec![false; n], 0);
+        let mut events = Vec::new();
+        for step in 0..6000 {
+            for (p, h) in pos.iter_mut().zip(&mut heading) {
+                *h += rng.random_range(-0.05..0.05);
+                *p += 2.0 * DVec2::from_angle(*h);
+                *p = p.clamp(DVec2::ZERO, DVec2::splat(3000.0));
+            }
+            record.observe(&pos, &world, &index, &[], step as f64, &mut events);
+            for (i, &p) in pos.iter().enumerate() {
+                let c = world.clearance(p);
+                min = min.min(c);
+                let now = world.obstacles.iter().any(|o| o.contains(p));
+                incursions += usize::from(now && !inside[i]);
+                inside[i] = now;
+            }
+            assert_eq!(record.min, min, "step {step}");
+            assert_eq!(record.incursions as usize, incursions, "step {step}");
+        }
+        assert!(
+            incursions > 5,
+            "the walks went through obstacles: {incursions}"
+        );
+        assert!(min < 0.0);
     }
 }
