@@ -166,3 +166,78 @@ impl Sensed {
         !self.items.is_empty()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec2;
+    use rand::{Rng, SeedableRng};
+
+    /// UAVs on random walks through forty obstacles (the bucket index):
+    /// each step's lists, one pass or in parts, equal a check of every
+    /// obstacle.
+    #[test]
+    fn the_lists_equal_a_check_of_every_obstacle_at_every_step() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(6);
+        let obstacles: Vec<Obstacle> = (0..40)
+            .map(|k| {
+                let c = DVec2::new(rng.random_range(0.0..4000.0), rng.random_range(0.0..4000.0));
+                let r = rng.random_range(30.0..120.0);
+                let v: Vec<[f64; 2]> = (0..6)
+                    .map(|i| {
+                        let a = std::f64::consts::TAU * i as f64 / 6.0;
+                        [c.x + r * a.cos(), c.y + r * a.sin()]
+                    })
+                    .collect();
+                Obstacle::new(format!("o{k}"), &v).unwrap()
+            })
+            .collect();
+        let index = ObstacleIndex::new(&obstacles);
+        let params = SensingParams::default();
+        // One obstacle switched off: an absent zone is not sensed.
+        let mut active = vec![true; obstacles.len()];
+        active[3] = false;
+        let sight = Sight {
+            obstacles: &obstacles,
+            index: &index,
+            params: &params,
+            active: &active,
+        };
+        let mut states: Vec<UavState> = (0..40)
+            .map(|_| UavState {
+                x: rng.random_range(0.0..4000.0),
+                y: rng.random_range(0.0..4000.0),
+                theta: rng.random_range(0.0..6.3),
+                v: 10.0,
+            })
+            .collect();
+        let (mut one, mut parts) = (Sensed::default(), Sensed::default());
+        let serial = |jobs: &mut [Task<'_>]| jobs.iter_mut().for_each(|job| job());
+        let mut seen = 0;
+        for step in 0..3000 {
+            for s in &mut states {
+                s.theta += rng.random_range(-0.1..0.1);
+                s.x = (s.x + 2.0 * s.theta.cos()).clamp(0.0, 4000.0);
+                s.y = (s.y + 2.0 * s.theta.sin()).clamp(0.0, 4000.0);
+            }
+            // A UAV lost now and then.
+            if step % 700 == 699 {
+                states.remove(step % states.len());
+            }
+            one.update(&states, sight);
+            parts.update_in_parts(&states, sight, 3, &serial);
+            for (i, s) in states.iter().enumerate() {
+                let want: Vec<usize> = (0..obstacles.len())
+                    .filter(|&k| active[k])
+                    .filter(|&k| {
+                        obstacles[k].intersects_sector(s.pos(), s.theta, 150.0, params.half_angle)
+                    })
+                    .collect();
+                assert_eq!(one.of(i), want.as_slice(), "step {step} UAV {i}");
+                assert_eq!(parts.of(i), want.as_slice(), "step {step} UAV {i}");
+                seen += want.len();
+            }
+        }
+        assert!(seen > 1000, "{seen}");
+    }
+}
