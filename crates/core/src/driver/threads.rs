@@ -4,9 +4,12 @@
 //!
 //! Scoped threads per call, not a pool: a pool's idle workers spin between the
 //! calls and, on two cores, take time from the serial part of the step
-//! (measured: 3.1 s against 2.6 s for 10 s of `stress-10k`).
+//! (measured: 3.1 s against 2.6 s for 10 s of `stress-10k`). A pipeline's
+//! consumer is one scoped thread for the whole call, fed by a bounded queue:
+//! a spawn per 512-step batch cost the paper run a third of its wall time
+//! (0.098 s against 0.067–0.074 s, measured side by side).
 
-use crate::sim::{Executor, Task};
+use crate::sim::{Executor, Parcel, Producer, Task};
 use crate::swarm::fields::Forces;
 
 /// The most threads any command starts.
@@ -81,6 +84,29 @@ impl Executor for Threads {
             if let Some((k, c)) = mine {
                 f(k * chunk, c);
             }
+        });
+    }
+
+    fn pipeline(
+        &self,
+        depth: usize,
+        produce: &mut Producer<'_>,
+        consume: &mut (dyn FnMut(Parcel) + Send),
+    ) {
+        if self.n < 2 {
+            produce(&mut |parcel| consume(parcel));
+            return;
+        }
+        // One consumer thread for the whole call, fed through a bounded
+        // queue: the producer waits only when it is `depth` parcels ahead.
+        let (tx, rx) = std::sync::mpsc::sync_channel::<Parcel>(depth.max(1));
+        std::thread::scope(|s| {
+            s.spawn(move || rx.into_iter().for_each(&mut *consume));
+            produce(&mut |parcel| {
+                // The consumer ends only when the queue closes below.
+                let _ = tx.send(parcel);
+            });
+            drop(tx);
         });
     }
 

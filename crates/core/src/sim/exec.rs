@@ -5,6 +5,12 @@
 pub use crate::coverage::Task;
 use crate::swarm::fields::Forces;
 
+/// A piece of work a producer hands to a consumer ([`Executor::pipeline`]).
+pub type Parcel = Box<dyn std::any::Any + Send>;
+
+/// A producer of parcels: it is handed the function that sends one.
+pub type Producer<'a> = dyn FnMut(&mut dyn FnMut(Parcel)) + 'a;
+
 /// Runs a per-UAV computation over disjoint chunks of its output.
 ///
 /// The simulation computes each UAV's forces from the stage's positions alone,
@@ -23,6 +29,18 @@ pub trait Executor: Send + Sync {
     /// Runs every job once, in any order, possibly at once (they touch
     /// disjoint data).
     fn run_jobs(&self, jobs: &mut [Task<'_>]);
+    /// Runs `produce` on this thread, handing each parcel it sends to
+    /// `consume`, in order; possibly beside it, up to `depth` parcels behind.
+    /// Returns when both are done. By default `consume` runs at each send.
+    fn pipeline(
+        &self,
+        depth: usize,
+        produce: &mut Producer<'_>,
+        consume: &mut (dyn FnMut(Parcel) + Send),
+    ) {
+        let _ = depth;
+        produce(&mut |parcel| consume(parcel));
+    }
 }
 
 /// Everything on the calling thread, in one chunk.

@@ -15,7 +15,7 @@ mod state;
 mod steering;
 mod summary;
 
-pub use exec::{Executor, Serial, Task};
+pub use exec::{Executor, Parcel, Producer, Serial, Task};
 pub use frame::{Event, Frame, GridSnapshot, Nearest, SimOptions};
 pub use steering::SteerError;
 

@@ -1,12 +1,14 @@
 //! The coverage pipelined beside the dynamics: [`Simulation::advance`] flies
-//! a batch of steps while the previous batch's sensor disks are stamped into
-//! the grid, the two as jobs of the executor (at once on two threads). The
+//! batches of steps and hands each to the grid's stamping through the
+//! executor's [`pipeline`](super::Executor::pipeline) (beside it, a few
+//! batches behind, on two threads). The
 //! grid sees the same positions in the same order as step by step, so every
 //! metric is the same bits; only when nothing in the dynamics reads the grid
 //! (no planner, no age-seeking, no incident pending) and the swarm is small
 //! enough that its steps are not already cut across the threads.
 
 use super::Simulation;
+use super::exec::Parcel;
 use super::phases::Phases;
 use crate::coverage::{CoverageGrid, Task};
 use crate::swarm::neighbours::ALL_PAIRS_MAX;
@@ -14,9 +16,12 @@ use crate::swarm::schedule::Scheme;
 use glam::DVec2;
 use std::sync::Arc;
 
-/// Steps per batch: a batch of the paper run is about 1.5 ms of work, so
-/// the executor's dispatch (tens of µs) costs a few per cent.
+/// Steps per batch: a batch of the paper run is about 1.5 ms of work.
 pub const BATCH_STEPS: u64 = 512;
+
+/// Batches the dynamics may run ahead of the grid: enough that neither side
+/// waits on the other's slower batches.
+pub const PIPELINE_DEPTH: usize = 8;
 
 /// The grid's time averages over the steps, the phases and the time to 90 %.
 #[derive(Debug, Clone, Default)]
@@ -78,13 +83,6 @@ struct Batch {
 }
 
 impl Batch {
-    fn clear(&mut self) {
-        self.steps.clear();
-        self.positions.clear();
-        self.samples.clear();
-        self.filled.clear();
-    }
-
     /// Stamps every step of the batch, in order, and reads the samples'
     /// grid figures at their steps.
     fn stamp(&mut self, grid: &mut CoverageGrid, sums: &mut CoverSums, h: f64, rc: f64) {
@@ -127,28 +125,36 @@ impl Simulation {
             return;
         };
         let mut sums = std::mem::take(&mut self.stats.cover);
-        let (mut flying, mut stamping) = (Batch::default(), Batch::default());
-        let mut left = n;
-        while left > 0 || !stamping.steps.is_empty() {
-            let k = left.min(BATCH_STEPS);
-            {
-                let this = &mut *self;
-                let batch = &mut flying;
-                let mut fly = move || (0..k).for_each(|_| this.step_deferred(batch));
-                let (grid, sums, batch) = (&mut grid, &mut sums, &mut stamping);
-                let mut stamp = move || batch.stamp(grid, sums, h, rc);
-                exec.run_jobs(&mut [&mut fly, &mut stamp]);
-            }
-            for &(index, [coverage, area, age_mean, age_max]) in &stamping.filled {
-                let s = &mut self.stats.samples[index];
-                (s.coverage, s.sensed_area_m2, s.age_mean_s, s.age_max_s) =
-                    (coverage, area, age_mean, age_max);
-            }
-            self.stats.pipelined_steps += stamping.steps.len() as u64;
-            stamping.clear();
-            std::mem::swap(&mut flying, &mut stamping);
-            left -= k;
+        let (mut filled, mut stamped) = (Vec::new(), 0u64);
+        {
+            let this = &mut *self;
+            let mut produce = |send: &mut dyn FnMut(Parcel)| {
+                let mut left = n;
+                while left > 0 {
+                    let k = left.min(BATCH_STEPS);
+                    let mut batch = Batch::default();
+                    (0..k).for_each(|_| this.step_deferred(&mut batch));
+                    send(Box::new(batch));
+                    left -= k;
+                }
+            };
+            let (grid, sums, filled, stamped) = (&mut grid, &mut sums, &mut filled, &mut stamped);
+            let mut consume = move |parcel: Parcel| {
+                // Only batches are sent.
+                if let Ok(mut batch) = parcel.downcast::<Batch>() {
+                    batch.stamp(grid, sums, h, rc);
+                    *stamped += batch.steps.len() as u64;
+                    filled.append(&mut batch.filled);
+                }
+            };
+            exec.pipeline(PIPELINE_DEPTH, &mut produce, &mut consume);
         }
+        for (index, [coverage, area, age_mean, age_max]) in filled {
+            let s = &mut self.stats.samples[index];
+            (s.coverage, s.sensed_area_m2, s.age_mean_s, s.age_max_s) =
+                (coverage, area, age_mean, age_max);
+        }
+        self.stats.pipelined_steps += stamped;
         self.stats.coverage = Some(grid);
         self.stats.cover = sums;
     }
