@@ -173,7 +173,7 @@ impl Clearance {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::world::{Obstacle, Roi, Side};
+    use crate::world::{Roi, Side};
     use rand::{Rng, SeedableRng};
 
     /// UAVs on random walks through forty obstacles (the bucket index): the
@@ -182,19 +182,7 @@ mod tests {
     #[test]
     fn the_record_equals_a_scan_of_every_obstacle_at_every_step() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
-        let obstacles: Vec<Obstacle> = (0..40)
-            .map(|k| {
-                let c = DVec2::new(rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0));
-                let r = rng.random_range(30.0..120.0);
-                let v: Vec<[f64; 2]> = (0..5)
-                    .map(|i| {
-                        let a = std::f64::consts::TAU * i as f64 / 5.0;
-                        [c.x + r * a.cos(), c.y + r * a.sin()]
-                    })
-                    .collect();
-                Obstacle::new(format!("o{k}"), &v).unwrap()
-            })
-            .collect();
+        let obstacles = crate::world::random_polygons(&mut rng, 40, 3000.0, 5..6, 30.0..120.0);
         let world = World {
             roi: Roi {
                 width: 3000.0,

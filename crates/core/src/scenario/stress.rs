@@ -136,52 +136,34 @@ mod tests {
     use super::*;
     use crate::scenario::{Scenario, ScenarioFile, builtin};
 
-    /// `SURVEIL_BLESS=1 cargo test` rewrites the built-in file from the
-    /// generator (the one way every expected file is regenerated).
-    #[test]
-    fn stress_10k_is_the_generator_output() {
+    /// The built-in `name` is `mission_toml(n)`, and it validates into `n`
+    /// UAVs in groups of 100 over a square of `side` m with `n / 50`
+    /// obstacles. `SURVEIL_BLESS=1 cargo test` rewrites the file from the
+    /// generator instead (the one way every expected file is regenerated).
+    fn check_mission(name: &str, n: usize, side: f64) {
         if std::env::var_os("SURVEIL_BLESS").is_some() {
-            let path = concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../scenarios/stress-10k.toml"
-            );
-            std::fs::write(path, mission_toml(10_000)).unwrap();
+            let path = format!("{}/../../scenarios/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+            std::fs::write(path, mission_toml(n)).unwrap();
             return;
         }
-        assert_eq!(
-            builtin::text("stress-10k"),
-            Some(mission_toml(10_000).as_str())
-        );
-        let s = builtin::scenario("stress-10k").unwrap();
-        assert_eq!(s.uavs(), 10_000);
-        assert_eq!(s.groups.len(), 100);
-        assert!(s.groups.iter().all(|g| g.uavs.len() == 100));
-        assert_eq!(s.world.obstacles.len(), 200);
-        assert_eq!(s.world.roi.width, 10_000.0);
+        assert_eq!(builtin::text(name), Some(mission_toml(n).as_str()));
+        let s = builtin::scenario(name).unwrap();
+        assert_eq!(s.uavs(), n);
+        assert_eq!(s.groups.len(), n / GROUP_SIZE);
+        assert!(s.groups.iter().all(|g| g.uavs.len() == GROUP_SIZE));
+        assert_eq!(s.world.obstacles.len(), n / 50);
+        assert_eq!(s.world.roi.width, side);
     }
 
-    /// `stress-100k` is the generator's mission at 100,000 UAVs: 1,000
-    /// groups of 100 over a 31.6 km square.
+    #[test]
+    fn stress_10k_is_the_generator_output() {
+        check_mission("stress-10k", 10_000, 10_000.0);
+    }
+
+    /// 1,000 groups of 100 over a 31.6 km square.
     #[test]
     fn stress_100k_is_the_generator_output() {
-        if std::env::var_os("SURVEIL_BLESS").is_some() {
-            let path = concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../scenarios/stress-100k.toml"
-            );
-            std::fs::write(path, mission_toml(100_000)).unwrap();
-            return;
-        }
-        assert_eq!(
-            builtin::text("stress-100k"),
-            Some(mission_toml(100_000).as_str())
-        );
-        let s = builtin::scenario("stress-100k").unwrap();
-        assert_eq!(s.uavs(), 100_000);
-        assert_eq!(s.groups.len(), 1000);
-        assert!(s.groups.iter().all(|g| g.uavs.len() == 100));
-        assert_eq!(s.world.obstacles.len(), 2000);
-        assert_eq!(s.world.roi.width, 31_623.0);
+        check_mission("stress-100k", 100_000, 31_623.0);
     }
 
     #[test]

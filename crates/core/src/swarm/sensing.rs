@@ -170,7 +170,6 @@ impl Sensed {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use glam::DVec2;
     use rand::{Rng, SeedableRng};
 
     /// UAVs on random walks through forty obstacles (the bucket index):
@@ -179,19 +178,7 @@ mod tests {
     #[test]
     fn the_lists_equal_a_check_of_every_obstacle_at_every_step() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(6);
-        let obstacles: Vec<Obstacle> = (0..40)
-            .map(|k| {
-                let c = DVec2::new(rng.random_range(0.0..4000.0), rng.random_range(0.0..4000.0));
-                let r = rng.random_range(30.0..120.0);
-                let v: Vec<[f64; 2]> = (0..6)
-                    .map(|i| {
-                        let a = std::f64::consts::TAU * i as f64 / 6.0;
-                        [c.x + r * a.cos(), c.y + r * a.sin()]
-                    })
-                    .collect();
-                Obstacle::new(format!("o{k}"), &v).unwrap()
-            })
-            .collect();
+        let obstacles = crate::world::random_polygons(&mut rng, 40, 4000.0, 6..7, 30.0..120.0);
         let index = ObstacleIndex::new(&obstacles);
         let params = SensingParams::default();
         // One obstacle switched off: an absent zone is not sensed.

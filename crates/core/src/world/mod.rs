@@ -186,3 +186,31 @@ impl World {
 
 #[cfg(test)]
 mod tests;
+
+/// `count` random polygons for the tests: centres over `[0, area]²`, each
+/// `sides` vertices (jittered in angle, so convex or not quite regular) at
+/// a radius drawn from `size`, named `o0`, `o1`, ….
+#[cfg(test)]
+pub(crate) fn random_polygons(
+    rng: &mut impl rand::Rng,
+    count: usize,
+    area: f64,
+    sides: std::ops::Range<usize>,
+    size: std::ops::Range<f64>,
+) -> Vec<Obstacle> {
+    (0..count)
+        .map(|k| {
+            let c = DVec2::new(rng.random_range(0.0..area), rng.random_range(0.0..area));
+            let n = rng.random_range(sides.clone());
+            let r = rng.random_range(size.clone());
+            let v: Vec<[f64; 2]> = (0..n)
+                .map(|i| {
+                    let a =
+                        std::f64::consts::TAU * (i as f64 + rng.random_range(-0.3..0.3)) / n as f64;
+                    [c.x + r * a.cos(), c.y + r * a.sin()]
+                })
+                .collect();
+            Obstacle::new(format!("o{k}"), &v).unwrap_or_else(|e| panic!("{e}"))
+        })
+        .collect()
+}

@@ -97,19 +97,7 @@ fn disk_overlap_answers_as_parrys_distance_does() {
     use rand::{Rng, SeedableRng};
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
     let mut shapes = vec![l_shape()];
-    for k in 0..40 {
-        let c = DVec2::new(rng.random_range(0.0..2000.0), rng.random_range(0.0..2000.0));
-        let sides = rng.random_range(3..9);
-        let r = rng.random_range(20.0..200.0);
-        let v: Vec<[f64; 2]> = (0..sides)
-            .map(|i| {
-                let a =
-                    std::f64::consts::TAU * (i as f64 + rng.random_range(-0.3..0.3)) / sides as f64;
-                [c.x + r * a.cos(), c.y + r * a.sin()]
-            })
-            .collect();
-        shapes.push(Obstacle::new(format!("o{k}"), &v).unwrap());
-    }
+    shapes.extend(random_polygons(&mut rng, 40, 2000.0, 3..9, 20.0..200.0));
     let (mut met, mut missed, mut inside) = (0, 0, 0);
     for o in &shapes {
         for _ in 0..400 {
@@ -190,19 +178,7 @@ fn the_sector_test_answers_as_clipping_wedges_did() {
     use rand::{Rng, SeedableRng};
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);
     let mut shapes = vec![l_shape()];
-    for k in 0..30 {
-        let c = DVec2::new(rng.random_range(0.0..2000.0), rng.random_range(0.0..2000.0));
-        let sides = rng.random_range(3..8);
-        let size = rng.random_range(20.0..200.0);
-        let v: Vec<[f64; 2]> = (0..sides)
-            .map(|i| {
-                let a =
-                    std::f64::consts::TAU * (i as f64 + rng.random_range(-0.3..0.3)) / sides as f64;
-                [c.x + size * a.cos(), c.y + size * a.sin()]
-            })
-            .collect();
-        shapes.push(Obstacle::new(format!("o{k}"), &v).unwrap());
-    }
+    shapes.extend(random_polygons(&mut rng, 30, 2000.0, 3..8, 20.0..200.0));
     let (mut seen, mut unseen, mut by_edges) = (0, 0, 0);
     for o in &shapes {
         for _ in 0..500 {
