@@ -133,13 +133,20 @@ impl Simulation {
 
     /// Advances the swarm by one step h; its stages in order.
     pub fn step(&mut self) {
+        self.fly();
+        self.stamp_coverage();
+        self.sample_if_due();
+        self.prepare_next_step();
+    }
+
+    /// The step's flight and what watches it: the RK4 step, its turns and
+    /// the safety monitors; [`step`](Self::step) and the pipeline's batches
+    /// both begin with it.
+    fn fly(&mut self) {
         self.integrate();
         self.model.step += 1;
         self.observe_turns();
         self.observe_positions();
-        self.stamp_coverage();
-        self.sample_if_due();
-        self.prepare_next_step();
     }
 
     /// The joint RK4 step from the recorded first stage; the later stages

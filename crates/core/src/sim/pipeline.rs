@@ -182,10 +182,7 @@ impl Simulation {
     /// One step with the grid away (in the other job): the step's positions
     /// and any time sample it takes wait in `batch` for the grid.
     fn step_deferred(&mut self, batch: &mut Batch) {
-        self.integrate();
-        self.model.step += 1;
-        self.observe_turns();
-        self.observe_positions();
+        self.fly();
         batch.positions.extend_from_slice(&self.work.positions);
         batch.steps.push((self.model.step, batch.positions.len()));
         let taken = self.stats.samples.len();
