@@ -115,3 +115,68 @@ fn the_slurm_job_array_and_its_analysis_give_the_same_screening() {
     let read = |p: &str| std::fs::read_to_string(dir.join(p)).unwrap();
     assert_eq!(read("job/sensitivity.csv"), read("one/sensitivity.csv"));
 }
+
+const SOBOL: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/scenarios/studies/small-sobol.toml"
+);
+
+#[test]
+fn a_sobol_study_gives_indices_per_parameter_and_shards_agree() {
+    let dir = common::tmp("sensitivity-sobol");
+    common::surveil(&dir, &["sensitivity", SOBOL, "--out", "one", "-q"]);
+    let table = std::fs::read_to_string(dir.join("one/sensitivity.csv")).unwrap();
+    let mut lines = table.lines();
+    assert_eq!(
+        lines.next(),
+        Some("metric,parameter,S1,S1_conf,ST,ST_conf"),
+        "{table}"
+    );
+    // Two metrics × three parameters; 64 base samples × (3 + 2) points × 2 runs.
+    assert_eq!(table.lines().count(), 1 + 2 * 3, "{table}");
+    let runs = std::fs::read_to_string(dir.join("one/runs.jsonl")).unwrap();
+    assert_eq!(runs.lines().count(), 64 * 5 * 2);
+    // The to-and-fro interval moves the to-and-fro runs' coverage: its total
+    // index is well above 0, and every index is a number.
+    for row in table.lines().skip(1) {
+        let cells: Vec<&str> = row.split(',').collect();
+        let nums: Vec<f64> = cells[2..].iter().map(|c| c.parse().unwrap()).collect();
+        assert!(nums.iter().all(|v| v.is_finite()), "{row}");
+        if cells[0] == "coverage" && cells[1] == "schedule.to_and_fro_s" {
+            assert!(nums[2] > 0.05, "{row}");
+        }
+    }
+    let md = std::fs::read_to_string(dir.join("one/sensitivity.md")).unwrap();
+    assert!(md.contains("Sobol indices of 3 parameters"), "{md}");
+    for k in ["1/3", "2/3", "3/3"] {
+        common::surveil(
+            &dir,
+            &["sensitivity", SOBOL, "--out", "sh", "--shard", k, "-q"],
+        );
+    }
+    common::surveil(
+        &dir,
+        &[
+            "sensitivity",
+            SOBOL,
+            "--out",
+            "sh",
+            "--from",
+            "sh/runs-1.jsonl",
+            "sh/runs-2.jsonl",
+            "sh/runs-3.jsonl",
+            "-q",
+        ],
+    );
+    let sharded = std::fs::read_to_string(dir.join("sh/sensitivity.csv")).unwrap();
+    assert_eq!(table, sharded);
+    // Too few base samples is refused with its reason.
+    let spec = std::fs::read_to_string(SOBOL)
+        .unwrap()
+        .replace("samples = 64", "samples = 1");
+    std::fs::write(dir.join("bad.toml"), spec).unwrap();
+    let out = common::output(&dir, &["sensitivity", "bad.toml", "-q"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("samples = 1"), "{err}");
+}

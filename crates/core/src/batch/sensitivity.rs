@@ -1,5 +1,6 @@
 //! A sensitivity study: which of the declared parameters move the declared
-//! metrics, by Morris screening ([`super::morris`]) over a sweep grid. Every
+//! metrics, by Morris screening ([`super::morris`]) or by Sobol indices from
+//! Saltelli's sampling ([`super::sobol`]), over a sweep grid. Every
 //! point of the design flies the whole grid (the same scenarios, schemes,
 //! swarm sizes and seeds: common random numbers), with the point's values in
 //! place of the scenario's; a metric of a point is the mean of a key over
@@ -10,6 +11,7 @@
 //! can fly part of them), and [`Study::analyse`] reads the flown lines back.
 
 use super::morris::{self, Design, Effects, Factor, Kind, Value};
+use super::sobol::{self, Indices};
 use super::sweep::{Grid, RunSpec};
 use crate::scenario::profile::Profile;
 use rand::SeedableRng;
@@ -23,6 +25,13 @@ use serde_json::Value as Json;
 pub struct StudyFile {
     /// The runs every point flies.
     pub grid: Grid,
+    /// `morris` (screening, the default) or `sobol` (variance-based indices).
+    #[serde(default)]
+    pub method: Method,
+    /// Sobol: the base samples N (the study flies N · (parameters + 2)
+    /// points; default 256).
+    #[serde(default = "d_samples")]
+    pub samples: usize,
     /// Levels of the Morris grid (even; default 4).
     #[serde(default = "d_levels")]
     pub levels: usize,
@@ -32,7 +41,7 @@ pub struct StudyFile {
     /// Seed of the design's own RNG (the points; the runs keep the grid's seeds).
     #[serde(default = "d_seed")]
     pub design_seed: u64,
-    /// Bootstrap draws for μ*'s interval (default 1000).
+    /// Bootstrap draws for μ*'s interval, or the Sobol indices' (default 1000).
     #[serde(default = "d_bootstrap")]
     pub bootstrap: usize,
     /// The parameters screened.
@@ -43,6 +52,20 @@ pub struct StudyFile {
     pub metrics: Vec<MetricFile>,
 }
 
+/// How a study measures the parameters' effects.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// Morris screening: elementary effects along trajectories.
+    #[default]
+    Morris,
+    /// First-order and total Sobol indices from Saltelli's sampling.
+    Sobol,
+}
+
+fn d_samples() -> usize {
+    256
+}
 fn d_levels() -> usize {
     4
 }
@@ -133,6 +156,9 @@ pub enum StudyError {
     /// Too many runs.
     #[error("the study flies {0} runs, more than the limit of {1}")]
     TooMany(usize, usize),
+    /// The Sobol design is not one.
+    #[error(transparent)]
+    Sobol(#[from] sobol::SobolError),
 }
 
 /// A checked study: its design, its points and its grid.
@@ -140,10 +166,22 @@ pub enum StudyError {
 pub struct Study {
     /// The file.
     pub file: StudyFile,
-    /// The Morris design.
-    pub design: Design,
+    /// The parameters, in the points' coordinate order.
+    pub factors: Vec<Factor>,
+    /// The Morris design (its trajectories), for a Morris study.
+    pub design: Option<Design>,
     /// The design's points in the unit cube, in order.
     pub points: Vec<Vec<f64>>,
+}
+
+/// What a study found for one metric.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Found {
+    /// Morris measures, a factor each.
+    Morris(Vec<Effects>),
+    /// Sobol indices, a factor each, and how many base samples were left out
+    /// for an output that is not finite.
+    Sobol(Vec<Indices>, usize),
 }
 
 /// The factors of declared parameters: `section.key` of a model section,
@@ -184,7 +222,12 @@ pub fn profile_of(factors: &[Factor], u: &[f64], source: &str) -> Profile {
         let value = match f.value(x) {
             Value::Real(v) => toml::Value::Float(v),
             Value::Integer(v) => toml::Value::Integer(v),
-            Value::Choice(v) => toml::Value::String(v),
+            // A boolean key's values are written `"true"` and `"false"`.
+            Value::Choice(v) => match v.as_str() {
+                "true" => toml::Value::Boolean(true),
+                "false" => toml::Value::Boolean(false),
+                _ => toml::Value::String(v),
+            },
         };
         let entry = table
             .entry(section.to_string())
@@ -233,22 +276,37 @@ impl Study {
         if file.metrics.is_empty() {
             return Err(StudyError::NoMetric);
         }
-        let design = Design {
-            factors,
-            levels: file.levels,
-            trajectories: file.trajectories,
+        let mut rng = ChaCha8Rng::seed_from_u64(file.design_seed);
+        let (design, count) = match file.method {
+            Method::Morris => {
+                let design = Design {
+                    factors: factors.clone(),
+                    levels: file.levels,
+                    trajectories: file.trajectories,
+                };
+                design.check()?;
+                let count = design.trajectories.saturating_mul(design.trajectory_len());
+                (Some(design), count)
+            }
+            Method::Sobol => {
+                if factors.is_empty() {
+                    return Err(sobol::SobolError::NoFactor.into());
+                }
+                let count = file.samples.saturating_mul(sobol::block_len(factors.len()));
+                (None, count)
+            }
         };
-        design.check()?;
-        let runs = design
-            .trajectories
-            .saturating_mul(design.trajectory_len())
-            .saturating_mul(file.grid.count());
+        let runs = count.saturating_mul(file.grid.count());
         if runs > super::sweep::MAX_RUNS {
             return Err(StudyError::TooMany(runs, super::sweep::MAX_RUNS));
         }
-        let points = morris::sample(&design, &mut ChaCha8Rng::seed_from_u64(file.design_seed))?;
+        let points = match &design {
+            Some(d) => morris::sample(d, &mut rng)?,
+            None => sobol::sample(factors.len(), file.samples, &mut rng)?,
+        };
         Ok(Self {
             file,
+            factors,
             design,
             points,
         })
@@ -261,7 +319,7 @@ impl Study {
 
     /// The profile of point `k`: its parameters' values as scenario keys.
     pub fn profile(&self, k: usize) -> Profile {
-        profile_of(&self.design.factors, &self.points[k], &format!("point {k}"))
+        profile_of(&self.factors, &self.points[k], &format!("point {k}"))
     }
 
     /// Every run of the study, in index order: point after point, each the
@@ -307,21 +365,30 @@ impl Study {
             .collect()
     }
 
-    /// The screening of each metric: its name and each parameter's effects.
-    pub fn analyse(&self, lines: &[Json]) -> Vec<(String, Vec<Effects>)> {
+    /// What the study found for each metric: its name and each parameter's
+    /// effects (Morris) or indices (Sobol).
+    pub fn analyse(&self, lines: &[Json]) -> Vec<(String, Found)> {
         let mut rng = ChaCha8Rng::seed_from_u64(self.file.design_seed ^ 0x5eed);
+        let keys: Vec<String> = self.factors.iter().map(|f| f.key.clone()).collect();
         self.metric_values(lines)
             .into_iter()
             .zip(&self.file.metrics)
             .map(|(y, m)| {
-                let e = morris::analyse(
-                    &self.design,
-                    &self.points,
-                    &y,
-                    self.file.bootstrap,
-                    &mut rng,
-                );
-                (m.name.clone(), e)
+                let found = match &self.design {
+                    Some(design) => Found::Morris(morris::analyse(
+                        design,
+                        &self.points,
+                        &y,
+                        self.file.bootstrap,
+                        &mut rng,
+                    )),
+                    None => {
+                        let (ix, dropped) =
+                            sobol::analyse(&keys, &y, self.file.bootstrap, &mut rng);
+                        Found::Sobol(ix, dropped)
+                    }
+                };
+                (m.name.clone(), found)
             })
             .collect()
     }
