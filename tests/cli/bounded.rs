@@ -36,9 +36,10 @@ const CASES: &[(&str, &str, Option<&str>, Expect)] = &[
         "a speed so high the default intervals are below the step",
         "run f.toml --no-viz -q",
         Some(
-            "name = \"t\"\n[roi]\nwidth_m = 10.0\nheight_m = 2000.0\n[swarm]\nspeed_mps = 100.0\n",
+            "name = \"t\"\nscheme = \"to-and-fro\"\n[roi]\nwidth_m = 10.0\nheight_m = 2000.0\n\
+             [swarm]\nspeed_mps = 100.0\n[schedule]\nto_and_fro_crossings = 0.5\n",
         ),
-        Rejected(&["`schedule.to_and_fro_s`", "defaults to 0.925 · W / v_c"]),
+        Rejected(&["`schedule.to_and_fro_s`", "defaults to 0.5 · W / v_c"]),
     ),
     (
         "a cruise speed of 10⁹ m/s",

@@ -300,8 +300,14 @@ pub struct ScheduleFile {
     pub to_and_fro_crossings: f64,
     /// τ_q in crossings of the ROI (W / v_c), when `quarter_s` is unset.
     pub quarter_crossings: f64,
+    /// The composite scheme's t1..t4 in crossings of the ROI, when
+    /// `composite_s` is unset.
+    pub composite_quarter_crossings: f64,
+    /// The composite scheme's t5, t6 in crossings of the ROI, when
+    /// `composite_s` is unset.
+    pub composite_to_and_fro_crossings: f64,
     /// Where the to-and-fro goal lies on its side: `midpoint`, `lanes`,
-    /// `per-uav` or `shared-random`.
+    /// `per-uav`, `shared-random` or `sweep`.
     pub to_and_fro_goal: String,
     /// Where the quarter goal lies on its side.
     pub quarter_goal: String,
@@ -310,7 +316,10 @@ pub struct ScheduleFile {
     /// The quarter and composite schemes' first target: `neighbour` (side b)
     /// or `far` (side c).
     pub first_target: String,
-    /// t1..t6 of the composite scheme; default [τ_q ×4, τ_tf ×2].
+    /// Lanes of the `sweep` goal rule: a leg's goal one lane over from the last.
+    pub sweep_lanes: u32,
+    /// t1..t6 of the composite scheme, s; default its crossings' parts
+    /// `[composite_quarter ×4, composite_to_and_fro ×2]` · W / v_c.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub composite_s: Option<Vec<f64>>,
     /// Switch early when the centroid nears the target side.
@@ -328,16 +337,20 @@ pub struct ScheduleFile {
 impl Default for ScheduleFile {
     fn default() -> Self {
         let d = crate::swarm::schedule::ScheduleParams::default();
+        let c = crate::swarm::schedule::Crossings::default();
         Self {
             to_and_fro_s: None,
             quarter_s: None,
-            to_and_fro_crossings: crate::swarm::schedule::TO_AND_FRO_CROSSINGS,
-            quarter_crossings: crate::swarm::schedule::QUARTER_CROSSINGS,
+            to_and_fro_crossings: c.to_and_fro,
+            quarter_crossings: c.quarter,
+            composite_quarter_crossings: c.composite_quarter,
+            composite_to_and_fro_crossings: c.composite_to_and_fro,
             to_and_fro_goal: d.goal_rules[0].name().into(),
             quarter_goal: d.goal_rules[1].name().into(),
             composite_goal: d.goal_rules[2].name().into(),
             first_target: d.first_target.name().into(),
             composite_s: None,
+            sweep_lanes: d.sweep_lanes,
             switch_on_arrival: d.switch_on_arrival,
             arrive_distance_m: d.arrive_distance,
             fixed_goal: None,
@@ -366,6 +379,8 @@ pub struct CellsFile {
     pub repick_every_step: bool,
     /// A UAV may pick a cell another UAV already targets.
     pub shared_targets: bool,
+    /// The obstacle field acts on the planner's UAVs.
+    pub obstacle_avoidance: bool,
 }
 
 impl Default for CellsFile {
@@ -380,6 +395,7 @@ impl Default for CellsFile {
             uav_repulsion: d.uav_repulsion,
             repick_every_step: d.repick_every_step,
             shared_targets: d.shared_targets,
+            obstacle_avoidance: d.obstacle_avoidance,
         }
     }
 }

@@ -77,6 +77,9 @@ pub(super) struct FieldEnv<'a> {
     /// The cell-based planner's UAVs do not repel each other
     /// (`cells.uav_repulsion = false`): no collision field.
     pub(super) no_repulsion: bool,
+    /// The cell-based planner's UAVs ignore the obstacles
+    /// (`cells.obstacle_avoidance = false`): no obstacle field.
+    pub(super) no_obstacle_field: bool,
     pub(super) exec: &'a dyn Executor,
 }
 
@@ -114,6 +117,7 @@ impl<'a> FieldEnv<'a> {
                 sizes,
             }),
             no_repulsion: sc.scheme == Scheme::CellBased && !sc.cells.uav_repulsion,
+            no_obstacle_field: sc.scheme == Scheme::CellBased && !sc.cells.obstacle_avoidance,
             exec,
         }
     }
@@ -191,7 +195,7 @@ impl<'a> FieldEnv<'a> {
             f.collision = DVec2::ZERO;
         }
         let ids = self.sensed.of(i);
-        f.obstacle = if ids.is_empty() {
+        f.obstacle = if ids.is_empty() || self.no_obstacle_field {
             DVec2::ZERO
         } else {
             obstacle_field(

@@ -1,13 +1,12 @@
-//! The cell-based baseline of docs/MODEL.md §6, "Nigam-style": every UAV flies to
-//! the coarse cell it scores best, `age − w_d · distance / v_c`, under the same
-//! dynamics, collision-avoidance and obstacle fields as the potential-field
-//! schemes.
+//! The cell-based reference of docs/MODEL.md §6, "Nigam-style": every UAV flies
+//! to the coarse cell it scores best, `age − w_d · distance / v_c`, under the
+//! same dynamics as the potential-field schemes.
 //!
-//! What differs from Nigam et al.'s method: their UAVs have no obstacle
-//! avoidance and plan on the cell grid alone; here the goal field points at the
-//! target cell's centre and the obstacle and collision fields act as in every
-//! other scheme (without them the UAVs would fly through obstacles). Targets
-//! that the obstacle field keeps a UAV from reaching are dropped after
+//! The readings the text allows are keys: whether the UAVs repel each other
+//! (`uav_repulsion`), feel the obstacle field (`obstacle_avoidance`: "they
+//! take no consideration of obstacle avoidance"), pick anew at every step
+//! (`repick_every_step`) and may pick a cell another UAV targets
+//! (`shared_targets`). Targets that a UAV cannot reach are dropped after
 //! `2 d / v_c + 60 s` and barred for τ_age, and a target counts as done when
 //! half of its cells are in some UAV's disk, so no UAV orbits a target forever.
 //! Every one of these numbers is a [`CellParams`] field (the scenario's `[cells]`).
@@ -36,6 +35,9 @@ pub struct CellParams {
     pub repick_every_step: bool,
     /// A UAV may pick a cell another UAV already targets.
     pub shared_targets: bool,
+    /// The obstacle field acts on the planner's UAVs (false: "they take no
+    /// consideration of obstacle avoidance", docs/MODEL.md §6).
+    pub obstacle_avoidance: bool,
 }
 
 impl Default for CellParams {
@@ -49,6 +51,7 @@ impl Default for CellParams {
             uav_repulsion: true,
             repick_every_step: false,
             shared_targets: false,
+            obstacle_avoidance: true,
         }
     }
 }

@@ -9,7 +9,7 @@ use crate::scenario::file::{ScenarioFile, ScheduleFile};
 use crate::swarm::cell_based::CellParams;
 use crate::swarm::fields::FieldParams;
 use crate::swarm::fields::FormationLaw;
-use crate::swarm::schedule::{FirstTarget, GoalRule, ScheduleParams, Scheme};
+use crate::swarm::schedule::{Crossings, FirstTarget, GoalRule, ScheduleParams, Scheme};
 use crate::swarm::sensing::{ObstacleSensing, SensingParams};
 
 pub(super) fn sensing(
@@ -212,7 +212,24 @@ pub(super) fn schedule_section(
     };
     let tf_crossings = crossings(&k("to_and_fro_crossings"), sc.to_and_fro_crossings)?;
     let q_crossings = crossings(&k("quarter_crossings"), sc.quarter_crossings)?;
-    let defaults = ScheduleParams::for_crossings(width, speed, tf_crossings, q_crossings);
+    let cq_crossings = crossings(
+        &k("composite_quarter_crossings"),
+        sc.composite_quarter_crossings,
+    )?;
+    let ctf_crossings = crossings(
+        &k("composite_to_and_fro_crossings"),
+        sc.composite_to_and_fro_crossings,
+    )?;
+    let defaults = ScheduleParams::for_crossings(
+        width,
+        speed,
+        Crossings {
+            to_and_fro: tf_crossings,
+            quarter: q_crossings,
+            composite_quarter: cq_crossings,
+            composite_to_and_fro: ctf_crossings,
+        },
+    );
     let interval = |key: &str, set: Option<f64>, default: f64, rule: &str, used: bool| {
         let v = match set {
             Some(v) => check.positive(key, v)?,
@@ -247,15 +264,14 @@ pub(super) fn schedule_section(
         sc.to_and_fro_s,
         defaults.to_and_fro,
         &tf_rule,
-        matches!(scheme, Scheme::ToAndFro | Scheme::AgeSeeking)
-            || (scheme == Scheme::Composite && sc.composite_s.is_none()),
+        matches!(scheme, Scheme::ToAndFro | Scheme::AgeSeeking),
     )?;
     let quarter = interval(
         &k("quarter_s"),
         sc.quarter_s,
         defaults.quarter,
         &q_rule,
-        scheme == Scheme::Quarter || (scheme == Scheme::Composite && sc.composite_s.is_none()),
+        scheme == Scheme::Quarter,
     )?;
     let composite = match &sc.composite_s {
         Some(v) => {
@@ -277,7 +293,24 @@ pub(super) fn schedule_section(
             }
             out
         }
-        None => [quarter, quarter, quarter, quarter, to_and_fro, to_and_fro],
+        None => {
+            let composite = scheme == Scheme::Composite;
+            let q = interval(
+                &k("composite_quarter_crossings"),
+                None,
+                defaults.composite[0],
+                &format!("{cq_crossings} · W / v_c"),
+                composite,
+            )?;
+            let tf = interval(
+                &k("composite_to_and_fro_crossings"),
+                None,
+                defaults.composite[4],
+                &format!("{ctf_crossings} · W / v_c"),
+                composite,
+            )?;
+            [q, q, q, q, tf, tf]
+        }
     };
     Ok(ScheduleParams {
         to_and_fro,
@@ -300,8 +333,20 @@ pub(super) fn schedule_section(
         ],
         first_target: FirstTarget::parse(&sc.first_target)
             .map_err(|m| check.err(&k("first_target"), m))?,
+        sweep_lanes: match sc.sweep_lanes {
+            1..=MAX_SWEEP_LANES => sc.sweep_lanes,
+            n => {
+                return Err(check.err(
+                    &k("sweep_lanes"),
+                    format!("{n} lanes: from 1 to {MAX_SWEEP_LANES}"),
+                ));
+            }
+        },
     })
 }
+
+/// The most lanes of the `sweep` goal rule (a lane a cell wide on a 10 km ROI).
+const MAX_SWEEP_LANES: u32 = 1000;
 
 /// The most crossings of the ROI a leg may last (a 1 km ROI at 100 m/s
 /// crossed this often takes a day).
@@ -334,6 +379,7 @@ pub(super) fn cells(
         uav_repulsion: c.uav_repulsion,
         repick_every_step: c.repick_every_step,
         shared_targets: c.shared_targets,
+        obstacle_avoidance: c.obstacle_avoidance,
     })
 }
 

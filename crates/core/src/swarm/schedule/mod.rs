@@ -71,6 +71,12 @@ pub enum GoalRule {
     PerUav,
     /// One point for the swarm, drawn uniformly along the side at every switch.
     SharedRandom,
+    /// One point for the swarm, a lane further over at every switch: the ROI
+    /// cut into `sweep_lanes` lanes across the sides, taken in turn there and
+    /// back (the lane centres 1/8, 3/8, 5/8, 7/8, 5/8, … of four), so that
+    /// successive crossings lie side by side as in the traditional
+    /// to-and-fro search pattern.
+    Sweep,
 }
 
 impl crate::named::Named for GoalRule {
@@ -110,6 +116,33 @@ pub const TO_AND_FRO_CROSSINGS: f64 = 0.925;
 /// τ_q as a fraction of the crossing time W / v_c.
 pub const QUARTER_CROSSINGS: f64 = 0.65;
 
+/// The four intervals of the alterable field in crossings of the ROI (a
+/// crossing: W / v_c), docs/MODEL.md §4: τ_tf, τ_q, and the composite
+/// scheme's own quarter part (t1..t4) and to-and-fro part (t5, t6).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Crossings {
+    /// τ_tf.
+    pub to_and_fro: f64,
+    /// τ_q.
+    pub quarter: f64,
+    /// t1..t4 of the composite scheme.
+    pub composite_quarter: f64,
+    /// t5, t6 of the composite scheme.
+    pub composite_to_and_fro: f64,
+}
+
+impl Default for Crossings {
+    /// The first reconstruction's: composite's parts equal to τ_q and τ_tf.
+    fn default() -> Self {
+        Self {
+            to_and_fro: TO_AND_FRO_CROSSINGS,
+            quarter: QUARTER_CROSSINGS,
+            composite_quarter: QUARTER_CROSSINGS,
+            composite_to_and_fro: TO_AND_FRO_CROSSINGS,
+        }
+    }
+}
+
 /// Intervals of the alterable field (docs/MODEL.md §4), seconds. `Default` is
 /// [`for_crossing`](Self::for_crossing) of docs/MODEL.md's 2000 m ROI at 10 m/s.
 #[derive(Debug, Clone, PartialEq)]
@@ -130,6 +163,8 @@ pub struct ScheduleParams {
     pub goal_rules: [GoalRule; 3],
     /// The quarter and composite schemes' first target.
     pub first_target: FirstTarget,
+    /// Lanes of the `sweep` goal rule.
+    pub sweep_lanes: u32,
 }
 
 impl Default for ScheduleParams {
@@ -142,17 +177,21 @@ impl ScheduleParams {
     /// docs/MODEL.md's intervals for a ROI `width` m wide flown at `speed` m/s:
     /// τ_tf = 0.925 · W / v_c, τ_q = 0.65 · W / v_c, composite [τ_q ×4, τ_tf ×2].
     pub fn for_crossing(width: f64, speed: f64) -> Self {
-        Self::for_crossings(width, speed, TO_AND_FRO_CROSSINGS, QUARTER_CROSSINGS)
+        Self::for_crossings(width, speed, Crossings::default())
     }
 
-    /// The intervals `tf` and `q` crossings long (a crossing: `width / speed`).
-    pub fn for_crossings(width: f64, speed: f64, tf: f64, q: f64) -> Self {
+    /// The intervals `c` crossings long (a crossing: `width / speed`).
+    pub fn for_crossings(width: f64, speed: f64, c: Crossings) -> Self {
         let crossing = width / speed;
-        let (tf, q) = (tf * crossing, q * crossing);
+        let (tf, q) = (c.to_and_fro * crossing, c.quarter * crossing);
+        let (cq, ctf) = (
+            c.composite_quarter * crossing,
+            c.composite_to_and_fro * crossing,
+        );
         Self {
             to_and_fro: tf,
             quarter: q,
-            composite: [q, q, q, q, tf, tf],
+            composite: [cq, cq, cq, cq, ctf, ctf],
             switch_on_arrival: false,
             arrive_distance: 100.0,
             fixed_goal: None,
@@ -162,6 +201,7 @@ impl ScheduleParams {
                 GoalRule::SharedRandom,
             ],
             first_target: FirstTarget::Neighbour,
+            sweep_lanes: 4,
         }
     }
 
@@ -186,6 +226,19 @@ impl ScheduleParams {
             Scheme::Composite => self.composite.iter().copied().fold(f64::INFINITY, f64::min),
         }
     }
+}
+
+/// The `sweep` rule's lateral place, as a fraction across the sides, of leg
+/// `leg` with `lanes` lanes: the lanes' centres in turn, there and back.
+pub fn sweep_fraction(leg: usize, lanes: u32) -> f64 {
+    let n = lanes.max(1) as usize;
+    if n == 1 {
+        return 0.5;
+    }
+    let period = 2 * n - 2;
+    let k = leg % period;
+    let lane = if k < n { k } else { period - k };
+    (lane as f64 + 0.5) / n as f64
 }
 
 /// One leg of a scheme's cycle.
@@ -224,6 +277,8 @@ pub struct Schedule {
     leg_start: f64,
     goal: DVec2,
     fixed_goal: Option<[f64; 2]>,
+    /// Lanes of the `sweep` goal rule.
+    sweep_lanes: u32,
     /// The leg chosen from outside the cycle ([`retarget`](Self::retarget)).
     chosen: Option<Leg>,
 }
@@ -287,6 +342,7 @@ impl Schedule {
             } else {
                 None
             },
+            sweep_lanes: p.sweep_lanes.max(1),
             chosen: None,
         };
         s.goal = s.draw_goal(rng);
@@ -304,10 +360,15 @@ impl Schedule {
             return DVec2::new(x, y);
         }
         let roi = self.region.roi;
-        let local = if self.rule == GoalRule::SharedRandom {
-            roi.point_on_side(side, rng.random::<f64>())
-        } else {
-            roi.midpoint(side)
+        let local = match self.rule {
+            GoalRule::SharedRandom => roi.point_on_side(side, rng.random::<f64>()),
+            GoalRule::Sweep => {
+                // The same lateral place on every side: x / W on the south and
+                // north sides, y / H on the west and east.
+                let f = sweep_fraction(self.leg, self.sweep_lanes);
+                roi.project_to_side(side, DVec2::new(f * roi.width, f * roi.height))
+            }
+            _ => roi.midpoint(side),
         };
         self.region.global(local)
     }

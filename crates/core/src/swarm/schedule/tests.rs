@@ -138,3 +138,43 @@ fn arrival_switches_early() {
         .unwrap();
     assert!(sw.on_arrival && sw.side == Side::West && sw.t == 10.1);
 }
+
+#[test]
+fn the_sweep_rule_moves_one_lane_over_each_leg_there_and_back() {
+    let f: Vec<f64> = (0..8).map(|k| sweep_fraction(k, 4)).collect();
+    assert_eq!(f, [0.125, 0.375, 0.625, 0.875, 0.625, 0.375, 0.125, 0.375]);
+    assert_eq!(sweep_fraction(7, 1), 0.5);
+    assert_eq!(
+        (0..4).map(|k| sweep_fraction(k, 2)).collect::<Vec<_>>(),
+        [0.25, 0.75, 0.25, 0.75]
+    );
+    // To and fro from the west: east, west, east, … each crossing at the
+    // next lane's height (the same y on both sides: a straight lane).
+    let mut p = params();
+    p.goal_rules[0] = GoalRule::Sweep;
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let mut s = Schedule::new(
+        Scheme::ToAndFro,
+        &p,
+        Region::whole(ROI),
+        Side::West,
+        &mut rng,
+    );
+    let mut goals = vec![s.goal()];
+    for k in 1..=10_000 {
+        if let Some(sw) = s.update(k as f64 * 0.1, DVec2::splat(1000.0), &mut rng) {
+            goals.push(sw.goal);
+        }
+    }
+    let want = [
+        (2000.0, 250.0),
+        (0.0, 750.0),
+        (2000.0, 1250.0),
+        (0.0, 1750.0),
+        (2000.0, 1250.0),
+        (0.0, 750.0),
+    ];
+    for (g, (x, y)) in goals.iter().zip(want) {
+        assert!((g.x - x).abs() < 1e-9 && (g.y - y).abs() < 1e-9, "{goals:?}");
+    }
+}
