@@ -145,8 +145,8 @@ impl Scenario {
                     .import("json")?
                     .call_method1("dumps", (s,))?
                     .extract()?;
-                let file: ScenarioFile =
-                    serde_json::from_str(&json).map_err(|e| err(format!("dict: {e}")))?;
+                let file =
+                    ScenarioFile::from_json(&json, "dict").map_err(|e| err(e.to_string()))?;
                 Loaded {
                     source: "dict".into(),
                     text: String::new(),

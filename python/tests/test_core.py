@@ -46,6 +46,19 @@ class ScenarioTests(unittest.TestCase):
             surveil.Scenario({"name": "mine", "swarm": {"uavs": 0}})
         self.assertIn("swarm.uavs", str(e.exception))
 
+    def test_the_fitted_profile_is_the_default_and_reconstruction_is_a_choice(self):
+        # The default profile (`article`) fills what a scenario leaves out:
+        # a name, a dict and the CLI agree; params="reconstruction" flies the
+        # first reconstruction's 10 m/s.
+        d = tmpdir()
+        cli("run", "--duration", "60", "--no-viz", "-q", "--metrics", str(d / "m.json"))
+        fitted = read_json(d / "m.json")["speed_mps"]
+        self.assertNotEqual(fitted, 10.0)
+        self.assertEqual(surveil.Scenario().speed, fitted)
+        self.assertEqual(surveil.Scenario({"name": "mine"}).speed, fitted)
+        self.assertEqual(surveil.Scenario({"name": "mine", "swarm": {"speed_mps": 7.0}}).speed, 7.0)
+        self.assertEqual(surveil.Scenario(params="reconstruction").speed, 10.0)
+
 
 class SimulationTests(unittest.TestCase):
     def test_the_same_scenario_and_seed_give_the_cli_metrics(self):

@@ -100,42 +100,61 @@ impl Logger {
     }
 
     pub(super) fn log_goal(&mut self, f: &Frame) -> Result<(), VizError> {
-        // The cell-based scheme has per-UAV targets (`world/targets`), no shared goal.
         if !f.group_goals.is_empty() {
             return self.log_group_goals(f);
         }
-        if !f.targets.is_empty() || self.drawn.last_goal == Some((f.target_side, f.goal)) {
+        // The cell-based planner's targets are cells, not points of a side:
+        // they are `world/targets`, and there is no shared goal.
+        if !f.targets.is_empty() && !super::base::goals_on_side(f, &self.scene.roi) {
             return Ok(());
         }
-        self.drawn.last_goal = Some((f.target_side, f.goal));
+        // One goal for the swarm, or one per UAV on the target side (the
+        // `per-uav` rule), each in its UAV's colour.
+        let goals: Vec<DVec2> = if f.targets.is_empty() {
+            vec![f.goal]
+        } else {
+            f.targets.clone()
+        };
+        let drawn = Some((f.target_side, goals.clone()));
+        if self.drawn.last_goal == drawn {
+            return Ok(());
+        }
+        self.drawn.last_goal = drawn;
         // The target side is highlighted when the goal lies on it (not for a fixed goal inside the ROI).
-        let on_side = self.scene.roi.distance_to_side(f.target_side, f.goal).abs() < 1e-6;
+        let on_side = self.scene.roi.distance_to_side(f.target_side, f.goal).abs() < 1e-6
+            || !f.targets.is_empty();
         let label = if on_side {
             format!("goal ({})", f.target_side)
         } else {
             "goal".to_string()
         };
-        self.rec.log(
-            self.p.at("world/goal"),
-            &rerun::Points2D::new([to_point(f.goal)])
+        let points = if f.targets.is_empty() {
+            rerun::Points2D::new([to_point(f.goal)])
                 .with_colors([colors::GOAL])
                 .with_radii([rerun::Radius::new_ui_points(9.0)])
                 .with_labels([label])
-                .with_draw_order(50.0),
-        )?;
+        } else {
+            rerun::Points2D::new(goals.iter().map(|&g| to_point(g)))
+                .with_colors(f.ids.iter().map(|&id| colors::uav(id)))
+                .with_radii([rerun::Radius::new_ui_points(6.0)])
+                .with_labels(f.ids.iter().map(|id| format!("goal of UAV {id}")))
+        };
+        self.rec
+            .log(self.p.at("world/goal"), &points.with_draw_order(50.0))?;
         let side: Vec<[[f32; 2]; 2]> = if on_side {
             let (a, b) = self.scene.roi.side_ends(f.target_side);
             vec![[to_point(a), to_point(b)]]
         } else {
             Vec::new()
         };
-        self.rec.log(
-            self.p.at("world/goal/side"),
-            &rerun::LineStrips2D::new(side)
-                .with_colors([[255, 215, 0, 200]])
-                .with_radii([rerun::Radius::new_ui_points(5.0)])
-                .with_draw_order(15.0),
-        )?;
+        let mut line = rerun::LineStrips2D::new(side)
+            .with_colors([[255, 215, 0, 200]])
+            .with_radii([rerun::Radius::new_ui_points(5.0)])
+            .with_draw_order(15.0);
+        if !f.targets.is_empty() {
+            line = line.with_labels([format!("target side ({})", f.target_side)]);
+        }
+        self.rec.log(self.p.at("world/goal/side"), &line)?;
         Ok(())
     }
 

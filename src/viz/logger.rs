@@ -69,7 +69,7 @@ pub(super) struct Sampling {
 /// What was last drawn of what changes.
 #[derive(Default)]
 pub(super) struct Drawn {
-    pub(super) last_goal: Option<(Side, DVec2)>,
+    pub(super) last_goal: Option<(Side, Vec<DVec2>)>,
     /// Each group's side and goal, as last drawn.
     pub(super) group_goals: Vec<(Side, DVec2)>,
     pub(super) last_sensed: Option<Vec<usize>>,
@@ -295,7 +295,10 @@ impl Logger {
             self.log_forces(&pos, &f.forces)?;
         }
         self.log_goal(f)?;
-        if !f.targets.is_empty() && !self.sampling.large {
+        if !f.targets.is_empty()
+            && !self.sampling.large
+            && !super::base::goals_on_side(f, &self.scene.roi)
+        {
             // The cell-based planner: each UAV's target cell centre, in its colour.
             self.rec.log(
                 self.p.at("world/targets"),

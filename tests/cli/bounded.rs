@@ -37,7 +37,8 @@ const CASES: &[(&str, &str, Option<&str>, Expect)] = &[
         "run f.toml --no-viz -q",
         Some(
             "name = \"t\"\nscheme = \"to-and-fro\"\n[roi]\nwidth_m = 10.0\nheight_m = 2000.0\n\
-             [swarm]\nspeed_mps = 100.0\n[schedule]\nto_and_fro_crossings = 0.5\n",
+             [swarm]\nspeed_mps = 100.0\n[sensing]\nobstacle_range_turn_radii = 0.0\n\
+             [fields]\nsafe_radius_turn_radii = 0.0\n[schedule]\nto_and_fro_crossings = 0.5\n",
         ),
         Rejected(&["`schedule.to_and_fro_s`", "defaults to 0.5 · W / v_c"]),
     ),
@@ -87,7 +88,7 @@ const CASES: &[(&str, &str, Option<&str>, Expect)] = &[
     (
         "a near miss wider than the safety circle",
         "run f.toml --no-viz -q",
-        Some("name = \"t\"\n[events]\nnear_miss_m = 1e9\n"),
+        Some("name = \"t\"\n[fields]\nsafe_radius_turn_radii = 0.0\n[events]\nnear_miss_m = 1e9\n"),
         Rejected(&["`events.near_miss_m`", "more than R_safe = 150 m"]),
     ),
     (

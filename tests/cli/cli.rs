@@ -282,8 +282,13 @@ fn params_fly_a_scenario_under_a_profile() {
         v
     };
     let plain = metrics(&[], "a.json");
-    // The built-in reconstruction names the defaults: the same run.
-    assert_eq!(plain, metrics(&["--params", "reconstruction"], "b.json"));
+    // The default is the built-in `article`: the same run; the built-in
+    // reconstruction flies another.
+    assert_eq!(plain, metrics(&["--params", "article"], "b.json"));
+    assert_ne!(
+        plain["speed_mps"],
+        metrics(&["--params", "reconstruction"], "b.json")["speed_mps"]
+    );
     // A profile file replaces the scenario's keys, and a flag beats the profile.
     std::fs::write(
         dir.join("lanes.toml"),

@@ -85,9 +85,17 @@ fn quick_reproduce_writes_every_figure_csv_and_the_report() {
         "{report}"
     );
     assert!(report.contains("composite over 1 seed(s)"), "{report}");
-    // Each profile's cruise speed is stated (the file sets none: the built-in's 10 m/s).
+    // Each profile's cruise speed is stated (the file sets none: the default
+    // profile's, which the built-in scenario flies).
+    let v = surveil::scenario::builtin::default_file().swarm.speed_mps;
     assert!(
-        report.contains("`reconstruction` 10 m/s, `mine` 10 m/s"),
+        report.contains(&format!("`reconstruction` 10 m/s, `mine` {v} m/s")),
+        "{report}"
+    );
+    // The fitted parameters' table: each one's range and words.
+    assert!(report.contains("## The fitted parameters"), "{report}");
+    assert!(
+        report.contains("| `schedule.composite_quarter_crossings` | 0.4 – 3 |"),
         "{report}"
     );
     assert!(report.contains("runs of 1200 s (4 × 300 s"), "{report}");

@@ -330,7 +330,9 @@ impl<'a> Calibration<'a> {
         best.ok_or_else(|| CalibrateError::Search("no evaluation".into()))
     }
 
-    /// The profile of `x`: the fixed keys, and the factors' values at `x`.
+    /// The profile of `x`: the fixed keys, and the factors' values at `x`,
+    /// each number to [`DIGITS`] significant digits (what the answer's
+    /// profile prints is what every evaluation flew).
     fn profile_at(&self, x: &[f64], source: &str) -> Profile {
         let mut table = self.file.fixed.clone();
         let fitted = profile_of(&self.factors, x, source);
@@ -339,7 +341,10 @@ impl<'a> Calibration<'a> {
                 .entry(section)
                 .or_insert_with(|| toml::Value::Table(toml::Table::new()));
             if let (Some(into), toml::Value::Table(keys)) = (into.as_table_mut(), keys) {
-                into.extend(keys);
+                into.extend(keys.into_iter().map(|(k, v)| match v {
+                    toml::Value::Float(f) => (k, toml::Value::Float(significant(f, DIGITS))),
+                    v => (k, v),
+                }));
             }
         }
         Profile::from_table(table, source)
@@ -370,6 +375,20 @@ impl<'a> Calibration<'a> {
         }
         out + &toml::to_string(&table).unwrap_or_default()
     }
+}
+
+/// The significant digits of a fitted number: the fit's targets are known to
+/// a few per cent, so a fourth digit would mean nothing.
+pub const DIGITS: i32 = 3;
+
+/// `v` to `digits` significant digits, as the shortest decimal that reads
+/// back to it (13.525049 → 13.5; 0.00107571 → 0.00108).
+pub fn significant(v: f64, digits: i32) -> f64 {
+    if !v.is_finite() {
+        return v;
+    }
+    let mantissa = (digits - 1).max(0) as usize;
+    format!("{v:.mantissa$e}").parse().unwrap_or(v)
 }
 
 /// The bits of the coordinates: the journal's key.
@@ -416,5 +435,21 @@ pub fn with_seeds(grid: &Grid, seeds: &[u64]) -> Grid {
     Grid {
         seeds: seeds.to_vec(),
         ..grid.clone()
+    }
+}
+
+#[cfg(test)]
+mod digits_tests {
+    use super::significant;
+
+    #[test]
+    fn fitted_numbers_keep_three_digits() {
+        assert_eq!(significant(13.525049442518068, 3), 13.5);
+        assert_eq!(significant(0.0010757130479059815, 3), 0.00108);
+        assert_eq!(significant(409.72074426094525, 3), 410.0);
+        assert_eq!(significant(-2.6079, 3), -2.61);
+        assert_eq!(significant(4.0, 3), 4.0);
+        assert_eq!(significant(0.0, 3), 0.0);
+        assert_eq!(significant(13.525049442518068, 1), 10.0);
     }
 }

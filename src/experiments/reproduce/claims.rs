@@ -72,8 +72,11 @@ pub(super) struct Safety {
     pub(super) max_turn_ratio: f64,
     /// The configurations with a collision or an incursion, as text.
     pub(super) unsafe_runs: Vec<String>,
-    /// Collisions of the cell-based baseline's runs (not the claim's).
+    /// Collisions of the cell-based reference's runs (not the claim's).
     pub(super) baseline_collisions: u64,
+    /// Obstacle incursions of the cell-based reference's runs (not the claim's:
+    /// its UAVs may fly without the obstacle field, docs/MODEL.md §6).
+    pub(super) baseline_incursions: u64,
 }
 
 /// What the claims are judged on.
@@ -159,14 +162,16 @@ pub(super) fn collision_free(i: &Inputs) -> Claim {
              (Figures 5-6): {}. {} collisions and {} incursions over all {} runs of the three \
              schemes in this report (every figure, speeds 5 to 20 m/s).{which} *All UAVs respect the turn radius \
              constraint* (l.74): {}; the largest turn rate of any RK4 stage is {:.4} of g tan γ_max / v. \
-             (The cell-based baseline's runs, which the claim is not about: {} collisions.)\n",
+             (The cell-based reference's runs, which the claim is not about (\"all the three \
+             schemes\", l.74): {} collisions, {} incursions.)\n",
             verdict(ok),
             s.collisions,
             s.incursions,
             s.runs,
             verdict(radius),
             s.max_turn_ratio,
-            s.baseline_collisions
+            s.baseline_collisions,
+            s.baseline_incursions
         ),
     }
 }

@@ -13,6 +13,7 @@
 mod beyond;
 mod claims;
 mod figures;
+mod fitted;
 mod runs;
 
 use crate::scenario::ScenarioError;
@@ -95,6 +96,7 @@ fn judge(dir: &Path, plan: Plan, r: &Results) -> Result<Inputs, ReproduceError> 
         if k.cfg.scheme == crate::swarm::schedule::Scheme::CellBased {
             safety.runs -= 1;
             safety.baseline_collisions += s.collisions;
+            safety.baseline_incursions += s.incursions;
             continue;
         }
         let speed = o.summary.run.speed_mps;
@@ -244,6 +246,7 @@ pub fn reproduce(
             sbs.nowhere.join("; ")
         );
     }
+    report += &fitted::section(flown);
     for (f, i) in flown.iter().zip(&inputs) {
         report += &format!("## The claims under `{}`\n\n", f.name);
         report += &claims::section(i);

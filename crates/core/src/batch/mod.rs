@@ -3,8 +3,8 @@
 //! studies over them (Morris screening, Sobol indices).
 
 pub mod morris;
-pub mod sobol;
 pub mod queue;
 pub mod sensitivity;
+pub mod sobol;
 pub mod stats;
 pub mod sweep;

@@ -153,8 +153,7 @@ pub fn analyse(
     // SALib normalises the outputs: (y − mean) / sd, with the population sd.
     let flat: Vec<f64> = kept.iter().flat_map(|b| b.iter().copied()).collect();
     let mean = flat.iter().sum::<f64>() / flat.len() as f64;
-    let pop_sd =
-        (flat.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / flat.len() as f64).sqrt();
+    let pop_sd = (flat.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / flat.len() as f64).sqrt();
     let scale = if pop_sd > 0.0 { pop_sd } else { 1.0 };
     let normal: Vec<f64> = flat.iter().map(|v| (v - mean) / scale).collect();
     let blocks: Vec<Block<'_>> = normal.chunks_exact(block_len(d)).map(Block).collect();
@@ -245,7 +244,10 @@ mod tests {
         let keys: Vec<String> = ["on", "off"].map(String::from).to_vec();
         let (ix, dropped) = analyse(&keys, &y, 100, &mut ChaCha8Rng::seed_from_u64(2));
         assert_eq!(dropped, 1);
-        assert!((ix[0].s1 - 1.0).abs() < 0.1 && (ix[0].st - 1.0).abs() < 0.1, "{ix:?}");
+        assert!(
+            (ix[0].s1 - 1.0).abs() < 0.1 && (ix[0].st - 1.0).abs() < 0.1,
+            "{ix:?}"
+        );
         assert_eq!((ix[1].s1, ix[1].st), (0.0, 0.0), "{ix:?}");
         let flat = vec![2.0; 512 * 4];
         let (ix, _) = analyse(&keys, &flat, 10, &mut ChaCha8Rng::seed_from_u64(2));

@@ -277,7 +277,11 @@ mod tests {
         );
         assert!(runs.iter().all(|r| r.file.duration_s == 60.0));
         assert_eq!(
-            runs[5].file.swarm.speed_mps, 10.0,
+            runs[5].file.swarm.speed_mps,
+            crate::scenario::builtin::file("paper-five-obstacles")
+                .unwrap()
+                .swarm
+                .speed_mps,
             "an empty axis keeps the scenario's value"
         );
     }

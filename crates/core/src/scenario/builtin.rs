@@ -158,7 +158,7 @@ mod tests {
             assert!(
                 s.starts
                     .iter()
-                    .all(|u| u.x == 10.0 && u.theta == 0.0 && u.v == 10.0)
+                    .all(|u| u.x == 10.0 && u.theta == 0.0 && u.v == s.dynamics.cruise_speed)
             );
         }
         let five = scenario("paper-five-obstacles").unwrap();

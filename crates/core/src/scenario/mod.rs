@@ -143,8 +143,27 @@ impl Scenario {
     }
 }
 
+/// The keys a JSON value writes, as TOML (every leaf `true`, nulls left out):
+/// what [`Profile::under`](profile::Profile::under) needs to know.
+fn shape(v: &serde_json::Value) -> Option<toml::Value> {
+    use serde_json::Value as J;
+    match v {
+        J::Null => None,
+        J::Object(map) => Some(toml::Value::Table(
+            map.iter()
+                .filter_map(|(k, v)| shape(v).map(|v| (k.clone(), v)))
+                .collect(),
+        )),
+        J::Array(items) => Some(toml::Value::Array(items.iter().filter_map(shape).collect())),
+        _ => Some(toml::Value::Boolean(true)),
+    }
+}
+
 impl ScenarioFile {
-    /// Parses TOML text into the file form (types and unknown keys checked, values not yet).
+    /// Parses TOML text into the file form (types and unknown keys checked,
+    /// values not yet). A key the text leaves out takes the default profile's
+    /// value ([`profile::DEFAULT`], docs/MODEL.md §9a) if it sets one, else
+    /// the code's default (the first reconstruction).
     pub fn from_toml(text: &str, source_name: &str) -> Result<Self, ScenarioError> {
         if text.trim().is_empty() {
             return Err(ScenarioError::Parse {
@@ -152,10 +171,30 @@ impl ScenarioFile {
                 message: "the file is empty (a scenario needs at least `name = \"...\"`)".into(),
             });
         }
-        toml::from_str(text).map_err(|e| ScenarioError::Parse {
+        let parse_err = |e: toml::de::Error| ScenarioError::Parse {
             source_name: source_name.into(),
             message: error::one_paragraph(&e.to_string()),
-        })
+        };
+        let file: Self = toml::from_str(text).map_err(parse_err)?;
+        let written: toml::Table = toml::from_str(text).map_err(parse_err)?;
+        profile::Profile::default_profile().under(&written, file)
+    }
+
+    /// Parses a JSON object (a Python dict's `json.dumps`) into the file
+    /// form, the default profile under the keys it leaves out, as
+    /// [`from_toml`](Self::from_toml) does for text.
+    pub fn from_json(json: &str, source_name: &str) -> Result<Self, ScenarioError> {
+        let parse_err = |e: serde_json::Error| ScenarioError::Parse {
+            source_name: source_name.into(),
+            message: error::one_paragraph(&e.to_string()),
+        };
+        let file: Self = serde_json::from_str(json).map_err(parse_err)?;
+        let value: serde_json::Value = serde_json::from_str(json).map_err(parse_err)?;
+        let written = match shape(&value) {
+            Some(toml::Value::Table(t)) => t,
+            _ => toml::Table::new(),
+        };
+        profile::Profile::default_profile().under(&written, file)
     }
 
     /// The file as TOML text.

@@ -46,6 +46,11 @@ pub fn toml(n: usize) -> String {
          entry_side = \"west\"\n\n\
          [swarm]\n\
          uavs = {n}\n\
+         # A hundred UAVs to the square kilometre fly at 10 m/s, where the\n\
+         # collision reach that follows the speed (8.5 minimum turn radii) is\n\
+         # 150 m, the room the lattice leaves; at the default profile's speed it\n\
+         # would be three times such a swarm's spacing (docs/MODEL.md §9a).\n\
+         speed_mps = 10.0\n\
          start = \"grid\"\n",
         km = side / 1000.0
     );

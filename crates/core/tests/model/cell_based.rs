@@ -1,20 +1,27 @@
-//! The cell-based baseline (docs/MODEL.md §6), checked from outside the planner:
-//! every target it hands out is an open cell no other UAV holds; a target is
-//! given up only when the finish rule holds, measured from the UAVs'
-//! positions and the cells' centres alone, or after its deadline (and is then
-//! barred for τ_age); and it flies as safely as the other schemes.
+//! The cell-based reference (docs/MODEL.md §6), checked from outside the
+//! planner. Under the first reconstruction's readings: every target it hands
+//! out is an open cell no other UAV holds; a target is given up only when the
+//! finish rule holds, measured from the UAVs' positions and the cells'
+//! centres alone, or after its deadline (and is then barred for τ_age); and
+//! it flies as safely as the other schemes. Under the fitted profile's (the
+//! default): no collision field, no obstacle field, and two UAVs may hold
+//! one cell.
 
 use crate::common;
 
 use glam::DVec2;
 use surveil_core::Simulation;
+use surveil_core::scenario::profile::Profile;
 
 #[test]
 fn targets_follow_the_planner_rules_measured_from_the_positions() {
-    let sc = common::scenario("paper-five-obstacles", |f| {
-        f.scheme = "cell-based".into();
-        f.duration_s = 1500.0;
-    });
+    let recon = Profile::builtin("reconstruction").unwrap().unwrap();
+    let mut f = recon
+        .apply(&common::file("paper-five-obstacles", |_| {}))
+        .unwrap();
+    f.scheme = "cell-based".into();
+    f.duration_s = 1500.0;
+    let sc = surveil_core::Scenario::from_file(&f, "paper-five-obstacles").unwrap();
     let (w, h) = (sc.world.roi.width, sc.world.roi.height);
     let rc = sc.sensing.rc;
     let side = DVec2::new(w / (w / rc).round(), h / (h / rc).round());
@@ -99,6 +106,49 @@ fn targets_follow_the_planner_rules_measured_from_the_positions() {
     assert_eq!(s.safety.collisions, 0);
     assert_eq!(s.safety.incursions, 0);
     assert!(s.cover.coverage_final > 0.5);
+}
+
+#[test]
+fn the_fitted_reading_has_no_spacing_no_obstacle_field_and_independent_choices() {
+    let sc = common::scenario("paper-five-obstacles", |f| {
+        f.scheme = "cell-based".into();
+        f.duration_s = 1500.0;
+    });
+    let c = sc.cells;
+    assert!(c.repick_every_step && c.shared_targets && !c.uav_repulsion && !c.obstacle_avoidance);
+    let mut sim = Simulation::new(&sc);
+    let (mut shared, mut sensed_steps) = (0, 0);
+    while !sim.finished() {
+        sim.step();
+        let frame = sim.frame(false);
+        for f in &frame.forces {
+            assert_eq!(f.collision, DVec2::ZERO);
+            assert_eq!(f.obstacle, DVec2::ZERO);
+        }
+        sensed_steps += frame.sensed.iter().filter(|s| !s.is_empty()).count();
+        let planner = sim.planner().unwrap();
+        let n = sc.uavs();
+        let targets: Vec<_> = (0..n).filter_map(|i| planner.target(i)).collect();
+        if (0..targets.len()).any(|i| targets[i + 1..].contains(&targets[i])) {
+            shared += 1;
+        }
+    }
+    // The fields are off, not the sensing: obstacles were in view, and the
+    // UAVs chose alike often.
+    assert!(sensed_steps > 0, "no obstacle was ever sensed");
+    assert!(
+        shared > 100,
+        "two UAVs held one cell in only {shared} steps"
+    );
+    // The same reference with the obstacle field on flies otherwise.
+    let avoiding = common::scenario("paper-five-obstacles", |f| {
+        f.scheme = "cell-based".into();
+        f.duration_s = 1500.0;
+        f.cells.obstacle_avoidance = true;
+    });
+    let mut other = Simulation::new(&avoiding);
+    other.run_to_end();
+    assert_ne!(other.states(), sim.states());
 }
 
 #[test]

@@ -1,14 +1,29 @@
 //! The reconstructed choices as scenario keys (docs/MODEL.md §3, §4, §6):
 //! each one does what its key says, measured from the fields and the paths,
-//! and the defaults are the first reconstruction (the paper runs' pinned
-//! metrics are `paper_runs`'s).
+//! each against the first reconstruction's choices (`--params
+//! reconstruction`; the paper runs' pinned metrics are `paper_runs`'s).
 
 use crate::common;
 
 use glam::DVec2;
 use surveil_core::Simulation;
 use surveil_core::metrics::EventKind;
+use surveil_core::scenario::profile::Profile;
 use surveil_core::world::Side;
+use surveil_core::{Scenario, ScenarioFile};
+
+/// A built-in's file under the first reconstruction, edited.
+fn file(name: &str, edit: impl FnOnce(&mut ScenarioFile)) -> ScenarioFile {
+    let recon = Profile::builtin("reconstruction").unwrap().unwrap();
+    let mut f = recon.apply(&common::file(name, |_| {})).unwrap();
+    edit(&mut f);
+    f
+}
+
+/// A built-in under the first reconstruction, edited and validated.
+fn scenario(name: &str, edit: impl FnOnce(&mut ScenarioFile)) -> Scenario {
+    Scenario::from_file(&file(name, edit), name).unwrap_or_else(|e| panic!("{e}"))
+}
 
 /// The goal sides of the first `n` switches of a run (the first leg first).
 fn switch_sides(sim: &mut Simulation, n: usize) -> Vec<Side> {
@@ -34,7 +49,7 @@ fn switch_sides(sim: &mut Simulation, n: usize) -> Vec<Side> {
 
 #[test]
 fn a_lane_field_points_each_uav_straight_at_the_side() {
-    let sc = common::scenario("paper-two-obstacles", |f| {
+    let sc = scenario("paper-two-obstacles", |f| {
         f.scheme = "to-and-fro".into();
         f.schedule.to_and_fro_goal = "lanes".into();
         f.duration_s = 60.0;
@@ -54,7 +69,7 @@ fn a_lane_field_points_each_uav_straight_at_the_side() {
         );
     }
     // Under the midpoint rule the same UAVs aim at one point: the fields differ.
-    let mid = common::scenario("paper-two-obstacles", |f| {
+    let mid = scenario("paper-two-obstacles", |f| {
         f.scheme = "to-and-fro".into();
         f.duration_s = 60.0;
     });
@@ -66,7 +81,7 @@ fn a_lane_field_points_each_uav_straight_at_the_side() {
 
 #[test]
 fn per_uav_goals_are_points_of_the_side_one_for_each_uav() {
-    let sc = common::scenario("paper-two-obstacles", |f| {
+    let sc = scenario("paper-two-obstacles", |f| {
         f.scheme = "quarter".into();
         f.schedule.quarter_goal = "per-uav".into();
         f.duration_s = 600.0;
@@ -97,7 +112,7 @@ fn per_uav_goals_are_points_of_the_side_one_for_each_uav() {
 #[test]
 fn the_first_target_is_the_neighbour_or_the_far_side() {
     let sides = |first: &str, scheme: &str| {
-        let sc = common::scenario("paper-two-obstacles", |f| {
+        let sc = scenario("paper-two-obstacles", |f| {
             f.scheme = scheme.into();
             f.schedule.first_target = first.into();
             f.duration_s = 1500.0;
@@ -125,7 +140,7 @@ fn the_first_target_is_the_neighbour_or_the_far_side() {
 #[test]
 fn intervals_in_crossings_scale_with_the_speed_and_seconds_do_not() {
     let first_switch = |edit: &dyn Fn(&mut surveil_core::ScenarioFile)| {
-        let sc = common::scenario("paper-two-obstacles", |f| {
+        let sc = scenario("paper-two-obstacles", |f| {
             f.scheme = "to-and-fro".into();
             f.duration_s = 1200.0;
             edit(f);
@@ -161,7 +176,7 @@ fn intervals_in_crossings_scale_with_the_speed_and_seconds_do_not() {
 #[test]
 fn the_spring_pushes_apart_inside_its_rest_length_and_the_pull_does_not() {
     let formation = |law: &str| {
-        let sc = common::scenario("debug-head-on", |f| {
+        let sc = scenario("debug-head-on", |f| {
             f.fields.formation_law = law.into();
             // Two UAVs 200 m apart: outside R_safe, inside R_f.
             f.swarm.starts = Some(vec![[500.0, 500.0, 0.0], [700.0, 500.0, 180.0]]);
@@ -191,7 +206,7 @@ fn near_its_goal_the_goal_field_falls_off_linearly() {
 #[test]
 fn the_cell_based_options_change_what_the_planner_does() {
     let run = |edit: &dyn Fn(&mut surveil_core::ScenarioFile)| {
-        let sc = common::scenario("paper-two-obstacles", |f| {
+        let sc = scenario("paper-two-obstacles", |f| {
             f.scheme = "cell-based".into();
             f.duration_s = 300.0;
             edit(f);
@@ -227,7 +242,7 @@ fn the_cell_based_options_change_what_the_planner_does() {
 #[test]
 fn a_spread_entry_gives_each_uav_the_middle_of_its_part_of_the_side() {
     for n in [3u32, 6] {
-        let sc = common::scenario("paper-two-obstacles", |f| {
+        let sc = scenario("paper-two-obstacles", |f| {
             f.swarm.uavs = Some(n);
             f.swarm.start = "spread".into();
         });
@@ -247,7 +262,7 @@ fn a_spread_entry_gives_each_uav_the_middle_of_its_part_of_the_side() {
         );
     }
     // A line abreast keeps R_safe between neighbours about the midpoint.
-    let line = common::scenario("paper-two-obstacles", |_| {});
+    let line = scenario("paper-two-obstacles", |_| {});
     let mut ys: Vec<f64> = line.starts.iter().map(|s| s.y).collect();
     ys.sort_by(f64::total_cmp);
     assert!(
@@ -255,7 +270,7 @@ fn a_spread_entry_gives_each_uav_the_middle_of_its_part_of_the_side() {
         "{ys:?}"
     );
     // Too many UAVs for the side: refused, naming the count.
-    let mut f = common::file("paper-two-obstacles", |f| {
+    let mut f = file("paper-two-obstacles", |f| {
         f.swarm.uavs = Some(1000);
         f.swarm.start = "spread".into();
     });

@@ -1,6 +1,6 @@
 //! The twelve paper configurations (docs/MODEL.md §7–8): three schemes × 3 and 6 UAVs
 //! × two and five obstacles, 4800 s each, under each built-in profile of the
-//! paper (`reconstruction` and `article`): collision-free, no incursion, a
+//! paper (`reconstruction`, and `article`, the default): collision-free, no incursion, a
 //! quiet event log, and every metric equal to the committed values in
 //! `crates/core/tests/expected/paper_runs.jsonl` (reconstruction) and
 //! `paper_runs_article.jsonl` (so a refactor that changes a result fails
@@ -99,18 +99,17 @@ fn twelve_paper_configurations_are_safe_and_keep_their_metrics_under_the_article
     check(PROFILES[1]);
 }
 
-/// The paper's built-in scenarios keep the first reconstruction's choices:
-/// `surveil reproduce` found the `article` profile to hold as many held-out
-/// claims as `reconstruction`, not more (docs/MODEL.md §9a), so the default
-/// did not move; `reconstruction` changes nothing in them and `article` does.
+/// The paper's built-in scenarios fly the fitted `article` profile by
+/// default (docs/MODEL.md §9a): it changes nothing in them, and
+/// `reconstruction` does (back to the first reconstruction, pinned above).
 #[test]
-fn the_paper_built_ins_keep_the_reconstruction_by_default() {
+fn the_paper_built_ins_fly_the_article_profile_by_default() {
     let article = Profile::builtin("article").unwrap().unwrap();
     let recon = Profile::builtin("reconstruction").unwrap().unwrap();
     for layout in ["paper-two-obstacles", "paper-five-obstacles"] {
         let f = common::file(layout, |_| {});
-        assert_eq!(recon.apply(&f).unwrap(), f, "{layout}");
-        assert_ne!(article.apply(&f).unwrap(), f, "{layout}");
+        assert_eq!(article.apply(&f).unwrap(), f, "{layout}");
+        assert_ne!(recon.apply(&f).unwrap(), f, "{layout}");
     }
 }
 

@@ -51,9 +51,11 @@ pub enum Command {
     /// scheme (over several seeds): grows N, then bisects; prints the table,
     /// writes it as CSV and a PNG curve with the target line.
     Size(Box<SizeArgs>),
-    /// Screen which parameters move which metrics (Morris elementary
-    /// effects) over a sweep grid: the design, its runs (shardable), the
-    /// table of μ*, μ and σ per metric, and a μ*–σ chart per metric.
+    /// Measure which parameters move which metrics over a sweep grid: Morris
+    /// screening (μ*, μ, σ; the default) or, with `method = "sobol"` in the
+    /// spec, first-order and total Sobol indices from Saltelli's sampling
+    /// (with bootstrap intervals); the design, its runs (shardable), the
+    /// table per metric and a chart per metric.
     Sensitivity(SensitivityArgs),
     /// Fit the declared parameters to the article's numbers (the `fit`
     /// targets; `holdout` ones are judged on the answer only): a Nelder–Mead
@@ -105,7 +107,10 @@ pub enum OnOff {
 pub struct Overrides {
     /// A parameter profile: a TOML file of model sections ([schedule],
     /// [fields], …) whose keys replace the scenario's, or a built-in profile's
-    /// name (`reconstruction`); the other flags apply on top of it.
+    /// name; the other flags apply on top of it. Without it a scenario flies
+    /// the fitted `article` profile wherever it leaves a key out;
+    /// `reconstruction` flies the first reconstruction of the article's
+    /// lost choices.
     #[arg(long, value_name = "FILE|NAME")]
     pub params: Option<String>,
     /// Scheme: fixed, to-and-fro, quarter, composite, cell-based, age-seeking

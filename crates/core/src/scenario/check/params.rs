@@ -422,7 +422,7 @@ pub(super) fn events(
                         "events.near_miss_m",
                         format!(
                             "{v} m is more than R_safe = {} m: a near miss is a pair inside the safety circle",
-                            fields.safe_radius
+                            (fields.safe_radius * 10.0).round() / 10.0
                         ),
                     ));
                 }

@@ -175,6 +175,9 @@ fn the_sweep_rule_moves_one_lane_over_each_leg_there_and_back() {
         (0.0, 750.0),
     ];
     for (g, (x, y)) in goals.iter().zip(want) {
-        assert!((g.x - x).abs() < 1e-9 && (g.y - y).abs() < 1e-9, "{goals:?}");
+        assert!(
+            (g.x - x).abs() < 1e-9 && (g.y - y).abs() < 1e-9,
+            "{goals:?}"
+        );
     }
 }
