@@ -41,8 +41,10 @@ impl Paths {
 
 /// Every entity a `run` recording holds (relative to its root), with the archetype logged there.
 ///
-/// Besides these: a `cell-based` run logs `world/targets` (Points2D, each UAV's
-/// target cell) instead of `world/goal`; a run with incidents logs
+/// `world/goal` is the swarm's goal point, or each UAV's own on the target side
+/// under the `per-uav` goal rule (in its UAV's colour). Besides these: a
+/// `cell-based` run logs `world/targets` (Points2D, each UAV's target cell)
+/// instead of `world/goal`; a run with incidents logs
 /// `world/no_fly` (LineStrips2D, the zones there now), `world/lost`
 /// (Points2D, where UAVs were lost) and `metrics/incidents/{coverage,age_mean_s}/K`
 /// (Scalars, a vertical mark per incident); a swarm of more than
