@@ -109,7 +109,8 @@ impl Logger {
             return Ok(());
         }
         // One goal for the swarm, or one per UAV on the target side (the
-        // `per-uav` rule), each in its UAV's colour.
+        // `per-uav` rule), each in its UAV's colour, unlabelled (the event
+        // log names the side).
         let goals: Vec<DVec2> = if f.targets.is_empty() {
             vec![f.goal]
         } else {
@@ -137,7 +138,6 @@ impl Logger {
             rerun::Points2D::new(goals.iter().map(|&g| to_point(g)))
                 .with_colors(f.ids.iter().map(|&id| colors::uav(id)))
                 .with_radii([rerun::Radius::new_ui_points(6.0)])
-                .with_labels(f.ids.iter().map(|id| format!("goal of UAV {id}")))
         };
         self.rec
             .log(self.p.at("world/goal"), &points.with_draw_order(50.0))?;
@@ -147,14 +147,13 @@ impl Logger {
         } else {
             Vec::new()
         };
-        let mut line = rerun::LineStrips2D::new(side)
-            .with_colors([[255, 215, 0, 200]])
-            .with_radii([rerun::Radius::new_ui_points(5.0)])
-            .with_draw_order(15.0);
-        if !f.targets.is_empty() {
-            line = line.with_labels([format!("target side ({})", f.target_side)]);
-        }
-        self.rec.log(self.p.at("world/goal/side"), &line)?;
+        self.rec.log(
+            self.p.at("world/goal/side"),
+            &rerun::LineStrips2D::new(side)
+                .with_colors([[255, 215, 0, 200]])
+                .with_radii([rerun::Radius::new_ui_points(5.0)])
+                .with_draw_order(15.0),
+        )?;
         Ok(())
     }
 
@@ -209,7 +208,11 @@ impl Logger {
             &self.p,
             f,
             &self.scene.obstacle_names,
-            (self.sampling.large, self.groups.is_some()),
+            (
+                self.sampling.large,
+                self.groups.is_some(),
+                !f.targets.is_empty() && super::base::goals_on_side(f, &self.scene.roi),
+            ),
         )?;
         Ok(())
     }

@@ -186,7 +186,7 @@ pub fn log(
     p: &Paths,
     f: &Frame,
     obstacles: &[String],
-    (large, grouped): (bool, bool),
+    (large, grouped, per_uav): (bool, bool, bool),
 ) -> Result<(), rerun::RecordingStreamError> {
     let counted = |e: &Event| large && is_counted(&e.kind, grouped);
     if large {
@@ -205,8 +205,19 @@ pub fn log(
             )?;
         }
     }
+    // Under the `per-uav` goal rule (`per_uav`) each UAV flies to its own
+    // point of the side: the switch's one goal point (the midpoint) is nobody's.
     for e in f.events.iter().filter(|e| !counted(e)) {
-        let (level, text) = describe(e, obstacles);
+        let (level, mut text) = describe(e, obstacles);
+        if per_uav && let EventKind::SchemeSwitch(sw) = &e.kind {
+            text = format!(
+                "t = {:.1} s: scheme switch: goal → {} side, a point of it for each UAV (leg {}{})",
+                e.t,
+                sw.side,
+                sw.leg,
+                if sw.on_arrival { ", on arrival" } else { "" }
+            );
+        }
         set_time(rec, e.t, e.step);
         rec.log(p.at("events"), &rerun::TextLog::new(text).with_level(level))?;
         if let Some(at) = e.at {

@@ -89,6 +89,25 @@ pub enum DesignError {
         "`{0}`: its bounds are not a range (lo < hi, both > 0 on a log scale; a choice needs two values)"
     )]
     Bounds(String),
+    /// The grid's levels cannot reach every value of a choice.
+    #[error(
+        "`{key}`: the grid's {levels} levels reach {reached} of its {values} values (never {missing}); \
+         give the study `levels` of {need} or more"
+    )]
+    Unreachable {
+        /// The factor.
+        key: String,
+        /// The grid's levels.
+        levels: usize,
+        /// How many of its values the grid reaches.
+        reached: usize,
+        /// How many it has.
+        values: usize,
+        /// The first value never reached.
+        missing: String,
+        /// The fewest even levels that reach them all.
+        need: usize,
+    },
 }
 
 /// A Morris design: the factors, the grid's levels `p`, and `r` trajectories.
@@ -131,6 +150,37 @@ impl Design {
             };
             if !ok {
                 return Err(DesignError::Bounds(f.key.clone()));
+            }
+            if let Kind::Choice(values) = &f.kind {
+                let reached = |levels: usize| -> Vec<String> {
+                    let mut seen: Vec<String> = (0..levels)
+                        .filter_map(|l| match f.value(l as f64 / (levels - 1) as f64) {
+                            Value::Choice(v) => Some(v),
+                            _ => None,
+                        })
+                        .collect();
+                    seen.sort();
+                    seen.dedup();
+                    seen
+                };
+                let seen = reached(self.levels);
+                if seen.len() < values.len() {
+                    let missing = values.iter().find(|v| !seen.contains(v)).cloned();
+                    // 2 n levels, 1 / (2 n − 1) apart, put a point in each
+                    // value's n-th of [0, 1]: the search ends by there.
+                    let need = (2..=2 * values.len())
+                        .step_by(2)
+                        .find(|&l| reached(l).len() == values.len())
+                        .unwrap_or(2 * values.len());
+                    return Err(DesignError::Unreachable {
+                        key: f.key.clone(),
+                        levels: self.levels,
+                        reached: seen.len(),
+                        values: values.len(),
+                        missing: missing.unwrap_or_default(),
+                        need,
+                    });
+                }
             }
         }
         Ok(())
@@ -240,6 +290,30 @@ mod tests {
     use super::*;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn a_choice_the_grid_cannot_reach_whole_is_refused_with_the_levels_it_needs() {
+        let choice = |n: usize| Factor {
+            key: "schedule.to_and_fro_goal".into(),
+            kind: Kind::Choice((0..n).map(|i| format!("v{i}")).collect()),
+        };
+        let d = |n, levels| Design {
+            factors: vec![choice(n), real("x")],
+            levels,
+            trajectories: 2,
+        };
+        // Four levels reach four values, not five (0, 1/3, 2/3, 1 → v0, v1, v3, v4).
+        assert!(d(4, 4).check().is_ok());
+        let e = d(5, 4).check().unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "`schedule.to_and_fro_goal`: the grid's 4 levels reach 4 of its 5 values (never v2); \
+             give the study `levels` of 6 or more"
+        );
+        assert!(d(5, 6).check().is_ok());
+        assert!(d(2, 2).check().is_ok());
+        assert!(d(3, 2).check().is_err());
+    }
 
     fn real(key: &str) -> Factor {
         Factor {
