@@ -99,13 +99,14 @@ impl Logger {
         Ok(())
     }
 
-    pub(super) fn log_goal(&mut self, f: &Frame) -> Result<(), VizError> {
+    /// The goal (or, `per_uav`, each UAV's own on the target side) and the side.
+    pub(super) fn log_goal(&mut self, f: &Frame, per_uav: bool) -> Result<(), VizError> {
         if !f.group_goals.is_empty() {
             return self.log_group_goals(f);
         }
         // The cell-based planner's targets are cells, not points of a side:
         // they are `world/targets`, and there is no shared goal.
-        if !f.targets.is_empty() && !super::base::goals_on_side(f, &self.scene.roi) {
+        if !f.targets.is_empty() && !per_uav {
             return Ok(());
         }
         // One goal for the swarm, or one per UAV on the target side (the
@@ -202,17 +203,14 @@ impl Logger {
         Ok(())
     }
 
-    pub(super) fn log_events(&self, f: &Frame) -> Result<(), VizError> {
+    /// The frame's events (`per_uav`: the switches name no one goal point).
+    pub(super) fn log_events(&self, f: &Frame, per_uav: bool) -> Result<(), VizError> {
         events::log(
             &self.rec,
             &self.p,
             f,
             &self.scene.obstacle_names,
-            (
-                self.sampling.large,
-                self.groups.is_some(),
-                !f.targets.is_empty() && super::base::goals_on_side(f, &self.scene.roi),
-            ),
+            (self.sampling.large, self.groups.is_some(), per_uav),
         )?;
         Ok(())
     }

@@ -1,4 +1,5 @@
-//! The recording's entity layout (DESIGN.md) and the default blueprint.
+//! The recording's entity layout (the paths scripts and the tests rely on:
+//! [`ENTITIES`]) and the default blueprint.
 //!
 //! Every path sits under an optional root (`""` for `run`, `"<scheme>/"` for
 //! `compare`). The world is drawn with +y up: the 2D view's origin is `/`, and

@@ -215,7 +215,10 @@ impl Logger {
 
     /// Logs one frame.
     pub fn log_frame(&mut self, f: &Frame) -> Result<(), VizError> {
-        self.log_events(f)?;
+        // Per-UAV goals on the target side (the `per-uav` rule), not the
+        // cell-based planner's cells: once per frame, for the goal and the log.
+        let per_uav = !f.targets.is_empty() && super::base::goals_on_side(f, &self.scene.roi);
+        self.log_events(f, per_uav)?;
         self.set_time(f.t, f.step);
         let (rec, p) = (&self.rec, &self.p);
         let pos: Vec<[f32; 2]> = f.states.iter().map(|s| to_point(s.pos())).collect();
@@ -294,11 +297,8 @@ impl Logger {
         if self.opts.forces && !self.sampling.large {
             self.log_forces(&pos, &f.forces)?;
         }
-        self.log_goal(f)?;
-        if !f.targets.is_empty()
-            && !self.sampling.large
-            && !super::base::goals_on_side(f, &self.scene.roi)
-        {
+        self.log_goal(f, per_uav)?;
+        if !f.targets.is_empty() && !self.sampling.large && !per_uav {
             // The cell-based planner: each UAV's target cell centre, in its colour.
             self.rec.log(
                 self.p.at("world/targets"),

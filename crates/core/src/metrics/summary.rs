@@ -1,10 +1,10 @@
-//! The run summary (the `--metrics` JSON of DESIGN.md) and the time-series rows
+//! The run summary (the `--metrics` JSON) and the time-series rows
 //! (the `--timeseries` CSV).
 
 use serde::Serialize;
 use std::collections::BTreeMap;
 
-/// What a run measured. Serialises to the metrics JSON (DESIGN.md): one flat
+/// What a run measured. Serialises to the metrics JSON that scripts read: one flat
 /// object, SI units, fractions in 0..1; the groups are flattened into it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
@@ -209,7 +209,7 @@ pub struct TimeSample {
 }
 
 impl TimeSample {
-    /// The columns of the `--timeseries` CSV (DESIGN.md), in order.
+    /// The columns of the `--timeseries` CSV, in order.
     pub const COLUMNS: [&'static str; 7] = [
         "t_s",
         "coverage",

@@ -9,6 +9,11 @@ fn params() -> ScheduleParams {
     ScheduleParams::default()
 }
 
+/// The schedule of `scheme` under `p` for a swarm entering the whole ROI from the west.
+fn from_west(scheme: Scheme, p: &ScheduleParams, rng: &mut ChaCha8Rng) -> Schedule {
+    Schedule::new(scheme, p, Region::whole(ROI), Side::West, rng)
+}
+
 #[test]
 fn default_intervals_are_model_section_4() {
     let p = params();
@@ -25,13 +30,7 @@ fn a_leg_shorter_than_the_step_switches_once_per_update_and_never_loops() {
     let mut p = params();
     p.quarter = 1e-3;
     let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let mut s = Schedule::new(
-        Scheme::Quarter,
-        &p,
-        Region::whole(ROI),
-        Side::West,
-        &mut rng,
-    );
+    let mut s = from_west(Scheme::Quarter, &p, &mut rng);
     let switches = (1..=1000)
         .filter(|k| s.update(*k as f64 * 0.1, DVec2::ZERO, &mut rng).is_some())
         .count();
@@ -45,7 +44,7 @@ const ROI: Roi = Roi {
 
 fn run(scheme: Scheme, seed: u64) -> (Vec<Side>, Vec<f64>, Vec<DVec2>) {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut s = Schedule::new(scheme, &params(), Region::whole(ROI), Side::West, &mut rng);
+    let mut s = from_west(scheme, &params(), &mut rng);
     let mut sides = vec![s.side()];
     let mut times = vec![0.0];
     let mut goals = vec![s.goal()];
@@ -122,13 +121,7 @@ fn arrival_switches_early() {
     let mut p = params();
     p.switch_on_arrival = true;
     let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let mut s = Schedule::new(
-        Scheme::ToAndFro,
-        &p,
-        Region::whole(ROI),
-        Side::West,
-        &mut rng,
-    );
+    let mut s = from_west(Scheme::ToAndFro, &p, &mut rng);
     assert!(
         s.update(10.0, DVec2::new(1000.0, 1000.0), &mut rng)
             .is_none()
@@ -153,13 +146,7 @@ fn the_sweep_rule_moves_one_lane_over_each_leg_there_and_back() {
     let mut p = params();
     p.goal_rules[0] = GoalRule::Sweep;
     let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let mut s = Schedule::new(
-        Scheme::ToAndFro,
-        &p,
-        Region::whole(ROI),
-        Side::West,
-        &mut rng,
-    );
+    let mut s = from_west(Scheme::ToAndFro, &p, &mut rng);
     let mut goals = vec![s.goal()];
     for k in 1..=10_000 {
         if let Some(sw) = s.update(k as f64 * 0.1, DVec2::splat(1000.0), &mut rng) {
