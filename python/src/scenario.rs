@@ -219,7 +219,7 @@ impl Scenario {
     /// Downward sensor radius Rc, m.
     #[getter]
     fn rc(&self) -> f64 {
-        self.resolved.scenario.sensing.rc
+        self.resolved.scenario.sensing.rc_m
     }
     /// Cruise speed, m/s.
     #[getter]
@@ -229,13 +229,13 @@ impl Scenario {
     /// The schedule's intervals, s: (τ_tf, τ_q).
     #[getter]
     fn intervals(&self) -> (f64, f64) {
-        let s = &self.resolved.scenario.schedule;
+        let s = &self.resolved.scenario.intervals;
         (s.to_and_fro, s.quarter)
     }
     /// How close to a side the swarm's centroid counts as arrived, m.
     #[getter]
     fn arrive_distance(&self) -> f64 {
-        self.resolved.scenario.schedule.arrive_distance
+        self.resolved.scenario.schedule.arrive_distance_m
     }
     /// Coverage cell side, m.
     #[getter]

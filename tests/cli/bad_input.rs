@@ -35,7 +35,7 @@ const CASES: &[(&str, &str, &str)] = &[
     (
         "an obstacle vertex of three numbers",
         "name = \"t\"\n[[obstacles]]\nvertices = [[0.0, 0.0, 5.0], [10.0, 0.0], [0.0, 10.0]]\n",
-        "bad.toml: TOML parse error at line 3, column 12: invalid length 3, expected an array of 2 numbers",
+        "bad.toml:3: `obstacles[0].vertices`: invalid length 3, expected an array of 2 numbers",
     ),
     (
         "a start of two numbers",
@@ -115,12 +115,27 @@ const CASES: &[(&str, &str, &str)] = &[
     (
         "unknown side",
         "name = \"t\"\n[roi]\nentry_side = \"up\"\n",
-        "`roi.entry_side`: unknown side `up`",
+        "bad.toml:3: `roi.entry_side`: unknown side `up`",
     ),
     (
         "unknown sensing mode",
         "name = \"t\"\n[sensing]\nobstacle_sensing = \"radar\"\n",
-        "unknown mode `radar`",
+        "bad.toml:3: `sensing.obstacle_sensing`: unknown mode `radar`",
+    ),
+    (
+        "unknown goal rule in a group's schedule",
+        "name = \"t\"\n[[groups]]\nuavs = 3\n[groups.schedule]\nquarter_goal = \"edge\"\n",
+        "bad.toml:5: `groups[0].schedule.quarter_goal`: unknown goal rule `edge`",
+    ),
+    (
+        "unknown side of a group",
+        "name = \"t\"\n[[groups]]\nuavs = 3\nentry_side = \"up\"\n",
+        "bad.toml:4: `groups[0].entry_side`: unknown side `up`",
+    ),
+    (
+        "a formation law of the wrong type",
+        "name = \"t\"\n[fields]\nformation_law = 2\n",
+        "bad.toml:3: `fields.formation_law`: invalid type: integer `2`, expected a string",
     ),
     (
         "bank of 90°",
@@ -205,7 +220,7 @@ const CASES: &[(&str, &str, &str)] = &[
     (
         "an incident of an unknown kind",
         "name = \"t\"\n[[incidents]]\nat_s = 10.0\nkind = \"explode\"\n",
-        "bad.toml: TOML parse error at line 4, column 8: unknown variant `explode`, expected one of `lose`, `join`, `no_fly`",
+        "bad.toml:4: `incidents[0].kind`: unknown variant `explode`, expected one of `lose`, `join`, `no_fly`",
     ),
     (
         "an incident after the run",
@@ -215,7 +230,7 @@ const CASES: &[(&str, &str, &str)] = &[
     (
         "a loss without a UAV",
         "name = \"t\"\n[[incidents]]\nat_s = 10.0\nkind = \"lose\"\n",
-        "line 2, column 1: missing field `uav`",
+        "bad.toml:2: `incidents[0]`: missing field `uav`",
     ),
     (
         "a loss of a UAV that does not exist",
@@ -250,7 +265,7 @@ const CASES: &[(&str, &str, &str)] = &[
     (
         "a no-fly zone without vertices",
         "name = \"t\"\n[[incidents]]\nat_s = 10.0\nkind = \"no_fly\"\n",
-        "line 2, column 1: missing field `vertices`",
+        "bad.toml:2: `incidents[0]`: missing field `vertices`",
     ),
     (
         "a no-fly zone that crosses itself",

@@ -657,7 +657,7 @@ fn groups_are_outlined_and_their_coverage_plotted() {
     let sc = common::scenario("paper-two-obstacles", |f| {
         f.duration_s = 120.0;
         f.split = Some(surveil::scenario::file::SplitFile { groups: 2 });
-        f.roi.entry_side = "south".into();
+        f.roi.entry_side = surveil::world::Side::South;
     });
     let (_, msgs) = record(&sc, VizOptions::default(), 1);
     // Each group's goal, and its target side drawn along its own half.

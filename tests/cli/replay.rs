@@ -13,7 +13,7 @@ use surveil::sim::actions::{Order, Steered};
 /// loss, as the Python package would log it; and its metrics.
 fn episode() -> (String, serde_json::Value) {
     let mut f = builtin::file("paper-two-obstacles").unwrap();
-    f.scheme = "external".into();
+    f.scheme = surveil::Scheme::External;
     f.duration_s = 300.0;
     let sc = surveil::Scenario::from_file(&f, "paper-two-obstacles").unwrap();
     let mut st = Steered::new(&sc, &f, "paper-two-obstacles");

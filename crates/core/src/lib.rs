@@ -37,6 +37,7 @@ pub mod driver;
 pub mod metrics;
 pub mod named;
 pub mod scenario;
+pub(crate) mod shape;
 pub mod sim;
 pub mod swarm;
 pub mod world;

@@ -4,7 +4,6 @@
 use super::{Plan, ReproduceError};
 use crate::driver::{Drive, NoFrames, drive};
 use crate::metrics::{Summary, TimeSample};
-use crate::named::Named;
 use crate::scenario::file::IncidentFile;
 use crate::scenario::profile::Profile;
 use crate::scenario::{Scenario, ScenarioError, ScenarioFile, builtin};
@@ -196,7 +195,7 @@ fn keys(plan: Plan, profiles: usize) -> Vec<Key> {
 
 fn scenario(k: &Key, plan: Plan, profiles: &[Profile]) -> Result<Scenario, ScenarioError> {
     let mut f: ScenarioFile = profiles[k.profile].apply(&builtin::file(k.cfg.layout)?)?;
-    f.scheme = k.cfg.scheme.name().into();
+    f.scheme = k.cfg.scheme;
     f.swarm.uavs = Some(k.cfg.uavs);
     f.sensing.rc_m = k.cfg.rc;
     if let Some(v) = k.cfg.speed {

@@ -13,6 +13,7 @@ use crate::driver::{Drive, NoFrames, drive};
 use crate::metrics::Summary;
 use crate::scenario::{Scenario, ScenarioError, ScenarioFile};
 use crate::sim::Simulation;
+use crate::swarm::schedule::Scheme;
 use itertools::iproduct;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -26,7 +27,7 @@ pub struct Grid {
     /// Scenario files or built-in names (default: the built-in default).
     pub scenarios: Vec<String>,
     /// Schemes.
-    pub schemes: Vec<String>,
+    pub schemes: Vec<Scheme>,
     /// UAV counts.
     pub uavs: Vec<u32>,
     /// Cruise speeds, m/s.
@@ -231,12 +232,13 @@ pub fn fly(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::named::Named;
     use crate::scenario::builtin;
 
     fn grid() -> Grid {
         Grid {
             scenarios: vec!["paper-two-obstacles".into(), "paper-five-obstacles".into()],
-            schemes: vec!["quarter".into(), "composite".into()],
+            schemes: vec![Scheme::Quarter, Scheme::Composite],
             uavs: vec![3, 6],
             speeds: vec![],
             rc: vec![70.0, 100.0],
@@ -255,7 +257,7 @@ mod tests {
         assert_eq!(
             (
                 r.source.as_str(),
-                r.file.scheme.as_str(),
+                r.file.scheme.name(),
                 r.file.swarm.uavs.unwrap_or(0),
                 r.file.sensing.rc_m,
                 r.file.seed
@@ -268,7 +270,7 @@ mod tests {
         assert_eq!(
             (
                 r.source.as_str(),
-                r.file.scheme.as_str(),
+                r.file.scheme.name(),
                 r.file.swarm.uavs.unwrap_or(0),
                 r.file.sensing.rc_m,
                 r.file.seed

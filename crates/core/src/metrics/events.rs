@@ -22,43 +22,57 @@ use super::event_kind::EventKind;
 use glam::DVec2;
 use std::collections::VecDeque;
 
-/// Thresholds of the debugging events (see the module docs). `Default` is
-/// that of a swarm with docs/MODEL.md's R_safe = 150 m.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// `[events]`: thresholds of the debugging events (see the module docs), as
+/// the scenario file writes them. `Default` is docs/MODEL.md's.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct EventParams {
-    /// Near-miss separation, m.
-    pub near_miss: f64,
-    /// Stuck window, s.
-    pub stuck_window: f64,
-    /// Least net progress over the window, m.
-    pub stuck_progress: f64,
+    /// A near miss: separation below this, m (default: the file's R_safe / 4,
+    /// which a checked scenario fills in; see [`near_miss`](Self::near_miss)).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub near_miss_m: Option<f64>,
+    /// Stuck: less net progress than `stuck_progress_m` over this window, s.
+    pub stuck_window_s: f64,
+    /// See `stuck_window_s`, m.
+    pub stuck_progress_m: f64,
     /// Within this distance of its goal (of the goal's side, for the schemes
     /// whose goal lies on one) a UAV has arrived and is never stuck, m.
-    pub stuck_arrived: f64,
-    /// Oscillation window, s.
-    pub oscillation_window: f64,
-    /// Bank sign flips within the window that make an oscillation.
+    pub stuck_arrived_m: f64,
+    /// Oscillation: at least `oscillation_flips` sign flips of the bank
+    /// command within this window, s.
+    pub oscillation_window_s: f64,
+    /// See `oscillation_window_s`.
     pub oscillation_flips: u32,
-    /// Smallest |tan γ| / tan γ_max that counts as banking to a side.
-    pub oscillation_min_bank: f64,
+    /// Bank commands below this fraction of tan γ_max do not count as a side
+    /// (noise around 0).
+    pub oscillation_min_bank_fraction: f64,
     /// A flip counts only from a side held at least this long, s: the field
     /// behind a UAV flips its bank every step (docs/MODEL.md §2's rule), weaving
     /// holds each side for seconds.
-    pub oscillation_min_hold: f64,
+    pub oscillation_min_hold_s: f64,
 }
 
 impl Default for EventParams {
     fn default() -> Self {
         Self {
-            near_miss: 37.5,
-            stuck_window: 120.0,
-            stuck_progress: 150.0,
-            stuck_arrived: 400.0,
-            oscillation_window: 30.0,
+            near_miss_m: None,
+            stuck_window_s: 120.0,
+            stuck_progress_m: 150.0,
+            stuck_arrived_m: 400.0,
+            oscillation_window_s: 30.0,
             oscillation_flips: 6,
-            oscillation_min_bank: 0.5,
-            oscillation_min_hold: 1.5,
+            oscillation_min_bank_fraction: 0.5,
+            oscillation_min_hold_s: 1.5,
         }
+    }
+}
+
+impl EventParams {
+    /// The near-miss separation, m: `near_miss_m`, or R_safe / 4 of the
+    /// default fields when unset (a checked scenario sets it from its file).
+    pub fn near_miss(&self) -> f64 {
+        self.near_miss_m
+            .unwrap_or(crate::swarm::fields::FieldParams::default().safe_radius_m / 4.0)
     }
 }
 
@@ -128,9 +142,9 @@ impl DebugMonitor {
     ) {
         let p = self.p;
         for (i, (tr, &b)) in self.tracks.iter_mut().zip(bank).enumerate() {
-            let side = if b > p.oscillation_min_bank {
+            let side = if b > p.oscillation_min_bank_fraction {
                 1
-            } else if b < -p.oscillation_min_bank {
+            } else if b < -p.oscillation_min_bank_fraction {
                 -1
             } else {
                 0
@@ -138,7 +152,7 @@ impl DebugMonitor {
             if side != 0 && side != tr.side {
                 // A flip from a side held long enough: weaving, not the
                 // step-to-step chatter of the field-behind rule.
-                if tr.side != 0 && t - tr.side_since >= p.oscillation_min_hold {
+                if tr.side != 0 && t - tr.side_since >= p.oscillation_min_hold_s {
                     tr.flips.push_back(t);
                 }
                 tr.side = side;
@@ -147,7 +161,7 @@ impl DebugMonitor {
             while tr
                 .flips
                 .front()
-                .is_some_and(|&f| t - f > p.oscillation_window)
+                .is_some_and(|&f| t - f > p.oscillation_window_s)
             {
                 tr.flips.pop_front();
             }
@@ -169,26 +183,26 @@ impl DebugMonitor {
                 && tr
                     .samples
                     .front()
-                    .is_some_and(|&(t0, _)| t - t0 > p.stuck_window + 1e-9)
+                    .is_some_and(|&(t0, _)| t - t0 > p.stuck_window_s + 1e-9)
             {
                 tr.samples.pop_front();
             }
             let Some(&(t0, p0)) = tr.samples.front() else {
                 continue;
             };
-            if t - t0 + 1e-9 < p.stuck_window {
+            if t - t0 + 1e-9 < p.stuck_window_s {
                 continue; // the window is not full yet
             }
             let progress = pos.distance(p0);
-            let arrived = to_goal.get(i).is_some_and(|&d| d <= p.stuck_arrived);
+            let arrived = to_goal.get(i).is_some_and(|&d| d <= p.stuck_arrived_m);
             match tr.stuck_since {
-                None if progress < p.stuck_progress && !arrived => {
+                None if progress < p.stuck_progress_m && !arrived => {
                     tr.stuck_since = Some(t);
                     out.push(EventKind::Stuck { uav: i, progress });
                 }
                 // Twice the progress to escape: a UAV circling near the
                 // threshold is not stuck and free in turns.
-                Some(since) if progress >= 2.0 * p.stuck_progress => {
+                Some(since) if progress >= 2.0 * p.stuck_progress_m => {
                     tr.stuck_since = None;
                     out.push(EventKind::Escape {
                         uav: i,

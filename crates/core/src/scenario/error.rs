@@ -75,6 +75,73 @@ impl ScenarioError {
     }
 }
 
+impl ScenarioError {
+    /// The TOML parser's error on `text`, as `Invalid` naming the key and
+    /// line where the rejected value is written (an unknown name, a wrong
+    /// type), or as `Parse` where no key holds it (broken syntax).
+    pub(super) fn from_toml(e: &toml::de::Error, text: &str, source_name: &str) -> Self {
+        let written = e.span().and_then(|span| key_at(text, span.start));
+        match written {
+            Some((key, offset)) => ScenarioError::Invalid {
+                source_name: source_name.into(),
+                line: Some(text[..offset.min(text.len())].matches('\n').count() + 1),
+                key,
+                message: e.message().trim().to_string(),
+            },
+            None => ScenarioError::Parse {
+                source_name: source_name.into(),
+                message: one_paragraph(&e.to_string()),
+            },
+        }
+    }
+}
+
+/// The dotted key (`swarm.speed_mps`, `obstacles[2].vertices`) whose value
+/// holds byte `at` of TOML `text`, and the offset of that value's key (or
+/// array item).
+fn key_at(text: &str, at: usize) -> Option<(String, usize)> {
+    use toml::de::{DeTable, DeValue};
+    type Spanned<'a> = toml::Spanned<DeValue<'a>>;
+    let holds = |v: &Spanned| {
+        let span = v.span();
+        span.start <= at && at < span.end.max(span.start + 1)
+    };
+    // `key` names `v`, written at `offset`. Tables and arrays are searched
+    // whatever their span (a `[table]` header's span is the header alone).
+    fn visit(
+        v: &Spanned,
+        key: String,
+        offset: usize,
+        holds: &dyn Fn(&Spanned) -> bool,
+    ) -> Option<(String, usize)> {
+        match v.get_ref() {
+            DeValue::Table(t) => t
+                .iter()
+                .find_map(|(k, v)| {
+                    let name = k.get_ref().to_string();
+                    let key = if key.is_empty() {
+                        name
+                    } else {
+                        format!("{key}.{name}")
+                    };
+                    visit(v, key, k.span().start, holds)
+                })
+                .or_else(|| holds(v).then(|| (key.clone(), offset))),
+            DeValue::Array(items) => items
+                .iter()
+                .enumerate()
+                .find_map(|(i, x)| visit(x, format!("{key}[{i}]"), x.span().start, holds))
+                .or_else(|| holds(v).then(|| (key.clone(), offset))),
+            _ => holds(v).then_some((key, offset)),
+        }
+    }
+    let root = DeTable::parse(text).ok()?;
+    let table = root.get_ref();
+    table
+        .iter()
+        .find_map(|(k, v)| visit(v, k.get_ref().to_string(), k.span().start, &holds))
+}
+
 /// The 1-based line where a dotted key (`swarm.speed_mps`, `obstacles[2].vertices`,
 /// `schedule.composite_s[1]`) is set in TOML text, from the parser's own spans:
 /// the key's line, or, where the key is not written (a default), the line of

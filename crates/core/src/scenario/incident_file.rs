@@ -1,7 +1,7 @@
 //! `[[incidents]]` as a scenario file writes them: a tagged enum, so each
 //! kind takes exactly its own keys.
 
-use super::shape;
+use crate::shape;
 use serde::{Deserialize, Serialize};
 
 /// `[[incidents]]`: one thing that happens at `at_s`; `kind` says which,

@@ -12,7 +12,7 @@ pub mod file;
 mod incident_file;
 pub mod overrides;
 pub mod profile;
-mod shape;
+
 pub mod source;
 pub mod starts;
 pub mod stress;
@@ -24,7 +24,7 @@ use crate::swarm::dynamics::DynamicsParams;
 use crate::swarm::fields::FieldParams;
 use crate::swarm::groups::Group;
 use crate::swarm::incidents::{Incident, IncidentKind};
-use crate::swarm::schedule::{ScheduleParams, Scheme};
+use crate::swarm::schedule::{Intervals, ScheduleParams, Scheme};
 use crate::swarm::sensing::SensingParams;
 use crate::world::World;
 pub use error::ScenarioError;
@@ -75,8 +75,10 @@ pub struct Scenario {
     pub sensing: SensingParams,
     /// Fields.
     pub fields: FieldParams,
-    /// Schedule.
+    /// The schedule as the file wrote it.
     pub schedule: ScheduleParams,
+    /// Its intervals over the ROI, s.
+    pub intervals: Intervals,
     /// The cell-based planner.
     pub cells: CellParams,
     /// Metrics thresholds.
@@ -134,6 +136,7 @@ impl Scenario {
             entry: self.world.entry,
             scheme: self.scheme,
             schedule: self.schedule.clone(),
+            intervals: self.intervals,
         }]
     }
 
@@ -171,10 +174,7 @@ impl ScenarioFile {
                 message: "the file is empty (a scenario needs at least `name = \"...\"`)".into(),
             });
         }
-        let parse_err = |e: toml::de::Error| ScenarioError::Parse {
-            source_name: source_name.into(),
-            message: error::one_paragraph(&e.to_string()),
-        };
+        let parse_err = |e: toml::de::Error| ScenarioError::from_toml(&e, text, source_name);
         let file: Self = toml::from_str(text).map_err(parse_err)?;
         let written: toml::Table = toml::from_str(text).map_err(parse_err)?;
         profile::Profile::default_profile().under(&written, file)

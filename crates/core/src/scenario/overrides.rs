@@ -7,7 +7,6 @@
 use super::file::IncidentFile;
 use super::profile::Profile;
 use super::{Scenario, ScenarioError, ScenarioFile};
-use crate::named::Named;
 use crate::swarm::schedule::Scheme;
 
 /// Values that replace a scenario's (the CLI's `--scheme`, `--uavs`, …).
@@ -106,7 +105,7 @@ fn apply(
         })
     };
     if let Some(s) = o.scheme {
-        file.scheme = s.name().into();
+        file.scheme = s;
         note("scheme", format!("--scheme {s}"));
     }
     if let Some(n) = o.uavs {

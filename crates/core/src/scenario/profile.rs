@@ -319,7 +319,10 @@ mod tests {
             .apply(&builtin::file("paper-two-obstacles").unwrap())
             .unwrap();
         assert_eq!(f.schedule.to_and_fro_s, Some(550.0));
-        assert_eq!(f.schedule.quarter_goal, "lanes");
+        assert_eq!(
+            f.schedule.quarter_goal,
+            crate::swarm::schedule::GoalRule::Lanes
+        );
         assert_eq!(f.name, "paper-two-obstacles");
         for bad in [
             "name = \"x\"\n",

@@ -24,11 +24,11 @@ use std::sync::Arc;
 
 /// Steps between two evaluations of one UAV's formation field above
 /// [`ALL_PAIRS_MAX`](crate::swarm::neighbours::ALL_PAIRS_MAX) UAVs: the steps
-/// it takes to fly `fields.formation_refresh` at the top speed (at least one).
+/// it takes to fly `fields.formation_refresh_m` at the top speed (at least one).
 fn formation_every(sc: &Scenario) -> u64 {
     let per_step = sc.dynamics.max_speed * sc.dt;
     // Validation bounds both; the cap keeps the count finite whatever they are.
-    ((sc.fields.formation_refresh / per_step).floor()).clamp(1.0, 1e9) as u64
+    ((sc.fields.formation_refresh_m / per_step).floor()).clamp(1.0, 1e9) as u64
 }
 
 /// The neighbour structures of a large swarm under `sc`: a pair list serves
@@ -36,7 +36,7 @@ fn formation_every(sc: &Scenario) -> u64 {
 /// twice that.
 fn neighbours(sc: &Scenario) -> Neighbours {
     let per_step = sc.dynamics.max_speed * sc.dt;
-    let steps = (0.1 * sc.fields.safe_radius / (2.0 * per_step)).floor();
+    let steps = (0.1 * sc.fields.safe_radius_m / (2.0 * per_step)).floor();
     Neighbours {
         pair_steps: steps.clamp(1.0, 1e6) as u64,
         per_step,
@@ -94,7 +94,16 @@ impl Simulation {
         let groups = sc.flown_groups();
         let schedules: Vec<Schedule> = groups
             .iter()
-            .map(|g| Schedule::new(g.scheme, &g.schedule, g.region, g.entry, &mut rng))
+            .map(|g| {
+                Schedule::new(
+                    g.scheme,
+                    &g.schedule,
+                    &g.intervals,
+                    g.region,
+                    g.entry,
+                    &mut rng,
+                )
+            })
             .collect();
         let states = sc.starts.clone();
         let n = states.len();
@@ -106,10 +115,10 @@ impl Simulation {
                     &sc.world,
                     grid,
                     sc.cells,
-                    sc.sensing.rc,
+                    sc.sensing.rc_m,
                     n,
                     sc.dynamics.cruise_speed,
-                    sc.metrics.age_threshold,
+                    sc.metrics.age_threshold_s,
                 );
                 let pos: Vec<DVec2> = states.iter().map(UavState::pos).collect();
                 p.update(0.0, &pos, grid, sc.dt);
@@ -181,17 +190,17 @@ impl Simulation {
                 turns: vec![
                     TurnCounter::merging(
                         sc.metrics.turn_rate_fraction,
-                        sc.metrics.turn_merge
+                        sc.metrics.turn_merge_s
                     );
                     sc.uav_ids()
                 ],
                 lost: 0,
                 joined: 0,
                 incidents: Vec::new(),
-                safety: SafetyMonitor::new(n, sc.metrics.collide_distance, sc.events.near_miss),
+                safety: SafetyMonitor::new(n, sc.metrics.collide_distance_m, sc.events.near_miss()),
                 cover: CoverSums::new(n),
                 pipelined_steps: 0,
-                sample_steps: ((sc.metrics.sample_every / sc.dt).round() as u64).max(1),
+                sample_steps: ((sc.metrics.sample_every_s / sc.dt).round() as u64).max(1),
                 samples: Vec::new(),
             },
             log: EventLog {

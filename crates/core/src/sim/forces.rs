@@ -148,8 +148,8 @@ impl<'a> FieldEnv<'a> {
         }
         let first_stage = !matches!(refresh, Refresh::None);
         if first_stage {
-            near.grid.rebuild(positions, params.safe_radius);
-            let (safe, per_step, steps) = (params.safe_radius, near.per_step, near.pair_steps);
+            near.grid.rebuild(positions, params.safe_radius_m);
+            let (safe, per_step, steps) = (params.safe_radius_m, near.per_step, near.pair_steps);
             near.pairs
                 .prepare(&near.grid, positions, safe, per_step, steps);
         }
@@ -190,7 +190,7 @@ impl<'a> FieldEnv<'a> {
             (None, Some(side)) => world.roi.project_to_side(side, p),
             (None, None) => self.goals.get(i).copied().unwrap_or(self.goal),
         };
-        f.goal = goal_field(p, goal, fields.goal_gain, fields.goal_near);
+        f.goal = goal_field(p, goal, fields.goal_gain, fields.goal_near_m);
         if self.no_repulsion {
             f.collision = DVec2::ZERO;
         }
@@ -202,7 +202,7 @@ impl<'a> FieldEnv<'a> {
                 p,
                 ids.iter().map(|&id| &world.obstacles[id]),
                 fields,
-                self.sc.sensing.obstacle_range,
+                self.sc.sensing.obstacle_range_m,
             )
         };
     }

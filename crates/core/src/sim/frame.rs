@@ -121,7 +121,7 @@ impl super::Simulation {
         let sc = &self.sc;
         let states = &self.model.states;
         let forces = &self.stage0.forces;
-        let range = sc.sensing.obstacle_range;
+        let range = sc.sensing.obstacle_range_m;
         let mut near = Vec::new();
         let nearest = states
             .iter()

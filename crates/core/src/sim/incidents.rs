@@ -125,7 +125,7 @@ impl Simulation {
             k,
             &positions,
             self.time(),
-            self.sc.metrics.no_fly_grace,
+            self.sc.metrics.no_fly_grace_s,
         );
         (EventKind::ZoneOn { zone: k, caught }, at)
     }

@@ -270,7 +270,7 @@ impl Simulation {
             self.model.step,
             h,
             &self.work.positions,
-            self.sc.sensing.rc,
+            self.sc.sensing.rc_m,
             parts,
             &|jobs| {
                 exec.run_jobs(jobs);
@@ -395,7 +395,7 @@ impl Simulation {
             .coverage
             .as_ref()
             .map_or_else(AgeStats::default, |g| {
-                g.age_stats(self.sc.dt, self.sc.metrics.age_threshold)
+                g.age_stats(self.sc.dt, self.sc.metrics.age_threshold_s)
             })
     }
 

@@ -120,7 +120,7 @@ impl Simulation {
             return;
         }
         let exec = Arc::clone(&self.exec);
-        let (h, rc) = (self.sc.dt, self.sc.sensing.rc);
+        let (h, rc) = (self.sc.dt, self.sc.sensing.rc_m);
         let Some(mut grid) = self.stats.coverage.take() else {
             return;
         };

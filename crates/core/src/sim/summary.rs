@@ -32,7 +32,7 @@ impl Simulation {
                 seed: sc.seed,
                 duration_s: self.time(),
                 dt_s: sc.dt,
-                rc_m: sc.sensing.rc,
+                rc_m: sc.sensing.rc_m,
                 speed_mps: sc.dynamics.cruise_speed,
             },
             cover: CoverMetrics {
@@ -133,7 +133,7 @@ impl Simulation {
     /// The incidents as they happened, each with the swarm's work in the
     /// `metrics.incident_window_s` before and after it.
     fn incident_records(&self) -> Vec<IncidentRecord> {
-        let w = self.sc.metrics.incident_window;
+        let w = self.sc.metrics.incident_window_s;
         let samples = &self.stats.samples;
         let phases = self.stats.cover.phases.all(self.time(), 0.0);
         // UAVs flying just before and just after each incident, from the phases.

@@ -15,19 +15,22 @@ use crate::coverage::CoverageGrid;
 use crate::world::World;
 use glam::DVec2;
 
-/// The planner's constants (docs/MODEL.md §6). `Default` is docs/MODEL.md's.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// `[cells]`: the planner's constants (docs/MODEL.md §6), as the scenario
+/// file writes them. `Default` is docs/MODEL.md's.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct CellParams {
     /// Side of a coarse cell, m (`None`: about Rc, `W / round(W / Rc)`).
-    pub size: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub size_m: Option<f64>,
     /// Weight of the distance term, w_d (s of age per s of flight).
     pub distance_weight: f64,
     /// Fraction of a target's cells seen in one step that makes it done.
     pub cover_fraction: f64,
-    /// A target not done within `timeout_factor · d / v_c + timeout_slack` is dropped.
+    /// A target not done within `timeout_factor · d / v_c + timeout_slack_s` is dropped.
     pub timeout_factor: f64,
     /// See `timeout_factor`, s.
-    pub timeout_slack: f64,
+    pub timeout_slack_s: f64,
     /// The UAVs repel each other (the collision field acts).
     pub uav_repulsion: bool,
     /// Every UAV picks its target anew at every step, not only when its
@@ -43,11 +46,11 @@ pub struct CellParams {
 impl Default for CellParams {
     fn default() -> Self {
         Self {
-            size: None,
+            size_m: None,
             distance_weight: 1.0,
             cover_fraction: 0.5,
             timeout_factor: 2.0,
-            timeout_slack: 60.0,
+            timeout_slack_s: 60.0,
             uav_repulsion: true,
             repick_every_step: false,
             shared_targets: false,
@@ -82,7 +85,7 @@ pub struct CellPlanner {
 }
 
 impl CellPlanner {
-    /// Coarse cells about `params.size` (default `rc`) wide over `world`
+    /// Coarse cells about `params.size_m` (default `rc`) wide over `world`
     /// (`round(W / size)` per axis), for `n` UAVs flying at `speed`; `grid`
     /// gives the fine cells; a dropped target is barred for `tau_age`.
     pub fn new(
@@ -95,7 +98,7 @@ impl CellPlanner {
         tau_age: f64,
     ) -> Self {
         let (w, h) = (world.roi.width, world.roi.height);
-        let side = params.size.unwrap_or(rc);
+        let side = params.size_m.unwrap_or(rc);
         let nx = ((w / side).round() as usize).max(1);
         let ny = ((h / side).round() as usize).max(1);
         let size = DVec2::new(w / nx as f64, h / ny as f64);
@@ -240,7 +243,7 @@ impl CellPlanner {
                     cell: c,
                     deadline: t
                         + self.params.timeout_factor * d / self.speed
-                        + self.params.timeout_slack,
+                        + self.params.timeout_slack_s,
                 });
                 self.picks += 1;
             }

@@ -25,12 +25,14 @@ pub struct DynamicsParams {
 
 /// docs/MODEL.md's speed bounds as fractions of the cruise speed.
 pub const SPEED_FRACTIONS: [f64; 2] = [0.6, 1.4];
+/// docs/MODEL.md's largest bank angle γ_max, degrees.
+pub const BANK_MAX_DEG: f64 = 30.0;
 /// docs/MODEL.md's time step, s: used wherever the step rule allows it.
 pub const DEFAULT_STEP: f64 = 0.1;
 
 impl Default for DynamicsParams {
     fn default() -> Self {
-        Self::new(10.0, SPEED_FRACTIONS, 30.0, 4.0, 9.81)
+        Self::new(10.0, SPEED_FRACTIONS, BANK_MAX_DEG, 4.0, 9.81)
     }
 }
 

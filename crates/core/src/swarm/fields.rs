@@ -13,8 +13,17 @@ use glam::DVec2;
 use parry2d_f64::query::PointQuery;
 use parry2d_f64::shape::ConvexPolygon;
 
-/// Gains and radii of the four fields (docs/MODEL.md §3). `Default` is docs/MODEL.md's.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The longest reach of a pair term (R_safe, the formation range, the
+/// forward sensor), m: each UAV's work per step grows with the UAVs within it.
+pub const MAX_REACH: f64 = 10_000.0;
+
+/// `[fields]`: gains and radii of the four fields (docs/MODEL.md §3), as the
+/// scenario file writes them. `Default` is docs/MODEL.md's. In a checked
+/// scenario the reaches that follow the speed (`safe_radius_turn_radii`,
+/// and the forward sensor's) are applied: `safe_radius_m`,
+/// `collision_gain` and `obstacle_gain` hold the values flown.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct FieldParams {
     /// k_a, m/s².
     pub goal_gain: f64,
@@ -23,29 +32,57 @@ pub struct FieldParams {
     /// Cap of the summed obstacle field F_obs_max, m/s².
     pub obstacle_cap: f64,
     /// Floor of ρ, m.
-    pub obstacle_min_distance: f64,
+    pub obstacle_min_distance_m: f64,
     /// B, m³/s².
     pub collision_gain: f64,
     /// R_safe, m.
-    pub safe_radius: f64,
+    pub safe_radius_m: f64,
+    /// When above 0: the collision field's reach follows the speed, R_safe =
+    /// max(`safe_radius_m`, this many minimum turn radii at v_c), its gain B
+    /// scaled by the cube of the ratio (the same field in units of R_safe).
+    pub safe_radius_turn_radii: f64,
     /// Cap of the summed collision field, m/s².
     pub collision_cap: f64,
     /// k_f, 1/s².
     pub formation_gain: f64,
     /// R_f, m.
-    pub formation_radius: f64,
+    pub formation_radius_m: f64,
     /// Reach of the formation field above
-    /// [`ALL_PAIRS_MAX`](super::neighbours::ALL_PAIRS_MAX) UAVs, m (default 2 R_f).
-    pub formation_range: f64,
+    /// [`ALL_PAIRS_MAX`](super::neighbours::ALL_PAIRS_MAX) UAVs, m (default
+    /// 2 R_f; see [`formation_range`](Self::formation_range)).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub formation_range_m: Option<f64>,
     /// Above [`ALL_PAIRS_MAX`](super::neighbours::ALL_PAIRS_MAX) UAVs each UAV's
     /// formation field is recomputed once per this distance flown at the top
     /// speed and held in between (0: every step), m.
-    pub formation_refresh: f64,
-    /// The formation field's law (docs/MODEL.md §3).
+    pub formation_refresh_m: f64,
+    /// The formation field's law (docs/MODEL.md §3): `pull` (attraction
+    /// beyond R_f) or `spring` (rest length R_f).
     pub formation_law: FormationLaw,
     /// Within this distance of its goal the goal field falls linearly to 0
     /// (0: constant magnitude everywhere), m (docs/MODEL.md §3).
-    pub goal_near: f64,
+    pub goal_near_m: f64,
+}
+
+impl Default for FieldParams {
+    fn default() -> Self {
+        Self {
+            goal_gain: 2.0,
+            obstacle_gain: 1.0e6,
+            obstacle_cap: 50.0,
+            obstacle_min_distance_m: 0.1,
+            collision_gain: 2.0e6,
+            safe_radius_m: 150.0,
+            safe_radius_turn_radii: 0.0,
+            collision_cap: 50.0,
+            formation_gain: 0.004,
+            formation_radius_m: 400.0,
+            formation_range_m: None,
+            formation_refresh_m: 10.0,
+            formation_law: FormationLaw::Pull,
+            goal_near_m: 0.0,
+        }
+    }
 }
 
 /// How the formation field acts between two UAVs (docs/MODEL.md §3).
@@ -74,36 +111,26 @@ pub enum FormationLaw {
 impl crate::named::Named for FormationLaw {
     const WHAT: &str = "formation law";
 }
+crate::named_serde!(FormationLaw);
 
 impl FieldParams {
+    /// The formation field's reach above
+    /// [`ALL_PAIRS_MAX`](super::neighbours::ALL_PAIRS_MAX) UAVs, m:
+    /// `formation_range_m`, or 2 R_f up to [`MAX_REACH`].
+    #[inline]
+    pub fn formation_range(&self) -> f64 {
+        self.formation_range_m
+            .unwrap_or((2.0 * self.formation_radius_m).min(MAX_REACH))
+    }
+
     /// The squared distance beyond which the formation term acts: R_f² for
     /// the pull, 0 for the spring (inside R_safe the collision term acts
     /// instead).
     #[inline]
     pub fn formation_from2(&self) -> f64 {
         match self.formation_law {
-            FormationLaw::Pull => self.formation_radius * self.formation_radius,
+            FormationLaw::Pull => self.formation_radius_m * self.formation_radius_m,
             FormationLaw::Spring => 0.0,
-        }
-    }
-}
-
-impl Default for FieldParams {
-    fn default() -> Self {
-        Self {
-            goal_gain: 2.0,
-            obstacle_gain: 1.0e6,
-            obstacle_cap: 50.0,
-            obstacle_min_distance: 0.1,
-            collision_gain: 2.0e6,
-            safe_radius: 150.0,
-            collision_cap: 50.0,
-            formation_gain: 0.004,
-            formation_radius: 400.0,
-            formation_range: 800.0,
-            formation_refresh: 10.0,
-            formation_law: FormationLaw::Pull,
-            goal_near: 0.0,
         }
     }
 }
@@ -174,9 +201,9 @@ pub fn piece_field(p: DVec2, piece: &ConvexPolygon, params: &FieldParams, rho0: 
         delta / dist
     };
     let rho = if proj.is_inside {
-        params.obstacle_min_distance
+        params.obstacle_min_distance_m
     } else {
-        dist.max(params.obstacle_min_distance)
+        dist.max(params.obstacle_min_distance_m)
     };
     n * (params.obstacle_gain * (1.0 / rho - 1.0 / rho0) / (rho * rho))
 }
@@ -208,7 +235,7 @@ pub fn obstacle_field<'a>(
 #[inline]
 pub fn collision_pair(away: DVec2, d2: f64, params: &FieldParams) -> DVec2 {
     let d = d2.sqrt();
-    away * (params.collision_gain * (1.0 / d - 1.0 / params.safe_radius) / (d2 * d))
+    away * (params.collision_gain * (1.0 / d - 1.0 / params.safe_radius_m) / (d2 * d))
 }
 
 /// The weight of the formation term of UAV j on UAV i at distance `d > R_f`,
@@ -216,7 +243,7 @@ pub fn collision_pair(away: DVec2, d2: f64, params: &FieldParams) -> DVec2 {
 /// division by N − 1 (or by the neighbour count of large swarms).
 #[inline]
 pub fn formation_weight(d: f64, params: &FieldParams) -> f64 {
-    params.formation_gain * (d - params.formation_radius) / d
+    params.formation_gain * (d - params.formation_radius_m) / d
 }
 
 /// The formation term of UAV j on UAV i, `k_f (d − R_f) (p_j − p_i) / d`, from
@@ -269,7 +296,7 @@ fn swarm_fields_within(
         f.collision = DVec2::ZERO;
         f.formation = DVec2::ZERO;
     }
-    let r_safe2 = params.safe_radius * params.safe_radius;
+    let r_safe2 = params.safe_radius_m * params.safe_radius_m;
     let r_f2 = params.formation_from2();
     for i in 0..n {
         let pi = positions[i];

@@ -3,7 +3,7 @@
 //! fields act within a group, the collision and obstacle fields across the
 //! whole swarm. A scenario with no groups is one group over the whole ROI.
 
-use super::schedule::{ScheduleParams, Scheme};
+use super::schedule::{Intervals, ScheduleParams, Scheme};
 use crate::world::{Region, Side};
 use std::ops::Range;
 
@@ -22,6 +22,8 @@ pub struct Group {
     pub scheme: Scheme,
     /// Its schedule's intervals and goal rules.
     pub schedule: ScheduleParams,
+    /// Its intervals over its region, s.
+    pub intervals: Intervals,
 }
 
 /// The group of UAV `id`: the one whose ids hold it, else the last (a UAV

@@ -92,7 +92,7 @@ pub fn collision_from_pairs(
     for f in out.iter_mut() {
         f.collision = DVec2::ZERO;
     }
-    let r_safe2 = params.safe_radius * params.safe_radius;
+    let r_safe2 = params.safe_radius_m * params.safe_radius_m;
     for &(a, b) in &list.pairs {
         let (a, b) = (a as usize, b as usize);
         let (pa, pb) = (positions[a], positions[b]);
@@ -139,7 +139,7 @@ pub fn formation_near_within(
     same: impl Fn(usize, usize) -> bool,
 ) {
     let r_f2 = params.formation_from2();
-    let range2 = params.formation_range * params.formation_range;
+    let range2 = params.formation_range() * params.formation_range();
     for (offset, f) in out.iter_mut().enumerate() {
         let i = first + offset;
         if !due(i) {
@@ -149,7 +149,7 @@ pub fn formation_near_within(
         let mut formation = DVec2::ZERO;
         // Counts UAV i itself (d = 0), taken off below.
         let mut m = 0u32;
-        grid.for_each_run(pi, params.formation_range, |items, near| {
+        grid.for_each_run(pi, params.formation_range(), |items, near| {
             for (&j, &pj) in items.iter().zip(near) {
                 let d2 = pi.distance_squared(pj);
                 if d2 <= range2 && same(i, j as usize) {
@@ -184,7 +184,7 @@ mod tests {
         use rand::{Rng, SeedableRng};
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
         let k = FieldParams {
-            formation_range: 1.0e5,
+            formation_range_m: Some(1.0e5),
             ..FieldParams::default()
         };
         let pos: Vec<DVec2> = (0..200)
@@ -197,7 +197,7 @@ mod tests {
         let mut exact = vec![Forces::default(); pos.len()];
         swarm_fields_grouped(&pos, &group, &sizes, &k, &mut exact);
         let mut grid = NeighbourGrid::default();
-        grid.rebuild(&pos, k.safe_radius);
+        grid.rebuild(&pos, k.safe_radius_m);
         let mut near = vec![Forces::default(); pos.len()];
         formation_near_within(
             &pos,
@@ -227,7 +227,7 @@ mod tests {
         use rand::{Rng, SeedableRng};
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
         let k = FieldParams {
-            formation_range: 1.0e5,
+            formation_range_m: Some(1.0e5),
             ..FieldParams::default()
         };
         let pos: Vec<DVec2> = (0..300)
@@ -236,9 +236,9 @@ mod tests {
         let mut exact = vec![Forces::default(); pos.len()];
         swarm_fields(&pos, &k, &mut exact);
         let mut grid = NeighbourGrid::default();
-        grid.rebuild(&pos, k.safe_radius);
+        grid.rebuild(&pos, k.safe_radius_m);
         let mut list = PairList::default();
-        list.prepare(&grid, &pos, k.safe_radius, 1.4, 5);
+        list.prepare(&grid, &pos, k.safe_radius_m, 1.4, 5);
         let mut near = vec![Forces::default(); pos.len()];
         collision_from_pairs(&pos, &list, &k, &mut near);
         let (a, b) = near.split_at_mut(120);
@@ -261,12 +261,12 @@ mod tests {
         }
         // A short range: only neighbours within it pull, divided by their number.
         let k = FieldParams {
-            formation_range: 600.0,
+            formation_range_m: Some(600.0),
             ..FieldParams::default()
         };
         let pos = [DVec2::ZERO, DVec2::new(500.0, 0.0), DVec2::new(-700.0, 0.0)];
         let mut out = vec![Forces::default(); 3];
-        grid.rebuild(&pos, k.safe_radius);
+        grid.rebuild(&pos, k.safe_radius_m);
         formation_near(&pos, &k, &grid, 0, &mut out, |_| true);
         assert!(close(out[0].formation, DVec2::new(0.4, 0.0)));
         assert_eq!(out[2].formation, DVec2::ZERO);
@@ -282,9 +282,9 @@ mod tests {
             .map(|_| DVec2::new(rng.random_range(0.0..2000.0), rng.random_range(0.0..2000.0)))
             .collect();
         let mut grid = NeighbourGrid::default();
-        grid.rebuild(&pos, k.safe_radius);
+        grid.rebuild(&pos, k.safe_radius_m);
         let mut list = PairList::default();
-        list.prepare(&grid, &pos, k.safe_radius, per_step, steps);
+        list.prepare(&grid, &pos, k.safe_radius_m, per_step, steps);
         let built = list.len();
         // Every UAV flies the longest step in its own direction, five times:
         // the list still gives the exact collision field.
@@ -295,7 +295,7 @@ mod tests {
             for (p, d) in pos.iter_mut().zip(&heading) {
                 *p += *d * per_step;
             }
-            list.prepare(&grid, &pos, k.safe_radius, per_step, steps);
+            list.prepare(&grid, &pos, k.safe_radius_m, per_step, steps);
             assert_eq!(
                 (list.len(), list.used),
                 (built, step + 1),
@@ -310,12 +310,12 @@ mod tests {
             }
         }
         // The sixth step rebuilds it; so does a change of slots.
-        grid.rebuild(&pos, k.safe_radius);
-        list.prepare(&grid, &pos, k.safe_radius, per_step, steps);
+        grid.rebuild(&pos, k.safe_radius_m);
+        list.prepare(&grid, &pos, k.safe_radius_m, per_step, steps);
         assert_eq!(list.used, 1);
-        list.prepare(&grid, &pos, k.safe_radius, per_step, steps);
+        list.prepare(&grid, &pos, k.safe_radius_m, per_step, steps);
         list.invalidate();
-        list.prepare(&grid, &pos, k.safe_radius, per_step, steps);
+        list.prepare(&grid, &pos, k.safe_radius_m, per_step, steps);
         assert_eq!(list.used, 1);
     }
 }

@@ -30,29 +30,47 @@ pub enum ObstacleSensing {
 impl crate::named::Named for ObstacleSensing {
     const WHAT: &str = "mode";
 }
+crate::named_serde!(ObstacleSensing);
 
-/// The sensors (docs/MODEL.md §3 and §5), SI units. `Default` is docs/MODEL.md's: Rc = 70 m,
-/// R_sensing = 150 m, α_s = 60°, sector.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// `[sensing]`: the downward disk and the forward obstacle sector
+/// (docs/MODEL.md §3 and §5), as the scenario file writes them. `Default` is
+/// docs/MODEL.md's: Rc = 70 m, R_sensing = 150 m, α_s = 60°, sector. In a
+/// checked scenario `obstacle_range_m` is the reach flown (raised by
+/// `obstacle_range_turn_radii`).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct SensingParams {
-    /// Downward disk radius Rc, m.
-    pub rc: f64,
-    /// Forward sensor radius R_sensing = ρ0, m.
-    pub obstacle_range: f64,
-    /// Forward sector half angle α_s, rad.
-    pub half_angle: f64,
-    /// Sector or omni.
-    pub mode: ObstacleSensing,
+    /// Downward sensor radius Rc, m.
+    pub rc_m: f64,
+    /// Forward sensor radius R_sensing (also the obstacle field's ρ0), m.
+    pub obstacle_range_m: f64,
+    /// When above 0: the forward sensor's reach follows the speed, ρ0 =
+    /// max(`obstacle_range_m`, this many minimum turn radii at v_c), the
+    /// obstacle gain η scaled by the cube of the ratio.
+    pub obstacle_range_turn_radii: f64,
+    /// Forward sector half angle α_s, degrees.
+    pub obstacle_half_angle_deg: f64,
+    /// `sector` (default) or `omni` (a full disk).
+    pub obstacle_sensing: ObstacleSensing,
 }
 
 impl Default for SensingParams {
     fn default() -> Self {
         Self {
-            rc: 70.0,
-            obstacle_range: 150.0,
-            half_angle: 60f64.to_radians(),
-            mode: ObstacleSensing::Sector,
+            rc_m: 70.0,
+            obstacle_range_m: 150.0,
+            obstacle_range_turn_radii: 0.0,
+            obstacle_half_angle_deg: 60.0,
+            obstacle_sensing: ObstacleSensing::Sector,
         }
+    }
+}
+
+impl SensingParams {
+    /// α_s, rad.
+    #[inline]
+    pub fn half_angle(&self) -> f64 {
+        self.obstacle_half_angle_deg.to_radians()
     }
 }
 
@@ -96,17 +114,17 @@ impl Sensed {
         for s in states {
             self.starts.push(self.items.len());
             let apex = s.pos();
-            index.near(apex, p.obstacle_range, &mut self.near);
+            index.near(apex, p.obstacle_range_m, &mut self.near);
             for &k in &self.near {
                 if !active.get(k).copied().unwrap_or(true) {
                     continue;
                 }
                 let o = &obstacles[k];
-                let seen = match p.mode {
+                let seen = match p.obstacle_sensing {
                     ObstacleSensing::Sector => {
-                        o.intersects_sector(apex, s.theta, p.obstacle_range, p.half_angle)
+                        o.intersects_sector(apex, s.theta, p.obstacle_range_m, p.half_angle())
                     }
-                    ObstacleSensing::Omni => o.intersects_disk(apex, p.obstacle_range),
+                    ObstacleSensing::Omni => o.intersects_disk(apex, p.obstacle_range_m),
                 };
                 if seen {
                     self.items.push(k);
@@ -217,7 +235,7 @@ mod tests {
                 let want: Vec<usize> = (0..obstacles.len())
                     .filter(|&k| active[k])
                     .filter(|&k| {
-                        obstacles[k].intersects_sector(s.pos(), s.theta, 150.0, params.half_angle)
+                        obstacles[k].intersects_sector(s.pos(), s.theta, 150.0, params.half_angle())
                     })
                     .collect();
                 assert_eq!(one.of(i), want.as_slice(), "step {step} UAV {i}");

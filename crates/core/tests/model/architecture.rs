@@ -16,8 +16,8 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// The core's rungs, lowest first.
-const CORE: [&str; 9] = [
-    "named", "world", "coverage", "swarm", "metrics", "scenario", "sim", "driver", "batch",
+const CORE: [&str; 10] = [
+    "named", "shape", "world", "coverage", "swarm", "metrics", "scenario", "sim", "driver", "batch",
 ];
 
 /// The root crate's rungs above the core, lowest first.

@@ -19,11 +19,11 @@ fn targets_follow_the_planner_rules_measured_from_the_positions() {
     let mut f = recon
         .apply(&common::file("paper-five-obstacles", |_| {}))
         .unwrap();
-    f.scheme = "cell-based".into();
+    f.scheme = surveil_core::Scheme::CellBased;
     f.duration_s = 1500.0;
     let sc = surveil_core::Scenario::from_file(&f, "paper-five-obstacles").unwrap();
     let (w, h) = (sc.world.roi.width, sc.world.roi.height);
-    let rc = sc.sensing.rc;
+    let rc = sc.sensing.rc_m;
     let side = DVec2::new(w / (w / rc).round(), h / (h / rc).round());
     let reach = 0.5 * side.x.min(side.y);
     let cell = sc.world.cell;
@@ -62,13 +62,14 @@ fn targets_follow_the_planner_rules_measured_from_the_positions() {
                 if done {
                     finished += 1;
                 } else {
-                    let deadline =
-                        picked + p.timeout_factor * d0 / sc.dynamics.cruise_speed + p.timeout_slack;
+                    let deadline = picked
+                        + p.timeout_factor * d0 / sc.dynamics.cruise_speed
+                        + p.timeout_slack_s;
                     assert!(
                         t > deadline,
                         "UAV {i} gave up cell {c} at {t} before its deadline {deadline}"
                     );
-                    barred.push((c, t + sc.metrics.age_threshold));
+                    barred.push((c, t + sc.metrics.age_threshold_s));
                     dropped += 1;
                 }
             }
@@ -111,7 +112,7 @@ fn targets_follow_the_planner_rules_measured_from_the_positions() {
 #[test]
 fn the_fitted_reading_has_no_spacing_no_obstacle_field_and_independent_choices() {
     let sc = common::scenario("paper-five-obstacles", |f| {
-        f.scheme = "cell-based".into();
+        f.scheme = surveil_core::Scheme::CellBased;
         f.duration_s = 1500.0;
     });
     let c = sc.cells;
@@ -142,7 +143,7 @@ fn the_fitted_reading_has_no_spacing_no_obstacle_field_and_independent_choices()
     );
     // The same reference with the obstacle field on flies otherwise.
     let avoiding = common::scenario("paper-five-obstacles", |f| {
-        f.scheme = "cell-based".into();
+        f.scheme = surveil_core::Scheme::CellBased;
         f.duration_s = 1500.0;
         f.cells.obstacle_avoidance = true;
     });
@@ -154,7 +155,7 @@ fn the_fitted_reading_has_no_spacing_no_obstacle_field_and_independent_choices()
 #[test]
 fn a_coarse_cell_wholly_under_the_disks_has_age_zero() {
     let sc = common::scenario("paper-two-obstacles", |f| {
-        f.scheme = "cell-based".into();
+        f.scheme = surveil_core::Scheme::CellBased;
         f.duration_s = 600.0;
         f.sensing.rc_m = 100.0;
     });

@@ -50,8 +50,8 @@ fn switch_sides(sim: &mut Simulation, n: usize) -> Vec<Side> {
 #[test]
 fn a_lane_field_points_each_uav_straight_at_the_side() {
     let sc = scenario("paper-two-obstacles", |f| {
-        f.scheme = "to-and-fro".into();
-        f.schedule.to_and_fro_goal = "lanes".into();
+        f.scheme = surveil_core::Scheme::ToAndFro;
+        f.schedule.to_and_fro_goal = surveil_core::swarm::schedule::GoalRule::Lanes;
         f.duration_s = 60.0;
     });
     let mut sim = Simulation::new(&sc);
@@ -70,7 +70,7 @@ fn a_lane_field_points_each_uav_straight_at_the_side() {
     }
     // Under the midpoint rule the same UAVs aim at one point: the fields differ.
     let mid = scenario("paper-two-obstacles", |f| {
-        f.scheme = "to-and-fro".into();
+        f.scheme = surveil_core::Scheme::ToAndFro;
         f.duration_s = 60.0;
     });
     let mut sim = Simulation::new(&mid);
@@ -82,8 +82,8 @@ fn a_lane_field_points_each_uav_straight_at_the_side() {
 #[test]
 fn per_uav_goals_are_points_of_the_side_one_for_each_uav() {
     let sc = scenario("paper-two-obstacles", |f| {
-        f.scheme = "quarter".into();
-        f.schedule.quarter_goal = "per-uav".into();
+        f.scheme = surveil_core::Scheme::Quarter;
+        f.schedule.quarter_goal = surveil_core::swarm::schedule::GoalRule::PerUav;
         f.duration_s = 600.0;
     });
     let mut sim = Simulation::new(&sc);
@@ -113,8 +113,8 @@ fn per_uav_goals_are_points_of_the_side_one_for_each_uav() {
 fn the_first_target_is_the_neighbour_or_the_far_side() {
     let sides = |first: &str, scheme: &str| {
         let sc = scenario("paper-two-obstacles", |f| {
-            f.scheme = scheme.into();
-            f.schedule.first_target = first.into();
+            f.scheme = surveil_core::named::Named::parse(scheme).unwrap();
+            f.schedule.first_target = surveil_core::named::Named::parse(first).unwrap();
             f.duration_s = 1500.0;
         });
         switch_sides(&mut Simulation::new(&sc), 7)
@@ -141,7 +141,7 @@ fn the_first_target_is_the_neighbour_or_the_far_side() {
 fn intervals_in_crossings_scale_with_the_speed_and_seconds_do_not() {
     let first_switch = |edit: &dyn Fn(&mut surveil_core::ScenarioFile)| {
         let sc = scenario("paper-two-obstacles", |f| {
-            f.scheme = "to-and-fro".into();
+            f.scheme = surveil_core::Scheme::ToAndFro;
             f.duration_s = 1200.0;
             edit(f);
         });
@@ -177,7 +177,7 @@ fn intervals_in_crossings_scale_with_the_speed_and_seconds_do_not() {
 fn the_spring_pushes_apart_inside_its_rest_length_and_the_pull_does_not() {
     let formation = |law: &str| {
         let sc = scenario("debug-head-on", |f| {
-            f.fields.formation_law = law.into();
+            f.fields.formation_law = surveil_core::named::Named::parse(law).unwrap();
             // Two UAVs 200 m apart: outside R_safe, inside R_f.
             f.swarm.starts = Some(vec![[500.0, 500.0, 0.0], [700.0, 500.0, 180.0]]);
             f.swarm.uavs = None;
@@ -207,7 +207,7 @@ fn near_its_goal_the_goal_field_falls_off_linearly() {
 fn the_cell_based_options_change_what_the_planner_does() {
     let run = |edit: &dyn Fn(&mut surveil_core::ScenarioFile)| {
         let sc = scenario("paper-two-obstacles", |f| {
-            f.scheme = "cell-based".into();
+            f.scheme = surveil_core::Scheme::CellBased;
             f.duration_s = 300.0;
             edit(f);
         });
@@ -244,7 +244,7 @@ fn a_spread_entry_gives_each_uav_the_middle_of_its_part_of_the_side() {
     for n in [3u32, 6] {
         let sc = scenario("paper-two-obstacles", |f| {
             f.swarm.uavs = Some(n);
-            f.swarm.start = "spread".into();
+            f.swarm.start = surveil_core::scenario::starts::StartLayout::Spread;
         });
         let mut ys: Vec<f64> = sc.starts.iter().map(|s| s.y).collect();
         ys.sort_by(f64::total_cmp);
@@ -266,13 +266,13 @@ fn a_spread_entry_gives_each_uav_the_middle_of_its_part_of_the_side() {
     let mut ys: Vec<f64> = line.starts.iter().map(|s| s.y).collect();
     ys.sort_by(f64::total_cmp);
     assert!(
-        (ys[1] - ys[0] - line.fields.safe_radius).abs() < 1e-9,
+        (ys[1] - ys[0] - line.fields.safe_radius_m).abs() < 1e-9,
         "{ys:?}"
     );
     // Too many UAVs for the side: refused, naming the count.
     let mut f = file("paper-two-obstacles", |f| {
         f.swarm.uavs = Some(1000);
-        f.swarm.start = "spread".into();
+        f.swarm.start = surveil_core::scenario::starts::StartLayout::Spread;
     });
     f.name = "spread".into();
     let err = surveil_core::Scenario::from_file(&f, "spread")

@@ -31,7 +31,7 @@ fn one_group_over_the_whole_roi_is_the_single_swarm_bit_for_bit() {
     ] {
         let plain = file(layout, |f| {
             f.duration_s = 900.0;
-            f.scheme = scheme.into();
+            f.scheme = surveil_core::named::Named::parse(scheme).unwrap();
         });
         let mut grouped = plain.clone();
         grouped.groups = vec![group(6, None)];
@@ -54,9 +54,9 @@ fn one_group_over_the_whole_roi_is_the_single_swarm_bit_for_bit() {
 fn two_groups_keep_their_own_halves() {
     let f = file("paper-two-obstacles", |f| {
         f.duration_s = 1800.0;
-        f.scheme = "quarter".into();
+        f.scheme = surveil_core::Scheme::Quarter;
         f.obstacles.clear();
-        f.roi.entry_side = "south".into();
+        f.roi.entry_side = surveil_core::world::Side::South;
         f.groups = vec![
             group(3, Some([0.0, 0.0, 1000.0, 2000.0])),
             group(3, Some([1000.0, 0.0, 2000.0, 2000.0])),
@@ -104,13 +104,13 @@ fn groups_whose_paths_cross_do_not_collide() {
     // hold each other off there, the fields' symmetric standoff).
     let mut f = file("paper-two-obstacles", |f| {
         f.duration_s = 400.0;
-        f.scheme = "fixed".into();
+        f.scheme = surveil_core::Scheme::Fixed;
         f.obstacles.clear();
     });
     let mut west = group(3, Some([0.0, 0.0, 1000.0, 2000.0]));
-    west.entry_side = Some("west".into());
+    west.entry_side = Some(surveil_core::world::Side::West);
     let mut east = group(3, Some([1000.0, 0.0, 2000.0, 2000.0]));
-    east.entry_side = Some("east".into());
+    east.entry_side = Some(surveil_core::world::Side::East);
     let (mut sw, mut se) = (f.schedule.clone(), f.schedule.clone());
     sw.fixed_goal = Some([1600.0, 1000.0]);
     se.fixed_goal = Some([400.0, 1000.0]);
@@ -134,10 +134,13 @@ fn groups_whose_paths_cross_do_not_collide() {
     // They met: within the collision field's reach of each other, not closer
     // than the collision distance.
     assert!(
-        closest < sc.fields.safe_radius,
+        closest < sc.fields.safe_radius_m,
         "closest {closest} m: they never met"
     );
-    assert!(closest > sc.metrics.collide_distance, "closest {closest} m");
+    assert!(
+        closest > sc.metrics.collide_distance_m,
+        "closest {closest} m"
+    );
 }
 
 /// A change to a scenario file.
@@ -169,16 +172,9 @@ fn bad_groups_are_refused_with_their_key() {
         (
             Box::new(|f| {
                 f.groups = vec![group(3, None), group(3, None)];
-                f.groups[1].scheme = Some("cell-based".into());
+                f.groups[1].scheme = Some(surveil_core::Scheme::CellBased);
             }),
             "groups[1].scheme",
-        ),
-        (
-            Box::new(|f| {
-                f.groups = vec![group(3, None)];
-                f.groups[0].entry_side = Some("up".into());
-            }),
-            "groups[0].entry_side",
         ),
         (
             Box::new(|f| {
@@ -209,12 +205,12 @@ fn large_groups_fly_on_the_neighbour_grid_without_collisions() {
     // 80 UAVs: above the all-pairs limit, the formation field from the grid.
     let f = file("paper-two-obstacles", |f| {
         f.duration_s = 120.0;
-        f.scheme = "to-and-fro".into();
+        f.scheme = surveil_core::Scheme::ToAndFro;
         f.obstacles.clear();
         f.roi.width_m = 6000.0;
         f.roi.height_m = 4000.0;
-        f.roi.entry_side = "south".into();
-        f.swarm.start = "spread".into();
+        f.roi.entry_side = surveil_core::world::Side::South;
+        f.swarm.start = surveil_core::scenario::starts::StartLayout::Spread;
         f.swarm.uavs = None;
         f.groups = vec![
             group(40, Some([0.0, 0.0, 3000.0, 4000.0])),
@@ -248,7 +244,7 @@ fn large_groups_fly_on_the_neighbour_grid_without_collisions() {
 fn a_split_tiles_the_roi_and_shares_the_uavs() {
     let f = file("paper-two-obstacles", |f| {
         f.swarm.uavs = Some(14);
-        f.swarm.start = "grid".into();
+        f.swarm.start = surveil_core::scenario::starts::StartLayout::Grid;
         f.duration_s = 300.0;
         f.split = Some(SplitFile { groups: 6 });
     });

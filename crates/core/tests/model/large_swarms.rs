@@ -90,7 +90,7 @@ fn held_formation_error(refresh_m: f64, steps: usize) -> (f64, f64) {
         let pos: Vec<_> = frame.states.iter().map(|s| s.pos()).collect();
         exact.clear();
         exact.resize(pos.len(), Forces::default());
-        grid.rebuild(&pos, sc.fields.safe_radius);
+        grid.rebuild(&pos, sc.fields.safe_radius_m);
         formation_near(&pos, &sc.fields, &grid, 0, &mut exact, |_| true);
         for (held, exact) in frame.forces.iter().zip(&exact) {
             worst = worst.max((held.formation - exact.formation).length());
@@ -103,7 +103,7 @@ fn held_formation_error(refresh_m: f64, steps: usize) -> (f64, f64) {
 #[test]
 fn the_held_formation_field_of_large_swarms_stays_within_its_bound() {
     let sc = stress_scenario(300, |_| {});
-    let (k_f, d) = (sc.fields.formation_gain, sc.fields.formation_refresh);
+    let (k_f, d) = (sc.fields.formation_gain, sc.fields.formation_refresh_m);
     // Between two refreshes each neighbour's offset q = p_j − p_i moves by at
     // most 2 d (both UAVs fly at most d), and the pair term
     // (1 − R_f/|q|) q is 1-Lipschitz beyond R_f: the mean over the neighbours

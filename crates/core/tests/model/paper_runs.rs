@@ -44,7 +44,7 @@ fn paper_runs(profile: &str) -> Vec<surveil_core::Summary> {
         for uavs in [3u32, 6] {
             for scheme in ["to-and-fro", "quarter", "composite"] {
                 let mut f = profile.apply(&common::file(layout, |_| {})).unwrap();
-                f.scheme = scheme.into();
+                f.scheme = surveil_core::named::Named::parse(scheme).unwrap();
                 f.swarm.uavs = Some(uavs);
                 let sc = surveil_core::Scenario::from_file(&f, layout).unwrap();
                 let mut sim = Simulation::new(&sc);

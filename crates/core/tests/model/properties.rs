@@ -16,9 +16,13 @@
 //! The cases come from one seeded generator, so a failure names its case
 //! number and repeats.
 
+use rand::seq::IndexedRandom;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use strum::VariantArray;
+use surveil_core::Scheme;
 use surveil_core::scenario::file::ObstacleFile;
+use surveil_core::swarm::sensing::ObstacleSensing;
 use surveil_core::{Scenario, ScenarioFile, Simulation};
 
 /// A random star-shaped (so simple) polygon.
@@ -45,10 +49,14 @@ fn scenario(rng: &mut ChaCha8Rng) -> Option<Scenario> {
     f.swarm.speed_mps = rng.random_range(5.0..20.0);
     f.swarm.bank_max_deg = rng.random_range(15.0..40.0);
     f.sensing.rc_m = rng.random_range(40.0..110.0);
-    f.sensing.obstacle_sensing = ["sector", "omni"][rng.random_range(0..2)].into();
-    f.scheme = ["fixed", "to-and-fro", "quarter", "composite", "cell-based"]
-        [rng.random_range(0..5)]
-    .into();
+    f.sensing.obstacle_sensing = *ObstacleSensing::VARIANTS.choose(rng)?;
+    // Every scheme that flies itself (`external` waits for a caller's goals).
+    let schemes: Vec<Scheme> = Scheme::VARIANTS
+        .iter()
+        .copied()
+        .filter(|s| *s != Scheme::External)
+        .collect();
+    f.scheme = *schemes.choose(rng)?;
     f.seed = rng.random();
     f.duration_s = 100.0;
     f.obstacles = (0..rng.random_range(0..6))
@@ -74,11 +82,11 @@ fn random_scenarios_keep_their_invariants_at_every_step() {
         let d = sc.dynamics;
         let h = sc.dt;
         let (w, ht) = (sc.world.roi.width, sc.world.roi.height);
-        let margin = 2.0 * 2.0 * d.min_turn_radius(d.max_speed) + sc.fields.safe_radius;
+        let margin = 2.0 * 2.0 * d.min_turn_radius(d.max_speed) + sc.fields.safe_radius_m;
         // A cell counts when its centre is in a disk: each disk holds at most
         // the cells of a disk one cell wider.
         let disks =
-            sc.uavs() as f64 * std::f64::consts::PI * (sc.sensing.rc + sc.world.cell).powi(2);
+            sc.uavs() as f64 * std::f64::consts::PI * (sc.sensing.rc_m + sc.world.cell).powi(2);
         let mut sim = Simulation::new(&sc);
         let mut prev = sim.states().to_vec();
         let mut coverage = 0.0;

@@ -11,7 +11,7 @@ fn a_fixed_field_parks_the_swarm_on_the_far_side() {
     // coverage stalls far below the altered schemes'.
     let cov = |scheme: &str| {
         let sc = common::scenario("paper-two-obstacles", |f| {
-            f.scheme = scheme.into();
+            f.scheme = surveil_core::named::Named::parse(scheme).unwrap();
             f.duration_s = 2400.0;
         });
         let mut sim = Simulation::new(&sc);

@@ -19,7 +19,7 @@ fn untimed(sim: &Simulation) -> String {
 #[test]
 fn an_action_log_flies_again_bit_for_bit() {
     let f = file("paper-two-obstacles", |f| {
-        f.scheme = "external".into();
+        f.scheme = surveil_core::Scheme::External;
         f.duration_s = 400.0;
     });
     let sc = surveil_core::Scenario::from_file(&f, "test").unwrap();
@@ -93,7 +93,7 @@ fn orders_are_refused_with_reasons() {
     ));
     let mut ext = Simulation::new(&scenario("paper-two-obstacles", |f| {
         f.duration_s = 60.0;
-        f.scheme = "external".into();
+        f.scheme = surveil_core::Scheme::External;
     }));
     assert!(matches!(
         ext.set_goal(DVec2::new(2000.5, 10.0)),
@@ -121,7 +121,7 @@ fn external_with_no_order_flies_as_fixed() {
     let run = |scheme: &str| {
         let mut sim = Simulation::new(&scenario("paper-five-obstacles", |f| {
             f.duration_s = 300.0;
-            f.scheme = scheme.into();
+            f.scheme = surveil_core::named::Named::parse(scheme).unwrap();
         }));
         sim.run_to_end();
         let mut s = sim.summary();
@@ -134,7 +134,9 @@ fn external_with_no_order_flies_as_fixed() {
 #[test]
 fn age_seeking_flies_both_layouts_safely_never_back_to_the_same_side() {
     for layout in ["paper-two-obstacles", "paper-five-obstacles"] {
-        let mut sim = Simulation::new(&scenario(layout, |f| f.scheme = "age-seeking".into()));
+        let mut sim = Simulation::new(&scenario(layout, |f| {
+            f.scheme = surveil_core::Scheme::AgeSeeking
+        }));
         assert_eq!(sim.scenario().scheme, Scheme::AgeSeeking);
         let entry = sim.scenario().world.entry;
         sim.run_to_end();

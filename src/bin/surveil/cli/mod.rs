@@ -293,8 +293,8 @@ pub struct SweepArgs {
     #[arg(long, value_name = "FILE.toml")]
     pub grid: Option<std::path::PathBuf>,
     /// Schemes, comma separated.
-    #[arg(long, value_delimiter = ',', value_name = "A,B,..")]
-    pub schemes: Vec<String>,
+    #[arg(long, value_delimiter = ',', value_name = "A,B,..", value_parser = parse_scheme)]
+    pub schemes: Vec<surveil::Scheme>,
     /// UAV counts, comma separated.
     #[arg(long, value_delimiter = ',', value_name = "N,..")]
     pub uavs: Vec<u32>,

@@ -2,19 +2,17 @@
 //! scheme and schedule, and its UAVs' starts on its own entry side. With no
 //! groups the scenario keeps none, and flies as one swarm over the whole ROI.
 
-use super::params::schedule_section;
+use super::params::schedule;
 use super::rules::Check;
 use super::swarm::{Place, clear_of_everything, layout_starts};
 use crate::metrics::MetricParams;
-use crate::named::Named;
-use crate::scenario::file::{GroupFile, IncidentFile, ScenarioFile};
-use crate::scenario::starts::StartLayout;
+use crate::scenario::file::{DEFAULT_UAVS, GroupFile, IncidentFile, ScenarioFile};
 use crate::scenario::{MAX_UAVS, ScenarioError};
 use crate::swarm::UavState;
 use crate::swarm::dynamics::DynamicsParams;
 use crate::swarm::groups::Group;
 use crate::swarm::schedule::Scheme;
-use crate::world::{Region, Roi, Side, World};
+use crate::world::{Region, Roi, World};
 use glam::DVec2;
 
 /// The most groups a scenario may declare.
@@ -84,7 +82,7 @@ pub(super) fn groups(
             if !file.groups.is_empty() {
                 return Err(check.err("split", "declare [[groups]] or ask for a [split], not both"));
             }
-            let n = file.swarm.uavs.unwrap_or(6) as usize;
+            let n = file.swarm.uavs.unwrap_or(DEFAULT_UAVS) as usize;
             let count = sp.groups as usize;
             if count == 0 || count > MAX_GROUPS.min(n) {
                 return Err(check.err(
@@ -112,7 +110,7 @@ pub(super) fn groups(
              entry side",
         ));
     }
-    let layout = StartLayout::parse(&file.swarm.start).map_err(|m| check.err("swarm.start", m))?;
+    let layout = file.swarm.start;
     if n_groups > 1
         && let Some(k) = file
             .incidents
@@ -172,14 +170,8 @@ pub(super) fn groups(
                 }
             }
         };
-        let entry = match &g.entry_side {
-            Some(s) => Side::parse(s).map_err(|m| check.err(&key("entry_side"), m))?,
-            None => cx.world.entry,
-        };
-        let scheme = match &g.scheme {
-            Some(s) => Scheme::parse(s).map_err(|m| check.err(&key("scheme"), m))?,
-            None => cx.scheme,
-        };
+        let entry = g.entry_side.unwrap_or(cx.world.entry);
+        let scheme = g.scheme.unwrap_or(cx.scheme);
         if n_groups > 1 && matches!(scheme, Scheme::CellBased | Scheme::External) {
             return Err(check.err(
                 &key("scheme"),
@@ -194,7 +186,7 @@ pub(super) fn groups(
             None => (&file.schedule, "schedule".to_string()),
         };
         let speed = cx.dynamics.cruise_speed;
-        let schedule = schedule_section(
+        let intervals = schedule(
             check,
             section,
             &skey,
@@ -228,7 +220,8 @@ pub(super) fn groups(
             region,
             entry,
             scheme,
-            schedule,
+            schedule: section.clone(),
+            intervals,
         });
     }
     if let Some(n) = file.swarm.uavs

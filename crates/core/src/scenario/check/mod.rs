@@ -30,8 +30,6 @@ mod world;
 
 use super::file::ScenarioFile;
 use super::{MAX_STEPS, MIN_DT, Scenario, ScenarioError};
-use crate::named::Named;
-use crate::swarm::schedule::Scheme;
 use rules::Check;
 
 /// Checks every value of `file`; see the module docs for the rules.
@@ -40,7 +38,7 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
     if file.name.trim().is_empty() {
         return Err(check.err("name", "must not be empty"));
     }
-    let scheme = Scheme::parse(&file.scheme).map_err(|m| check.err("scheme", m))?;
+    let scheme = file.scheme;
     let duration = check.positive("duration_s", file.duration_s)?;
     let roi = world::roi(&check, file)?;
     let dynamics = swarm::dynamics(&check, file)?;
@@ -83,9 +81,10 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
     }
     let sensing = params::sensing(&check, file, roi.cell)?;
     let fields = params::fields(&check, file)?;
-    let schedule = params::schedule(
+    let intervals = params::schedule(
         &check,
-        file,
+        &file.schedule,
+        "schedule",
         scheme,
         roi.roi.width,
         dynamics.cruise_speed,
@@ -111,7 +110,7 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
             dynamics: &dynamics,
             metrics: &metrics,
             dt,
-            safe_radius: fields.safe_radius,
+            safe_radius: fields.safe_radius_m,
         };
         groups::groups(&check, file, &cx)?
     };
@@ -136,7 +135,8 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         dynamics,
         sensing,
         fields,
-        schedule,
+        schedule: file.schedule.clone(),
+        intervals,
         cells,
         metrics,
         events,

@@ -1,16 +1,17 @@
-//! The sections of model parameters: `[sensing]`, `[fields]`, `[schedule]`,
-//! `[cells]`, `[metrics]` and `[events]`.
+//! The checks of the model's sections: `[sensing]`, `[fields]`, `[schedule]`,
+//! `[cells]`, `[metrics]` and `[events]`, one function each. A section is its
+//! parameter struct as the file wrote it; each function checks it and
+//! returns it with what follows from the rest of the file filled in (the
+//! reaches that follow the speed, the near miss's default).
 
 use super::rules::{Check, tidy};
 use crate::metrics::{EventParams, MetricParams};
-use crate::named::Named;
 use crate::scenario::ScenarioError;
-use crate::scenario::file::{ScenarioFile, ScheduleFile};
+use crate::scenario::file::ScenarioFile;
 use crate::swarm::cell_based::CellParams;
-use crate::swarm::fields::FieldParams;
-use crate::swarm::fields::FormationLaw;
-use crate::swarm::schedule::{Crossings, FirstTarget, GoalRule, ScheduleParams, Scheme};
-use crate::swarm::sensing::{ObstacleSensing, SensingParams};
+use crate::swarm::fields::{FieldParams, MAX_REACH};
+use crate::swarm::schedule::{Intervals, ScheduleParams, Scheme};
+use crate::swarm::sensing::SensingParams;
 
 pub(super) fn sensing(
     check: &Check,
@@ -28,8 +29,6 @@ pub(super) fn sensing(
             format!("Rc = {rc} m is smaller than a coverage cell ({cell} m)"),
         ));
     }
-    let mode = ObstacleSensing::parse(&g.obstacle_sensing)
-        .map_err(|m| check.err("sensing.obstacle_sensing", m))?;
     let range = check.positive("sensing.obstacle_range_m", g.obstacle_range_m)?;
     if range > MAX_REACH {
         return Err(check.err(
@@ -44,24 +43,17 @@ pub(super) fn sensing(
         range,
         g.obstacle_range_turn_radii,
     )?;
+    check.in_range(
+        "sensing.obstacle_half_angle_deg",
+        g.obstacle_half_angle_deg,
+        0.0,
+        180.0,
+    )?;
     Ok(SensingParams {
-        rc,
-        obstacle_range: range,
-        half_angle: check
-            .in_range(
-                "sensing.obstacle_half_angle_deg",
-                g.obstacle_half_angle_deg,
-                0.0,
-                180.0,
-            )?
-            .to_radians(),
-        mode,
+        obstacle_range_m: range,
+        ..*g
     })
 }
-
-/// The longest reach of a pair term (R_safe, the formation range), m: each
-/// UAV's work per step grows with the UAVs within it.
-pub(super) const MAX_REACH: f64 = 10_000.0;
 
 pub(super) fn fields(check: &Check, file: &ScenarioFile) -> Result<FieldParams, ScenarioError> {
     let k = &file.fields;
@@ -96,26 +88,23 @@ pub(super) fn fields(check: &Check, file: &ScenarioFile) -> Result<FieldParams, 
         file.sensing.obstacle_range_m,
         file.sensing.obstacle_range_turn_radii,
     )?;
+    check.positive("fields.goal_gain", k.goal_gain)?;
+    check.positive("fields.obstacle_cap", k.obstacle_cap)?;
+    check.positive("fields.obstacle_min_distance_m", k.obstacle_min_distance_m)?;
+    check.positive("fields.collision_cap", k.collision_cap)?;
+    check.non_negative("fields.formation_gain", k.formation_gain)?;
+    check.positive("fields.formation_radius_m", k.formation_radius_m)?;
+    if let Some(v) = k.formation_range_m {
+        reach("fields.formation_range_m", v)?;
+    }
+    formation_refresh(check, k.formation_refresh_m)?;
+    reach_or_zero(check, "fields.goal_near_m", k.goal_near_m)?;
     Ok(FieldParams {
-        goal_gain: check.positive("fields.goal_gain", k.goal_gain)?,
         obstacle_gain: check.non_negative("fields.obstacle_gain", k.obstacle_gain)?
             * obstacle_ratio.powi(3),
-        obstacle_cap: check.positive("fields.obstacle_cap", k.obstacle_cap)?,
-        obstacle_min_distance: check
-            .positive("fields.obstacle_min_distance_m", k.obstacle_min_distance_m)?,
         collision_gain,
-        safe_radius,
-        collision_cap: check.positive("fields.collision_cap", k.collision_cap)?,
-        formation_gain: check.non_negative("fields.formation_gain", k.formation_gain)?,
-        formation_radius: check.positive("fields.formation_radius_m", k.formation_radius_m)?,
-        formation_range: match k.formation_range_m {
-            Some(v) => reach("fields.formation_range_m", v)?,
-            None => (2.0 * k.formation_radius_m).min(MAX_REACH),
-        },
-        formation_refresh: formation_refresh(check, k.formation_refresh_m)?,
-        formation_law: FormationLaw::parse(&k.formation_law)
-            .map_err(|m| check.err("fields.formation_law", m))?,
-        goal_near: reach_or_zero(check, "fields.goal_near_m", k.goal_near_m)?,
+        safe_radius_m: safe_radius,
+        ..*k
     })
 }
 
@@ -175,30 +164,19 @@ fn formation_refresh(check: &Check, v: f64) -> Result<f64, ScenarioError> {
     Ok(v)
 }
 
-/// The intervals, each one the scheme uses at least one step `dt` long (so a
-/// goal switches at most once per step); unset ones scale with the crossing
-/// time `width / speed`.
+/// A `[schedule]` section (the scenario's, or a group's under `key`) and its
+/// intervals over a region `width` m wide at `speed` m/s: each interval the
+/// scheme uses at least one step `dt` long (so a goal switches at most once
+/// per step).
 pub(super) fn schedule(
     check: &Check,
-    file: &ScenarioFile,
-    scheme: Scheme,
-    width: f64,
-    speed: f64,
-    dt: f64,
-) -> Result<ScheduleParams, ScenarioError> {
-    schedule_section(check, &file.schedule, "schedule", scheme, width, speed, dt)
-}
-
-/// A `[schedule]` section (the scenario's, or a group's under `key`).
-pub(super) fn schedule_section(
-    check: &Check,
-    sc: &ScheduleFile,
+    sc: &ScheduleParams,
     key: &str,
     scheme: Scheme,
     width: f64,
     speed: f64,
     dt: f64,
-) -> Result<ScheduleParams, ScenarioError> {
+) -> Result<Intervals, ScenarioError> {
     let k = |name: &str| format!("{key}.{name}");
     let crossings = |key: &str, v: f64| -> Result<f64, ScenarioError> {
         let v = check.positive(key, v)?;
@@ -220,16 +198,13 @@ pub(super) fn schedule_section(
         &k("composite_to_and_fro_crossings"),
         sc.composite_to_and_fro_crossings,
     )?;
-    let defaults = ScheduleParams::for_crossings(
-        width,
-        speed,
-        Crossings {
-            to_and_fro: tf_crossings,
-            quarter: q_crossings,
-            composite_quarter: cq_crossings,
-            composite_to_and_fro: ctf_crossings,
-        },
-    );
+    let defaults = ScheduleParams {
+        to_and_fro_s: None,
+        quarter_s: None,
+        composite_s: None,
+        ..sc.clone()
+    }
+    .intervals(width, speed);
     let interval = |key: &str, set: Option<f64>, default: f64, rule: &str, used: bool| {
         let v = match set {
             Some(v) => check.positive(key, v)?,
@@ -258,7 +233,6 @@ pub(super) fn schedule_section(
     };
     let tf_rule = format!("{tf_crossings} · W / v_c");
     let q_rule = format!("{q_crossings} · W / v_c");
-    let rule = |key: &str, v: &str| GoalRule::parse(v).map_err(|m| check.err(key, m));
     let to_and_fro = interval(
         &k("to_and_fro_s"),
         sc.to_and_fro_s,
@@ -312,36 +286,21 @@ pub(super) fn schedule_section(
             [q, q, q, q, tf, tf]
         }
     };
-    Ok(ScheduleParams {
+    check.positive(&k("arrive_distance_m"), sc.arrive_distance_m)?;
+    if let Some([x, y]) = sc.fixed_goal {
+        check.finite(&k("fixed_goal"), x)?;
+        check.finite(&k("fixed_goal"), y)?;
+    }
+    if !(1..=MAX_SWEEP_LANES).contains(&sc.sweep_lanes) {
+        return Err(check.err(
+            &k("sweep_lanes"),
+            format!("{} lanes: from 1 to {MAX_SWEEP_LANES}", sc.sweep_lanes),
+        ));
+    }
+    Ok(Intervals {
         to_and_fro,
         quarter,
         composite,
-        switch_on_arrival: sc.switch_on_arrival,
-        arrive_distance: check.positive(&k("arrive_distance_m"), sc.arrive_distance_m)?,
-        fixed_goal: match sc.fixed_goal {
-            Some([x, y]) => {
-                check.finite(&k("fixed_goal"), x)?;
-                check.finite(&k("fixed_goal"), y)?;
-                Some([x, y])
-            }
-            None => None,
-        },
-        goal_rules: [
-            rule(&k("to_and_fro_goal"), &sc.to_and_fro_goal)?,
-            rule(&k("quarter_goal"), &sc.quarter_goal)?,
-            rule(&k("composite_goal"), &sc.composite_goal)?,
-        ],
-        first_target: FirstTarget::parse(&sc.first_target)
-            .map_err(|m| check.err(&k("first_target"), m))?,
-        sweep_lanes: match sc.sweep_lanes {
-            1..=MAX_SWEEP_LANES => sc.sweep_lanes,
-            n => {
-                return Err(check.err(
-                    &k("sweep_lanes"),
-                    format!("{n} lanes: from 1 to {MAX_SWEEP_LANES}"),
-                ));
-            }
-        },
     })
 }
 
@@ -358,29 +317,20 @@ pub(super) fn cells(
     fine: f64,
 ) -> Result<CellParams, ScenarioError> {
     let c = &file.cells;
-    Ok(CellParams {
-        size: match c.size_m {
-            Some(v) => {
-                let v = check.positive("cells.size_m", v)?;
-                if v < fine {
-                    return Err(check.err(
-                        "cells.size_m",
-                        format!("{v} m is smaller than a coverage cell (roi.cell_m = {fine} m)"),
-                    ));
-                }
-                Some(v)
-            }
-            None => None,
-        },
-        distance_weight: check.non_negative("cells.distance_weight", c.distance_weight)?,
-        cover_fraction: check.in_range("cells.cover_fraction", c.cover_fraction, 0.0, 1.0)?,
-        timeout_factor: check.positive("cells.timeout_factor", c.timeout_factor)?,
-        timeout_slack: check.non_negative("cells.timeout_slack_s", c.timeout_slack_s)?,
-        uav_repulsion: c.uav_repulsion,
-        repick_every_step: c.repick_every_step,
-        shared_targets: c.shared_targets,
-        obstacle_avoidance: c.obstacle_avoidance,
-    })
+    if let Some(v) = c.size_m {
+        let v = check.positive("cells.size_m", v)?;
+        if v < fine {
+            return Err(check.err(
+                "cells.size_m",
+                format!("{v} m is smaller than a coverage cell (roi.cell_m = {fine} m)"),
+            ));
+        }
+    }
+    check.non_negative("cells.distance_weight", c.distance_weight)?;
+    check.in_range("cells.cover_fraction", c.cover_fraction, 0.0, 1.0)?;
+    check.positive("cells.timeout_factor", c.timeout_factor)?;
+    check.non_negative("cells.timeout_slack_s", c.timeout_slack_s)?;
+    Ok(*c)
 }
 
 pub(super) fn metrics(
@@ -391,20 +341,13 @@ pub(super) fn metrics(
     let m = &file.metrics;
     let sample_every = check.positive("metrics.sample_every_s", m.sample_every_s)?;
     check.whole_steps("metrics.sample_every_s", sample_every, dt)?;
-    Ok(MetricParams {
-        age_threshold: check.positive("metrics.age_threshold_s", m.age_threshold_s)?,
-        collide_distance: check.positive("metrics.collide_distance_m", m.collide_distance_m)?,
-        sample_every,
-        turn_rate_fraction: check.in_range(
-            "metrics.turn_rate_fraction",
-            m.turn_rate_fraction,
-            0.0,
-            1.0,
-        )?,
-        turn_merge: check.non_negative("metrics.turn_merge_s", m.turn_merge_s)?,
-        no_fly_grace: check.non_negative("metrics.no_fly_grace_s", m.no_fly_grace_s)?,
-        incident_window: check.positive("metrics.incident_window_s", m.incident_window_s)?,
-    })
+    check.positive("metrics.age_threshold_s", m.age_threshold_s)?;
+    check.positive("metrics.collide_distance_m", m.collide_distance_m)?;
+    check.in_range("metrics.turn_rate_fraction", m.turn_rate_fraction, 0.0, 1.0)?;
+    check.non_negative("metrics.turn_merge_s", m.turn_merge_s)?;
+    check.non_negative("metrics.no_fly_grace_s", m.no_fly_grace_s)?;
+    check.positive("metrics.incident_window_s", m.incident_window_s)?;
+    Ok(*m)
 }
 
 pub(super) fn events(
@@ -413,44 +356,42 @@ pub(super) fn events(
     fields: &FieldParams,
 ) -> Result<EventParams, ScenarioError> {
     let e = &file.events;
-    Ok(EventParams {
-        near_miss: match e.near_miss_m {
-            Some(v) => {
-                let v = check.positive("events.near_miss_m", v)?;
-                if v > fields.safe_radius {
-                    return Err(check.err(
-                        "events.near_miss_m",
-                        format!(
-                            "{v} m is more than R_safe = {} m: a near miss is a pair inside the safety circle",
-                            (fields.safe_radius * 10.0).round() / 10.0
-                        ),
-                    ));
-                }
-                v
+    let near_miss = match e.near_miss_m {
+        Some(v) => {
+            let v = check.positive("events.near_miss_m", v)?;
+            if v > fields.safe_radius_m {
+                return Err(check.err(
+                    "events.near_miss_m",
+                    format!(
+                        "{v} m is more than R_safe = {} m: a near miss is a pair inside the safety circle",
+                        (fields.safe_radius_m * 10.0).round() / 10.0
+                    ),
+                ));
             }
-            // The file's R_safe: a safety circle that follows the speed keeps the warning's distance.
-            None => file.fields.safe_radius_m / 4.0,
-        },
-        stuck_window: check.positive("events.stuck_window_s", e.stuck_window_s)?,
-        stuck_progress: check.positive("events.stuck_progress_m", e.stuck_progress_m)?,
-        stuck_arrived: check.non_negative("events.stuck_arrived_m", e.stuck_arrived_m)?,
-        oscillation_window: check
-            .positive("events.oscillation_window_s", e.oscillation_window_s)?,
-        oscillation_flips: if e.oscillation_flips >= 2 {
-            e.oscillation_flips
-        } else {
-            return Err(check.err(
-                "events.oscillation_flips",
-                format!("must be at least 2, got {}", e.oscillation_flips),
-            ));
-        },
-        oscillation_min_bank: check.in_range(
-            "events.oscillation_min_bank_fraction",
-            e.oscillation_min_bank_fraction,
-            0.0,
-            1.0,
-        )?,
-        oscillation_min_hold: check
-            .non_negative("events.oscillation_min_hold_s", e.oscillation_min_hold_s)?,
+            v
+        }
+        // The file's R_safe: a safety circle that follows the speed keeps the warning's distance.
+        None => file.fields.safe_radius_m / 4.0,
+    };
+    check.positive("events.stuck_window_s", e.stuck_window_s)?;
+    check.positive("events.stuck_progress_m", e.stuck_progress_m)?;
+    check.non_negative("events.stuck_arrived_m", e.stuck_arrived_m)?;
+    check.positive("events.oscillation_window_s", e.oscillation_window_s)?;
+    if e.oscillation_flips < 2 {
+        return Err(check.err(
+            "events.oscillation_flips",
+            format!("must be at least 2, got {}", e.oscillation_flips),
+        ));
+    }
+    check.in_range(
+        "events.oscillation_min_bank_fraction",
+        e.oscillation_min_bank_fraction,
+        0.0,
+        1.0,
+    )?;
+    check.non_negative("events.oscillation_min_hold_s", e.oscillation_min_hold_s)?;
+    Ok(EventParams {
+        near_miss_m: Some(near_miss),
+        ..*e
     })
 }

@@ -2,8 +2,7 @@
 
 use super::rules::Check;
 use crate::metrics::MetricParams;
-use crate::named::Named;
-use crate::scenario::file::ScenarioFile;
+use crate::scenario::file::{DEFAULT_UAVS, ScenarioFile};
 use crate::scenario::starts::{self, StartLayout};
 use crate::scenario::{MAX_UAVS, SPEED_RANGE, ScenarioError};
 use crate::swarm::UavState;
@@ -52,7 +51,7 @@ pub(super) fn starts(
 ) -> Result<Vec<UavState>, ScenarioError> {
     let s = &file.swarm;
     let file_safe_radius = file.fields.safe_radius_m;
-    let layout = StartLayout::parse(&s.start).map_err(|m| check.err("swarm.start", m))?;
+    let layout = s.start;
     let speed = dynamics.cruise_speed;
     let states = match &s.starts {
         Some(list) => {
@@ -85,7 +84,7 @@ pub(super) fn starts(
             starts::explicit(&out, speed)
         }
         None => {
-            let n = s.uavs.unwrap_or(6) as usize;
+            let n = s.uavs.unwrap_or(DEFAULT_UAVS) as usize;
             if n == 0 || n > MAX_UAVS {
                 return Err(check.err(
                     "swarm.uavs",
@@ -106,7 +105,7 @@ pub(super) fn starts(
                 layout,
                 &place,
                 metrics,
-                fields.safe_radius,
+                fields.safe_radius_m,
                 speed,
             )?
         }
@@ -167,7 +166,7 @@ pub(super) fn layout_starts(
     };
     match layout {
         StartLayout::Line | StartLayout::Spread => {
-            if n > 1 && spacing <= metrics.collide_distance {
+            if n > 1 && spacing <= metrics.collide_distance_m {
                 let key = if layout == StartLayout::Spread {
                     place.count_key
                 } else {
@@ -178,7 +177,7 @@ pub(super) fn layout_starts(
                     format!(
                         "start spacing {spacing} m puts UAVs within the collision distance {} m \
                          of each other",
-                        metrics.collide_distance
+                        metrics.collide_distance_m
                     ),
                 ));
             }
@@ -273,9 +272,9 @@ pub(super) fn clear_of_everything(
     }
     let positions: Vec<_> = states.iter().map(UavState::pos).collect();
     let mut grid = NeighbourGrid::default();
-    grid.rebuild(&positions, metrics.collide_distance);
+    grid.rebuild(&positions, metrics.collide_distance_m);
     let mut close = Vec::new();
-    grid.pairs_within(&positions, metrics.collide_distance, &mut close);
+    grid.pairs_within(&positions, metrics.collide_distance_m, &mut close);
     if let Some(&(i, j, d2)) = close.first() {
         let key = if layout == StartLayout::Grid && !explicit {
             "swarm.uavs"
@@ -287,7 +286,7 @@ pub(super) fn clear_of_everything(
             format!(
                 "UAVs {i} and {j} start {:.1} m apart, within the collision distance {} m",
                 d2.sqrt(),
-                metrics.collide_distance
+                metrics.collide_distance_m
             ),
         ));
     }

@@ -1,7 +1,6 @@
 //! The `[roi]` section and the `[[obstacles]]`.
 
 use super::rules::Check;
-use crate::named::Named;
 use crate::scenario::file::ScenarioFile;
 use crate::scenario::{MAX_CELLS, MAX_OBSTACLES, MAX_VERTICES, ScenarioError};
 use crate::world::{Obstacle, Roi, Side};
@@ -17,7 +16,7 @@ pub(super) fn roi(check: &Check, file: &ScenarioFile) -> Result<RoiPart, Scenari
     let r = &file.roi;
     let width = check.positive("roi.width_m", r.width_m)?;
     let height = check.positive("roi.height_m", r.height_m)?;
-    let entry = Side::parse(&r.entry_side).map_err(|m| check.err("roi.entry_side", m))?;
+    let entry = r.entry_side;
     let cell = check.positive("roi.cell_m", r.cell_m)?;
     let cells = (width / cell).ceil() * (height / cell).ceil();
     if cells > MAX_CELLS as f64 {

@@ -42,6 +42,7 @@ pub enum Scheme {
     External,
 }
 
+crate::named_serde!(Scheme);
 impl crate::named::Named for Scheme {
     const WHAT: &str = "scheme";
 }
@@ -79,6 +80,7 @@ pub enum GoalRule {
     Sweep,
 }
 
+crate::named_serde!(GoalRule);
 impl crate::named::Named for GoalRule {
     const WHAT: &str = "goal rule";
 }
@@ -107,8 +109,59 @@ pub enum FirstTarget {
     Far,
 }
 
+crate::named_serde!(FirstTarget);
 impl crate::named::Named for FirstTarget {
     const WHAT: &str = "first target";
+}
+
+/// `[schedule]`: the alterable field's intervals and goal rules
+/// (docs/MODEL.md §4), as the scenario file writes them. `Default` is
+/// docs/MODEL.md's. Unset intervals scale with the crossing time W / v_c of
+/// the region flown: [`intervals`](Self::intervals) resolves them.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ScheduleParams {
+    /// τ_tf, s; default `to_and_fro_crossings` · W / v_c.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub to_and_fro_s: Option<f64>,
+    /// τ_q, s; default `quarter_crossings` · W / v_c.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub quarter_s: Option<f64>,
+    /// τ_tf in crossings of the ROI (W / v_c), when `to_and_fro_s` is unset.
+    pub to_and_fro_crossings: f64,
+    /// τ_q in crossings of the ROI (W / v_c), when `quarter_s` is unset.
+    pub quarter_crossings: f64,
+    /// The composite scheme's t1..t4 in crossings of the ROI, when
+    /// `composite_s` is unset.
+    pub composite_quarter_crossings: f64,
+    /// The composite scheme's t5, t6 in crossings of the ROI, when
+    /// `composite_s` is unset.
+    pub composite_to_and_fro_crossings: f64,
+    /// Where the to-and-fro goal lies on its side.
+    pub to_and_fro_goal: GoalRule,
+    /// Where the quarter goal lies on its side.
+    pub quarter_goal: GoalRule,
+    /// Where the composite goal lies on its side.
+    pub composite_goal: GoalRule,
+    /// The quarter and composite schemes' first target: `neighbour` (side b)
+    /// or `far` (side c).
+    pub first_target: FirstTarget,
+    /// Lanes of the `sweep` goal rule: a leg's goal one lane over from the last.
+    pub sweep_lanes: u32,
+    /// t1..t6 of the composite scheme, s; default its crossings' parts
+    /// `[composite_quarter ×4, composite_to_and_fro ×2]` · W / v_c.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub composite_s: Option<Vec<f64>>,
+    /// Switch early when the centroid comes within `arrive_distance_m` of the target side.
+    pub switch_on_arrival: bool,
+    /// Distance to the target side that counts as arrival, m.
+    pub arrive_distance_m: f64,
+    /// Goal point `[x_m, y_m]` of the `fixed` scheme (default: the opposite side's midpoint).
+    #[serde(
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "crate::shape::opt_array::<_, 2>"
+    )]
+    pub fixed_goal: Option<[f64; 2]>,
 }
 
 /// τ_tf as a fraction of the crossing time W / v_c (docs/MODEL.md §4).
@@ -116,107 +169,75 @@ pub const TO_AND_FRO_CROSSINGS: f64 = 0.925;
 /// τ_q as a fraction of the crossing time W / v_c.
 pub const QUARTER_CROSSINGS: f64 = 0.65;
 
-/// The four intervals of the alterable field in crossings of the ROI (a
-/// crossing: W / v_c), docs/MODEL.md §4: τ_tf, τ_q, and the composite
-/// scheme's own quarter part (t1..t4) and to-and-fro part (t5, t6).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Crossings {
-    /// τ_tf.
-    pub to_and_fro: f64,
-    /// τ_q.
-    pub quarter: f64,
-    /// t1..t4 of the composite scheme.
-    pub composite_quarter: f64,
-    /// t5, t6 of the composite scheme.
-    pub composite_to_and_fro: f64,
-}
-
-impl Default for Crossings {
+impl Default for ScheduleParams {
     /// The first reconstruction's: composite's parts equal to τ_q and τ_tf.
     fn default() -> Self {
         Self {
-            to_and_fro: TO_AND_FRO_CROSSINGS,
-            quarter: QUARTER_CROSSINGS,
-            composite_quarter: QUARTER_CROSSINGS,
-            composite_to_and_fro: TO_AND_FRO_CROSSINGS,
+            to_and_fro_s: None,
+            quarter_s: None,
+            to_and_fro_crossings: TO_AND_FRO_CROSSINGS,
+            quarter_crossings: QUARTER_CROSSINGS,
+            composite_quarter_crossings: QUARTER_CROSSINGS,
+            composite_to_and_fro_crossings: TO_AND_FRO_CROSSINGS,
+            to_and_fro_goal: GoalRule::Midpoint,
+            quarter_goal: GoalRule::Midpoint,
+            composite_goal: GoalRule::SharedRandom,
+            first_target: FirstTarget::Neighbour,
+            sweep_lanes: 4,
+            composite_s: None,
+            switch_on_arrival: false,
+            arrive_distance_m: 100.0,
+            fixed_goal: None,
         }
     }
 }
 
-/// Intervals of the alterable field (docs/MODEL.md §4), seconds. `Default` is
-/// [`for_crossing`](Self::for_crossing) of docs/MODEL.md's 2000 m ROI at 10 m/s.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ScheduleParams {
+/// The intervals flown (docs/MODEL.md §4), s: the set ones, the others their
+/// crossings of a region `width` m wide at `speed` m/s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Intervals {
     /// τ_tf.
     pub to_and_fro: f64,
     /// τ_q.
     pub quarter: f64,
     /// t1..t6.
     pub composite: [f64; 6],
-    /// Switch early when the centroid comes within `arrive_distance` of the target side.
-    pub switch_on_arrival: bool,
-    /// m.
-    pub arrive_distance: f64,
-    /// Goal of the fixed scheme (`None`: the opposite side's midpoint).
-    pub fixed_goal: Option<[f64; 2]>,
-    /// Where the goal lies on the side: to-and-fro, quarter, composite.
-    pub goal_rules: [GoalRule; 3],
-    /// The quarter and composite schemes' first target.
-    pub first_target: FirstTarget,
-    /// Lanes of the `sweep` goal rule.
-    pub sweep_lanes: u32,
-}
-
-impl Default for ScheduleParams {
-    fn default() -> Self {
-        Self::for_crossing(2000.0, 10.0)
-    }
 }
 
 impl ScheduleParams {
-    /// docs/MODEL.md's intervals for a ROI `width` m wide flown at `speed` m/s:
-    /// τ_tf = 0.925 · W / v_c, τ_q = 0.65 · W / v_c, composite [τ_q ×4, τ_tf ×2].
-    pub fn for_crossing(width: f64, speed: f64) -> Self {
-        Self::for_crossings(width, speed, Crossings::default())
-    }
-
-    /// The intervals `c` crossings long (a crossing: `width / speed`).
-    pub fn for_crossings(width: f64, speed: f64, c: Crossings) -> Self {
+    /// The intervals over a region `width` m wide flown at `speed` m/s: each
+    /// set one as set, the others their crossings · `width / speed`
+    /// (`composite_s` counts when it holds the six values).
+    pub fn intervals(&self, width: f64, speed: f64) -> Intervals {
         let crossing = width / speed;
-        let (tf, q) = (c.to_and_fro * crossing, c.quarter * crossing);
-        let (cq, ctf) = (
-            c.composite_quarter * crossing,
-            c.composite_to_and_fro * crossing,
-        );
-        Self {
-            to_and_fro: tf,
-            quarter: q,
-            composite: [cq, cq, cq, cq, ctf, ctf],
-            switch_on_arrival: false,
-            arrive_distance: 100.0,
-            fixed_goal: None,
-            goal_rules: [
-                GoalRule::Midpoint,
-                GoalRule::Midpoint,
-                GoalRule::SharedRandom,
-            ],
-            first_target: FirstTarget::Neighbour,
-            sweep_lanes: 4,
+        let cq = self.composite_quarter_crossings * crossing;
+        let ctf = self.composite_to_and_fro_crossings * crossing;
+        Intervals {
+            to_and_fro: self
+                .to_and_fro_s
+                .unwrap_or(self.to_and_fro_crossings * crossing),
+            quarter: self.quarter_s.unwrap_or(self.quarter_crossings * crossing),
+            composite: match self.composite_s.as_deref() {
+                Some(&[t1, t2, t3, t4, t5, t6]) => [t1, t2, t3, t4, t5, t6],
+                _ => [cq, cq, cq, cq, ctf, ctf],
+            },
         }
     }
 
     /// The goal rule of `scheme` (the midpoint for the schemes without one).
     pub fn goal_rule(&self, scheme: Scheme) -> GoalRule {
         match scheme {
-            Scheme::ToAndFro => self.goal_rules[0],
-            Scheme::Quarter => self.goal_rules[1],
-            Scheme::Composite => self.goal_rules[2],
+            Scheme::ToAndFro => self.to_and_fro_goal,
+            Scheme::Quarter => self.quarter_goal,
+            Scheme::Composite => self.composite_goal,
             Scheme::Fixed | Scheme::CellBased | Scheme::AgeSeeking | Scheme::External => {
                 GoalRule::Midpoint
             }
         }
     }
+}
 
+impl Intervals {
     /// The shortest interval of `scheme` (∞ for the schemes that never switch).
     pub fn shortest(&self, scheme: Scheme) -> f64 {
         match scheme {
@@ -290,6 +311,7 @@ impl Schedule {
     pub fn new(
         scheme: Scheme,
         p: &ScheduleParams,
+        t: &Intervals,
         region: Region,
         entry: Side,
         rng: &mut impl Rng,
@@ -308,12 +330,12 @@ impl Schedule {
             // The cell-based planner sets per-UAV goals; its schedule never switches.
             Scheme::Fixed | Scheme::CellBased | Scheme::External => vec![leg(c, f64::INFINITY)],
             // Nothing is known at the start: the first leg crosses the ROI.
-            Scheme::AgeSeeking => vec![leg(c, p.to_and_fro)],
-            Scheme::ToAndFro => vec![leg(c, p.to_and_fro), leg(a, p.to_and_fro)],
-            Scheme::Quarter => q.iter().map(|&s| leg(s, p.quarter)).collect(),
+            Scheme::AgeSeeking => vec![leg(c, t.to_and_fro)],
+            Scheme::ToAndFro => vec![leg(c, t.to_and_fro), leg(a, t.to_and_fro)],
+            Scheme::Quarter => q.iter().map(|&s| leg(s, t.quarter)).collect(),
             Scheme::Composite => {
                 // A quarter period, then a to-and-fro period from where it ended.
-                let t = p.composite;
+                let t = t.composite;
                 let last = q[3];
                 vec![
                     leg(q[0], t[0]),
@@ -331,7 +353,7 @@ impl Schedule {
             switch_on_arrival: scheme == Scheme::AgeSeeking
                 || p.switch_on_arrival
                     && !matches!(scheme, Scheme::Fixed | Scheme::CellBased | Scheme::External),
-            arrive_distance: p.arrive_distance,
+            arrive_distance: p.arrive_distance_m,
             cycle,
             region,
             leg: 0,

@@ -11,16 +11,18 @@ fn params() -> ScheduleParams {
 
 /// The schedule of `scheme` under `p` for a swarm entering the whole ROI from the west.
 fn from_west(scheme: Scheme, p: &ScheduleParams, rng: &mut ChaCha8Rng) -> Schedule {
-    Schedule::new(scheme, p, Region::whole(ROI), Side::West, rng)
+    let t = p.intervals(ROI.width, 10.0);
+    Schedule::new(scheme, p, &t, Region::whole(ROI), Side::West, rng)
 }
 
 #[test]
 fn default_intervals_are_model_section_4() {
     let p = params();
-    assert!((p.to_and_fro - 185.0).abs() < 1e-9 && (p.quarter - 130.0).abs() < 1e-9);
-    assert_eq!(p.composite[..4], [p.quarter; 4]);
-    assert_eq!(p.composite[4..], [p.to_and_fro; 2]);
-    assert_eq!((p.switch_on_arrival, p.arrive_distance), (false, 100.0));
+    let t = p.intervals(2000.0, 10.0);
+    assert!((t.to_and_fro - 185.0).abs() < 1e-9 && (t.quarter - 130.0).abs() < 1e-9);
+    assert_eq!(t.composite[..4], [t.quarter; 4]);
+    assert_eq!(t.composite[4..], [t.to_and_fro; 2]);
+    assert_eq!((p.switch_on_arrival, p.arrive_distance_m), (false, 100.0));
 }
 
 #[test]
@@ -28,7 +30,7 @@ fn a_leg_shorter_than_the_step_switches_once_per_update_and_never_loops() {
     // Far below the step: 1 ms legs updated every 0.1 s. The schedule falls
     // behind the clock rather than switching a hundred times in one call.
     let mut p = params();
-    p.quarter = 1e-3;
+    p.quarter_s = Some(1e-3);
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let mut s = from_west(Scheme::Quarter, &p, &mut rng);
     let switches = (1..=1000)
@@ -144,7 +146,7 @@ fn the_sweep_rule_moves_one_lane_over_each_leg_there_and_back() {
     // To and fro from the west: east, west, east, … each crossing at the
     // next lane's height (the same y on both sides: a straight lane).
     let mut p = params();
-    p.goal_rules[0] = GoalRule::Sweep;
+    p.to_and_fro_goal = GoalRule::Sweep;
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let mut s = from_west(Scheme::ToAndFro, &p, &mut rng);
     let mut goals = vec![s.goal()];
