@@ -8,7 +8,7 @@ use pyo3::types::PyDict;
 use std::path::Path;
 use surveil_core::named::Named;
 use surveil_core::scenario::builtin;
-use surveil_core::scenario::overrides::{self, Overrides, Source};
+use surveil_core::scenario::overrides::{self, Knob, Overrides, Source};
 use surveil_core::scenario::profile::Profile;
 use surveil_core::scenario::source::{self, Loaded};
 use surveil_core::{ScenarioFile, Scheme};
@@ -26,12 +26,34 @@ fn disk(name: &str) -> Option<Result<Vec<u8>, String>> {
 
 /// A scenario file or built-in name, read as `surveil run` reads it.
 pub(crate) fn read(name: &str) -> PyResult<Loaded> {
-    source::scenario(name, &disk).map_err(|e| err(e.0))
+    source::scenario(name, &disk).map_err(|e| err(e.to_string()))
 }
 
 /// A profile file or built-in profile name, read as `--params` reads it.
 pub(crate) fn read_profile(name: &str) -> PyResult<Profile> {
-    source::profile(name, &disk).map_err(|e| err(e.0))
+    source::profile(name, &disk).map_err(|e| match e {
+        source::SourceError::NoProfile { .. } => {
+            err(format!("{}: {e}", keyword(Knob::Params, Some(name))))
+        }
+        e => err(e.to_string()),
+    })
+}
+
+/// An override as Python writes it: `speed=5`, `dt=`.
+pub(crate) fn keyword(knob: Knob, value: Option<&str>) -> String {
+    let name = knob.name();
+    match (knob, value) {
+        // Python's own spelling of a name: quoted.
+        (Knob::Scheme | Knob::Params, Some(v)) => {
+            format!("{name}='{}'", v.replace('\\', "\\\\").replace('\'', "\\'"))
+        }
+        (Knob::Lose, Some(v)) => match v.split_once('@') {
+            Some((uav, at)) => format!("{name}=[({uav}, {at})]"),
+            None => format!("{name}={v}"),
+        },
+        (_, Some(v)) => format!("{name}={v}"),
+        (_, None) => format!("{name}="),
+    }
 }
 
 /// The overrides the keywords give (`scheme` by its name).
@@ -47,7 +69,9 @@ fn overrides(
     lose: Vec<(u32, f64)>,
 ) -> PyResult<Overrides> {
     let scheme = scheme
-        .map(|s| Scheme::parse(&s).map_err(|e| err(format!("--scheme {s}: {e}"))))
+        .map(|s| {
+            Scheme::parse(&s).map_err(|e| err(format!("{}: {e}", keyword(Knob::Scheme, Some(&s)))))
+        })
         .transpose()?;
     Ok(Overrides {
         scheme,
@@ -109,7 +133,7 @@ fn build(read: Loaded, profile: Option<String>, o: Overrides) -> PyResult<Scenar
         text: &read.text,
         file: &read.file,
     };
-    let resolved = overrides::resolve(src, p.as_ref(), &o).map_err(|e| err(e.0))?;
+    let resolved = overrides::resolve(src, p.as_ref(), &o).map_err(|e| err(e.render(&keyword)))?;
     Ok(Scenario {
         source: read.source,
         text: read.text,

@@ -25,12 +25,25 @@ class ScenarioTests(unittest.TestCase):
         self.assertIn("bad.toml:6", str(e.exception))
         self.assertIn("swarm.speed_mps", str(e.exception))
 
-    def test_a_bad_override_names_the_flag_as_the_cli_does(self):
+    def test_a_bad_override_names_the_keyword_and_the_cli_the_flag(self):
         with self.assertRaises(surveil.ScenarioError) as e:
             surveil.Scenario("paper-two-obstacles", speed=1000)
+        python = str(e.exception)
+        self.assertTrue(python.startswith("speed=1000: "), python)
+        self.assertNotIn("--", python)
         run = cli("run", "paper-two-obstacles", "--speed", "1000", "--no-viz", check=False)
-        self.assertIn(f"error: {e.exception}", run.stderr)
-        self.assertTrue(str(e.exception).startswith("--speed 1000: "))
+        # The same message but for the spelling of the override.
+        rest = python.removeprefix("speed=1000: ")
+        self.assertIn(f"error: --speed 1000: {rest}", run.stderr)
+        with self.assertRaises(surveil.ScenarioError) as e:
+            surveil.Scenario("paper-two-obstacles", scheme="spiral")
+        self.assertTrue(str(e.exception).startswith("scheme='spiral': unknown scheme"), str(e.exception))
+        with self.assertRaises(surveil.ScenarioError) as e:
+            surveil.Scenario("paper-two-obstacles", params="no-such-profile")
+        self.assertTrue(str(e.exception).startswith("params='no-such-profile': no such file"), str(e.exception))
+        with self.assertRaises(surveil.ScenarioError) as e:
+            surveil.Scenario("paper-two-obstacles", duration=100, lose=[(1, 500)])
+        self.assertTrue(str(e.exception).startswith("lose=[(1, 500)]: "), str(e.exception))
 
     def test_unknown_names_list_the_built_ins(self):
         with self.assertRaises(surveil.ScenarioError) as e:

@@ -14,7 +14,7 @@ pub trait Named: strum::VariantArray + Copy + Into<&'static str> + 'static {
     }
 
     /// The variant named `s`, or an error that lists the names.
-    fn parse(s: &str) -> Result<Self, String> {
+    fn parse(s: &str) -> Result<Self, UnknownName> {
         Self::VARIANTS
             .iter()
             .copied()
@@ -27,9 +27,26 @@ pub trait Named: strum::VariantArray + Copy + Into<&'static str> + 'static {
                     }
                     _ => names.join(""),
                 };
-                format!("unknown {} `{s}` (expected {expected})", Self::WHAT)
+                UnknownName {
+                    what: Self::WHAT,
+                    given: s.to_string(),
+                    expected,
+                }
             })
     }
+}
+
+/// A name that names no variant: "unknown side `up` (expected south, east,
+/// north or west)".
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown {what} `{given}` (expected {expected})")]
+pub struct UnknownName {
+    /// What a value names: "side", "scheme".
+    pub what: &'static str,
+    /// The name given.
+    pub given: String,
+    /// The names there are, in words.
+    pub expected: String,
 }
 
 /// Serialises a [`Named`] enum as its name and reads it back with
@@ -69,8 +86,8 @@ mod tests {
         assert_eq!(Scheme::ToAndFro.name(), "to-and-fro");
         assert_eq!(Scheme::parse("cell-based"), Ok(Scheme::CellBased));
         assert_eq!(
-            Side::parse("up"),
-            Err("unknown side `up` (expected south, east, north or west)".into())
+            Side::parse("up").unwrap_err().to_string(),
+            "unknown side `up` (expected south, east, north or west)"
         );
     }
 }

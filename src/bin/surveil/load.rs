@@ -1,13 +1,14 @@
 //! Scenarios from the command line: a file or a built-in name, read here,
 //! with the flags that override its values applied by the core
 //! ([`surveil::scenario::overrides`]: an error caused by a flag names the
-//! flag, not a line of a file the user may never have opened).
+//! flag, not a line of a file the user may never have opened). The core
+//! names an override by its knob; [`flag`] spells it as the command line does.
 
 use crate::cli::Overrides;
-use anyhow::Result;
+use anyhow::{Result, anyhow};
 use std::path::Path;
 use surveil::scenario::builtin;
-use surveil::scenario::overrides;
+use surveil::scenario::overrides::{self, Knob, OverrideError};
 use surveil::scenario::profile::Profile;
 use surveil::scenario::source::{self, Loaded};
 use surveil::{Scenario, ScenarioFile};
@@ -26,7 +27,32 @@ pub fn load(name: &str) -> Result<Loaded> {
 
 /// A parameter profile: a file, or a built-in profile's name.
 pub fn profile(name: &str) -> Result<Profile> {
-    Ok(source::profile(name, &disk)?)
+    source::profile(name, &disk).map_err(|e| match e {
+        source::SourceError::NoProfile { .. } => {
+            anyhow!("{}: {e}", flag(Knob::Params, Some(name)))
+        }
+        e => e.into(),
+    })
+}
+
+/// An override as the command line writes it: `--speed 5`, `--dt`.
+pub fn flag(knob: Knob, value: Option<&str>) -> String {
+    match value {
+        Some(v) => format!("--{} {v}", knob.name()),
+        None => format!("--{}", knob.name()),
+    }
+}
+
+/// The core's error with the flags spelled, and the way out the command
+/// line offers where there is one.
+fn render(e: &OverrideError) -> String {
+    let message = e.render(&flag);
+    match e {
+        OverrideError::StartsFixCount { source, .. } => {
+            format!("{message} (surveil scenarios --dump {source} > mine.toml)")
+        }
+        _ => message,
+    }
 }
 
 /// The core's overrides of the command line's flags (the profile apart).
@@ -52,9 +78,10 @@ fn resolve(name: &str, o: &Overrides) -> Result<overrides::Resolved> {
         text: &loaded.text,
         file: &loaded.file,
     };
-    let resolved = overrides::resolve(src, profile.as_ref(), &core_overrides(o))?;
+    let resolved = overrides::resolve(src, profile.as_ref(), &core_overrides(o))
+        .map_err(|e| anyhow!(render(&e)))?;
     for n in &resolved.notes {
-        eprintln!("note: {n}");
+        eprintln!("note: {}", n.render(&flag));
     }
     Ok(resolved)
 }

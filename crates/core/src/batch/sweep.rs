@@ -63,10 +63,15 @@ pub struct Shard {
     pub count: usize,
 }
 
+/// Text that is not a [`Shard`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("`{0}` is not a shard: write K/N with 1 ≤ K ≤ N, e.g. 2/8")]
+pub struct NotAShard(pub String);
+
 impl std::str::FromStr for Shard {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        let err = || format!("`{s}` is not a shard: write K/N with 1 ≤ K ≤ N, e.g. 2/8");
+    type Err = NotAShard;
+    fn from_str(s: &str) -> Result<Self, NotAShard> {
+        let err = || NotAShard(s.to_string());
         let (k, n) = s.split_once('/').ok_or_else(err)?;
         let (k, count) = (
             k.trim().parse().map_err(|_| err())?,

@@ -20,19 +20,26 @@ pub enum Pace {
 /// The slowest and fastest paces a run takes, sim s per wall s.
 pub const PACE_RANGE: [f64; 2] = [0.01, 1.0e6];
 
+/// Text that is not a [`Pace`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "`{0}` is not a pace: give simulated seconds per wall second from {lo} to {hi} (1 is real \
+     time), or `max`",
+    lo = PACE_RANGE[0],
+    hi = PACE_RANGE[1]
+)]
+pub struct NotAPace(pub String);
+
 impl FromStr for Pace {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = NotAPace;
+    fn from_str(s: &str) -> Result<Self, NotAPace> {
         if s == "max" {
             return Ok(Pace::Max);
         }
         let [lo, hi] = PACE_RANGE;
         match s.trim_end_matches(['x', '×']).parse::<f64>() {
             Ok(x) if (lo..=hi).contains(&x) => Ok(Pace::Rate(x)),
-            _ => Err(format!(
-                "`{s}` is not a pace: give simulated seconds per wall second from {lo} to {hi} \
-                 (1 is real time), or `max`"
-            )),
+            _ => Err(NotAPace(s.to_string())),
         }
     }
 }

@@ -1,8 +1,10 @@
-//! The command line's overrides of a scenario's values ([`Overrides`]), and
-//! [`resolve`]: a scenario as read, under a profile and the overrides,
-//! validated, with an error that names the flag that caused it (or the line
-//! of the file). The binary and the Python package share it, so a bad
-//! scenario reads the same from both.
+//! Overrides of a scenario's values ([`Overrides`]: the command line's flags,
+//! the Python package's keywords), and [`resolve`]: a scenario as read, under
+//! a profile and the overrides, validated, with an error that names the
+//! override that caused it (or the line of the file). The core names an
+//! override by its [`Knob`] and value only; each edge spells it its own way
+//! ([`OverrideError::render`]: `--speed 5` on the command line, `speed=5` in
+//! Python), so a bad scenario reads the same from both but for that spelling.
 
 use super::file::IncidentFile;
 use super::profile::Profile;
@@ -51,21 +53,238 @@ pub struct Resolved {
     /// The checked scenario.
     pub scenario: Scenario,
     /// Notes, one sentence each.
-    pub notes: Vec<String>,
+    pub notes: Vec<Note>,
 }
 
-/// Why a scenario could not be resolved: the message a user reads, naming the
-/// flag or the file's line.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{0}")]
-pub struct OverrideError(pub String);
+/// An override, by name: what the command line writes `--speed` and Python
+/// `speed=`. [`Knob::name`] is the name both build their spelling from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, strum::IntoStaticStr, strum::VariantArray)]
+#[strum(serialize_all = "kebab-case")]
+#[non_exhaustive]
+pub enum Knob {
+    /// The parameter profile.
+    Params,
+    /// [`Overrides::scheme`].
+    Scheme,
+    /// [`Overrides::uavs`].
+    Uavs,
+    /// [`Overrides::rc`].
+    Rc,
+    /// [`Overrides::speed`].
+    Speed,
+    /// [`Overrides::dt`].
+    Dt,
+    /// [`Overrides::duration`].
+    Duration,
+    /// [`Overrides::seed`].
+    Seed,
+    /// [`Overrides::lose`].
+    Lose,
+}
 
-/// A flag that set a key of the scenario.
+impl Knob {
+    /// Its name: `speed`, `uavs`, `params`.
+    pub fn name(self) -> &'static str {
+        self.into()
+    }
+}
+
+/// An override as given: its knob and its value as text (`5`, `3@600`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Given {
+    /// Which override.
+    pub knob: Knob,
+    /// Its value, as text.
+    pub value: String,
+}
+
+/// How an edge writes an override: `knob` with `value` (`None`: the knob
+/// alone, as in "or pass --dt").
+pub type Spell<'a> = &'a dyn Fn(Knob, Option<&str>) -> String;
+
+/// The spelling of [`OverrideError`]'s `Display`: `speed = 5`.
+pub fn plain(knob: Knob, value: Option<&str>) -> String {
+    match value {
+        Some(v) => format!("{} = {v}", knob.name()),
+        None => knob.name().to_string(),
+    }
+}
+
+impl Given {
+    fn new(knob: Knob, value: impl std::fmt::Display) -> Self {
+        Self {
+            knob,
+            value: value.to_string(),
+        }
+    }
+
+    /// As `spell` writes it.
+    pub fn spelled(&self, spell: Spell<'_>) -> String {
+        spell(self.knob, Some(&self.value))
+    }
+}
+
+/// Why a scenario could not be resolved: the file's own error, or the
+/// override that caused one. [`render`](Self::render) writes it with an
+/// edge's spelling of the overrides; `Display` with [`plain`].
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum OverrideError {
+    /// The scenario (or the profile) is wrong as read: no override is to blame.
+    Scenario(ScenarioError),
+    /// A value an override set was rejected.
+    Rejected {
+        /// The override.
+        by: Given,
+        /// The key it set.
+        key: String,
+        /// Why.
+        message: String,
+    },
+    /// A loss the override added was rejected (its keys are the override's).
+    Lose {
+        /// The override.
+        by: Given,
+        /// Why.
+        message: String,
+    },
+    /// The scenario's own value became wrong under the override (an
+    /// incident after a shorter end, an interval shorter than a step at
+    /// another speed).
+    Under {
+        /// The override.
+        by: Given,
+        /// The scenario's error.
+        error: ScenarioError,
+    },
+    /// The scenario pins a time step too long at the speed the override set.
+    StepTooLong {
+        /// The override (the speed).
+        by: Given,
+        /// `file:line` of the pinned step.
+        place: String,
+        /// The pinned step, s.
+        dt: f64,
+        /// The check's message.
+        message: String,
+    },
+    /// A count of UAVs asked of a scenario whose explicit starts fix it.
+    StartsFixCount {
+        /// The override (the count).
+        by: Given,
+        /// The scenario's name.
+        source: String,
+        /// How many starts it lists.
+        starts: usize,
+    },
+}
+
+impl OverrideError {
+    /// The message with the overrides written as `spell` writes them.
+    pub fn render(&self, spell: Spell<'_>) -> String {
+        match self {
+            OverrideError::Scenario(e) => e.to_string(),
+            OverrideError::Rejected { by, key, message } => {
+                format!("{}: `{key}`: {message}", by.spelled(spell))
+            }
+            OverrideError::Lose { by, message } => format!("{}: {message}", by.spelled(spell)),
+            OverrideError::Under { by, error } => format!("{}: {error}", by.spelled(spell)),
+            OverrideError::StepTooLong {
+                by,
+                place,
+                dt,
+                message,
+            } => format!(
+                "{}: {place} pins dt_s = {dt} s, too long a step at that speed ({message}); lower \
+                 dt_s there, leave it out (the time-step rule then picks one), or pass {}",
+                by.spelled(spell),
+                spell(Knob::Dt, None)
+            ),
+            OverrideError::StartsFixCount { by, source, starts } => format!(
+                "{}: {source} lists {starts} explicit starts (swarm.starts), which fix the \
+                 number of UAVs; drop {}, or edit the starts in a copy of the file",
+                by.spelled(spell),
+                spell(Knob::Uavs, None)
+            ),
+        }
+    }
+
+    /// The override to blame, if one is.
+    pub fn given(&self) -> Option<&Given> {
+        match self {
+            OverrideError::Scenario(_) => None,
+            OverrideError::Rejected { by, .. }
+            | OverrideError::Lose { by, .. }
+            | OverrideError::Under { by, .. }
+            | OverrideError::StepTooLong { by, .. }
+            | OverrideError::StartsFixCount { by, .. } => Some(by),
+        }
+    }
+}
+
+impl std::fmt::Display for OverrideError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.render(&plain))
+    }
+}
+
+impl std::error::Error for OverrideError {}
+
+/// A note a user should read: a value of the scenario that no longer follows
+/// an override.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Note {
+    /// Intervals the scenario sets in seconds do not scale with the speed.
+    Pinned {
+        /// The override (the speed).
+        by: Given,
+        /// The scenario's name.
+        source: String,
+        /// The keys it sets.
+        keys: Vec<&'static str>,
+    },
+    /// The planner's cell size the scenario sets does not follow Rc.
+    CellsKept {
+        /// The override (Rc).
+        by: Given,
+        /// The scenario's name.
+        source: String,
+        /// `cells.size_m`.
+        size: f64,
+    },
+}
+
+impl Note {
+    /// The note with the override written as `spell` writes it.
+    pub fn render(&self, spell: Spell<'_>) -> String {
+        match self {
+            Note::Pinned { by, source, keys } => format!(
+                "{source} sets {}; those intervals do not scale with {}",
+                keys.join(", "),
+                by.spelled(spell)
+            ),
+            Note::CellsKept { by, source, size } => format!(
+                "{source} sets cells.size_m = {size}; the cell-based planner's cells keep \
+                 that size under {}",
+                by.spelled(spell)
+            ),
+        }
+    }
+}
+
+impl std::fmt::Display for Note {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.render(&plain))
+    }
+}
+
+/// An override that set a key of the scenario.
 struct Set {
     /// The dotted key.
     key: String,
-    /// The flag as typed, e.g. `--speed 5`.
-    flag: String,
+    /// The override.
+    by: Given,
 }
 
 /// `src` under `profile` (first) and the overrides `o` (on top), validated.
@@ -91,48 +310,48 @@ fn apply(
     src: Source<'_>,
     profile: Option<&Profile>,
     o: &Overrides,
-    notes: &mut Vec<String>,
+    notes: &mut Vec<Note>,
 ) -> Result<Vec<Set>, OverrideError> {
     let source = src.name;
     if let Some(p) = profile {
-        *file = p.apply(file).map_err(|e| OverrideError(e.to_string()))?;
+        *file = p.apply(file).map_err(OverrideError::Scenario)?;
     }
     let mut set = Vec::new();
-    let mut note = |key: &str, flag: String| {
+    let mut note = |key: &str, by: Given| {
         set.push(Set {
             key: key.into(),
-            flag,
+            by,
         })
     };
     if let Some(s) = o.scheme {
         file.scheme = s;
-        note("scheme", format!("--scheme {s}"));
+        note("scheme", Given::new(Knob::Scheme, s));
     }
     if let Some(n) = o.uavs {
         if let Some(starts) = &file.swarm.starts {
-            return Err(OverrideError(format!(
-                "--uavs {n}: {source} lists {} explicit starts (swarm.starts), which fix the \
-                 number of UAVs; drop --uavs, or edit the starts in a copy \
-                 (surveil scenarios --dump {source} > mine.toml)",
-                starts.len()
-            )));
+            return Err(OverrideError::StartsFixCount {
+                by: Given::new(Knob::Uavs, n),
+                source: source.into(),
+                starts: starts.len(),
+            });
         }
         file.swarm.uavs = Some(n);
-        note("swarm.uavs", format!("--uavs {n}"));
+        note("swarm.uavs", Given::new(Knob::Uavs, n));
     }
     if let Some(rc) = o.rc {
         file.sensing.rc_m = rc;
-        note("sensing.rc_m", format!("--rc {rc}"));
+        note("sensing.rc_m", Given::new(Knob::Rc, rc));
         if let Some(size) = file.cells.size_m {
-            notes.push(format!(
-                "{source} sets cells.size_m = {size}; the cell-based planner's cells keep \
-                 that size under --rc {rc}"
-            ));
+            notes.push(Note::CellsKept {
+                by: Given::new(Knob::Rc, rc),
+                source: source.into(),
+                size,
+            });
         }
     }
     if let Some(v) = o.speed {
         file.swarm.speed_mps = v;
-        note("swarm.speed_mps", format!("--speed {v}"));
+        note("swarm.speed_mps", Given::new(Knob::Speed, v));
         let sc = &file.schedule;
         let pinned: Vec<&str> = [
             ("schedule.to_and_fro_s", sc.to_and_fro_s.is_some()),
@@ -143,23 +362,24 @@ fn apply(
         .filter_map(|(k, p)| p.then_some(k))
         .collect();
         if !pinned.is_empty() {
-            notes.push(format!(
-                "{source} sets {}; those intervals do not scale with --speed {v}",
-                pinned.join(", ")
-            ));
+            notes.push(Note::Pinned {
+                by: Given::new(Knob::Speed, v),
+                source: source.into(),
+                keys: pinned,
+            });
         }
     }
     if let Some(dt) = o.dt {
         file.dt_s = Some(dt);
-        note("dt_s", format!("--dt {dt}"));
+        note("dt_s", Given::new(Knob::Dt, dt));
     }
     if let Some(d) = o.duration {
         file.duration_s = d;
-        note("duration_s", format!("--duration {d}"));
+        note("duration_s", Given::new(Knob::Duration, d));
     }
     if let Some(s) = o.seed {
         file.seed = s;
-        note("seed", format!("--seed {s}"));
+        note("seed", Given::new(Knob::Seed, s));
     }
     for &(uav, at) in &o.lose {
         file.incidents.push(IncidentFile::Lose { at_s: at, uav });
@@ -168,7 +388,7 @@ fn apply(
         for key in ["at_s", "uav", "kind"] {
             set.push(Set {
                 key: format!("incidents[{k}].{key}"),
-                flag: format!("--lose {uav}@{at}"),
+                by: Given::new(Knob::Lose, format!("{uav}@{at}")),
             });
         }
     }
@@ -186,44 +406,56 @@ fn follows_duration(key: &str) -> bool {
     key.starts_with("incidents[") && (key.ends_with(".at_s") || key.ends_with(".until_s"))
 }
 
-/// The error a user should read: the flag that caused it, or the file's line.
+/// The error a user should read: the override that caused it, or the file's line.
 fn blame(e: ScenarioError, set: &[Set], src: Source<'_>) -> OverrideError {
     let Some(key) = e.key().map(str::to_string) else {
-        return OverrideError(e.to_string());
+        return OverrideError::Scenario(e);
     };
     let message = e.message();
     if let Some(s) = set.iter().find(|s| s.key == key) {
-        // The flag is the key, for the incidents --lose wrote.
+        // The override is the key, for the incidents `lose` wrote.
         if key.starts_with("incidents[") {
-            return OverrideError(format!("{}: {message}", s.flag));
+            return OverrideError::Lose {
+                by: s.by.clone(),
+                message,
+            };
         }
-        return OverrideError(format!("{}: `{key}`: {message}", s.flag));
+        return OverrideError::Rejected {
+            by: s.by.clone(),
+            key,
+            message,
+        };
     }
     if follows_duration(&key)
         && let Some(d) = set.iter().find(|s| s.key == "duration_s")
     {
-        let located = e.with_line_from(src.text);
-        return OverrideError(format!("{}: {located}", d.flag));
+        return OverrideError::Under {
+            by: d.by.clone(),
+            error: e.with_line_from(src.text),
+        };
     }
     if follows_speed(&key)
         && let Some(speed) = set.iter().find(|s| s.key == "swarm.speed_mps")
     {
         let located = e.with_line_from(src.text);
-        let place = match &located {
-            ScenarioError::Invalid {
-                line: Some(line), ..
-            } => format!("{}:{line}", src.name),
-            _ => src.name.to_string(),
-        };
         if key == "dt_s" {
-            let dt = src.file.dt_s.unwrap_or_default();
-            return OverrideError(format!(
-                "{}: {place} pins dt_s = {dt} s, too long a step at that speed ({message}); lower \
-                 dt_s there, leave it out (the time-step rule then picks one), or pass --dt",
-                speed.flag
-            ));
+            let place = match &located {
+                ScenarioError::Invalid {
+                    line: Some(line), ..
+                } => format!("{}:{line}", src.name),
+                _ => src.name.to_string(),
+            };
+            return OverrideError::StepTooLong {
+                by: speed.by.clone(),
+                place,
+                dt: src.file.dt_s.unwrap_or_default(),
+                message,
+            };
         }
-        return OverrideError(format!("{}: {place}: `{key}`: {message}", speed.flag));
+        return OverrideError::Under {
+            by: speed.by.clone(),
+            error: located,
+        };
     }
-    OverrideError(e.with_line_from(src.text).to_string())
+    OverrideError::Scenario(e.with_line_from(src.text))
 }

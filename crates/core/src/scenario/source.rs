@@ -22,22 +22,62 @@ pub struct Loaded {
     pub text: String,
 }
 
-/// Why a name could not be read: the message a user reads.
+/// Why a name could not be read.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{0}")]
-pub struct SourceError(pub String);
+#[non_exhaustive]
+pub enum SourceError {
+    /// The file exists but cannot be read.
+    #[error("cannot read {name}: {why}")]
+    Unreadable {
+        /// The path.
+        name: String,
+        /// The reader's reason.
+        why: String,
+    },
+    /// The file is not UTF-8 text.
+    #[error("{name}: not a text file (not UTF-8): a scenario is TOML text")]
+    NotText {
+        /// The path.
+        name: String,
+    },
+    /// A path that names no file.
+    #[error("{name}: no such file")]
+    NoFile {
+        /// The path.
+        name: String,
+    },
+    /// Neither a file nor a built-in scenario.
+    #[error("no scenario file or built-in scenario named `{name}` (built-in: {known})")]
+    NoScenario {
+        /// What was asked for.
+        name: String,
+        /// The built-in names, comma separated.
+        known: String,
+    },
+    /// Neither a file nor a built-in profile (the message leaves the name
+    /// to the caller, who writes it as its override: `--params x: …`).
+    #[error("no such file, nor a built-in profile (built-in: {known})")]
+    NoProfile {
+        /// What was asked for.
+        name: String,
+        /// The built-in names, comma separated.
+        known: String,
+    },
+    /// The text is read but is not a valid scenario or profile.
+    #[error(transparent)]
+    Invalid(#[from] super::ScenarioError),
+}
 
 /// A scenario file (read by `files`) or a built-in scenario's file form.
 pub fn scenario(name: &str, files: Files<'_>) -> Result<Loaded, SourceError> {
-    let fail = |m: String| SourceError(m);
     if let Some(bytes) = files(name) {
-        let bytes = bytes.map_err(|e| fail(format!("cannot read {name}: {e}")))?;
-        let text = String::from_utf8(bytes).map_err(|_| {
-            fail(format!(
-                "{name}: not a text file (not UTF-8): a scenario is TOML text"
-            ))
+        let bytes = bytes.map_err(|why| SourceError::Unreadable {
+            name: name.into(),
+            why,
         })?;
-        let file = ScenarioFile::from_toml(&text, name).map_err(|e| fail(e.to_string()))?;
+        let text =
+            String::from_utf8(bytes).map_err(|_| SourceError::NotText { name: name.into() })?;
+        let file = ScenarioFile::from_toml(&text, name)?;
         return Ok(Loaded {
             file,
             source: name.to_string(),
@@ -46,36 +86,40 @@ pub fn scenario(name: &str, files: Files<'_>) -> Result<Loaded, SourceError> {
     }
     if let Some(text) = builtin::text(name) {
         return Ok(Loaded {
-            file: builtin::file(name).map_err(|e| fail(e.to_string()))?,
+            file: builtin::file(name)?,
             source: name.to_string(),
             text: text.to_string(),
         });
     }
     if name.ends_with(".toml") || name.contains('/') {
-        return Err(fail(format!("{name}: no such file")));
+        return Err(SourceError::NoFile { name: name.into() });
     }
-    Err(fail(format!(
-        "no scenario file or built-in scenario named `{name}` (built-in: {})",
-        builtin::names()
-    )))
+    Err(SourceError::NoScenario {
+        name: name.into(),
+        known: builtin::names(),
+    })
 }
 
-/// A parameter profile: a file (read by `files`), or a built-in profile's name.
+/// A parameter profile: a file (read by `files`), or a built-in profile's
+/// name. The caller names the override it came from (`--params`,
+/// `params=`) in front of the message.
 pub fn profile(name: &str, files: Files<'_>) -> Result<Profile, SourceError> {
-    let fail = |m: String| SourceError(m);
     if let Some(bytes) = files(name) {
-        let bytes = bytes.map_err(|e| fail(format!("cannot read {name}: {e}")))?;
+        let bytes = bytes.map_err(|why| SourceError::Unreadable {
+            name: name.into(),
+            why,
+        })?;
         let text = String::from_utf8_lossy(&bytes);
-        return Profile::from_toml(&text, name).map_err(|e| fail(e.to_string()));
+        return Ok(Profile::from_toml(&text, name)?);
     }
     if let Some(p) = Profile::builtin(name) {
-        return p.map_err(|e| fail(e.to_string()));
+        return Ok(p?);
     }
     let known: Vec<&str> = profile::BUILTIN.iter().map(|(n, _)| *n).collect();
-    Err(fail(format!(
-        "--params {name}: no such file, nor a built-in profile (built-in: {})",
-        known.join(", ")
-    )))
+    Err(SourceError::NoProfile {
+        name: name.into(),
+        known: known.join(", "),
+    })
 }
 
 #[cfg(test)]
@@ -98,27 +142,32 @@ mod tests {
             scenario("paper-two-obstacles", &none).unwrap().file.name,
             "paper-two-obstacles"
         );
-        let e = scenario("nope", &none).unwrap_err().0;
+        let e = scenario("nope", &none).unwrap_err().to_string();
         assert!(
             e.contains("built-in: ") && e.contains("paper-five-obstacles"),
             "{e}"
         );
         assert_eq!(
-            scenario("a/b.toml", &none).unwrap_err().0,
+            scenario("a/b.toml", &none).unwrap_err().to_string(),
             "a/b.toml: no such file"
         );
         let bad = |_: &str| Some(Ok(vec![0xff, 0xfe]));
-        assert!(scenario("x", &bad).unwrap_err().0.contains("not UTF-8"));
+        assert!(
+            scenario("x", &bad)
+                .unwrap_err()
+                .to_string()
+                .contains("not UTF-8")
+        );
         let denied = |_: &str| Some(Err("permission denied".to_string()));
         assert_eq!(
-            scenario("x", &denied).unwrap_err().0,
+            scenario("x", &denied).unwrap_err().to_string(),
             "cannot read x: permission denied"
         );
         assert!(profile("article", &none).is_ok());
         assert!(
             profile("nope", &none)
                 .unwrap_err()
-                .0
+                .to_string()
                 .contains("nor a built-in profile")
         );
     }

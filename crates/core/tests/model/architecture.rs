@@ -452,3 +452,38 @@ fn the_checker_sees_cycles_through_reexports_and_groups() {
     let wrong = above_rung(&Crate::read(dir, "lib.rs").graph(), &CORE);
     assert_eq!(wrong, ["world/index imports sim"]);
 }
+
+/// Where the core's code (not its comments or tests) writes a command-line
+/// flag (`--speed`): the core names a key and an override's knob, and each
+/// edge spells its own (docs/ARCHITECTURE.md, "errors").
+fn flags_spelled(text: &str) -> Vec<String> {
+    text.lines()
+        .filter(|l| l.contains('"'))
+        .filter(|l| {
+            l.match_indices("--")
+                .any(|(i, _)| l[i + 2..].starts_with(|c: char| c.is_ascii_lowercase()))
+        })
+        .map(|l| l.trim().to_string())
+        .collect()
+}
+
+#[test]
+fn no_core_string_spells_a_command_line_flag() {
+    let core = lib();
+    let mut found = Vec::new();
+    for path in core.files.values() {
+        for line in flags_spelled(&code(path)) {
+            found.push(format!("{}: {line}", path.display()));
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "the core spells flags:\n{}",
+        found.join("\n")
+    );
+    // The check sees one.
+    assert_eq!(
+        flags_spelled("let m = format!(\"--speed {v}: too fast\");").len(),
+        1
+    );
+}

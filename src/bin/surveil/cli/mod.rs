@@ -90,7 +90,7 @@ fn default_schemes() -> Vec<String> {
         .collect()
 }
 
-fn parse_scheme(s: &str) -> Result<surveil::Scheme, String> {
+fn parse_scheme(s: &str) -> Result<surveil::Scheme, surveil::named::UnknownName> {
     use surveil::named::Named;
     surveil::Scheme::parse(s)
 }
