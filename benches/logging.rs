@@ -7,12 +7,12 @@
 //! Run: `cargo bench --bench logging`.
 
 use std::time::Instant;
-use surveil::driver::{Cadence, Drive, FrameSink, Frames, drive};
-use surveil::scenario::builtin;
 use surveil::session::{RunOptions, run};
-use surveil::sim::Simulation;
 use surveil::viz::stream::{self, Sinks};
 use surveil::viz::{Logger, VizOptions, layout};
+use surveil_core::driver::{Cadence, Drive, FrameSink, Frames, drive};
+use surveil_core::scenario::builtin;
+use surveil_core::sim::Simulation;
 
 fn main() {
     let sc = builtin::scenario(builtin::DEFAULT).expect("the default scenario validates");
@@ -27,7 +27,7 @@ fn main() {
     // The frames the run sends, captured once by the driver `run` uses.
     let mut sim = Simulation::new(&sc);
     let mut how = Drive::headless(&|| false);
-    how.cadence = Some(Cadence::new(sc.dt, viz.log_every, viz.heatmap_every));
+    how.cadence = Some(Cadence::new(sc.dt(), viz.log_every, viz.heatmap_every));
     let mut captured = Frames::default();
     let Ok(_) = drive(&mut sim, &mut how, &mut captured);
     let frames = captured.frames;

@@ -10,8 +10,8 @@
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use surveil::Scenario;
-use surveil::scenario::stress;
-use surveil::sim::{SimOptions, Simulation};
+use surveil_core::scenario::stress;
+use surveil_core::sim::{SimOptions, Simulation};
 
 fn scenario(uavs: usize) -> Scenario {
     stress::bench_scenario(uavs).unwrap_or_else(|e| panic!("{e}"))
@@ -52,7 +52,7 @@ fn paper_run(c: &mut Criterion) {
 }
 
 fn stress(uavs: u32) -> Scenario {
-    let text = surveil::scenario::builtin::text("stress-10k").expect("built in");
+    let text = surveil_core::scenario::builtin::text("stress-10k").expect("built in");
     let mut file = surveil::ScenarioFile::from_toml(text, "stress-10k").expect("parses");
     file.swarm.uavs = Some(uavs);
     Scenario::from_file(&file, "stress-10k").unwrap_or_else(|e| panic!("{e}"))
@@ -60,7 +60,7 @@ fn stress(uavs: u32) -> Scenario {
 
 fn targets(c: &mut Criterion) {
     use std::sync::Arc;
-    use surveil::driver::threads::{Threads, available};
+    use surveil_core::driver::threads::{Threads, available};
     let mut g = c.benchmark_group("targets");
     g.sample_size(10);
     for (uavs, threads) in [(1000, 1), (10_000, available())] {

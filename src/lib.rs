@@ -4,9 +4,9 @@
 //! an **alterable artificial potential field**, with everything it sees
 //! streamed to the Rerun viewer. The model itself (world, coverage, fields,
 //! dynamics, metrics, scenarios, the run loop and headless batches) is the
-//! crate [`surveil_core`], which has no viewer and no command line; its
-//! modules are re-exported here under the same names. The model is specified
-//! in `docs/MODEL.md`.
+//! crate [`surveil_core`], which has no viewer and no command line (its
+//! façade types are re-exported here; its modules are reached through it).
+//! The model is specified in `docs/MODEL.md`.
 //!
 //! This crate adds the edges, a ladder of their own, each rung importing only
 //! the ones below it and the core: [`viz`] (frames to Rerun archetypes) →
@@ -17,7 +17,7 @@
 //! ```
 //! use surveil::{Scenario, Simulation};
 //!
-//! let mut file = surveil::scenario::builtin::default_file();
+//! let mut file = surveil_core::scenario::builtin::default_file();
 //! file.duration_s = 60.0;
 //! let scenario = Scenario::from_file(&file, "example").unwrap();
 //! let mut sim = Simulation::new(&scenario);
@@ -27,10 +27,7 @@
 
 #![warn(missing_docs)]
 
-pub use surveil_core::{
-    Frame, Scenario, ScenarioError, ScenarioFile, Scheme, Simulation, Summary, batch, coverage,
-    driver, metrics, named, scenario, sim, swarm, world,
-};
+pub use surveil_core::{Frame, Scenario, ScenarioError, ScenarioFile, Scheme, Simulation, Summary};
 
 pub mod experiments;
 pub mod session;

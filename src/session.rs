@@ -1,17 +1,17 @@
 //! One run of one scenario, headless or recorded. Recorded, the simulation
-//! steps on its own thread through the [`driver`](crate::driver) and hands
+//! steps on its own thread through the [`driver`](surveil_core::driver) and hands
 //! frames through a bounded crossbeam channel to this thread, which logs them
 //! (a slow sink slows the simulation; memory stays bounded).
 
-use crate::driver::threads::Threads;
-use crate::driver::{Cadence, Control, Drive, FrameSink, NoFrames, Pace, Progress, drive};
-use crate::metrics::{Summary, TimeSample};
-use crate::scenario::Scenario;
-use crate::sim::actions::{LogError, Replayer};
-use crate::sim::{Frame, Simulation};
 use crate::viz::{Logger, VizError, VizOptions, layout};
 use rerun::RecordingStream;
 use std::sync::Arc;
+use surveil_core::driver::threads::Threads;
+use surveil_core::driver::{Cadence, Control, Drive, FrameSink, NoFrames, Pace, Progress, drive};
+use surveil_core::metrics::{Summary, TimeSample};
+use surveil_core::scenario::Scenario;
+use surveil_core::sim::actions::{LogError, Replayer};
+use surveil_core::sim::{Frame, Simulation};
 
 /// Frames in flight between the simulation and the logger.
 const CHANNEL_CAPACITY: usize = 8;
@@ -19,6 +19,9 @@ const CHANNEL_CAPACITY: usize = 8;
 /// Why a run could not finish.
 #[derive(Debug, thiserror::Error)]
 pub enum RunError {
+    /// The scenario cannot be flown so (a scheme its intervals do not allow).
+    #[error(transparent)]
+    Scenario(#[from] surveil_core::ScenarioError),
     /// Logging failed.
     #[error(transparent)]
     Viz(#[from] VizError),
@@ -144,7 +147,7 @@ pub fn run(
     layout::send_run_blueprint(&rec, sc, &opts.viz).map_err(VizError::from)?;
     let mut logger = Logger::new(rec.clone(), "", sc, opts.viz)?;
     how.cadence = Some(Cadence::new(
-        sc.dt,
+        sc.dt(),
         opts.viz.log_every,
         opts.viz.heatmap_every,
     ));

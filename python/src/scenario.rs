@@ -192,7 +192,7 @@ impl Scenario {
     /// The scenario's name.
     #[getter]
     fn name(&self) -> String {
-        self.resolved.scenario.name.clone()
+        self.resolved.scenario.name().to_string()
     }
     /// Where it came from (a path, a built-in name, ``"dict"``).
     #[getter]
@@ -202,7 +202,7 @@ impl Scenario {
     /// The scheme's name.
     #[getter]
     fn scheme(&self) -> String {
-        self.resolved.scenario.scheme.name().into()
+        self.resolved.scenario.scheme().name().into()
     }
     /// UAVs at the start.
     #[getter]
@@ -217,54 +217,54 @@ impl Scenario {
     /// Simulated time, s.
     #[getter]
     fn duration(&self) -> f64 {
-        self.resolved.scenario.duration
+        self.resolved.scenario.duration()
     }
     /// Time step h, s.
     #[getter]
     fn dt(&self) -> f64 {
-        self.resolved.scenario.dt
+        self.resolved.scenario.dt()
     }
     /// The RNG's seed.
     #[getter]
     fn seed(&self) -> u64 {
-        self.resolved.scenario.seed
+        self.resolved.scenario.seed()
     }
     /// The ROI's width and height, m.
     #[getter]
     fn roi(&self) -> (f64, f64) {
-        let r = self.resolved.scenario.world.roi;
+        let r = self.resolved.scenario.world().roi;
         (r.width, r.height)
     }
     /// The entry side's name.
     #[getter]
     fn entry(&self) -> String {
-        self.resolved.scenario.world.entry.name().into()
+        self.resolved.scenario.world().entry.name().into()
     }
     /// Downward sensor radius Rc, m.
     #[getter]
     fn rc(&self) -> f64 {
-        self.resolved.scenario.sensing.rc_m
+        self.resolved.scenario.sensing().rc_m
     }
     /// Cruise speed, m/s.
     #[getter]
     fn speed(&self) -> f64 {
-        self.resolved.scenario.dynamics.cruise_speed
+        self.resolved.scenario.dynamics().cruise_speed
     }
     /// The schedule's intervals, s: (τ_tf, τ_q).
     #[getter]
     fn intervals(&self) -> (f64, f64) {
-        let s = &self.resolved.scenario.intervals;
+        let s = &self.resolved.scenario.intervals();
         (s.to_and_fro, s.quarter)
     }
     /// How close to a side the swarm's centroid counts as arrived, m.
     #[getter]
     fn arrive_distance(&self) -> f64 {
-        self.resolved.scenario.schedule.arrive_distance_m
+        self.resolved.scenario.schedule().arrive_distance_m
     }
     /// Coverage cell side, m.
     #[getter]
     fn cell(&self) -> f64 {
-        self.resolved.scenario.world.cell
+        self.resolved.scenario.world().cell
     }
     /// The file form, every override applied, as TOML text.
     fn to_toml(&self) -> String {
@@ -349,10 +349,10 @@ impl Scenario {
         format!(
             "Scenario({:?}: {}, {} UAVs, {} s, seed {})",
             self.source,
-            sc.scheme.name(),
+            sc.scheme().name(),
             sc.uavs(),
-            sc.duration,
-            sc.seed
+            sc.duration(),
+            sc.seed()
         )
     }
 }

@@ -107,7 +107,7 @@ impl Simulation {
                 "max_s = {max_s}: a leg lasts a positive, finite number of seconds"
             )));
         }
-        let dt = self.sim().scenario().dt;
+        let dt = self.sim().scenario().dt();
         let limit = (max_s / dt).ceil() as u64;
         let t0 = Instant::now();
         let mut k = 0;
@@ -189,7 +189,7 @@ impl Simulation {
         let arr = match sim.coverage() {
             Some(g) => {
                 let v: Vec<f64> = g
-                    .ages(sim.scenario().dt)
+                    .ages(sim.scenario().dt())
                     .into_iter()
                     .map(f64::from)
                     .collect();
@@ -209,7 +209,7 @@ impl Simulation {
         let sim = self.sim();
         let v = sim
             .coverage()
-            .map_or_else(|| vec![0.0; k * k], |g| g.block_ages(k, sim.scenario().dt));
+            .map_or_else(|| vec![0.0; k * k], |g| g.block_ages(k, sim.scenario().dt()));
         Ok(PyArray2::from_owned_array(
             py,
             Array2::from_shape_vec((k, k), v).unwrap_or_default(),
@@ -234,7 +234,7 @@ impl Simulation {
     fn mean_age(&self) -> f64 {
         let sim = self.sim();
         sim.coverage()
-            .map_or(0.0, |g| g.mean_age(sim.scenario().dt))
+            .map_or(0.0, |g| g.mean_age(sim.scenario().dt()))
     }
     /// Fraction of the surveyable cells ever seen.
     fn coverage(&self) -> f64 {
@@ -321,9 +321,9 @@ impl Simulation {
         let sim = self.sim();
         format!(
             "Simulation({}, t = {} s of {} s, {} UAVs)",
-            sim.scenario().name,
+            sim.scenario().name(),
             sim.time(),
-            sim.scenario().duration,
+            sim.scenario().duration(),
             sim.states().len()
         )
     }

@@ -3,16 +3,16 @@
 //! as a real-time factor (simulated seconds per wall second).
 //!
 //! N = 6 is the paper's default scenario; larger N are
-//! [`stress::toml(N)`](crate::scenario::stress::toml) scenarios, at the same
+//! [`stress::toml(N)`](surveil_core::scenario::stress::toml) scenarios, at the same
 //! density of UAVs and obstacles at every size, so the cost per UAV-step
 //! should not grow with N.
 
 use super::table::Table;
-use crate::driver::threads::Threads;
-use crate::scenario::{Scenario, ScenarioError, stress};
-use crate::sim::{Executor, SimOptions, Simulation};
 use std::sync::Arc;
 use std::time::Instant;
+use surveil_core::driver::threads::Threads;
+use surveil_core::scenario::{Scenario, ScenarioError, stress};
+use surveil_core::sim::{Executor, SimOptions, Simulation};
 
 /// One measured configuration.
 #[derive(Debug, Clone)]
@@ -82,7 +82,7 @@ pub fn measure(
         steps,
         wall_s: started.elapsed().as_secs_f64(),
         peak_rss: None,
-        dt: sc.dt,
+        dt: sc.dt(),
     }
 }
 
@@ -160,9 +160,9 @@ impl PaceRow {
 #[derive(Default)]
 struct Arrivals(Vec<Instant>);
 
-impl crate::driver::FrameSink for Arrivals {
+impl surveil_core::driver::FrameSink for Arrivals {
     type Error = std::convert::Infallible;
-    fn frame(&mut self, _: crate::sim::Frame) -> Result<(), Self::Error> {
+    fn frame(&mut self, _: surveil_core::sim::Frame) -> Result<(), Self::Error> {
         self.0.push(Instant::now());
         Ok(())
     }
@@ -179,12 +179,11 @@ pub fn pace(
     log_every: f64,
     stop: &(dyn Fn() -> bool + Sync),
 ) -> PaceRow {
-    use crate::driver::{Cadence, Drive, Pace, drive};
-    let mut sc = sc.clone();
-    sc.duration = (pace * seconds / sc.dt).round() * sc.dt;
+    use surveil_core::driver::{Cadence, Drive, Pace, drive};
+    let sc = sc.with_duration(pace * seconds);
     let mut sim = Simulation::new(&sc);
     let mut how = Drive {
-        cadence: Some(Cadence::new(sc.dt, log_every, f64::INFINITY)),
+        cadence: Some(Cadence::new(sc.dt(), log_every, f64::INFINITY)),
         pace: Pace::Rate(pace),
         stop,
         control: None,

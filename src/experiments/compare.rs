@@ -4,18 +4,18 @@
 //! grid, overlays their coverage and sensed-area plots, and shows the summary
 //! table as a text panel (`summary`).
 
-use crate::driver::{Cadence, Control, Drive, NoFrames, Pace, drive};
-use crate::metrics::Summary;
-use crate::named::Named;
-use crate::scenario::Scenario;
 use crate::session::RunError;
-use crate::sim::Simulation;
-use crate::swarm::schedule::Scheme;
 use crate::viz::blueprint::{self, Node};
 use crate::viz::colors;
 use crate::viz::layout::{Paths, SIM_TIME, window, world_view};
 use crate::viz::{Logger, VizError, VizOptions};
 use rerun::RecordingStream;
+use surveil_core::driver::{Cadence, Control, Drive, NoFrames, Pace, drive};
+use surveil_core::metrics::Summary;
+use surveil_core::named::Named;
+use surveil_core::scenario::{Scenario, ScenarioError};
+use surveil_core::sim::Simulation;
+use surveil_core::swarm::schedule::Scheme;
 
 /// The schemes compared by default: the article's three, the baseline, and
 /// age-seeking (beyond the article, docs/MODEL.md §4b).
@@ -27,14 +27,10 @@ pub const DEFAULT_SCHEMES: [Scheme; 5] = [
     Scheme::AgeSeeking,
 ];
 
-/// `sc` with `scheme` (every group's, where it has groups), named for the comparison.
-pub fn with_scheme(sc: &Scenario, scheme: Scheme) -> Scenario {
-    let mut s = sc.clone();
-    s.scheme = scheme;
-    for g in &mut s.groups {
-        g.scheme = scheme;
-    }
-    s
+/// `sc` with `scheme` (every group's, where it has groups), checked as a
+/// file with that scheme would be.
+pub fn with_scheme(sc: &Scenario, scheme: Scheme) -> Result<Scenario, ScenarioError> {
+    sc.with_scheme(scheme)
 }
 
 /// The blueprint: a grid of the schemes' 2D views on the left; the overlaid
@@ -77,10 +73,10 @@ pub fn summary_table(sc: &Scenario, rows: &[Summary]) -> String {
         "# {} · {} UAVs · {:.0} s · seed {}\n\n\
          | scheme | coverage | time to 90 % | mean sensed area | mean age | collisions | incursions | 90° / 180° turns per UAV |\n\
          |---|---:|---:|---:|---:|---:|---:|---:|\n",
-        sc.name,
+        sc.name(),
         sc.uavs(),
-        sc.duration,
-        sc.seed
+        sc.duration(),
+        sc.seed()
     );
     for r in rows {
         let mean = |v: &[u32]| v.iter().map(|&x| f64::from(x)).sum::<f64>() / v.len().max(1) as f64;
@@ -113,7 +109,7 @@ pub struct CompareOptions<'a> {
 }
 
 /// Flies every scheme of `schemes` on `sc` at once (one thread each, each
-/// through the [`driver`](crate::driver) as `run` is), logging each under its
+/// through the [`driver`](surveil_core::driver) as `run` is), logging each under its
 /// own root into `rec` if given; `stop()` ends them early. Returns the
 /// summaries in the order of `schemes`.
 pub fn compare(
@@ -124,6 +120,10 @@ pub fn compare(
     stop: &(dyn Fn() -> bool + Sync),
 ) -> Result<Vec<Summary>, RunError> {
     let viz = opts.viz;
+    let flown = schemes
+        .iter()
+        .map(|&scheme| with_scheme(sc, scheme))
+        .collect::<Result<Vec<_>, _>>()?;
     if let Some(rec) = rec {
         blueprint::send(rec, &blueprint(sc, schemes, viz.live), SIM_TIME)
             .map_err(VizError::from)?;
@@ -131,10 +131,10 @@ pub fn compare(
     let results: Vec<Result<Summary, RunError>> = std::thread::scope(|s| {
         let handles: Vec<_> = schemes
             .iter()
-            .map(|&scheme| {
+            .zip(&flown)
+            .map(|(&scheme, sc)| {
                 s.spawn(move || -> Result<Summary, RunError> {
-                    let sc = with_scheme(sc, scheme);
-                    let mut sim = Simulation::new(&sc);
+                    let mut sim = Simulation::new(sc);
                     let mut how = Drive {
                         cadence: None,
                         pace: opts.pace,
@@ -145,10 +145,10 @@ pub fn compare(
                     };
                     let busy = match rec {
                         Some(rec) => {
-                            let mut logger = Logger::new(rec.clone(), scheme.name(), &sc, viz)?;
+                            let mut logger = Logger::new(rec.clone(), scheme.name(), sc, viz)?;
                             logger.style_series(scheme.name(), colors::scheme(scheme))?;
                             how.cadence =
-                                Some(Cadence::new(sc.dt, viz.log_every, viz.heatmap_every));
+                                Some(Cadence::new(sc.dt(), viz.log_every, viz.heatmap_every));
                             drive(&mut sim, &mut how, &mut logger)?.busy_s
                         }
                         None => {

@@ -3,7 +3,7 @@
 
 use super::bench::{BenchRow, PaceRow, pace_table, table};
 use super::table::Table;
-use crate::scenario::{Scenario, ScenarioError};
+use surveil_core::scenario::{Scenario, ScenarioError};
 
 /// How many times the paper run is timed as a whole process (the best counts).
 pub const PAPER_RUN_TRIES: usize = 5;
@@ -43,9 +43,10 @@ impl Target {
         match self {
             Target::Thousand => Some((stress(Some(1000)), Some(1))),
             Target::TenThousand => Some((stress(None), None)),
-            Target::HundredThousand => {
-                Some((crate::scenario::builtin::scenario("stress-100k"), None))
-            }
+            Target::HundredThousand => Some((
+                surveil_core::scenario::builtin::scenario("stress-100k"),
+                None,
+            )),
             _ => None,
         }
     }
@@ -105,7 +106,7 @@ impl Target {
 
 /// stress-10k, with `uavs` UAVs where given.
 pub fn stress(uavs: Option<u32>) -> Result<Scenario, ScenarioError> {
-    let text = crate::scenario::builtin::text("stress-10k").unwrap_or_default();
+    let text = surveil_core::scenario::builtin::text("stress-10k").unwrap_or_default();
     let mut file = crate::ScenarioFile::from_toml(text, "stress-10k")?;
     if let Some(n) = uavs {
         file.swarm.uavs = Some(n);
@@ -140,7 +141,7 @@ pub fn machine() -> String {
         .unwrap_or_else(|| "unknown memory".into());
     format!(
         "{cpu}, {} cores, {mem}",
-        crate::driver::threads::available()
+        surveil_core::driver::threads::available()
     )
 }
 

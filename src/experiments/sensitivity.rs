@@ -4,10 +4,10 @@
 
 use super::plots::{Labelled, scatter};
 use super::table::Table;
-use crate::batch::morris::Effects;
-use crate::batch::sensitivity::{Found, Study};
-use crate::batch::sobol::{self, Indices};
 use std::path::Path;
+use surveil_core::batch::morris::Effects;
+use surveil_core::batch::sensitivity::{Found, Study};
+use surveil_core::batch::sobol::{self, Indices};
 
 /// The design's points: index, trajectory (Morris) or base sample (Sobol),
 /// and each parameter's unit coordinate and value (CSV).
@@ -32,9 +32,9 @@ pub fn design_csv(study: &Study) -> String {
         for (f, &u) in study.factors.iter().zip(x) {
             row.push(u.to_string());
             row.push(match f.value(u) {
-                crate::batch::morris::Value::Real(v) => v.to_string(),
-                crate::batch::morris::Value::Integer(v) => v.to_string(),
-                crate::batch::morris::Value::Choice(v) => v,
+                surveil_core::batch::morris::Value::Real(v) => v.to_string(),
+                surveil_core::batch::morris::Value::Integer(v) => v.to_string(),
+                surveil_core::batch::morris::Value::Choice(v) => v,
             });
         }
         t.row(row);

@@ -7,13 +7,13 @@
 //! bisects between the last N that failed and the first that met it, so it
 //! assumes that more UAVs never do worse (the table shows every N it flew).
 
-use crate::driver::{Drive, NoFrames, drive};
-use crate::metrics::{Summary, TimeSample};
-use crate::scenario::{Scenario, ScenarioError, ScenarioFile};
-use crate::sim::Simulation;
 use std::fmt;
 use std::str::FromStr;
 use std::sync::Mutex;
+use surveil_core::driver::{Drive, NoFrames, drive};
+use surveil_core::metrics::{Summary, TimeSample};
+use surveil_core::scenario::{Scenario, ScenarioError, ScenarioFile};
+use surveil_core::sim::Simulation;
 
 /// A metric a target can bound.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -236,7 +236,7 @@ pub struct Row {
 impl Row {
     /// Mean and sample standard deviation of the values (infinities kept).
     pub fn mean_sd(&self) -> (f64, f64) {
-        crate::batch::stats::mean_sd(&self.values)
+        surveil_core::batch::stats::mean_sd(&self.values)
     }
 }
 

@@ -4,12 +4,12 @@
 
 use super::plots::{Series, line_chart};
 use super::table::Table;
-use crate::named::Named;
-use crate::swarm::schedule::Scheme;
 use crate::viz::colors;
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::Path;
+use surveil_core::named::Named;
+use surveil_core::swarm::schedule::Scheme;
 
 /// The keys a group is told apart by (all but the seed), in the table's order.
 pub const GROUP_KEYS: [&str; 7] = [
@@ -58,7 +58,7 @@ pub fn stat(values: &[Option<f64>]) -> (f64, f64, usize) {
         .copied()
         .filter(|x| x.is_finite())
         .collect();
-    let (m, sd) = crate::batch::stats::mean_sd(&v);
+    let (m, sd) = surveil_core::batch::stats::mean_sd(&v);
     (m, sd, v.len())
 }
 

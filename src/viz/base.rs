@@ -39,7 +39,7 @@ pub fn closed(v: &[[f32; 2]]) -> Vec<[f32; 2]> {
 
 /// Whether the frame's per-UAV goals all lie on its target side (the
 /// `per-uav` goal rule), not inside the ROI (the cell-based planner's cells).
-pub(super) fn goals_on_side(f: &crate::sim::Frame, roi: &crate::world::Roi) -> bool {
+pub(super) fn goals_on_side(f: &surveil_core::sim::Frame, roi: &surveil_core::world::Roi) -> bool {
     f.targets
         .iter()
         .all(|&t| roi.distance_to_side(f.target_side, t).abs() < 1e-6)

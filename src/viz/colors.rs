@@ -1,7 +1,7 @@
 //! Colours of the recording: one per UAV, the article's Figure 1 colours for the
 //! fields, and the age heatmap's colour table.
 
-use crate::swarm::schedule::Scheme;
+use surveil_core::swarm::schedule::Scheme;
 
 /// RGBA.
 pub type Rgba = [u8; 4];

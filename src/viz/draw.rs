@@ -6,10 +6,10 @@ use super::base::{VizError, closed, set_time, to_point};
 use super::colors;
 use super::logger::Logger;
 use super::{events, heatmap};
-use crate::metrics::EventKind;
-use crate::sim::{Frame, GridSnapshot};
-use crate::swarm::fields::Forces;
 use glam::DVec2;
+use surveil_core::metrics::EventKind;
+use surveil_core::sim::{Frame, GridSnapshot};
+use surveil_core::swarm::fields::Forces;
 
 impl Logger {
     pub(super) fn sector(&self, apex: DVec2, heading: f64) -> Vec<[f32; 2]> {

@@ -5,9 +5,9 @@ use super::base::{set_time, to_point};
 use super::colors;
 use super::layout::Paths;
 use super::options::LARGE_SWARM;
-use crate::metrics::EventKind;
-use crate::sim::{Event, Frame};
 use rerun::RecordingStream;
+use surveil_core::metrics::EventKind;
+use surveil_core::sim::{Event, Frame};
 
 /// Levels of the text log.
 pub use rerun::TextLogLevel as Level;
@@ -25,6 +25,8 @@ pub fn color(kind: &EventKind) -> [u8; 4] {
         EventKind::ZoneOn { .. } | EventKind::ZoneOff { .. } | EventKind::ZoneExit { .. } => {
             colors::NO_FLY
         }
+        // A kind newer than this viewer code: grey.
+        _ => [200, 200, 200, 255],
     }
 }
 
@@ -109,6 +111,7 @@ pub fn describe(e: &Event, obstacles: &[String]) -> (&'static str, String) {
                 name(*zone)
             ),
         ),
+        other => (Level::INFO, format!("t = {t:.1} s: {}", other.name())),
     }
 }
 
@@ -127,6 +130,7 @@ pub fn label(kind: &EventKind) -> String {
         EventKind::ZoneOn { .. } => "no-fly zone".into(),
         EventKind::ZoneOff { .. } => "zone lifted".into(),
         EventKind::ZoneExit { uav, .. } => format!("{uav} out"),
+        other => other.name().to_string(),
     }
 }
 

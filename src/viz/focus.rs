@@ -4,8 +4,8 @@
 use super::base::VizError;
 use super::colors;
 use super::layout::Paths;
-use crate::sim::Frame;
 use rerun::RecordingStream;
+use surveil_core::sim::Frame;
 
 /// The focus series' names and colours (static).
 pub fn log_static(rec: &RecordingStream, p: &Paths) -> Result<(), VizError> {

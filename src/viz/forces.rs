@@ -1,8 +1,8 @@
 //! Force arrows: each field's vector per UAV, scaled to metres of arrow.
 
 use super::colors::{self, Rgba};
-use crate::swarm::fields::Forces;
 use glam::DVec2;
+use surveil_core::swarm::fields::Forces;
 
 type Pick = fn(&Forces) -> DVec2;
 

@@ -7,13 +7,13 @@ use super::base::to_point;
 use super::colors::{self, Rgba};
 use super::layout::Paths;
 use super::options::NAMED_GROUPS_MAX;
-use crate::coverage::region_cells;
-use crate::scenario::Scenario;
-use crate::sim::GridSnapshot;
-use crate::swarm::groups::group_of;
-use crate::world::{Region, Side};
 use glam::DVec2;
 use rerun::RecordingStream;
+use surveil_core::region_cells;
+use surveil_core::scenario::Scenario;
+use surveil_core::sim::GridSnapshot;
+use surveil_core::swarm::groups::group_of;
+use surveil_core::world::{Region, Side};
 
 /// A group's goal as drawn: the point, the side it lies on (its ends, in
 /// the ROI's coordinates) and the group's colour.
@@ -38,14 +38,14 @@ pub struct GroupView {
 impl GroupView {
     /// The view of `sc`'s groups; `None` for a scenario without `[[groups]]`.
     pub fn new(sc: &Scenario) -> Option<Self> {
-        if sc.groups.is_empty() {
+        if sc.groups().is_empty() {
             return None;
         }
         Some(Self {
-            names: sc.groups.iter().map(|g| g.name.clone()).collect(),
-            regions: sc.groups.iter().map(|g| g.region).collect(),
+            names: sc.groups().iter().map(|g| g.name.clone()).collect(),
+            regions: sc.groups().iter().map(|g| g.region).collect(),
             of_id: (0..sc.uav_ids())
-                .map(|id| group_of(&sc.groups, id))
+                .map(|id| group_of(sc.groups(), id))
                 .collect(),
         })
     }
@@ -134,7 +134,7 @@ impl GroupView {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::world::Roi;
+    use surveil_core::world::Roi;
 
     #[test]
     fn a_goal_on_its_side_is_drawn_along_its_own_region() {

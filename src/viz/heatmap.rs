@@ -2,8 +2,8 @@
 //! square blocks of cells when the grid is larger than [`MAX_SIDE`] a side.
 
 use super::colors;
-use crate::scenario::Scenario;
-use crate::sim::GridSnapshot;
+use surveil_core::scenario::Scenario;
+use surveil_core::sim::GridSnapshot;
 
 /// Longest side of a heatmap image, pixels.
 pub const MAX_SIDE: usize = 256;
@@ -11,7 +11,7 @@ pub const MAX_SIDE: usize = 256;
 /// Cells per heatmap pixel for `sc`'s grid: 1, or enough that the image's
 /// longer side is at most [`MAX_SIDE`].
 pub fn block(sc: &Scenario) -> usize {
-    let cells = (sc.world.roi.width.max(sc.world.roi.height) / sc.world.cell).ceil() as usize;
+    let cells = (sc.world().roi.width.max(sc.world().roi.height) / sc.world().cell).ceil() as usize;
     cells.div_ceil(MAX_SIDE).max(1)
 }
 

@@ -7,8 +7,8 @@
 
 use super::blueprint::{self, Node, Window};
 use super::options::{LIVE_WINDOW_S, VizOptions};
-use crate::scenario::Scenario;
 use rerun::external::re_sdk_types::blueprint::components::Corner2D;
+use surveil_core::scenario::Scenario;
 
 pub use super::base::{SIM_TIME, STEP};
 
@@ -88,9 +88,9 @@ pub const ENTITIES: &[(&str, &str)] = &[
 /// The time window of the plots: the whole run, or (live) the newest data.
 pub fn window(sc: &Scenario, live: bool) -> Window {
     if live {
-        Window::Last(LIVE_WINDOW_S.min(sc.duration))
+        Window::Last(LIVE_WINDOW_S.min(sc.duration()))
     } else {
-        Window::Whole(sc.duration)
+        Window::Whole(sc.duration())
     }
 }
 
@@ -126,7 +126,7 @@ fn plots(p: &Paths, window: Window) -> Vec<Node> {
 }
 
 fn framed(name: &str, contents: Vec<String>, sc: &Scenario) -> Node {
-    let (w, h) = (sc.world.roi.width, sc.world.roi.height);
+    let (w, h) = (sc.world().roi.width, sc.world().roi.height);
     let m = 0.04 * w.max(h);
     // The world is drawn y-flipped: the view's y range is [-H, 0], with a margin.
     Node::spatial2d(name, contents, [[-m, w + m], [-h - m, m]])
@@ -176,11 +176,11 @@ pub fn send_run_blueprint(
     viz: &VizOptions,
 ) -> Result<(), rerun::RecordingStreamError> {
     let p = Paths::new("");
-    let title = format!("{} · {} · {} UAVs", sc.name, sc.scheme, sc.uavs());
+    let title = format!("{} · {} · {} UAVs", sc.name(), sc.scheme(), sc.uavs());
     let window = window(sc, viz.live);
     let mut plots = plots(&p, window);
     let mut heights = vec![1.0, 1.0, 1.0, 1.0, 1.3];
-    if !sc.groups.is_empty() {
+    if !sc.groups().is_empty() {
         plots.insert(
             1,
             Node::time_series("Coverage by group", vec![p.at("metrics/groups/**")], window),

@@ -6,13 +6,13 @@ use super::heatmap;
 use super::layout::Paths;
 use super::options::{HUGE_SWARM, LARGE_SWARM, TRACKED_MAX, VizOptions, decimation_note};
 use super::trails::Trails;
-use crate::driver::FrameSink;
-use crate::scenario::Scenario;
-use crate::sim::Frame;
-use crate::swarm::sensing::ObstacleSensing;
-use crate::world::{Roi, Side};
 use glam::DVec2;
 use rerun::RecordingStream;
+use surveil_core::driver::FrameSink;
+use surveil_core::scenario::Scenario;
+use surveil_core::sim::Frame;
+use surveil_core::swarm::sensing::ObstacleSensing;
+use surveil_core::world::{Roi, Side};
 
 /// The metric series: path under the root, and name.
 const SERIES: [(&str, &str); 5] = [
@@ -84,7 +84,7 @@ pub(super) struct Drawn {
 impl Logger {
     /// Arrow length (m) per unit of field (m/s²): the goal arrow (k_a) is 4 % of the ROI's larger side.
     pub fn force_scale(sc: &Scenario) -> f32 {
-        (0.04 * sc.world.roi.width.max(sc.world.roi.height) / sc.fields.goal_gain) as f32
+        (0.04 * sc.world().roi.width.max(sc.world().roi.height) / sc.fields().goal_gain) as f32
     }
 
     /// A logger under `root` (`""` for a single run); logs the static scene.
@@ -95,7 +95,7 @@ impl Logger {
         opts: VizOptions,
     ) -> Result<Self, VizError> {
         let obstacles = sc
-            .world
+            .world()
             .obstacles
             .iter()
             .map(|o| o.vertices.iter().map(|v| to_point(*v)).collect())
@@ -113,15 +113,20 @@ impl Logger {
             opts,
             trails: Trails::new(tracked.len(), opts.trail_window),
             scene: Scene {
-                roi: sc.world.roi,
+                roi: sc.world().roi,
                 obstacles,
-                obstacle_names: sc.world.obstacles.iter().map(|o| o.name.clone()).collect(),
-                rc: sc.sensing.rc_m as f32,
-                range: sc.sensing.obstacle_range_m,
-                half_angle: sc.sensing.half_angle(),
-                omni: sc.sensing.obstacle_sensing == ObstacleSensing::Omni,
-                age_full: sc.metrics.age_threshold_s as f32,
-                gravity: sc.dynamics.gravity,
+                obstacle_names: sc
+                    .world()
+                    .obstacles
+                    .iter()
+                    .map(|o| o.name.clone())
+                    .collect(),
+                rc: sc.sensing().rc_m as f32,
+                range: sc.sensing().obstacle_range_m,
+                half_angle: sc.sensing().half_angle(),
+                omni: sc.sensing().obstacle_sensing == ObstacleSensing::Omni,
+                age_full: sc.metrics().age_threshold_s as f32,
+                gravity: sc.dynamics().gravity,
                 force_scale: Self::force_scale(sc),
                 block: heatmap::block(sc),
             },
@@ -135,7 +140,7 @@ impl Logger {
         };
         logger.log_static(sc)?;
         // What a large swarm's recording leaves out, said at its start.
-        if let Some(note) = decimation_note(sc.uavs(), sc.groups.len()) {
+        if let Some(note) = decimation_note(sc.uavs(), sc.groups().len()) {
             set_time(&logger.rec, 0.0, 0);
             logger.rec.log(
                 logger.p.at("events"),
@@ -158,7 +163,7 @@ impl Logger {
         )?;
         // The obstacles that are always there; no-fly zones come and go (`world/no_fly`).
         let fixed: Vec<usize> = (0..self.scene.obstacles.len())
-            .filter(|&k| !sc.world.obstacles[k].is_zone())
+            .filter(|&k| !sc.world().obstacles[k].is_zone())
             .collect();
         rec.log_static(
             p.at("world/obstacles"),
@@ -168,7 +173,7 @@ impl Logger {
                 .with_labels(fixed.iter().map(|&k| self.scene.obstacle_names[k].clone()))
                 .with_draw_order(20.0),
         )?;
-        let cell = (sc.world.cell * self.scene.block as f64) as f32;
+        let cell = (sc.world().cell * self.scene.block as f64) as f32;
         for name in ["world/coverage", "world/age"] {
             rec.log_static(
                 p.at(name),
@@ -179,8 +184,8 @@ impl Logger {
             "Force arrows: {:.1} m of arrow per m/s² of field (the goal arrow, k_a = {} m/s², is {:.0} m). \
              Goal yellow, obstacle green, collision blue, formation pink, total white.",
             self.scene.force_scale,
-            sc.fields.goal_gain,
-            self.scene.force_scale as f64 * sc.fields.goal_gain
+            sc.fields().goal_gain,
+            self.scene.force_scale as f64 * sc.fields().goal_gain
         );
         rec.log_static(p.at("world/forces"), &rerun::TextDocument::new(doc))?;
         for (path, name) in SERIES {

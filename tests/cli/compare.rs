@@ -2,7 +2,7 @@
 //! the summary panel, in one recording (memory sink); and the command line.
 
 use crate::common;
-use surveil::named::Named;
+use surveil_core::named::Named;
 
 use rerun::log::{Chunk, LogMsg};
 use std::collections::BTreeSet;
@@ -17,7 +17,7 @@ fn a_short_comparison_logs_every_scheme_root_and_the_summary() {
         .unwrap();
     let opts = CompareOptions {
         viz: VizOptions::default(),
-        pace: surveil::driver::Pace::Max,
+        pace: surveil_core::driver::Pace::Max,
         control: None,
     };
     let rows = compare(&sc, &DEFAULT_SCHEMES, Some(&rec), &opts, &|| false).unwrap();

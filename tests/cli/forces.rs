@@ -2,8 +2,9 @@
 //! sum to the total arrow.
 
 use rerun::log::{Chunk, LogMsg};
+use surveil::Simulation;
 use surveil::viz::{Logger, VizOptions};
-use surveil::{Simulation, scenario::builtin};
+use surveil_core::scenario::builtin;
 
 #[test]
 fn logged_force_arrows_are_the_core_vectors_and_sum_to_the_total() {

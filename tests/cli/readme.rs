@@ -11,7 +11,7 @@ use std::collections::BTreeSet;
 use std::io::{BufRead, BufReader};
 use std::process::Stdio;
 use std::time::{Duration, Instant};
-use surveil::scenario::builtin;
+use surveil_core::scenario::builtin;
 
 /// How long a command that serves (`--web`) may take to print its URL
 /// before the test calls it hung (a guard, not a speed check).

@@ -123,7 +123,8 @@ fn a_large_swarm_is_logged_decimated() {
     // 400 UAVs (above LARGE_SWARM): no sectors, no force arrows, and trails
     // for at most TRACKED_MAX UAVs.
     let mut f =
-        surveil::ScenarioFile::from_toml(&surveil::scenario::stress::toml(400), "stress").unwrap();
+        surveil::ScenarioFile::from_toml(&surveil_core::scenario::stress::toml(400), "stress")
+            .unwrap();
     f.duration_s = 40.0;
     let sc = surveil::Scenario::from_file(&f, "stress").unwrap();
     let (_, msgs) = record(&sc, VizOptions::default(), 2);
@@ -157,7 +158,8 @@ fn a_large_swarm_is_logged_decimated() {
     // Above HUGE_SWARM UAVs the disks go too.
     let n = surveil::viz::options::HUGE_SWARM + 1;
     let mut f =
-        surveil::ScenarioFile::from_toml(&surveil::scenario::stress::toml(n), "stress").unwrap();
+        surveil::ScenarioFile::from_toml(&surveil_core::scenario::stress::toml(n), "stress")
+            .unwrap();
     f.duration_s = 0.3;
     let sc = surveil::Scenario::from_file(&f, "stress").unwrap();
     let opts = VizOptions {
@@ -656,8 +658,8 @@ fn incidents_are_drawn_lost_uavs_leave_and_zones_come_and_go() {
 fn groups_are_outlined_and_their_coverage_plotted() {
     let sc = common::scenario("paper-two-obstacles", |f| {
         f.duration_s = 120.0;
-        f.split = Some(surveil::scenario::file::SplitFile { groups: 2 });
-        f.roi.entry_side = surveil::world::Side::South;
+        f.split = Some(surveil_core::scenario::file::SplitFile { groups: 2 });
+        f.roi.entry_side = surveil_core::world::Side::South;
     });
     let (_, msgs) = record(&sc, VizOptions::default(), 1);
     // Each group's goal, and its target side drawn along its own half.

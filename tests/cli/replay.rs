@@ -6,8 +6,8 @@ use super::common::{output, surveil, tmp};
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-use surveil::scenario::builtin;
-use surveil::sim::actions::{Order, Steered};
+use surveil_core::scenario::builtin;
+use surveil_core::sim::actions::{Order, Steered};
 
 /// An episode of 300 s under `external` with a goal, per-UAV goals and a
 /// loss, as the Python package would log it; and its metrics.

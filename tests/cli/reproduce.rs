@@ -87,7 +87,9 @@ fn quick_reproduce_writes_every_figure_csv_and_the_report() {
     assert!(report.contains("composite over 1 seed(s)"), "{report}");
     // Each profile's cruise speed is stated (the file sets none: the default
     // profile's, which the built-in scenario flies).
-    let v = surveil::scenario::builtin::default_file().swarm.speed_mps;
+    let v = surveil_core::scenario::builtin::default_file()
+        .swarm
+        .speed_mps;
     assert!(
         report.contains(&format!("`reconstruction` 10 m/s, `mine` {v} m/s")),
         "{report}"

@@ -1,48 +1,72 @@
 //! # surveil-core
 //!
-//! The model of [surveil](https://example.invalid): a UAV swarm doing
-//! *persistent surveillance* of a region with an **alterable artificial
-//! potential field**, without a viewer, a command line or a terminal. The
-//! model is specified equation by equation in `docs/MODEL.md` of the
-//! repository; code comments cite it by section (§).
+//! The model of surveil: a UAV swarm doing *persistent surveillance* of a
+//! region with an **alterable artificial potential field**, without a
+//! viewer, a command line or a terminal. The model is specified equation by
+//! equation in the repository's `docs/MODEL.md`; code comments cite it by
+//! section (§), and `docs/ARCHITECTURE.md` draws the data flow.
 //!
-//! The crate is a ladder, each rung importing only the ones below it:
-//! [`world`] → [`coverage`] → [`swarm`] → [`metrics`] → [`scenario`] →
-//! [`sim`] → [`driver`] → [`batch`]. The model rungs are pure (no I/O, no
-//! threads, no clock): they take a [`Scenario`] and produce [`Frame`]s and a
-//! [`Summary`]:
+//! What a user needs is at the top of the crate:
+//!
+//! - a [`ScenarioFile`] is a scenario as written (TOML, or JSON), its
+//!   sections the model's parameter structs ([`params`]); a [`Scenario`] is
+//!   one checked ([`ScenarioError`] names the file, line and key);
+//! - a [`Simulation`] flies it step by step, yielding [`Frame`]s (with their
+//!   [`Event`]s) and, at the end, a [`Summary`];
+//! - [`drive`] runs a simulation to its end the way the command line does:
+//!   paced by a [`Clock`] or as fast as it goes, handing due frames to a
+//!   [`FrameSink`], stopping when asked.
 //!
 //! ```
-//! use surveil_core::{Scenario, Simulation};
+//! use surveil_core::{Drive, NoFrames, Scenario, ScenarioFile, Simulation, drive};
 //!
-//! let mut file = surveil_core::scenario::builtin::default_file();
-//! file.duration_s = 60.0;
-//! let scenario = Scenario::from_file(&file, "example").unwrap();
+//! let text = "name = \"mine\"\nduration_s = 120.0\n[swarm]\nuavs = 3\n";
+//! let file = ScenarioFile::from_toml(text, "mine.toml").unwrap();
+//! let scenario = Scenario::from_file(&file, "mine.toml").unwrap();
+//! assert_eq!((scenario.uavs(), scenario.duration()), (3, 120.0));
+//!
 //! let mut sim = Simulation::new(&scenario);
-//! sim.run_to_end();
+//! let never = || false;
+//! drive(&mut sim, &mut Drive::headless(&never), &mut NoFrames).unwrap();
 //! let summary = sim.summary();
 //! assert_eq!(summary.safety.collisions, 0);
 //! assert!(summary.cover.coverage_final > 0.0);
 //! ```
 //!
-//! [`driver`] is the one run loop (cadence, pace, stop, a sink trait, the
-//! worker threads a large swarm's step uses) and [`batch`] flies many runs
-//! headless (the sweep grid and its work queue).
+//! Beyond the top: [`params`] (each section of a scenario file),
+//! [`scenario`] (the built-in scenarios and profiles, overrides and where a
+//! scenario comes from), [`sim`] (options, action logs), [`metrics`] (the
+//! summary's parts), [`driver`] (pace, control, the clock, the worker
+//! threads), [`batch`] (sweeps and sensitivity studies, headless),
+//! [`swarm`] (the fields, the dynamics and the schedules as formulas) and
+//! [`world`] (the ROI, sides, obstacles). The rest (the coverage grid's
+//! bookkeeping, the large-swarm neighbour grid and pair list, the planners'
+//! state) is the model's implementation, private.
 
 #![warn(missing_docs)]
 
 pub mod batch;
-pub mod coverage;
+mod coverage;
 pub mod driver;
 pub mod metrics;
 pub mod named;
+pub mod params;
 pub mod scenario;
 pub(crate) mod shape;
 pub mod sim;
 pub mod swarm;
 pub mod world;
 
-pub use metrics::Summary;
+pub use coverage::region_cells;
+pub use driver::{
+    Cadence, Control, Drive, FrameSink, Frames, NoFrames, Outcome, Pace, PaceReport, Progress,
+    drive,
+};
+pub use metrics::{EventKind, Summary, TimeSample};
+pub use named::{Named, UnknownName};
 pub use scenario::{Scenario, ScenarioError, ScenarioFile};
-pub use sim::{Frame, Simulation};
+pub use sim::{Event, Frame, GridSnapshot, SimOptions, Simulation};
+pub use swarm::UavState;
+pub use swarm::fields::Forces;
+pub use swarm::groups::{Group, group_of};
 pub use swarm::schedule::Scheme;

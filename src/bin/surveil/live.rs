@@ -10,7 +10,7 @@ use std::io::IsTerminal;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
-use surveil::driver::{Control, Pace, PaceReport, Progress};
+use surveil_core::driver::{Control, Pace, PaceReport, Progress};
 
 /// The progress bar on standard error: shown for runs longer than 2 s (and
 /// only when standard error is a terminal), with the sim time and, for a

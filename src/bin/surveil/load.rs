@@ -1,17 +1,17 @@
 //! Scenarios from the command line: a file or a built-in name, read here,
 //! with the flags that override its values applied by the core
-//! ([`surveil::scenario::overrides`]: an error caused by a flag names the
+//! ([`surveil_core::scenario::overrides`]: an error caused by a flag names the
 //! flag, not a line of a file the user may never have opened). The core
 //! names an override by its knob; [`flag`] spells it as the command line does.
 
 use crate::cli::Overrides;
 use anyhow::{Result, anyhow};
 use std::path::Path;
-use surveil::scenario::builtin;
-use surveil::scenario::overrides::{self, Knob, OverrideError};
-use surveil::scenario::profile::Profile;
-use surveil::scenario::source::{self, Loaded};
 use surveil::{Scenario, ScenarioFile};
+use surveil_core::scenario::builtin;
+use surveil_core::scenario::overrides::{self, Knob, OverrideError};
+use surveil_core::scenario::profile::Profile;
+use surveil_core::scenario::source::{self, Loaded};
 
 /// Reads `name` from the file system: `None` when it is not a file.
 fn disk(name: &str) -> Option<Result<Vec<u8>, String>> {
@@ -100,8 +100,8 @@ pub fn with_overrides(name: &str, o: &Overrides) -> Result<ScenarioFile> {
 /// Every run of a sweep grid, each scenario under the grid's profile if it
 /// names one (`params`).
 pub fn grid_runs(
-    grid: &surveil::batch::sweep::Grid,
-) -> Result<Vec<surveil::batch::sweep::RunSpec>> {
+    grid: &surveil_core::batch::sweep::Grid,
+) -> Result<Vec<surveil_core::batch::sweep::RunSpec>> {
     let profile = grid.params.as_deref().map(profile).transpose()?;
     grid.expand(
         |name| -> Result<_> {

@@ -6,8 +6,8 @@ use crate::output::{Stop, check_writable};
 use anyhow::Result;
 use std::path::PathBuf;
 use std::time::Duration;
-use surveil::driver::Pace;
 use surveil::viz::stream::{self, Sinks, Stream, WebOptions};
+use surveil_core::driver::Pace;
 
 /// The pace a live viewer gets by default: the default scenario's 4800 s in
 /// about 2 min 40 s.

@@ -8,14 +8,14 @@
 //! evaluations in the journal are read back, not flown again. The best few
 //! are then flown again on more seeds, and the best of those is the answer.
 
-use crate::batch::morris::Factor;
-use crate::batch::sensitivity::{ParameterFile, factors, profile_of};
-use crate::batch::sweep::{self, Grid, RunSpec, Shard};
-use crate::scenario::ScenarioFile;
-use crate::scenario::profile::Profile;
 use serde::{Deserialize, Serialize};
 use serde_json::Value as Json;
 use std::collections::BTreeMap;
+use surveil_core::batch::morris::Factor;
+use surveil_core::batch::sensitivity::{ParameterFile, factors, profile_of};
+use surveil_core::batch::sweep::{self, Grid, RunSpec, Shard};
+use surveil_core::scenario::ScenarioFile;
+use surveil_core::scenario::profile::Profile;
 
 mod digits;
 mod exact;
@@ -362,7 +362,9 @@ impl<'a> Calibration<'a> {
         let p = self.profile_at(x, "best");
         for f in &self.factors {
             let (section, key) = f.key.split_once('.').unwrap_or((&f.key, ""));
-            let file = p.apply(&crate::scenario::builtin::default_file()).ok();
+            let file = p
+                .apply(&surveil_core::scenario::builtin::default_file())
+                .ok();
             let value = file
                 .and_then(|f: ScenarioFile| toml::Table::try_from(&f).ok())
                 .and_then(|t| t.get(section).and_then(|s| s.get(key)).cloned());

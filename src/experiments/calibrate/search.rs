@@ -6,9 +6,9 @@
 //! article are each tried, on the same seeds, as whole alternatives.
 
 use super::{CalibrateError, Calibration};
-use crate::batch::morris::{Factor, Kind};
 use argmin::core::{CostFunction, Executor};
 use argmin::solver::neldermead::NelderMead;
+use surveil_core::batch::morris::{Factor, Kind};
 
 /// The most starts (combinations of choices) a calibration may declare.
 pub const MAX_STARTS: usize = 64;
@@ -140,7 +140,7 @@ mod tests {
             .map(|s| {
                 assert_eq!(s[1], None);
                 let v = |i: usize| match f[i].value(s[i].unwrap_or(f64::NAN)) {
-                    crate::batch::morris::Value::Choice(c) => c,
+                    surveil_core::batch::morris::Value::Choice(c) => c,
                     other => panic!("{other:?}"),
                 };
                 (v(0), v(2))

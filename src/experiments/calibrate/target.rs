@@ -2,9 +2,9 @@
 //! each one's fit error or verdict.
 
 use super::Evaluation;
-use crate::batch::sensitivity::{Filter, margin};
 use serde::{Deserialize, Serialize};
 use serde_json::Value as Json;
+use surveil_core::batch::sensitivity::{Filter, margin};
 
 /// What a target is for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]

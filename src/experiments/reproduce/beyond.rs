@@ -7,10 +7,10 @@ use super::ReproduceError;
 use super::figures::write;
 use super::runs::{BEYOND_UAVS as UAVS, LAYOUTS, Results, RunSpec, SCHEMES};
 use crate::experiments::table::Table;
-use crate::metrics::Summary;
-use crate::named::Named;
-use crate::swarm::schedule::Scheme;
 use std::path::Path;
+use surveil_core::metrics::Summary;
+use surveil_core::named::Named;
+use surveil_core::swarm::schedule::Scheme;
 
 /// A metric of the table: its heading, how it is read, whether less is better.
 struct Metric {

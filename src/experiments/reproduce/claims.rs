@@ -4,9 +4,9 @@
 //! about the runs is computed from them; the tests judge made-up inputs and
 //! flip each verdict.
 
-use crate::swarm::schedule::Scheme;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
+use surveil_core::swarm::schedule::Scheme;
 
 /// A layout's label: "two obstacles" or "five obstacles".
 pub(super) type Layout = &'static str;

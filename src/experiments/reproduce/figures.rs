@@ -10,11 +10,11 @@ use super::runs::{
 };
 use crate::experiments::plots::{Series, line_chart};
 use crate::experiments::table::Table;
-use crate::named::Named;
-use crate::swarm::schedule::Scheme;
 use crate::viz::colors;
 use std::collections::BTreeMap;
 use std::path::Path;
+use surveil_core::named::Named;
+use surveil_core::swarm::schedule::Scheme;
 
 pub(super) fn write(dir: &Path, name: &str, text: &str) -> Result<(), ReproduceError> {
     let path = dir.join(name);

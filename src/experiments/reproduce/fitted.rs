@@ -64,7 +64,7 @@ const WORDS: &[(&str, &str)] = &[
 /// The value of `section.key` under `f`, on the default scenario.
 fn value(f: &Flown, key: &str) -> String {
     let (section, name) = key.split_once('.').unwrap_or((key, ""));
-    crate::scenario::builtin::file(crate::scenario::builtin::DEFAULT)
+    surveil_core::scenario::builtin::file(surveil_core::scenario::builtin::DEFAULT)
         .and_then(|b| f.profile.apply(&b))
         .ok()
         .and_then(|file| toml::Table::try_from(&file).ok())

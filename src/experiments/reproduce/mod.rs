@@ -16,12 +16,12 @@ mod figures;
 mod fitted;
 mod runs;
 
-use crate::scenario::ScenarioError;
-use crate::scenario::profile::Profile;
 use claims::{Inputs, Safety};
 use figures::{Figures, write};
 use runs::{FIG11_LENGTH, RC_AREA, Results, fly, loss_time};
 use std::path::{Path, PathBuf};
+use surveil_core::scenario::ScenarioError;
+use surveil_core::scenario::profile::Profile;
 
 /// Why a reproduction failed.
 #[derive(Debug, thiserror::Error)]
@@ -89,11 +89,11 @@ fn judge(dir: &Path, plan: Plan, r: &Results) -> Result<Inputs, ReproduceError> 
         let s = &o.summary.safety;
         // The claim is the three schemes': the cell-based baseline is counted
         // apart, and age-seeking (beyond the article) in its own section.
-        if k.cfg.scheme == crate::swarm::schedule::Scheme::AgeSeeking {
+        if k.cfg.scheme == surveil_core::swarm::schedule::Scheme::AgeSeeking {
             safety.runs -= 1;
             continue;
         }
-        if k.cfg.scheme == crate::swarm::schedule::Scheme::CellBased {
+        if k.cfg.scheme == surveil_core::swarm::schedule::Scheme::CellBased {
             safety.runs -= 1;
             safety.baseline_collisions += s.collisions;
             safety.baseline_incursions += s.incursions;
@@ -166,7 +166,7 @@ fn header(plan: Plan, runs: usize, flown: &[Flown], steps: &[f64]) -> String {
         speeds = flown
             .iter()
             .map(|f| {
-                let v = crate::scenario::builtin::file(runs::LAYOUTS[0].0)
+                let v = surveil_core::scenario::builtin::file(runs::LAYOUTS[0].0)
                     .and_then(|b| f.profile.apply(&b))
                     .map_or(f64::NAN, |b| b.swarm.speed_mps);
                 format!("`{}` {v} m/s", f.name)

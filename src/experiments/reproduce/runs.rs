@@ -2,15 +2,15 @@
 //! Figures 8–12), their scenarios, and the statistics over seeds.
 
 use super::{Plan, ReproduceError};
-use crate::driver::{Drive, NoFrames, drive};
-use crate::metrics::{Summary, TimeSample};
-use crate::scenario::file::IncidentFile;
-use crate::scenario::profile::Profile;
-use crate::scenario::{Scenario, ScenarioError, ScenarioFile, builtin};
-use crate::sim::Simulation;
-use crate::swarm::schedule::Scheme;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use surveil_core::driver::{Drive, NoFrames, drive};
+use surveil_core::metrics::{Summary, TimeSample};
+use surveil_core::scenario::file::IncidentFile;
+use surveil_core::scenario::profile::Profile;
+use surveil_core::scenario::{Scenario, ScenarioError, ScenarioFile, builtin};
+use surveil_core::sim::Simulation;
+use surveil_core::swarm::schedule::Scheme;
 
 /// The article's three schemes.
 pub(super) const SCHEMES: [Scheme; 3] = [Scheme::ToAndFro, Scheme::Quarter, Scheme::Composite];
@@ -213,7 +213,7 @@ fn scenario(k: &Key, plan: Plan, profiles: &[Profile]) -> Result<Scenario, Scena
     Scenario::from_file(&f, k.cfg.layout)
 }
 
-pub(super) use crate::batch::stats::mean_sd;
+pub(super) use surveil_core::batch::stats::mean_sd;
 
 /// The runs of one profile, by key.
 pub(super) struct Results {

@@ -37,7 +37,7 @@ fn targets_parse_and_say_what_is_wrong() {
 #[test]
 fn a_share_of_the_seeds_may_be_asked_for() {
     let mut s = Sizing {
-        file: crate::scenario::builtin::default_file(),
+        file: surveil_core::scenario::builtin::default_file(),
         source: "t".into(),
         target: "coverage>=0.5".parse().unwrap(),
         seeds: vec![1, 2, 3, 4, 5],

@@ -70,6 +70,7 @@ pub struct DiskSpans {
 }
 
 impl DiskSpans {
+    #[cfg(test)]
     /// Recomputes the spans of the disk of radius `rc` about `p` on a grid of
     /// `nx × ny` cells of side `cell` (cell centres at `(i + ½) cell`), in place.
     pub fn compute(&mut self, p: DVec2, rc: f64, cell: f64, nx: usize, ny: usize) {
@@ -171,6 +172,7 @@ impl DiskSpans {
         self.j0..self.j0 + self.spans.len() as i64
     }
 
+    #[cfg(test)]
     /// Calls `f(row, i)` for every cell of `self` not in `other`.
     pub fn for_each_not_in(&self, other: &DiskSpans, f: impl FnMut(i64, i64)) {
         self.for_each_in_rows_not_in(other, self.rows(), f);

@@ -4,6 +4,7 @@ use crate::swarm::schedule::GoalSwitch;
 
 /// What happened, for the event log.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum EventKind {
     /// The goal switched to another side.
     SchemeSwitch(GoalSwitch),

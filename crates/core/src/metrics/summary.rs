@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 /// What a run measured. Serialises to the metrics JSON that scripts read: one flat
 /// object, SI units, fractions in 0..1; the groups are flattened into it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct Summary {
     /// Which run: the scenario, the scheme and the values that set it up.
     #[serde(flatten)]

@@ -3,6 +3,7 @@
 
 /// Why a scenario was rejected: where, which key, what is wrong.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum ScenarioError {
     /// The text is not TOML of the scenario's shape (the message names the line).
     #[error("{source_name}: {message}")]

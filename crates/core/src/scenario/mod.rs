@@ -50,48 +50,49 @@ pub const SPEED_RANGE: [f64; 2] = [1.0, 100.0];
 
 /// A checked scenario: every value finite and in range, obstacles decomposed,
 /// start positions computed and clear. Build one with [`Scenario::from_toml`]
-/// or [`Scenario::from_file`].
+/// or [`Scenario::from_file`]; read it through its methods (it cannot be
+/// changed once checked: change its [`ScenarioFile`] and check that).
 #[derive(Debug, Clone)]
 pub struct Scenario {
     /// Name, for the viewer and the metrics.
-    pub name: String,
+    pub(crate) name: String,
     /// What it is for.
-    pub description: String,
+    pub(crate) description: String,
     /// The alterable field's scheme.
-    pub scheme: Scheme,
+    pub(crate) scheme: Scheme,
     /// Simulated time T, s.
-    pub duration: f64,
+    pub(crate) duration: f64,
     /// Step h, s.
-    pub dt: f64,
+    pub(crate) dt: f64,
     /// Seed of the run's one RNG.
-    pub seed: u64,
+    pub(crate) seed: u64,
     /// ROI, entry side and obstacles.
-    pub world: World,
+    pub(crate) world: World,
     /// Every UAV's state at t = 0 (the line abreast, the grid or the file's starts).
-    pub starts: Vec<UavState>,
+    pub(crate) starts: Vec<UavState>,
     /// Dynamics.
-    pub dynamics: DynamicsParams,
+    pub(crate) dynamics: DynamicsParams,
     /// Sensors.
-    pub sensing: SensingParams,
+    pub(crate) sensing: SensingParams,
     /// Fields.
-    pub fields: FieldParams,
+    pub(crate) fields: FieldParams,
     /// The schedule as the file wrote it.
-    pub schedule: ScheduleParams,
+    pub(crate) schedule: ScheduleParams,
     /// Its intervals over the ROI, s.
-    pub intervals: Intervals,
+    pub(crate) intervals: Intervals,
     /// The cell-based planner.
-    pub cells: CellParams,
+    pub(crate) cells: CellParams,
     /// Metrics thresholds.
-    pub metrics: MetricParams,
+    pub(crate) metrics: MetricParams,
     /// Event thresholds.
-    pub events: EventParams,
+    pub(crate) events: EventParams,
     /// What happens mid-mission, in time order (no-fly zones are among the
     /// world's obstacles, with their windows).
-    pub incidents: Vec<Incident>,
+    pub(crate) incidents: Vec<Incident>,
     /// The groups the file declares (docs/MODEL.md §4c); none: one swarm
     /// over the whole ROI with the scenario's scheme and schedule
     /// ([`Scenario::flown_groups`]).
-    pub groups: Vec<Group>,
+    pub(crate) groups: Vec<Group>,
 }
 
 impl Scenario {
@@ -105,6 +106,143 @@ impl Scenario {
     /// Validates a parsed file.
     pub fn from_file(file: &ScenarioFile, source_name: &str) -> Result<Self, ScenarioError> {
         check::scenario(file, source_name)
+    }
+
+    /// Name, for the viewer and the metrics.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// What it is for.
+    pub fn description(&self) -> &str {
+        &self.description
+    }
+
+    /// The alterable field's scheme.
+    pub fn scheme(&self) -> Scheme {
+        self.scheme
+    }
+
+    /// Simulated time T, s.
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// Step h, s.
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// Seed of the run's one RNG.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// ROI, entry side and obstacles (no-fly zones among them, with their windows).
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    /// Every UAV's state at t = 0.
+    pub fn starts(&self) -> &[UavState] {
+        &self.starts
+    }
+
+    /// The dynamics.
+    pub fn dynamics(&self) -> &DynamicsParams {
+        &self.dynamics
+    }
+
+    /// The sensors (the reach flown).
+    pub fn sensing(&self) -> &SensingParams {
+        &self.sensing
+    }
+
+    /// The fields (the reaches and gains flown).
+    pub fn fields(&self) -> &FieldParams {
+        &self.fields
+    }
+
+    /// The schedule as the file wrote it.
+    pub fn schedule(&self) -> &ScheduleParams {
+        &self.schedule
+    }
+
+    /// The schedule's intervals over the ROI, s.
+    pub fn intervals(&self) -> &Intervals {
+        &self.intervals
+    }
+
+    /// The cell-based planner.
+    pub fn cells(&self) -> &CellParams {
+        &self.cells
+    }
+
+    /// Metrics thresholds.
+    pub fn metrics(&self) -> &MetricParams {
+        &self.metrics
+    }
+
+    /// Event thresholds (the near miss filled in).
+    pub fn events(&self) -> &EventParams {
+        &self.events
+    }
+
+    /// What happens mid-mission, in time order.
+    pub fn incidents(&self) -> &[Incident] {
+        &self.incidents
+    }
+
+    /// The groups the file declares (none: one swarm, see [`flown_groups`](Self::flown_groups)).
+    pub fn groups(&self) -> &[Group] {
+        &self.groups
+    }
+
+    /// The same scenario flown with `scheme` (every group's, where it has
+    /// groups), checked as a file with that scheme would be: every interval
+    /// the scheme uses at least one step, and a scheme that steers the whole
+    /// swarm not given to one of several groups.
+    pub fn with_scheme(&self, scheme: Scheme) -> Result<Self, ScenarioError> {
+        let err = |key: &str, message: String| ScenarioError::Invalid {
+            source_name: self.name.clone(),
+            line: None,
+            key: key.into(),
+            message,
+        };
+        let mut s = self.clone();
+        s.scheme = scheme;
+        if s.groups.len() > 1 && matches!(scheme, Scheme::CellBased | Scheme::External) {
+            return Err(err(
+                "scheme",
+                format!("`{scheme}` steers the whole swarm: it cannot fly several [[groups]]"),
+            ));
+        }
+        for g in &mut s.groups {
+            g.scheme = scheme;
+        }
+        for t in std::iter::once(&s.intervals).chain(s.groups.iter().map(|g| &g.intervals)) {
+            let shortest = t.shortest(scheme);
+            if shortest < s.dt {
+                return Err(err(
+                    "schedule",
+                    format!(
+                        "`{scheme}` switches every {shortest} s, more often than the step dt_s = {} s",
+                        s.dt
+                    ),
+                ));
+            }
+        }
+        Ok(s)
+    }
+
+    /// The same scenario flown for about `duration` s: the nearest whole
+    /// number of steps, at least one, at most [`MAX_STEPS`]; incidents
+    /// after the new end never happen.
+    pub fn with_duration(&self, duration: f64) -> Self {
+        let steps = (duration / self.dt).round().clamp(1.0, MAX_STEPS as f64);
+        let mut s = self.clone();
+        s.duration = steps * self.dt;
+        s
     }
 
     /// Number of UAVs at the start.

@@ -19,11 +19,11 @@ pub const DEFAULT: &str = "article";
 pub const BUILTIN: &[(&str, &str)] = &[
     (
         "reconstruction",
-        include_str!("../../../../scenarios/params/reconstruction.toml"),
+        include_str!("../../scenarios/params/reconstruction.toml"),
     ),
     (
         "article",
-        include_str!("../../../../scenarios/params/article.toml"),
+        include_str!("../../scenarios/params/article.toml"),
     ),
 ];
 

@@ -12,6 +12,7 @@ use glam::DVec2;
 
 /// An event with its time.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Event {
     /// Simulated time, s.
     pub t: f64,
@@ -52,6 +53,7 @@ pub struct Nearest {
 
 /// A plain snapshot of the simulation, everything the viewer draws.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Frame {
     /// Simulated time, s.
     pub t: f64,

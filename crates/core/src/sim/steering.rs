@@ -15,6 +15,7 @@ use glam::DVec2;
 
 /// Why a caller's order was refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum SteerError {
     /// The goal is set from outside only under scheme `external`.
     #[error("the goal is set from outside only under scheme `external` (this run flies `{0}`)")]

@@ -69,14 +69,10 @@ impl PairList {
         (self.uavs == uavs).then_some((&self.pairs, self.radius))
     }
 
+    #[cfg(test)]
     /// The pairs in the list.
     pub fn len(&self) -> usize {
         self.pairs.len()
-    }
-
-    /// Whether the list holds no pair.
-    pub fn is_empty(&self) -> bool {
-        self.pairs.is_empty()
     }
 }
 

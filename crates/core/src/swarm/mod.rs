@@ -4,16 +4,18 @@
 //! grid and pair list of large swarms and the cell-based planner. Each file owns the
 //! parameters of what it computes, with docs/MODEL.md's values as their `Default`.
 
-pub mod age_seeking;
-pub mod cell_based;
+pub(crate) mod age_seeking;
+pub(crate) mod cell_based;
 pub mod dynamics;
 pub mod fields;
 pub mod groups;
-pub mod incidents;
-pub mod large_swarm;
-pub mod neighbours;
+pub(crate) mod incidents;
+pub(crate) mod large_swarm;
+pub(crate) mod neighbours;
 pub mod schedule;
 pub mod sensing;
+#[cfg(test)]
+mod tests;
 
 use glam::DVec2;
 

@@ -179,6 +179,7 @@ impl Sensed {
         }
     }
 
+    #[cfg(test)]
     /// Whether any UAV senses anything.
     pub fn any(&self) -> bool {
         !self.items.is_empty()

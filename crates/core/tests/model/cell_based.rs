@@ -22,11 +22,11 @@ fn targets_follow_the_planner_rules_measured_from_the_positions() {
     f.scheme = surveil_core::Scheme::CellBased;
     f.duration_s = 1500.0;
     let sc = surveil_core::Scenario::from_file(&f, "paper-five-obstacles").unwrap();
-    let (w, h) = (sc.world.roi.width, sc.world.roi.height);
-    let rc = sc.sensing.rc_m;
+    let (w, h) = (sc.world().roi.width, sc.world().roi.height);
+    let rc = sc.sensing().rc_m;
     let side = DVec2::new(w / (w / rc).round(), h / (h / rc).round());
     let reach = 0.5 * side.x.min(side.y);
-    let cell = sc.world.cell;
+    let cell = sc.world().cell;
     let fine_centre = |k: u32| {
         let nx = (w / cell).ceil() as u32;
         DVec2::new(
@@ -34,7 +34,7 @@ fn targets_follow_the_planner_rules_measured_from_the_positions() {
             (f64::from(k / nx) + 0.5) * cell,
         )
     };
-    let p = sc.cells;
+    let p = sc.cells();
     let mut sim = Simulation::new(&sc);
     let n = sc.uavs();
     // Each UAV's target: (cell, picked at, distance at the pick).
@@ -63,13 +63,13 @@ fn targets_follow_the_planner_rules_measured_from_the_positions() {
                     finished += 1;
                 } else {
                     let deadline = picked
-                        + p.timeout_factor * d0 / sc.dynamics.cruise_speed
+                        + p.timeout_factor * d0 / sc.dynamics().cruise_speed
                         + p.timeout_slack_s;
                     assert!(
                         t > deadline,
                         "UAV {i} gave up cell {c} at {t} before its deadline {deadline}"
                     );
-                    barred.push((c, t + sc.metrics.age_threshold_s));
+                    barred.push((c, t + sc.metrics().age_threshold_s));
                     dropped += 1;
                 }
             }
@@ -84,7 +84,7 @@ fn targets_follow_the_planner_rules_measured_from_the_positions() {
                 assert!(planner.is_open(c), "UAV {i} targets closed cell {c}");
                 let centre = planner.centre(c);
                 assert!(
-                    sc.world.obstacles.iter().all(|o| !o.contains(centre)),
+                    sc.world().obstacles.iter().all(|o| !o.contains(centre)),
                     "UAV {i} targets cell {c}, whose centre is inside an obstacle"
                 );
                 assert!(
@@ -115,7 +115,7 @@ fn the_fitted_reading_has_no_spacing_no_obstacle_field_and_independent_choices()
         f.scheme = surveil_core::Scheme::CellBased;
         f.duration_s = 1500.0;
     });
-    let c = sc.cells;
+    let c = sc.cells();
     assert!(c.repick_every_step && c.shared_targets && !c.uav_repulsion && !c.obstacle_avoidance);
     let mut sim = Simulation::new(&sc);
     let (mut shared, mut sensed_steps) = (0, 0);
@@ -167,9 +167,9 @@ fn a_coarse_cell_wholly_under_the_disks_has_age_zero() {
         for c in 0..planner.len() {
             let m = planner.members(c);
             if m.iter().all(|&k| grid.inside_now(k as usize)) {
-                assert_eq!(planner.age(c, grid, sc.dt), 0.0, "cell {c}");
+                assert_eq!(planner.age(c, grid, sc.dt()), 0.0, "cell {c}");
                 whole += 1;
-            } else if planner.age(c, grid, sc.dt) > 0.0 {
+            } else if planner.age(c, grid, sc.dt()) > 0.0 {
                 aged += 1;
             }
         }

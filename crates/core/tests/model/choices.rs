@@ -64,7 +64,7 @@ fn a_lane_field_points_each_uav_straight_at_the_side() {
     for (k, force) in f.forces.iter().enumerate() {
         let g = force.goal;
         assert!(
-            (g - DVec2::new(sc.fields.goal_gain, 0.0)).length() < 1e-9,
+            (g - DVec2::new(sc.fields().goal_gain, 0.0)).length() < 1e-9,
             "UAV {k}: {g}"
         );
     }
@@ -87,7 +87,7 @@ fn per_uav_goals_are_points_of_the_side_one_for_each_uav() {
         f.duration_s = 600.0;
     });
     let mut sim = Simulation::new(&sc);
-    let roi = sc.world.roi;
+    let roi = sc.world().roi;
     let mut seen = Vec::new();
     while !sim.finished() {
         sim.step();
@@ -246,7 +246,7 @@ fn a_spread_entry_gives_each_uav_the_middle_of_its_part_of_the_side() {
             f.swarm.uavs = Some(n);
             f.swarm.start = surveil_core::scenario::starts::StartLayout::Spread;
         });
-        let mut ys: Vec<f64> = sc.starts.iter().map(|s| s.y).collect();
+        let mut ys: Vec<f64> = sc.starts().iter().map(|s| s.y).collect();
         ys.sort_by(f64::total_cmp);
         let part = 2000.0 / f64::from(n);
         for (k, y) in ys.iter().enumerate() {
@@ -256,17 +256,17 @@ fn a_spread_entry_gives_each_uav_the_middle_of_its_part_of_the_side() {
             );
         }
         assert!(
-            sc.starts
+            sc.starts()
                 .iter()
                 .all(|s| (s.x - 10.0).abs() < 1e-9 && s.theta == 0.0)
         );
     }
     // A line abreast keeps R_safe between neighbours about the midpoint.
     let line = scenario("paper-two-obstacles", |_| {});
-    let mut ys: Vec<f64> = line.starts.iter().map(|s| s.y).collect();
+    let mut ys: Vec<f64> = line.starts().iter().map(|s| s.y).collect();
     ys.sort_by(f64::total_cmp);
     assert!(
-        (ys[1] - ys[0] - line.fields.safe_radius_m).abs() < 1e-9,
+        (ys[1] - ys[0] - line.fields().safe_radius_m).abs() < 1e-9,
         "{ys:?}"
     );
     // Too many UAVs for the side: refused, naming the count.

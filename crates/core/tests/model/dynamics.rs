@@ -18,8 +18,8 @@ fn the_ground_track_keeps_the_physical_limits_at_every_step() {
             f.duration_s = 3000.0;
             f.swarm.uavs = Some(5);
         });
-        let d = sc.dynamics;
-        let h = sc.dt;
+        let d = sc.dynamics();
+        let h = sc.dt();
         let mut sim = Simulation::new(&sc);
         let n = sc.uavs();
         let mut history: Vec<Vec<_>> = vec![sim.states().iter().map(|s| s.pos()).collect()];

@@ -37,7 +37,7 @@ fn head_on_fires_a_near_miss_and_counts_it() {
             let p = replay.states();
             let d = p[a].pos().distance(p[b].pos());
             assert!(
-                d < sc.events.near_miss(),
+                d < sc.events().near_miss(),
                 "a near miss at {} s with the pair {d} m apart",
                 e.t
             );
@@ -63,8 +63,8 @@ fn head_on_fires_a_near_miss_and_counts_it() {
         closest_first_pass = closest_first_pass.min(p[0].pos().distance(p[1].pos()));
     }
     assert!(
-        closest_first_pass < sc.fields.safe_radius_m
-            && closest_first_pass > sc.metrics.collide_distance_m,
+        closest_first_pass < sc.fields().safe_radius_m
+            && closest_first_pass > sc.metrics().collide_distance_m,
         "the first pass comes inside R_safe and stops short of a collision: {closest_first_pass} m"
     );
 }

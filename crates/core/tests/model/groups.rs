@@ -70,7 +70,7 @@ fn two_groups_keep_their_own_halves() {
         for (s, &g) in sim.states().iter().zip(sim.group_of()) {
             all[g] += 1;
             // A margin for the turns, which overshoot a side by a turn radius or two.
-            let r = sc.groups[g].region;
+            let r = sc.groups()[g].region;
             let grown = surveil_core::world::Region {
                 origin: r.origin - DVec2::splat(150.0),
                 roi: surveil_core::world::Roi {
@@ -134,11 +134,11 @@ fn groups_whose_paths_cross_do_not_collide() {
     // They met: within the collision field's reach of each other, not closer
     // than the collision distance.
     assert!(
-        closest < sc.fields.safe_radius_m,
+        closest < sc.fields().safe_radius_m,
         "closest {closest} m: they never met"
     );
     assert!(
-        closest > sc.metrics.collide_distance_m,
+        closest > sc.metrics().collide_distance_m,
         "closest {closest} m"
     );
 }
@@ -249,23 +249,23 @@ fn a_split_tiles_the_roi_and_shares_the_uavs() {
         f.split = Some(SplitFile { groups: 6 });
     });
     let sc = check(&f);
-    assert_eq!(sc.groups.len(), 6);
+    assert_eq!(sc.groups().len(), 6);
     // 6 = 2 rows × 3 columns; 14 UAVs: 3, 3, 2, 2, 2, 2.
-    let counts: Vec<usize> = sc.groups.iter().map(|g| g.uavs.len()).collect();
+    let counts: Vec<usize> = sc.groups().iter().map(|g| g.uavs.len()).collect();
     assert_eq!(counts, [3, 3, 2, 2, 2, 2]);
     let area: f64 = sc
-        .groups
+        .groups()
         .iter()
         .map(|g| g.region.roi.width * g.region.roi.height)
         .sum();
     assert!((area - 2000.0 * 2000.0).abs() < 1e-6, "{area}");
-    for g in &sc.groups {
+    for g in sc.groups() {
         assert!((g.region.roi.width - 2000.0 / 3.0).abs() < 1e-9);
         assert!((g.region.roi.height - 1000.0).abs() < 1e-9);
         // Each group starts on a lattice inside its own tile.
         for id in g.uavs.clone() {
             assert!(
-                g.region.contains(sc.starts[id].pos()),
+                g.region.contains(sc.starts()[id].pos()),
                 "{} UAV {id}",
                 g.name
             );

@@ -35,7 +35,7 @@ fn a_lost_uav_leaves_the_fields_and_the_formation_counts_the_rest() {
     // same formula over their positions, normalised by N − 1 = 4.
     let positions: Vec<DVec2> = f.states.iter().map(|s| s.pos()).collect();
     let mut alone = vec![Forces::default(); 5];
-    swarm_fields(&positions, &sc.fields, &mut alone);
+    swarm_fields(&positions, sc.fields(), &mut alone);
     for (got, want) in f.forces.iter().zip(&alone) {
         assert_eq!(
             (got.collision, got.formation),
@@ -114,8 +114,8 @@ fn no_fly(grace: f64) -> Scenario {
 #[test]
 fn a_zone_over_the_swarm_pushes_its_uavs_out_within_the_grace() {
     let sc = no_fly(60.0);
-    let zone = sc.world.obstacles.len() - 1;
-    assert!(sc.world.obstacles[zone].is_zone());
+    let zone = sc.world().obstacles.len() - 1;
+    assert!(sc.world().obstacles[zone].is_zone());
     let mut sim = Simulation::new(&sc);
     let mut caught = Vec::new();
     while !sim.finished() {
@@ -126,7 +126,7 @@ fn a_zone_over_the_swarm_pushes_its_uavs_out_within_the_grace() {
             .states
             .iter()
             .zip(&f.ids)
-            .filter(|(s, _)| sc.world.obstacles[zone].contains(s.pos()))
+            .filter(|(s, _)| sc.world().obstacles[zone].contains(s.pos()))
             .map(|(_, &id)| id)
             .collect();
         if (t - 60.0).abs() < 1e-9 {

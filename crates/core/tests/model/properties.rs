@@ -79,14 +79,14 @@ fn random_scenarios_keep_their_invariants_at_every_step() {
             continue;
         };
         flown += 1;
-        let d = sc.dynamics;
-        let h = sc.dt;
-        let (w, ht) = (sc.world.roi.width, sc.world.roi.height);
-        let margin = 2.0 * 2.0 * d.min_turn_radius(d.max_speed) + sc.fields.safe_radius_m;
+        let d = sc.dynamics();
+        let h = sc.dt();
+        let (w, ht) = (sc.world().roi.width, sc.world().roi.height);
+        let margin = 2.0 * 2.0 * d.min_turn_radius(d.max_speed) + sc.fields().safe_radius_m;
         // A cell counts when its centre is in a disk: each disk holds at most
         // the cells of a disk one cell wider.
         let disks =
-            sc.uavs() as f64 * std::f64::consts::PI * (sc.sensing.rc_m + sc.world.cell).powi(2);
+            sc.uavs() as f64 * std::f64::consts::PI * (sc.sensing().rc_m + sc.world().cell).powi(2);
         let mut sim = Simulation::new(&sc);
         let mut prev = sim.states().to_vec();
         let mut coverage = 0.0;
@@ -98,7 +98,7 @@ fn random_scenarios_keep_their_invariants_at_every_step() {
             let t = sim.time();
             let at = format!(
                 "case {case} ({} {} UAVs), step {step}",
-                sc.scheme,
+                sc.scheme(),
                 sc.uavs()
             );
             for (s, p) in sim.states().iter().zip(&prev) {

@@ -137,8 +137,8 @@ fn age_seeking_flies_both_layouts_safely_never_back_to_the_same_side() {
         let mut sim = Simulation::new(&scenario(layout, |f| {
             f.scheme = surveil_core::Scheme::AgeSeeking
         }));
-        assert_eq!(sim.scenario().scheme, Scheme::AgeSeeking);
-        let entry = sim.scenario().world.entry;
+        assert_eq!(sim.scenario().scheme(), Scheme::AgeSeeking);
+        let entry = sim.scenario().world().entry;
         sim.run_to_end();
         let s = sim.summary();
         assert_eq!(s.safety.collisions, 0, "{layout}");

@@ -83,15 +83,15 @@ pub enum Command {
 
 /// `compare`'s schemes when `--schemes` is not given: the library's list.
 fn default_schemes() -> Vec<String> {
-    use surveil::named::Named;
+    use surveil_core::named::Named;
     surveil::experiments::compare::DEFAULT_SCHEMES
         .iter()
         .map(|s| s.name().to_string())
         .collect()
 }
 
-fn parse_scheme(s: &str) -> Result<surveil::Scheme, surveil::named::UnknownName> {
-    use surveil::named::Named;
+fn parse_scheme(s: &str) -> Result<surveil::Scheme, surveil_core::named::UnknownName> {
+    use surveil_core::named::Named;
     surveil::Scheme::parse(s)
 }
 
@@ -202,7 +202,7 @@ pub struct PaceArgs {
     /// terminal: space pauses and resumes, + and - double and halve the pace,
     /// q ends the run as Ctrl-C does.
     #[arg(long, value_name = "X|max")]
-    pub pace: Option<surveil::driver::Pace>,
+    pub pace: Option<surveil_core::driver::Pace>,
 }
 
 #[derive(Debug, Clone, Args)]

@@ -5,9 +5,9 @@
 use crate::cli::{BenchArgs, OnOff};
 use crate::output::{Stop, say, write_atomic};
 use anyhow::{Result, bail};
-use surveil::driver::threads;
 use surveil::experiments::bench;
 use surveil::experiments::performance::{self as report, Target};
+use surveil_core::driver::threads;
 
 /// `surveil bench`.
 pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
@@ -53,7 +53,7 @@ pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
 
 /// The throughput table over `--sizes` (`None`: stopped).
 fn sizes(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
-    let max = surveil::scenario::MAX_UAVS;
+    let max = surveil_core::scenario::MAX_UAVS;
     if args.sizes.is_empty() {
         bail!("--sizes needs at least one UAV count");
     }
@@ -100,7 +100,7 @@ fn sizes(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
 
 /// The pacing table over `--pace` (the document's default paces when none).
 fn pace(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
-    let [lo, hi] = surveil::driver::PACE_RANGE;
+    let [lo, hi] = surveil_core::driver::PACE_RANGE;
     if let Some(x) = args.pace.iter().find(|x| !(lo..=hi).contains(*x)) {
         bail!("--pace {x}: a pace is from {lo} to {hi} sim seconds per wall second");
     }
@@ -121,7 +121,7 @@ fn pace(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
         }
         rows.push(row);
     }
-    Ok(Some(report::pace_section(&rows, &sc.name, args.seconds)))
+    Ok(Some(report::pace_section(&rows, sc.name(), args.seconds)))
 }
 
 /// The speed targets, each measured (`None`: stopped).
@@ -160,7 +160,7 @@ fn targets(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
         if !args.quiet {
             eprintln!(
                 "  {}, {} UAVs, {t} thread(s): {:.2} M UAV-steps/s",
-                sc.name,
+                sc.name(),
                 sc.uavs(),
                 row.uav_steps_per_s() / 1e6
             );

@@ -8,10 +8,10 @@ use crate::sinks::Recording;
 use anyhow::{Context, Result, bail};
 use std::sync::Arc;
 use surveil::Scheme;
-use surveil::driver::{Control, Pace};
 use surveil::experiments::compare::{self, CompareOptions};
-use surveil::named::Named;
 use surveil::viz::VizOptions;
+use surveil_core::driver::{Control, Pace};
+use surveil_core::named::Named;
 
 /// `surveil compare`.
 pub fn compare(args: &CompareArgs, stop: &Stop) -> Result<i32> {
@@ -50,9 +50,9 @@ pub fn compare(args: &CompareArgs, stop: &Stop) -> Result<i32> {
         eprintln!(
             "flying {} schemes on {} ({} UAVs, {:.0} s) in parallel…",
             schemes.len(),
-            sc.name,
+            sc.name(),
             sc.uavs(),
-            sc.duration
+            sc.duration()
         );
     }
     let pace = recording.pace(&args.pace);

@@ -5,7 +5,7 @@ use crate::cli::MergeArgs;
 use crate::output::write_atomic;
 use anyhow::{Context, Result, bail};
 use surveil::experiments::merge::{self, shards_of};
-use surveil::scenario::builtin;
+use surveil_core::scenario::builtin;
 
 /// `surveil merge`.
 pub fn merge(args: &MergeArgs) -> Result<i32> {

@@ -8,12 +8,12 @@ use crate::sinks::Recording;
 use anyhow::{Result, anyhow, bail};
 use std::sync::Arc;
 use surveil::Scenario;
-use surveil::driver::{Control, Pace};
 use surveil::experiments::table::Table;
-use surveil::metrics::{Summary, TimeSample};
 use surveil::session::{self, RunOptions};
-use surveil::sim::actions::{ActionLog, Replayer};
 use surveil::viz::{VizOptions, default_log_every};
+use surveil_core::driver::{Control, Pace};
+use surveil_core::metrics::{Summary, TimeSample};
+use surveil_core::sim::actions::{ActionLog, Replayer};
 
 /// `surveil run`.
 pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {

@@ -2,7 +2,7 @@
 
 use crate::output::{plural, say};
 use anyhow::Result;
-use surveil::scenario::builtin;
+use surveil_core::scenario::builtin;
 
 /// `surveil scenarios [--dump NAME]`.
 pub fn scenarios(dump: Option<&str>) -> Result<i32> {
@@ -22,9 +22,9 @@ pub fn scenarios(dump: Option<&str>) -> Result<i32> {
                 say!(
                     "{name:<24} {}, {}, {}: {}",
                     plural(sc.uavs(), "UAV"),
-                    plural(sc.world.obstacles.len(), "obstacle"),
-                    sc.scheme,
-                    sc.description
+                    plural(sc.world().obstacles.len(), "obstacle"),
+                    sc.scheme(),
+                    sc.description()
                 );
             }
         }

@@ -4,9 +4,9 @@ use crate::cli::SensitivityArgs;
 use crate::load;
 use crate::output::{Stop, say, write_atomic};
 use anyhow::{Context, Result, bail};
-use surveil::batch::sensitivity::{Study, StudyFile};
-use surveil::batch::sweep::{self, Shard};
 use surveil::experiments::sensitivity as report;
+use surveil_core::batch::sensitivity::{Study, StudyFile};
+use surveil_core::batch::sweep::{self, Shard};
 
 /// `surveil sensitivity`.
 pub fn sensitivity(args: &SensitivityArgs, stop: &Stop) -> Result<i32> {

@@ -11,7 +11,7 @@ use surveil::experiments::plots::{Series, line_chart};
 use surveil::experiments::size::{Found, Row, Sizing};
 use surveil::experiments::sweep::Shard;
 use surveil::experiments::table::Table;
-use surveil::scenario::builtin;
+use surveil_core::scenario::builtin;
 
 /// `surveil size`.
 pub fn size(args: &SizeArgs, stop: &Stop) -> Result<i32> {
@@ -24,7 +24,7 @@ pub fn size(args: &SizeArgs, stop: &Stop) -> Result<i32> {
             args.share
         );
     }
-    let max = surveil::scenario::MAX_UAVS as u32;
+    let max = surveil_core::scenario::MAX_UAVS as u32;
     if args.min_uavs == 0 || args.min_uavs > args.max_uavs || args.max_uavs > max {
         bail!(
             "--min-uavs {} --max-uavs {}: give 1 ≤ min ≤ max ≤ {max}",
@@ -120,10 +120,10 @@ fn scan_shard(
     let out = std::sync::Mutex::new(vec![None; mine.len()]);
     surveil::experiments::queue::run_indexed(mine.len(), threads, &|| stop.any(), &|k| {
         let mut sim = surveil::Simulation::new(&scenarios[k]);
-        let Ok(_) = surveil::driver::drive(
+        let Ok(_) = surveil_core::driver::drive(
             &mut sim,
-            &mut surveil::driver::Drive::headless(&|| stop.any()),
-            &mut surveil::driver::NoFrames,
+            &mut surveil_core::driver::Drive::headless(&|| stop.any()),
+            &mut surveil_core::driver::NoFrames,
         );
         let v = sizing.target.read(&sim.summary(), sim.samples());
         if let Ok(mut out) = out.lock() {

@@ -5,7 +5,7 @@ use crate::load;
 use crate::output::{Stop, check_writable, say, write_atomic};
 use anyhow::{Context, Result, bail};
 use surveil::experiments::sweep::{self, Grid, MAX_RUNS, Shard};
-use surveil::scenario::builtin;
+use surveil_core::scenario::builtin;
 
 /// `--seeds`: a list `1,2,5` or an inclusive range `1..10`.
 pub fn parse_seeds(s: &str) -> Result<Vec<u64>> {

@@ -12,9 +12,9 @@ pub fn validate(files: &[String]) -> Result<i32> {
         match load::scenario(Some(f), &Overrides::default()) {
             Ok(sc) => say!(
                 "{f}: ok ({}, {} UAVs, {} obstacles)",
-                sc.name,
+                sc.name(),
                 sc.uavs(),
-                sc.world.obstacles.len()
+                sc.world().obstacles.len()
             ),
             Err(e) => {
                 bad += 1;

@@ -3,8 +3,8 @@
 //! Figure 12 (the cell-based method the least).
 
 use super::{Claim, Inputs, LAYOUT_NAMES, Layout, Role, THREE, verdict};
-use crate::swarm::schedule::Scheme;
 use std::fmt::Write as _;
+use surveil_core::swarm::schedule::Scheme;
 
 /// The schemes of `values` from the largest value to the smallest, as `a (x) > b (y) > …`.
 fn ranking(values: &[(Scheme, f64)], unit: &str) -> String {

@@ -1,8 +1,8 @@
 //! The claims on the time to 90 % coverage (Figure 11).
 
 use super::{Claim, Inputs, LAYOUT_NAMES, Layout, Role, T90, THREE, verdict};
-use crate::swarm::schedule::Scheme;
 use std::fmt::Write as _;
+use surveil_core::swarm::schedule::Scheme;
 
 /// Claim 4, Figure 11: every scheme reaches 90 %; the time falls as the speed
 /// rises; composite is fastest at every speed; larger groups take longer.

@@ -7,8 +7,8 @@ use crate::experiments::reproduce::ReproduceError;
 use crate::experiments::reproduce::claims;
 use crate::experiments::reproduce::runs::{LOSSES, RunSpec, mean_sd};
 use crate::experiments::table::Table;
-use crate::swarm::schedule::Scheme;
 use crate::viz::colors;
+use surveil_core::swarm::schedule::Scheme;
 
 impl Figures<'_> {
     /// The robustness figure: 6 composite UAVs losing none, one and two at a
