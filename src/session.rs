@@ -137,6 +137,7 @@ pub fn run(
         control: opts.control.as_deref(),
         progress: Some(&mut report),
         steer: opts.replay.is_some().then_some(&mut steer as _),
+        clock: surveil_core::Clock::real(),
     };
     let Some(rec) = rec else {
         let Ok(done) = drive(&mut sim, &mut how, &mut NoFrames);

@@ -189,6 +189,7 @@ pub fn pace(
         control: None,
         progress: None,
         steer: None,
+        clock: surveil_core::Clock::real(),
     };
     let mut sink = Arrivals::default();
     let started = Instant::now();

@@ -142,6 +142,7 @@ pub fn compare(
                         control: opts.control,
                         progress: None,
                         steer: None,
+                        clock: surveil_core::Clock::real(),
                     };
                     let busy = match rec {
                         Some(rec) => {

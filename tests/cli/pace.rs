@@ -1,39 +1,41 @@
-//! `--pace`: a paced run and a paced compare take at least the wall time
-//! their pace asks (a lower bound: the sleep makes it, a busy machine cannot
-//! break it), and a bad pace is refused.
+//! `--pace`: a paced run and a paced compare fly to the end and say so, and
+//! a bad pace is refused. That a pace takes its wall time, that a pause
+//! stops the sim and `+` doubles the pace is tested exactly in the core, on
+//! a mock clock (`crates/core/src/driver/tests.rs`): nothing here measures time.
 
 use crate::common;
 
-/// `--pace`: a paced run takes at least its sim time over the pace in wall
-/// time (it sleeps to the schedule); `--no-viz` alone runs as fast as it can.
 #[test]
-fn pace_slows_run_and_compare_to_the_asked_rate() {
+fn a_paced_run_and_compare_fly_to_the_end_and_a_bad_pace_is_refused() {
     let dir = common::tmp("cli-pace");
-    let timed = |args: &[&str]| {
-        let t = std::time::Instant::now();
-        common::surveil(&dir, args);
-        t.elapsed().as_secs_f64()
-    };
-    let paced = timed(&[
-        "run",
-        "--pace",
-        "100",
-        "--duration",
-        "300",
-        "--no-viz",
-        "-q",
-    ]);
-    assert!(paced >= 2.9, "300 s at 100× took {paced} s");
-    let compared = timed(&[
-        "compare",
-        "--pace",
-        "100",
-        "--duration",
-        "300",
-        "--no-viz",
-        "-q",
-    ]);
-    assert!(compared >= 2.9, "compare: 300 s at 100× took {compared} s");
+    for command in ["run", "compare"] {
+        let out = common::output(
+            &dir,
+            &[
+                command,
+                "--pace",
+                "1000",
+                "--duration",
+                "60",
+                "--no-viz",
+                "--metrics",
+                "m.json",
+            ],
+        );
+        assert!(out.status.success(), "{command}: {out:?}");
+        // run: one JSON object; compare: one JSON line per scheme. Each flown to 60 s.
+        let text = std::fs::read_to_string(dir.join("m.json")).unwrap();
+        let runs: Vec<serde_json::Value> = match serde_json::from_str(&text) {
+            Ok(one) => vec![one],
+            Err(_) => text.lines().map(|l| serde_json::from_str(l).unwrap()).collect(),
+        };
+        assert_eq!(runs.len(), if command == "run" { 1 } else { 5 }, "{text}");
+        for m in runs {
+            assert_eq!(m["duration_s"], 60.0, "{command}: {m}");
+            assert_eq!(m["interrupted"], false, "{command}: {m}");
+        }
+        assert!(!text.is_empty(), "{command}");
+    }
     for bad in ["0", "fast", "1e9"] {
         let out = common::output(&dir, &["run", "--pace", bad, "--no-viz"]);
         assert_eq!(out.status.code(), Some(2), "--pace {bad}");

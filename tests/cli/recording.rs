@@ -191,14 +191,23 @@ fn metrics(path: &std::path::Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
-/// Sends `signal` to `child` after `delay` and waits for it to exit (a hang
-/// guard of [`HANG_GUARD`] turns a run that ignores it into a failure).
-fn signal_after(
+/// Sends `signal` to `child` once `ready()` holds (the run is under way) and
+/// waits for it to exit; the waits are hang guards of [`HANG_GUARD`], which
+/// turn a run that never starts or ignores the signal into a failure.
+fn signal_when(
     child: &mut std::process::Child,
     signal: &str,
-    delay: Duration,
+    ready: impl Fn() -> bool,
 ) -> std::process::ExitStatus {
-    std::thread::sleep(delay);
+    let at = Instant::now();
+    while !ready() {
+        assert!(at.elapsed() < HANG_GUARD, "the run never got under way");
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the run ended before the signal"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
     let sent = Command::new("kill")
         .args([format!("-{signal}"), child.id().to_string()])
         .status()
@@ -215,6 +224,11 @@ fn signal_after(
         );
         std::thread::sleep(Duration::from_millis(50));
     }
+}
+
+/// Whether `path` holds more than `bytes` bytes: a recording under way.
+fn grown(path: std::path::PathBuf, bytes: u64) -> impl Fn() -> bool {
+    move || std::fs::metadata(&path).is_ok_and(|m| m.len() > bytes)
 }
 
 fn decode(path: &std::path::Path) -> Inventory {
@@ -255,7 +269,7 @@ fn default_run_saves_surveil_rrd_and_says_how_to_open_it() {
 #[test]
 fn ctrl_c_finalises_the_recording_and_the_metrics_and_exits_130() {
     let (dir, mut child) = long_run("sigint", &["--save", "i.rrd", "--metrics", "m.json"]);
-    let status = signal_after(&mut child, "INT", Duration::from_millis(1500));
+    let status = signal_when(&mut child, "INT", grown(dir.join("i.rrd"), 100_000));
     assert_eq!(status.code(), Some(130));
     let m = metrics(&dir.join("m.json"));
     assert_eq!(m["interrupted"], true);
@@ -340,7 +354,7 @@ fn sigterm_finalises_the_outputs_and_exits_143() {
             "t.csv",
         ],
     );
-    let status = signal_after(&mut child, "TERM", Duration::from_millis(1500));
+    let status = signal_when(&mut child, "TERM", grown(dir.join("t.rrd"), 100_000));
     assert_eq!(status.code(), Some(143));
     let m = metrics(&dir.join("m.json"));
     assert_eq!(m["interrupted"], true);
@@ -574,7 +588,7 @@ fn web_serves_the_viewer_and_the_stream_and_keeps_the_page_until_ctrl_c() {
     );
     // The stream's port listens.
     std::net::TcpStream::connect(("127.0.0.1", grpc)).expect("the gRPC stream listens");
-    let status = signal_after(&mut child, "INT", Duration::from_millis(100));
+    let status = signal_when(&mut child, "INT", || true);
     assert_eq!(status.code(), Some(130));
     let err = {
         let mut e = String::new();

@@ -1,8 +1,9 @@
 //! The keys of a paced live run, driven for real: the binary runs in a
-//! pseudo-terminal (openpty) with `--web` as its live sink; space pauses (sim
-//! time stops advancing on the status line) and resumes, `+` doubles the pace,
-//! and `q` ends the run as Ctrl-C does (exit 130, the metrics written with
-//! `interrupted`, the recording finalised).
+//! pseudo-terminal (openpty) with `--web` as its live sink; space pauses and
+//! resumes, `+` doubles the pace, and `q` ends the run as Ctrl-C does (exit
+//! 130, the metrics written with `interrupted`, the recording finalised). No
+//! timing is asserted: the waits are hang guards (what a pause does to the
+//! sim time is the core's mock-clock tests').
 
 use crate::common;
 
@@ -49,15 +50,6 @@ fn free_port() -> u16 {
         .local_addr()
         .unwrap()
         .port()
-}
-
-/// The last sim time the status line showed, and the text since `from`.
-fn last_time(screen: &Mutex<String>, from: usize) -> (Option<u64>, String) {
-    let text = screen.lock().unwrap()[from..].to_string();
-    let t = text
-        .rmatch_indices("t = ")
-        .find_map(|(i, _)| text[i + 4..].split(' ').next()?.parse().ok());
-    (t, text)
 }
 
 /// Waits up to `secs` for `pred` over the screen; returns the screen's length then.
@@ -129,23 +121,13 @@ fn space_pauses_plus_speeds_up_and_q_ends_the_run_in_a_real_terminal() {
     wait_for(&screen, 20, |s| {
         s.contains("[space] pause") && s.contains("20×")
     });
-    // Pause: the sim time on the status line stops.
+    // The keys: space pauses and resumes, + doubles the pace. That a pause
+    // stops the sim time and a pace change holds is tested exactly in the
+    // core on a mock clock; here only that each key reaches the run.
     master.write_all(b" ").unwrap();
     let from = wait_for(&screen, 5, |s| s.contains("PAUSED"));
-    std::thread::sleep(Duration::from_millis(300));
-    let (paused_at, _) = last_time(&screen, 0);
-    std::thread::sleep(Duration::from_millis(2500));
-    let (still, text) = last_time(&screen, 0);
-    assert_eq!(paused_at, still, "sim time moved while paused: {text}");
-    assert!(!last_time(&screen, from).1.contains("running"), "{text}");
-    // Resume, then double the pace.
     master.write_all(b" ").unwrap();
-    std::thread::sleep(Duration::from_millis(2500));
-    let (resumed, text) = last_time(&screen, 0);
-    assert!(
-        resumed > still,
-        "sim time did not move after resuming: {text}"
-    );
+    wait_for(&screen, 5, |s| s[from..].contains("running"));
     master.write_all(b"+").unwrap();
     wait_for(&screen, 5, |s| s.contains("40×"));
     // q ends the run as Ctrl-C does.

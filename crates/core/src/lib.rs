@@ -59,8 +59,8 @@ pub mod world;
 
 pub use coverage::region_cells;
 pub use driver::{
-    Cadence, Control, Drive, FrameSink, Frames, NoFrames, Outcome, Pace, PaceReport, Progress,
-    drive,
+    Cadence, Clock, Control, Drive, FrameSink, Frames, NoFrames, Outcome, Pace, PaceReport,
+    Progress, drive,
 };
 pub use metrics::{EventKind, Summary, TimeSample};
 pub use named::{Named, UnknownName};

@@ -7,10 +7,12 @@
 //! knows nothing of Rerun, threads or files; sinks bring those.
 
 mod cadence;
+mod clock;
 mod pace;
 pub mod threads;
 
 pub use cadence::Cadence;
+pub use clock::{Clock, MockHand};
 pub use pace::{Control, PACE_RANGE, Pace, PaceReport, Pacer};
 
 use crate::sim::{Frame, Simulation};
@@ -86,6 +88,9 @@ pub struct Drive<'a> {
     /// Called before every step, with the simulation (a replayed action
     /// log gives its orders); false ends the run there.
     pub steer: Option<&'a mut (dyn FnMut(&mut Simulation) -> bool + Send)>,
+    /// The wall clock the pace, the progress calls and the outcome's times
+    /// are read on ([`Clock::real`]; a test hands a [`Clock::mock`]).
+    pub clock: Clock,
 }
 
 impl<'a> Drive<'a> {
@@ -98,6 +103,7 @@ impl<'a> Drive<'a> {
             control: None,
             progress: None,
             steer: None,
+            clock: Clock::real(),
         }
     }
 }
@@ -139,10 +145,11 @@ pub fn drive<S: FrameSink>(
     how: &mut Drive,
     sink: &mut S,
 ) -> Result<Outcome, S::Error> {
-    let started = Instant::now();
+    let clock = how.clock.clone();
+    let started = clock.now();
     let control = how.control;
     let pace = control.map_or(how.pace, Control::pace);
-    let mut pacer = Pacer::new(pace, sim.time());
+    let mut pacer = Pacer::new(clock.clone(), pace, sim.time());
     let paced = control.is_some() || pace != Pace::Max;
     let mut frames = 0u64;
     let stop = how.stop;
@@ -151,7 +158,7 @@ pub fn drive<S: FrameSink>(
         sink.frame(sim.frame(c.grid_due(frames)))?;
         frames += 1;
     }
-    let mut last_report = Instant::now();
+    let mut last_report = clock.now();
     // Nothing looks at the run between its steps: they may go in batches.
     let batched = how.cadence.is_none() && how.steer.is_none() && !paced;
     while !sim.finished() && !halted() {
@@ -177,9 +184,9 @@ pub fn drive<S: FrameSink>(
         }
         let due = batched
             || sim.step_count().is_multiple_of(PROGRESS_STEPS)
-            || (paced && last_report.elapsed() > Duration::from_millis(250));
+            || (paced && clock.now().saturating_sub(last_report) > Duration::from_millis(250));
         if due && let Some(progress) = how.progress.as_mut() {
-            last_report = Instant::now();
+            last_report = clock.now();
             progress(&Progress {
                 t: sim.time(),
                 step: sim.step_count(),
@@ -192,7 +199,7 @@ pub fn drive<S: FrameSink>(
         sink.last(sim.frame(true))?;
         frames += 1;
     }
-    let wall = started.elapsed();
+    let wall = clock.now().saturating_sub(started);
     Ok(Outcome {
         busy_s: wall.saturating_sub(pacer.idle()).as_secs_f64(),
         wall_s: wall.as_secs_f64(),
@@ -202,14 +209,4 @@ pub fn drive<S: FrameSink>(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_headless_run_looks_at_its_stop_signal_every_50_ms_of_work() {
-        assert_eq!(headless_steps(6), 64 * PROGRESS_STEPS);
-        assert_eq!(headless_steps(1000), 98);
-        assert_eq!(headless_steps(100_000), 1);
-        assert_eq!(headless_steps(0), 64 * PROGRESS_STEPS);
-    }
-}
+mod tests;

@@ -3,10 +3,11 @@
 //! a run, and the [`Pacer`] that sleeps the simulation thread to a wall-clock
 //! schedule (sleeps, never busy waits).
 
+use super::Clock;
 use std::fmt;
 use std::str::FromStr;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// Simulated seconds per wall-clock second.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -131,13 +132,15 @@ const SLICE: Duration = Duration::from_millis(50);
 /// afresh) instead of catching up in a burst.
 const MAX_DEBT: Duration = Duration::from_secs(1);
 
-/// Sleeps the simulation thread to the wall-clock schedule of a pace.
+/// Sleeps the simulation thread to the wall-clock schedule of a pace, on
+/// the run's [`Clock`].
 #[derive(Debug)]
 pub struct Pacer {
+    clock: Clock,
     pace: Pace,
     /// Wall time and sim time the schedule counts from.
-    origin: (Instant, f64),
-    started: Instant,
+    origin: (Duration, f64),
+    started: Duration,
     start_t: f64,
     /// Wall time spent sleeping or paused.
     idle: Duration,
@@ -146,10 +149,11 @@ pub struct Pacer {
 }
 
 impl Pacer {
-    /// A pacer starting now at sim time `t`.
-    pub fn new(pace: Pace, t: f64) -> Self {
-        let now = Instant::now();
+    /// A pacer starting now on `clock` at sim time `t`.
+    pub fn new(clock: Clock, pace: Pace, t: f64) -> Self {
+        let now = clock.now();
         Self {
+            clock,
             pace,
             origin: (now, t),
             started: now,
@@ -166,7 +170,7 @@ impl Pacer {
     }
 
     fn rebase(&mut self, t: f64) {
-        self.origin = (Instant::now(), t);
+        self.origin = (self.clock.now(), t);
     }
 
     /// Waits until sim time `t` is due: while `control` says paused, until it
@@ -180,11 +184,11 @@ impl Pacer {
                 self.rebase(t);
             }
             if c.paused() {
-                let since = Instant::now();
+                let since = self.clock.now();
                 while c.paused() && !stop() && !c.quitting() {
-                    std::thread::sleep(SLICE);
+                    self.clock.sleep(SLICE);
                 }
-                let paused = since.elapsed();
+                let paused = self.clock.now().saturating_sub(since);
                 self.idle += paused;
                 self.paused_for += paused;
                 self.rebase(t);
@@ -195,7 +199,7 @@ impl Pacer {
         };
         let due = self.origin.0 + Duration::from_secs_f64(((t - self.origin.1) / rate).max(0.0));
         loop {
-            let now = Instant::now();
+            let now = self.clock.now();
             if now >= due {
                 let late = now - due;
                 if late > MAX_DEBT {
@@ -204,9 +208,9 @@ impl Pacer {
                 }
                 return;
             }
-            std::thread::sleep((due - now).min(SLICE));
+            self.clock.sleep((due - now).min(SLICE));
             // What the sleep took, not what it asked: it overshoots a little.
-            self.idle += now.elapsed();
+            self.idle += self.clock.now().saturating_sub(now);
             if stop()
                 || control.is_some_and(|c| c.paused() || c.quitting() || c.pace() != self.pace)
             {
@@ -217,7 +221,11 @@ impl Pacer {
 
     /// How the run keeps up at sim time `t`.
     pub fn report(&self, t: f64, control: Option<&Control>) -> PaceReport {
-        let wall = self.started.elapsed().saturating_sub(self.paused_for);
+        let wall = self
+            .clock
+            .now()
+            .saturating_sub(self.started)
+            .saturating_sub(self.paused_for);
         let achieved = if wall.as_secs_f64() > 0.0 {
             (t - self.start_t) / wall.as_secs_f64()
         } else {
@@ -227,7 +235,7 @@ impl Pacer {
             Pace::Rate(rate) => {
                 let due =
                     self.origin.0 + Duration::from_secs_f64(((t - self.origin.1) / rate).max(0.0));
-                Instant::now().saturating_duration_since(due)
+                self.clock.now().saturating_sub(due)
             }
             Pace::Max => Duration::ZERO,
         };
