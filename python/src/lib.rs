@@ -22,5 +22,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(scenario::builtin_names, m)?)?;
     m.add_function(wrap_pyfunction!(simulation::replay_json, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    // The metrics' keys that measure the machine (the core's one list).
+    m.add("TIMING_KEYS", surveil_core::metrics::TIMING_KEYS.to_vec())?;
     Ok(())
 }

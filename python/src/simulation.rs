@@ -207,9 +207,10 @@ impl Simulation {
             return Err(steer_err(format!("k = {k}: from 1 to 64 blocks a side")));
         }
         let sim = self.sim();
-        let v = sim
-            .coverage()
-            .map_or_else(|| vec![0.0; k * k], |g| g.block_ages(k, sim.scenario().dt()));
+        let v = sim.coverage().map_or_else(
+            || vec![0.0; k * k],
+            |g| g.block_ages(k, sim.scenario().dt()),
+        );
         Ok(PyArray2::from_owned_array(
             py,
             Array2::from_shape_vec((k, k), v).unwrap_or_default(),

@@ -10,7 +10,7 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-TIMING = ("wall_time_s", "uav_steps_per_s")
+from surveil._core import TIMING_KEYS as TIMING
 
 
 def binary() -> str:

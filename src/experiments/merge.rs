@@ -67,12 +67,7 @@ pub struct Merged {
 /// A line's content without its timing keys, for telling a re-flown run
 /// (the same results) from a clash (other results).
 fn results(text: &str) -> serde_json::Value {
-    let mut v: serde_json::Value = serde_json::from_str(text).unwrap_or_default();
-    if let Some(m) = v.as_object_mut() {
-        m.remove("wall_time_s");
-        m.remove("uav_steps_per_s");
-    }
-    v
+    surveil_core::metrics::without_timing(serde_json::from_str(text).unwrap_or_default())
 }
 
 /// Puts `lines` in grid order; `total` (the grid's size, if known) finds

@@ -66,9 +66,9 @@ fn run_no_viz_writes_metrics_json_and_timeseries_csv() {
         "incursions",
         "bank_saturation_fraction",
         "max_turn_rate_ratio",
-        "wall_time_s",
-        "uav_steps_per_s",
-    ];
+    ]
+    .into_iter()
+    .chain(surveil_core::metrics::TIMING_KEYS);
     for k in keys {
         assert!(m.get(k).is_some(), "metrics lack {k}");
     }
@@ -274,12 +274,9 @@ fn params_fly_a_scenario_under_a_profile() {
         ];
         args.extend(extra);
         common::surveil(&dir, &args);
-        let mut v: serde_json::Value =
+        let v: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(dir.join(out)).unwrap()).unwrap();
-        let m = v.as_object_mut().unwrap();
-        m.remove("wall_time_s");
-        m.remove("uav_steps_per_s");
-        v
+        surveil_core::metrics::without_timing(v)
     };
     let plain = metrics(&[], "a.json");
     // The default is the built-in `article`: the same run; the built-in

@@ -27,7 +27,10 @@ fn a_paced_run_and_compare_fly_to_the_end_and_a_bad_pace_is_refused() {
         let text = std::fs::read_to_string(dir.join("m.json")).unwrap();
         let runs: Vec<serde_json::Value> = match serde_json::from_str(&text) {
             Ok(one) => vec![one],
-            Err(_) => text.lines().map(|l| serde_json::from_str(l).unwrap()).collect(),
+            Err(_) => text
+                .lines()
+                .map(|l| serde_json::from_str(l).unwrap())
+                .collect(),
         };
         assert_eq!(runs.len(), if command == "run" { 1 } else { 5 }, "{text}");
         for m in runs {

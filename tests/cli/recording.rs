@@ -419,12 +419,7 @@ fn run_gives_the_same_metrics_on_one_thread_and_on_two() {
         .memory()
         .unwrap();
     let two = run(&sc, Some(rec), &opts, &|| false, &|_| {}).unwrap();
-    let strip = |mut s: surveil::Summary| {
-        s.timing.wall_time_s = 0.0;
-        s.timing.uav_steps_per_s = 0.0;
-        s
-    };
-    assert_eq!(strip(one.summary), strip(two.summary));
+    assert_eq!(one.summary.results(), two.summary.results());
     assert_eq!(one.samples, two.samples);
 }
 
@@ -471,12 +466,12 @@ fn log_every_sets_the_frame_rate_and_not_the_physics() {
             "{}",
             String::from_utf8_lossy(&out.stderr)
         );
-        let mut m: serde_json::Value = serde_json::from_str(
-            &std::fs::read_to_string(dir.join(format!("{name}.json"))).unwrap(),
-        )
-        .unwrap();
-        m.as_object_mut().unwrap().remove("wall_time_s");
-        m.as_object_mut().unwrap().remove("uav_steps_per_s");
+        let m = surveil_core::metrics::without_timing(
+            serde_json::from_str(
+                &std::fs::read_to_string(dir.join(format!("{name}.json"))).unwrap(),
+            )
+            .unwrap(),
+        );
         (decode(&dir.join(format!("{name}.rrd")))["world/uavs"].1, m)
     };
     let (fast, m_fast) = run("0.5", "fast");

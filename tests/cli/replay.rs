@@ -33,11 +33,8 @@ fn episode() -> (String, serde_json::Value) {
     (st.log().to_jsonl(), m)
 }
 
-fn untimed(mut v: serde_json::Value) -> serde_json::Value {
-    for k in ["wall_time_s", "uav_steps_per_s"] {
-        v.as_object_mut().unwrap().remove(k);
-    }
-    v
+fn untimed(v: serde_json::Value) -> serde_json::Value {
+    surveil_core::metrics::without_timing(v)
 }
 
 #[test]

@@ -13,12 +13,9 @@ fn run_threads_flag_does_not_change_the_metrics() {
         let mut args: Vec<&str> = args.split(' ').collect();
         args.extend([&file, "--threads", threads]);
         common::surveil(&dir, &args);
-        let mut v: serde_json::Value =
+        let v: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(dir.join(&file)).unwrap()).unwrap();
-        let m = v.as_object_mut().unwrap();
-        m.remove("wall_time_s");
-        m.remove("uav_steps_per_s");
-        v
+        surveil_core::metrics::without_timing(v)
     };
     let one = metrics("1");
     assert_eq!(one["uavs"], 1000);

@@ -33,11 +33,8 @@ fn sweep(extra: &[&str], dir: &std::path::Path, out: &str) -> Vec<serde_json::Va
         .unwrap()
         .lines()
         .map(|l| {
-            let mut v: serde_json::Value = serde_json::from_str(l).unwrap();
             // Timing is the one thing allowed to differ.
-            v.as_object_mut().unwrap().remove("wall_time_s");
-            v.as_object_mut().unwrap().remove("uav_steps_per_s");
-            v
+            surveil_core::metrics::without_timing(serde_json::from_str(l).unwrap())
         })
         .collect()
 }
@@ -221,12 +218,7 @@ fn the_sbatch_script_flies_the_shards_and_merge_and_summarize_read_them() {
         std::fs::read_to_string(dir.join(path))
             .unwrap()
             .lines()
-            .map(|l| {
-                let mut v: serde_json::Value = serde_json::from_str(l).unwrap();
-                v.as_object_mut().unwrap().remove("wall_time_s");
-                v.as_object_mut().unwrap().remove("uav_steps_per_s");
-                v
-            })
+            .map(|l| surveil_core::metrics::without_timing(serde_json::from_str(l).unwrap()))
             .collect()
     };
     assert_eq!(strip("merged.jsonl"), strip("one.jsonl"));

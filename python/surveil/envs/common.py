@@ -7,7 +7,7 @@ from typing import Any, Callable, Union
 
 import numpy as np
 
-from .. import Scenario, Simulation
+from .. import Scenario, Simulation, _core
 
 #: The metrics ``surveil summarize`` tabulates, under its names.
 SUMMARIZE_KEYS = (
@@ -24,8 +24,8 @@ SUMMARIZE_KEYS = (
 ScenarioLike = Union[Scenario, str, dict, None]
 
 #: The metrics' keys that measure the machine, not the run (left out of the
-#: environments' ``info``, which must be the same for the same seed).
-TIMING_KEYS = ("wall_time_s", "uav_steps_per_s")
+#: environments' ``info``, which must be the same for the same seed): the core's list.
+TIMING_KEYS = tuple(_core.TIMING_KEYS)
 
 #: Positions in the observations, as fractions of the ROI, are clipped to
 #: this range (a UAV turning outside the ROI stays within it).

@@ -12,7 +12,7 @@ pub mod turns;
 pub use event_kind::EventKind;
 pub use events::EventParams;
 pub use safety::SafetyMonitor;
-pub use summary::{Summary, TimeSample};
+pub use summary::{Summary, TIMING_KEYS, TimeSample, without_timing};
 pub use turns::TurnCounter;
 
 /// `[metrics]`: thresholds of the metrics (docs/MODEL.md §5), as the

@@ -129,7 +129,32 @@ pub struct SafetyMetrics {
     pub max_step_turn_ratio: f64,
 }
 
-/// How long it took (the only keys that differ between runs of the same model).
+/// The metrics JSON's keys that measure the machine, not the run: the only
+/// ones that differ between two runs of the same scenario and seed. Every
+/// comparison of runs leaves them out ([`without_timing`]); they are
+/// [`Timing`]'s fields.
+pub const TIMING_KEYS: [&str; 2] = ["wall_time_s", "uav_steps_per_s"];
+
+/// A metrics JSON value without its [`TIMING_KEYS`]: an object's, or each
+/// object's of an array (a sweep's lines, read as one array).
+pub fn without_timing(mut v: serde_json::Value) -> serde_json::Value {
+    fn strip(v: &mut serde_json::Value) {
+        match v {
+            serde_json::Value::Object(m) => {
+                for k in TIMING_KEYS {
+                    m.remove(k);
+                }
+            }
+            serde_json::Value::Array(items) => items.iter_mut().for_each(strip),
+            _ => {}
+        }
+    }
+    strip(&mut v);
+    v
+}
+
+/// How long it took (the only keys that differ between runs of the same
+/// model: [`TIMING_KEYS`]).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Timing {
     /// UAV-steps simulated (not in the JSON: it gives `uav_steps_per_s`).
@@ -142,6 +167,12 @@ pub struct Timing {
 }
 
 impl Summary {
+    /// The metrics JSON without its [`TIMING_KEYS`]: what two runs of the
+    /// same scenario and seed share, bit for bit.
+    pub fn results(&self) -> serde_json::Value {
+        without_timing(serde_json::to_value(self).unwrap_or_default())
+    }
+
     /// The summary with the wall-clock time the caller measured for its
     /// steps, and the throughput that follows from it.
     pub fn with_wall_time(mut self, wall_time_s: f64) -> Self {
@@ -245,5 +276,31 @@ impl Summary {
     /// The summary as one line of JSON (for JSON-lines files).
     pub fn to_json_line(&self) -> String {
         serde_json::to_string(self).unwrap_or_default()
+    }
+}
+
+#[cfg(test)]
+mod timing_tests {
+    use super::*;
+
+    #[test]
+    fn the_timing_keys_are_the_timing_fields_and_only_they_are_stripped() {
+        let t = Timing {
+            uav_steps: 10,
+            wall_time_s: 2.0,
+            uav_steps_per_s: 5.0,
+        };
+        let v = serde_json::to_value(&t).unwrap();
+        let mut keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+        let mut want = TIMING_KEYS.to_vec();
+        keys.sort_unstable();
+        want.sort_unstable();
+        assert_eq!(keys, want);
+        let line = serde_json::json!({"wall_time_s": 1.0, "uav_steps_per_s": 2.0, "seed": 3});
+        assert_eq!(without_timing(line.clone()), serde_json::json!({"seed": 3}));
+        assert_eq!(
+            without_timing(serde_json::json!([line.clone(), line])),
+            serde_json::json!([{"seed": 3}, {"seed": 3}])
+        );
     }
 }

@@ -143,15 +143,16 @@ mod tests {
 
     /// The built-in `name` is `mission_toml(n)`, and it validates into `n`
     /// UAVs in groups of 100 over a square of `side` m with `n / 50`
-    /// obstacles. `SURVEIL_BLESS=1 cargo test` rewrites the file from the
-    /// generator instead (the one way every expected file is regenerated).
+    /// obstacles. When the generator and the file part, the generator's
+    /// text is written beside the file as `name.toml.new` (as insta writes
+    /// a `.snap.new`) and the test fails: review it, move it over.
     fn check_mission(name: &str, n: usize, side: f64) {
-        if std::env::var_os("SURVEIL_BLESS").is_some() {
-            let path = format!("{}/../../scenarios/{name}.toml", env!("CARGO_MANIFEST_DIR"));
-            std::fs::write(path, mission_toml(n)).unwrap();
-            return;
+        let generated = mission_toml(n);
+        if builtin::text(name) != Some(generated.as_str()) {
+            let path = format!("{}/scenarios/{name}.toml.new", env!("CARGO_MANIFEST_DIR"));
+            std::fs::write(&path, &generated).unwrap();
+            panic!("scenarios/{name}.toml is not the generator's output: see {path}");
         }
-        assert_eq!(builtin::text(name), Some(mission_toml(n).as_str()));
         let s = builtin::scenario(name).unwrap();
         assert_eq!(s.uavs(), n);
         assert_eq!(s.groups.len(), n / GROUP_SIZE);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ci/slurm-sweep.sh [SURVEIL_BIN]
+# .ci/slurm-sweep.sh [SURVEIL_BIN]
 #
 # A sweep on a real single-node Slurm: installs slurm-wlm and munge from
 # Debian's packages when missing, starts munged, slurmctld and slurmd with a
@@ -116,20 +116,14 @@ wait_jobs "$jid,$mjid" "the jobs"
 say "the array and the merge ran ($(wc -l < job/runs.jsonl) runs)"
 
 "$bin" sweep --grid job/sweep.toml -q --out one.jsonl 2>/dev/null
-python3 - job/runs.jsonl one.jsonl <<'PY'
-import json, sys
-def rows(path):
-    out = []
-    for line in open(path):
-        v = json.loads(line)
-        v.pop("wall_time_s"); v.pop("uav_steps_per_s")
-        out.append(v)
-    return out
-a, b = rows(sys.argv[1]), rows(sys.argv[2])
-if a != b:
-    sys.exit(f"slurm-sweep: the merged sweep ({len(a)} runs) differs from the one-process sweep ({len(b)} runs)")
-print(f"slurm-sweep: the merged sweep equals the one-process sweep ({len(a)} runs)", file=sys.stderr)
-PY
+# `surveil merge` of the two: every run twice, never with other results (its
+# comparison leaves out the core's timing keys), or it fails.
+runs=$(wc -l < job/runs.jsonl)
+[ "$(wc -l < one.jsonl)" = "$runs" ] || { echo "slurm-sweep: the one-process sweep has other runs" >&2; exit 1; }
+"$bin" merge job/runs.jsonl one.jsonl --out both.jsonl 2> merge.err \
+  || { echo "slurm-sweep: the merged sweep differs from the one-process sweep" >&2; cat merge.err >&2; exit 1; }
+[ "$(grep -c 'with the same results' merge.err)" = "$runs" ] || { echo "slurm-sweep: not every run matched" >&2; cat merge.err >&2; exit 1; }
+say "the merged sweep equals the one-process sweep ($runs runs)"
 "$bin" summarize job/runs.jsonl --csv summary.csv --plot coverage_final:uavs --plot-dir . >/dev/null 2>&1
 [ -s summary.csv ] && [ -s job/summary.md ] && [ -s coverage_final-vs-uavs.png ] || { echo "slurm-sweep: summarize wrote nothing" >&2; exit 1; }
 say "the sweep passed"
