@@ -51,7 +51,8 @@ pub struct RunOutput {
 pub struct RunOptions {
     /// Logging options (used when a stream is given).
     pub viz: VizOptions,
-    /// Threads for the step of swarms above 64 UAVs (0: one per core). The
+    /// Threads for the step of swarms above
+    /// [`ALL_PAIRS_MAX`](surveil_core::swarm::ALL_PAIRS_MAX) UAVs (0: one per core). The
     /// results are the same on any number.
     pub threads: usize,
     /// Simulated seconds per wall second (`control`'s pace wins when given).

@@ -1,4 +1,4 @@
-//! Experiments over many runs: throughput benchmarks ([`bench`]), schemes
+//! Experiments over many runs: throughput benchmarks ([`mod@bench`]), schemes
 //! side by side ([`compare`]), parameter sweeps in parallel ([`sweep`]), the
 //! article's figures ([`reproduce`]), fleet sizing ([`size`]), and a
 //! sweep's life on a cluster: job scripts ([`sbatch`]), shards merged back

@@ -171,6 +171,10 @@ pub const PYTHON_SECTION: &str = "## The Python environments";
 /// writes the document again.
 pub const PROFILE_SECTION: &str = "## Where the time goes";
 
+/// The heading of the record of how the step's threads were chosen (the
+/// measurements behind `driver::threads`), written by hand and kept.
+pub const THREADS_SECTION: &str = "## How the threads were chosen";
+
 /// The section of `old` under `heading` (to the next `## ` heading), kept
 /// when the document is written again; empty if there is none.
 pub fn kept_section(old: &str, heading: &str) -> String {

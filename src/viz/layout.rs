@@ -1,5 +1,6 @@
 //! The recording's entity layout (the paths scripts and the tests rely on:
-//! [`ENTITIES`]) and the default blueprint.
+//! [`ENTITIES`], the contract of docs/ARCHITECTURE.md §5.3) and the default
+//! blueprint.
 //!
 //! Every path sits under an optional root (`""` for `run`, `"<scheme>/"` for
 //! `compare`). The world is drawn with +y up: the 2D view's origin is `/`, and

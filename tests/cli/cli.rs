@@ -312,3 +312,87 @@ fn params_fly_a_scenario_under_a_profile() {
         "{err}"
     );
 }
+
+/// The backticked words of `docs/ARCHITECTURE.md`'s section headed `heading`.
+fn documented(heading: &str) -> Vec<String> {
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/ARCHITECTURE.md"),
+    )
+    .unwrap();
+    let start = text.find(heading).expect(heading);
+    let body = &text[start + heading.len()..];
+    let body = &body[..body.find("\n#").unwrap_or(body.len())];
+    body.split('`')
+        .skip(1)
+        .step_by(2)
+        .map(str::to_string)
+        .collect()
+}
+
+#[test]
+fn the_architecture_documents_the_contracts_the_binary_keeps() {
+    let dir = common::tmp("contracts");
+    common::surveil(
+        &dir,
+        &[
+            "run",
+            "--duration",
+            "30",
+            "--no-viz",
+            "-q",
+            "--metrics",
+            "m.json",
+            "--timeseries",
+            "t.csv",
+        ],
+    );
+    // Every key of the metrics JSON is documented, and every documented one
+    // is there (`groups` only with [[groups]]; the rest are names in the text).
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();
+    let keys: Vec<&String> = m.as_object().unwrap().keys().collect();
+    let doc = documented("### 5.1");
+    for k in &keys {
+        assert!(
+            doc.contains(k),
+            "metrics key `{k}` is not in docs/ARCHITECTURE.md §5.1"
+        );
+    }
+    for k in doc
+        .iter()
+        .filter(|k| !k.contains(':') && !k.contains('.') && !k.contains('['))
+    {
+        assert!(
+            keys.contains(&k) || k == "groups" || k.starts_with("--"),
+            "docs/ARCHITECTURE.md §5.1 lists `{k}`, which the metrics lack"
+        );
+    }
+    // The time series' columns, in order.
+    let csv = std::fs::read_to_string(dir.join("t.csv")).unwrap();
+    let header: Vec<String> = csv
+        .lines()
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let doc: Vec<String> = documented("### 5.2")
+        .into_iter()
+        .filter(|c| !c.starts_with("--") && !c.contains('.'))
+        .collect();
+    assert_eq!(doc, header, "docs/ARCHITECTURE.md §5.2");
+    // The entity paths, in order.
+    let paths: Vec<String> = surveil::viz::layout::ENTITIES
+        .iter()
+        .map(|(p, _)| p.to_string())
+        .collect();
+    let doc = documented("### 5.3");
+    let listed: Vec<String> = doc
+        .iter()
+        .filter(|p| {
+            p.as_str() == "world" || p.as_str() == "events" || (p.contains('/') && !p.contains('.'))
+        })
+        .cloned()
+        .collect();
+    assert_eq!(listed, paths, "docs/ARCHITECTURE.md §5.3");
+}

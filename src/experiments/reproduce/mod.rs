@@ -176,17 +176,19 @@ fn header(plan: Plan, runs: usize, flown: &[Flown], steps: &[f64]) -> String {
     )
 }
 
+/// Where docs/MODEL.md's §8a opens and closes the text REPORT.md quotes.
+const QUOTED: [&str; 2] = ["<!-- REPORT.md quotes from here -->", "<!-- to here -->"];
+
 /// docs/MODEL.md §8a, the sensitivity evidence on the claims no profile
 /// reproduces, as the report's last section: quoted from the specification
-/// (its own study and date), not computed from this report's runs.
+/// (its own study and date) between its [`QUOTED`] marks, not computed from
+/// this report's runs.
 fn findings() -> String {
     const MODEL: &str = include_str!("../../../docs/MODEL.md");
-    let Some(start) = MODEL.find("## 8a.") else {
-        return String::new();
-    };
-    let body = &MODEL[start..];
-    let end = body[1..].find("\n## ").map_or(body.len(), |i| i + 1);
-    let (_, text) = body[..end].split_once('\n').unwrap_or(("", ""));
+    let text = MODEL
+        .split_once(QUOTED[0])
+        .and_then(|(_, rest)| rest.split_once(QUOTED[1]))
+        .map_or("", |(text, _)| text);
     format!(
         "## What no profile reproduces (quoted from docs/MODEL.md §8a; its own runs, not this \
          report's)\n{text}"
@@ -260,4 +262,15 @@ pub fn reproduce(
     }
     write(dir, "REPORT.md", &report)?;
     Ok(report)
+}
+
+#[cfg(test)]
+mod quoted {
+    #[test]
+    fn the_report_quotes_model_section_8a_between_its_marks() {
+        let text = super::findings();
+        assert!(text.contains("Figure 10"), "{text}");
+        assert!(!text.contains("## 9."), "it runs past §8a: {text}");
+        assert!(!text.contains("<!--"), "{text}");
+    }
 }

@@ -1,13 +1,8 @@
 //! Threads: the machine's core count, the bound every `--threads` flag is
 //! clamped to, and [`Threads`], the executor that runs the core's per-UAV
-//! chunks on scoped threads (the core's results do not depend on it).
-//!
-//! Scoped threads per call, not a pool: a pool's idle workers spin between the
-//! calls and, on two cores, take time from the serial part of the step
-//! (measured: 3.1 s against 2.6 s for 10 s of `stress-10k`). A pipeline's
-//! consumer is one scoped thread for the whole call, fed by a bounded queue:
-//! a spawn per 512-step batch cost the paper run a third of its wall time
-//! (0.098 s against 0.067–0.074 s, measured side by side).
+//! chunks on scoped threads (the core's results do not depend on it). Why
+//! scoped threads per call and not a pool, with the measurements:
+//! docs/PERFORMANCE.md, "How the threads were chosen".
 
 use crate::sim::{Executor, Parcel, Producer, Task};
 use crate::swarm::fields::Forces;

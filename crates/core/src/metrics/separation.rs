@@ -60,7 +60,7 @@ impl Separation {
     /// and collisions to `events`.
     ///
     /// Up to [`ALL_PAIRS_MAX`] UAVs every pair is checked; above, the pairs
-    /// within the near-miss distance come from a [`NeighbourGrid`] and the
+    /// within the near-miss distance come from a `NeighbourGrid` and the
     /// separation from its exact search, in the same order and with the same
     /// values as the double loop.
     ///

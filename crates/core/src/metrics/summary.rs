@@ -1,5 +1,6 @@
 //! The run summary (the `--metrics` JSON) and the time-series rows
-//! (the `--timeseries` CSV).
+//! (the `--timeseries` CSV): the contracts of docs/ARCHITECTURE.md §5.1 and
+//! §5.2, which scripts read.
 
 use serde::Serialize;
 use std::collections::BTreeMap;

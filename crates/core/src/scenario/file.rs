@@ -164,7 +164,7 @@ pub struct SwarmFile {
     pub bank_max_deg: f64,
     /// Speed-hold gain k_v, 1/s.
     pub speed_gain_per_s: f64,
-    /// g.
+    /// Gravity g, m/s².
     pub gravity_mps2: f64,
     /// Spacing of the initial line abreast; default R_safe.
     #[serde(skip_serializing_if = "Option::is_none")]

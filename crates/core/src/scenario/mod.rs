@@ -1,6 +1,6 @@
-//! Scenarios: the TOML file form ([`file`]), its validation into a checked
-//! [`Scenario`] ([`check`], "parse, don't validate") with errors that name the
-//! line ([`error`]), the start layouts ([`starts`]) and the built-in scenarios
+//! Scenarios: the TOML file form ([`mod@file`]), its validation into a checked
+//! [`Scenario`] (`check`, "parse, don't validate") with errors that name the
+//! line (`error`), the start layouts (`starts`) and the built-in scenarios
 //! ([`builtin`], [`stress`]). The model's parameter structs live beside the
 //! code they configure (`swarm`, `metrics`); this module only reads a file
 //! into them.
@@ -70,11 +70,11 @@ pub struct Scenario {
     pub(crate) world: World,
     /// Every UAV's state at t = 0 (the line abreast, the grid or the file's starts).
     pub(crate) starts: Vec<UavState>,
-    /// Dynamics.
+    /// The bank-to-turn dynamics, from `[swarm]`.
     pub(crate) dynamics: DynamicsParams,
-    /// Sensors.
+    /// `[sensing]`, the forward reach as flown.
     pub(crate) sensing: SensingParams,
-    /// Fields.
+    /// `[fields]`, the reaches and gains as flown.
     pub(crate) fields: FieldParams,
     /// The schedule as the file wrote it.
     pub(crate) schedule: ScheduleParams,

@@ -68,7 +68,7 @@ pub fn line(world: &World, n: usize, spacing: f64, inset: f64, speed: f64) -> Ve
         .collect()
 }
 
-/// The `spread` layout: [`line`] with the spacing of the side's length over `n`.
+/// The `spread` layout: [`fn@line`] with the spacing of the side's length over `n`.
 pub fn spread(world: &World, n: usize, inset: f64, speed: f64) -> Vec<UavState> {
     line(world, n, spread_spacing(world, n), inset, speed)
 }

@@ -90,7 +90,7 @@ pub fn toml(n: usize) -> String {
 /// UAVs per group of the missions ([`mission_toml`]).
 pub const GROUP_SIZE: usize = 100;
 
-/// [`toml(n)`](toml) flown as a mission: the ROI tiled into `n / 100` groups
+/// [`toml(n)`](fn@toml) flown as a mission: the ROI tiled into `n / 100` groups
 /// of 100 UAVs, each keeping its own square (1 km² at the generator's
 /// density) under watch from a lattice over it (docs/MODEL.md §4c). The
 /// built-in `stress-10k` is `mission_toml(10_000)`: 100 groups of 100.
@@ -118,7 +118,7 @@ pub fn mission_toml(n: usize) -> String {
 }
 
 /// The scenario the benchmarks use at `n` UAVs: the paper's default scenario
-/// for 6, else [`toml(n)`](toml). `n` is checked first (1 to
+/// for 6, else [`toml(n)`](fn@toml). `n` is checked first (1 to
 /// [`MAX_UAVS`](super::MAX_UAVS)), before any layout is built.
 pub fn bench_scenario(n: usize) -> Result<super::Scenario, super::ScenarioError> {
     if n == 0 || n > super::MAX_UAVS {

@@ -48,7 +48,7 @@ pub struct Simulation {
 
 impl Simulation {
     /// Runs the per-UAV force computation of swarms above
-    /// [`ALL_PAIRS_MAX`](crate::swarm::neighbours::ALL_PAIRS_MAX) UAVs on `exec` (by default [`Serial`]).
+    /// [`crate::swarm::ALL_PAIRS_MAX`] UAVs on `exec` (by default [`Serial`]).
     /// The results are the same on any executor.
     pub fn set_executor(&mut self, exec: Arc<dyn Executor>) {
         self.exec = exec;

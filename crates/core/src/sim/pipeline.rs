@@ -110,7 +110,7 @@ impl Simulation {
     /// would one by one: the same state and metrics, bit for bit. Where it
     /// pays (an executor with two threads or more, and nothing in the
     /// dynamics reads the grid) the coverage of each batch of
-    /// [`BATCH_STEPS`] is stamped while the next batch flies.
+    /// `BATCH_STEPS` is stamped while the next batch flies.
     pub fn advance(&mut self, n: u64) {
         let n = n.min(self.model.total_steps - self.model.step);
         if !self.pipelines() || n < 2 * BATCH_STEPS {

@@ -6,7 +6,7 @@
 //! neighbours. Each term is written once: [`goal_field`], [`piece_field`] (one
 //! convex obstacle piece), [`collision_pair`] and [`formation_pair`] (one
 //! neighbour); the all-pairs sum ([`swarm_fields`]), the neighbour-grid sum
-//! ([`swarm_fields_near`]) and the frames all call these same functions.
+//! (`swarm_fields_near`) and the frames all call these same functions.
 
 use crate::world::Obstacle;
 use glam::DVec2;

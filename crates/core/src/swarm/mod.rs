@@ -17,6 +17,8 @@ pub mod sensing;
 #[cfg(test)]
 mod tests;
 
+pub use neighbours::ALL_PAIRS_MAX;
+
 use glam::DVec2;
 
 /// State of one UAV, `g = (v, θ, x, y)`: speed (m/s), heading (rad, 0 along +x,
@@ -27,9 +29,9 @@ pub struct UavState {
     pub v: f64,
     /// Heading θ.
     pub theta: f64,
-    /// x.
+    /// Position along the ROI's width (east), m.
     pub x: f64,
-    /// y.
+    /// Position along the ROI's height (north), m.
     pub y: f64,
 }
 

@@ -10,7 +10,7 @@ use glam::DVec2;
 
 /// Up to this many UAVs the swarm's pair terms (collision and formation
 /// fields, the safety monitor) loop over every pair, as docs/MODEL.md §3 writes
-/// them; above it they go through a [`NeighbourGrid`].
+/// them; above it they go through a `NeighbourGrid`.
 pub const ALL_PAIRS_MAX: usize = 64;
 
 /// The swarm's positions sorted into square cells.

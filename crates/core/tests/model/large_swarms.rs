@@ -57,7 +57,7 @@ fn a_large_swarm_keeps_its_safety_record_through_the_grid() {
 
 #[test]
 fn formation_range_changes_only_large_swarms() {
-    // Up to 64 UAVs the range is not used: all pairs, as docs/MODEL.md writes it.
+    // Up to ALL_PAIRS_MAX UAVs the range is not used: all pairs, as docs/MODEL.md writes it.
     let run = |n: u32, range: f64| {
         let mut f = surveil_core::scenario::builtin::default_file();
         f.swarm.uavs = Some(n);
@@ -70,5 +70,6 @@ fn formation_range_changes_only_large_swarms() {
         sim.states().to_vec()
     };
     assert_eq!(run(6, 500.0), run(6, 5000.0));
-    assert_ne!(run(70, 500.0), run(70, 5000.0));
+    let large = surveil_core::swarm::ALL_PAIRS_MAX as u32 + 6;
+    assert_ne!(run(large, 500.0), run(large, 5000.0));
 }

@@ -274,7 +274,7 @@ pub struct FlightArgs {
     /// magnitude and its clearance, and ring it in the 2D view.
     #[arg(long, value_name = "ID")]
     pub focus: Option<usize>,
-    /// Threads stepping swarms above 64 UAVs [default: all cores]; results
+    /// Threads stepping large swarms (those past the all-pairs limit) [default: all cores]; results
     /// are identical on any number.
     #[arg(long, value_name = "N", default_value_t = 0, hide_default_value = true)]
     pub threads: usize,

@@ -28,7 +28,11 @@ pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
         // The Python package's section (python/benches/envs.py writes it)
         // and the profile (perf's, by hand) are kept.
         if let Ok(old) = std::fs::read_to_string(path) {
-            for heading in [report::PYTHON_SECTION, report::PROFILE_SECTION] {
+            for heading in [
+                report::PYTHON_SECTION,
+                report::PROFILE_SECTION,
+                report::THREADS_SECTION,
+            ] {
                 doc += &report::kept_section(&old, heading);
             }
         }

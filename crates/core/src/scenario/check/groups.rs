@@ -29,7 +29,6 @@ pub(super) struct Context<'a> {
     pub(super) safe_radius: f64,
 }
 
-/// The declared groups and every UAV's start, group after group.
 /// The groups of `[split]`: the ROI in `count` tiles, rows × columns with
 /// rows the largest divisor of `count` not above its square root, the `n`
 /// UAVs shared out (the first tiles take one more when they do not divide).
@@ -69,34 +68,69 @@ fn tiles(count: usize, n: usize, roi: Roi) -> Vec<GroupFile> {
         .collect()
 }
 
-pub(super) fn groups(
-    check: &Check,
-    file: &ScenarioFile,
-    cx: &Context<'_>,
-) -> Result<(Vec<Group>, Vec<UavState>), ScenarioError> {
-    let split = file.split.as_ref();
-    let tiled;
-    let declared: &[GroupFile] = match split {
-        None => &file.groups,
-        Some(sp) => {
-            if !file.groups.is_empty() {
-                return Err(check.err("split", "declare [[groups]] or ask for a [split], not both"));
-            }
-            let n = file.swarm.uavs.unwrap_or(DEFAULT_UAVS) as usize;
-            let count = sp.groups as usize;
-            if count == 0 || count > MAX_GROUPS.min(n) {
-                return Err(check.err(
-                    "split.groups",
-                    format!(
-                        "must be from 1 to the number of UAVs ({n}) and at most {MAX_GROUPS}, got {count}"
-                    ),
-                ));
-            }
-            tiled = tiles(count, n, cx.world.roi);
-            &tiled
-        }
+/// The groups as declared: the file's `[[groups]]`, or the tiles of its `[split]`.
+fn declared(check: &Check, file: &ScenarioFile, roi: Roi) -> Result<Vec<GroupFile>, ScenarioError> {
+    let Some(sp) = &file.split else {
+        return Ok(file.groups.clone());
     };
-    let n_groups = declared.len();
+    if !file.groups.is_empty() {
+        return Err(check.err("split", "declare [[groups]] or ask for a [split], not both"));
+    }
+    let n = file.swarm.uavs.unwrap_or(DEFAULT_UAVS) as usize;
+    let count = sp.groups as usize;
+    if count == 0 || count > MAX_GROUPS.min(n) {
+        return Err(check.err(
+            "split.groups",
+            format!(
+                "must be from 1 to the number of UAVs ({n}) and at most {MAX_GROUPS}, got {count}"
+            ),
+        ));
+    }
+    Ok(tiles(count, n, roi))
+}
+
+/// A group's `region = [x0, y0, x1, y1]` (none: the whole ROI), inside the
+/// ROI and at least two coverage cells on a side.
+fn region(
+    check: &Check,
+    key: &str,
+    region: Option<[f64; 4]>,
+    world: &World,
+) -> Result<Region, ScenarioError> {
+    let roi = world.roi;
+    let Some([x0, y0, x1, y1]) = region else {
+        return Ok(Region::whole(roi));
+    };
+    for v in [x0, y0, x1, y1] {
+        check.finite(key, v)?;
+    }
+    let min = 2.0 * world.cell;
+    if !(x0 >= 0.0 && y0 >= 0.0 && x1 <= roi.width && y1 <= roi.height)
+        || x1 - x0 < min
+        || y1 - y0 < min
+    {
+        return Err(check.err(
+            key,
+            format!(
+                "[{x0}, {y0}, {x1}, {y1}] must be [x0, y0, x1, y1] inside the ROI [0, {}] × \
+                 [0, {}], at least {min} m (two coverage cells) on a side",
+                roi.width, roi.height
+            ),
+        ));
+    }
+    Ok(Region {
+        origin: DVec2::new(x0, y0),
+        roi: Roi {
+            width: x1 - x0,
+            height: y1 - y0,
+        },
+    })
+}
+
+/// What `n_groups` groups rule out in the rest of the file: more than
+/// [`MAX_GROUPS`], explicit starts, a joining UAV (which group it joins is
+/// not said).
+fn allowed_with(check: &Check, file: &ScenarioFile, n_groups: usize) -> Result<(), ScenarioError> {
     if n_groups > MAX_GROUPS {
         return Err(check.err(
             "groups",
@@ -110,7 +144,6 @@ pub(super) fn groups(
              entry side",
         ));
     }
-    let layout = file.swarm.start;
     if n_groups > 1
         && let Some(k) = file
             .incidents
@@ -122,7 +155,20 @@ pub(super) fn groups(
             "a UAV joining is not available with several [[groups]]: which group it joins is not said",
         ));
     }
-    let roi = cx.world.roi;
+    Ok(())
+}
+
+/// The declared groups and every UAV's start, group after group.
+pub(super) fn groups(
+    check: &Check,
+    file: &ScenarioFile,
+    cx: &Context<'_>,
+) -> Result<(Vec<Group>, Vec<UavState>), ScenarioError> {
+    let split = file.split.as_ref();
+    let declared = declared(check, file, cx.world.roi)?;
+    let n_groups = declared.len();
+    allowed_with(check, file, n_groups)?;
+    let layout = file.swarm.start;
     let mut groups = Vec::with_capacity(n_groups);
     let mut states = Vec::new();
     for (k, g) in declared.iter().enumerate() {
@@ -141,35 +187,7 @@ pub(super) fn groups(
                 ),
             ));
         }
-        let region = match g.region {
-            None => Region::whole(roi),
-            Some([x0, y0, x1, y1]) => {
-                for v in [x0, y0, x1, y1] {
-                    check.finite(&key("region"), v)?;
-                }
-                let min = 2.0 * cx.world.cell;
-                if !(x0 >= 0.0 && y0 >= 0.0 && x1 <= roi.width && y1 <= roi.height)
-                    || x1 - x0 < min
-                    || y1 - y0 < min
-                {
-                    return Err(check.err(
-                        &key("region"),
-                        format!(
-                            "[{x0}, {y0}, {x1}, {y1}] must be [x0, y0, x1, y1] inside the ROI [0, {}] × \
-                             [0, {}], at least {min} m (two coverage cells) on a side",
-                            roi.width, roi.height
-                        ),
-                    ));
-                }
-                Region {
-                    origin: DVec2::new(x0, y0),
-                    roi: Roi {
-                        width: x1 - x0,
-                        height: y1 - y0,
-                    },
-                }
-            }
-        };
+        let region = region(check, &key("region"), g.region, cx.world)?;
         let entry = g.entry_side.unwrap_or(cx.world.entry);
         let scheme = g.scheme.unwrap_or(cx.scheme);
         if n_groups > 1 && matches!(scheme, Scheme::CellBased | Scheme::External) {

@@ -31,7 +31,7 @@ pub enum Scheme {
     /// b, c, d, a, c, a, repeated, with goal points drawn along each side.
     Composite,
     /// The baseline of docs/MODEL.md §6: each UAV flies to the coarse cell with the
-    /// best age-minus-distance score (Nigam-style; see [`super::cell_based`]).
+    /// best age-minus-distance score (Nigam-style; see `swarm::cell_based`).
     CellBased,
     /// Beyond the article (docs/MODEL.md §4b): at each decision the swarm goes
     /// to the side whose band of the age map is oldest, at the oldest third of
