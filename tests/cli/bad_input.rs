@@ -128,6 +128,11 @@ const CASES: &[(&str, &str, &str)] = &[
         "bad.toml:5: `groups[0].schedule.quarter_goal`: unknown goal rule `edge`",
     ),
     (
+        "an age-seeking band deeper than half the ROI",
+        "name = \"t\"\n[schedule]\nage_band_fraction = 0.8\n",
+        "bad.toml:3: `schedule.age_band_fraction`: must be in (0, 0.5], got 0.8",
+    ),
+    (
         "unknown side of a group",
         "name = \"t\"\n[[groups]]\nuavs = 3\nentry_side = \"up\"\n",
         "bad.toml:4: `groups[0].entry_side`: unknown side `up`",

@@ -74,7 +74,7 @@ impl Simulation {
         let region = schedule.region();
         let current = schedule.side();
         let (side, s) = match &self.stats.coverage {
-            Some(grid) => age_seeking::choose(grid, &region, current),
+            Some(grid) => age_seeking::choose(grid, &region, current, schedule.age_band()),
             // With no age map, the sides in turn.
             None => (age_seeking::candidates(current)[0], 0.5),
         };

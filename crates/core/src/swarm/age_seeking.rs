@@ -6,9 +6,6 @@ use crate::coverage::{CoverageGrid, region_cells};
 use crate::world::{Region, Roi, Side};
 use glam::DVec2;
 
-/// How deep a side's band reaches into the ROI, as a fraction of the ROI's
-/// extent across that side.
-pub const BAND_DEPTH: f64 = 0.25;
 /// Into how many equal segments a band is cut along its side.
 pub const SEGMENTS: usize = 3;
 
@@ -43,9 +40,10 @@ fn across(roi: &Roi, side: Side) -> f64 {
 /// The next target of a swarm keeping `region` (the ROI, or a group's) under
 /// watch: among its sides other than `current`, the one whose band has the
 /// greatest mean age (over its surveyable cells), and the fraction along it
-/// of the centre of its oldest segment. With no surveyable cell in any band:
+/// of the centre of its oldest segment. A band reaches `band` of the
+/// region's extent across its side. With no surveyable cell in any band:
 /// the first candidate's midpoint.
-pub fn choose(grid: &CoverageGrid, region: &Region, current: Side) -> (Side, f64) {
+pub fn choose(grid: &CoverageGrid, region: &Region, current: Side, band: f64) -> (Side, f64) {
     let roi = &region.roi;
     let sides = candidates(current);
     // (sum of ages in steps, cells) per side and segment.
@@ -56,7 +54,7 @@ pub fn choose(grid: &CoverageGrid, region: &Region, current: Side) -> (Side, f64
         };
         let c = region.local(c);
         for (k, &side) in sides.iter().enumerate() {
-            if roi.distance_to_side(side, c) < BAND_DEPTH * across(roi, side) {
+            if roi.distance_to_side(side, c) < band * across(roi, side) {
                 let seg = ((along(roi, side, c) * SEGMENTS as f64) as usize).min(SEGMENTS - 1);
                 let t = &mut tally[k][seg];
                 t.0 += f64::from(age);
@@ -131,12 +129,40 @@ mod tests {
         }
         grid.stamp(100, &seen, 60.0);
         grid.stamp(150, &[DVec2::new(wd - 50.0, ht - 50.0)], 60.0);
-        let (side, s) = choose(&grid, &Region::whole(w.roi), Side::South);
+        let (side, s) = choose(&grid, &Region::whole(w.roi), Side::South, 0.25);
         assert_eq!(side, Side::North);
         // North runs from (W, H) to (0, H): its eastern third was just seen.
         assert!(s > 1.0 / 3.0, "{s}");
         // Flown toward the north, the choice is among the other three.
-        let (side, _) = choose(&grid, &Region::whole(w.roi), Side::North);
+        let (side, _) = choose(&grid, &Region::whole(w.roi), Side::North, 0.25);
         assert_eq!(side, Side::West);
+    }
+
+    #[test]
+    fn a_deeper_band_sees_the_old_cells_a_shallow_one_leaves_out() {
+        // Everything seen at step 100 but a strip 600–800 m from the north
+        // side, seen at step 1: the oldest cells lie 30–40 % into the ROI
+        // from the north.
+        let w = world();
+        let mut grid = CoverageGrid::new(&w);
+        let (mut recent, mut old) = (Vec::new(), Vec::new());
+        for i in 0..20 {
+            for j in 0..20 {
+                let p = DVec2::new(50.0 + 100.0 * i as f64, 50.0 + 100.0 * j as f64);
+                if (1200.0..1400.0).contains(&p.y) {
+                    old.push(p);
+                } else {
+                    recent.push(p);
+                }
+            }
+        }
+        grid.stamp(1, &old, 60.0);
+        grid.stamp(100, &recent, 60.0);
+        let region = Region::whole(w.roi);
+        // A quarter deep, the north band holds none of them: the bands tie
+        // and the first candidate (east) wins.
+        assert_eq!(choose(&grid, &region, Side::South, 0.25).0, Side::East);
+        // Half deep, the north band holds them all.
+        assert_eq!(choose(&grid, &region, Side::South, 0.45).0, Side::North);
     }
 }

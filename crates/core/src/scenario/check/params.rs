@@ -291,6 +291,7 @@ pub(super) fn schedule(
         check.finite(&k("fixed_goal"), x)?;
         check.finite(&k("fixed_goal"), y)?;
     }
+    check.in_range(&k("age_band_fraction"), sc.age_band_fraction, 0.0, 0.5)?;
     if !(1..=MAX_SWEEP_LANES).contains(&sc.sweep_lanes) {
         return Err(check.err(
             &k("sweep_lanes"),

@@ -148,6 +148,10 @@ pub struct ScheduleParams {
     pub first_target: FirstTarget,
     /// Lanes of the `sweep` goal rule: a leg's goal one lane over from the last.
     pub sweep_lanes: u32,
+    /// How deep a side's band of the age map reaches into the region under
+    /// the `age-seeking` scheme, as a fraction of the region's extent across
+    /// that side (docs/MODEL.md §4b).
+    pub age_band_fraction: f64,
     /// t1..t6 of the composite scheme, s; default its crossings' parts
     /// `[composite_quarter ×4, composite_to_and_fro ×2]` · W / v_c.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -184,6 +188,7 @@ impl Default for ScheduleParams {
             composite_goal: GoalRule::SharedRandom,
             first_target: FirstTarget::Neighbour,
             sweep_lanes: 4,
+            age_band_fraction: 0.25,
             composite_s: None,
             switch_on_arrival: false,
             arrive_distance_m: 100.0,
@@ -300,6 +305,7 @@ pub struct Schedule {
     fixed_goal: Option<[f64; 2]>,
     /// Lanes of the `sweep` goal rule.
     sweep_lanes: u32,
+    age_band: f64,
     /// The leg chosen from outside the cycle ([`retarget`](Self::retarget)).
     chosen: Option<Leg>,
 }
@@ -365,6 +371,7 @@ impl Schedule {
                 None
             },
             sweep_lanes: p.sweep_lanes.max(1),
+            age_band: p.age_band_fraction,
             chosen: None,
         };
         s.goal = s.draw_goal(rng);
@@ -418,6 +425,11 @@ impl Schedule {
             })
             .collect()
     }
+    /// The `age-seeking` band's depth, as a fraction of the region across a side.
+    pub fn age_band(&self) -> f64 {
+        self.age_band
+    }
+
     /// Where its sides are.
     pub fn region(&self) -> Region {
         self.region
