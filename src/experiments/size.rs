@@ -7,6 +7,8 @@
 //! bisects between the last N that failed and the first that met it, so it
 //! assumes that more UAVs never do worse (the table shows every N it flew).
 
+pub mod report;
+
 use std::fmt;
 use std::str::FromStr;
 use std::sync::Mutex;

@@ -19,6 +19,7 @@ use surveil_core::scenario::profile::Profile;
 
 mod digits;
 mod exact;
+pub mod outputs;
 mod search;
 mod target;
 

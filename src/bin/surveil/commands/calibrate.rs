@@ -5,12 +5,9 @@ use crate::load;
 use crate::output::{Stop, say, write_atomic};
 use anyhow::{Context, Result};
 use std::io::Write;
-use std::path::{Path, PathBuf};
 use surveil::experiments::calibrate::{
-    CalibrateError, Calibration, CalibrationFile, Evaluation, report, with_seeds,
+    CalibrateError, Calibration, CalibrationFile, Evaluation, outputs, report, with_seeds,
 };
-use surveil::experiments::plots::{Series, line_chart};
-use surveil::experiments::table::Table;
 
 /// `surveil calibrate`.
 pub fn calibrate(args: &CalibrateArgs, stop: &Stop) -> Result<i32> {
@@ -31,35 +28,13 @@ pub fn calibrate(args: &CalibrateArgs, stop: &Stop) -> Result<i32> {
         Some(s) => args.out.join(format!("journal-{}.jsonl", s.k)),
         None => args.out.join("journal.jsonl"),
     };
-    let mut journal = Vec::new();
-    for path in journals(&args.out, &journal_path)? {
-        let Ok(text) = std::fs::read_to_string(&path) else {
-            continue;
-        };
-        let before = journal.len();
-        for (i, line) in text
-            .lines()
-            .enumerate()
-            .filter(|(_, l)| !l.trim().is_empty())
-        {
-            // A line cut short by a kill is the last one: the rest stands.
-            match serde_json::from_str::<Evaluation>(line) {
-                Ok(e) => journal.push(e),
-                Err(_) => eprintln!(
-                    "note: {}:{}: an unfinished line, left out",
-                    path.display(),
-                    i + 1
-                ),
-            }
-        }
-        if journal.len() > before {
-            eprintln!(
-                "resuming: {} evaluations in {}",
-                journal.len() - before,
-                path.display()
-            );
-        }
+    let files = outputs::journal_files(&args.out, &journal_path)
+        .with_context(|| format!("cannot read {}", args.out.display()))?;
+    let resumed = outputs::read_journals(&files);
+    for note in &resumed.notes {
+        eprintln!("{note}");
     }
+    let journal = resumed.evaluations;
     let mut out = std::fs::OpenOptions::new()
         .create(true)
         .append(true)
@@ -142,67 +117,14 @@ pub fn calibrate(args: &CalibrateArgs, stop: &Stop) -> Result<i32> {
         &args.out.join("best.toml"),
         &cal.profile_text(&best.x, &header),
     )?;
-    let history = cal.history();
-    let mut csv = vec![
-        "evaluation".to_string(),
-        "phase".into(),
-        "objective".into(),
-        "best".into(),
-    ];
-    csv.extend(cal.factors.iter().map(|f| format!("{}_unit", f.key)));
-    let mut t = Table::new(&csv.iter().map(String::as_str).collect::<Vec<_>>());
-    let (mut so_far, mut points) = (f64::INFINITY, Vec::new());
-    for (i, e) in history.iter().enumerate() {
-        if e.phase == "fit" {
-            so_far = so_far.min(e.objective);
-            points.push((i as f64 + 1.0, so_far));
-        }
-        let mut row = vec![
-            (i + 1).to_string(),
-            e.phase.clone(),
-            e.objective.to_string(),
-            so_far.to_string(),
-        ];
-        row.extend(e.x.iter().map(|v| v.to_string()));
-        t.row(row);
-    }
-    write_atomic(&args.out.join("history.csv"), &t.csv())?;
-    line_chart(
-        &args.out.join("convergence.png"),
-        "Calibration: the best objective so far",
-        "evaluation",
-        "objective (mean squared error, tolerances)",
-        &[Series {
-            label: "best so far".into(),
-            points,
-            color: [31, 119, 180, 255],
-            markers: false,
-            line: true,
-        }],
-    )
-    .map_err(anyhow::Error::msg)?;
+    let (history, points) = outputs::history(&cal);
+    write_atomic(&args.out.join("history.csv"), &history.csv())?;
+    outputs::convergence_chart(&args.out.join("convergence.png"), points)
+        .map_err(anyhow::Error::msg)?;
     let md = report(&cal.file, &best, &command);
     write_atomic(&args.out.join("report.md"), &md)?;
     say!("{}", md.trim_end());
     Ok(0)
-}
-
-/// The journals to read: `own` first, then the shards' (`journal-K.jsonl`) in `dir`.
-fn journals(dir: &Path, own: &Path) -> Result<Vec<PathBuf>> {
-    let mut out = vec![own.to_path_buf()];
-    let mut shards: Vec<PathBuf> = std::fs::read_dir(dir)
-        .with_context(|| format!("cannot read {}", dir.display()))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| {
-            p.file_name()
-                .and_then(|n| n.to_str())
-                .is_some_and(|n| n.starts_with("journal-") && n.ends_with(".jsonl"))
-        })
-        .filter(|p| p != own)
-        .collect();
-    shards.sort();
-    out.extend(shards);
-    Ok(out)
 }
 
 /// `--sbatch N`: the calibration (its scenario files by absolute path), the

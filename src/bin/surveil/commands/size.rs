@@ -7,10 +7,9 @@ use crate::cli::SizeArgs;
 use crate::load;
 use crate::output::{Stop, check_writable, say, write_atomic};
 use anyhow::{Context, Result, bail};
-use surveil::experiments::plots::{Series, line_chart};
+use surveil::experiments::size::report as size_report;
 use surveil::experiments::size::{Found, Row, Sizing};
 use surveil::experiments::sweep::Shard;
-use surveil::experiments::table::Table;
 use surveil_core::scenario::builtin;
 
 /// `surveil size`.
@@ -191,130 +190,13 @@ fn from_lines(sizing: &Sizing, files: &[std::path::PathBuf]) -> Result<Found> {
 
 /// The table on stdout, size.csv and size.png in --out, and the pick.
 fn report(sizing: &Sizing, found: &Found, args: &SizeArgs) -> Result<()> {
-    let t = sizing.target;
-    let metric = format!("{t}: mean ± sd>");
-    let mut table = Table::new(&["UAVs>", &metric, "min>", "max>", "seeds meeting it>"]);
-    let mut csv = Table::new(&[
-        "uavs",
-        "seeds",
-        "mean",
-        "sd",
-        "min",
-        "max",
-        "seeds_meeting",
-        "meets",
-    ]);
-    for r in &found.rows {
-        let (m, sd) = r.mean_sd();
-        let lo = r.values.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = r.values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        table.row([
-            r.uavs.to_string(),
-            format!("{m:.4} ± {sd:.4}"),
-            format!("{lo:.4}"),
-            format!("{hi:.4}"),
-            format!(
-                "{} of {}{}",
-                r.met,
-                r.values.len(),
-                if r.meets { " ✓" } else { "" }
-            ),
-        ]);
-        csv.row([
-            r.uavs.to_string(),
-            r.values.len().to_string(),
-            m.to_string(),
-            sd.to_string(),
-            lo.to_string(),
-            hi.to_string(),
-            r.met.to_string(),
-            r.meets.to_string(),
-        ]);
-    }
-    say!("{}", table.markdown().trim_end());
-    let need = if sizing.share >= 1.0 {
-        format!("all {} seeds", sizing.seeds.len())
-    } else {
-        format!(
-            "{:.0} % of the {} seeds",
-            100.0 * sizing.share,
-            sizing.seeds.len()
-        )
-    };
-    let row = |n: u32| found.rows.iter().find(|r| r.uavs == n);
-    let why = match (found.pick, found.below.and_then(row)) {
-        (Some(p), Some(b)) => format!(
-            "N = {p}: the smallest N at which {need} meet {t}; with {} UAVs {} of {} did",
-            b.uavs,
-            b.met,
-            b.values.len()
-        ),
-        (Some(p), None) => format!("N = {p}: {need} meet {t} already at the smallest N tried"),
-        (None, _) => format!(
-            "no N up to {} meets {t} for {need}{}",
-            found.rows.last().map_or(sizing.max, |r| r.uavs),
-            found.capped_at.map_or(String::new(), |c| format!(
-                " (the scenario's start layout holds at most {c} UAVs)"
-            ))
-        ),
-    };
-    say!("\n{why} ({} runs).", found.runs);
+    let r = size_report::report(sizing, found);
+    say!("{}", r.table.markdown().trim_end());
+    say!("\n{} ({} runs).", r.why, found.runs);
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
-    write_atomic(&args.out.join("size.csv"), &csv.csv())?;
-    let finite = |v: f64| v.is_finite().then_some(v);
-    let pts = |f: &dyn Fn(&Row) -> f64| -> Vec<(f64, f64)> {
-        found
-            .rows
-            .iter()
-            .filter_map(|r| finite(f(r)).map(|v| (f64::from(r.uavs), v)))
-            .collect()
-    };
-    let (x0, x1) = (
-        found.rows.first().map_or(1.0, |r| f64::from(r.uavs)),
-        found.rows.last().map_or(2.0, |r| f64::from(r.uavs)),
-    );
-    let series = [
-        Series {
-            label: format!("{t}: mean over the seeds"),
-            points: pts(&|r| r.mean_sd().0),
-            color: [40, 100, 200, 255],
-            markers: true,
-            line: true,
-        },
-        Series {
-            label: "± 1 sd".into(),
-            points: pts(&|r| r.mean_sd().0 + r.mean_sd().1),
-            color: [150, 180, 230, 255],
-            markers: false,
-            line: true,
-        },
-        Series {
-            label: String::new(),
-            points: pts(&|r| r.mean_sd().0 - r.mean_sd().1),
-            color: [150, 180, 230, 255],
-            markers: false,
-            line: true,
-        },
-        Series {
-            label: format!("target {t}"),
-            points: vec![(x0, t.value), (x1, t.value)],
-            color: [214, 69, 50, 255],
-            markers: false,
-            line: true,
-        },
-    ];
-    line_chart(
-        &args.out.join("size.png"),
-        &format!(
-            "{} · {}: fleet size against {t}",
-            sizing.source, sizing.file.scheme
-        ),
-        "UAVs",
-        &t.describe(),
-        &series,
-    )
-    .map_err(|e| anyhow::anyhow!("{e}"))?;
+    write_atomic(&args.out.join("size.csv"), &r.csv.csv())?;
+    size_report::chart(&args.out.join("size.png"), sizing, found).map_err(anyhow::Error::msg)?;
     eprintln!(
         "wrote {} and {}",
         args.out.join("size.csv").display(),

@@ -1,7 +1,7 @@
 //! The claims on the time to 90 % coverage (Figure 11).
 
 use super::{Claim, Inputs, LAYOUT_NAMES, Layout, Role, T90, THREE, verdict};
-use std::fmt::Write as _;
+use crate::experiments::table::Table;
 use surveil_core::swarm::schedule::Scheme;
 
 /// Claim 4, Figure 11: every scheme reaches 90 %; the time falls as the speed
@@ -20,9 +20,14 @@ pub(super) fn time_to_90(i: &Inputs) -> Claim {
         .collect();
     let mut never = Vec::new();
     let (mut falls, mut fastest, mut longer) = (!speeds.is_empty(), !speeds.is_empty(), true);
-    let mut table = String::from(
-        "| layout | UAVs | speed (m/s) | to-and-fro | quarter | composite |\n|---|---:|---:|---:|---:|---:|\n",
-    );
+    let mut table = Table::new(&[
+        "layout",
+        "UAVs>",
+        "speed (m/s)>",
+        "to-and-fro>",
+        "quarter>",
+        "composite>",
+    ]);
     for &(l, u) in &groups {
         for s in THREE {
             let t: Vec<Option<f64>> = speeds.iter().map(|&v| at(l, u, s, v)).collect();
@@ -51,16 +56,14 @@ pub(super) fn time_to_90(i: &Inputs) -> Claim {
                 }
                 None => "—".into(),
             };
-            let row = [
+            table.row([
+                l.to_string(),
+                u.to_string(),
+                v.to_string(),
                 f(Scheme::ToAndFro),
                 f(Scheme::Quarter),
                 f(Scheme::Composite),
-            ];
-            let _ = writeln!(
-                table,
-                "| {l} | {u} | {v} | {} | {} | {} |",
-                row[0], row[1], row[2]
-            );
+            ]);
         }
     }
     let reached = never.is_empty() && !speeds.is_empty();
@@ -92,12 +95,13 @@ pub(super) fn time_to_90(i: &Inputs) -> Claim {
              falls as the speed rises* (every scheme, layout and size): {}; *composite is fastest \
              at every speed*: {}; *the times with the large groups are longer than with the small \
              groups* (l.86): {} (Rc = 70 m, runs of {} s; \"never (x %)\": some run of that cell \
-             did not reach 90 %, x the mean coverage reached). {which}\n\n{table}",
+             did not reach 90 %, x the mean coverage reached). {which}\n\n{}",
             verdict(reached),
             verdict(falls),
             verdict(fastest),
             verdict(longer),
-            i.fig11_duration
+            i.fig11_duration,
+            table.markdown()
         ),
     }
 }

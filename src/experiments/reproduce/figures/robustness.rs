@@ -46,6 +46,7 @@ impl Figures<'_> {
                 .collect();
             mean_sd(&per_run).0
         };
+        let mut drawn: Vec<RunSpec> = Vec::new();
         for lost in LOSSES {
             for (cfg, label) in [
                 (
@@ -63,9 +64,11 @@ impl Figures<'_> {
                     format!("{} UAVs from the start", 6 - lost),
                 ),
             ] {
-                if lost == 0 && cfg.lost == 0 && label.contains("from the start") {
-                    continue; // the same runs as "6 UAVs, 0 lost"
+                // With none lost, both lines are the same runs: drawn once.
+                if drawn.contains(&cfg) {
+                    continue;
                 }
+                drawn.push(cfg);
                 let c = self.r.history(cfg, |x| x.coverage);
                 let a = self.r.history(cfg, |x| x.age_mean_s);
                 for ((t, cm, csd), (_, am, asd)) in c.iter().zip(&a) {
