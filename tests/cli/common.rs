@@ -1,5 +1,5 @@
 //! Helpers shared by the command-line tests: the built binary, a folder
-//! removed when the test ends, and a run of the binary that must succeed;
+//! removed when the test ends, and a run of the binary through assert_cmd;
 //! plus the core tests' helpers (built-in scenarios edited, the ground track).
 #![allow(dead_code)]
 
@@ -39,9 +39,17 @@ pub fn tmp(name: &str) -> Tmp {
         .expect("a temporary folder"))
 }
 
-/// The binary with `args`, run in `dir`, not yet checked.
+/// The binary with `args`, run in `dir`, not yet checked (for the tests that
+/// spawn it and signal it).
 pub fn command(dir: &Path, args: &[&str]) -> Command {
     let mut c = Command::new(bin());
+    c.args(args).current_dir(dir);
+    c
+}
+
+/// The binary with `args` in `dir`, as assert_cmd runs it.
+pub fn cmd(dir: &Path, args: &[&str]) -> assert_cmd::Command {
+    let mut c = assert_cmd::Command::new(bin());
     c.args(args).current_dir(dir);
     c
 }
@@ -49,18 +57,11 @@ pub fn command(dir: &Path, args: &[&str]) -> Command {
 /// The binary's output with `args` in `dir`, succeeding or not (the caller
 /// checks which).
 pub fn output(dir: &Path, args: &[&str]) -> Output {
-    command(dir, args).output().expect("the binary starts")
+    cmd(dir, args).output().expect("the binary starts")
 }
 
-/// Runs the binary with `args` in `dir` and checks that it succeeded (the
-/// failure shows its standard error).
+/// Runs the binary with `args` in `dir` and asserts that it succeeded
+/// (assert_cmd's failure shows the command, its code and both streams).
 pub fn surveil(dir: &Path, args: &[&str]) -> Output {
-    let out = output(dir, args);
-    assert!(
-        out.status.success(),
-        "surveil {}: {}",
-        args.join(" "),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out
+    cmd(dir, args).assert().success().get_output().clone()
 }

@@ -45,7 +45,11 @@ pub fn read_journals(paths: &[PathBuf]) -> Resumed {
             continue;
         };
         let before = r.evaluations.len();
-        for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+        for (i, line) in text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty())
+        {
             match serde_json::from_str::<Evaluation>(line) {
                 Ok(e) => r.evaluations.push(e),
                 Err(_) => r.notes.push(format!(

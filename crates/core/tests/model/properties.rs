@@ -13,10 +13,14 @@
 //!   the disks' total area (each one cell wider), and every cell age lies in
 //!   [0, t].
 //!
-//! The cases come from one seeded generator, so a failure names its case
-//! number and repeats.
+//! proptest draws the cases (the scheme from `Scheme`'s own list, the
+//! forward sensor from `ObstacleSensing`'s, the swarm, speeds, bank limits,
+//! sensor radii, seeds and polygons from their ranges) with a fixed seed,
+//! so a run repeats; a failure is shrunk and named by its values.
 
-use rand::seq::IndexedRandom;
+use proptest::prelude::*;
+use proptest::sample::select;
+use proptest::test_runner::{Config, RngAlgorithm, RngSeed};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use strum::VariantArray;
@@ -42,43 +46,95 @@ fn polygon(rng: &mut ChaCha8Rng) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// A random scenario, or `None` when validation rejects it (a start too near an obstacle).
-fn scenario(rng: &mut ChaCha8Rng) -> Option<Scenario> {
-    let mut f = ScenarioFile::from_toml("name = \"prop\"", "prop").ok()?;
-    f.swarm.uavs = Some(rng.random_range(1..9));
-    f.swarm.speed_mps = rng.random_range(5.0..20.0);
-    f.swarm.bank_max_deg = rng.random_range(15.0..40.0);
-    f.sensing.rc_m = rng.random_range(40.0..110.0);
-    f.sensing.obstacle_sensing = *ObstacleSensing::VARIANTS.choose(rng)?;
-    // Every scheme that flies itself (`external` waits for a caller's goals).
-    let schemes: Vec<Scheme> = Scheme::VARIANTS
+/// What a case varies.
+#[derive(Debug, Clone)]
+struct Case {
+    scheme: Scheme,
+    sensing: ObstacleSensing,
+    uavs: u32,
+    speed: f64,
+    bank_deg: f64,
+    rc: f64,
+    seed: u64,
+    /// Seed of the obstacles' polygons (0 to 5 of them).
+    obstacles: (usize, u64),
+}
+
+/// Every scheme that flies itself (`external` waits for a caller's goals).
+fn flying_schemes() -> Vec<Scheme> {
+    Scheme::VARIANTS
         .iter()
         .copied()
         .filter(|s| *s != Scheme::External)
-        .collect();
-    f.scheme = *schemes.choose(rng)?;
-    f.seed = rng.random();
+        .collect()
+}
+
+fn cases() -> impl Strategy<Value = Case> {
+    (
+        select(flying_schemes()),
+        select(ObstacleSensing::VARIANTS),
+        1u32..9,
+        5.0..20.0f64,
+        15.0..40.0f64,
+        40.0..110.0f64,
+        any::<u64>(),
+        (0usize..6, any::<u64>()),
+    )
+        .prop_map(
+            |(scheme, sensing, uavs, speed, bank_deg, rc, seed, obstacles)| Case {
+                scheme,
+                sensing,
+                uavs,
+                speed,
+                bank_deg,
+                rc,
+                seed,
+                obstacles,
+            },
+        )
+}
+
+/// The case's scenario, or `None` when validation rejects it (a start too near an obstacle).
+fn scenario(c: &Case) -> Option<Scenario> {
+    let mut f = ScenarioFile::from_toml("name = \"prop\"", "prop").ok()?;
+    f.swarm.uavs = Some(c.uavs);
+    f.swarm.speed_mps = c.speed;
+    f.swarm.bank_max_deg = c.bank_deg;
+    f.sensing.rc_m = c.rc;
+    f.sensing.obstacle_sensing = c.sensing;
+    f.scheme = c.scheme;
+    f.seed = c.seed;
     f.duration_s = 100.0;
-    f.obstacles = (0..rng.random_range(0..6))
+    let mut rng = ChaCha8Rng::seed_from_u64(c.obstacles.1);
+    f.obstacles = (0..c.obstacles.0)
         .map(|_| ObstacleFile {
             name: String::new(),
-            vertices: polygon(rng),
+            vertices: polygon(&mut rng),
         })
         .collect();
     Scenario::from_file(&f, "prop").ok()
 }
 
-#[test]
-fn random_scenarios_keep_their_invariants_at_every_step() {
-    let mut rng = ChaCha8Rng::seed_from_u64(20261214);
-    let mut flown = 0;
-    let mut case = 0;
-    while flown < 48 {
-        case += 1;
-        let Some(sc) = scenario(&mut rng) else {
-            continue;
-        };
-        flown += 1;
+proptest! {
+    #![proptest_config(Config {
+        cases: 48,
+        rng_algorithm: RngAlgorithm::ChaCha,
+        rng_seed: RngSeed::Fixed(20261214),
+        failure_persistence: None,
+        ..Config::default()
+    })]
+
+    #[test]
+    fn random_scenarios_keep_their_invariants_at_every_step(case in cases()) {
+        let sc = scenario(&case);
+        prop_assume!(sc.is_some(), "a start too near an obstacle");
+        check(&sc.unwrap());
+    }
+}
+
+/// Flies `sc` 1,000 steps, checking the invariants at each.
+fn check(sc: &Scenario) {
+    {
         let d = sc.dynamics();
         let h = sc.dt();
         let (w, ht) = (sc.world().roi.width, sc.world().roi.height);
@@ -87,7 +143,7 @@ fn random_scenarios_keep_their_invariants_at_every_step() {
         // the cells of a disk one cell wider.
         let disks =
             sc.uavs() as f64 * std::f64::consts::PI * (sc.sensing().rc_m + sc.world().cell).powi(2);
-        let mut sim = Simulation::new(&sc);
+        let mut sim = Simulation::new(sc);
         let mut prev = sim.states().to_vec();
         let mut coverage = 0.0;
         for step in 1..=1000 {
@@ -96,11 +152,7 @@ fn random_scenarios_keep_their_invariants_at_every_step() {
             }
             sim.step();
             let t = sim.time();
-            let at = format!(
-                "case {case} ({} {} UAVs), step {step}",
-                sc.scheme(),
-                sc.uavs()
-            );
+            let at = format!("{} {} UAVs, step {step}", sc.scheme(), sc.uavs());
             for (s, p) in sim.states().iter().zip(&prev) {
                 assert!(
                     [s.v, s.theta, s.x, s.y].iter().all(|x| x.is_finite()),
