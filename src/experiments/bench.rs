@@ -12,7 +12,7 @@ use std::sync::Arc;
 use std::time::Instant;
 use surveil_core::driver::threads::Threads;
 use surveil_core::scenario::{Scenario, ScenarioError, stress};
-use surveil_core::sim::{Executor, SimOptions, Simulation};
+use surveil_core::sim::{SimOptions, Simulation};
 
 /// One measured configuration.
 #[derive(Debug, Clone)]
@@ -62,8 +62,25 @@ pub fn measure(
     seconds: f64,
     min_steps: u64,
 ) -> BenchRow {
+    measure_on(
+        sc,
+        coverage,
+        Arc::new(Threads::new(threads)),
+        seconds,
+        min_steps,
+    )
+}
+
+/// [`measure`] on the executor `exec` (the core's threads, or a rayon
+/// [`Pool`](super::pool::Pool)).
+pub fn measure_on(
+    sc: &Scenario,
+    coverage: bool,
+    exec: Arc<dyn surveil_core::sim::Executor>,
+    seconds: f64,
+    min_steps: u64,
+) -> BenchRow {
     let mut sim = Simulation::with_options(sc, SimOptions { coverage });
-    let exec = Arc::new(Threads::new(threads));
     let threads = exec.threads();
     sim.set_executor(exec);
     for _ in 0..5 {

@@ -10,6 +10,7 @@ pub mod compare;
 pub mod merge;
 pub mod performance;
 pub mod plots;
+pub mod pool;
 pub mod reproduce;
 pub mod sbatch;
 pub mod sensitivity;

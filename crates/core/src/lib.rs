@@ -57,16 +57,26 @@ pub mod sim;
 pub mod swarm;
 pub mod world;
 
+#[doc(inline)]
 pub use coverage::region_cells;
+#[doc(inline)]
 pub use driver::{
     Cadence, Clock, Control, Drive, FrameSink, Frames, NoFrames, Outcome, Pace, PaceReport,
     Progress, drive,
 };
+#[doc(inline)]
 pub use metrics::{EventKind, Summary, TimeSample};
+#[doc(inline)]
 pub use named::{Named, UnknownName};
+#[doc(inline)]
 pub use scenario::{Scenario, ScenarioError, ScenarioFile};
+#[doc(inline)]
 pub use sim::{Event, Frame, GridSnapshot, SimOptions, Simulation};
+#[doc(inline)]
 pub use swarm::UavState;
+#[doc(inline)]
 pub use swarm::fields::Forces;
+#[doc(inline)]
 pub use swarm::groups::{Group, group_of};
+#[doc(inline)]
 pub use swarm::schedule::Scheme;

@@ -5,7 +5,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
 mod studies;
-pub use studies::{BenchArgs, CalibrateArgs, SensitivityArgs, SizeArgs};
+pub use studies::{BenchArgs, CalibrateArgs, Executor as BenchExecutor, SensitivityArgs, SizeArgs};
 
 /// Persistent surveillance by a UAV swarm under an alterable artificial potential
 /// field, streamed to the Rerun viewer.

@@ -87,6 +87,10 @@ pub struct BenchArgs {
     /// Only with (on) or without (off) coverage [default: both].
     #[arg(long, value_enum)]
     pub coverage: Option<OnOff>,
+    /// What runs the step's chunks: the core's scoped threads, or a rayon
+    /// pool (to compare the two; docs/PERFORMANCE.md).
+    #[arg(long, value_enum, default_value_t = Executor::Threads)]
+    pub executor: Executor,
     /// Least wall time per row, s (with --pace: the wall time of each paced run).
     #[arg(long, value_name = "S", default_value_t = 2.0)]
     pub seconds: f64,
@@ -161,4 +165,13 @@ pub struct SizeArgs {
 
 fn parse_target(s: &str) -> Result<surveil::experiments::size::Target, String> {
     s.parse()
+}
+
+/// `bench --executor`: what runs the step's chunks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Executor {
+    /// The core's scoped threads (what every command uses).
+    Threads,
+    /// A rayon pool of the same size.
+    Rayon,
 }

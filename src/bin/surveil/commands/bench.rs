@@ -86,7 +86,15 @@ fn sizes(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
                     return Ok(None);
                 }
                 bench::reset_peak_rss();
-                let mut row = bench::measure(&sc, cov, t, args.seconds, 10);
+                let exec: std::sync::Arc<dyn surveil_core::sim::Executor> = match args.executor {
+                    crate::cli::BenchExecutor::Threads => {
+                        std::sync::Arc::new(surveil_core::driver::threads::Threads::new(t))
+                    }
+                    crate::cli::BenchExecutor::Rayon => {
+                        std::sync::Arc::new(surveil::experiments::pool::Pool::new(t)?)
+                    }
+                };
+                let mut row = bench::measure_on(&sc, cov, exec, args.seconds, 10);
                 row.peak_rss = bench::peak_rss();
                 if !args.quiet {
                     eprintln!(
