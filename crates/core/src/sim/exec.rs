@@ -5,8 +5,7 @@
 pub use crate::coverage::Task;
 use crate::swarm::fields::Forces;
 
-/// A piece of work a producer hands to a consumer ([`Executor::pipeline`]).
-pub type Parcel = Box<dyn std::any::Any + Send>;
+pub use super::pipeline::Parcel;
 
 /// A producer of parcels: it is handed the function that sends one.
 pub type Producer<'a> = dyn FnMut(&mut dyn FnMut(Parcel)) + 'a;

@@ -8,7 +8,6 @@
 //! enough that its steps are not already cut across the threads.
 
 use super::Simulation;
-use super::exec::Parcel;
 use super::phases::Phases;
 use crate::coverage::{CoverageGrid, Task};
 use crate::swarm::neighbours::ALL_PAIRS_MAX;
@@ -68,6 +67,13 @@ impl CoverSums {
         }
     }
 }
+
+/// A piece of work a producer hands to a consumer
+/// ([`Executor::pipeline`](super::Executor::pipeline)): a batch of flown
+/// steps whose coverage is yet to be stamped. Opaque to an executor, which
+/// only moves it from one thread to the other.
+#[derive(Debug)]
+pub struct Parcel(Batch);
 
 /// A batch of flown steps waiting for the grid: each step's positions, and
 /// the time samples taken at them, whose grid figures are filled in later.
@@ -134,18 +140,15 @@ impl Simulation {
                     let k = left.min(BATCH_STEPS);
                     let mut batch = Batch::default();
                     (0..k).for_each(|_| this.step_deferred(&mut batch));
-                    send(Box::new(batch));
+                    send(Parcel(batch));
                     left -= k;
                 }
             };
             let (grid, sums, filled, stamped) = (&mut grid, &mut sums, &mut filled, &mut stamped);
-            let mut consume = move |parcel: Parcel| {
-                // Only batches are sent.
-                if let Ok(mut batch) = parcel.downcast::<Batch>() {
-                    batch.stamp(grid, sums, h, rc);
-                    *stamped += batch.steps.len() as u64;
-                    filled.append(&mut batch.filled);
-                }
+            let mut consume = move |Parcel(mut batch): Parcel| {
+                batch.stamp(grid, sums, h, rc);
+                *stamped += batch.steps.len() as u64;
+                filled.append(&mut batch.filled);
             };
             exec.pipeline(PIPELINE_DEPTH, &mut produce, &mut consume);
         }
