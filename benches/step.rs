@@ -60,7 +60,7 @@ fn stress(uavs: u32) -> Scenario {
 
 fn targets(c: &mut Criterion) {
     use std::sync::Arc;
-    use surveil_core::driver::threads::{Threads, available};
+    use surveil_core::sim::exec::{Threads, available};
     let mut g = c.benchmark_group("targets");
     g.sample_size(10);
     for (uavs, threads) in [(1000, 1), (10_000, available())] {

@@ -6,11 +6,11 @@
 use crate::viz::{Logger, VizError, VizOptions, layout};
 use rerun::RecordingStream;
 use std::sync::Arc;
-use surveil_core::driver::threads::Threads;
 use surveil_core::driver::{Cadence, Control, Drive, FrameSink, NoFrames, Pace, Progress, drive};
 use surveil_core::metrics::{Summary, TimeSample};
 use surveil_core::scenario::Scenario;
 use surveil_core::sim::actions::{LogError, Replayer};
+use surveil_core::sim::exec::Threads;
 use surveil_core::sim::{Frame, Simulation};
 
 /// Frames in flight between the simulation and the logger.

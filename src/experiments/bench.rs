@@ -10,8 +10,8 @@
 use super::table::Table;
 use std::sync::Arc;
 use std::time::Instant;
-use surveil_core::driver::threads::Threads;
 use surveil_core::scenario::{Scenario, ScenarioError, stress};
+use surveil_core::sim::exec::Threads;
 use surveil_core::sim::{SimOptions, Simulation};
 
 /// One measured configuration.

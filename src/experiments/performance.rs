@@ -141,7 +141,7 @@ pub fn machine() -> String {
         .unwrap_or_else(|| "unknown memory".into());
     format!(
         "{cpu}, {} cores, {mem}",
-        surveil_core::driver::threads::available()
+        surveil_core::sim::exec::available()
     )
 }
 
@@ -172,7 +172,7 @@ pub const PYTHON_SECTION: &str = "## The Python environments";
 pub const PROFILE_SECTION: &str = "## Where the time goes";
 
 /// The heading of the record of how the step's threads were chosen (the
-/// measurements behind `driver::threads`), written by hand and kept.
+/// measurements behind `sim::exec`), written by hand and kept.
 pub const THREADS_SECTION: &str = "## How the threads were chosen";
 
 /// The section of `old` under `heading` (to the next `## ` heading), kept

@@ -1,5 +1,5 @@
 //! A rayon thread pool as the simulation's executor: the alternative to the
-//! core's scoped [`Threads`](surveil_core::driver::threads::Threads) that
+//! core's scoped [`Threads`](surveil_core::sim::exec::Threads) that
 //! `surveil bench --executor rayon` measures (docs/PERFORMANCE.md, "How the
 //! threads were chosen"). The same chunks, the same jobs: the results are the
 //! same bits on either.
@@ -10,13 +10,13 @@ use surveil_core::swarm::fields::Forces;
 /// The core's chunking on a rayon pool of `n` threads.
 pub struct Pool {
     pool: rayon::ThreadPool,
-    chunking: surveil_core::driver::threads::Threads,
+    chunking: surveil_core::sim::exec::Threads,
 }
 
 impl Pool {
     /// A pool of `n` threads (0: one per core).
     pub fn new(n: usize) -> Result<Self, rayon::ThreadPoolBuildError> {
-        let chunking = surveil_core::driver::threads::Threads::new(n);
+        let chunking = surveil_core::sim::exec::Threads::new(n);
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(chunking.threads())
             .build()?;

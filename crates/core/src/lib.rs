@@ -35,9 +35,9 @@
 //!
 //! Beyond the top: [`params`] (each section of a scenario file),
 //! [`scenario`] (the built-in scenarios and profiles, overrides and where a
-//! scenario comes from), [`sim`] (options, action logs), [`metrics`] (the
-//! summary's parts), [`driver`] (pace, control, the clock, the worker
-//! threads), [`batch`] (sweeps and sensitivity studies, headless),
+//! scenario comes from), [`sim`] (options, action logs, and [`sim::exec`],
+//! the threading), [`metrics`] (the summary's parts), [`driver`] (pace,
+//! control, the clock), [`batch`] (sweeps and sensitivity studies, headless),
 //! [`swarm`] (the fields, the dynamics and the schedules as formulas) and
 //! [`world`] (the ROI, sides, obstacles). The rest (the coverage grid's
 //! bookkeeping, the large-swarm neighbour grid and pair list, the planners'

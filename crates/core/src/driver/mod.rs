@@ -9,7 +9,6 @@
 mod cadence;
 mod clock;
 mod pace;
-pub mod threads;
 
 pub use cadence::Cadence;
 pub use clock::{Clock, MockHand};

@@ -1,6 +1,10 @@
-//! How the simulation splits its per-UAV work and the coverage stamp's jobs:
-//! [`Serial`] in the core, or any [`Executor`] an edge supplies (the binary's
-//! runs them on threads).
+//! Threading, in one module: how the simulation splits its per-UAV work and
+//! the coverage stamp's jobs ([`Executor`]), on the calling thread
+//! ([`Serial`]) or on scoped threads ([`Threads`]); the machine's core
+//! count and the bound every `--threads` flag is clamped to. The results do
+//! not depend on which runs them. Why scoped threads per call and not a
+//! pool (rayon measured too): docs/PERFORMANCE.md, "How the threads were
+//! chosen".
 
 pub use crate::coverage::Task;
 use crate::swarm::fields::Forces;
@@ -58,5 +62,138 @@ impl Executor for Serial {
     }
     fn run_jobs(&self, jobs: &mut [Task<'_>]) {
         jobs.iter_mut().for_each(|job| job());
+    }
+}
+
+/// The most threads any command starts.
+pub const MAX_THREADS: usize = 256;
+
+/// Chunks of at least this many UAVs, so that a chunk outweighs its dispatch
+/// (a scoped spawn costs tens of microseconds: with chunks of 128 a second
+/// thread slows 1,000 UAVs down, while it speeds 10,000 up).
+pub const MIN_CHUNK: usize = 1024;
+
+/// The machine's cores (1 when it cannot tell).
+pub fn available() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// A requested thread count: 0 means one per core; above [`MAX_THREADS`] it
+/// is clamped, and the second value says so.
+pub fn resolve(requested: usize) -> (usize, bool) {
+    match requested {
+        0 => (available(), false),
+        n if n > MAX_THREADS => (MAX_THREADS, true),
+        n => (n, false),
+    }
+}
+
+/// Runs chunks on a fixed number of threads.
+#[derive(Debug, Clone, Copy)]
+pub struct Threads {
+    n: usize,
+    min_chunk: usize,
+}
+
+impl Threads {
+    /// `n` threads (0: one per core; at most [`MAX_THREADS`]), each given at
+    /// least [`MIN_CHUNK`] UAVs.
+    pub fn new(n: usize) -> Self {
+        Self::with_min_chunk(n, MIN_CHUNK)
+    }
+
+    /// `n` threads, each given at least `min_chunk` UAVs (at least 1): small
+    /// chunks let a test split a small swarm.
+    pub fn with_min_chunk(n: usize, min_chunk: usize) -> Self {
+        Self {
+            n: resolve(n).0,
+            min_chunk: min_chunk.max(1),
+        }
+    }
+}
+
+impl Executor for Threads {
+    fn threads(&self) -> usize {
+        self.n
+    }
+
+    fn chunks(&self, uavs: usize) -> usize {
+        (uavs / self.min_chunk).clamp(1, self.n.max(1))
+    }
+
+    fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync)) {
+        let parts = self.chunks(out.len());
+        if parts <= 1 {
+            f(0, out);
+            return;
+        }
+        let chunk = out.len().div_ceil(parts);
+        std::thread::scope(|s| {
+            let mut chunks = out.chunks_mut(chunk).enumerate();
+            let mine = chunks.next();
+            for (k, c) in chunks {
+                s.spawn(move || f(k * chunk, c));
+            }
+            if let Some((k, c)) = mine {
+                f(k * chunk, c);
+            }
+        });
+    }
+
+    fn pipeline(
+        &self,
+        depth: usize,
+        produce: &mut Producer<'_>,
+        consume: &mut (dyn FnMut(Parcel) + Send),
+    ) {
+        if self.n < 2 {
+            produce(&mut |parcel| consume(parcel));
+            return;
+        }
+        // One consumer thread for the whole call, fed through a bounded
+        // queue: the producer waits only when it is `depth` parcels ahead.
+        let (tx, rx) = std::sync::mpsc::sync_channel::<Parcel>(depth.max(1));
+        std::thread::scope(|s| {
+            s.spawn(move || rx.into_iter().for_each(&mut *consume));
+            produce(&mut |parcel| {
+                // The consumer ends only when the queue closes below.
+                let _ = tx.send(parcel);
+            });
+            drop(tx);
+        });
+    }
+
+    fn run_jobs(&self, jobs: &mut [Task<'_>]) {
+        let threads = self.threads().min(jobs.len());
+        if threads <= 1 {
+            jobs.iter_mut().for_each(|job| job());
+            return;
+        }
+        let per = jobs.len().div_ceil(threads);
+        std::thread::scope(|s| {
+            let mut groups = jobs.chunks_mut(per);
+            let mine = groups.next();
+            for group in groups {
+                s.spawn(move || group.iter_mut().for_each(|job| job()));
+            }
+            if let Some(group) = mine {
+                group.iter_mut().for_each(|job| job());
+            }
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn small_swarms_stay_on_one_thread_and_large_ones_split() {
+        let t = Threads::new(2);
+        assert_eq!(t.chunks(1000), 1);
+        assert_eq!(t.chunks(2 * MIN_CHUNK), 2);
+        assert_eq!(t.chunks(10_000), 2);
+        assert_eq!(Threads::with_min_chunk(8, 100).chunks(350), 3);
+        assert_eq!(Threads::new(1).chunks(10_000), 1);
     }
 }

@@ -5,7 +5,7 @@
 
 pub mod actions;
 mod build;
-mod exec;
+pub mod exec;
 mod forces;
 mod frame;
 mod incidents;

@@ -26,7 +26,7 @@ fn same_scenario_and_seed_give_identical_summaries() {
 #[test]
 fn pipelined_coverage_gives_the_bits_of_step_by_step() {
     use std::sync::Arc;
-    use surveil_core::driver::threads::Threads;
+    use surveil_core::sim::exec::Threads;
     let sc = common::scenario("paper-two-obstacles", |f| {
         f.duration_s = 900.0;
     });

@@ -2,8 +2,8 @@
 //! the neighbour-grid paths agree with the all-pairs ones where they overlap.
 
 use std::sync::Arc;
-use surveil_core::driver::threads::Threads;
 use surveil_core::scenario::stress;
+use surveil_core::sim::exec::Threads;
 use surveil_core::sim::{SimOptions, Simulation};
 use surveil_core::{Scenario, ScenarioFile};
 

@@ -7,7 +7,7 @@ use crate::output::{Stop, say, write_atomic};
 use anyhow::{Result, bail};
 use surveil::experiments::bench;
 use surveil::experiments::performance::{self as report, Target};
-use surveil_core::driver::threads;
+use surveil_core::sim::exec;
 
 /// `surveil bench`.
 pub fn bench(args: &BenchArgs, stop: &Stop) -> Result<i32> {
@@ -65,7 +65,7 @@ fn sizes(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
     if let Some(n) = args.sizes.iter().find(|&&n| n == 0 || n as usize > max) {
         bail!("--sizes: {n} is not a swarm size: from 1 to {max}");
     }
-    let all = threads::available();
+    let all = exec::available();
     let mut threads: Vec<usize> = if args.threads.is_empty() {
         vec![1, all]
     } else {
@@ -88,7 +88,7 @@ fn sizes(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
                 bench::reset_peak_rss();
                 let exec: std::sync::Arc<dyn surveil_core::sim::Executor> = match args.executor {
                     crate::cli::BenchExecutor::Threads => {
-                        std::sync::Arc::new(surveil_core::driver::threads::Threads::new(t))
+                        std::sync::Arc::new(surveil_core::sim::exec::Threads::new(t))
                     }
                     crate::cli::BenchExecutor::Rayon => {
                         std::sync::Arc::new(surveil::experiments::pool::Pool::new(t)?)
@@ -164,7 +164,7 @@ fn targets(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
         let Some((sc, t)) = target.swarm() else {
             continue;
         };
-        let t = t.unwrap_or_else(threads::available);
+        let t = t.unwrap_or_else(exec::available);
         // The memory mark covers building the simulation too.
         bench::reset_peak_rss();
         let sc = sc?;

@@ -14,7 +14,7 @@ pub mod sweep;
 pub mod validate;
 pub mod view;
 
-use surveil_core::driver::threads::{self as pool, MAX_THREADS};
+use surveil_core::sim::exec::{self as pool, MAX_THREADS};
 
 /// The thread count a `--threads` value asks for (0: one per core), with a
 /// note on standard error when it is clamped.
