@@ -13,7 +13,7 @@ use rerun::RecordingStream;
 use surveil_core::driver::{Cadence, Control, Drive, NoFrames, Pace, drive};
 use surveil_core::metrics::Summary;
 use surveil_core::named::Named;
-use surveil_core::scenario::{Scenario, ScenarioError};
+use surveil_core::scenario::Scenario;
 use surveil_core::sim::Simulation;
 use surveil_core::swarm::schedule::Scheme;
 
@@ -26,12 +26,6 @@ pub const DEFAULT_SCHEMES: [Scheme; 5] = [
     Scheme::CellBased,
     Scheme::AgeSeeking,
 ];
-
-/// `sc` with `scheme` (every group's, where it has groups), checked as a
-/// file with that scheme would be.
-pub fn with_scheme(sc: &Scenario, scheme: Scheme) -> Result<Scenario, ScenarioError> {
-    sc.with_scheme(scheme)
-}
 
 /// The blueprint: a grid of the schemes' 2D views on the left; the overlaid
 /// coverage and sensed-area plots and the summary on the right (scrolling
@@ -122,7 +116,7 @@ pub fn compare(
     let viz = opts.viz;
     let flown = schemes
         .iter()
-        .map(|&scheme| with_scheme(sc, scheme))
+        .map(|&scheme| sc.with_scheme(scheme))
         .collect::<Result<Vec<_>, _>>()?;
     if let Some(rec) = rec {
         blueprint::send(rec, &blueprint(sc, schemes, viz.live), SIM_TIME)

@@ -34,12 +34,10 @@ impl Executor for Pool {
     }
 
     fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync)) {
-        let parts = self.chunks(out.len());
-        if parts <= 1 {
+        let Some(chunk) = self.chunk_len(out.len()) else {
             f(0, out);
             return;
-        }
-        let chunk = out.len().div_ceil(parts);
+        };
         self.pool.scope(|s| {
             for (k, c) in out.chunks_mut(chunk).enumerate() {
                 s.spawn(move |_| f(k * chunk, c));

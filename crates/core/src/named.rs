@@ -52,23 +52,23 @@ pub struct UnknownName {
 /// Serialises a [`Named`] enum as its name and reads it back with
 /// [`Named::parse`]'s message, so that a scenario file's section can hold the
 /// enum itself: `named_serde!(Side);`.
-#[macro_export]
-#[doc(hidden)]
 macro_rules! named_serde {
     ($t:ty) => {
         impl serde::Serialize for $t {
             fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-                s.serialize_str($crate::named::Named::name(*self))
+                s.serialize_str(crate::named::Named::name(*self))
             }
         }
         impl<'de> serde::Deserialize<'de> for $t {
             fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
                 let s = <std::borrow::Cow<'de, str> as serde::Deserialize>::deserialize(d)?;
-                <$t as $crate::named::Named>::parse(&s).map_err(serde::de::Error::custom)
+                <$t as crate::named::Named>::parse(&s).map_err(serde::de::Error::custom)
             }
         }
     };
 }
+
+pub(crate) use named_serde;
 
 #[cfg(test)]
 mod tests {

@@ -29,6 +29,18 @@ fn never() -> bool {
     false
 }
 
+/// 30 s under `control` on `clock`: the simulation after, and the outcome.
+fn controlled(control: &Control, clock: Clock) -> (Simulation, Outcome) {
+    let mut s = sim(30.0);
+    let mut how = Drive {
+        control: Some(control),
+        clock,
+        ..Drive::headless(&never)
+    };
+    let out = drive(&mut s, &mut how, &mut NoFrames).unwrap();
+    (s, out)
+}
+
 #[test]
 fn a_paced_run_takes_its_sim_time_over_the_pace() {
     let (clock, hand) = Clock::mock();
@@ -99,13 +111,7 @@ fn doubling_the_pace_halves_the_rest_of_the_run() {
             *at.lock().unwrap() = Some(t);
         }
     });
-    let mut s = sim(30.0);
-    let mut how = Drive {
-        control: Some(&control),
-        clock,
-        ..Drive::headless(&never)
-    };
-    let out = drive(&mut s, &mut how, &mut NoFrames).unwrap();
+    let (_, out) = controlled(&control, clock);
     // 1 s at 10× (10 sim s), the remaining 20 s at 20×: 2 s in all, to
     // within the one step (10 ms at 10×) the key lands in.
     let t = switched.lock().unwrap().unwrap().as_secs_f64();
@@ -124,13 +130,7 @@ fn a_quit_ends_the_run_where_it_is() {
             c.quit();
         }
     });
-    let mut s = sim(30.0);
-    let mut how = Drive {
-        control: Some(&control),
-        clock,
-        ..Drive::headless(&never)
-    };
-    let out = drive(&mut s, &mut how, &mut NoFrames).unwrap();
+    let (s, out) = controlled(&control, clock);
     assert!(out.stopped);
     // Quit at 1 s on the clock: 10 sim s in, within a step.
     assert!((s.time() - 10.0).abs() < 0.11, "{}", s.time());

@@ -54,44 +54,23 @@ pub const SPEED_RANGE: [f64; 2] = [1.0, 100.0];
 /// changed once checked: change its [`ScenarioFile`] and check that).
 #[derive(Debug, Clone)]
 pub struct Scenario {
-    /// Name, for the viewer and the metrics.
+    // Each field is read through the method of its name, documented there.
     pub(crate) name: String,
-    /// What it is for.
     pub(crate) description: String,
-    /// The alterable field's scheme.
     pub(crate) scheme: Scheme,
-    /// Simulated time T, s.
     pub(crate) duration: f64,
-    /// Step h, s.
     pub(crate) dt: f64,
-    /// Seed of the run's one RNG.
     pub(crate) seed: u64,
-    /// ROI, entry side and obstacles.
     pub(crate) world: World,
-    /// Every UAV's state at t = 0 (the line abreast, the grid or the file's starts).
     pub(crate) starts: Vec<UavState>,
-    /// The bank-to-turn dynamics, from `[swarm]`.
     pub(crate) dynamics: DynamicsParams,
-    /// `[sensing]`, the forward reach as flown.
     pub(crate) sensing: SensingParams,
-    /// `[fields]`, the reaches and gains as flown.
     pub(crate) fields: FieldParams,
-    /// The schedule as the file wrote it.
     pub(crate) schedule: ScheduleParams,
-    /// Its intervals over the ROI, s.
-    pub(crate) intervals: Intervals,
-    /// The cell-based planner.
     pub(crate) cells: CellParams,
-    /// Metrics thresholds.
     pub(crate) metrics: MetricParams,
-    /// Event thresholds.
     pub(crate) events: EventParams,
-    /// What happens mid-mission, in time order (no-fly zones are among the
-    /// world's obstacles, with their windows).
     pub(crate) incidents: Vec<Incident>,
-    /// The groups the file declares (docs/MODEL.md §4c); none: one swarm
-    /// over the whole ROI with the scenario's scheme and schedule
-    /// ([`Scenario::flown_groups`]).
     pub(crate) groups: Vec<Group>,
 }
 
@@ -169,8 +148,9 @@ impl Scenario {
     }
 
     /// The schedule's intervals over the ROI, s.
-    pub fn intervals(&self) -> &Intervals {
-        &self.intervals
+    pub fn intervals(&self) -> Intervals {
+        self.schedule
+            .intervals(self.world.roi.width, self.dynamics.cruise_speed)
     }
 
     /// The cell-based planner.
@@ -220,7 +200,9 @@ impl Scenario {
         for g in &mut s.groups {
             g.scheme = scheme;
         }
-        for t in std::iter::once(&s.intervals).chain(s.groups.iter().map(|g| &g.intervals)) {
+        let speed = s.dynamics.cruise_speed;
+        let groups = s.groups.iter().map(|g| g.intervals(speed));
+        for t in std::iter::once(s.intervals()).chain(groups) {
             let shortest = t.shortest(scheme);
             if shortest < s.dt {
                 return Err(err(
@@ -274,7 +256,6 @@ impl Scenario {
             entry: self.world.entry,
             scheme: self.scheme,
             schedule: self.schedule.clone(),
-            intervals: self.intervals,
         }]
     }
 

@@ -35,7 +35,7 @@ pub enum StartLayout {
 impl crate::named::Named for StartLayout {
     const WHAT: &str = "layout";
 }
-crate::named_serde!(StartLayout);
+crate::named::named_serde!(StartLayout);
 
 /// The heading straight into the ROI from the entry side.
 fn inward_heading(world: &World) -> f64 {

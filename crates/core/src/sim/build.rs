@@ -98,7 +98,7 @@ impl Simulation {
                 Schedule::new(
                     g.scheme,
                     &g.schedule,
-                    &g.intervals,
+                    &g.intervals(sc.dynamics.cruise_speed),
                     g.region,
                     g.entry,
                     &mut rng,

@@ -26,6 +26,12 @@ pub trait Executor: Send + Sync {
     /// [`threads`](Executor::threads)): below some size a thread costs more
     /// than it saves.
     fn chunks(&self, uavs: usize) -> usize;
+    /// The length of each chunk when work over `len` UAVs is cut into
+    /// [`chunks`](Executor::chunks) parts; `None` when it stays in one.
+    fn chunk_len(&self, len: usize) -> Option<usize> {
+        let parts = self.chunks(len);
+        (parts > 1).then(|| len.div_ceil(parts))
+    }
     /// Calls `f(first, chunk)` for disjoint chunks that together cover `out`,
     /// where `first` is the index of the chunk's first element in `out`.
     fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync));
@@ -122,12 +128,10 @@ impl Executor for Threads {
     }
 
     fn for_chunks(&self, out: &mut [Forces], f: &(dyn Fn(usize, &mut [Forces]) + Sync)) {
-        let parts = self.chunks(out.len());
-        if parts <= 1 {
+        let Some(chunk) = self.chunk_len(out.len()) else {
             f(0, out);
             return;
-        }
-        let chunk = out.len().div_ceil(parts);
+        };
         std::thread::scope(|s| {
             let mut chunks = out.chunks_mut(chunk).enumerate();
             let mine = chunks.next();

@@ -111,7 +111,7 @@ pub enum FormationLaw {
 impl crate::named::Named for FormationLaw {
     const WHAT: &str = "formation law";
 }
-crate::named_serde!(FormationLaw);
+crate::named::named_serde!(FormationLaw);
 
 impl FieldParams {
     /// The formation field's reach above

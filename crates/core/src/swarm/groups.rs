@@ -22,8 +22,13 @@ pub struct Group {
     pub scheme: Scheme,
     /// Its schedule's intervals and goal rules.
     pub schedule: ScheduleParams,
-    /// Its intervals over its region, s.
-    pub intervals: Intervals,
+}
+
+impl Group {
+    /// Its schedule's intervals over its region, flown at `speed` m/s.
+    pub fn intervals(&self, speed: f64) -> Intervals {
+        self.schedule.intervals(self.region.roi.width, speed)
+    }
 }
 
 /// The group of UAV `id`: the one whose ids hold it, else the last (a UAV

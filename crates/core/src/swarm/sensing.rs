@@ -30,7 +30,7 @@ pub enum ObstacleSensing {
 impl crate::named::Named for ObstacleSensing {
     const WHAT: &str = "mode";
 }
-crate::named_serde!(ObstacleSensing);
+crate::named::named_serde!(ObstacleSensing);
 
 /// `[sensing]`: the downward disk and the forward obstacle sector
 /// (docs/MODEL.md §3 and §5), as the scenario file writes them. `Default` is

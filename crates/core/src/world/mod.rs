@@ -39,7 +39,7 @@ pub enum Side {
 impl crate::named::Named for Side {
     const WHAT: &str = "side";
 }
-crate::named_serde!(Side);
+crate::named::named_serde!(Side);
 
 impl Side {
     /// The next side counter-clockwise (west → south).

@@ -204,7 +204,7 @@ pub(super) fn groups(
             None => (&file.schedule, "schedule".to_string()),
         };
         let speed = cx.dynamics.cruise_speed;
-        let intervals = schedule(
+        schedule(
             check,
             section,
             &skey,
@@ -239,7 +239,6 @@ pub(super) fn groups(
             entry,
             scheme,
             schedule: section.clone(),
-            intervals,
         });
     }
     if let Some(n) = file.swarm.uavs

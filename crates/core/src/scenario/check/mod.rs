@@ -81,7 +81,7 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
     }
     let sensing = params::sensing(&check, file, roi.cell)?;
     let fields = params::fields(&check, file)?;
-    let intervals = params::schedule(
+    params::schedule(
         &check,
         &file.schedule,
         "schedule",
@@ -136,7 +136,6 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         sensing,
         fields,
         schedule: file.schedule.clone(),
-        intervals,
         cells,
         metrics,
         events,

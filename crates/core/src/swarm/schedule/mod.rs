@@ -42,7 +42,7 @@ pub enum Scheme {
     External,
 }
 
-crate::named_serde!(Scheme);
+crate::named::named_serde!(Scheme);
 impl crate::named::Named for Scheme {
     const WHAT: &str = "scheme";
 }
@@ -80,7 +80,7 @@ pub enum GoalRule {
     Sweep,
 }
 
-crate::named_serde!(GoalRule);
+crate::named::named_serde!(GoalRule);
 impl crate::named::Named for GoalRule {
     const WHAT: &str = "goal rule";
 }
@@ -109,7 +109,7 @@ pub enum FirstTarget {
     Far,
 }
 
-crate::named_serde!(FirstTarget);
+crate::named::named_serde!(FirstTarget);
 impl crate::named::Named for FirstTarget {
     const WHAT: &str = "first target";
 }
