@@ -18,5 +18,5 @@ pub mod size;
 pub mod summarize;
 pub mod table;
 
-/// The sweep grid and its queue live in the core ([`surveil_core::batch`]).
-pub use surveil_core::batch::{queue, sweep};
+/// The sweep grid lives in the core ([`surveil_core::batch`]).
+pub use surveil_core::batch::sweep;

@@ -67,7 +67,7 @@ impl Executor for Pool {
             produce(&mut |parcel| consume(parcel));
             return;
         }
-        let (tx, rx) = std::sync::mpsc::sync_channel::<Parcel>(depth.max(1));
+        let (tx, rx) = crossbeam_channel::bounded::<Parcel>(depth.max(1));
         self.pool.in_place_scope(|s| {
             s.spawn(move |_| rx.into_iter().for_each(&mut *consume));
             produce(&mut |parcel| {

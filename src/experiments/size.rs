@@ -315,7 +315,7 @@ impl Sizing {
             .map(|&s| self.scenario(n, s))
             .collect::<Result<Vec<_>, _>>()?;
         let values = Mutex::new(vec![f64::NAN; scenarios.len()]);
-        super::queue::run_indexed(scenarios.len(), threads, stop, &|k| {
+        surveil_core::sim::exec::run_indexed(scenarios.len(), threads, stop, &|k| {
             let mut sim = Simulation::new(&scenarios[k]);
             let Ok(_) = drive(&mut sim, &mut Drive::headless(stop), &mut NoFrames);
             let v = self.target.read(&sim.summary(), sim.samples());

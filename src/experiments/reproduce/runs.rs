@@ -277,7 +277,7 @@ pub(super) fn fly(
         .collect::<Result<Vec<_>, _>>()?;
     let done = AtomicUsize::new(0);
     let out: Mutex<Vec<Option<Measured>>> = Mutex::new((0..keys.len()).map(|_| None).collect());
-    crate::experiments::queue::run_indexed(scenarios.len(), threads, stop, &|i| {
+    surveil_core::sim::exec::run_indexed(scenarios.len(), threads, stop, &|i| {
         let mut sim = Simulation::new(&scenarios[i]);
         let Ok(_) = drive(&mut sim, &mut Drive::headless(stop), &mut NoFrames);
         let o = Measured {

@@ -1,9 +1,8 @@
 //! Many runs flown headless: the sweep grid, its shards and its lines
-//! ([`sweep`]), on a work queue of scoped threads ([`queue`]); sensitivity
+//! ([`sweep`]), on the work queue of [`crate::sim::exec::run_indexed`]; sensitivity
 //! studies over them (Morris screening, Sobol indices).
 
 pub mod morris;
-pub mod queue;
 pub mod sensitivity;
 pub mod sobol;
 pub mod stats;

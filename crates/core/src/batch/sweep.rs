@@ -207,7 +207,7 @@ pub fn fly(
     let done: Mutex<(BTreeMap<usize, SweepLine>, usize)> = Mutex::new((BTreeMap::new(), 0));
     let on_line = Mutex::new(on_line);
     let written = AtomicUsize::new(0);
-    super::queue::run_indexed(runs.len(), threads, stop, &|k| {
+    crate::sim::exec::run_indexed(runs.len(), threads, stop, &|k| {
         let (index, source, sc) = &runs[k];
         let mut sim = Simulation::new(sc);
         let Ok(outcome) = drive(&mut sim, &mut Drive::headless(stop), &mut NoFrames);

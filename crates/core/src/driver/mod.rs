@@ -1,7 +1,7 @@
 //! The one run loop every command uses: steps a [`Simulation`] until it ends
 //! or a stop signal, at a [`Pace`], and hands frames to a [`FrameSink`] when
 //! the [`Cadence`] says they are due. `run`, `compare`, the logging bench and
-//! the sweep/reproduce queue all go through [`drive`].
+//! the batches' work queue all go through [`drive`].
 //!
 //! This is an edge of the core: it reads the clock and sleeps (pacing), but
 //! knows nothing of Rerun, threads or files; sinks bring those.

@@ -1,10 +1,13 @@
 //! Threading, in one module: how the simulation splits its per-UAV work and
 //! the coverage stamp's jobs ([`Executor`]), on the calling thread
 //! ([`Serial`]) or on scoped threads ([`Threads`]); the machine's core
-//! count and the bound every `--threads` flag is clamped to. The results do
-//! not depend on which runs them. Why scoped threads per call and not a
+//! count and the bound every `--threads` flag is clamped to; and the work
+//! queue the batches fly their independent runs on ([`run_indexed`]). The
+//! results do not depend on which runs them. Why scoped threads per call and not a
 //! pool (rayon measured too): docs/PERFORMANCE.md, "How the threads were
 //! chosen".
+
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 pub use crate::coverage::Task;
 use crate::swarm::fields::Forces;
@@ -156,7 +159,7 @@ impl Executor for Threads {
         }
         // One consumer thread for the whole call, fed through a bounded
         // queue: the producer waits only when it is `depth` parcels ahead.
-        let (tx, rx) = std::sync::mpsc::sync_channel::<Parcel>(depth.max(1));
+        let (tx, rx) = crossbeam_channel::bounded::<Parcel>(depth.max(1));
         std::thread::scope(|s| {
             s.spawn(move || rx.into_iter().for_each(&mut *consume));
             produce(&mut |parcel| {
@@ -187,6 +190,32 @@ impl Executor for Threads {
     }
 }
 
+/// Runs `job(k)` for every `k < count` on `threads` scoped threads (at least
+/// one), each taking the next job in order until they run out; no new job
+/// starts once `stop()` is true. The batches (`sweep`, `reproduce`, `size`)
+/// fly their independent runs on it.
+pub fn run_indexed(
+    count: usize,
+    threads: usize,
+    stop: &(dyn Fn() -> bool + Sync),
+    job: &(dyn Fn(usize) + Sync),
+) {
+    let next = AtomicUsize::new(0);
+    std::thread::scope(|s| {
+        for _ in 0..threads.max(1).min(count.max(1)) {
+            s.spawn(|| {
+                while !stop() {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    if k >= count {
+                        return;
+                    }
+                    job(k);
+                }
+            });
+        }
+    });
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -199,5 +228,22 @@ mod tests {
         assert_eq!(t.chunks(10_000), 2);
         assert_eq!(Threads::with_min_chunk(8, 100).chunks(350), 3);
         assert_eq!(Threads::new(1).chunks(10_000), 1);
+    }
+
+    #[test]
+    fn the_queue_runs_every_job_once_and_stops_when_told() {
+        use std::sync::Mutex;
+        let seen = Mutex::new(Vec::new());
+        run_indexed(10, 3, &|| false, &|k| seen.lock().unwrap().push(k));
+        let mut seen = seen.into_inner().unwrap();
+        seen.sort_unstable();
+        assert_eq!(seen, (0..10).collect::<Vec<_>>());
+
+        let done = AtomicUsize::new(0);
+        run_indexed(10, 1, &|| done.load(Ordering::Relaxed) >= 4, &|_| {
+            done.fetch_add(1, Ordering::Relaxed);
+        });
+        assert_eq!(done.into_inner(), 4, "no job starts once stop() holds");
+        run_indexed(0, 4, &|| false, &|_| panic!("no job in an empty queue"));
     }
 }

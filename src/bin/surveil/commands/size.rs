@@ -117,7 +117,7 @@ fn scan_shard(
         .map(|&(n, s)| sizing.scenario(n, s))
         .collect::<Result<Vec<_>, _>>()?;
     let out = std::sync::Mutex::new(vec![None; mine.len()]);
-    surveil::experiments::queue::run_indexed(mine.len(), threads, &|| stop.any(), &|k| {
+    surveil_core::sim::exec::run_indexed(mine.len(), threads, &|| stop.any(), &|k| {
         let mut sim = surveil::Simulation::new(&scenarios[k]);
         let Ok(_) = surveil_core::driver::drive(
             &mut sim,
