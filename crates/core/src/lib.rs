@@ -51,6 +51,7 @@ pub mod driver;
 pub mod metrics;
 pub mod named;
 pub mod params;
+pub mod rules;
 pub mod scenario;
 pub(crate) mod shape;
 pub mod sim;

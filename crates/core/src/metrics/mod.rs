@@ -1,6 +1,7 @@
 //! Run metrics beyond coverage: the turn counter, the safety monitor and the
 //! run summary written as the metrics JSON.
 
+mod checks;
 pub mod clearance;
 pub mod event_kind;
 pub mod events;

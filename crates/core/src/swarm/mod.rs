@@ -6,6 +6,7 @@
 
 pub(crate) mod age_seeking;
 pub(crate) mod cell_based;
+mod checks;
 pub mod dynamics;
 pub mod fields;
 pub mod groups;

@@ -1,5 +1,5 @@
 //! The shape of the sources, checked from their text: no module graph has a
-//! cycle; the core is a ladder (named → world → coverage → swarm → metrics → scenario
+//! cycle; the core is a ladder (rules → named → shape → world → coverage → swarm → metrics → scenario
 //! → sim → driver → batch) where each rung imports only the rungs below it,
 //! so that the model can be read without the file format (only `sim` reads a
 //! `Scenario`); and the root crate's edges are a ladder of their own (viz →
@@ -16,8 +16,9 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// The core's rungs, lowest first.
-const CORE: [&str; 10] = [
-    "named", "shape", "world", "coverage", "swarm", "metrics", "scenario", "sim", "driver", "batch",
+const CORE: [&str; 11] = [
+    "rules", "named", "shape", "world", "coverage", "swarm", "metrics", "scenario", "sim",
+    "driver", "batch",
 ];
 
 /// The root crate's rungs above the core, lowest first.

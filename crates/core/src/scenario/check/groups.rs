@@ -2,7 +2,6 @@
 //! scheme and schedule, and its UAVs' starts on its own entry side. With no
 //! groups the scenario keeps none, and flies as one swarm over the whole ROI.
 
-use super::params::schedule;
 use super::rules::Check;
 use super::swarm::{Place, clear_of_everything, layout_starts};
 use crate::metrics::MetricParams;
@@ -204,15 +203,9 @@ pub(super) fn groups(
             None => (&file.schedule, "schedule".to_string()),
         };
         let speed = cx.dynamics.cruise_speed;
-        schedule(
-            check,
-            section,
-            &skey,
-            scheme,
-            region.roi.width,
-            speed,
-            cx.dt,
-        )?;
+        section
+            .validate(scheme, region.roi.width, speed, cx.dt)
+            .map_err(check.under(&skey))?;
         let first = states.len();
         let (count_key, spacing_key) = (key("uavs"), key("uavs"));
         let place = Place {

@@ -1,5 +1,8 @@
-//! Validation of a [`ScenarioFile`] into a [`Scenario`]: every rule in one
-//! place, one function per section of the file.
+//! Validation of a [`ScenarioFile`] into a [`Scenario`]: the file's own
+//! sections here, one function each (`[roi]`, `[swarm]`, `[[groups]]`,
+//! `[[obstacles]]`, `[[incidents]]`); each model section (`[sensing]`,
+//! `[fields]`, `[schedule]`, `[cells]`, `[metrics]`, `[events]`) by its own
+//! `validate()`, beside its struct, named here by its section.
 //!
 //! Rules beyond "finite and positive", each with the reason for its bound:
 //! - the time step is at most the time-step rule's `0.1 · v_c / (g tan γ_max)`
@@ -23,7 +26,6 @@
 
 mod groups;
 mod incidents;
-mod params;
 mod rules;
 mod swarm;
 mod world;
@@ -79,20 +81,24 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
             ),
         ));
     }
-    let sensing = params::sensing(&check, file, roi.cell)?;
-    let fields = params::fields(&check, file)?;
-    params::schedule(
-        &check,
-        &file.schedule,
-        "schedule",
-        scheme,
-        roi.roi.width,
-        dynamics.cruise_speed,
-        dt,
-    )?;
-    let cells = params::cells(&check, file, roi.cell)?;
-    let metrics = params::metrics(&check, file, dt)?;
-    let events = params::events(&check, file, &fields)?;
+    // Each model section checks itself; the scenario names the section.
+    let sensing = (file.sensing)
+        .validate(roi.cell, &dynamics)
+        .map_err(check.under("sensing"))?;
+    let fields = (file.fields)
+        .validate(&file.sensing, &dynamics)
+        .map_err(check.under("fields"))?;
+    (file.schedule)
+        .validate(scheme, roi.roi.width, dynamics.cruise_speed, dt)
+        .map_err(check.under("schedule"))?;
+    let cells = file
+        .cells
+        .validate(roi.cell)
+        .map_err(check.under("cells"))?;
+    let metrics = file.metrics.validate(dt).map_err(check.under("metrics"))?;
+    let events = (file.events)
+        .validate(fields.safe_radius_m, file.fields.safe_radius_m)
+        .map_err(check.under("events"))?;
     let obstacles = world::obstacles(&check, file)?;
     let mut world = crate::world::World {
         roi: roi.roi,

@@ -1,6 +1,8 @@
-//! The checks every section uses: a value finite, positive, in a range, each
-//! failure an [`ScenarioError::Invalid`] naming the source and the key.
+//! The scenario's maker of errors: the section rules of [`crate::rules`]
+//! applied to dotted keys, each failure an [`ScenarioError::Invalid`] naming
+//! the source and the key (its line is found later, from the file's text).
 
+use crate::rules::{self, Invalid};
 use crate::scenario::ScenarioError;
 
 /// Makes the errors of one source.
@@ -19,30 +21,28 @@ impl Check<'_> {
         }
     }
 
+    /// A section's refusal, its key under `section` (`schedule`,
+    /// `groups[1].schedule`).
+    pub(super) fn under(&self, section: &str) -> impl Fn(Invalid) -> ScenarioError + '_ {
+        let section = section.to_string();
+        move |e: Invalid| self.err(&format!("{section}.{}", e.key), e.why)
+    }
+
+    /// A rule's refusal of a whole dotted key.
+    fn rule<T>(&self, r: Result<T, Invalid>) -> Result<T, ScenarioError> {
+        r.map_err(|e| self.err(&e.key, e.why))
+    }
+
     pub(super) fn finite(&self, key: &str, v: f64) -> Result<f64, ScenarioError> {
-        if v.is_finite() {
-            Ok(v)
-        } else {
-            Err(self.err(key, format!("must be a finite number, got {v}")))
-        }
+        self.rule(rules::finite(key, v))
     }
 
     pub(super) fn positive(&self, key: &str, v: f64) -> Result<f64, ScenarioError> {
-        self.finite(key, v)?;
-        if v > 0.0 {
-            Ok(v)
-        } else {
-            Err(self.err(key, format!("must be greater than 0, got {v}")))
-        }
+        self.rule(rules::positive(key, v))
     }
 
     pub(super) fn non_negative(&self, key: &str, v: f64) -> Result<f64, ScenarioError> {
-        self.finite(key, v)?;
-        if v >= 0.0 {
-            Ok(v)
-        } else {
-            Err(self.err(key, format!("must not be negative, got {v}")))
-        }
+        self.rule(rules::non_negative(key, v))
     }
 
     /// `lo < v ≤ hi`.
@@ -53,50 +53,16 @@ impl Check<'_> {
         lo: f64,
         hi: f64,
     ) -> Result<f64, ScenarioError> {
-        self.finite(key, v)?;
-        if v > lo && v <= hi {
-            Ok(v)
-        } else {
-            Err(self.err(key, format!("must be in ({lo}, {hi}], got {v}")))
-        }
+        self.rule(rules::in_range(key, v, lo, hi))
     }
 
     /// `lo ≤ v ≤ hi`.
     pub(super) fn within(&self, key: &str, v: f64, lo: f64, hi: f64) -> Result<f64, ScenarioError> {
-        self.finite(key, v)?;
-        if (lo..=hi).contains(&v) {
-            Ok(v)
-        } else {
-            Err(self.err(key, format!("must be from {lo} to {hi}, got {v}")))
-        }
+        self.rule(rules::within(key, v, lo, hi))
     }
 
     /// `v` is a whole number of steps `dt` (within rounding), at least one.
     pub(super) fn whole_steps(&self, key: &str, v: f64, dt: f64) -> Result<u64, ScenarioError> {
-        let steps = v / dt;
-        let whole = steps.round();
-        if whole < 1.0 {
-            return Err(self.err(
-                key,
-                format!("{v} s is shorter than one time step (dt_s = {dt} s)"),
-            ));
-        }
-        if (steps - whole).abs() > 1e-6 * whole.max(1.0) {
-            return Err(self.err(
-                key,
-                format!(
-                    "{v} s is not a whole number of time steps of {dt} s ({steps:.3} steps): \
-                     use {} or {}",
-                    tidy(steps.floor() * dt),
-                    tidy((steps.floor() + 1.0) * dt)
-                ),
-            ));
-        }
-        Ok(whole as u64)
+        self.rule(rules::whole_steps(key, v, dt))
     }
-}
-
-/// `x` rounded to 9 decimals, for messages (0.3, not 0.30000000000000004).
-pub(super) fn tidy(x: f64) -> f64 {
-    (x * 1e9).round() / 1e9
 }
