@@ -261,6 +261,18 @@ impl Scenario {
     fn arrive_distance(&self) -> f64 {
         self.resolved.scenario.schedule().arrive_distance_m
     }
+    /// The safety radius R_safe as flown, m (starts lie further apart).
+    #[getter]
+    fn safe_radius(&self) -> f64 {
+        self.resolved.scenario.fields().safe_radius_m
+    }
+    /// Where the UAVs start: ``(x_m, y_m, heading_deg)`` each.
+    #[getter]
+    fn starts(&self) -> Vec<(f64, f64, f64)> {
+        (self.resolved.scenario.starts().iter())
+            .map(|s| (s.x, s.y, s.theta.to_degrees()))
+            .collect()
+    }
     /// Coverage cell side, m.
     #[getter]
     fn cell(&self) -> f64 {
@@ -285,7 +297,7 @@ impl Scenario {
     ) -> PyResult<Self> {
         let mut o = self.overrides.clone();
         if let Some(s) = scheme {
-            o.scheme = Some(Scheme::parse(&s).map_err(|e| err(format!("--scheme {s}: {e}")))?);
+            o.scheme = Some(Scheme::parse(&s).map_err(|e| err(format!("scheme={s:?}: {e}")))?);
         }
         o.uavs = uavs.or(o.uavs);
         o.rc = rc.or(o.rc);
@@ -294,6 +306,32 @@ impl Scenario {
         o.duration = duration.or(o.duration);
         o.seed = seed.or(o.seed);
         self.with(o)
+    }
+    /// The same scenario with the UAVs starting at ``starts``, a list of
+    /// ``(x_m, y_m, heading_deg)`` (one per UAV; headings counter-clockwise
+    /// from east), and, if given, the ROI's ``entry`` side (``south``,
+    /// ``east``, ``north``, ``west``). Checked as the file's ``swarm.starts``
+    /// are: inside the ROI, apart, clear of the obstacles.
+    #[pyo3(signature = (starts, entry = None))]
+    fn with_starts(&self, starts: Vec<(f64, f64, f64)>, entry: Option<String>) -> PyResult<Self> {
+        let mut file = self.base.clone();
+        file.swarm.starts = Some(starts.iter().map(|&(x, y, h)| [x, y, h]).collect());
+        file.swarm.uavs = None;
+        if let Some(e) = entry {
+            file.roi.entry_side = surveil_core::world::Side::parse(&e)
+                .map_err(|why| err(format!("entry={e:?}: {why}")))?;
+        }
+        let mut o = self.overrides.clone();
+        o.uavs = None;
+        build(
+            Loaded {
+                source: format!("{} with starts", self.source),
+                text: String::new(),
+                file,
+            },
+            self.profile.clone(),
+            o,
+        )
     }
     fn __copy__(&self) -> Self {
         self.clone()

@@ -83,7 +83,12 @@ impl Simulation {
     /// Advances ``n`` steps of h (fewer at the end of the run), with the
     /// GIL released; returns the steps taken.
     #[pyo3(signature = (n = 1))]
-    fn step(&mut self, py: Python<'_>, n: u64) -> u64 {
+    fn step(&mut self, py: Python<'_>, n: i64) -> PyResult<u64> {
+        let Ok(n) = u64::try_from(n) else {
+            return Err(steer_err(format!(
+                "step({n}): the number of steps is 0 or more"
+            )));
+        };
         let sim = &mut self.steered.sim;
         let (taken, secs) = py.detach(|| {
             let t0 = Instant::now();
@@ -95,7 +100,7 @@ impl Simulation {
             (k, t0.elapsed().as_secs_f64())
         });
         self.busy += secs;
-        taken
+        Ok(taken)
     }
 
     /// Flies until the swarm's centroid is within the scenario's arrival
@@ -200,6 +205,22 @@ impl Simulation {
         PyArray2::from_owned_array(py, arr)
     }
 
+    /// The fraction of each of ``k × k`` blocks' surveyable cells never
+    /// seen yet (as :meth:`coarse_ages` cuts them; 0 where a block has none).
+    fn coarse_unseen<'py>(&self, py: Python<'py>, k: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        if k == 0 || k > 64 {
+            return Err(steer_err(format!("k = {k}: from 1 to 64 blocks a side")));
+        }
+        let v = self
+            .sim()
+            .coverage()
+            .map_or_else(|| vec![0.0; k * k], |g| g.block_unseen(k));
+        Ok(PyArray2::from_owned_array(
+            py,
+            Array2::from_shape_vec((k, k), v).unwrap_or_default(),
+        ))
+    }
+
     /// The age map in ``k × k`` blocks: each the mean age (s) of its
     /// surveyable cells, 0 where it has none (row 0 at y = 0).
     fn coarse_ages<'py>(&self, py: Python<'py>, k: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
@@ -218,9 +239,11 @@ impl Simulation {
     }
 
     /// What a reward needs, at once: ``(time, steps, mean_age, coverage,
-    /// sensed_area_sum)``: s, steps, s, 0..1, and the sensed area summed
-    /// over the steps flown (m²).
-    fn tallies(&self) -> (f64, u64, f64, f64, f64) {
+    /// sensed_area_sum, age_integral)``: s, steps, s, 0..1, the sensed area
+    /// summed over the steps flown (m²), and the integral of the mean age
+    /// over the time flown (s², the sum of each step's mean age times h: over
+    /// the run, ``age_mean_time_avg_s`` × the duration).
+    fn tallies(&self) -> (f64, u64, f64, f64, f64, f64) {
         let sim = self.sim();
         (
             sim.time(),
@@ -228,6 +251,7 @@ impl Simulation {
             self.mean_age(),
             self.coverage(),
             sim.sensed_area_sum(),
+            sim.age_mean_sum() * sim.scenario().dt(),
         )
     }
 

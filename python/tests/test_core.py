@@ -59,6 +59,30 @@ class ScenarioTests(unittest.TestCase):
             surveil.Scenario({"name": "mine", "swarm": {"uavs": 0}})
         self.assertIn("swarm.uavs", str(e.exception))
 
+    def test_a_dicts_errors_name_the_key_and_no_place_in_text_never_written(self):
+        cases = [
+            ({"name": "x", "swarm": {"speed_mps": "fast"}}, "dict: `swarm.speed_mps`: invalid type"),
+            # The keyword is duration=, the file's key duration_s: the message says so.
+            ({"name": "x", "duration": 60}, "did you mean `duration_s`?"),
+            ({"name": "x", "swarm": {"speed": 12}}, "expected one of `uavs`, `speed_mps`"),
+            ({"name": "x", "obstacles": [{"vertices": [[0, 0], [1, 0]], "colour": 1}]}, "`obstacles[0].colour`"),
+        ]
+        for d, want in cases:
+            with self.assertRaises(surveil.ScenarioError, msg=str(d)) as e:
+                surveil.Scenario(d)
+            text = str(e.exception)
+            self.assertIn(want, text)
+            self.assertNotIn("line", text)
+            self.assertNotIn("column", text)
+
+    def test_a_negative_step_count_is_refused_with_a_message(self):
+        sim = surveil.Simulation(surveil.Scenario(duration=60))
+        with self.assertRaises(surveil.SteerError) as e:
+            sim.step(-5)
+        self.assertIn("step(-5)", str(e.exception))
+        self.assertEqual(sim.step(0), 0)
+        self.assertEqual(sim.steps, 0)
+
     def test_the_fitted_profile_is_the_default_and_reconstruction_is_a_choice(self):
         # The default profile (`article`) fills what a scenario leaves out:
         # a name, a dict and the CLI agree; params="reconstruction" flies the

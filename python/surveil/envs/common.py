@@ -65,21 +65,46 @@ def external(scenario: ScenarioLike) -> Scenario:
     return scenario.replace(scheme="external")
 
 
+#: The fixed scale of the ages in the flat observations, s: an age of an
+#: hour or more reads 1 (the paper's runs' mean age is 600–1,000 s).
+AGE_SCALE_S = 3600.0
+
+#: The age in the default reward's scale, s: a step's reward is minus the
+#: integral of the mean age over the step, divided by this times the env's
+#: nominal step (``min_leg_s`` or ``decision_s``), so a step of nominal
+#: length under a mean age of 1,000 s is worth -1.
+REWARD_AGE_S = 1000.0
+
+
 class Snapshot(dict):
     """What a reward sees of the run at one moment: ``time``, ``steps``,
     ``mean_age`` (s), ``coverage`` (0..1), ``sensed_area_sum`` (m² summed
-    over the steps flown)."""
+    over the steps flown), ``age_integral`` (s², the integral of the mean
+    age over the time flown)."""
 
 
 def snapshot(sim: Simulation) -> Snapshot:
-    time, steps, mean_age, coverage, area = sim.tallies()
+    time, steps, mean_age, coverage, area, integral = sim.tallies()
     return Snapshot(
-        time=time, steps=steps, mean_age=mean_age, coverage=coverage, sensed_area_sum=area
+        time=time,
+        steps=steps,
+        mean_age=mean_age,
+        coverage=coverage,
+        sensed_area_sum=area,
+        age_integral=integral,
     )
 
 
-def reward_age(sim: Simulation, before: Snapshot, after: Snapshot) -> float:
-    """Minus the change in the map's mean age, s (the default)."""
+def reward_age(sim: Simulation, before: Snapshot, after: Snapshot, scale: float = 1.0) -> float:
+    """Minus the integral of the mean age over the step, over ``scale``
+    (the default; the episode's return is then minus
+    ``age_mean_time_avg_s`` × the duration / ``scale``)."""
+    return -(after["age_integral"] - before["age_integral"]) / scale
+
+
+def reward_age_change(sim: Simulation, before: Snapshot, after: Snapshot) -> float:
+    """Minus the change in the map's mean age over the step, s (the
+    episode's return is minus the final mean age: not the headline metric)."""
     return -(after["mean_age"] - before["mean_age"])
 
 
@@ -97,28 +122,94 @@ def reward_coverage(sim: Simulation, before: Snapshot, after: Snapshot) -> float
     return after["coverage"] - before["coverage"]
 
 
-REWARDS: dict[str, Callable[[Simulation, Snapshot, Snapshot], float]] = {
+REWARDS: dict[str, Callable[..., float]] = {
     "age": reward_age,
+    "age_change": reward_age_change,
     "area": reward_area,
     "coverage": reward_coverage,
 }
 
 
-def reward_fn(reward: Any) -> Callable[[Simulation, Snapshot, Snapshot], float]:
-    """A reward by name (``age``, ``area``, ``coverage``) or a callable
+def reward_fn(reward: Any, scale: float) -> Callable[[Simulation, Snapshot, Snapshot], float]:
+    """A reward by name (``age``, the default, divided by ``scale``;
+    ``age_change``, ``area``, ``coverage``) or a callable
     ``f(sim, before, after) -> float``."""
     if callable(reward):
         return reward
+    if reward == "age":
+        return lambda sim, before, after: reward_age(sim, before, after, scale)
     try:
         return REWARDS[reward]
-    except KeyError:
+    except (KeyError, TypeError):
         raise ValueError(f"reward {reward!r}: one of {', '.join(REWARDS)}, or a callable") from None
 
 
-def frame(sim: Simulation, px: int = 400) -> np.ndarray:
+def check_seconds(name: str, value: Any, allow_zero: bool = False) -> float:
+    """``value`` as seconds: a finite number, more than 0 (or 0 when allowed)."""
+    ok = isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool)
+    v = float(value) if ok else float("nan")
+    if not (np.isfinite(v) and (v > 0 or (allow_zero and v == 0))):
+        what = "0 or more" if allow_zero else "a positive number of"
+        raise ValueError(f"{name} = {value!r}: {what} seconds")
+    return v
+
+
+#: How far inside the entry side the drawn starts lie, m.
+START_INSET_M = 10.0
+#: The drawn headings' spread about the inward normal, degrees each way.
+START_HEADING_SPREAD_DEG = 45.0
+#: Draws tried before random starts give up (each checked by the core).
+START_TRIES = 100
+
+
+def draw_starts(scenario: Scenario, rng: np.random.Generator) -> Scenario:
+    """``scenario`` with its UAVs starting where ``rng`` says: an entry side
+    drawn uniformly, the UAVs along it at positions drawn apart by at least
+    the line's spacing (uniform over the side, sorted), :data:`START_INSET_M` inside it,
+    each heading inward within ±:data:`START_HEADING_SPREAD_DEG`; the UAVs
+    at least as far apart as in the scenario's own line. A draw the core
+    refuses (a start too near an obstacle) is drawn again."""
+    from .. import SIDES
+
+    n = scenario.uavs
+    w, h = scenario.roi
+    line = np.asarray(scenario.starts)[:, :2]
+    # As far apart as the scenario's own line at least (its spacing_m).
+    gap = float(np.min(np.hypot(*np.diff(line, axis=0).T))) if n > 1 else 0.0
+    last: Exception = ValueError("no draw")
+    for _ in range(START_TRIES):
+        side = SIDES[int(rng.integers(4))]
+        length = w if side in ("south", "north") else h
+        room = length - 2 * START_INSET_M - gap * (n - 1)
+        if room <= 0:
+            raise ValueError(
+                f"{n} UAVs do not fit along a {length:.0f} m side {gap:.1f} m apart"
+            )
+        # n sorted uniform draws in the room left, spread by the gaps: apart by ≥ gap.
+        along = START_INSET_M + np.sort(rng.uniform(0.0, room, n)) + gap * np.arange(n)
+        inward = {"south": 90.0, "east": 180.0, "north": 270.0, "west": 0.0}[side]
+        heading = inward + rng.uniform(-START_HEADING_SPREAD_DEG, START_HEADING_SPREAD_DEG, n)
+        if side == "south":
+            xy = [(a, START_INSET_M) for a in along]
+        elif side == "north":
+            xy = [(a, h - START_INSET_M) for a in along]
+        elif side == "west":
+            xy = [(START_INSET_M, a) for a in along]
+        else:
+            xy = [(w - START_INSET_M, a) for a in along]
+        starts = [(float(x), float(y), float(t)) for (x, y), t in zip(xy, heading)]
+        try:
+            return scenario.with_starts(starts, entry=side)
+        except ValueError as e:
+            last = e
+    raise ValueError(f"no start of {START_TRIES} draws was clear of the obstacles: {last}")
+
+
+def frame(sim: Simulation, px: int = 400, goals=None) -> np.ndarray:
     """An RGB frame (``px`` × ``px``·H/W, uint8), north up: the age map from
     fresh (yellow) to old (dark blue), blocked cells grey, each UAV a white
-    square, the swarm's goal red. Drawn with numpy alone, no display."""
+    square; the swarm's goal red, or, given ``goals`` (one ``(x, y)`` per UAV),
+    each UAV's own goal red. Drawn with numpy alone, no display."""
     ages = sim.ages()
     duration = sim.scenario.duration
     w, h = sim.scenario.roi
@@ -140,6 +231,6 @@ def frame(sim: Simulation, px: int = 400) -> np.ndarray:
 
     for v, theta, x, y in sim.state():
         dot(x, y, (255, 255, 255), 3)
-    gx, gy = sim.goal
-    dot(gx, gy, (230, 40, 40), 4)
+    for gx, gy in [sim.goal] if goals is None else goals:
+        dot(gx, gy, (230, 40, 40), 4)
     return np.ascontiguousarray(img[::-1].astype(np.uint8))

@@ -1,20 +1,32 @@
 """``surveil/Swarm-v0``: a PettingZoo ``ParallelEnv`` with one agent per
 UAV, each choosing its own goal point: a per-UAV alterable field, while the
 collision, obstacle and formation fields still act. Each step flies
-``decision_s`` seconds of simulated time.
+``decision_s`` seconds of simulated time. Made as PettingZoo's own envs
+are, from :mod:`surveil.envs.swarm_v0` (``parallel_env``, ``env``,
+``raw_env``).
 
-Spaces (k: ``grid``):
+Spaces (k: ``grid``), fixed at construction:
 
 - action (per agent): ``Box(0, 1, (2,))``, the goal as fractions of the
   ROI's width and height.
-- observation (per agent): ``Box(low, high, (5 + k·k,))``: its x / W, y / H
-  (each clipped to -1..2), cos θ, sin θ, v / v_cruise (0..10), then the age
-  map in k × k blocks (row 0 at y = 0) as fractions of the run's duration.
-- reward (shared by the agents): minus the change in mean age over the step,
-  s, or another of :mod:`surveil.envs.common`'s rewards.
+- observation (per agent): ``Box(low, high, (6 + 2·k·k,))``: its x / W,
+  y / H (each clipped to -1..2), cos θ, sin θ, v / v_cruise (0..10), the
+  time remaining as a fraction of the duration, then the age map in k × k
+  blocks (row 0 at y = 0) over the fixed
+  :data:`~surveil.envs.common.AGE_SCALE_S` (3,600 s, clipped to 1), then each
+  block's fraction of cells never seen.
+- reward (shared by the agents): minus the integral of the mean age over
+  the step divided by ``reward_scale`` (default
+  :data:`~surveil.envs.common.REWARD_AGE_S` × ``decision_s``), so that the
+  return is ``-age_mean_time_avg_s × duration / reward_scale``; or another
+  of :mod:`surveil.envs.common`'s rewards. Each ``info`` holds ``seconds``,
+  the simulated time the step lasted.
 - A UAV lost through an incident (the scenario's, or :meth:`SwarmEnv.lose`)
   is ``terminated`` and leaves ``agents``; at the scenario's duration every
   agent is ``truncated``, and its ``info`` holds the episode's metrics.
+  Stepping after the end raises.
+- Starts (``random_starts=True``, the default) are drawn from the seed, as
+  in ``surveil/Schedule-v0``.
 """
 
 from __future__ import annotations
@@ -28,10 +40,14 @@ from pettingzoo import ParallelEnv
 
 from .. import Simulation
 from .common import (
+    AGE_SCALE_S,
     POSITION_RANGE,
+    REWARD_AGE_S,
     SPEED_RANGE,
     ScenarioLike,
     check_options,
+    check_seconds,
+    draw_starts,
     episode_info,
     external,
     frame,
@@ -40,32 +56,35 @@ from .common import (
 )
 
 
-def parallel_env(**kwargs: Any) -> "SwarmEnv":
-    """PettingZoo's constructor name for :class:`SwarmEnv`."""
-    return SwarmEnv(**kwargs)
-
-
 class SwarmEnv(ParallelEnv):
     """One agent per UAV, each choosing its own goal (see the module's doc)."""
 
-    metadata = {"render_modes": ["rgb_array"], "name": "surveil/Swarm-v0", "render_fps": 10}
+    metadata = {"render_modes": ["rgb_array"], "name": "swarm_v0", "render_fps": 10, "is_parallelizable": True}
 
     def __init__(
         self,
         scenario: ScenarioLike = None,
         decision_s: float = 1.0,
         reward: Any = "age",
+        reward_scale: Optional[float] = None,
         grid: int = 4,
+        random_starts: bool = True,
         render_mode: Optional[str] = None,
     ):
-        self.scenario = external(scenario)
-        if not (isinstance(decision_s, (int, float)) and np.isfinite(decision_s) and decision_s > 0):
-            raise ValueError(f"decision_s = {decision_s!r}: a positive number of seconds")
+        self.scenario = self._template = external(scenario)
+        decision_s = check_seconds("decision_s", decision_s)
         # At least one step; the run's end bounds a long decision.
-        self.steps_per_decision = max(1, int(round(float(decision_s) / self.scenario.dt)))
+        self.steps_per_decision = max(1, int(round(decision_s / self.scenario.dt)))
+        self.decision_s = self.steps_per_decision * self.scenario.dt
         check_options(grid, render_mode)
+        if not isinstance(random_starts, bool):
+            raise ValueError(f"random_starts = {random_starts!r}: True or False")
+        self.random_starts = random_starts
         self.render_mode = render_mode
-        self.reward_fn = reward_fn(reward)
+        self.reward_scale = check_seconds(
+            "reward_scale", REWARD_AGE_S * self.decision_s if reward_scale is None else reward_scale
+        )
+        self.reward_fn = reward_fn(reward, self.reward_scale)
         self.grid = grid
         ids = self.scenario.uav_ids
         self.possible_agents = [f"uav_{i}" for i in range(ids)]
@@ -75,13 +94,14 @@ class SwarmEnv(ParallelEnv):
         w, h = self.scenario.roi
         self._roi = np.array([w, h])
         self._scale = np.array([1.0 / w, 1.0 / h])
-        low = np.array([POSITION_RANGE[0]] * 2 + [-1.0, -1.0, SPEED_RANGE[0]] + [0.0] * grid * grid)
-        high = np.array([POSITION_RANGE[1]] * 2 + [1.0, 1.0, SPEED_RANGE[1]] + [1.0] * grid * grid)
+        low = np.array([POSITION_RANGE[0]] * 2 + [-1.0, -1.0, SPEED_RANGE[0], 0.0] + [0.0] * 2 * grid * grid)
+        high = np.array([POSITION_RANGE[1]] * 2 + [1.0, 1.0, SPEED_RANGE[1], 1.0] + [1.0] * 2 * grid * grid)
         self._obs_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
         self._low, self._high = low[:5], high[:5]
         self._act_space = spaces.Box(0.0, 1.0, shape=(2,), dtype=np.float32)
         self.sim: Optional[Simulation] = None
         self._rng = np.random.default_rng()
+        self._goals: dict = {}
 
     @functools.lru_cache(maxsize=None)
     def observation_space(self, agent: str) -> spaces.Box:
@@ -93,7 +113,9 @@ class SwarmEnv(ParallelEnv):
 
     def _observations(self) -> dict:
         sim = self.sim
-        ages = np.clip(sim.coarse_ages(self.grid).reshape(-1) / self.scenario.duration, 0.0, 1.0)
+        ages = np.clip(sim.coarse_ages(self.grid).reshape(-1) / AGE_SCALE_S, 0.0, 1.0)
+        unseen = sim.coarse_unseen(self.grid).reshape(-1)
+        left = max(0.0, 1.0 - sim.time / self.scenario.duration)
         s = sim.state()
         own = np.empty((len(s), 5))
         own[:, 0] = s[:, 2] * self._scale[0]
@@ -102,19 +124,35 @@ class SwarmEnv(ParallelEnv):
         own[:, 3] = np.sin(s[:, 1])
         own[:, 4] = s[:, 0] / self.scenario.speed
         np.clip(own, self._low, self._high, out=own)
-        rows = np.empty((len(s), 5 + ages.size), dtype=np.float32)
+        rows = np.empty((len(s), 6 + 2 * ages.size), dtype=np.float32)
         rows[:, :5] = own
-        rows[:, 5:] = ages
+        rows[:, 5] = left
+        rows[:, 6 : 6 + ages.size] = ages
+        rows[:, 6 + ages.size :] = unseen
         names = self.possible_agents
         return {names[u]: rows[k] for k, u in enumerate(sim.uav_ids)}
 
     def reset(self, seed: Optional[int] = None, options: Optional[dict] = None):
+        """A new episode, drawn from ``seed`` (from the env's generator when
+        None): the starts (with ``random_starts``) and the run's seed. The
+        option ``scenario`` is refused: the agents and spaces are fixed at
+        construction (make another env for another scenario)."""
+        if options and "scenario" in options:
+            raise ValueError(
+                "options['scenario']: Swarm-v0's agents and spaces are fixed at construction: "
+                "make another env for another scenario"
+            )
         if seed is not None:
             self._rng = np.random.default_rng(seed)
-        run_seed = seed if seed is not None else int(self._rng.integers(0, 2**63 - 1))
         for a in self.possible_agents:
             self.action_space(a).seed(None if seed is None else seed + self._ids[a])
-        self.sim = Simulation(self.scenario, seed=run_seed)
+        scenario = self._template
+        if self.random_starts:
+            scenario = draw_starts(scenario, self._rng)
+        self.scenario = scenario
+        run_seed = int(self._rng.integers(0, 2**63 - 1))
+        self.sim = Simulation(scenario, seed=run_seed)
+        self._goals = {}
         self.agents = [self.possible_agents[u] for u in self.sim.uav_ids]
         self._flying = set(self.agents)
         self._before = snapshot(self.sim)
@@ -125,6 +163,8 @@ class SwarmEnv(ParallelEnv):
         if self.sim is None:
             raise RuntimeError("call reset() before step()")
         sim = self.sim
+        if sim.finished:
+            raise RuntimeError("the episode has ended (truncated): call reset() before step()")
         for agent in actions:
             if agent not in self._flying:
                 raise ValueError(f"{agent!r} is not an agent of this step: {self.agents}")
@@ -150,7 +190,9 @@ class SwarmEnv(ParallelEnv):
                 )
             xy = arr * self._roi
             ids = self._ids
-            sim.set_uav_goals([(ids[a], x, y) for a, (x, y) in zip(names, xy.tolist())])
+            goals = [(ids[a], x, y) for a, (x, y) in zip(names, xy.tolist())]
+            sim.set_uav_goals(goals)
+            self._goals.update({i: (x, y) for i, x, y in goals})
         before = self._before
         sim.step(self.steps_per_decision)
         after = snapshot(sim)
@@ -165,14 +207,14 @@ class SwarmEnv(ParallelEnv):
         rewards = dict.fromkeys(seen, r)
         terms = {a: a not in flying for a in seen}
         truncs = {a: done and a in flying for a in seen}
-        infos = {a: {} for a in seen}
+        infos = {a: {"seconds": after["time"] - before["time"]} for a in seen}
         for a in seen:
             if a not in obs:
                 obs[a] = blank
         if done:
             info = episode_info(sim)
             for a in seen:
-                infos[a] = info
+                infos[a] = {**infos[a], **info}
         self.agents = [] if done else now
         self._flying = set(self.agents)
         return obs, rewards, terms, truncs, infos
@@ -183,8 +225,11 @@ class SwarmEnv(ParallelEnv):
         self.sim.lose(self._ids[agent])
 
     def render(self):
+        """The frame of :func:`~surveil.envs.common.frame`, each flying UAV's
+        own goal drawn (the swarm's where it has chosen none yet)."""
         if self.render_mode == "rgb_array" and self.sim is not None:
-            return frame(self.sim)
+            goals = [self._goals.get(u, self.sim.goal) for u in self.sim.uav_ids]
+            return frame(self.sim, goals=goals)
         return None
 
     def save_actions(self, path) -> None:

@@ -42,6 +42,34 @@ impl CoverageGrid {
             .collect()
     }
 
+    /// The fraction of the surveyable cells of each of `k × k` blocks (as
+    /// in [`block_ages`](Self::block_ages)) never seen yet; 0 for a block
+    /// with none. Where it is 1 the block's age is the run's time: the age a
+    /// cell seen at t = 0 would have.
+    pub fn block_unseen(&self, k: usize) -> Vec<f64> {
+        let k = k.max(1);
+        let (nx, ny) = (self.nx, self.ny);
+        let mut unseen = vec![0_u64; k * k];
+        let mut count = vec![0_u64; k * k];
+        for j in 0..ny {
+            let bj = j * k / ny;
+            for i in 0..nx {
+                let idx = j * nx + i;
+                if self.cells[idx].last_seen == BLOCKED {
+                    continue;
+                }
+                let b = bj * k + i * k / nx;
+                count[b] += 1;
+                unseen[b] += u64::from(!self.was_seen(idx));
+            }
+        }
+        unseen
+            .iter()
+            .zip(&count)
+            .map(|(&u, &c)| if c > 0 { u as f64 / c as f64 } else { 0.0 })
+            .collect()
+    }
+
     /// The coverage (fraction of surveyable cells ever seen) and the mean age
     /// (s) of the cells whose centres lie in `region` (0 and 0 with none).
     pub fn region_stats(&self, region: &Region, dt: f64) -> (f64, f64) {

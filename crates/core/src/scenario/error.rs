@@ -193,3 +193,54 @@ pub(super) fn one_paragraph(msg: &str) -> String {
         format!("{head}: {}", tail.join(" "))
     }
 }
+
+/// A JSON error's text without serde_json's ` at line L column C` (a
+/// place in text the caller never wrote: a dict's `json.dumps`).
+pub(super) fn without_position(e: &serde_json::Error) -> String {
+    let text = e.to_string();
+    let tail = format!(" at line {} column {}", e.line(), e.column());
+    one_paragraph(text.strip_suffix(&tail).unwrap_or(&text))
+}
+
+/// A dict's error at the key where it happened: `Invalid` naming the dotted
+/// key (`swarm.speed_mps`, `obstacles[0].vertices`), with a hint when an
+/// unknown key is a known one without its unit.
+pub(super) fn at_json_path(
+    e: &serde_path_to_error::Error<serde_json::Error>,
+    source_name: &str,
+) -> ScenarioError {
+    let mut message = without_position(e.inner());
+    let path = e.path().to_string();
+    if let Some(hint) = unit_hint(&message) {
+        message.push_str(&hint);
+    }
+    if path.is_empty() || path == "." {
+        return ScenarioError::Parse {
+            source_name: source_name.into(),
+            message,
+        };
+    }
+    ScenarioError::Invalid {
+        source_name: source_name.into(),
+        line: None,
+        key: path,
+        message,
+    }
+}
+
+/// For serde's ``unknown field `x`, expected one of `a`, `x_s`, …``: the
+/// hint ``: did you mean `x_s`?`` when a key of the list is `x` and a unit.
+fn unit_hint(message: &str) -> Option<String> {
+    let rest = message.strip_prefix("unknown field `")?;
+    let (name, expected) = rest.split_once('`')?;
+    expected
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .find(|k| {
+            k.strip_prefix(name)
+                .and_then(|u| u.strip_prefix('_'))
+                .is_some_and(|u| ["s", "m", "mps", "deg", "m2", "mps2", "per_s"].contains(&u))
+        })
+        .map(|k| format!(": did you mean `{k}`?"))
+}

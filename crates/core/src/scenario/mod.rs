@@ -302,12 +302,19 @@ impl ScenarioFile {
     /// Parses a JSON object (a Python dict's `json.dumps`) into the file
     /// form, the default profile under the keys it leaves out, as
     /// [`from_toml`](Self::from_toml) does for text.
+    ///
+    /// Its errors name the key they are at (`swarm.speed_mps`), never a
+    /// place in the JSON text, which its writer never saw; an unknown key
+    /// lists the keys its section takes, and names a key of the section that
+    /// only adds a unit (`duration` → `duration_s`).
     pub fn from_json(json: &str, source_name: &str) -> Result<Self, ScenarioError> {
         let parse_err = |e: serde_json::Error| ScenarioError::Parse {
             source_name: source_name.into(),
-            message: error::one_paragraph(&e.to_string()),
+            message: error::without_position(&e),
         };
-        let file: Self = serde_json::from_str(json).map_err(parse_err)?;
+        let mut de = serde_json::Deserializer::from_str(json);
+        let file: Self = serde_path_to_error::deserialize(&mut de)
+            .map_err(|e| error::at_json_path(&e, source_name))?;
         let value: serde_json::Value = serde_json::from_str(json).map_err(parse_err)?;
         let written = match shape(&value) {
             Some(toml::Value::Table(t)) => t,

@@ -125,6 +125,12 @@ impl Simulation {
     pub fn sensed_area_sum(&self) -> f64 {
         self.stats.cover.sensed_area_sum
     }
+    /// The map's mean age summed over the steps flown, s (the metrics'
+    /// time-averaged mean age is it over the steps; times the step, the
+    /// integral of the mean age over the run, s²).
+    pub fn age_mean_sum(&self) -> f64 {
+        self.stats.cover.age_mean_sum
+    }
     /// How many times the swarm's fields have been evaluated: once per RK4
     /// stage (four per step), and once at the start. Frames add none.
     pub fn field_evaluations(&self) -> u64 {
