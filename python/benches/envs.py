@@ -70,7 +70,8 @@ def schedule_episode(log: Path) -> float:
     env.reset(seed=1)
     k, truncated = 0, False
     while not truncated:
-        _, _, _, truncated, _ = env.step({"side": k % 4, "position": np.array([0.5], np.float32)})
+        # Each side's midpoint in turn (Discrete: side · positions + the middle one).
+        _, _, _, truncated, _ = env.step((k % 4) * env.positions + env.positions // 2)
         k += 1
     dt = time.perf_counter() - t0
     env.save_actions(log)

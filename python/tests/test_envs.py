@@ -148,6 +148,13 @@ class ScheduleTests(unittest.TestCase):
         self.assertEqual(obs.shape, (7 + 2 * 16 + 6 * n,))
         self.assertEqual(obs[0], 1.0)  # all the time left
         self.assertTrue(np.all(obs[7 + 16 : 7 + 32] == 1.0), "nothing seen at the start")
+        rows = obs[7 + 32 :].reshape(n, 6)  # per UAV: x/W, y/H, cos θ, sin θ, v/v_c, flies
+        w, h = env.scenario.roi
+        starts = np.array(env.scenario.starts)
+        np.testing.assert_allclose(rows[:, 0], starts[:, 0] / w, rtol=1e-6)
+        np.testing.assert_allclose(rows[:, 1], starts[:, 1] / h, rtol=1e-6)
+        np.testing.assert_allclose(rows[:, 2], np.cos(np.radians(starts[:, 2])), atol=1e-6)
+        self.assertTrue(np.all(rows[:, 5] == 1.0))
         obs, _, _, _, info = env.step(2 * env.positions + 1)  # north's midpoint
         self.assertAlmostEqual(obs[0], 1 - info["time"] / env.scenario.duration, places=6)
         self.assertEqual(list(obs[1:5]), [0, 0, 1, 0])

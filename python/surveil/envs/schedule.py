@@ -165,7 +165,8 @@ class ScheduleEnv(gym.Env):
         )
 
     def _parts(self) -> dict:
-        """The observation's parts and their bounds, in the flat order."""
+        """The observation's parts and their bounds (the flat form joins
+        ``swarm`` and ``alive`` into one row of six per UAV)."""
         k, n = self.grid, self.n
         lo_uav = [POSITION_RANGE[0]] * 2 + [-1.0, -1.0, SPEED_RANGE[0], 0.0]
         hi_uav = [POSITION_RANGE[1]] * 2 + [1.0, 1.0, SPEED_RANGE[1], 1.0]
@@ -182,8 +183,8 @@ class ScheduleEnv(gym.Env):
     def _observation_space(self) -> spaces.Space:
         parts = self._parts()
         if self.obs_type == "flat":
-            low = np.concatenate([lo.reshape(-1) for lo, _ in parts.values()])
-            high = np.concatenate([hi.reshape(-1) for _, hi in parts.values()])
+            low = self._flat({key: lo for key, (lo, _) in parts.items()})
+            high = self._flat({key: hi for key, (_, hi) in parts.items()})
             return spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
         return spaces.Dict(
             {
@@ -191,6 +192,13 @@ class ScheduleEnv(gym.Env):
                 for key, (lo, hi) in parts.items()
             }
         )
+
+    @staticmethod
+    def _flat(parts: dict) -> np.ndarray:
+        """The parts in the flat order, each UAV's row followed by its alive flag."""
+        uavs = np.column_stack([parts["swarm"], parts["alive"]])
+        head = [parts[key].reshape(-1) for key in ("time_left", "side", "goal", "ages", "unseen")]
+        return np.concatenate(head + [uavs.reshape(-1)]).astype(np.float32)
 
     def _obs(self):
         sim, sc, k = self.sim, self.scenario, self.grid
@@ -209,7 +217,7 @@ class ScheduleEnv(gym.Env):
             "alive": rows[:, 5],
         }
         if self.obs_type == "flat":
-            return np.concatenate([p.reshape(-1) for p in parts.values()]).astype(np.float32)
+            return self._flat(parts)
         return {key: p.astype(np.float32) for key, p in parts.items()}
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
