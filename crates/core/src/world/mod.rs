@@ -2,11 +2,15 @@
 //! parry2d polygons (convex pieces for the fields, the outline for clearance).
 
 mod angle;
+pub mod dem;
 mod index;
 mod obstacle;
+pub mod relief;
+mod terrain;
 pub use angle::wrap_angle;
 pub use index::ObstacleIndex;
 pub use obstacle::{Obstacle, PolygonError};
+pub use terrain::{Terrain, TerrainError};
 
 use glam::DVec2;
 
