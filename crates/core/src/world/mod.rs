@@ -6,10 +6,12 @@ pub mod dem;
 mod index;
 mod obstacle;
 pub mod relief;
+mod sight;
 mod terrain;
 pub use angle::wrap_angle;
 pub use index::ObstacleIndex;
 pub use obstacle::{Obstacle, PolygonError};
+pub use sight::{Prism, SIGHT_LIFT_M, Scene, footprint_radius};
 pub use terrain::{Terrain, TerrainError};
 
 use glam::DVec2;

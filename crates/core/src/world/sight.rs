@@ -1,0 +1,120 @@
+//! What a downward camera sees (docs/MODEL.md §9): its footprint on the
+//! ground, and the line of sight over terrain and buildings, each building a
+//! prism (an outline in plan between a floor and a top).
+//!
+//! A ground cell under a building is not surveyed (as a 2D obstacle's cells
+//! are not): roofs are not surfaces the coverage counts.
+
+use super::Terrain;
+use glam::{DVec2, DVec3};
+
+/// A volume standing on its outline: a building (floor below the ground,
+/// top its roof) or a no-fly volume (a floor and a ceiling).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Prism {
+    outline: Vec<DVec2>,
+    floor: f64,
+    top: f64,
+}
+
+impl Prism {
+    /// The prism over the simple polygon `outline` (either orientation, at
+    /// least 3 vertices) between heights `floor` and `top` (m, `floor <
+    /// top`; `f64::NEG_INFINITY` for a building's floor).
+    pub fn new(outline: Vec<DVec2>, floor: f64, top: f64) -> Option<Self> {
+        (outline.len() >= 3 && floor < top && top.is_finite()).then_some(Self {
+            outline,
+            floor,
+            top,
+        })
+    }
+
+    /// Whether `p` (in plan) lies inside the outline (even–odd rule).
+    pub fn contains(&self, p: DVec2) -> bool {
+        let mut inside = false;
+        let n = self.outline.len();
+        for k in 0..n {
+            let (a, b) = (self.outline[k], self.outline[(k + 1) % n]);
+            if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y) {
+                inside = !inside;
+            }
+        }
+        inside
+    }
+
+    /// Whether the segment from `a` to `b` passes through the prism: its
+    /// plan lies inside the outline somewhere that its height is between the
+    /// floor and the top.
+    pub fn blocks(&self, a: DVec3, b: DVec3) -> bool {
+        let (pa, d) = (a.truncate(), (b - a).truncate());
+        // Where the segment's plan crosses the outline's edges; between two
+        // neighbouring crossings it is wholly in or wholly out.
+        let mut cuts = vec![0.0, 1.0];
+        let n = self.outline.len();
+        for k in 0..n {
+            let (p, q) = (self.outline[k], self.outline[(k + 1) % n]);
+            let e = q - p;
+            let den = d.perp_dot(e);
+            if den == 0.0 {
+                continue;
+            }
+            let t = (p - pa).perp_dot(e) / den;
+            let s = (p - pa).perp_dot(d) / den;
+            if (0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&s) {
+                cuts.push(t);
+            }
+        }
+        cuts.sort_by(f64::total_cmp);
+        cuts.windows(2).filter(|w| w[1] > w[0]).any(|w| {
+            let (t0, t1) = (w[0], w[1]);
+            let (z0, z1) = (a.z + (b.z - a.z) * t0, a.z + (b.z - a.z) * t1);
+            self.contains(pa + d * (0.5 * (t0 + t1)))
+                && z0.min(z1) < self.top
+                && z0.max(z1) > self.floor
+        })
+    }
+}
+
+/// The radius of a downward camera's footprint on flat ground, m: the
+/// height above ground times the tangent of its half-angle, capped at
+/// `cap_m` (and 0 at or below the ground).
+pub fn footprint_radius(agl_m: f64, half_angle_rad: f64, cap_m: f64) -> f64 {
+    (agl_m.max(0.0) * half_angle_rad.tan()).min(cap_m)
+}
+
+/// The ground and what stands on it, for lines of sight.
+#[derive(Debug, Clone)]
+pub struct Scene<'a> {
+    /// The ground.
+    pub terrain: &'a Terrain,
+    /// The buildings and volumes.
+    pub prisms: &'a [Prism],
+}
+
+/// How far above its surface point a ground cell is sighted, m, so that the
+/// ray's end does not graze the ground it ends on.
+pub const SIGHT_LIFT_M: f64 = 0.01;
+
+impl Scene<'_> {
+    /// Whether the segment from `a` to `b` is clear of the ground and of
+    /// every prism.
+    pub fn clear(&self, a: DVec3, b: DVec3) -> bool {
+        self.terrain.clear(a, b) && !self.prisms.iter().any(|p| p.blocks(a, b))
+    }
+
+    /// Whether a camera at `eye` (half-angle `half_angle_rad`, footprint
+    /// capped at `cap_m`) sees the ground at `cell` (in plan): inside its
+    /// footprint, not under a building, and in its line of sight.
+    pub fn sees(&self, eye: DVec3, half_angle_rad: f64, cap_m: f64, cell: DVec2) -> bool {
+        let ground = self.terrain.height_at(eye.truncate());
+        let r = footprint_radius(eye.z - ground, half_angle_rad, cap_m);
+        if cell.distance(eye.truncate()) > r || self.prisms.iter().any(|p| p.contains(cell)) {
+            return false;
+        }
+        let target = cell.extend(self.terrain.height_at(cell) + SIGHT_LIFT_M);
+        self.clear(eye, target)
+    }
+}
+
+#[cfg(test)]
+mod tests;
