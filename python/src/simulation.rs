@@ -221,6 +221,28 @@ impl Simulation {
         ))
     }
 
+    /// :meth:`coarse_ages` and :meth:`coarse_unseen` at once (one pass over
+    /// the grid): ``(ages, unseen)``, two ``(k, k)`` arrays.
+    #[allow(clippy::type_complexity)]
+    fn coarse_blocks<'py>(
+        &self,
+        py: Python<'py>,
+        k: usize,
+    ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
+        if k == 0 || k > 64 {
+            return Err(steer_err(format!("k = {k}: from 1 to 64 blocks a side")));
+        }
+        let sim = self.sim();
+        let (ages, unseen) = sim.coverage().map_or_else(
+            || (vec![0.0; k * k], vec![0.0; k * k]),
+            |g| g.block_stats(k, sim.scenario().dt()),
+        );
+        let arr = |v: Vec<f64>| {
+            PyArray2::from_owned_array(py, Array2::from_shape_vec((k, k), v).unwrap_or_default())
+        };
+        Ok((arr(ages), arr(unseen)))
+    }
+
     /// The age map in ``k × k`` blocks: each the mean age (s) of its
     /// surveyable cells, 0 where it has none (row 0 at y = 0).
     fn coarse_ages<'py>(&self, py: Python<'py>, k: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {

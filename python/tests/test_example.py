@@ -25,21 +25,21 @@ class ExampleTests(unittest.TestCase):
         self.assertIn("mean age (s) | revisit gap p95 (s) | coverage", out)
 
 
-    def run(self, script, *args):
+    def example(self, script, *args):
         return subprocess.run(
             [sys.executable, str(ROOT / "python" / "examples" / script), *args],
             capture_output=True, text=True, check=True,
         ).stdout
 
     def test_the_baselines_tables_are_printed(self):
-        out = self.run("baselines.py", "--seeds", "2", "--train-seeds", "1", "--iterations", "1", "--population", "2")
+        out = self.example("baselines.py", "--seeds", "2", "--train-seeds", "1", "--iterations", "1", "--population", "2")
         self.assertEqual(out.count("### paper-"), 2)
         for policy in ("random", "to-and-fro", "quarter", "composite", "age-seeking", "learned (features, CEM)"):
             self.assertEqual(out.count(f"| {policy} |"), 2, policy)
 
     @unittest.skipIf(importlib.util.find_spec("stable_baselines3") is None, "stable-baselines3 is not installed")
     def test_ppo_trains_and_is_judged_on_the_held_out_seeds(self):
-        out = self.run("ppo_schedule.py", "--timesteps", "1024", "--seeds", "2")
+        out = self.example("ppo_schedule.py", "--timesteps", "1024", "--seeds", "2")
         self.assertEqual(out.count("| PPO |"), 2)
         self.assertEqual(out.count("PPO beats") + out.count("PPO does not beat"), 4)
 

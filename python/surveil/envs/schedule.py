@@ -207,12 +207,13 @@ class ScheduleEnv(gym.Env):
         side[SIDES.index(sim.side)] = 1.0
         gx, gy = sim.goal
         rows = uav_rows(sim, self.n, sc.speed, sc.roi)
+        ages, unseen = sim.coarse_blocks(k)
         parts = {
             "time_left": np.array([max(0.0, 1.0 - sim.time / sc.duration)]),
             "side": side,
             "goal": np.clip([gx / w, gy / h], *POSITION_RANGE),
-            "ages": np.clip(sim.coarse_ages(k) / AGE_SCALE_S, 0.0, 1.0),
-            "unseen": sim.coarse_unseen(k),
+            "ages": np.clip(ages / AGE_SCALE_S, 0.0, 1.0),
+            "unseen": unseen,
             "swarm": rows[:, :5],
             "alive": rows[:, 5],
         }

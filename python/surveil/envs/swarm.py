@@ -113,8 +113,9 @@ class SwarmEnv(ParallelEnv):
 
     def _observations(self) -> dict:
         sim = self.sim
-        ages = np.clip(sim.coarse_ages(self.grid).reshape(-1) / AGE_SCALE_S, 0.0, 1.0)
-        unseen = sim.coarse_unseen(self.grid).reshape(-1)
+        ages, unseen = sim.coarse_blocks(self.grid)
+        ages = np.clip(ages.reshape(-1) / AGE_SCALE_S, 0.0, 1.0)
+        unseen = unseen.reshape(-1)
         left = max(0.0, 1.0 - sim.time / self.scenario.duration)
         s = sim.state()
         own = np.empty((len(s), 5))

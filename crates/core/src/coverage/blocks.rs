@@ -11,35 +11,7 @@ impl CoverageGrid {
     /// row-major from y = 0 (cell `(i, j)` lies in block `(i·k / nx, j·k / ny)`);
     /// 0 for a block with none.
     pub fn block_ages(&self, k: usize, dt: f64) -> Vec<f64> {
-        let k = k.max(1);
-        let (nx, ny) = (self.nx, self.ny);
-        // Block b's columns: those with i·k / nx = b.
-        let edge = |b: usize, n: usize| (b * n).div_ceil(k);
-        let mut sum = vec![0_u64; k * k];
-        let mut count = vec![0_u64; k * k];
-        let now = u64::from(self.last_step);
-        for j in 0..ny {
-            let row = &self.cells[j * nx..(j + 1) * nx];
-            let bj = j * k / ny;
-            for bi in 0..k {
-                let (a, b) = (edge(bi, nx).min(nx), edge(bi + 1, nx).min(nx));
-                let (mut s, mut c) = (0_u64, 0_u64);
-                for cell in &row[a..b] {
-                    if cell.last_seen != BLOCKED {
-                        c += 1;
-                        if cell.inside == 0 {
-                            s += now.saturating_sub(u64::from(cell.last_seen));
-                        }
-                    }
-                }
-                sum[bj * k + bi] += s;
-                count[bj * k + bi] += c;
-            }
-        }
-        sum.iter()
-            .zip(&count)
-            .map(|(&s, &c)| if c > 0 { s as f64 * dt / c as f64 } else { 0.0 })
-            .collect()
+        self.block_stats(k, dt).0
     }
 
     /// The fraction of the surveyable cells of each of `k × k` blocks (as
@@ -47,27 +19,54 @@ impl CoverageGrid {
     /// with none. Where it is 1 the block's age is the run's time: the age a
     /// cell seen at t = 0 would have.
     pub fn block_unseen(&self, k: usize) -> Vec<f64> {
+        self.block_stats(k, 1.0).1
+    }
+
+    /// [`block_ages`](Self::block_ages) and
+    /// [`block_unseen`](Self::block_unseen) in one pass over the grid.
+    pub fn block_stats(&self, k: usize, dt: f64) -> (Vec<f64>, Vec<f64>) {
         let k = k.max(1);
         let (nx, ny) = (self.nx, self.ny);
-        let mut unseen = vec![0_u64; k * k];
+        // Block b's columns: those with i·k / nx = b.
+        let edge = |b: usize, n: usize| (b * n).div_ceil(k);
+        let mut sum = vec![0_u64; k * k];
         let mut count = vec![0_u64; k * k];
+        let mut unseen = vec![0_u64; k * k];
+        let now = u64::from(self.last_step);
         for j in 0..ny {
+            let row = &self.cells[j * nx..(j + 1) * nx];
             let bj = j * k / ny;
-            for i in 0..nx {
-                let idx = j * nx + i;
-                if self.cells[idx].last_seen == BLOCKED {
-                    continue;
+            for bi in 0..k {
+                let (a, b) = (edge(bi, nx).min(nx), edge(bi + 1, nx).min(nx));
+                let (mut s, mut c, mut u) = (0_u64, 0_u64, 0_u64);
+                for cell in &row[a..b] {
+                    if cell.last_seen != BLOCKED {
+                        c += 1;
+                        if cell.inside == 0 {
+                            s += now.saturating_sub(u64::from(cell.last_seen));
+                            // Never seen: no stamp yet, and in no disk now.
+                            u += u64::from(cell.last_seen == 0);
+                        }
+                    }
                 }
-                let b = bj * k + i * k / nx;
-                count[b] += 1;
-                unseen[b] += u64::from(!self.was_seen(idx));
+                sum[bj * k + bi] += s;
+                count[bj * k + bi] += c;
+                unseen[bj * k + bi] += u;
             }
         }
-        unseen
-            .iter()
-            .zip(&count)
-            .map(|(&u, &c)| if c > 0 { u as f64 / c as f64 } else { 0.0 })
-            .collect()
+        let per = |v: &[u64], scale: f64| -> Vec<f64> {
+            v.iter()
+                .zip(&count)
+                .map(|(&x, &c)| {
+                    if c > 0 {
+                        x as f64 * scale / c as f64
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        };
+        (per(&sum, dt), per(&unseen, 1.0))
     }
 
     /// The coverage (fraction of surveyable cells ever seen) and the mean age

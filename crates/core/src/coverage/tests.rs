@@ -365,3 +365,26 @@ fn block_unseen_is_the_fraction_of_each_blocks_cells_never_seen() {
     g.stamp(20, &[DVec2::new(900.0, 900.0)], 60.0);
     assert_eq!(g.block_unseen(k)[0], unseen[0]);
 }
+
+#[test]
+fn block_stats_are_block_ages_and_block_unseen_in_one_pass() {
+    let mut g = CoverageGrid::new(&world(vec![]));
+    g.stamp(10, &[DVec2::new(100.0, 100.0)], 60.0);
+    g.stamp(30, &[DVec2::new(600.0, 300.0)], 90.0);
+    for k in [1, 3, 4, 7] {
+        let (ages, unseen) = g.block_stats(k, 0.5);
+        assert_eq!(ages, g.block_ages(k, 0.5));
+        let want: Vec<f64> = {
+            let (mut u, mut n) = (vec![0.0; k * k], vec![0.0; k * k]);
+            for j in 0..g.ny() {
+                for i in 0..g.nx() {
+                    let b = (j * k / g.ny()) * k + i * k / g.nx();
+                    n[b] += 1.0;
+                    u[b] += f64::from(u8::from(!g.was_seen(j * g.nx() + i)));
+                }
+            }
+            u.iter().zip(&n).map(|(u, n)| u / n).collect()
+        };
+        assert_eq!(unseen, want, "k {k}");
+    }
+}
