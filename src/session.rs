@@ -12,6 +12,7 @@ use surveil_core::scenario::Scenario;
 use surveil_core::sim::actions::{LogError, Replayer};
 use surveil_core::sim::exec::Threads;
 use surveil_core::sim::{Frame, Simulation};
+use surveil_core::world::geo::Track;
 
 /// Frames in flight between the simulation and the logger.
 const CHANNEL_CAPACITY: usize = 8;
@@ -44,6 +45,9 @@ pub struct RunOutput {
     pub samples: Vec<TimeSample>,
     /// How often the fields were evaluated ([`Simulation::field_evaluations`]).
     pub field_evaluations: u64,
+    /// Each UAV's path, when [`RunOptions::tracks_every`] asked for it (at
+    /// that cadence headless, at the logged frames' when recording).
+    pub tracks: Vec<Track>,
 }
 
 /// How to run.
@@ -62,6 +66,9 @@ pub struct RunOptions {
     /// An action log to fly (scheme `external`): its orders at their steps,
     /// and the run ends where the episode did.
     pub replay: Option<Replayer>,
+    /// Keep each UAV's path, a position every this many sim seconds
+    /// (`--export-paths`).
+    pub tracks_every: Option<f64>,
 }
 
 impl Default for RunOptions {
@@ -72,6 +79,7 @@ impl Default for RunOptions {
             pace: Pace::Max,
             control: None,
             replay: None,
+            tracks_every: None,
         }
     }
 }
@@ -98,11 +106,39 @@ impl FrameSink for Channel {
     }
 }
 
+/// The paths of the frames seen, UAV by UAV (in the order each first flew).
+#[derive(Default)]
+struct Tracks(Vec<Track>);
+
+impl Tracks {
+    fn add(&mut self, f: &Frame) {
+        for (&id, s) in f.ids.iter().zip(&f.states) {
+            let k = match self.0.iter().position(|(i, _)| *i == id) {
+                Some(k) => k,
+                None => {
+                    self.0.push((id, Vec::new()));
+                    self.0.len() - 1
+                }
+            };
+            self.0[k].1.push((f.t, s.x, s.y));
+        }
+    }
+}
+
+impl FrameSink for Tracks {
+    type Error = std::convert::Infallible;
+    fn frame(&mut self, frame: Frame) -> Result<(), Self::Error> {
+        self.add(&frame);
+        Ok(())
+    }
+}
+
 fn output(sim: &Simulation, busy_s: f64) -> RunOutput {
     RunOutput {
         summary: sim.summary().with_wall_time(busy_s),
         samples: sim.samples().to_vec(),
         field_evaluations: sim.field_evaluations(),
+        tracks: Vec::new(),
     }
 }
 
@@ -141,9 +177,24 @@ pub fn run(
         clock: surveil_core::Clock::real(),
     };
     let Some(rec) = rec else {
-        let Ok(done) = drive(&mut sim, &mut how, &mut NoFrames);
+        let (done, tracks) = match opts.tracks_every {
+            Some(every) => {
+                // Frames at the tracks' cadence; the grid's as rarely as it goes.
+                how.cadence = Some(Cadence::new(sc.dt(), every, f64::MAX));
+                let mut tracks = Tracks::default();
+                let Ok(done) = drive(&mut sim, &mut how, &mut tracks);
+                (done, tracks.0)
+            }
+            None => {
+                let Ok(done) = drive(&mut sim, &mut how, &mut NoFrames);
+                (done, Vec::new())
+            }
+        };
         replayed(refused, replayer.as_ref())?;
-        return Ok(output(&sim, done.busy_s));
+        return Ok(RunOutput {
+            tracks,
+            ..output(&sim, done.busy_s)
+        });
     };
 
     layout::send_run_blueprint(&rec, sc, &opts.viz).map_err(VizError::from)?;
@@ -161,7 +212,14 @@ pub fn run(
             output(&sim, busy)
         });
         let mut failure = None;
+        let mut tracks = Tracks::default();
+        let keep = opts.tracks_every.is_some();
         for msg in rx.iter() {
+            if keep {
+                match &msg {
+                    Msg::Frame(f) | Msg::Last(f) => tracks.add(f),
+                }
+            }
             let logged = match msg {
                 Msg::Frame(f) => logger.frame(f),
                 Msg::Last(f) => logger.last(f),
@@ -172,7 +230,13 @@ pub fn run(
             }
         }
         drop(rx);
-        let out = sim_thread.join().map_err(|_| RunError::SimPanicked);
+        let out = sim_thread
+            .join()
+            .map_err(|_| RunError::SimPanicked)
+            .map(|o| RunOutput {
+                tracks: tracks.0,
+                ..o
+            });
         match failure {
             Some(e) => Err(RunError::Viz(e)),
             None => out,

@@ -4,7 +4,7 @@ of ``baselines.py`` against composite and age-seeking flown from the same
 starts. Writes the section "PPO" of docs/LEARNING.md:
 
     pip install './python[all,rl]'    # stable-baselines3 and torch (about 5.7 GB)
-    python python/examples/ppo_schedule.py --markdown docs/LEARNING.md [--timesteps 300000]
+    python python/examples/ppo_schedule.py --markdown docs/LEARNING.md [--timesteps 180000]
 
 The env is the default one: ``Discrete(12)`` actions, the flat Box
 observation, the age-integral reward, ``min_leg_s`` legs, starts drawn from
@@ -30,7 +30,7 @@ HEADING = "## PPO"
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--markdown", type=Path, help="write the section into this file (docs/LEARNING.md)")
-    ap.add_argument("--timesteps", type=int, default=300_000, help="PPO's environment steps (default 300,000)")
+    ap.add_argument("--timesteps", type=int, default=180_000, help="PPO's environment steps (default 180,000: about 13 minutes on 2 cores)")
     ap.add_argument("--seeds", type=int, default=10, help="held-out seeds per layout (default 10)")
     ap.add_argument("--save", type=Path, help="save the trained model here (.zip)")
     args = ap.parse_args()
@@ -82,10 +82,16 @@ def main() -> None:
         for name, ms in runs.items():
             lines.append(f"| {name} | " + " | ".join(cell([m[k] for m in ms], f) for k, _, f in METRICS) + " |")
         lines.append("")
-        age = {name: np.mean([m["age_mean_time_avg_s"] for m in ms]) for name, ms in runs.items()}
+        ages = {name: [m["age_mean_time_avg_s"] for m in ms] for name, ms in runs.items()}
+        age = {name: np.mean(v) for name, v in ages.items()}
         for other in ("composite", "age-seeking"):
             word = "beats" if age["PPO"] < age[other] else "does not beat"
-            verdicts.append(f"{layout}: PPO {word} {other} ({age['PPO']:.0f} s against {age[other]:.0f} s)")
+            # A difference smaller than either's spread over the seeds is said to be.
+            spread = max(np.std(ages["PPO"], ddof=1), np.std(ages[other], ddof=1))
+            close = ", within one sd" if abs(age["PPO"] - age[other]) < spread else ""
+            verdicts.append(
+                f"{layout}: PPO {word} {other} ({age['PPO']:.0f} s against {age[other]:.0f} s{close})"
+            )
     lines += ["By the time-averaged mean age on the held-out seeds: " + "; ".join(verdicts) + ".", ""]
     section = "\n".join(lines)
     print(section)

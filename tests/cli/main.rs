@@ -10,6 +10,7 @@ mod compare;
 mod forces;
 mod incidents;
 mod pace;
+mod places;
 mod profiles;
 mod readme;
 mod recording;

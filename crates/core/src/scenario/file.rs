@@ -9,6 +9,7 @@
 
 pub use super::incident_file::IncidentFile;
 use crate::metrics::{EventParams, MetricParams};
+use crate::scenario::place::PlaceFile;
 use crate::scenario::starts::StartLayout;
 use crate::shape;
 use crate::swarm::cell_based::CellParams;
@@ -79,6 +80,10 @@ pub struct ScenarioFile {
     /// Groups made by tiling the ROI instead of declaring them.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub split: Option<SplitFile>,
+    /// Where on the Earth the scenario lies (its ROI and buildings from a
+    /// GeoJSON file, or only its centre).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub place: Option<PlaceFile>,
 }
 
 /// `[split]`: the ROI tiled into `groups` equal rectangles (rows × columns,

@@ -11,6 +11,7 @@ mod error;
 pub mod file;
 mod incident_file;
 pub mod overrides;
+pub mod place;
 pub mod profile;
 
 pub mod source;
@@ -72,6 +73,7 @@ pub struct Scenario {
     pub(crate) events: EventParams,
     pub(crate) incidents: Vec<Incident>,
     pub(crate) groups: Vec<Group>,
+    pub(crate) place: Option<crate::world::geo::LocalFrame>,
 }
 
 impl Scenario {
@@ -95,6 +97,11 @@ impl Scenario {
     /// What it is for.
     pub fn description(&self) -> &str {
         &self.description
+    }
+
+    /// Where on the Earth its metres lie (`[place]`), if it says.
+    pub fn place(&self) -> Option<&crate::world::geo::LocalFrame> {
+        self.place.as_ref()
     }
 
     /// The alterable field's scheme.

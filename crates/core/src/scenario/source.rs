@@ -66,6 +66,16 @@ pub enum SourceError {
     /// The text is read but is not a valid scenario or profile.
     #[error(transparent)]
     Invalid(#[from] super::ScenarioError),
+    /// The scenario's `[place]` GeoJSON cannot be read or is refused.
+    #[error("{name}: `place.geojson`: {path}: {why}")]
+    Place {
+        /// The scenario file.
+        name: String,
+        /// The GeoJSON file, as found.
+        path: String,
+        /// Why.
+        why: String,
+    },
 }
 
 /// A scenario file (read by `files`) or a built-in scenario's file form.
@@ -77,7 +87,8 @@ pub fn scenario(name: &str, files: Files<'_>) -> Result<Loaded, SourceError> {
         })?;
         let text =
             String::from_utf8(bytes).map_err(|_| SourceError::NotText { name: name.into() })?;
-        let file = ScenarioFile::from_toml(&text, name)?;
+        let mut file = ScenarioFile::from_toml(&text, name)?;
+        read_place(&mut file, name, files)?;
         return Ok(Loaded {
             file,
             source: name.to_string(),
@@ -120,6 +131,52 @@ pub fn profile(name: &str, files: Files<'_>) -> Result<Profile, SourceError> {
         name: name.into(),
         known: known.join(", "),
     })
+}
+
+/// Reads the `[place]` GeoJSON of the scenario file `name` (relative to
+/// it, by `files`) into the file itself: the ROI's size, the buildings as
+/// obstacles (after the file's own), the frame's centre; `geojson` is then
+/// dropped, so the resolved scenario stands alone.
+fn read_place(file: &mut ScenarioFile, name: &str, files: Files<'_>) -> Result<(), SourceError> {
+    let Some(place) = file.place.as_mut() else {
+        return Ok(());
+    };
+    let Some(rel) = place.geojson.take() else {
+        return Ok(());
+    };
+    let dir = std::path::Path::new(name)
+        .parent()
+        .unwrap_or(std::path::Path::new(""));
+    let path = dir.join(&rel).to_string_lossy().into_owned();
+    let fail = |why: String| SourceError::Place {
+        name: name.into(),
+        path: path.clone(),
+        why,
+    };
+    let bytes = files(&path)
+        .ok_or_else(|| fail("no such file".into()))?
+        .map_err(&fail)?;
+    let text = String::from_utf8(bytes).map_err(|_| fail("not UTF-8 text".into()))?;
+    let found = super::place::read_geojson(&text, place.margin_m).map_err(|e| fail(e.0))?;
+    let (lon, lat) = found.frame.centre();
+    place.centre_lon_deg = Some(lon);
+    place.centre_lat_deg = Some(lat);
+    place.centre_at_m = Some(found.frame.offset().to_array());
+    file.roi.width_m = found.roi[0];
+    file.roi.height_m = found.roi[1];
+    let first = file.obstacles.len();
+    file.obstacles
+        .extend(
+            found
+                .buildings
+                .into_iter()
+                .enumerate()
+                .map(|(k, b)| super::file::ObstacleFile {
+                    name: b.name.unwrap_or_else(|| format!("building-{}", first + k)),
+                    vertices: b.outline,
+                }),
+        );
+    Ok(())
 }
 
 #[cfg(test)]

@@ -3,6 +3,7 @@
 
 mod angle;
 pub mod dem;
+pub mod geo;
 mod index;
 mod obstacle;
 pub mod relief;

@@ -257,6 +257,12 @@ pub struct FlightArgs {
     /// Write the time series as CSV.
     #[arg(long, value_name = "FILE.csv")]
     pub timeseries: Option<PathBuf>,
+    /// Write the flown paths as GeoJSON (a LineString per UAV in longitude
+    /// and latitude, with each position's time), for QGIS; the scenario
+    /// needs a `[place]`. A position every sim second (every logged frame
+    /// when recording).
+    #[arg(long, value_name = "FILE.geojson")]
+    pub export_paths: Option<PathBuf>,
     /// Sim seconds between logged frames (the physics step never changes)
     /// [default: 2; 10 above 1000 UAVs, 30 above 20,000].
     #[arg(long, value_name = "SECONDS")]

@@ -14,6 +14,7 @@ use surveil::viz::{VizOptions, default_log_every};
 use surveil_core::driver::{Control, Pace};
 use surveil_core::metrics::{Summary, TimeSample};
 use surveil_core::sim::actions::{ActionLog, Replayer};
+use surveil_core::world::geo::tracks_geojson;
 
 /// `surveil run`.
 pub fn run(args: &RunArgs, stop: &Stop) -> Result<i32> {
@@ -52,11 +53,21 @@ fn fly(
     {
         bail!("--focus {k}: the scenario has UAVs 0 to {}", sc.uavs() - 1);
     }
+    let place = match &args.export_paths {
+        Some(path) => Some(*sc.place().ok_or_else(|| {
+            anyhow!(
+                "--export-paths {}: the scenario has no place on the Earth: give it a [place] \
+                 (a geojson file, or centre_lon_deg and centre_lat_deg)",
+                path.display()
+            )
+        })?),
+        None => None,
+    };
     let recording = Recording::open(
         &args.sinks,
         "surveil",
         default_file,
-        &[&args.metrics, &args.timeseries],
+        &[&args.metrics, &args.timeseries, &args.export_paths],
     )?;
     let viz = VizOptions {
         log_every: match args.log_every {
@@ -84,6 +95,7 @@ fn fly(
         pace,
         control,
         replay,
+        tracks_every: place.map(|_| 1.0),
     };
     let out = session::run(sc, recording.rec(), &opts, &|| stop.any(), &|p| {
         bar.update(p)
@@ -96,6 +108,9 @@ fn fly(
     }
     if let Some(path) = &args.timeseries {
         write_atomic(path, &csv(&out.samples))?;
+    }
+    if let (Some(path), Some(frame)) = (&args.export_paths, &place) {
+        write_atomic(path, &(tracks_geojson(frame, &out.tracks) + "\n"))?;
     }
     if !args.quiet {
         print_summary(&out.summary);

@@ -129,6 +129,7 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         dynamics.cruise_speed,
     )?;
     world.obstacles.extend(checked.zones);
+    let place = world::place(&check, file)?;
     Ok(Scenario {
         name: file.name.clone(),
         description: file.description.clone(),
@@ -147,5 +148,6 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         events,
         incidents: checked.incidents,
         groups,
+        place,
     })
 }

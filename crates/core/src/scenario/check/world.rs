@@ -71,3 +71,54 @@ pub(super) fn obstacles(
     }
     Ok(out)
 }
+
+/// The `[place]`: its frame, or none. A GeoJSON not yet read (a dict, or
+/// text without its folder) is refused: the file is read with the scenario's.
+pub(super) fn place(
+    check: &Check,
+    file: &ScenarioFile,
+) -> Result<Option<crate::world::geo::LocalFrame>, ScenarioError> {
+    let Some(p) = &file.place else {
+        return Ok(None);
+    };
+    if let Some(g) = &p.geojson {
+        return Err(check.err(
+            "place.geojson",
+            format!(
+                "`{g}` is read with a scenario file (relative to it), not from a dict or a text"
+            ),
+        ));
+    }
+    check.non_negative("place.margin_m", p.margin_m)?;
+    let (lon, lat) = match (p.centre_lon_deg, p.centre_lat_deg) {
+        (Some(lon), Some(lat)) => (lon, lat),
+        (None, None) => {
+            return Err(check.err(
+                "place",
+                "needs `geojson`, or `centre_lon_deg` and `centre_lat_deg`",
+            ));
+        }
+        (Some(_), None) => {
+            return Err(check.err("place.centre_lat_deg", "missing: set both or neither"));
+        }
+        (None, Some(_)) => {
+            return Err(check.err("place.centre_lon_deg", "missing: set both or neither"));
+        }
+    };
+    let at = match p.centre_at_m {
+        Some([x, y]) => glam::DVec2::new(
+            check.finite("place.centre_at_m", x)?,
+            check.finite("place.centre_at_m", y)?,
+        ),
+        None => 0.5 * glam::DVec2::new(file.roi.width_m, file.roi.height_m),
+    };
+    crate::world::geo::LocalFrame::new(lon, lat, at)
+        .map(Some)
+        .map_err(|e| {
+            let key = match e {
+                crate::world::geo::GeoError::Longitude(_) => "place.centre_lon_deg",
+                _ => "place.centre_lat_deg",
+            };
+            check.err(key, e.to_string())
+        })
+}
