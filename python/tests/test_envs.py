@@ -74,6 +74,12 @@ class ScheduleTests(unittest.TestCase):
         self.assertEqual(env.action_space, gymnasium.spaces.Discrete(12))
         self.assertEqual(env.spec.max_episode_steps, env.unwrapped.max_episode_steps)
         self.assertEqual(env.unwrapped.max_episode_steps, int(np.ceil(4800 / env.unwrapped.min_leg_s)))
+        # The types may be named as gym-pybullet-drones names them.
+        from surveil.envs.schedule import ActionType, ObservationType
+
+        typed = self.make(action_type=ActionType.DICT, obs_type=ObservationType.FLAT)
+        self.assertIsInstance(typed.action_space, gymnasium.spaces.Dict)
+        self.assertEqual(typed.action_type, "dict")
         # surveil.envs.make gives the scenario's own bound.
         made = surveil.envs.make("surveil/Schedule-v0", scenario=short(duration=1200), min_leg_s=100)
         self.assertEqual(made.spec.max_episode_steps, 12)

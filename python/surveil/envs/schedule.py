@@ -47,6 +47,7 @@ construction (an option that would change them raises):
 from __future__ import annotations
 
 import math
+from enum import Enum
 from typing import Any, Optional
 
 import gymnasium as gym
@@ -70,10 +71,23 @@ from .common import (
     snapshot,
 )
 
-#: The action types, after gym-pybullet-drones' ``ActionType``.
-ACTION_TYPES = ("discrete", "dict")
-#: The observation types, after its ``ObservationType``.
-OBS_TYPES = ("flat", "dict")
+class ActionType(str, Enum):
+    """The action types, after gym-pybullet-drones' ``ActionType`` (each
+    equal to its string: ``action_type="discrete"`` works as well)."""
+
+    DISCRETE = "discrete"
+    DICT = "dict"
+
+
+class ObservationType(str, Enum):
+    """The observation types, after gym-pybullet-drones' ``ObservationType``."""
+
+    FLAT = "flat"
+    DICT = "dict"
+
+
+ACTION_TYPES = tuple(t.value for t in ActionType)
+OBS_TYPES = tuple(t.value for t in ObservationType)
 #: The default shortest leg, in crossings of the ROI's longer side at
 #: cruise speed: ``min_leg_s = 0.5 · max(W, H) / v_c`` (66.7 s for the
 #: default scenario's 2,000 m at 15 m/s).
@@ -144,7 +158,7 @@ class ScheduleEnv(gym.Env):
         self._reward = reward
         self.reward_fn = reward_fn(reward, self.reward_scale)
         self.render_mode = render_mode
-        self.action_type, self.obs_type = action_type, obs_type
+        self.action_type, self.obs_type = ActionType(action_type).value, ObservationType(obs_type).value
         self.positions, self.grid, self.random_starts = positions, grid, random_starts
         self.n = self.scenario.uavs
         #: No episode lasts more steps (each lasts min_leg_s but the last).
