@@ -14,6 +14,11 @@ fn city_geojson() -> String {
     .unwrap()
 }
 
+/// The JSON file `name` in `dir`.
+fn json(dir: &Path, name: &str) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join(name)).unwrap()).unwrap()
+}
+
 fn write_city(dir: &Path, geojson: &str, place: &str) {
     std::fs::create_dir_all(dir.join("maps")).unwrap();
     std::fs::write(dir.join("maps/city.geojson"), geojson).unwrap();
@@ -41,11 +46,8 @@ fn a_city_from_geojson_is_flown_and_its_paths_exported_in_longitude_and_latitude
             "p.geojson",
         ],
     );
-    let m: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(d.join("m.json")).unwrap()).unwrap();
-    assert_eq!(m["collisions"], 0);
-    let g: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(d.join("p.geojson")).unwrap()).unwrap();
+    assert_eq!(json(&d, "m.json")["collisions"], 0);
+    let g = json(&d, "p.geojson");
     let header = &g["surveil"];
     let at = header["centre_at_m"].as_array().unwrap();
     let frame = LocalFrame::new(
@@ -172,8 +174,7 @@ fn a_scenario_in_metres_with_a_centre_exports_its_paths_too() {
             "p.geojson",
         ],
     );
-    let g: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(d.join("p.geojson")).unwrap()).unwrap();
+    let g = json(&d, "p.geojson");
     let first = &g["features"][0]["geometry"]["coordinates"][0];
     // Santiago: the default 2 km ROI's west side is about a kilometre west of the centre.
     let (lon, lat) = (first[0].as_f64().unwrap(), first[1].as_f64().unwrap());

@@ -162,6 +162,14 @@ START_HEADING_SPREAD_DEG = 45.0
 START_TRIES = 100
 
 
+def new_episode(template: Scenario, random_starts: bool, rng: np.random.Generator):
+    """An episode's scenario (its starts drawn from ``rng`` when
+    ``random_starts``), its run seed (drawn next) and its simulation."""
+    scenario = draw_starts(template, rng) if random_starts else template
+    run_seed = int(rng.integers(0, 2**63 - 1))
+    return scenario, run_seed, Simulation(scenario, seed=run_seed)
+
+
 def draw_starts(scenario: Scenario, rng: np.random.Generator) -> Scenario:
     """``scenario`` with its UAVs starting where ``rng`` says: an entry side
     drawn uniformly, the UAVs along it at positions drawn apart by at least

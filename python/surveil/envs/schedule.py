@@ -63,10 +63,10 @@ from .common import (
     ScenarioLike,
     check_options,
     check_seconds,
-    draw_starts,
     episode_info,
     external,
     frame,
+    new_episode,
     reward_fn,
     snapshot,
 )
@@ -251,13 +251,10 @@ class ScheduleEnv(gym.Env):
                 )
             self.scenario = self._template = other
             self.max_episode_steps = math.ceil(other.duration / self.min_leg_s - 1e-9)
-        scenario = self._template
-        if self.random_starts:
-            scenario = draw_starts(scenario, self.np_random)
-        self.scenario = scenario
-        run_seed = int(self.np_random.integers(0, 2**63 - 1))
-        self.sim = Simulation(scenario, seed=run_seed)
-        return self._obs(), {"time": 0.0, "seed": run_seed, "starts": scenario.starts}
+        self.scenario, run_seed, self.sim = new_episode(
+            self._template, self.random_starts, self.np_random
+        )
+        return self._obs(), {"time": 0.0, "seed": run_seed, "starts": self.scenario.starts}
 
     def _decode(self, action) -> tuple[str, float]:
         """The action's side and position along it, or ValueError naming the space."""

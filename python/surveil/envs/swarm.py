@@ -47,10 +47,10 @@ from .common import (
     ScenarioLike,
     check_options,
     check_seconds,
-    draw_starts,
     episode_info,
     external,
     frame,
+    new_episode,
     reward_fn,
     snapshot,
 )
@@ -147,12 +147,7 @@ class SwarmEnv(ParallelEnv):
             self._rng = np.random.default_rng(seed)
         for a in self.possible_agents:
             self.action_space(a).seed(None if seed is None else seed + self._ids[a])
-        scenario = self._template
-        if self.random_starts:
-            scenario = draw_starts(scenario, self._rng)
-        self.scenario = scenario
-        run_seed = int(self._rng.integers(0, 2**63 - 1))
-        self.sim = Simulation(scenario, seed=run_seed)
+        self.scenario, _, self.sim = new_episode(self._template, self.random_starts, self._rng)
         self._goals = {}
         self.agents = [self.possible_agents[u] for u in self.sim.uav_ids]
         self._flying = set(self.agents)
