@@ -106,20 +106,21 @@ impl FrameSink for Channel {
     }
 }
 
-/// The paths of the frames seen, UAV by UAV (in the order each first flew).
+/// The paths of the frames seen, UAV by UAV (in the order each first flew),
+/// with each id's place in them (ids are small: a frame adds in O(UAVs)).
 #[derive(Default)]
-struct Tracks(Vec<Track>);
+struct Tracks(Vec<Track>, Vec<Option<usize>>);
 
 impl Tracks {
     fn add(&mut self, f: &Frame) {
         for (&id, s) in f.ids.iter().zip(&f.states) {
-            let k = match self.0.iter().position(|(i, _)| *i == id) {
-                Some(k) => k,
-                None => {
-                    self.0.push((id, Vec::new()));
-                    self.0.len() - 1
-                }
-            };
+            if id >= self.1.len() {
+                self.1.resize(id + 1, None);
+            }
+            let k = *self.1[id].get_or_insert_with(|| {
+                self.0.push((id, Vec::new()));
+                self.0.len() - 1
+            });
             self.0[k].1.push((f.t, s.x, s.y));
         }
     }

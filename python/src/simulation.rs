@@ -205,24 +205,10 @@ impl Simulation {
         PyArray2::from_owned_array(py, arr)
     }
 
-    /// The fraction of each of ``k × k`` blocks' surveyable cells never
-    /// seen yet (as :meth:`coarse_ages` cuts them; 0 where a block has none).
-    fn coarse_unseen<'py>(&self, py: Python<'py>, k: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        if k == 0 || k > 64 {
-            return Err(steer_err(format!("k = {k}: from 1 to 64 blocks a side")));
-        }
-        let v = self
-            .sim()
-            .coverage()
-            .map_or_else(|| vec![0.0; k * k], |g| g.block_unseen(k));
-        Ok(PyArray2::from_owned_array(
-            py,
-            Array2::from_shape_vec((k, k), v).unwrap_or_default(),
-        ))
-    }
-
-    /// :meth:`coarse_ages` and :meth:`coarse_unseen` at once (one pass over
-    /// the grid): ``(ages, unseen)``, two ``(k, k)`` arrays.
+    /// The age map in ``k × k`` blocks and each block's never-seen share,
+    /// in one pass over the grid: ``(ages, unseen)``, two ``(k, k)`` arrays
+    /// (row 0 at y = 0): each block's mean age (s) of its surveyable cells,
+    /// and the fraction of them never seen yet (0 and 0 where it has none).
     #[allow(clippy::type_complexity)]
     fn coarse_blocks<'py>(
         &self,
@@ -243,21 +229,9 @@ impl Simulation {
         Ok((arr(ages), arr(unseen)))
     }
 
-    /// The age map in ``k × k`` blocks: each the mean age (s) of its
-    /// surveyable cells, 0 where it has none (row 0 at y = 0).
+    /// The age map in ``k × k`` blocks: the first array of :meth:`coarse_blocks`.
     fn coarse_ages<'py>(&self, py: Python<'py>, k: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        if k == 0 || k > 64 {
-            return Err(steer_err(format!("k = {k}: from 1 to 64 blocks a side")));
-        }
-        let sim = self.sim();
-        let v = sim.coverage().map_or_else(
-            || vec![0.0; k * k],
-            |g| g.block_ages(k, sim.scenario().dt()),
-        );
-        Ok(PyArray2::from_owned_array(
-            py,
-            Array2::from_shape_vec((k, k), v).unwrap_or_default(),
-        ))
+        Ok(self.coarse_blocks(py, k)?.0)
     }
 
     /// What a reward needs, at once: ``(time, steps, mean_age, coverage,

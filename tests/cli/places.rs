@@ -19,6 +19,21 @@ fn json(dir: &Path, name: &str) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(dir.join(name)).unwrap()).unwrap()
 }
 
+/// Flies `city.toml` in `dir` headless, its paths exported to `p.geojson`,
+/// with the `extra` flags.
+fn fly_city(dir: &Path, extra: &[&str]) {
+    let mut args = vec![
+        "run",
+        "city.toml",
+        "--no-viz",
+        "-q",
+        "--export-paths",
+        "p.geojson",
+    ];
+    args.extend_from_slice(extra);
+    surveil(dir, &args);
+}
+
 fn write_city(dir: &Path, geojson: &str, place: &str) {
     std::fs::create_dir_all(dir.join("maps")).unwrap();
     std::fs::write(dir.join("maps/city.geojson"), geojson).unwrap();
@@ -33,19 +48,7 @@ fn write_city(dir: &Path, geojson: &str, place: &str) {
 fn a_city_from_geojson_is_flown_and_its_paths_exported_in_longitude_and_latitude() {
     let d = tmp("places");
     write_city(&d, &city_geojson(), "geojson = \"maps/city.geojson\"");
-    surveil(
-        &d,
-        &[
-            "run",
-            "city.toml",
-            "--no-viz",
-            "-q",
-            "--metrics",
-            "m.json",
-            "--export-paths",
-            "p.geojson",
-        ],
-    );
+    fly_city(&d, &["--metrics", "m.json"]);
     assert_eq!(json(&d, "m.json")["collisions"], 0);
     let g = json(&d, "p.geojson");
     let header = &g["surveil"];
@@ -161,19 +164,7 @@ fn bad_places_are_refused_with_the_file_and_the_line() {
 fn a_scenario_in_metres_with_a_centre_exports_its_paths_too() {
     let d = tmp("places-centre");
     write_city(&d, "{}", "centre_lon_deg = -70.67\ncentre_lat_deg = -33.45");
-    surveil(
-        &d,
-        &[
-            "run",
-            "city.toml",
-            "--no-viz",
-            "-q",
-            "--duration",
-            "30",
-            "--export-paths",
-            "p.geojson",
-        ],
-    );
+    fly_city(&d, &["--duration", "30"]);
     let g = json(&d, "p.geojson");
     let first = &g["features"][0]["geometry"]["coordinates"][0];
     // Santiago: the default 2 km ROI's west side is about a kilometre west of the centre.

@@ -50,6 +50,35 @@ def episode_info(sim: Simulation) -> dict:
     return {"metrics": m, "episode": {k: m.get(k) for k in SUMMARIZE_KEYS}}
 
 
+#: The bounds of a UAV's row ``x / W, y / H, cos θ, sin θ, v / v_c, flies``.
+ROW_LOW = np.array([POSITION_RANGE[0]] * 2 + [-1.0, -1.0, SPEED_RANGE[0], 0.0])
+ROW_HIGH = np.array([POSITION_RANGE[1]] * 2 + [1.0, 1.0, SPEED_RANGE[1], 1.0])
+
+
+def flying_rows(sim: Simulation, speed: float, roi) -> np.ndarray:
+    """Each flying UAV's row ``x / W, y / H, cos θ, sin θ, v / v_c, 1``,
+    in the order of ``sim.uav_ids``, clipped to :data:`ROW_LOW`..:data:`ROW_HIGH`."""
+    s = sim.state()
+    w, h = roi
+    rows = np.empty((len(s), 6))
+    rows[:, 0] = s[:, 2] / w
+    rows[:, 1] = s[:, 3] / h
+    rows[:, 2] = np.cos(s[:, 1])
+    rows[:, 3] = np.sin(s[:, 1])
+    rows[:, 4] = s[:, 0] / speed
+    rows[:, 5] = 1.0
+    return np.clip(rows, ROW_LOW, ROW_HIGH, out=rows)
+
+
+def uav_rows(sim: Simulation, n: int, speed: float, roi) -> np.ndarray:
+    """:func:`flying_rows` by id for ids below ``n``, zeros for the UAVs lost."""
+    rows = np.zeros((n, 6))
+    ids = np.asarray(sim.uav_ids, dtype=np.int64)
+    keep = ids < n
+    rows[ids[keep]] = flying_rows(sim, speed, roi)[keep]
+    return rows
+
+
 def wrap(theta):
     """Angles into [-π, π)."""
     return (np.asarray(theta) + np.pi) % (2 * np.pi) - np.pi

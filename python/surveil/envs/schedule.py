@@ -59,7 +59,8 @@ from .common import (
     AGE_SCALE_S,
     POSITION_RANGE,
     REWARD_AGE_S,
-    SPEED_RANGE,
+    ROW_HIGH,
+    ROW_LOW,
     ScenarioLike,
     check_options,
     check_seconds,
@@ -69,7 +70,9 @@ from .common import (
     new_episode,
     reward_fn,
     snapshot,
+    uav_rows,
 )
+
 
 class ActionType(str, Enum):
     """The action types, after gym-pybullet-drones' ``ActionType`` (each
@@ -89,27 +92,15 @@ class ObservationType(str, Enum):
 ACTION_TYPES = tuple(t.value for t in ActionType)
 OBS_TYPES = tuple(t.value for t in ObservationType)
 #: The default shortest leg, in crossings of the ROI's longer side at
-#: cruise speed: ``min_leg_s = 0.5 · max(W, H) / v_c`` (66.7 s for the
-#: default scenario's 2,000 m at 15 m/s).
+#: cruise speed: ``min_leg_s = 0.5 · max(W, H) / v_c`` (67.6 s for the
+#: default scenario's 2,000 m at 14.8 m/s).
 MIN_LEG_CROSSINGS = 0.5
 
 
-def uav_rows(sim: Simulation, n: int, speed: float, roi) -> np.ndarray:
-    """Each UAV's row ``x / W, y / H, cos θ, sin θ, v / v_c, 1`` (zeros
-    once lost), by id, clipped to the observation's bounds."""
-    rows = np.zeros((n, 6), dtype=np.float64)
-    s = sim.state()
-    ids = np.asarray(sim.uav_ids, dtype=np.int64)
-    keep = ids < n
-    s, ids = s[keep], ids[keep]
-    w, h = roi
-    rows[ids, 0] = np.clip(s[:, 2] / w, *POSITION_RANGE)
-    rows[ids, 1] = np.clip(s[:, 3] / h, *POSITION_RANGE)
-    rows[ids, 2] = np.cos(s[:, 1])
-    rows[ids, 3] = np.sin(s[:, 1])
-    rows[ids, 4] = np.clip(s[:, 0] / speed, *SPEED_RANGE)
-    rows[ids, 5] = 1.0
-    return rows
+def episode_steps(scenario, min_leg_s: float) -> int:
+    """The most steps an episode of ``scenario`` can take when each lasts
+    at least ``min_leg_s`` (but the last): ``ceil(duration / min_leg_s)``."""
+    return math.ceil(scenario.duration / min_leg_s - 1e-9)
 
 
 class ScheduleEnv(gym.Env):
@@ -162,7 +153,7 @@ class ScheduleEnv(gym.Env):
         self.positions, self.grid, self.random_starts = positions, grid, random_starts
         self.n = self.scenario.uavs
         #: No episode lasts more steps (each lasts min_leg_s but the last).
-        self.max_episode_steps = math.ceil(self.scenario.duration / self.min_leg_s - 1e-9)
+        self.max_episode_steps = episode_steps(self.scenario, self.min_leg_s)
         self.action_space = self._action_space()
         self.observation_space = self._observation_space()
         self.sim: Optional[Simulation] = None
@@ -182,15 +173,13 @@ class ScheduleEnv(gym.Env):
         """The observation's parts and their bounds (the flat form joins
         ``swarm`` and ``alive`` into one row of six per UAV)."""
         k, n = self.grid, self.n
-        lo_uav = [POSITION_RANGE[0]] * 2 + [-1.0, -1.0, SPEED_RANGE[0], 0.0]
-        hi_uav = [POSITION_RANGE[1]] * 2 + [1.0, 1.0, SPEED_RANGE[1], 1.0]
         return {
             "time_left": (np.zeros(1), np.ones(1)),
             "side": (np.zeros(4), np.ones(4)),
             "goal": (np.full(2, POSITION_RANGE[0]), np.full(2, POSITION_RANGE[1])),
             "ages": (np.zeros((k, k)), np.ones((k, k))),
             "unseen": (np.zeros((k, k)), np.ones((k, k))),
-            "swarm": (np.tile(lo_uav[:5], (n, 1)), np.tile(hi_uav[:5], (n, 1))),
+            "swarm": (np.tile(ROW_LOW[:5], (n, 1)), np.tile(ROW_HIGH[:5], (n, 1))),
             "alive": (np.zeros(n), np.ones(n)),
         }
 
@@ -250,7 +239,7 @@ class ScheduleEnv(gym.Env):
                     f"{self.n}: spaces are fixed at construction (make another env for it)"
                 )
             self.scenario = self._template = other
-            self.max_episode_steps = math.ceil(other.duration / self.min_leg_s - 1e-9)
+            self.max_episode_steps = episode_steps(other, self.min_leg_s)
         self.scenario, run_seed, self.sim = new_episode(
             self._template, self.random_starts, self.np_random
         )

@@ -41,14 +41,15 @@ from pettingzoo import ParallelEnv
 from .. import Simulation
 from .common import (
     AGE_SCALE_S,
-    POSITION_RANGE,
     REWARD_AGE_S,
-    SPEED_RANGE,
+    ROW_HIGH,
+    ROW_LOW,
     ScenarioLike,
     check_options,
     check_seconds,
     episode_info,
     external,
+    flying_rows,
     frame,
     new_episode,
     reward_fn,
@@ -93,11 +94,9 @@ class SwarmEnv(ParallelEnv):
         self._flying: set = set()
         w, h = self.scenario.roi
         self._roi = np.array([w, h])
-        self._scale = np.array([1.0 / w, 1.0 / h])
-        low = np.array([POSITION_RANGE[0]] * 2 + [-1.0, -1.0, SPEED_RANGE[0], 0.0] + [0.0] * 2 * grid * grid)
-        high = np.array([POSITION_RANGE[1]] * 2 + [1.0, 1.0, SPEED_RANGE[1], 1.0] + [1.0] * 2 * grid * grid)
+        low = np.concatenate([ROW_LOW[:5], [0.0], np.zeros(2 * grid * grid)])
+        high = np.concatenate([ROW_HIGH[:5], [1.0], np.ones(2 * grid * grid)])
         self._obs_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
-        self._low, self._high = low[:5], high[:5]
         self._act_space = spaces.Box(0.0, 1.0, shape=(2,), dtype=np.float32)
         self.sim: Optional[Simulation] = None
         self._rng = np.random.default_rng()
@@ -117,21 +116,15 @@ class SwarmEnv(ParallelEnv):
         ages = np.clip(ages.reshape(-1) / AGE_SCALE_S, 0.0, 1.0)
         unseen = unseen.reshape(-1)
         left = max(0.0, 1.0 - sim.time / self.scenario.duration)
-        s = sim.state()
-        own = np.empty((len(s), 5))
-        own[:, 0] = s[:, 2] * self._scale[0]
-        own[:, 1] = s[:, 3] * self._scale[1]
-        own[:, 2] = np.cos(s[:, 1])
-        own[:, 3] = np.sin(s[:, 1])
-        own[:, 4] = s[:, 0] / self.scenario.speed
-        np.clip(own, self._low, self._high, out=own)
-        rows = np.empty((len(s), 6 + 2 * ages.size), dtype=np.float32)
+        ids = sim.uav_ids
+        own = flying_rows(sim, self.scenario.speed, self.scenario.roi)[:, :5]
+        rows = np.empty((len(ids), 6 + 2 * ages.size), dtype=np.float32)
         rows[:, :5] = own
         rows[:, 5] = left
         rows[:, 6 : 6 + ages.size] = ages
         rows[:, 6 + ages.size :] = unseen
         names = self.possible_agents
-        return {names[u]: rows[k] for k, u in enumerate(sim.uav_ids)}
+        return {names[u]: rows[k] for k, u in enumerate(ids)}
 
     def reset(self, seed: Optional[int] = None, options: Optional[dict] = None):
         """A new episode, drawn from ``seed`` (from the env's generator when

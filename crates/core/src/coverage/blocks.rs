@@ -14,16 +14,10 @@ impl CoverageGrid {
         self.block_stats(k, dt).0
     }
 
-    /// The fraction of the surveyable cells of each of `k × k` blocks (as
-    /// in [`block_ages`](Self::block_ages)) never seen yet; 0 for a block
-    /// with none. Where it is 1 the block's age is the run's time: the age a
-    /// cell seen at t = 0 would have.
-    pub fn block_unseen(&self, k: usize) -> Vec<f64> {
-        self.block_stats(k, 1.0).1
-    }
-
-    /// [`block_ages`](Self::block_ages) and
-    /// [`block_unseen`](Self::block_unseen) in one pass over the grid.
+    /// [`block_ages`](Self::block_ages) and, beside them, the fraction of
+    /// each block's surveyable cells never seen yet (0 for a block with
+    /// none; where it is 1 the block's age is the run's time, the age a cell
+    /// seen at t = 0 would have), in one pass over the grid.
     pub fn block_stats(&self, k: usize, dt: f64) -> (Vec<f64>, Vec<f64>) {
         let k = k.max(1);
         let (nx, ny) = (self.nx, self.ny);

@@ -349,25 +349,25 @@ fn the_oldest_cell_is_followed_by_its_step_without_a_scan() {
 }
 
 #[test]
-fn block_unseen_is_the_fraction_of_each_blocks_cells_never_seen() {
+fn the_never_seen_share_is_the_fraction_of_each_blocks_cells_never_seen() {
     let mut g = CoverageGrid::new(&world(vec![]));
     let k = 4;
     assert!(
-        g.block_unseen(k).iter().all(|&u| u == 1.0),
+        g.block_stats(k, 1.0).1.iter().all(|&u| u == 1.0),
         "nothing seen at the start"
     );
     // One disk in the south-west block alone: it is partly seen, the rest wholly unseen.
     g.stamp(10, &[DVec2::new(100.0, 100.0)], 60.0);
-    let unseen = g.block_unseen(k);
+    let unseen = g.block_stats(k, 1.0).1;
     assert!(unseen[0] > 0.0 && unseen[0] < 1.0, "block 0: {}", unseen[0]);
     assert!(unseen[1..].iter().all(|&u| u == 1.0), "{unseen:?}");
     // Later, the disk gone: the seen cells stay seen (an age, not 'never').
     g.stamp(20, &[DVec2::new(900.0, 900.0)], 60.0);
-    assert_eq!(g.block_unseen(k)[0], unseen[0]);
+    assert_eq!(g.block_stats(k, 1.0).1[0], unseen[0]);
 }
 
 #[test]
-fn block_stats_are_block_ages_and_block_unseen_in_one_pass() {
+fn block_stats_are_block_ages_and_the_never_seen_fractions_in_one_pass() {
     let mut g = CoverageGrid::new(&world(vec![]));
     g.stamp(10, &[DVec2::new(100.0, 100.0)], 60.0);
     g.stamp(30, &[DVec2::new(600.0, 300.0)], 90.0);
