@@ -45,6 +45,7 @@
 
 #![warn(missing_docs)]
 
+pub mod air;
 pub mod batch;
 mod coverage;
 pub mod driver;

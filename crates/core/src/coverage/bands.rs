@@ -59,6 +59,19 @@ impl Band<'_> {
         }
     }
 
+    /// The cameras' entries (cells of a `next` set not in the same slot's
+    /// `old` set, both ascending), then their exits: the whole grid is one
+    /// band.
+    pub(super) fn stamp_sets(&mut self, next: &[Vec<u32>], old: &[Vec<u32>], step: u32, prev: u32) {
+        let n = next.len().max(old.len());
+        for k in 0..n {
+            for_each_not_in(set(next, k), set(old, k), |c| self.enter(c as usize, step));
+        }
+        for k in 0..n {
+            for_each_not_in(set(old, k), set(next, k), |c| self.leave(c as usize, prev));
+        }
+    }
+
     #[inline]
     fn enter(&mut self, idx: usize, step: u32) {
         let cell = &mut self.cells[idx];
@@ -96,4 +109,22 @@ impl Band<'_> {
             self.tally.left += 1;
         }
     }
+}
+
+/// Calls `f` with every element of ascending `a` that is not in ascending `b`.
+fn for_each_not_in(a: &[u32], b: &[u32], mut f: impl FnMut(u32)) {
+    let mut j = 0;
+    for &x in a {
+        while j < b.len() && b[j] < x {
+            j += 1;
+        }
+        if j >= b.len() || b[j] != x {
+            f(x);
+        }
+    }
+}
+
+/// Slot `k`'s set, empty past the end.
+fn set(v: &[Vec<u32>], k: usize) -> &[u32] {
+    v.get(k).map_or(&[], Vec::as_slice)
 }

@@ -71,6 +71,8 @@ pub struct CoverageGrid {
     gap_count: u64,
     /// Each disk's cells at the last stamp, and the new ones being computed.
     disks: Vec<DiskSpans>,
+    /// The cameras' sets of the last stamp ([`stamp_sets`](Self::stamp_sets)).
+    sets: Vec<Vec<u32>>,
     next: Vec<DiskSpans>,
     /// Each band's list of gaps, kept between stamps.
     band_gaps: Vec<Vec<u32>>,
@@ -136,6 +138,7 @@ impl CoverageGrid {
             gaps: Vec::new(),
             gap_count: 0,
             disks: Vec::new(),
+            sets: Vec::new(),
             next: Vec::new(),
             band_gaps: Vec::new(),
             last_step: 0,
@@ -355,6 +358,41 @@ impl CoverageGrid {
             let list = self.absorb(t, step, prev_step);
             gaps.push(list);
         }
+    }
+
+    /// Stamps the cells each camera saw at `step` (greater than the previous
+    /// stamp's): `sets[k]`, ascending, is slot k's, compared with slot k's
+    /// set of the previous stamp ([`stamp`](Self::stamp) for disks; a grid is
+    /// stamped one way or the other for a whole run). Hands back the
+    /// previous stamp's sets, to refill.
+    pub fn stamp_sets(&mut self, step: u32, sets: Vec<Vec<u32>>) -> Vec<Vec<u32>> {
+        debug_assert!(step > self.last_step);
+        let prev_step = self.last_step;
+        let old = std::mem::replace(&mut self.sets, sets);
+        let mut gaps = std::mem::take(&mut self.band_gaps);
+        let mut tally_gaps = gaps.pop().unwrap_or_default();
+        tally_gaps.clear();
+        let mut band = Band {
+            row0: 0,
+            rows: self.ny as i64,
+            nx: self.nx as i64,
+            cells: &mut self.cells,
+            tally: Tally {
+                gaps: tally_gaps,
+                ..Tally::default()
+            },
+        };
+        band.stamp_sets(&self.sets, &old, step, prev_step);
+        let tally = band.tally;
+        gaps.clear();
+        gaps.push(self.absorb(tally, step, prev_step));
+        self.band_gaps = gaps;
+        self.last_step = step;
+        while self.seen_from < step && self.outside_by_seen.front().is_none_or(|&n| n == 0) {
+            self.outside_by_seen.pop_front();
+            self.seen_from += 1;
+        }
+        old
     }
 
     /// Cells seen in the last stamped step.

@@ -54,6 +54,13 @@ pub enum EventKind {
         /// The obstacle's index.
         obstacle: usize,
     },
+    /// A UAV touched the ground (3D, docs/MODEL.md §10.4): a collision.
+    TerrainContact {
+        /// The UAV.
+        uav: usize,
+        /// Its height above the ground then, m (at most 0).
+        agl: f64,
+    },
     /// A UAV was lost (an incident).
     UavLost {
         /// The UAV.
@@ -98,6 +105,7 @@ impl EventKind {
             EventKind::Escape { .. } => "escape",
             EventKind::Oscillation { .. } => "oscillation",
             EventKind::Incursion { .. } => "incursion",
+            EventKind::TerrainContact { .. } => "terrain_contact",
             EventKind::UavLost { .. } => "uav_lost",
             EventKind::UavJoined { .. } => "uav_joined",
             EventKind::ZoneOn { .. } => "no_fly_on",
@@ -143,6 +151,9 @@ impl EventKind {
                 uav: f(uav),
                 obstacle,
             },
+            EventKind::TerrainContact { uav, agl } => {
+                EventKind::TerrainContact { uav: f(uav), agl }
+            }
             EventKind::ZoneExit { uav, zone, after } => EventKind::ZoneExit {
                 uav: f(uav),
                 zone,
@@ -165,6 +176,7 @@ impl EventKind {
             | EventKind::Escape { uav, .. }
             | EventKind::Oscillation { uav, .. }
             | EventKind::Incursion { uav, .. }
+            | EventKind::TerrainContact { uav, .. }
             | EventKind::UavLost { uav }
             | EventKind::UavJoined { uav }
             | EventKind::ZoneExit { uav, .. } => (Some(uav), None),

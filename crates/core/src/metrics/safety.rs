@@ -58,13 +58,15 @@ impl SafetyMonitor {
         self.clearance.remove_slot(slot);
     }
 
-    /// Checks the swarm's positions after a step at time `t`: separation
+    /// Checks the swarm's positions (at heights `alts` in 3D, else empty)
+    /// after a step at time `t`: separation
     /// (see [`Separation::observe`] for `candidates`), then clearance (see
     /// [`Clearance::observe`] for `active`); appends new events to `events`.
     #[allow(clippy::too_many_arguments)]
     pub fn observe_positions(
         &mut self,
         positions: &[DVec2],
+        alts: &[f64],
         candidates: Option<(&[(u32, u32)], f64)>,
         world: &World,
         index: &ObstacleIndex,
@@ -72,7 +74,7 @@ impl SafetyMonitor {
         t: f64,
         events: &mut Vec<EventKind>,
     ) {
-        self.separation.observe(positions, candidates, events);
+        self.separation.observe(positions, alts, candidates, events);
         self.clearance
             .observe(positions, world, index, active, t, events);
     }

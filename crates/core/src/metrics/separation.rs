@@ -72,9 +72,11 @@ impl Separation {
     pub fn observe(
         &mut self,
         positions: &[DVec2],
+        alts: &[f64],
         candidates: Option<(&[(u32, u32)], f64)>,
         events: &mut Vec<EventKind>,
     ) {
+        let lift = |a: usize, b: usize| crate::swarm::fields::lift2(alts, a, b);
         let n = positions.len();
         let d2c = self.collide_distance * self.collide_distance;
         let reach = self.near_miss_distance.max(self.collide_distance);
@@ -85,7 +87,7 @@ impl Separation {
             let mut min_d2 = f64::INFINITY;
             for a in 0..n {
                 for b in a + 1..n {
-                    let d2 = positions[a].distance_squared(positions[b]);
+                    let d2 = positions[a].distance_squared(positions[b]) + lift(a, b);
                     min_d2 = min_d2.min(d2);
                     if d2 <= reach * reach {
                         self.pairs.push((a, b, d2));
@@ -99,12 +101,19 @@ impl Separation {
                 self.pairs.clear();
                 self.pairs.extend(list.iter().filter_map(|&(a, b)| {
                     let (a, b) = (a as usize, b as usize);
-                    let d2 = positions[a].distance_squared(positions[b]);
+                    let d2 = positions[a].distance_squared(positions[b]) + lift(a, b);
                     (d2 <= r2).then_some((a, b, d2))
                 }));
             } else {
                 self.grid.rebuild(positions, reach);
                 self.grid.pairs_within(positions, reach, &mut self.pairs);
+                if !alts.is_empty() {
+                    let r2 = reach * reach;
+                    for p in &mut self.pairs {
+                        p.2 += lift(p.0, p.1);
+                    }
+                    self.pairs.retain(|p| p.2 <= r2);
+                }
             }
             let near = self.pairs.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
             if near.is_finite() {

@@ -22,6 +22,10 @@ pub struct Summary {
     /// How safely it flew: separation, clearance, collisions, incursions, the bank and turn-rate records (docs/MODEL.md §5).
     #[serde(flatten)]
     pub safety: SafetyMetrics,
+    /// A 3D run's heights, ground contacts and hidden footprint (docs/MODEL.md
+    /// §10.4; absent for a 2D scenario).
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub air: Option<crate::air::AirMetrics>,
     /// Events by kind.
     pub events: BTreeMap<String, u64>,
     /// UAVs lost during the run (incidents).
@@ -114,7 +118,7 @@ pub struct TurnMetrics {
 /// How safely it flew: separation, clearance, collisions, incursions, the bank and turn-rate records (docs/MODEL.md §5).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SafetyMetrics {
-    /// Smallest UAV–UAV distance, m; `null` with one UAV.
+    /// Smallest UAV–UAV distance (3D in a 3D run), m; `null` with one UAV.
     pub min_separation_m: Option<f64>,
     /// Smallest signed obstacle clearance (negative inside), m; `null` with no obstacle.
     pub min_clearance_m: Option<f64>,

@@ -23,6 +23,10 @@ pub const BUILTIN: &[(&str, &str)] = builtin![
     "incident-no-fly",
     "stress-10k",
     "stress-100k",
+    "hills",
+    "city",
+    "debug-ridge",
+    "paper-two-obstacles-3d",
 ];
 
 /// The TOML text of a built-in scenario.

@@ -84,6 +84,16 @@ pub struct ScenarioFile {
     /// GeoJSON file, or only its centre).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub place: Option<PlaceFile>,
+    /// Flight at altitude (docs/MODEL.md §10): its presence makes the
+    /// scenario 3D.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub altitude: Option<crate::air::AltitudeParams>,
+    /// The ground under a 3D scenario (default: level at 0 m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub terrain: Option<crate::air::TerrainParams>,
+    /// A 3D scenario's downward camera (default: the 2D disk of Rc).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub camera: Option<crate::air::CameraParams>,
 }
 
 /// `[split]`: the ROI tiled into `groups` equal rectangles (rows × columns,
@@ -217,6 +227,15 @@ pub struct ObstacleFile {
     /// Vertices `[[x, y], ...]`, either orientation.
     #[serde(deserialize_with = "shape::arrays::<_, 2>")]
     pub vertices: Vec<[f64; 2]>,
+    /// 3D only: its height above the ground at its centre, m (a building).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height_m: Option<f64>,
+    /// 3D only: its top above the datum, m (instead of `height_m`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub top_m: Option<f64>,
+    /// 3D only: the floor of a no-fly volume above the datum, m (with `top_m`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub floor_m: Option<f64>,
 }
 
 fn d_scheme() -> Scheme {

@@ -74,6 +74,7 @@ pub struct Scenario {
     pub(crate) incidents: Vec<Incident>,
     pub(crate) groups: Vec<Group>,
     pub(crate) place: Option<crate::world::geo::LocalFrame>,
+    pub(crate) air: Option<crate::air::Air>,
 }
 
 impl Scenario {
@@ -97,6 +98,11 @@ impl Scenario {
     /// What it is for.
     pub fn description(&self) -> &str {
         &self.description
+    }
+
+    /// The third dimension (docs/MODEL.md §10), or none: a 2D scenario.
+    pub fn air(&self) -> Option<&crate::air::Air> {
+        self.air.as_ref()
     }
 
     /// Where on the Earth its metres lie (`[place]`), if it says.

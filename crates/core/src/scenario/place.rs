@@ -50,6 +50,22 @@ pub struct Building {
     pub name: Option<String>,
     /// The outer ring, without its closing repeat.
     pub outline: Vec<[f64; 2]>,
+    /// Its height, m: the `height` property (a number, or text such as
+    /// `"12 m"`), else `building:levels` × [`LEVEL_M`], as OpenStreetMap
+    /// exports them.
+    pub height_m: Option<f64>,
+}
+
+/// The height of one storey, m, for `building:levels`.
+pub const LEVEL_M: f64 = 3.0;
+
+/// A property as a number: a JSON number, or text that begins with one.
+fn number(v: &serde_json::Value) -> Option<f64> {
+    match v {
+        serde_json::Value::Number(n) => n.as_f64(),
+        serde_json::Value::String(s) => s.trim().trim_end_matches('m').trim().parse::<f64>().ok(),
+        _ => None,
+    }
 }
 
 /// What a GeoJSON file places: the frame, the ROI's size and the buildings.
@@ -207,7 +223,7 @@ pub fn read_geojson(text: &str, margin: f64) -> Result<Place, PlaceError> {
             c.kind
         )));
     }
-    let mut rings: Vec<(Option<String>, Vec<LonLat>)> = Vec::new();
+    let mut rings: Vec<(Option<String>, Option<f64>, Vec<LonLat>)> = Vec::new();
     let mut roi: Option<Vec<LonLat>> = None;
     for (k, f) in c.features.iter().enumerate() {
         let Some(g) = &f.geometry else { continue };
@@ -227,6 +243,16 @@ pub fn read_geojson(text: &str, margin: f64) -> Result<Place, PlaceError> {
             continue;
         }
         let name = prop("name").and_then(|v| v.as_str()).map(str::to_string);
+        let height = prop("height").and_then(number).or_else(|| {
+            prop("building:levels")
+                .and_then(number)
+                .map(|l| l * LEVEL_M)
+        });
+        if let Some(h) = height.filter(|h| !(h.is_finite() && *h > 0.0)) {
+            return Err(PlaceError(format!(
+                "features[{k}]: a height of {h} m: a building's height must be a positive number"
+            )));
+        }
         for mut r in found {
             if r.len() > 1 && r.first().map(|p| (p.0, p.1)) == r.last().map(|p| (p.0, p.1)) {
                 r.pop();
@@ -237,12 +263,15 @@ pub fn read_geojson(text: &str, margin: f64) -> Result<Place, PlaceError> {
                     r.len()
                 )));
             }
-            rings.push((name.clone(), r));
+            rings.push((name.clone(), height, r));
         }
     }
     let extent: Vec<LonLat> = match &roi {
         Some(r) => r.clone(),
-        None => rings.iter().flat_map(|(_, r)| r.iter().copied()).collect(),
+        None => rings
+            .iter()
+            .flat_map(|(_, _, r)| r.iter().copied())
+            .collect(),
     };
     if extent.is_empty() {
         return Err(PlaceError(
@@ -270,8 +299,9 @@ pub fn read_geojson(text: &str, margin: f64) -> Result<Place, PlaceError> {
     let frame = LocalFrame::new(centre.0, centre.1, -min).map_err(|e| PlaceError(e.to_string()))?;
     let buildings = rings
         .into_iter()
-        .map(|(name, r)| Building {
+        .map(|(name, height_m, r)| Building {
             name,
+            height_m,
             outline: r
                 .iter()
                 .map(|p| frame.to_local(p.0, p.1).to_array())

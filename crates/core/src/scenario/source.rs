@@ -76,6 +76,16 @@ pub enum SourceError {
         /// Why.
         why: String,
     },
+    /// The scenario's `[terrain]` DEM cannot be read or is refused.
+    #[error("{name}: `terrain.dem`: {path}: {why}")]
+    Dem {
+        /// The scenario file.
+        name: String,
+        /// The DEM file, as found.
+        path: String,
+        /// Why (with the line of the DEM where it is at one).
+        why: String,
+    },
 }
 
 /// A scenario file (read by `files`) or a built-in scenario's file form.
@@ -89,6 +99,7 @@ pub fn scenario(name: &str, files: Files<'_>) -> Result<Loaded, SourceError> {
             String::from_utf8(bytes).map_err(|_| SourceError::NotText { name: name.into() })?;
         let mut file = ScenarioFile::from_toml(&text, name)?;
         read_place(&mut file, name, files)?;
+        read_dem(&mut file, name, files)?;
         return Ok(Loaded {
             file,
             source: name.to_string(),
@@ -165,6 +176,8 @@ fn read_place(file: &mut ScenarioFile, name: &str, files: Files<'_>) -> Result<(
     file.roi.width_m = found.roi[0];
     file.roi.height_m = found.roi[1];
     let first = file.obstacles.len();
+    // Heights are flown only in 3D; a 2D scenario keeps its walls.
+    let heights = file.altitude.is_some();
     file.obstacles
         .extend(
             found
@@ -174,8 +187,38 @@ fn read_place(file: &mut ScenarioFile, name: &str, files: Files<'_>) -> Result<(
                 .map(|(k, b)| super::file::ObstacleFile {
                     name: b.name.unwrap_or_else(|| format!("building-{}", first + k)),
                     vertices: b.outline,
+                    height_m: b.height_m.filter(|_| heights),
+                    top_m: None,
+                    floor_m: None,
                 }),
         );
+    Ok(())
+}
+
+/// Reads the `[terrain]` DEM named by `file` (beside the scenario `name`)
+/// into its grid.
+fn read_dem(file: &mut ScenarioFile, name: &str, files: Files<'_>) -> Result<(), SourceError> {
+    let Some(terrain) = file.terrain.as_mut() else {
+        return Ok(());
+    };
+    let Some(rel) = terrain.dem.clone() else {
+        return Ok(());
+    };
+    let dir = std::path::Path::new(name)
+        .parent()
+        .unwrap_or(std::path::Path::new(""));
+    let path = dir.join(&rel).to_string_lossy().into_owned();
+    let fail = |why: String| SourceError::Dem {
+        name: name.into(),
+        path: path.clone(),
+        why,
+    };
+    let bytes = files(&path)
+        .ok_or_else(|| fail("no such file".into()))?
+        .map_err(&fail)?;
+    let text = String::from_utf8(bytes).map_err(|_| fail("not UTF-8 text".into()))?;
+    let grid = crate::world::dem::read_esri_ascii(&text).map_err(|e| fail(e.to_string()))?;
+    terrain.grid = Some(grid);
     Ok(())
 }
 

@@ -210,6 +210,10 @@ impl Simulation {
                 found: Vec::new(),
             },
             exec: Arc::new(Serial),
+            air: sc
+                .air
+                .as_ref()
+                .map(|a| super::air::AirState::new(a, &sc.starts)),
             sc,
         };
         sim.prepare_next_step();

@@ -5,9 +5,7 @@
 
 use super::Executor;
 use crate::scenario::Scenario;
-use crate::swarm::fields::{
-    Forces, goal_field, obstacle_field, swarm_fields, swarm_fields_grouped,
-};
+use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields_at};
 use crate::swarm::large_swarm::{
     PairList, collision_from_pairs, formation_near, formation_near_within,
 };
@@ -81,6 +79,9 @@ pub(super) struct FieldEnv<'a> {
     /// (`cells.obstacle_avoidance = false`): no obstacle field.
     pub(super) no_obstacle_field: bool,
     pub(super) exec: &'a dyn Executor,
+    /// In 3D, every UAV's height at the step's start (the collision field's
+    /// 3D distance); empty in 2D.
+    pub(super) alts: &'a [f64],
 }
 
 /// The groups of a swarm in several (docs/MODEL.md §4c).
@@ -119,7 +120,13 @@ impl<'a> FieldEnv<'a> {
             no_repulsion: sc.scheme == Scheme::CellBased && !sc.cells.uav_repulsion,
             no_obstacle_field: sc.scheme == Scheme::CellBased && !sc.cells.obstacle_avoidance,
             exec,
+            alts: &[],
         }
+    }
+
+    /// The fields of UAVs at heights `alts` (3D; empty in 2D).
+    pub(super) fn at_heights(self, alts: &'a [f64]) -> Self {
+        Self { alts, ..self }
     }
 
     /// The four fields of every UAV at `positions` into `out`: all pairs up to
@@ -137,10 +144,8 @@ impl<'a> FieldEnv<'a> {
     ) {
         let params = &self.sc.fields;
         if positions.len() <= ALL_PAIRS_MAX {
-            match &self.grouped {
-                None => swarm_fields(positions, params, out),
-                Some(g) => swarm_fields_grouped(positions, g.group_of, g.sizes, params, out),
-            }
+            let groups = self.grouped.as_ref().map(|g| (g.group_of, g.sizes));
+            swarm_fields_at(positions, self.alts, groups, params, out);
             for (i, f) in out.iter_mut().enumerate() {
                 self.point_fields(i, positions[i], f);
             }
@@ -153,7 +158,7 @@ impl<'a> FieldEnv<'a> {
             near.pairs
                 .prepare(&near.grid, positions, safe, per_step, steps);
         }
-        collision_from_pairs(positions, &near.pairs, params, out);
+        collision_from_pairs(positions, &near.pairs, self.alts, params, out);
         let grid = &near.grid;
         self.exec.for_chunks(out, &|first, chunk| {
             if first_stage {

@@ -97,6 +97,10 @@ pub struct Frame {
     pub clearance: f64,
     /// The coverage grid, when asked for.
     pub grid: Option<GridSnapshot>,
+    /// In 3D, each UAV's height, m (empty in 2D).
+    pub alts: Vec<f64>,
+    /// In 3D with a camera, each footprint's radius, m (else empty).
+    pub footprints: Vec<f64>,
 }
 
 /// Options that change what a simulation keeps, not what it computes.
@@ -192,6 +196,8 @@ impl super::Simulation {
             separation: self.stats.safety.separation.now,
             clearance: self.clearance_now(),
             grid,
+            alts: self.alts().to_vec(),
+            footprints: self.footprints().to_vec(),
         };
         self.log.sent = self.log.events.len();
         frame

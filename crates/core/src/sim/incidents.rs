@@ -76,6 +76,9 @@ impl Simulation {
         w.prev.remove(slot);
         w.forces.remove(slot);
         self.stats.safety.remove_slot(slot);
+        if let Some(a) = &mut self.air {
+            a.remove_slot(slot);
+        }
         self.log.debug.remove_slot(slot);
         self.stats.lost += 1;
         self.work.near.pairs.invalidate();
@@ -104,6 +107,9 @@ impl Simulation {
         w.prev.push(start);
         w.forces.push(Forces::default());
         self.stats.safety.clearance.add_slot();
+        if let (Some(a), Some(air)) = (&mut self.air, &self.sc.air) {
+            a.add_slot(air, &start);
+        }
         self.log.debug.add_slot();
         self.stats.joined += 1;
         self.work.near.pairs.invalidate();

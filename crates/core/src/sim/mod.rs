@@ -4,6 +4,7 @@
 //! module that reads a `Scenario`.
 
 pub mod actions;
+mod air;
 mod build;
 pub mod exec;
 mod forces;
@@ -44,6 +45,8 @@ pub struct Simulation {
     stats: Stats,
     log: EventLog,
     exec: Arc<dyn Executor>,
+    /// A 3D run's heights and records (none in 2D).
+    air: Option<air::AirState>,
 }
 
 impl Simulation {
@@ -150,6 +153,7 @@ impl Simulation {
     /// both begin with it.
     fn fly(&mut self) {
         self.integrate();
+        self.climb();
         self.model.step += 1;
         self.observe_turns();
         self.observe_positions();
@@ -179,7 +183,8 @@ impl Simulation {
             &self.model.group_sizes,
             &self.model.goals,
             &*self.exec,
-        );
+        )
+        .at_heights(self.air.as_ref().map_or(&[], |a| &a.alts));
         let first = &self.stage0.forces;
         let evaluations = &mut self.stage0.evaluations;
         let safety = &mut self.stats.safety;
@@ -237,12 +242,17 @@ impl Simulation {
         // Above ALL_PAIRS_MAX UAVs the step's pair list holds every pair
         // within R_safe at its end: the monitor's pairs come from it.
         let candidates = self.work.near.pairs.covering(positions.len());
+        let (alts, watched) = match &self.air {
+            Some(a) => (&a.alts[..], &a.walls[..]),
+            None => (&[][..], &self.model.active[..]),
+        };
         self.stats.safety.observe_positions(
             positions,
+            alts,
             candidates,
             &self.sc.world,
             &self.index,
-            &self.model.active,
+            watched,
             t,
             &mut log.found,
         );
@@ -259,7 +269,9 @@ impl Simulation {
         }));
         log.debug
             .observe(t, positions, &self.work.bank, to_goal, &mut log.found);
-        log.record_found(t, self.model.step, positions, &self.model.ids);
+        self.observe_air();
+        let log = &mut self.log;
+        log.record_found(t, self.model.step, &self.work.positions, &self.model.ids);
     }
 
     /// Stamps the sensor disks into the coverage grid, updates the time
@@ -267,21 +279,26 @@ impl Simulation {
     fn stamp_coverage(&mut self) {
         let (t, h) = (self.time(), self.sc.dt);
         let parts = self.chunks(self.work.positions.len());
+        let cameras = self.stamp_cameras();
         let Some(grid) = &mut self.stats.coverage else {
             return;
         };
-        let exec = &*self.exec;
-        self.stats.cover.stamp(
-            grid,
-            self.model.step,
-            h,
-            &self.work.positions,
-            self.sc.sensing.rc_m,
-            parts,
-            &|jobs| {
-                exec.run_jobs(jobs);
-            },
-        );
+        if cameras {
+            self.stats.cover.add_step(grid, self.model.step, h);
+        } else {
+            let exec = &*self.exec;
+            self.stats.cover.stamp(
+                grid,
+                self.model.step,
+                h,
+                &self.work.positions,
+                self.sc.sensing.rc_m,
+                parts,
+                &|jobs| {
+                    exec.run_jobs(jobs);
+                },
+            );
+        }
         if let Some(planner) = &mut self.model.planner {
             planner.update(t, &self.work.positions, grid, h);
             let fallback = self.model.schedules[0].goal();
@@ -353,6 +370,7 @@ impl Simulation {
     /// The next step's first stage from the current states: the obstacles
     /// each UAV senses and the fields.
     fn refresh_stage0(&mut self) {
+        self.air_targets();
         let sc = &self.sc;
         let states = &self.model.states;
         let parts = self.chunks(states.len());
@@ -362,6 +380,7 @@ impl Simulation {
             index: &self.index,
             params: &sc.sensing,
             active: &self.model.active,
+            heights: sc.air.as_ref().zip(self.air.as_ref().map(|a| &a.alts[..])),
         };
         self.stage0
             .sensed
@@ -374,7 +393,8 @@ impl Simulation {
             &self.model.group_sizes,
             &self.model.goals,
             &*self.exec,
-        );
+        )
+        .at_heights(self.air.as_ref().map_or(&[], |a| &a.alts));
         let positions = &mut self.work.positions;
         positions.clear();
         positions.extend(states.iter().map(UavState::pos));
@@ -406,12 +426,13 @@ impl Simulation {
     }
 
     fn clearance_now(&self) -> f64 {
+        let watched = self.air.as_ref().map_or(&self.model.active, |a| &a.walls);
         self.model
             .states
             .iter()
             .map(|s| {
                 self.index
-                    .clearance(&self.sc.world.obstacles, &self.model.active, s.pos())
+                    .clearance(&self.sc.world.obstacles, watched, s.pos())
             })
             .fold(f64::INFINITY, f64::min)
     }

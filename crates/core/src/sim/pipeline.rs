@@ -58,6 +58,11 @@ impl CoverSums {
         // Validation bounds a run to MAX_STEPS < u32::MAX steps.
         let stamp = u32::try_from(step).unwrap_or(u32::MAX - 1);
         grid.stamp_with(stamp, positions, rc, parts, run);
+        self.add_step(grid, step, h);
+    }
+
+    /// Adds the step just stamped into `grid` to the averages.
+    pub(super) fn add_step(&mut self, grid: &CoverageGrid, step: u64, h: f64) {
         let (area, age) = (grid.sensed_area(), grid.mean_age(h));
         self.sensed_area_sum += area;
         self.age_mean_sum += age;
@@ -175,6 +180,7 @@ impl Simulation {
     fn pipelines(&self) -> bool {
         let m = &self.model;
         self.exec.threads() >= 2
+            && self.air.is_none()
             && self.stats.coverage.is_some()
             && m.states.len() <= ALL_PAIRS_MAX
             && m.planner.is_none()

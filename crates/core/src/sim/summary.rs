@@ -24,6 +24,8 @@ impl Simulation {
             *events.entry(e.kind.name().to_string()).or_insert(0) += 1;
         }
         let finite = |v: f64| v.is_finite().then_some(v);
+        let air = self.air.as_ref().map(|a| &a.monitor);
+        let clearance = air.map_or(f64::INFINITY, |m| m.min_clearance);
         Summary {
             run: RunId {
                 scenario: sc.name.clone(),
@@ -52,13 +54,15 @@ impl Simulation {
             },
             safety: SafetyMetrics {
                 min_separation_m: finite(self.stats.safety.separation.min),
-                min_clearance_m: finite(self.stats.safety.clearance.min),
+                min_clearance_m: finite(self.stats.safety.clearance.min.min(clearance)),
                 collisions: self.stats.safety.separation.collisions,
-                incursions: self.stats.safety.clearance.incursions,
+                incursions: self.stats.safety.clearance.incursions
+                    + air.map_or(0, |m| m.incursions),
                 bank_saturation_fraction: self.stats.safety.saturation_fraction(),
                 max_turn_rate_ratio: self.stats.safety.max_turn_rate_ratio,
                 max_step_turn_ratio: self.stats.safety.max_step_turn_ratio,
             },
+            air: air.map(crate::air::AirMonitor::metrics),
             events,
             uavs_lost: self.stats.lost,
             uavs_joined: self.stats.joined,

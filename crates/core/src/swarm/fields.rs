@@ -258,7 +258,43 @@ pub fn formation_pair(toward: DVec2, d2: f64, params: &FieldParams) -> DVec2 {
 /// and `out[i].formation`.
 pub fn swarm_fields(positions: &[DVec2], params: &FieldParams, out: &mut [Forces]) {
     let n = positions.len();
-    swarm_fields_within(positions, params, out, |_, _| true, |_| n);
+    swarm_fields_within(positions, &[], params, out, |_, _| true, |_| n);
+}
+
+/// [`swarm_fields`] (or [`swarm_fields_grouped`], given each UAV's group
+/// and the groups' sizes) of UAVs flying at heights `alts` (docs/MODEL.md
+/// §10.2): the collision field from the 3D distance (its horizontal part),
+/// the formation field in plan. With `alts` empty, the 2D fields.
+pub fn swarm_fields_at(
+    positions: &[DVec2],
+    alts: &[f64],
+    groups: Option<(&[usize], &[usize])>,
+    params: &FieldParams,
+    out: &mut [Forces],
+) {
+    let n = positions.len();
+    match groups {
+        None => swarm_fields_within(positions, alts, params, out, |_, _| true, |_| n),
+        Some((group, sizes)) => swarm_fields_within(
+            positions,
+            alts,
+            params,
+            out,
+            |i, j| group[i] == group[j],
+            |i| sizes[group[i]],
+        ),
+    }
+}
+
+/// The squared height difference of UAVs `i` and `j` (0 in 2D, `alts` empty).
+#[inline]
+pub fn lift2(alts: &[f64], i: usize, j: usize) -> f64 {
+    if alts.is_empty() {
+        0.0
+    } else {
+        let dz = alts[i] - alts[j];
+        dz * dz
+    }
 }
 
 /// [`swarm_fields`] for a swarm in groups (docs/MODEL.md §4c): the collision
@@ -272,13 +308,7 @@ pub fn swarm_fields_grouped(
     params: &FieldParams,
     out: &mut [Forces],
 ) {
-    swarm_fields_within(
-        positions,
-        params,
-        out,
-        |i, j| group[i] == group[j],
-        |i| sizes[group[i]],
-    );
+    swarm_fields_at(positions, &[], Some((group, sizes)), params, out);
 }
 
 /// The collision field over every pair, the formation field over the pairs
@@ -286,6 +316,7 @@ pub fn swarm_fields_grouped(
 /// group's size).
 fn swarm_fields_within(
     positions: &[DVec2],
+    alts: &[f64],
     params: &FieldParams,
     out: &mut [Forces],
     same: impl Fn(usize, usize) -> bool,
@@ -303,8 +334,9 @@ fn swarm_fields_within(
         for j in i + 1..n {
             let pj = positions[j];
             let d2 = pi.distance_squared(pj);
-            if d2 < r_safe2 && d2 > 1e-18 {
-                let c = collision_pair(pi - pj, d2, params);
+            let d2c = d2 + lift2(alts, i, j);
+            if d2c < r_safe2 && d2c > 1e-18 {
+                let c = collision_pair(pi - pj, d2c, params);
                 out[i].collision += c;
                 out[j].collision -= c;
             } else if d2 > r_f2 && same(i, j) {

@@ -82,6 +82,7 @@ impl PairList {
 pub fn collision_from_pairs(
     positions: &[DVec2],
     list: &PairList,
+    alts: &[f64],
     params: &FieldParams,
     out: &mut [Forces],
 ) {
@@ -92,7 +93,7 @@ pub fn collision_from_pairs(
     for &(a, b) in &list.pairs {
         let (a, b) = (a as usize, b as usize);
         let (pa, pb) = (positions[a], positions[b]);
-        let d2 = pa.distance_squared(pb);
+        let d2 = pa.distance_squared(pb) + super::fields::lift2(alts, a, b);
         if d2 < r_safe2 && d2 > 1e-18 {
             let c = collision_pair(pa - pb, d2, params);
             out[a].collision += c;
@@ -236,7 +237,7 @@ mod tests {
         let mut list = PairList::default();
         list.prepare(&grid, &pos, k.safe_radius_m, 1.4, 5);
         let mut near = vec![Forces::default(); pos.len()];
-        collision_from_pairs(&pos, &list, &k, &mut near);
+        collision_from_pairs(&pos, &list, &[], &k, &mut near);
         let (a, b) = near.split_at_mut(120);
         formation_near(&pos, &k, &grid, 0, a, |_| true);
         formation_near(&pos, &k, &grid, 120, b, |_| true);
@@ -300,7 +301,7 @@ mod tests {
             let mut exact = vec![Forces::default(); pos.len()];
             swarm_fields(&pos, &k, &mut exact);
             let mut near = vec![Forces::default(); pos.len()];
-            collision_from_pairs(&pos, &list, &k, &mut near);
+            collision_from_pairs(&pos, &list, &[], &k, &mut near);
             for (e, n) in exact.iter().zip(&near) {
                 assert_eq!(e.collision, n.collision, "step {step}");
             }

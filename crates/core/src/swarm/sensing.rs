@@ -87,6 +87,9 @@ pub struct Sight<'a> {
     pub params: &'a SensingParams,
     /// Which obstacles stand now.
     pub active: &'a [bool],
+    /// In 3D: the third dimension and every UAV's height; a UAV senses only
+    /// the obstacles it feels at its height ([`crate::air::Air::felt`]).
+    pub heights: Option<(&'a crate::air::Air, &'a [f64])>,
 }
 
 /// Per-UAV lists of sensed obstacle indices, stored flat so that refreshing
@@ -103,20 +106,31 @@ pub struct Sensed {
 impl Sensed {
     /// Recomputes every UAV's list (ascending) from its position and heading.
     pub fn update(&mut self, states: &[UavState], sight: Sight<'_>) {
+        self.update_from(0, states, sight);
+    }
+
+    /// [`update`](Self::update) of the UAVs `first..` (`states` is theirs).
+    fn update_from(&mut self, first: usize, states: &[UavState], sight: Sight<'_>) {
         let Sight {
             obstacles,
             index,
             params: p,
             active,
+            heights,
         } = sight;
         self.starts.clear();
         self.items.clear();
-        for s in states {
+        for (i, s) in states.iter().enumerate() {
             self.starts.push(self.items.len());
             let apex = s.pos();
             index.near(apex, p.obstacle_range_m, &mut self.near);
             for &k in &self.near {
                 if !active.get(k).copied().unwrap_or(true) {
+                    continue;
+                }
+                if let Some((air, z)) = heights
+                    && !air.felt(k, z[first + i])
+                {
                     continue;
                 }
                 let o = &obstacles[k];
@@ -155,7 +169,8 @@ impl Sensed {
         let mut jobs: Vec<_> = pieces
             .iter_mut()
             .zip(states.chunks(chunk))
-            .map(|(piece, part)| move || piece.update(part, sight))
+            .enumerate()
+            .map(|(c, (piece, part))| move || piece.update_from(c * chunk, part, sight))
             .collect();
         run_each(run, &mut jobs);
         self.starts.clear();
@@ -208,6 +223,7 @@ mod tests {
             index: &index,
             params: &params,
             active: &active,
+            heights: None,
         };
         let mut states: Vec<UavState> = (0..40)
             .map(|_| UavState {

@@ -91,9 +91,10 @@ fn the_safety_monitor_finds_the_same_pairs_in_the_pair_list_as_in_its_grid() {
             *p += DVec2::from_angle(a) * per_step * rng.random_range(0.0..1.0f64).sqrt();
         }
         let t = step as f64 * 0.1;
-        by_grid.observe_positions(&pos, None, &sc.world, &index, &[], t, &mut events_grid);
+        by_grid.observe_positions(&pos, &[], None, &sc.world, &index, &[], t, &mut events_grid);
         by_list.observe_positions(
             &pos,
+            &[],
             Some(
                 list.covering(pos.len())
                     .expect("the list serves this swarm"),
@@ -144,6 +145,7 @@ fn sensing_in_parts_lists_what_one_pass_lists() {
         index: &index,
         params: &sc.sensing,
         active: &[],
+        heights: None,
     };
     let mut one = Sensed::default();
     one.update(states, sight);

@@ -15,6 +15,9 @@ pub struct Prism {
     outline: Vec<DVec2>,
     floor: f64,
     top: f64,
+    /// The outline's box.
+    lo: DVec2,
+    hi: DVec2,
 }
 
 impl Prism {
@@ -22,15 +25,37 @@ impl Prism {
     /// least 3 vertices) between heights `floor` and `top` (m, `floor <
     /// top`; `f64::NEG_INFINITY` for a building's floor).
     pub fn new(outline: Vec<DVec2>, floor: f64, top: f64) -> Option<Self> {
+        let (lo, hi) = outline.iter().fold(
+            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+            |(lo, hi), &v| (lo.min(v), hi.max(v)),
+        );
         (outline.len() >= 3 && floor < top && top.is_finite()).then_some(Self {
             outline,
             floor,
             top,
+            lo,
+            hi,
         })
+    }
+
+    /// Its top, m.
+    pub fn top(&self) -> f64 {
+        self.top
+    }
+    /// Its floor, m (`−∞` for a building).
+    pub fn floor(&self) -> f64 {
+        self.floor
+    }
+    /// Its outline in plan.
+    pub fn outline(&self) -> &[DVec2] {
+        &self.outline
     }
 
     /// Whether `p` (in plan) lies inside the outline (even–odd rule).
     pub fn contains(&self, p: DVec2) -> bool {
+        if p.cmplt(self.lo).any() || p.cmpgt(self.hi).any() {
+            return false;
+        }
         let mut inside = false;
         let n = self.outline.len();
         for k in 0..n {
@@ -47,6 +72,15 @@ impl Prism {
     /// floor and the top.
     pub fn blocks(&self, a: DVec3, b: DVec3) -> bool {
         let (pa, d) = (a.truncate(), (b - a).truncate());
+        // Wholly above, below or beside it: no crossing to look for.
+        let (plo, phi) = (pa.min(pa + d), pa.max(pa + d));
+        if a.z.min(b.z) >= self.top
+            || a.z.max(b.z) <= self.floor
+            || phi.cmplt(self.lo).any()
+            || plo.cmpgt(self.hi).any()
+        {
+            return false;
+        }
         // Where the segment's plan crosses the outline's edges; between two
         // neighbouring crossings it is wholly in or wholly out.
         let mut cuts = vec![0.0, 1.0];

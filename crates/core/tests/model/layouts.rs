@@ -36,6 +36,9 @@ fn layout(seed: u64) -> Option<ScenarioFile> {
         f.obstacles.push(ObstacleFile {
             name: format!("r{k}"),
             vertices,
+            height_m: None,
+            top_m: None,
+            floor_m: None,
         });
     }
     Some(f)

@@ -110,6 +110,9 @@ fn scenario(c: &Case) -> Option<Scenario> {
         .map(|_| ObstacleFile {
             name: String::new(),
             vertices: polygon(&mut rng),
+            height_m: None,
+            top_m: None,
+            floor_m: None,
         })
         .collect();
     Scenario::from_file(&f, "prop").ok()

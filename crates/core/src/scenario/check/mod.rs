@@ -24,6 +24,7 @@
 //! [`MAX_OBSTACLES`]: super::MAX_OBSTACLES
 //! [`MAX_VERTICES`]: super::MAX_VERTICES
 
+mod air;
 mod groups;
 mod incidents;
 mod rules;
@@ -130,6 +131,15 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
     )?;
     world.obstacles.extend(checked.zones);
     let place = world::place(&check, file)?;
+    let air = air::air(
+        &check,
+        file,
+        &mut world,
+        &starts,
+        dynamics.cruise_speed,
+        dt,
+        sensing.rc_m,
+    )?;
     Ok(Scenario {
         name: file.name.clone(),
         description: file.description.clone(),
@@ -149,5 +159,6 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         incidents: checked.incidents,
         groups,
         place,
+        air,
     })
 }
