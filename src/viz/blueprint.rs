@@ -100,6 +100,11 @@ impl Node {
             &bp::VisualBounds2D::new(bpc::VisualBounds2D(range)),
         )
     }
+    /// A 3D view of `contents` about `origin` (its axes: the origin's view
+    /// coordinates).
+    pub fn spatial3d(name: &str, origin: &str, contents: Vec<String>) -> Self {
+        view("3D", name, origin, contents)
+    }
     /// Children as tabs, the first one shown.
     pub fn tabs(children: Vec<Node>) -> Self {
         Node::Container {

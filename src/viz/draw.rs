@@ -224,7 +224,18 @@ impl Logger {
             g
         };
         let (w, h) = (g.nx as u32, g.ny as u32);
-        let (age, cov) = heatmap::images(g, self.scene.age_full);
+        let (mut age, cov) = heatmap::images(g, self.scene.age_full);
+        if let Some(a) = &self.air3d {
+            // The relief, shaded under the age map.
+            for (k, px) in age.chunks_exact_mut(4).enumerate() {
+                let (i, j) = (k % g.nx, k / g.nx);
+                let s = a.shade_at((i as f64 + 0.5) * g.cell, (j as f64 + 0.5) * g.cell);
+                for c in &mut px[..3] {
+                    *c = (f32::from(*c) * s).round() as u8;
+                }
+            }
+            a.log_ground(&self.rec, &self.p, Some(g), self.scene.age_full)?;
+        }
         self.rec.log(
             self.p.at("world/age"),
             &rerun::Image::from_rgba32(age, [w, h]).with_draw_order(-20.0),

@@ -164,6 +164,19 @@ pub fn paths_view(name: &str, p: &Paths, sc: &Scenario) -> Node {
     )
 }
 
+/// The 3D view of a scenario at altitude: the ground, the buildings, the
+/// UAVs at their heights (the full paths left out, as in the 2D view).
+pub fn world3d_view(name: &str, p: &Paths) -> Node {
+    Node::spatial3d(
+        name,
+        &format!("/{}", p.at("world3d")),
+        vec![
+            format!("+ /{}/**", p.at("world3d")),
+            format!("- /{}", p.at("world3d/paths/full")),
+        ],
+    )
+}
+
 /// The `run` blueprint: the world large on the left (two tabs: the world as
 /// it is now, and the full paths), the plots and the event log on the right,
 /// the time panel on `sim_time`, following the latest data. Live, the plots
@@ -195,6 +208,11 @@ pub fn send_run_blueprint(
     ]);
     let mut columns = vec![world, right];
     let mut shares = vec![2.0, 1.0];
+    if sc.air().is_some() {
+        // A scenario at altitude: its 3D view beside the 2D one.
+        columns.insert(1, world3d_view("3D", &p));
+        shares = vec![1.3, 1.5, 1.0];
+    }
     if let Some(k) = viz.focus {
         let plot = |title: &str, path: &str| {
             Node::time_series(&format!("UAV {k}: {title}"), vec![p.at(path)], window)

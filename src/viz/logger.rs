@@ -37,6 +37,8 @@ pub struct Logger {
     pub(super) drawn: Drawn,
     /// The declared groups (none without `[[groups]]`).
     pub(super) groups: Option<super::groups::GroupView>,
+    /// The 3D view of a scenario that flies at altitude.
+    pub(super) air3d: Option<super::air3d::Air3d>,
 }
 
 /// The run's fixed scene, as the logger draws it.
@@ -107,6 +109,7 @@ impl Logger {
         } else {
             (0..ids).collect()
         };
+        let tracked_n = tracked.len();
         let logger = Self {
             rec,
             p: Paths::new(root),
@@ -137,6 +140,9 @@ impl Logger {
             },
             drawn: Drawn::default(),
             groups: super::groups::GroupView::new(sc),
+            air3d: sc
+                .air()
+                .map(|a| super::air3d::Air3d::new(sc, a, tracked_n, opts.trail_window)),
         };
         logger.log_static(sc)?;
         // What a large swarm's recording leaves out, said at its start.
@@ -196,6 +202,11 @@ impl Logger {
         }
         if let Some(g) = &self.groups {
             g.log_static(rec, p)?;
+        }
+        if let Some(a) = &self.air3d {
+            a.log_static(rec, p, sc)?;
+            set_time(rec, 0.0, 0);
+            a.log_ground(rec, p, None, self.scene.age_full)?;
         }
         Ok(())
     }
@@ -314,6 +325,19 @@ impl Logger {
             )?;
         }
         self.log_metrics(f)?;
+        if let Some(a) = &mut self.air3d {
+            let arrows =
+                (self.opts.forces && !self.sampling.large).then_some(self.scene.force_scale);
+            a.log_frame(
+                &self.rec,
+                &self.p,
+                f,
+                &uav_colors,
+                &self.sampling.tracked,
+                self.sampling.large,
+                arrows,
+            )?;
+        }
         if let Some(k) = self.opts.focus {
             self.log_focus(f, k)?;
         }
@@ -339,6 +363,9 @@ impl Logger {
                 .with_radii([rerun::Radius::new_ui_points(0.75)])
                 .with_draw_order(29.0),
         )?;
+        if let Some(a) = &self.air3d {
+            a.log_full(&self.rec, &self.p, &self.sampling.tracked)?;
+        }
         Ok(())
     }
 }

@@ -3,6 +3,7 @@
 //! [`Frame`](crate::Frame)s into archetypes ([`logger`], [`draw`], with
 //! [`colors`], [`trails`], [`forces`], [`heatmap`], [`events`], [`focus`]).
 
+mod air3d;
 pub mod base;
 pub mod blueprint;
 pub mod colors;

@@ -6,13 +6,13 @@ use std::collections::VecDeque;
 
 /// Trail points of every tracked UAV.
 #[derive(Debug, Clone)]
-pub struct Trails {
+pub struct Trails<P = [f32; 2]> {
     window: f64,
-    recent: Vec<VecDeque<(f64, [f32; 2])>>,
-    full: Vec<Vec<[f32; 2]>>,
+    recent: Vec<VecDeque<(f64, P)>>,
+    full: Vec<Vec<P>>,
 }
 
-impl Trails {
+impl<P: Copy> Trails<P> {
     /// Trails of `n` tracked UAVs keeping the last `window` seconds.
     pub fn new(n: usize, window: f64) -> Self {
         Self {
@@ -24,7 +24,7 @@ impl Trails {
 
     /// Adds each `(tracked index, position)` at time `t`; drops the recent
     /// trails of those not given (no longer flying).
-    pub fn push(&mut self, t: f64, positions: impl IntoIterator<Item = (usize, [f32; 2])>) {
+    pub fn push(&mut self, t: f64, positions: impl IntoIterator<Item = (usize, P)>) {
         let mut seen = vec![false; self.recent.len()];
         for (i, p) in positions {
             let (Some(recent), Some(full)) = (self.recent.get_mut(i), self.full.get_mut(i)) else {
@@ -46,7 +46,7 @@ impl Trails {
 
     /// The rolling window of each tracked UAV still flying, oldest point
     /// first, with its tracked index.
-    pub fn recent(&self) -> impl Iterator<Item = (usize, Vec<[f32; 2]>)> + '_ {
+    pub fn recent(&self) -> impl Iterator<Item = (usize, Vec<P>)> + '_ {
         self.recent
             .iter()
             .enumerate()
@@ -55,7 +55,7 @@ impl Trails {
     }
 
     /// The whole path of each tracked UAV.
-    pub fn full(&self) -> &[Vec<[f32; 2]>] {
+    pub fn full(&self) -> &[Vec<P>] {
         &self.full
     }
 }
@@ -66,7 +66,7 @@ mod tests {
 
     #[test]
     fn the_window_rolls_and_the_full_path_keeps_everything() {
-        let mut t = Trails::new(2, 10.0);
+        let mut t: Trails = Trails::new(2, 10.0);
         for k in 0..30 {
             let x = k as f32;
             t.push(k as f64, [(0, [x, 0.0]), (1, [0.0, x])]);

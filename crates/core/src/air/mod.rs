@@ -5,6 +5,7 @@
 
 mod camera;
 pub mod params;
+mod reach;
 mod roofs;
 mod walls;
 mod watch;
@@ -15,8 +16,8 @@ pub use watch::{AirMetrics, AirMonitor};
 
 use crate::world::{Obstacle, Prism, Terrain};
 use glam::{DVec2, DVec3};
+use reach::Reach;
 use roofs::Roofs;
-use std::f64::consts::FRAC_PI_6;
 
 /// The vertical extent of an obstacle: a wall (`floor = −∞`, `top = +∞`,
 /// the 2D obstacle), a building (`floor = −∞`, its roof) or a no-fly
@@ -68,6 +69,11 @@ pub struct Air {
     pub prisms: Vec<Prism>,
     prism_of: Vec<Option<usize>>,
     roofs: Roofs,
+    reach: Reach,
+    /// The look-ahead flown, s, and its reach at the top speed, m.
+    pub lookahead: f64,
+    /// See `lookahead`.
+    pub reach_m: f64,
     /// The steepest slope of the ground (|∇h| over every cell of posts).
     pub slope: f64,
     /// How many of the world's obstacles (the last ones) are the ground
@@ -77,9 +83,10 @@ pub struct Air {
 
 impl Air {
     /// The third dimension over `obstacles` (with `volumes`, one each), the
-    /// ground `terrain` and the band `altitude`: the ground too high to fly
-    /// over under the ceiling becomes walls appended to `obstacles`; roofs
-    /// low enough to fly over become surface.
+    /// ground `terrain` and the band `altitude`, for UAVs of top speed
+    /// `v_max`: the ground too high to fly over under the ceiling becomes
+    /// walls appended to `obstacles`; roofs low enough to fly over become
+    /// surface.
     pub fn new(
         terrain: Terrain,
         altitude: Altitude,
@@ -87,6 +94,7 @@ impl Air {
         obstacles: &mut Vec<Obstacle>,
         mut volumes: Vec<Volume>,
         cell: f64,
+        v_max: f64,
     ) -> Result<Self, crate::world::PolygonError> {
         let walls = walls::above(&terrain, altitude.max_alt - altitude.min_agl)?;
         let count = walls.len();
@@ -114,6 +122,10 @@ impl Air {
         let over = altitude.max_alt - altitude.min_agl;
         let roofs = Roofs::new(obstacles, &volumes, over, &terrain, cell);
         let slope = slope(&terrain);
+        let (low, high) = (terrain.min_height(), terrain.max_height().max(roofs.highest()));
+        let lookahead = altitude.lookahead_over(low, high);
+        let reach_m = v_max * lookahead;
+        let reach = Reach::new(&terrain, &roofs, reach_m);
         Ok(Self {
             terrain,
             altitude,
@@ -122,6 +134,9 @@ impl Air {
             prisms,
             prism_of,
             roofs,
+            reach,
+            lookahead,
+            reach_m,
             slope,
             walls: count,
         })
@@ -151,25 +166,15 @@ impl Air {
             .is_none_or(|v| v.vertical_gap(z) < self.altitude.min_agl)
     }
 
-    /// The height a UAV at `p` heading `theta` at speed `v` is pulled to: the
-    /// highest surface within the look-ahead along its track (and ±30° of
-    /// it) plus the cruise height, under the ceiling; and its floor there
-    /// (the surface under it plus `min_agl_m`).
-    pub fn targets(&self, p: DVec2, theta: f64, v: f64) -> (f64, f64) {
+    /// The height a UAV at `p` is pulled to: the highest surface it can
+    /// reach within the look-ahead (in any direction it may turn) plus the
+    /// cruise height, under the ceiling; and its floor there (the surface
+    /// under it plus `min_agl_m`).
+    #[inline]
+    pub fn targets(&self, p: DVec2) -> (f64, f64) {
         let a = &self.altitude;
         let here = self.surface_at(p);
-        let reach = v.max(0.0) * a.lookahead;
-        let step = self.terrain.spacing().min(self.roofs.cell()).max(1.0);
-        let samples = (reach / step).ceil().min(256.0) as usize;
-        let mut high = here;
-        for turn in [0.0, FRAC_PI_6, -FRAC_PI_6] {
-            let (s, c) = (theta + turn).sin_cos();
-            let dir = DVec2::new(c, s);
-            for k in 1..=samples {
-                let q = p + dir * (reach * k as f64 / samples as f64);
-                high = high.max(self.surface_at(q));
-            }
-        }
+        let high = self.reach.at(p).max(here);
         let target = (high + a.cruise_agl).min(a.max_alt);
         (target, (here + a.min_agl).min(a.max_alt))
     }

@@ -22,9 +22,11 @@ pub struct AltitudeParams {
     /// The vertical field's gain k_z, 1/s: the commanded climb rate is k_z
     /// times the height still to climb.
     pub gain_per_s: f64,
-    /// How far ahead along the track the surface is felt, s of flight at the
-    /// UAV's speed.
-    pub lookahead_s: f64,
+    /// How far ahead the surface is felt, s of flight at the top speed
+    /// (default: the time to climb the ground's relief, so a UAV reaches the
+    /// highest ground it can fly over with its height to spare).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lookahead_s: Option<f64>,
 }
 
 impl Default for AltitudeParams {
@@ -35,13 +37,29 @@ impl Default for AltitudeParams {
             max_alt_m: 250.0,
             max_climb_mps: None,
             gain_per_s: 0.5,
-            lookahead_s: 20.0,
+            lookahead_s: None,
         }
     }
 }
 
 /// The climb limit when `max_climb_mps` is not given, as a fraction of v_c.
 pub const CLIMB_FRACTION: f64 = 0.25;
+
+/// The shortest and longest look-ahead the relief's default gives, s.
+pub const LOOKAHEAD_RANGE_S: [f64; 2] = [5.0, 600.0];
+
+impl Altitude {
+    /// The look-ahead flown over ground from `low` to `high` m: the one
+    /// given, or the time to climb from the lowest ground to the highest
+    /// that can be flown over (`max_alt_m − min_agl_m` at most), within
+    /// [`LOOKAHEAD_RANGE_S`].
+    pub fn lookahead_over(&self, low: f64, high: f64) -> f64 {
+        self.lookahead.unwrap_or_else(|| {
+            let top = high.min(self.max_alt - self.min_agl);
+            ((top - low).max(0.0) / self.max_climb).clamp(LOOKAHEAD_RANGE_S[0], LOOKAHEAD_RANGE_S[1])
+        })
+    }
+}
 
 /// The checked `[altitude]`, with its defaults filled in.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -56,8 +74,9 @@ pub struct Altitude {
     pub max_climb: f64,
     /// k_z, 1/s.
     pub gain: f64,
-    /// Look-ahead, s.
-    pub lookahead: f64,
+    /// Look-ahead, s (`None`: from the ground's relief, see
+    /// [`Altitude::lookahead_over`]).
+    pub lookahead: Option<f64>,
 }
 
 impl AltitudeParams {
@@ -94,12 +113,10 @@ impl AltitudeParams {
                 ),
             ));
         }
-        let lookahead = in_range(
-            "lookahead_s",
-            non_negative("lookahead_s", self.lookahead_s)?,
-            0.0,
-            600.0,
-        )?;
+        let lookahead = match self.lookahead_s {
+            Some(t) => Some(in_range("lookahead_s", non_negative("lookahead_s", t)?, 0.0, 600.0)?),
+            None => None,
+        };
         Ok(Altitude {
             min_agl,
             cruise_agl,

@@ -59,9 +59,19 @@ impl Roofs {
         Self { cell, nx, ny, tops }
     }
 
-    /// The cell size, m.
-    pub(super) fn cell(&self) -> f64 {
-        self.cell
+    /// The highest roof (`−∞` with none).
+    pub(super) fn highest(&self) -> f64 {
+        self.tops.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// Calls `f` with the centre and roof of every cell that has one.
+    pub(super) fn each(&self, mut f: impl FnMut(DVec2, f64)) {
+        for (k, &top) in self.tops.iter().enumerate() {
+            if top.is_finite() {
+                let (i, j) = (k % self.nx, k / self.nx);
+                f(DVec2::new((i as f64 + 0.5) * self.cell, (j as f64 + 0.5) * self.cell), top);
+            }
+        }
     }
 
     /// The highest low roof over `p`'s cell (`−∞` with none).

@@ -3,9 +3,13 @@
 //! cells are merged into rectangles (runs along each row, then runs of equal
 //! rows). Outside every wall the bilinear ground is at most that height (a
 //! cell's heights are convex combinations of its posts), so a UAV there can
-//! keep its floor under the ceiling.
+//! keep its floor under the ceiling. A wall at the edge of the posts goes
+//! on past it, as the ground does.
 
 use crate::world::{Obstacle, PolygonError, Terrain};
+
+/// How far a wall at the terrain's edge reaches past it, m.
+pub const BEYOND_M: f64 = 10_000.0;
 
 /// The walls of `terrain` where it rises above `limit` m, named `ground-K`.
 pub(super) fn above(terrain: &Terrain, limit: f64) -> Result<Vec<Obstacle>, PolygonError> {
@@ -60,8 +64,17 @@ pub(super) fn above(terrain: &Terrain, limit: f64) -> Result<Vec<Obstacle>, Poly
         .iter()
         .enumerate()
         .map(|(k, &((i0, i1), j0, j1))| {
-            let (x0, x1) = (o.x + i0 as f64 * s, o.x + i1 as f64 * s);
-            let (y0, y1) = (o.y + j0 as f64 * s, o.y + j1 as f64 * s);
+            // Past the posts the edge heights go on (the terrain's clamp):
+            // a wall at the edge goes on too, as far as anyone flies.
+            let out = |at_edge: bool| if at_edge { BEYOND_M } else { 0.0 };
+            let (x0, x1) = (
+                o.x + i0 as f64 * s - out(i0 == 0),
+                o.x + i1 as f64 * s + out(i1 == nx - 1),
+            );
+            let (y0, y1) = (
+                o.y + j0 as f64 * s - out(j0 == 0),
+                o.y + j1 as f64 * s + out(j1 == ny - 1),
+            );
             Obstacle::new(
                 format!("ground-{k}"),
                 &[[x0, y0], [x1, y0], [x1, y1], [x0, y1]],

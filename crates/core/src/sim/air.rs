@@ -82,7 +82,7 @@ impl Simulation {
             self.model
                 .states
                 .iter()
-                .map(|s| air.targets(s.pos(), s.theta, s.v)),
+                .map(|s| air.targets(s.pos())),
         );
         // The 2D clearance record watches the standing obstacles of any height.
         st.walls.clear();

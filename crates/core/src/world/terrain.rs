@@ -106,6 +106,10 @@ impl Terrain {
     pub fn far_corner(&self) -> DVec2 {
         self.origin + self.spacing * DVec2::new((self.nx - 1) as f64, (self.ny - 1) as f64)
     }
+    /// The lowest post, m.
+    pub fn min_height(&self) -> f64 {
+        self.heights.iter().copied().fold(f64::INFINITY, f64::min)
+    }
     /// The highest post, m.
     pub fn max_height(&self) -> f64 {
         self.heights

@@ -17,7 +17,7 @@ pub(super) fn air(
     file: &ScenarioFile,
     world: &mut World,
     starts: &[UavState],
-    v_c: f64,
+    dynamics: &crate::swarm::dynamics::DynamicsParams,
     dt: f64,
     rc: f64,
 ) -> Result<Option<Air>, ScenarioError> {
@@ -46,7 +46,7 @@ pub(super) fn air(
         return Ok(None);
     };
     let altitude = altitude
-        .validate(v_c, dt)
+        .validate(dynamics.cruise_speed, dt)
         .map_err(check.under("altitude"))?;
     let terrain = match &file.terrain {
         Some(t) => t.validate(&world.roi).map_err(check.under("terrain"))?,
@@ -118,6 +118,7 @@ pub(super) fn air(
         &mut world.obstacles,
         volumes,
         world.cell,
+        dynamics.max_speed,
     )
     .map_err(|e| check.err("terrain", format!("the ground above the ceiling: {e}")))?;
     if world.obstacles.len() > crate::scenario::MAX_OBSTACLES {

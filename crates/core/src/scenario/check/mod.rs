@@ -136,7 +136,7 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         file,
         &mut world,
         &starts,
-        dynamics.cruise_speed,
+        &dynamics,
         dt,
         sensing.rc_m,
     )?;
