@@ -8,11 +8,9 @@ pub mod params;
 mod reach;
 mod roofs;
 mod walls;
-mod watch;
 
-pub use camera::{FootprintScratch, View};
+pub use camera::{FootprintScratch, Look, View};
 pub use params::{Altitude, AltitudeParams, Camera, CameraParams, TerrainParams};
-pub use watch::{AirMetrics, AirMonitor};
 
 use crate::world::{Obstacle, Prism, Terrain};
 use glam::{DVec2, DVec3};
@@ -122,7 +120,10 @@ impl Air {
         let over = altitude.max_alt - altitude.min_agl;
         let roofs = Roofs::new(obstacles, &volumes, over, &terrain, cell);
         let slope = slope(&terrain);
-        let (low, high) = (terrain.min_height(), terrain.max_height().max(roofs.highest()));
+        let (low, high) = (
+            terrain.min_height(),
+            terrain.max_height().max(roofs.highest()),
+        );
         let lookahead = altitude.lookahead_over(low, high);
         let reach_m = v_max * lookahead;
         let reach = Reach::new(&terrain, &roofs, reach_m);

@@ -56,7 +56,8 @@ impl Altitude {
     pub fn lookahead_over(&self, low: f64, high: f64) -> f64 {
         self.lookahead.unwrap_or_else(|| {
             let top = high.min(self.max_alt - self.min_agl);
-            ((top - low).max(0.0) / self.max_climb).clamp(LOOKAHEAD_RANGE_S[0], LOOKAHEAD_RANGE_S[1])
+            ((top - low).max(0.0) / self.max_climb)
+                .clamp(LOOKAHEAD_RANGE_S[0], LOOKAHEAD_RANGE_S[1])
         })
     }
 }
@@ -114,7 +115,12 @@ impl AltitudeParams {
             ));
         }
         let lookahead = match self.lookahead_s {
-            Some(t) => Some(in_range("lookahead_s", non_negative("lookahead_s", t)?, 0.0, 600.0)?),
+            Some(t) => Some(in_range(
+                "lookahead_s",
+                non_negative("lookahead_s", t)?,
+                0.0,
+                600.0,
+            )?),
             None => None,
         };
         Ok(Altitude {
@@ -159,8 +165,9 @@ pub struct Camera {
 }
 
 impl CameraParams {
-    /// Checks the section over cells `cell` m wide, with Rc = `rc` m.
-    pub fn validate(&self, rc: f64, cell: f64) -> Result<Camera, Invalid> {
+    /// Checks the section over cells `cell` m wide, with Rc = `rc` m and
+    /// sensors reaching at most `max_reach` m.
+    pub fn validate(&self, rc: f64, cell: f64, max_reach: f64) -> Result<Camera, Invalid> {
         let half = self.half_angle_deg;
         if !(half.is_finite() && half > 0.0 && half < 80.0) {
             return Err(Invalid::new(
@@ -175,7 +182,7 @@ impl CameraParams {
                 format!("{rc_max} m is smaller than a coverage cell ({cell} m)"),
             ));
         }
-        in_range("rc_max_m", rc_max, 0.0, crate::swarm::fields::MAX_REACH)?;
+        in_range("rc_max_m", rc_max, 0.0, max_reach)?;
         Ok(Camera {
             half_angle: half.to_radians(),
             rc_max,

@@ -69,7 +69,10 @@ impl Roofs {
         for (k, &top) in self.tops.iter().enumerate() {
             if top.is_finite() {
                 let (i, j) = (k % self.nx, k / self.nx);
-                f(DVec2::new((i as f64 + 0.5) * self.cell, (j as f64 + 0.5) * self.cell), top);
+                f(
+                    DVec2::new((i as f64 + 0.5) * self.cell, (j as f64 + 0.5) * self.cell),
+                    top,
+                );
             }
         }
     }

@@ -1,10 +1,11 @@
-//! Run metrics beyond coverage: the turn counter, the safety monitor and the
-//! run summary written as the metrics JSON.
+//! Run metrics beyond coverage: the turn counter, the safety monitor (and a
+//! 3D run's record of heights), and the run summary written as the metrics JSON.
 
 mod checks;
 pub mod clearance;
 pub mod event_kind;
 pub mod events;
+pub mod heights;
 pub mod safety;
 pub mod separation;
 pub mod summary;
@@ -12,6 +13,7 @@ pub mod turns;
 
 pub use event_kind::EventKind;
 pub use events::EventParams;
+pub use heights::{AirMetrics, AirMonitor};
 pub use safety::SafetyMonitor;
 pub use summary::{Summary, TIMING_KEYS, TimeSample, without_timing};
 pub use turns::TurnCounter;

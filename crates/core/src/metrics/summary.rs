@@ -25,7 +25,7 @@ pub struct Summary {
     /// A 3D run's heights, ground contacts and hidden footprint (docs/MODEL.md
     /// §10.4; absent for a 2D scenario).
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
-    pub air: Option<crate::air::AirMetrics>,
+    pub air: Option<crate::metrics::AirMetrics>,
     /// Events by kind.
     pub events: BTreeMap<String, u64>,
     /// UAVs lost during the run (incidents).

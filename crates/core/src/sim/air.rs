@@ -4,7 +4,8 @@
 //! A 2D scenario has none of it, and its runs are the 2D model's, bit for bit.
 
 use super::Simulation;
-use crate::air::{Air, AirMonitor, FootprintScratch, View};
+use crate::air::{Air, FootprintScratch, View};
+use crate::metrics::AirMonitor;
 use crate::swarm::UavState;
 
 /// What a 3D run keeps beside the 2D model, slot by slot.
@@ -78,12 +79,8 @@ impl Simulation {
             return;
         };
         st.targets.clear();
-        st.targets.extend(
-            self.model
-                .states
-                .iter()
-                .map(|s| air.targets(s.pos())),
-        );
+        st.targets
+            .extend(self.model.states.iter().map(|s| air.targets(s.pos())));
         // The 2D clearance record watches the standing obstacles of any height.
         st.walls.clear();
         st.walls.extend(

@@ -62,7 +62,7 @@ impl Simulation {
                 max_turn_rate_ratio: self.stats.safety.max_turn_rate_ratio,
                 max_step_turn_ratio: self.stats.safety.max_step_turn_ratio,
             },
-            air: air.map(crate::air::AirMonitor::metrics),
+            air: air.map(crate::metrics::AirMonitor::metrics),
             events,
             uavs_lost: self.stats.lost,
             uavs_joined: self.stats.joined,

@@ -16,8 +16,8 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// The core's rungs, lowest first.
-const CORE: [&str; 11] = [
-    "rules", "named", "shape", "world", "coverage", "swarm", "metrics", "scenario", "sim",
+const CORE: [&str; 12] = [
+    "rules", "named", "shape", "world", "air", "coverage", "swarm", "metrics", "scenario", "sim",
     "driver", "batch",
 ];
 

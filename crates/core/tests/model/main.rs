@@ -1,6 +1,7 @@
 //! The model's tests, by capability: one test crate of the core, so that
 //! `cargo test -p surveil-core` runs them without building a viewer.
 
+mod air;
 mod architecture;
 mod cell_based;
 mod choices;

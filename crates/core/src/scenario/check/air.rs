@@ -60,7 +60,10 @@ pub(super) fn air(
         .map_err(|e| check.err("terrain", e.to_string()))?,
     };
     let camera = match &file.camera {
-        Some(c) => Some(c.validate(rc, world.cell).map_err(check.under("camera"))?),
+        Some(c) => Some(
+            c.validate(rc, world.cell, crate::swarm::fields::MAX_REACH)
+                .map_err(check.under("camera"))?,
+        ),
         None => None,
     };
     let mut volumes = Vec::with_capacity(world.obstacles.len());

@@ -1,11 +1,11 @@
-//! The safety record of a 3D run (docs/MODEL.md §10.4): the least height
+//! The record of a 3D run's heights (docs/MODEL.md §10.4): the least height
 //! above the ground and above the surface, the clearance from obstacles
 //! with a height (a UAV over a roof is clear of it), entries into them, and
 //! contact with the ground, as events; and the share of the cameras'
 //! footprints hidden from them.
 
-use super::Air;
-use crate::metrics::EventKind;
+use super::EventKind;
+use crate::air::Air;
 use crate::world::{Obstacle, ObstacleIndex};
 use glam::DVec2;
 
