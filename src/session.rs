@@ -113,15 +113,15 @@ struct Tracks(Vec<Track>, Vec<Option<usize>>);
 
 impl Tracks {
     fn add(&mut self, f: &Frame) {
-        for (&id, s) in f.ids.iter().zip(&f.states) {
+        for (k, (&id, s)) in f.ids.iter().zip(&f.states).enumerate() {
             if id >= self.1.len() {
                 self.1.resize(id + 1, None);
             }
-            let k = *self.1[id].get_or_insert_with(|| {
+            let slot = *self.1[id].get_or_insert_with(|| {
                 self.0.push((id, Vec::new()));
                 self.0.len() - 1
             });
-            self.0[k].1.push((f.t, s.x, s.y));
+            self.0[slot].1.push((f.t, s.x, s.y, f.alts.get(k).copied()));
         }
     }
 }

@@ -1,4 +1,4 @@
-//! The 3D view of a scenario that flies at altitude (docs/MODEL.md §10),
+//! The 3D view of a scenario that flies at altitude (docs/MODEL.md §9b),
 //! under `<root>world3d` (z up, metres): the ground as a mesh, hill-shaded
 //! and coloured by the age map at the heatmap's cadence; the buildings and
 //! walls extruded; the UAVs at their heights with trails; each camera's

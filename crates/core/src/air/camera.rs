@@ -1,4 +1,4 @@
-//! What a downward camera sees (docs/MODEL.md §10.3): the coverage cells of
+//! What a downward camera sees (docs/MODEL.md §9b.3): the coverage cells of
 //! its footprint whose centre's ground point is in its line of sight.
 //!
 //! The line of sight over the terrain is decided without a march where a

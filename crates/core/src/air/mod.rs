@@ -1,4 +1,4 @@
-//! Flight in three dimensions (docs/MODEL.md §10, *beyond* the article): the
+//! Flight in three dimensions (docs/MODEL.md §9b, *beyond* the article): the
 //! ground under the ROI, obstacles with heights, the altitude band, the
 //! vertical field, and which obstacles a UAV feels at its height. A scenario
 //! with no `[altitude]` section has no [`Air`] and flies as in 2D, bit for bit.

@@ -1,11 +1,11 @@
-//! The 3D sections of a scenario file as written (docs/MODEL.md §10):
+//! The 3D sections of a scenario file as written (docs/MODEL.md §9b):
 //! `[altitude]`, `[camera]` and `[terrain]`, each with its `validate()`.
 
 use crate::rules::{Invalid, in_range, non_negative, positive};
 use crate::world::relief::Relief;
 
 /// `[altitude]`: the band the UAVs fly in and how fast they climb
-/// (docs/MODEL.md §10.2). Its presence makes a scenario 3D.
+/// (docs/MODEL.md §9b.2). Its presence makes a scenario 3D.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct AltitudeParams {
@@ -134,7 +134,7 @@ impl AltitudeParams {
     }
 }
 
-/// `[camera]`: a downward camera (docs/MODEL.md §10.3). Without it a 3D
+/// `[camera]`: a downward camera (docs/MODEL.md §9b.3). Without it a 3D
 /// scenario keeps the 2D disk of Rc.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -195,7 +195,7 @@ impl crate::named::Named for Relief {
 }
 crate::named::named_serde!(Relief);
 
-/// `[terrain]`: the ground under the ROI (docs/MODEL.md §10.1), generated
+/// `[terrain]`: the ground under the ROI (docs/MODEL.md §9b.1), generated
 /// from a seed or read from an ESRI ASCII grid (`dem`, a path beside the
 /// scenario file). Without it a 3D scenario flies over level ground at 0 m.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -1,4 +1,4 @@
-//! The highest surface within reach (docs/MODEL.md §10.2): for every cell
+//! The highest surface within reach (docs/MODEL.md §9b.2): for every cell
 //! of a coarse grid, the highest ground or low roof within `reach` m of any
 //! point of the cell (a square about it, so never less). What the vertical
 //! field pulls over: a UAV that may turn anywhere within its look-ahead

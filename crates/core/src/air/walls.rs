@@ -1,4 +1,4 @@
-//! The ground too high to fly over (docs/MODEL.md §10.2): every cell of
+//! The ground too high to fly over (docs/MODEL.md §9b.2): every cell of
 //! posts with a post above the ceiling less the floor is a wall, and the
 //! cells are merged into rectangles (runs along each row, then runs of equal
 //! rows). Outside every wall the bilinear ground is at most that height (a

@@ -54,7 +54,7 @@ pub enum EventKind {
         /// The obstacle's index.
         obstacle: usize,
     },
-    /// A UAV touched the ground (3D, docs/MODEL.md §10.4): a collision.
+    /// A UAV touched the ground (3D, docs/MODEL.md §9b.4): a collision.
     TerrainContact {
         /// The UAV.
         uav: usize,

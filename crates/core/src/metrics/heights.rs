@@ -1,4 +1,4 @@
-//! The record of a 3D run's heights (docs/MODEL.md §10.4): the least height
+//! The record of a 3D run's heights (docs/MODEL.md §9b.4): the least height
 //! above the ground and above the surface, the clearance from obstacles
 //! with a height (a UAV over a roof is clear of it), entries into them, and
 //! contact with the ground, as events; and the share of the cameras'

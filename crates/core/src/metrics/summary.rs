@@ -23,7 +23,7 @@ pub struct Summary {
     #[serde(flatten)]
     pub safety: SafetyMetrics,
     /// A 3D run's heights, ground contacts and hidden footprint (docs/MODEL.md
-    /// §10.4; absent for a 2D scenario).
+    /// §9b.4; absent for a 2D scenario).
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
     pub air: Option<crate::metrics::AirMetrics>,
     /// Events by kind.

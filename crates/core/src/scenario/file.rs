@@ -84,7 +84,7 @@ pub struct ScenarioFile {
     /// GeoJSON file, or only its centre).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub place: Option<PlaceFile>,
-    /// Flight at altitude (docs/MODEL.md §10): its presence makes the
+    /// Flight at altitude (docs/MODEL.md §9b): its presence makes the
     /// scenario 3D.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub altitude: Option<crate::air::AltitudeParams>,

@@ -100,7 +100,7 @@ impl Scenario {
         &self.description
     }
 
-    /// The third dimension (docs/MODEL.md §10), or none: a 2D scenario.
+    /// The third dimension (docs/MODEL.md §9b), or none: a 2D scenario.
     pub fn air(&self) -> Option<&crate::air::Air> {
         self.air.as_ref()
     }

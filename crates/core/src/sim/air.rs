@@ -1,4 +1,4 @@
-//! A 3D run's part of the simulation (docs/MODEL.md §10): every UAV's
+//! A 3D run's part of the simulation (docs/MODEL.md §9b): every UAV's
 //! height, the vertical field's targets at the step's start, the climb after
 //! the horizontal RK4 step, the 3D safety record, and the cameras' coverage.
 //! A 2D scenario has none of it, and its runs are the 2D model's, bit for bit.

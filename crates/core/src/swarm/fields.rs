@@ -263,7 +263,7 @@ pub fn swarm_fields(positions: &[DVec2], params: &FieldParams, out: &mut [Forces
 
 /// [`swarm_fields`] (or [`swarm_fields_grouped`], given each UAV's group
 /// and the groups' sizes) of UAVs flying at heights `alts` (docs/MODEL.md
-/// §10.2): the collision field from the 3D distance (its horizontal part),
+/// §9b.2): the collision field from the 3D distance (its horizontal part),
 /// the formation field in plan. With `alts` empty, the 2D fields.
 pub fn swarm_fields_at(
     positions: &[DVec2],

@@ -83,22 +83,29 @@ impl LocalFrame {
     }
 }
 
-/// A flown path: the UAV's id and its positions, `(t_s, x_m, y_m)` each.
-pub type Track = (usize, Vec<(f64, f64, f64)>);
+/// A flown path: the UAV's id and its positions, `(t_s, x_m, y_m, z_m)`
+/// each (the height above the datum in 3D, none in 2D).
+pub type Track = (usize, Vec<(f64, f64, f64, Option<f64>)>);
 
 /// The paths as GeoJSON text: a FeatureCollection of one LineString per
 /// UAV, positions `[longitude, latitude]` (degrees, 9 decimals: 0.1 mm),
-/// its properties the UAV's id and the time of each position (`t_s`).
-/// The 2D model has no altitude, so the positions hold none.
+/// its properties the UAV's id and the time of each position (`t_s`). In
+/// 3D each position has its height above the datum as its third
+/// coordinate (m, 3 decimals), as GeoJSON writes an altitude; in 2D none.
 pub fn tracks_geojson(frame: &LocalFrame, tracks: &[Track]) -> String {
     let features: Vec<serde_json::Value> = tracks
         .iter()
         .map(|(id, points)| {
             let coords: Vec<serde_json::Value> = points
                 .iter()
-                .map(|&(_, x, y)| {
+                .map(|&(_, x, y, z)| {
                     let (lon, lat) = frame.to_lon_lat(DVec2::new(x, y));
-                    serde_json::json!([round9(lon), round9(lat)])
+                    match z {
+                        Some(z) => {
+                            serde_json::json!([round9(lon), round9(lat), (z * 1e3).round() / 1e3])
+                        }
+                        None => serde_json::json!([round9(lon), round9(lat)]),
+                    }
                 })
                 .collect();
             let times: Vec<f64> = points.iter().map(|p| round9(p.0)).collect();

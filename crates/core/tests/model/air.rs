@@ -1,4 +1,4 @@
-//! Flight at altitude (docs/MODEL.md §10), end to end: the floor kept and
+//! Flight at altitude (docs/MODEL.md §9b), end to end: the floor kept and
 //! the ground never touched on `hills` and `city` at every speed the article
 //! flies, by the vertical field's climb (never faster than its limit: no
 //! clamp holds the floor); no collision on the new built-ins under the
