@@ -176,15 +176,36 @@ impl Simulation {
     }
 
     /// The swarm's state: an ``(N, 4)`` float64 array of v (m/s), θ (rad),
-    /// x, y (m), one row per flying UAV (a copy).
+    /// x, y (m), one row per flying UAV (a copy). A scenario at altitude
+    /// adds two columns: z (m above the datum) and its height above the
+    /// ground (m); :attr:`state_columns` names them.
     fn state<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let states = self.sim().states();
-        let flat: Vec<f64> = states
-            .iter()
-            .flat_map(|s| [s.v, s.theta, s.x, s.y])
-            .collect();
-        let arr = Array2::from_shape_vec((states.len(), 4), flat).unwrap_or_default();
+        let sim = self.sim();
+        let states = sim.states();
+        let alts = sim.alts();
+        let ground = sim.scenario().air().map(|a| &a.terrain);
+        let flat: Vec<f64> = match ground {
+            None => states.iter().flat_map(|s| [s.v, s.theta, s.x, s.y]).collect(),
+            Some(t) => states
+                .iter()
+                .zip(alts)
+                .flat_map(|(s, &z)| [s.v, s.theta, s.x, s.y, z, z - t.height_at(s.pos())])
+                .collect(),
+        };
+        let columns = self.state_columns().len();
+        let arr = Array2::from_shape_vec((states.len(), columns), flat).unwrap_or_default();
         PyArray2::from_owned_array(py, arr)
+    }
+
+    /// The names of :meth:`state`'s columns: ``("v", "theta", "x", "y")``,
+    /// and ``"z", "agl"`` after them at altitude.
+    #[getter]
+    fn state_columns(&self) -> Vec<&'static str> {
+        if self.sim().scenario().air().is_some() {
+            vec!["v", "theta", "x", "y", "z", "agl"]
+        } else {
+            vec!["v", "theta", "x", "y"]
+        }
     }
 
     /// The age map: a ``(ny, nx)`` float64 array of seconds since each cell

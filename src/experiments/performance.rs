@@ -27,12 +27,18 @@ pub enum Target {
     HundredThousandMemory,
     /// stress-100k's wall time per UAV-step over stress-10k's.
     CostRatio,
+    /// stress-10k lifted over hills (docs/MODEL.md §9b) with 1,000 UAVs on
+    /// one thread, UAV-steps per second.
+    HillsThousand,
+    /// That 3D row's wall time per UAV-step over the 2D row's ([`Target::Thousand`]).
+    AirCostRatio,
 }
 
 impl Target {
     /// The targets measured by stepping a stress scenario, in order.
-    pub const STRESS: [Target; 3] = [
+    pub const STRESS: [Target; 4] = [
         Target::Thousand,
+        Target::HillsThousand,
         Target::TenThousand,
         Target::HundredThousand,
     ];
@@ -42,6 +48,7 @@ impl Target {
     pub fn swarm(self) -> Option<(Result<Scenario, ScenarioError>, Option<usize>)> {
         match self {
             Target::Thousand => Some((stress(Some(1000)), Some(1))),
+            Target::HillsThousand => Some((stress_over_hills(1000), Some(1))),
             Target::TenThousand => Some((stress(None), None)),
             Target::HundredThousand => Some((
                 surveil_core::scenario::builtin::scenario("stress-100k"),
@@ -54,7 +61,7 @@ impl Target {
     /// The figure of a stress target's row.
     pub fn figure(self, row: &BenchRow) -> f64 {
         match self {
-            Target::Thousand => row.uav_steps_per_s(),
+            Target::Thousand | Target::HillsThousand => row.uav_steps_per_s(),
             _ => row.realtime(),
         }
     }
@@ -72,6 +79,10 @@ impl Target {
                 "stress-100k: peak resident memory of the process, built and stepped"
             }
             Target::CostRatio => "stress-100k's µs per UAV-step over stress-10k's",
+            Target::HillsThousand => {
+                "stress-10k over hills (3D: altitude, terrain, cameras) with 1,000 UAVs, 1 thread, coverage on"
+            }
+            Target::AirCostRatio => "that 3D row's µs per UAV-step over the 2D 1,000-UAV row's",
         }
     }
 
@@ -100,6 +111,12 @@ impl Target {
                 figure <= 1.5e9,
             ),
             Target::CostRatio => (format!("{figure:.2}×"), "≤ 1.5×", figure <= 1.5),
+            Target::HillsThousand => (
+                format!("{:.2} M UAV-steps/s", figure / 1e6),
+                "≥ 0.5 M UAV-steps/s",
+                figure >= 0.5e6,
+            ),
+            Target::AirCostRatio => (format!("{figure:.2}×"), "≤ 2.5×", figure <= 2.5),
         }
     }
 }
@@ -112,6 +129,20 @@ pub fn stress(uavs: Option<u32>) -> Result<Scenario, ScenarioError> {
         file.swarm.uavs = Some(n);
     }
     Scenario::from_file(&file, "stress-10k")
+}
+
+/// stress-10k with `uavs` UAVs lifted into 3D: the defaults of
+/// `[altitude]`, generated hills 60 m high on posts 50 m apart, and cameras
+/// of half-angle 45° (docs/MODEL.md §9b).
+pub fn stress_over_hills(uavs: u32) -> Result<Scenario, ScenarioError> {
+    let text = surveil_core::scenario::builtin::text("stress-10k").unwrap_or_default();
+    let lifted = format!(
+        "{text}\n[altitude]\n\n[terrain]\nrelief = \"hills\"\nheight_m = 60.0\npost_m = 50.0\n\n[camera]\nhalf_angle_deg = 45.0\n"
+    );
+    let mut file = crate::ScenarioFile::from_toml(&lifted, "stress-10k-hills")?;
+    file.name = "stress-10k-hills".into();
+    file.swarm.uavs = Some(uavs);
+    Scenario::from_file(&file, "stress-10k-hills")
 }
 
 /// This machine in one line: the processor, its cores, its memory (Linux;

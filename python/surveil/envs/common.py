@@ -266,7 +266,7 @@ def frame(sim: Simulation, px: int = 400, goals=None) -> np.ndarray:
         j = int(np.clip(y / h * H, 0, H - 1))
         img[max(j - r, 0) : j + r + 1, max(i - r, 0) : i + r + 1] = colour
 
-    for v, theta, x, y in sim.state():
+    for v, theta, x, y in sim.state()[:, :4]:
         dot(x, y, (255, 255, 255), 3)
     for gx, gy in [sim.goal] if goals is None else goals:
         dot(gx, gy, (230, 40, 40), 4)

@@ -45,15 +45,23 @@ pub struct Look {
     pub hidden: u32,
 }
 
+/// A run of seen cells of one grid row: row `j`, columns `i0..=i1`.
+pub type Run = (u32, u32, u32);
+
 impl View<'_> {
-    /// Appends to `seen` (ascending) the cells the camera at `p`, height
-    /// `z`, sees; the cells are the grid's, centres at `(i + ½) cell`.
+    /// Appends to `seen` (by row, then column) the runs of cells the camera
+    /// at `p`, height `z`, sees; the cells are the grid's, centres at
+    /// `(i + ½) cell`.
+    ///
+    /// When no building or wall stands near and the ray to the footprint's
+    /// rim clears the highest ground under it by the slope bound, every
+    /// cell is seen: the disk's rows, with no test per cell.
     pub fn look(
         &self,
         p: DVec2,
         z: f64,
         scratch: &mut FootprintScratch,
-        seen: &mut Vec<u32>,
+        seen: &mut Vec<Run>,
     ) -> Look {
         let air = self.air;
         let Some(cam) = air.camera else {
@@ -77,6 +85,8 @@ impl View<'_> {
                 .iter()
                 .filter_map(|&k| air.prism_of.get(k).copied().flatten()),
         );
+        let highest = air.terrain.max_over(p - DVec2::splat(r), p + DVec2::splat(r));
+        let open = scratch.prisms.is_empty() && z - highest - SIGHT_LIFT_M > air.slope * r;
         let inv = 1.0 / self.cell;
         let j0 = ((p.y - r) * inv - 0.5).ceil().max(0.0) as usize;
         let j1 = ((p.y + r) * inv - 0.5).floor().min(self.ny as f64 - 1.0);
@@ -93,21 +103,37 @@ impl View<'_> {
             let half = half2.sqrt();
             let i0 = ((p.x - half) * inv - 0.5).ceil().max(0.0) as usize;
             let i1 = ((p.x + half) * inv - 0.5).floor().min(self.nx as f64 - 1.0);
-            if i1 < 0.0 {
+            if i1 < 0.0 || (i1 as usize) < i0 {
                 continue;
             }
-            for i in i0..=i1 as usize {
+            let i1 = i1 as usize;
+            if open {
+                look.cells += (i1 - i0 + 1) as u32;
+                seen.push((j as u32, i0 as u32, i1 as u32));
+                continue;
+            }
+            let mut run: Option<(u32, u32)> = None;
+            for i in i0..=i1 {
                 let c = DVec2::new((i as f64 + 0.5) * self.cell, cy);
                 // Under a building: not a surface the coverage counts.
-                if scratch.prisms.iter().any(|&k| air.prisms[k].contains(c)) {
-                    continue;
+                let under = scratch.prisms.iter().any(|&k| air.prisms[k].contains(c));
+                let visible = !under && self.sees(eye, c, &scratch.prisms);
+                if !under {
+                    look.cells += 1;
+                    look.hidden += u32::from(!visible);
                 }
-                look.cells += 1;
-                if self.sees(eye, c, &scratch.prisms) {
-                    seen.push((j * self.nx + i) as u32);
-                } else {
-                    look.hidden += 1;
-                }
+                run = match (run, visible) {
+                    (Some((a, _)), true) => Some((a, i as u32)),
+                    (None, true) => Some((i as u32, i as u32)),
+                    (Some((a, b)), false) => {
+                        seen.push((j as u32, a, b));
+                        None
+                    }
+                    (None, false) => None,
+                };
+            }
+            if let Some((a, b)) = run {
+                seen.push((j as u32, a, b));
             }
         }
         look

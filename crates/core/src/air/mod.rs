@@ -9,7 +9,7 @@ mod reach;
 mod roofs;
 mod walls;
 
-pub use camera::{FootprintScratch, Look, View};
+pub use camera::{FootprintScratch, Look, Run, View};
 pub use params::{Altitude, AltitudeParams, Camera, CameraParams, TerrainParams};
 
 use crate::world::{Obstacle, Prism, Terrain};
@@ -77,6 +77,8 @@ pub struct Air {
     /// How many of the world's obstacles (the last ones) are the ground
     /// above the ceiling.
     pub walls: usize,
+    /// Whether any obstacle has a finite extent (a building or a volume).
+    pub volumes_given: bool,
 }
 
 impl Air {
@@ -120,6 +122,7 @@ impl Air {
         let over = altitude.max_alt - altitude.min_agl;
         let roofs = Roofs::new(obstacles, &volumes, over, &terrain, cell);
         let slope = slope(&terrain);
+        let volumes_given = volumes.iter().any(|v| v.top.is_finite());
         let (low, high) = (
             terrain.min_height(),
             terrain.max_height().max(roofs.highest()),
@@ -140,6 +143,7 @@ impl Air {
             reach_m,
             slope,
             walls: count,
+            volumes_given,
         })
     }
 

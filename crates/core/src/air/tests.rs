@@ -90,6 +90,18 @@ fn sampled_blocked(air: &Air, a: DVec3, b: DVec3, n: usize) -> bool {
     })
 }
 
+/// The cells of `runs` on a grid `nx` cells wide, ascending.
+fn cells(runs: &[Run], nx: usize) -> Vec<u32> {
+    let mut out: Vec<u32> = runs
+        .iter()
+        .flat_map(|&(j, i0, i1)| (i0..=i1).map(move |i| j * nx as u32 + i))
+        .collect();
+    let sorted = out.windows(2).all(|w| w[0] < w[1]);
+    assert!(sorted, "runs by row then column, apart");
+    out.dedup();
+    out
+}
+
 #[test]
 fn the_camera_sees_what_the_line_of_sight_sees_cell_by_cell() {
     let mut rng = ChaCha8Rng::seed_from_u64(21);
@@ -120,8 +132,9 @@ fn the_camera_sees_what_the_line_of_sight_sees_cell_by_cell() {
             let p = DVec2::new(rng.random_range(0.0..1000.0), rng.random_range(0.0..800.0));
             let z = air.terrain.height_at(p) + rng.random_range(5.0..120.0);
             let eye = p.extend(z);
-            let mut set = Vec::new();
-            let look = view.look(p, z, &mut scratch, &mut set);
+            let mut runs = Vec::new();
+            let look = view.look(p, z, &mut scratch, &mut runs);
+            let set = cells(&runs, nx);
             let r = footprint_radius(
                 z - air.terrain.height_at(p),
                 CAMERA.half_angle,
@@ -183,8 +196,9 @@ fn on_level_open_ground_the_footprint_is_the_disk_of_its_height_times_the_tangen
         (200.0, 90.0),
         (0.0, 0.0),
     ] {
-        let mut set = Vec::new();
-        let look = view.look(p, z, &mut FootprintScratch::default(), &mut set);
+        let mut runs = Vec::new();
+        let look = view.look(p, z, &mut FootprintScratch::default(), &mut runs);
+        let set = cells(&runs, 100);
         assert!((look.radius - r).abs() < 1e-9, "{z}: {}", look.radius);
         let disk = (0..100 * 80)
             .filter(|k| {

@@ -8,6 +8,7 @@
 //! result is the same bits for any number of bands in any order.
 
 use super::spans::DiskSpans;
+use crate::air::Run;
 use super::{BLOCKED, Cell};
 
 /// What a band's stamp changed in the grid's tallies.
@@ -59,16 +60,18 @@ impl Band<'_> {
         }
     }
 
-    /// The cameras' entries (cells of a `next` set not in the same slot's
-    /// `old` set, both ascending), then their exits: the whole grid is one
-    /// band.
-    pub(super) fn stamp_sets(&mut self, next: &[Vec<u32>], old: &[Vec<u32>], step: u32, prev: u32) {
+    /// The cameras' entries (cells of a `next` slot's runs not in the same
+    /// slot's `old` runs; each list by row, then column), then their exits:
+    /// the whole grid is one band. A row whose runs did not change is
+    /// skipped.
+    pub(super) fn stamp_runs(&mut self, next: &[Vec<Run>], old: &[Vec<Run>], step: u32, prev: u32) {
         let n = next.len().max(old.len());
+        let nx = self.nx as usize;
         for k in 0..n {
-            for_each_not_in(set(next, k), set(old, k), |c| self.enter(c as usize, step));
+            for_each_not_in(runs(next, k), runs(old, k), |j, i| self.enter(j * nx + i, step));
         }
         for k in 0..n {
-            for_each_not_in(set(old, k), set(next, k), |c| self.leave(c as usize, prev));
+            for_each_not_in(runs(old, k), runs(next, k), |j, i| self.leave(j * nx + i, prev));
         }
     }
 
@@ -111,20 +114,49 @@ impl Band<'_> {
     }
 }
 
-/// Calls `f` with every element of ascending `a` that is not in ascending `b`.
-fn for_each_not_in(a: &[u32], b: &[u32], mut f: impl FnMut(u32)) {
-    let mut j = 0;
-    for &x in a {
-        while j < b.len() && b[j] < x {
-            j += 1;
-        }
-        if j >= b.len() || b[j] != x {
-            f(x);
-        }
-    }
+/// Slot `k`'s runs, none past the end.
+fn runs(v: &[Vec<Run>], k: usize) -> &[Run] {
+    v.get(k).map_or(&[], Vec::as_slice)
 }
 
-/// Slot `k`'s set, empty past the end.
-fn set(v: &[Vec<u32>], k: usize) -> &[u32] {
-    v.get(k).map_or(&[], Vec::as_slice)
+/// Calls `f(j, i)` with every cell of the runs `a` that is not in the runs
+/// `b` (both by row, then column), row by row; a row with the same runs in
+/// both is skipped.
+fn for_each_not_in(a: &[Run], b: &[Run], mut f: impl FnMut(usize, usize)) {
+    let (mut x, mut y) = (0, 0);
+    while x < a.len() {
+        let j = a[x].0;
+        let xe = x + a[x..].iter().take_while(|r| r.0 == j).count();
+        while y < b.len() && b[y].0 < j {
+            y += 1;
+        }
+        let ye = y + b[y..].iter().take_while(|r| r.0 == j).count();
+        let (row_a, row_b) = (&a[x..xe], &b[y..ye]);
+        if let ([(_, a0, a1)], [(_, b0, b1)]) = (row_a, row_b) {
+            // One run in each (a footprint's row seen whole): the ends that moved.
+            let (a0, a1, b0, b1) = (*a0, *a1, *b0, *b1);
+            for i in a0..=a1.min(b0.saturating_sub(1)) {
+                if i < b0 {
+                    f(j as usize, i as usize);
+                }
+            }
+            for i in a0.max(b1 + 1)..=a1 {
+                f(j as usize, i as usize);
+            }
+        } else if row_a != row_b {
+            let mut m = 0;
+            for &(_, i0, i1) in row_a {
+                for i in i0..=i1 {
+                    while m < row_b.len() && row_b[m].2 < i {
+                        m += 1;
+                    }
+                    if m >= row_b.len() || row_b[m].1 > i {
+                        f(j as usize, i as usize);
+                    }
+                }
+            }
+        }
+        x = xe;
+        y = ye;
+    }
 }

@@ -15,6 +15,7 @@ pub use blocks::region_cells;
 pub mod spans;
 
 use crate::world::World;
+use crate::air::Run;
 use bands::{Band, Tally};
 use glam::DVec2;
 use spans::DiskSpans;
@@ -72,7 +73,7 @@ pub struct CoverageGrid {
     /// Each disk's cells at the last stamp, and the new ones being computed.
     disks: Vec<DiskSpans>,
     /// The cameras' sets of the last stamp ([`stamp_sets`](Self::stamp_sets)).
-    sets: Vec<Vec<u32>>,
+    sets: Vec<Vec<Run>>,
     next: Vec<DiskSpans>,
     /// Each band's list of gaps, kept between stamps.
     band_gaps: Vec<Vec<u32>>,
@@ -361,11 +362,11 @@ impl CoverageGrid {
     }
 
     /// Stamps the cells each camera saw at `step` (greater than the previous
-    /// stamp's): `sets[k]`, ascending, is slot k's, compared with slot k's
-    /// set of the previous stamp ([`stamp`](Self::stamp) for disks; a grid is
-    /// stamped one way or the other for a whole run). Hands back the
-    /// previous stamp's sets, to refill.
-    pub fn stamp_sets(&mut self, step: u32, sets: Vec<Vec<u32>>) -> Vec<Vec<u32>> {
+    /// stamp's): `sets[k]`, runs of cells by row then column, is slot k's,
+    /// compared with slot k's runs of the previous stamp ([`stamp`](Self::stamp)
+    /// for disks; a grid is stamped one way or the other for a whole run).
+    /// Hands back the previous stamp's runs, to refill.
+    pub fn stamp_sets(&mut self, step: u32, sets: Vec<Vec<Run>>) -> Vec<Vec<Run>> {
         debug_assert!(step > self.last_step);
         let prev_step = self.last_step;
         let old = std::mem::replace(&mut self.sets, sets);
@@ -382,7 +383,7 @@ impl CoverageGrid {
                 ..Tally::default()
             },
         };
-        band.stamp_sets(&self.sets, &old, step, prev_step);
+        band.stamp_runs(&self.sets, &old, step, prev_step);
         let tally = band.tally;
         gaps.clear();
         gaps.push(self.absorb(tally, step, prev_step));

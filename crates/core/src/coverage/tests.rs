@@ -388,3 +388,97 @@ fn block_stats_are_block_ages_and_the_never_seen_fractions_in_one_pass() {
         assert_eq!(unseen, want, "k {k}");
     }
 }
+
+/// The cells a camera at `p` sees on `g`: the disk of radius `r`, less the
+/// cells `hole` says, as runs by row then column.
+fn camera_runs(g: &CoverageGrid, p: DVec2, r: f64, hole: impl Fn(usize, usize) -> bool) -> Vec<crate::air::Run> {
+    let mut runs = Vec::new();
+    for j in 0..g.ny() {
+        let mut open: Option<(u32, u32)> = None;
+        for i in 0..g.nx() {
+            let c = DVec2::new((i as f64 + 0.5) * g.cell(), (j as f64 + 0.5) * g.cell());
+            let seen = c.distance(p) <= r && !hole(i, j);
+            open = match (open, seen) {
+                (Some((a, _)), true) => Some((a, i as u32)),
+                (None, true) => Some((i as u32, i as u32)),
+                (Some((a, b)), false) => {
+                    runs.push((j as u32, a, b));
+                    None
+                }
+                (None, false) => None,
+            };
+        }
+        if let Some((a, b)) = open {
+            runs.push((j as u32, a, b));
+        }
+    }
+    runs
+}
+
+#[test]
+fn the_cameras_runs_stamp_what_a_full_scan_finds() {
+    use rand::{Rng, SeedableRng};
+    let sq = Obstacle::new("sq", &[[400.0, 400.0], [600.0, 400.0], [600.0, 600.0], [400.0, 600.0]]).unwrap();
+    let w = world(vec![sq]);
+    let mut g = CoverageGrid::new(&w);
+    let n = g.nx() * g.ny();
+    let mut last_seen = vec![0u32; n];
+    let mut prev = vec![false; n];
+    let mut gaps = 0u64;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(12);
+    let mut pos: Vec<DVec2> = (0..6)
+        .map(|_| DVec2::new(rng.random_range(0.0..1000.0), rng.random_range(0.0..1000.0)))
+        .collect();
+    let mut spare = Vec::new();
+    for step in 1..=400u32 {
+        for p in pos.iter_mut() {
+            *p += DVec2::new(rng.random_range(-6.0..6.0), rng.random_range(-6.0..6.0));
+        }
+        // A camera lost now and then: the others move up a slot.
+        if step % 150 == 0 {
+            pos.remove(1);
+        }
+        // Holes that move: stripes hidden from each camera in turn.
+        let phase = step as usize % 7;
+        let mut sets = std::mem::take(&mut spare);
+        sets.clear();
+        let mut seen = vec![false; n];
+        for (k, &p) in pos.iter().enumerate() {
+            let r = 40.0 + 5.0 * ((step as usize + k) % 5) as f64;
+            let hole = |i: usize, j: usize| (i * 3 + j + k + phase) % 7 == 0;
+            let runs = camera_runs(&g, p, r, hole);
+            for &(j, i0, i1) in &runs {
+                for i in i0..=i1 {
+                    let idx = j as usize * g.nx() + i as usize;
+                    if !g.is_blocked(i as usize, j as usize) {
+                        seen[idx] = true;
+                    }
+                }
+            }
+            sets.push(runs);
+        }
+        spare = g.stamp_sets(step, sets);
+        for idx in 0..n {
+            if seen[idx] {
+                if !prev[idx] && last_seen[idx] > 0 {
+                    gaps += 1;
+                }
+                last_seen[idx] = step;
+            }
+        }
+        prev = seen;
+        assert_eq!(g.seen_now(), prev.iter().filter(|&&s| s).count(), "step {step}");
+        if step % 40 == 0 {
+            for idx in 0..n {
+                let (i, j) = (idx % g.nx(), idx / g.nx());
+                if g.is_blocked(i, j) {
+                    continue;
+                }
+                let want = if prev[idx] { 0 } else { step - last_seen[idx] };
+                assert_eq!(g.age_steps(idx), Some(want), "cell {idx} at step {step}");
+            }
+        }
+    }
+    assert_eq!(g.gap_count(), gaps);
+    assert!(gaps > 1000, "{gaps}");
+}

@@ -100,8 +100,11 @@ impl AirMonitor {
                 events.push(EventKind::TerrainContact { uav: i, agl });
             }
             self.touching[i] = touching;
-            index.near(p, CLEARANCE_REACH_M, &mut self.near);
             let mut surface = air.terrain.height_at(p);
+            self.near.clear();
+            if air.volumes_given {
+                index.near(p, CLEARANCE_REACH_M, &mut self.near);
+            }
             let mut now_inside = None;
             for &k in &self.near {
                 let v = air.volumes[k];

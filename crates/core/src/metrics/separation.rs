@@ -76,7 +76,14 @@ impl Separation {
         candidates: Option<(&[(u32, u32)], f64)>,
         events: &mut Vec<EventKind>,
     ) {
-        let lift = |a: usize, b: usize| crate::swarm::fields::lift2(alts, a, b);
+        let d3 = !alts.is_empty();
+        let lift = |a: usize, b: usize| {
+            if d3 {
+                crate::swarm::fields::lift2(alts, a, b)
+            } else {
+                0.0
+            }
+        };
         let n = positions.len();
         let d2c = self.collide_distance * self.collide_distance;
         let reach = self.near_miss_distance.max(self.collide_distance);
@@ -87,7 +94,10 @@ impl Separation {
             let mut min_d2 = f64::INFINITY;
             for a in 0..n {
                 for b in a + 1..n {
-                    let d2 = positions[a].distance_squared(positions[b]) + lift(a, b);
+                    let mut d2 = positions[a].distance_squared(positions[b]);
+                    if d3 {
+                        d2 += lift(a, b);
+                    }
                     min_d2 = min_d2.min(d2);
                     if d2 <= reach * reach {
                         self.pairs.push((a, b, d2));
@@ -101,13 +111,16 @@ impl Separation {
                 self.pairs.clear();
                 self.pairs.extend(list.iter().filter_map(|&(a, b)| {
                     let (a, b) = (a as usize, b as usize);
-                    let d2 = positions[a].distance_squared(positions[b]) + lift(a, b);
+                    let mut d2 = positions[a].distance_squared(positions[b]);
+                    if d3 {
+                        d2 += lift(a, b);
+                    }
                     (d2 <= r2).then_some((a, b, d2))
                 }));
             } else {
                 self.grid.rebuild(positions, reach);
                 self.grid.pairs_within(positions, reach, &mut self.pairs);
-                if !alts.is_empty() {
+                if d3 {
                     let r2 = reach * reach;
                     for p in &mut self.pairs {
                         p.2 += lift(p.0, p.1);

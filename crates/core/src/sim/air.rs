@@ -22,7 +22,7 @@ pub(super) struct AirState {
     /// Which obstacles the 2D clearance record watches: the standing ones
     /// without a height (the 3D record watches the others).
     pub(super) walls: Vec<bool>,
-    spare: Vec<Vec<u32>>,
+    spare: Vec<Vec<crate::air::Run>>,
     scratch: FootprintScratch,
 }
 

@@ -322,6 +322,25 @@ fn swarm_fields_within(
     same: impl Fn(usize, usize) -> bool,
     size: impl Fn(usize) -> usize,
 ) {
+    // One loop for each: the 2D one adds no height term at all.
+    if alts.is_empty() {
+        pair_sums::<false>(positions, alts, params, out, same, size);
+    } else {
+        pair_sums::<true>(positions, alts, params, out, same, size);
+    }
+}
+
+/// [`swarm_fields_within`]'s sums; with `D3`, the collision field's
+/// distance counts the heights `alts`.
+#[inline(always)]
+fn pair_sums<const D3: bool>(
+    positions: &[DVec2],
+    alts: &[f64],
+    params: &FieldParams,
+    out: &mut [Forces],
+    same: impl Fn(usize, usize) -> bool,
+    size: impl Fn(usize) -> usize,
+) {
     let n = positions.len();
     for f in out.iter_mut() {
         f.collision = DVec2::ZERO;
@@ -334,7 +353,7 @@ fn swarm_fields_within(
         for j in i + 1..n {
             let pj = positions[j];
             let d2 = pi.distance_squared(pj);
-            let d2c = d2 + lift2(alts, i, j);
+            let d2c = if D3 { d2 + lift2(alts, i, j) } else { d2 };
             if d2c < r_safe2 && d2c > 1e-18 {
                 let c = collision_pair(pi - pj, d2c, params);
                 out[i].collision += c;

@@ -86,6 +86,22 @@ pub fn collision_from_pairs(
     params: &FieldParams,
     out: &mut [Forces],
 ) {
+    if alts.is_empty() {
+        pair_collisions::<false>(positions, list, alts, params, out);
+    } else {
+        pair_collisions::<true>(positions, list, alts, params, out);
+    }
+}
+
+/// [`collision_from_pairs`]; with `D3`, the distance counts the heights `alts`.
+#[inline(always)]
+fn pair_collisions<const D3: bool>(
+    positions: &[DVec2],
+    list: &PairList,
+    alts: &[f64],
+    params: &FieldParams,
+    out: &mut [Forces],
+) {
     for f in out.iter_mut() {
         f.collision = DVec2::ZERO;
     }
@@ -93,7 +109,8 @@ pub fn collision_from_pairs(
     for &(a, b) in &list.pairs {
         let (a, b) = (a as usize, b as usize);
         let (pa, pb) = (positions[a], positions[b]);
-        let d2 = pa.distance_squared(pb) + super::fields::lift2(alts, a, b);
+        let d2 = pa.distance_squared(pb);
+        let d2 = if D3 { d2 + super::fields::lift2(alts, a, b) } else { d2 };
         if d2 < r_safe2 && d2 > 1e-18 {
             let c = collision_pair(pa - pb, d2, params);
             out[a].collision += c;

@@ -117,6 +117,21 @@ impl Terrain {
             .copied()
             .fold(f64::NEG_INFINITY, f64::max)
     }
+    /// The highest ground over the rectangle `[lo, hi]`: the highest post of
+    /// the cells of posts it meets (their bilinear ground is at most that;
+    /// past the posts, the edge's).
+    pub fn max_over(&self, lo: DVec2, hi: DVec2) -> f64 {
+        let (i0, j0, _, _) = self.locate(lo);
+        let (i1, j1, _, _) = self.locate(hi);
+        let mut most = f64::NEG_INFINITY;
+        for j in j0..=j1 + 1 {
+            for i in i0..=i1 + 1 {
+                most = most.max(self.post(i, j));
+            }
+        }
+        most
+    }
+
     /// The height of post `(i, j)`.
     pub fn post(&self, i: usize, j: usize) -> f64 {
         self.heights[j * self.nx + i]

@@ -179,12 +179,16 @@ fn targets(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
         }
         measured.push((target, target.figure(&row)));
         cost.push(row.us_per_uav_step());
+        if target == Target::HillsThousand {
+            // The same 1,000-UAV swarm in 3D against 2D, both on one thread.
+            measured.push((Target::AirCostRatio, cost[1] / cost[0]));
+        }
         if target == Target::HundredThousand {
             if let Some(rss) = bench::peak_rss() {
                 measured.push((Target::HundredThousandMemory, rss as f64));
             }
             // The 10,000- and the 100,000-UAV rows, both on every core.
-            measured.push((Target::CostRatio, cost[2] / cost[1]));
+            measured.push((Target::CostRatio, cost[3] / cost[2]));
         }
     }
     Ok(Some(report::targets_section(&measured, args.seconds)))
