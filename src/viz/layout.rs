@@ -56,7 +56,8 @@ impl Paths {
 /// groups logs `world/groups/K` (LineStrips2D, group K's region) and
 /// `metrics/groups/K/coverage` (Scalars, at each heatmap), and draws each
 /// group's goal and target side in `world/goal`; `compare` adds `summary`
-/// (TextDocument) at the top.
+/// (TextDocument) at the top; a scenario at altitude adds [`ENTITIES_3D`]
+/// (and `world3d/buildings`, Mesh3D, where it has buildings or walls).
 pub const ENTITIES: &[(&str, &str)] = &[
     ("world", "Transform3D"),
     ("world/roi", "LineStrips2D"),
@@ -84,6 +85,28 @@ pub const ENTITIES: &[(&str, &str)] = &[
     ("metrics/separation_m", "Scalars"),
     ("metrics/clearance_m", "Scalars"),
     ("events", "TextLog"),
+];
+
+/// What a scenario at altitude (docs/MODEL.md §9b) adds to [`ENTITIES`], under
+/// the same root: the 3D view's space (z up, metres), the ground as a mesh
+/// (its colours logged at t = 0, hill-shade, and at every heatmap, the age
+/// map), the buildings and walls, the UAVs at their heights, their trails
+/// and full paths, each camera's footprint on the ground and its cone's
+/// edges, and the force arrows at the UAVs' heights (the 2D view's, with
+/// the same leave-outs for large swarms).
+pub const ENTITIES_3D: &[(&str, &str)] = &[
+    ("world3d", "ViewCoordinates"),
+    ("world3d/terrain", "Mesh3D"),
+    ("world3d/uavs", "Points3D"),
+    ("world3d/paths", "LineStrips3D"),
+    ("world3d/paths/full", "LineStrips3D"),
+    ("world3d/footprints", "LineStrips3D"),
+    ("world3d/cones", "LineStrips3D"),
+    ("world3d/forces/goal", "Arrows3D"),
+    ("world3d/forces/obstacle", "Arrows3D"),
+    ("world3d/forces/collision", "Arrows3D"),
+    ("world3d/forces/formation", "Arrows3D"),
+    ("world3d/forces/total", "Arrows3D"),
 ];
 
 /// The time window of the plots: the whole run, or (live) the newest data.

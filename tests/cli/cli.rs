@@ -350,7 +350,30 @@ fn the_architecture_documents_the_contracts_the_binary_keeps() {
     // is there (`groups` only with [[groups]]; the rest are names in the text).
     let m: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();
-    let keys: Vec<&String> = m.as_object().unwrap().keys().collect();
+    let mut keys: Vec<&String> = m.as_object().unwrap().keys().collect();
+    // A run at altitude adds its keys (and has every 2D one).
+    common::surveil(
+        &dir,
+        &[
+            "run",
+            "paper-two-obstacles-3d",
+            "--duration",
+            "30",
+            "--no-viz",
+            "-q",
+            "--metrics",
+            "m3.json",
+        ],
+    );
+    let m3: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("m3.json")).unwrap()).unwrap();
+    let keys3: Vec<&String> = m3.as_object().unwrap().keys().collect();
+    assert!(
+        keys.iter().all(|k| keys3.contains(k)),
+        "a 3D run has every 2D key"
+    );
+    assert_eq!(keys3.len(), keys.len() + 4, "and four of its own");
+    keys = keys3;
     let doc = documented("### 5.1");
     for k in &keys {
         assert!(

@@ -696,3 +696,33 @@ fn groups_are_outlined_and_their_coverage_plotted() {
             .any(|k| k.starts_with("world/groups"))
     );
 }
+
+#[test]
+fn a_run_at_altitude_adds_its_3d_view_and_a_2d_run_does_not() {
+    let sc = common::scenario("hills", |f| f.duration_s = 120.0);
+    let (_, msgs) = record(&sc, VizOptions::default(), 1);
+    let inv = inventory(msgs);
+    check_layout(&inv);
+    for (path, archetype) in surveil::viz::layout::ENTITIES_3D {
+        let (archetypes, _) = inv
+            .get(*path)
+            .unwrap_or_else(|| panic!("{path} was not logged; got {:?}", inv.keys()));
+        assert!(
+            archetypes.iter().any(|a| a == archetype),
+            "{path}: {archetypes:?}"
+        );
+    }
+    assert!(inv["world3d/buildings"].0.contains(&"Mesh3D".to_string()));
+    for path in [
+        "world3d/uavs",
+        "world3d/paths",
+        "world3d/footprints",
+        "world3d/forces/total",
+    ] {
+        assert_eq!(inv[path].1, 61, "{path}: a frame every 2 s and the last");
+    }
+    // The ground's colours: the hill-shade at t = 0, then each heatmap (0, 30, 60, 90, 120 s).
+    assert_eq!(inv["world3d/terrain"].1, 6);
+    let (_, flat) = record(&short_run(), VizOptions::default(), 1);
+    assert!(inventory(flat).keys().all(|p| !p.starts_with("world3d")));
+}

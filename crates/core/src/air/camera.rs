@@ -85,7 +85,9 @@ impl View<'_> {
                 .iter()
                 .filter_map(|&k| air.prism_of.get(k).copied().flatten()),
         );
-        let highest = air.terrain.max_over(p - DVec2::splat(r), p + DVec2::splat(r));
+        let highest = air
+            .terrain
+            .max_over(p - DVec2::splat(r), p + DVec2::splat(r));
         let open = scratch.prisms.is_empty() && z - highest - SIGHT_LIFT_M > air.slope * r;
         let inv = 1.0 / self.cell;
         let j0 = ((p.y - r) * inv - 0.5).ceil().max(0.0) as usize;

@@ -8,8 +8,8 @@
 //! result is the same bits for any number of bands in any order.
 
 use super::spans::DiskSpans;
-use crate::air::Run;
 use super::{BLOCKED, Cell};
+use crate::air::Run;
 
 /// What a band's stamp changed in the grid's tallies.
 #[derive(Debug, Default)]
@@ -68,10 +68,14 @@ impl Band<'_> {
         let n = next.len().max(old.len());
         let nx = self.nx as usize;
         for k in 0..n {
-            for_each_not_in(runs(next, k), runs(old, k), |j, i| self.enter(j * nx + i, step));
+            for_each_not_in(runs(next, k), runs(old, k), |j, i| {
+                self.enter(j * nx + i, step)
+            });
         }
         for k in 0..n {
-            for_each_not_in(runs(old, k), runs(next, k), |j, i| self.leave(j * nx + i, prev));
+            for_each_not_in(runs(old, k), runs(next, k), |j, i| {
+                self.leave(j * nx + i, prev)
+            });
         }
     }
 

@@ -14,8 +14,8 @@ mod blocks;
 pub use blocks::region_cells;
 pub mod spans;
 
-use crate::world::World;
 use crate::air::Run;
+use crate::world::World;
 use bands::{Band, Tally};
 use glam::DVec2;
 use spans::DiskSpans;

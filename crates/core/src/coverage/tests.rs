@@ -391,7 +391,12 @@ fn block_stats_are_block_ages_and_the_never_seen_fractions_in_one_pass() {
 
 /// The cells a camera at `p` sees on `g`: the disk of radius `r`, less the
 /// cells `hole` says, as runs by row then column.
-fn camera_runs(g: &CoverageGrid, p: DVec2, r: f64, hole: impl Fn(usize, usize) -> bool) -> Vec<crate::air::Run> {
+fn camera_runs(
+    g: &CoverageGrid,
+    p: DVec2,
+    r: f64,
+    hole: impl Fn(usize, usize) -> bool,
+) -> Vec<crate::air::Run> {
     let mut runs = Vec::new();
     for j in 0..g.ny() {
         let mut open: Option<(u32, u32)> = None;
@@ -418,7 +423,16 @@ fn camera_runs(g: &CoverageGrid, p: DVec2, r: f64, hole: impl Fn(usize, usize) -
 #[test]
 fn the_cameras_runs_stamp_what_a_full_scan_finds() {
     use rand::{Rng, SeedableRng};
-    let sq = Obstacle::new("sq", &[[400.0, 400.0], [600.0, 400.0], [600.0, 600.0], [400.0, 600.0]]).unwrap();
+    let sq = Obstacle::new(
+        "sq",
+        &[
+            [400.0, 400.0],
+            [600.0, 400.0],
+            [600.0, 600.0],
+            [400.0, 600.0],
+        ],
+    )
+    .unwrap();
     let w = world(vec![sq]);
     let mut g = CoverageGrid::new(&w);
     let n = g.nx() * g.ny();
@@ -467,7 +481,11 @@ fn the_cameras_runs_stamp_what_a_full_scan_finds() {
             }
         }
         prev = seen;
-        assert_eq!(g.seen_now(), prev.iter().filter(|&&s| s).count(), "step {step}");
+        assert_eq!(
+            g.seen_now(),
+            prev.iter().filter(|&&s| s).count(),
+            "step {step}"
+        );
         if step % 40 == 0 {
             for idx in 0..n {
                 let (i, j) = (idx % g.nx(), idx / g.nx());

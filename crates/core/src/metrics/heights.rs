@@ -13,6 +13,49 @@ use glam::DVec2;
 /// looked for, m: beyond, it does not lower the record.
 pub const CLEARANCE_REACH_M: f64 = 200.0;
 
+/// The least 3D clearance of a UAV at `p`, height `z`, from the obstacles
+/// with a finite extent within [`CLEARANCE_REACH_M`] (∞ with none; only
+/// those with `active[k]`, all when empty): the plan distance outside the
+/// outline and the height gap combined, the height gap above or below it,
+/// the (negative) plan depth inside it. `each(k, d, gap)` sees every such
+/// obstacle's signed plan distance and height gap.
+#[allow(clippy::too_many_arguments)]
+pub fn volume_clearance(
+    air: &Air,
+    obstacles: &[Obstacle],
+    index: &ObstacleIndex,
+    active: &[bool],
+    p: DVec2,
+    z: f64,
+    near: &mut Vec<usize>,
+    mut each: impl FnMut(usize, f64, f64),
+) -> f64 {
+    near.clear();
+    if !air.volumes_given {
+        return f64::INFINITY;
+    }
+    index.near(p, CLEARANCE_REACH_M, near);
+    let mut least = f64::INFINITY;
+    for &k in near.iter() {
+        let v = air.volumes[k];
+        if !v.top.is_finite() || !active.get(k).copied().unwrap_or(true) {
+            continue;
+        }
+        let d = obstacles[k].signed_distance(p);
+        let gap = v.vertical_gap(z);
+        let clearance = if d > 0.0 {
+            d.hypot(gap)
+        } else if gap > 0.0 {
+            gap
+        } else {
+            d
+        };
+        least = least.min(clearance);
+        each(k, d, gap);
+    }
+    least
+}
+
 /// The running 3D record of a run.
 #[derive(Debug, Clone)]
 pub struct AirMonitor {
@@ -101,36 +144,28 @@ impl AirMonitor {
             }
             self.touching[i] = touching;
             let mut surface = air.terrain.height_at(p);
-            self.near.clear();
-            if air.volumes_given {
-                index.near(p, CLEARANCE_REACH_M, &mut self.near);
-            }
             let mut now_inside = None;
-            for &k in &self.near {
-                let v = air.volumes[k];
-                if !v.top.is_finite() || !active.get(k).copied().unwrap_or(true) {
-                    continue;
-                }
-                let o = &obstacles[k];
-                let d = o.signed_distance(p);
-                let gap = v.vertical_gap(z);
-                let clearance = if d > 0.0 {
-                    d.hypot(gap)
-                } else if gap > 0.0 {
-                    gap
-                } else {
-                    d
-                };
-                self.min_clearance = self.min_clearance.min(clearance);
-                if d <= 0.0 {
-                    if v.is_building() {
-                        surface = surface.max(v.top);
+            let clearance = volume_clearance(
+                air,
+                obstacles,
+                index,
+                active,
+                p,
+                z,
+                &mut self.near,
+                |k, d, gap| {
+                    let v = air.volumes[k];
+                    if d <= 0.0 {
+                        if v.is_building() {
+                            surface = surface.max(v.top);
+                        }
+                        if gap == 0.0 && now_inside.is_none() {
+                            now_inside = Some(k);
+                        }
                     }
-                    if gap == 0.0 && now_inside.is_none() {
-                        now_inside = Some(k);
-                    }
-                }
-            }
+                },
+            );
+            self.min_clearance = self.min_clearance.min(clearance);
             self.min_surface = self.min_surface.min(z - surface);
             if let Some(k) = now_inside
                 && self.inside[i].is_none()

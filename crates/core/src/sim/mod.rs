@@ -425,16 +425,42 @@ impl Simulation {
             })
     }
 
+    /// The least clearance of the swarm now: from the walls in plan; in 3D
+    /// from the obstacles with a height too, in 3D (docs/MODEL.md §9b.4).
     fn clearance_now(&self) -> f64 {
         let watched = self.air.as_ref().map_or(&self.model.active, |a| &a.walls);
-        self.model
+        let walls = self
+            .model
             .states
             .iter()
             .map(|s| {
                 self.index
                     .clearance(&self.sc.world.obstacles, watched, s.pos())
             })
-            .fold(f64::INFINITY, f64::min)
+            .fold(f64::INFINITY, f64::min);
+        let (Some(air), Some(st)) = (&self.sc.air, &self.air) else {
+            return walls;
+        };
+        let mut near = Vec::new();
+        let volumes = self
+            .model
+            .states
+            .iter()
+            .zip(&st.alts)
+            .map(|(s, &z)| {
+                crate::metrics::heights::volume_clearance(
+                    air,
+                    &self.sc.world.obstacles,
+                    &self.index,
+                    &self.model.active,
+                    s.pos(),
+                    z,
+                    &mut near,
+                    |_, _, _| {},
+                )
+            })
+            .fold(f64::INFINITY, f64::min);
+        walls.min(volumes)
     }
 
     fn sample(&self) -> TimeSample {

@@ -110,7 +110,11 @@ fn pair_collisions<const D3: bool>(
         let (a, b) = (a as usize, b as usize);
         let (pa, pb) = (positions[a], positions[b]);
         let d2 = pa.distance_squared(pb);
-        let d2 = if D3 { d2 + super::fields::lift2(alts, a, b) } else { d2 };
+        let d2 = if D3 {
+            d2 + super::fields::lift2(alts, a, b)
+        } else {
+            d2
+        };
         if d2 < r_safe2 && d2 > 1e-18 {
             let c = collision_pair(pa - pb, d2, params);
             out[a].collision += c;
