@@ -459,7 +459,7 @@ fn the_cameras_runs_stamp_what_a_full_scan_finds() {
         let mut seen = vec![false; n];
         for (k, &p) in pos.iter().enumerate() {
             let r = 40.0 + 5.0 * ((step as usize + k) % 5) as f64;
-            let hole = |i: usize, j: usize| (i * 3 + j + k + phase) % 7 == 0;
+            let hole = |i: usize, j: usize| (i * 3 + j + k + phase).is_multiple_of(7);
             let runs = camera_runs(&g, p, r, hole);
             for &(j, i0, i1) in &runs {
                 for i in i0..=i1 {
