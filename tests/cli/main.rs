@@ -1,6 +1,7 @@
 //! The command line and the viewer edge, by capability: one test crate that
 //! drives the built binary and the Rerun logging.
 
+mod altitude;
 mod bad_input;
 mod bounded;
 mod calibrate;
