@@ -16,9 +16,9 @@ use surveil_core::scenario::Scenario;
 use surveil_core::sim::{Frame, GridSnapshot};
 
 /// Most vertices of the ground mesh along a side.
-const MESH_SIDE: usize = 160;
+const MESH_SIDE: usize = 100;
 /// Points of a footprint's outline.
-const RING: usize = 32;
+const RING: usize = 24;
 /// How far above the ground a footprint is drawn, m.
 const LIFT: f32 = 1.0;
 
