@@ -176,7 +176,17 @@ impl Logger {
             &rerun::LineStrips2D::new(fixed.iter().map(|&k| closed(&self.scene.obstacles[k])))
                 .with_colors([colors::OBSTACLE])
                 .with_radii([rerun::Radius::new_ui_points(2.0)])
-                .with_labels(fixed.iter().map(|&k| self.scene.obstacle_names[k].clone()))
+                .with_labels(fixed.iter().map(|&k| {
+                    // The ground above the ceiling is many walls: one label would do, none is clearer.
+                    let ground = sc
+                        .air()
+                        .is_some_and(|a| k >= sc.world().obstacles.len() - a.walls);
+                    if ground {
+                        String::new()
+                    } else {
+                        self.scene.obstacle_names[k].clone()
+                    }
+                }))
                 .with_draw_order(20.0),
         )?;
         let cell = (sc.world().cell * self.scene.block as f64) as f32;
