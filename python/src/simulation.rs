@@ -185,7 +185,10 @@ impl Simulation {
         let alts = sim.alts();
         let ground = sim.scenario().air().map(|a| &a.terrain);
         let flat: Vec<f64> = match ground {
-            None => states.iter().flat_map(|s| [s.v, s.theta, s.x, s.y]).collect(),
+            None => states
+                .iter()
+                .flat_map(|s| [s.v, s.theta, s.x, s.y])
+                .collect(),
             Some(t) => states
                 .iter()
                 .zip(alts)

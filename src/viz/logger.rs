@@ -292,7 +292,12 @@ impl Logger {
                 p.at("world/sensing/disks"),
                 &rerun::Ellipses2D::from_centers_and_half_sizes(
                     pos.iter().copied(),
-                    [[self.scene.rc, self.scene.rc]],
+                    // A camera's footprint at its height (3D), else the disk of Rc.
+                    if f.footprints.is_empty() {
+                        vec![[self.scene.rc, self.scene.rc]]
+                    } else {
+                        f.footprints.iter().map(|&r| [r as f32, r as f32]).collect()
+                    },
                 )
                 .with_colors(uav_colors.iter().map(|c| [c[0], c[1], c[2], 160]))
                 .with_line_radii([rerun::Radius::new_ui_points(0.75)])
