@@ -19,6 +19,18 @@ fn json(dir: &Path, name: &str) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(dir.join(name)).unwrap()).unwrap()
 }
 
+/// The local frame an exported paths file names in its `surveil` member.
+fn frame_of(g: &serde_json::Value) -> LocalFrame {
+    let header = &g["surveil"];
+    let at = header["centre_at_m"].as_array().unwrap();
+    LocalFrame::new(
+        header["centre_lon_deg"].as_f64().unwrap(),
+        header["centre_lat_deg"].as_f64().unwrap(),
+        glam::DVec2::new(at[0].as_f64().unwrap(), at[1].as_f64().unwrap()),
+    )
+    .unwrap()
+}
+
 /// Flies `city.toml` in `dir` headless, its paths exported to `p.geojson`,
 /// with the `extra` flags.
 fn fly_city(dir: &Path, extra: &[&str]) {
@@ -51,14 +63,7 @@ fn a_city_from_geojson_is_flown_and_its_paths_exported_in_longitude_and_latitude
     fly_city(&d, &["--metrics", "m.json"]);
     assert_eq!(json(&d, "m.json")["collisions"], 0);
     let g = json(&d, "p.geojson");
-    let header = &g["surveil"];
-    let at = header["centre_at_m"].as_array().unwrap();
-    let frame = LocalFrame::new(
-        header["centre_lon_deg"].as_f64().unwrap(),
-        header["centre_lat_deg"].as_f64().unwrap(),
-        glam::DVec2::new(at[0].as_f64().unwrap(), at[1].as_f64().unwrap()),
-    )
-    .unwrap();
+    let frame = frame_of(&g);
     let features = g["features"].as_array().unwrap();
     assert_eq!(features.len(), 6, "a LineString per UAV");
     // The scenario as the binary read it: its starts, in metres.
@@ -206,14 +211,7 @@ fn a_city_flown_at_altitude_takes_its_heights_and_exports_them() {
     let tops: Vec<f64> = air.volumes.iter().take(3).map(|v| v.top).collect();
     assert_eq!(tops, [60.0, 6.0, 6.0], "on level ground");
     let g = json(&d, "p.geojson");
-    let header = &g["surveil"];
-    let at = header["centre_at_m"].as_array().unwrap();
-    let frame = LocalFrame::new(
-        header["centre_lon_deg"].as_f64().unwrap(),
-        header["centre_lat_deg"].as_f64().unwrap(),
-        glam::DVec2::new(at[0].as_f64().unwrap(), at[1].as_f64().unwrap()),
-    )
-    .unwrap();
+    let frame = frame_of(&g);
     for (k, f) in g["features"].as_array().unwrap().iter().enumerate() {
         let coords = f["geometry"]["coordinates"].as_array().unwrap();
         for c in coords {

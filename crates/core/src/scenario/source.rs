@@ -144,6 +144,22 @@ pub fn profile(name: &str, files: Files<'_>) -> Result<Profile, SourceError> {
     })
 }
 
+/// The file `rel` beside the scenario file `name` (by `files`): its path,
+/// and its text or why it cannot be read.
+fn beside(name: &str, rel: &str, files: Files<'_>) -> (String, Result<String, String>) {
+    let dir = std::path::Path::new(name)
+        .parent()
+        .unwrap_or(std::path::Path::new(""));
+    let path = dir.join(rel).to_string_lossy().into_owned();
+    let text = match files(&path) {
+        None => Err("no such file".to_string()),
+        Some(bytes) => {
+            bytes.and_then(|b| String::from_utf8(b).map_err(|_| "not UTF-8 text".into()))
+        }
+    };
+    (path, text)
+}
+
 /// Reads the `[place]` GeoJSON of the scenario file `name` (relative to
 /// it, by `files`) into the file itself: the ROI's size, the buildings as
 /// obstacles (after the file's own), the frame's centre; `geojson` is then
@@ -155,19 +171,13 @@ fn read_place(file: &mut ScenarioFile, name: &str, files: Files<'_>) -> Result<(
     let Some(rel) = place.geojson.take() else {
         return Ok(());
     };
-    let dir = std::path::Path::new(name)
-        .parent()
-        .unwrap_or(std::path::Path::new(""));
-    let path = dir.join(&rel).to_string_lossy().into_owned();
+    let (path, text) = beside(name, &rel, files);
     let fail = |why: String| SourceError::Place {
         name: name.into(),
         path: path.clone(),
         why,
     };
-    let bytes = files(&path)
-        .ok_or_else(|| fail("no such file".into()))?
-        .map_err(&fail)?;
-    let text = String::from_utf8(bytes).map_err(|_| fail("not UTF-8 text".into()))?;
+    let text = text.map_err(&fail)?;
     let found = super::place::read_geojson(&text, place.margin_m).map_err(|e| fail(e.0))?;
     let (lon, lat) = found.frame.centre();
     place.centre_lon_deg = Some(lon);
@@ -204,19 +214,13 @@ fn read_dem(file: &mut ScenarioFile, name: &str, files: Files<'_>) -> Result<(),
     let Some(rel) = terrain.dem.clone() else {
         return Ok(());
     };
-    let dir = std::path::Path::new(name)
-        .parent()
-        .unwrap_or(std::path::Path::new(""));
-    let path = dir.join(&rel).to_string_lossy().into_owned();
+    let (path, text) = beside(name, &rel, files);
     let fail = |why: String| SourceError::Dem {
         name: name.into(),
         path: path.clone(),
         why,
     };
-    let bytes = files(&path)
-        .ok_or_else(|| fail("no such file".into()))?
-        .map_err(&fail)?;
-    let text = String::from_utf8(bytes).map_err(|_| fail("not UTF-8 text".into()))?;
+    let text = text.map_err(&fail)?;
     let grid = crate::world::dem::read_esri_ascii(&text).map_err(|e| fail(e.to_string()))?;
     terrain.grid = Some(grid);
     Ok(())
