@@ -11,10 +11,10 @@
 
 mod bands;
 mod blocks;
+mod cameras;
 pub use blocks::region_cells;
 pub mod spans;
 
-use crate::air::Run;
 use crate::world::World;
 use bands::{Band, Tally};
 use glam::DVec2;
@@ -73,7 +73,7 @@ pub struct CoverageGrid {
     /// Each disk's cells at the last stamp, and the new ones being computed.
     disks: Vec<DiskSpans>,
     /// The cameras' sets of the last stamp ([`stamp_sets`](Self::stamp_sets)).
-    sets: Vec<Vec<Run>>,
+    sets: Vec<Vec<crate::air::Run>>,
     next: Vec<DiskSpans>,
     /// Each band's list of gaps, kept between stamps.
     band_gaps: Vec<Vec<u32>>,
@@ -359,41 +359,6 @@ impl CoverageGrid {
             let list = self.absorb(t, step, prev_step);
             gaps.push(list);
         }
-    }
-
-    /// Stamps the cells each camera saw at `step` (greater than the previous
-    /// stamp's): `sets[k]`, runs of cells by row then column, is slot k's,
-    /// compared with slot k's runs of the previous stamp ([`stamp`](Self::stamp)
-    /// for disks; a grid is stamped one way or the other for a whole run).
-    /// Hands back the previous stamp's runs, to refill.
-    pub fn stamp_sets(&mut self, step: u32, sets: Vec<Vec<Run>>) -> Vec<Vec<Run>> {
-        debug_assert!(step > self.last_step);
-        let prev_step = self.last_step;
-        let old = std::mem::replace(&mut self.sets, sets);
-        let mut gaps = std::mem::take(&mut self.band_gaps);
-        let mut tally_gaps = gaps.pop().unwrap_or_default();
-        tally_gaps.clear();
-        let mut band = Band {
-            row0: 0,
-            rows: self.ny as i64,
-            nx: self.nx as i64,
-            cells: &mut self.cells,
-            tally: Tally {
-                gaps: tally_gaps,
-                ..Tally::default()
-            },
-        };
-        band.stamp_runs(&self.sets, &old, step, prev_step);
-        let tally = band.tally;
-        gaps.clear();
-        gaps.push(self.absorb(tally, step, prev_step));
-        self.band_gaps = gaps;
-        self.last_step = step;
-        while self.seen_from < step && self.outside_by_seen.front().is_none_or(|&n| n == 0) {
-            self.outside_by_seen.pop_front();
-            self.seen_from += 1;
-        }
-        old
     }
 
     /// Cells seen in the last stamped step.

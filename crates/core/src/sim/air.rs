@@ -119,6 +119,32 @@ impl Simulation {
         );
     }
 
+    /// The swarm's least 3D clearance from the obstacles with a height now
+    /// (∞ in 2D, or with none within reach).
+    pub(super) fn volume_clearance_now(&self) -> f64 {
+        let (Some(air), Some(st)) = (&self.sc.air, &self.air) else {
+            return f64::INFINITY;
+        };
+        let mut near = Vec::new();
+        self.model
+            .states
+            .iter()
+            .zip(&st.alts)
+            .map(|(s, &z)| {
+                crate::metrics::heights::volume_clearance(
+                    air,
+                    &self.sc.world.obstacles,
+                    &self.index,
+                    &self.model.active,
+                    s.pos(),
+                    z,
+                    &mut near,
+                    |_, _, _| {},
+                )
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// Stamps what every camera sees into the grid (3D with a `[camera]`);
     /// false when the 2D disks are to be stamped instead.
     pub(super) fn stamp_cameras(&mut self) -> bool {

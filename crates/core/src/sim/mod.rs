@@ -438,29 +438,7 @@ impl Simulation {
                     .clearance(&self.sc.world.obstacles, watched, s.pos())
             })
             .fold(f64::INFINITY, f64::min);
-        let (Some(air), Some(st)) = (&self.sc.air, &self.air) else {
-            return walls;
-        };
-        let mut near = Vec::new();
-        let volumes = self
-            .model
-            .states
-            .iter()
-            .zip(&st.alts)
-            .map(|(s, &z)| {
-                crate::metrics::heights::volume_clearance(
-                    air,
-                    &self.sc.world.obstacles,
-                    &self.index,
-                    &self.model.active,
-                    s.pos(),
-                    z,
-                    &mut near,
-                    |_, _, _| {},
-                )
-            })
-            .fold(f64::INFINITY, f64::min);
-        walls.min(volumes)
+        walls.min(self.volume_clearance_now())
     }
 
     fn sample(&self) -> TimeSample {
