@@ -81,9 +81,20 @@ impl Prism {
         {
             return false;
         }
-        // Where the segment's plan crosses the outline's edges; between two
-        // neighbouring crossings it is wholly in or wholly out.
-        let mut cuts = vec![0.0, 1.0];
+        // The part of the segment between the floor and the top: t in (t0, t1).
+        let dz = b.z - a.z;
+        let (t0, t1) = if dz == 0.0 {
+            (0.0, 1.0)
+        } else {
+            let (u, v) = ((self.floor - a.z) / dz, (self.top - a.z) / dz);
+            (u.min(v).max(0.0), u.max(v).min(1.0))
+        };
+        if t0 >= t1 {
+            return false;
+        }
+        // Between two crossings of the outline the plan is wholly in or out:
+        // a crossing inside (t0, t1) enters the outline there; with none, the
+        // part is one piece, in or out as its middle is.
         let n = self.outline.len();
         for k in 0..n {
             let (p, q) = (self.outline[k], self.outline[(k + 1) % n]);
@@ -94,18 +105,11 @@ impl Prism {
             }
             let t = (p - pa).perp_dot(e) / den;
             let s = (p - pa).perp_dot(d) / den;
-            if (0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&s) {
-                cuts.push(t);
+            if t > t0 && t < t1 && (0.0..1.0).contains(&s) {
+                return true;
             }
         }
-        cuts.sort_by(f64::total_cmp);
-        cuts.windows(2).filter(|w| w[1] > w[0]).any(|w| {
-            let (t0, t1) = (w[0], w[1]);
-            let (z0, z1) = (a.z + (b.z - a.z) * t0, a.z + (b.z - a.z) * t1);
-            self.contains(pa + d * (0.5 * (t0 + t1)))
-                && z0.min(z1) < self.top
-                && z0.max(z1) > self.floor
-        })
+        self.contains(pa + d * (0.5 * (t0 + t1)))
     }
 }
 
