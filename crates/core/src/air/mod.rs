@@ -13,7 +13,7 @@ pub use camera::{FootprintScratch, Look, Run, View};
 pub use params::{Altitude, AltitudeParams, Camera, CameraParams, TerrainParams};
 
 use crate::world::{Obstacle, Prism, Terrain};
-use glam::{DVec2, DVec3};
+use glam::DVec2;
 use reach::Reach;
 use roofs::Roofs;
 
@@ -209,12 +209,6 @@ impl Air {
     /// surface, under the ceiling.
     pub fn start_height(&self, p: DVec2) -> f64 {
         (self.surface_at(p) + self.altitude.cruise_agl).min(self.altitude.max_alt)
-    }
-
-    /// The 3D point of a UAV.
-    #[inline]
-    pub fn eye(p: DVec2, z: f64) -> DVec3 {
-        p.extend(z)
     }
 }
 

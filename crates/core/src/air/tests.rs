@@ -2,6 +2,7 @@ use super::*;
 use crate::air::params::Altitude;
 use crate::world::relief::{Relief, generate};
 use crate::world::{ObstacleIndex, Roi, Scene, footprint_radius};
+use glam::DVec3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 

@@ -12,7 +12,7 @@ impl CoverageGrid {
     /// compared with slot k's runs of the previous stamp ([`stamp`](Self::stamp)
     /// for disks; a grid is stamped one way or the other for a whole run).
     /// Hands back the previous stamp's runs, to refill.
-    pub fn stamp_sets(&mut self, step: u32, sets: Vec<Vec<Run>>) -> Vec<Vec<Run>> {
+    pub fn stamp_runs(&mut self, step: u32, sets: Vec<Vec<Run>>) -> Vec<Vec<Run>> {
         debug_assert!(step > self.last_step);
         let prev_step = self.last_step;
         let old = std::mem::replace(&mut self.sets, sets);

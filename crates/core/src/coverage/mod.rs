@@ -72,7 +72,7 @@ pub struct CoverageGrid {
     gap_count: u64,
     /// Each disk's cells at the last stamp, and the new ones being computed.
     disks: Vec<DiskSpans>,
-    /// The cameras' sets of the last stamp ([`stamp_sets`](Self::stamp_sets)).
+    /// The cameras' runs of the last stamp ([`stamp_runs`](Self::stamp_runs)).
     sets: Vec<Vec<crate::air::Run>>,
     next: Vec<DiskSpans>,
     /// Each band's list of gaps, kept between stamps.

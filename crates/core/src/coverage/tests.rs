@@ -471,7 +471,7 @@ fn the_cameras_runs_stamp_what_a_full_scan_finds() {
             }
             sets.push(runs);
         }
-        spare = g.stamp_sets(step, sets);
+        spare = g.stamp_runs(step, sets);
         for idx in 0..n {
             if seen[idx] {
                 if !prev[idx] && last_seen[idx] > 0 {

@@ -135,7 +135,8 @@ impl AirMonitor {
         events: &mut Vec<EventKind>,
     ) {
         for (i, (&p, &z)) in positions.iter().zip(alts).enumerate() {
-            let agl = z - air.terrain.height_at(p);
+            let ground = air.terrain.height_at(p);
+            let agl = z - ground;
             self.min_agl = self.min_agl.min(agl);
             let touching = agl <= 0.0;
             if touching && !self.touching[i] {
@@ -143,7 +144,7 @@ impl AirMonitor {
                 events.push(EventKind::TerrainContact { uav: i, agl });
             }
             self.touching[i] = touching;
-            let mut surface = air.terrain.height_at(p);
+            let mut surface = ground;
             let mut now_inside = None;
             let clearance = volume_clearance(
                 air,

@@ -175,7 +175,7 @@ impl Simulation {
             st.monitor.observe_look(look.cells, look.hidden);
         }
         let step = u32::try_from(self.model.step).unwrap_or(u32::MAX - 1);
-        st.spare = grid.stamp_sets(step, sets);
+        st.spare = grid.stamp_runs(step, sets);
         true
     }
 }

@@ -46,10 +46,6 @@ impl Prism {
     pub fn floor(&self) -> f64 {
         self.floor
     }
-    /// Its outline in plan.
-    pub fn outline(&self) -> &[DVec2] {
-        &self.outline
-    }
 
     /// Whether `p` (in plan) lies inside the outline (even–odd rule).
     pub fn contains(&self, p: DVec2) -> bool {
