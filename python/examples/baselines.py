@@ -1,5 +1,6 @@
 """The baselines of ``surveil/Schedule-v0``: random actions, the article's
-schemes (to-and-fro, quarter, composite), age-seeking, and a policy learned
+schemes (to-and-fro, quarter, composite), age-seeking, the planned patterns
+(loop, lawnmower: docs/MODEL.md §4d), and a policy learned
 here with numpy alone (the cross-entropy method over the weights of three
 features), each flown from the same drawn starts on held-out seeds, on both
 of the article's layouts, under the default profile. Writes the section
@@ -8,7 +9,9 @@ of the article's layouts, under the default profile. Writes the section
     python python/examples/baselines.py --markdown docs/LEARNING.md [--seeds 10]
 
 Each cell is mean ± sd over the held-out seeds of the run's time-averaged
-mean age (s), final coverage, and 95th-percentile revisit gap (s). A scheme
+mean age (s), its ratio to the least any strategy could reach on the
+distances flown (docs/MODEL.md §9c), final coverage, and 95th-percentile
+revisit gap (s). A scheme
 flies the scenario the env drew for that seed (its starts and run seed),
 under the scheme instead of the agent.
 """
@@ -29,9 +32,10 @@ from surveil import SIDES
 from surveil.envs.schedule import ScheduleEnv
 
 LAYOUTS = ("paper-two-obstacles", "paper-five-obstacles")
-SCHEMES = ("to-and-fro", "quarter", "composite", "age-seeking")
+SCHEMES = ("to-and-fro", "quarter", "composite", "age-seeking", "loop", "lawnmower")
 METRICS = (
     ("age_mean_time_avg_s", "time-averaged mean age (s)", "{:.0f}"),
+    ("age_vs_bound", "mean age / bound", "{:.2f}"),
     ("coverage_final", "coverage", "{:.3f}"),
     ("revisit_gap_p95_s", "p95 revisit gap (s)", "{:.0f}"),
 )

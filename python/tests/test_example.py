@@ -34,7 +34,8 @@ class ExampleTests(unittest.TestCase):
     def test_the_baselines_tables_are_printed(self):
         out = self.example("baselines.py", "--seeds", "2", "--train-seeds", "1", "--iterations", "1", "--population", "2")
         self.assertEqual(out.count("### paper-"), 2)
-        for policy in ("random", "to-and-fro", "quarter", "composite", "age-seeking", "learned (features, CEM)"):
+        for policy in ("random", "to-and-fro", "quarter", "composite", "age-seeking", "loop", "lawnmower",
+                       "learned (features, CEM)"):
             self.assertEqual(out.count(f"| {policy} |"), 2, policy)
 
     @unittest.skipIf(importlib.util.find_spec("stable_baselines3") is None, "stable-baselines3 is not installed")

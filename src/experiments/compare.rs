@@ -65,8 +65,8 @@ pub fn blueprint(sc: &Scenario, schemes: &[Scheme], live: bool) -> Node {
 pub fn summary_table(sc: &Scenario, rows: &[Summary]) -> String {
     let mut s = format!(
         "# {} · {} UAVs · {:.0} s · seed {}\n\n\
-         | scheme | coverage | time to 90 % | mean sensed area | mean age | collisions | incursions | 90° / 180° turns per UAV |\n\
-         |---|---:|---:|---:|---:|---:|---:|---:|\n",
+         | scheme | coverage | time to 90 % | mean sensed area | mean age | mean age / bound | collisions | incursions | 90° / 180° turns per UAV |\n\
+         |---|---:|---:|---:|---:|---:|---:|---:|---:|\n",
         sc.name(),
         sc.uavs(),
         sc.duration(),
@@ -75,7 +75,7 @@ pub fn summary_table(sc: &Scenario, rows: &[Summary]) -> String {
     for r in rows {
         let mean = |v: &[u32]| v.iter().map(|&x| f64::from(x)).sum::<f64>() / v.len().max(1) as f64;
         s += &format!(
-            "| {} | {:.1} % | {} | {:.0} m² | {:.0} s | {} | {} | {:.1} / {:.1} |\n",
+            "| {} | {:.1} % | {} | {:.0} m² | {:.0} s | {} | {} | {} | {:.1} / {:.1} |\n",
             r.run.scheme,
             100.0 * r.cover.coverage_final,
             r.cover
@@ -83,6 +83,10 @@ pub fn summary_table(sc: &Scenario, rows: &[Summary]) -> String {
                 .map_or("never".into(), |t| format!("{t:.0} s")),
             r.cover.sensed_area_mean_m2,
             r.cover.age_mean_time_avg_s,
+            r.cover.age_vs_bound.map_or("—".into(), |x| format!(
+                "{x:.2}× of {:.0} s",
+                r.cover.age_bound_s
+            )),
             r.safety.collisions,
             r.safety.incursions,
             mean(&r.turns.turns_90_per_uav),

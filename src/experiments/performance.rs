@@ -32,6 +32,11 @@ pub enum Target {
     HillsThousand,
     /// That 3D row's wall time per UAV-step over the 2D row's ([`Target::Thousand`]).
     AirCostRatio,
+    /// Laying the planned patterns (docs/MODEL.md §4d) of a paper layout,
+    /// the slowest of loop and lawnmower on both, seconds.
+    PlanPaper,
+    /// Laying stress-10k's hundred groups as lawnmowers, seconds.
+    PlanStress,
 }
 
 impl Target {
@@ -83,6 +88,10 @@ impl Target {
                 "stress-10k over hills (3D: altitude, terrain, cameras) with 1,000 UAVs, 1 thread, coverage on"
             }
             Target::AirCostRatio => "that 3D row's µs per UAV-step over the 2D 1,000-UAV row's",
+            Target::PlanPaper => {
+                "laying a paper layout's plan (loop or lawnmower, both layouts, the slowest)"
+            }
+            Target::PlanStress => "laying stress-10k's 100 groups as lawnmowers (10,000 strips)",
         }
     }
 
@@ -117,8 +126,24 @@ impl Target {
                 figure >= 0.5e6,
             ),
             Target::AirCostRatio => (format!("{figure:.2}×"), "≤ 2.5×", figure <= 2.5),
+            Target::PlanPaper => (format!("{:.1} ms", figure * 1e3), "≤ 50 ms", figure <= 0.05),
+            Target::PlanStress => (format!("{figure:.2} s"), "≤ 2 s", figure <= 2.0),
         }
     }
+}
+
+/// The slowest time to lay the plan of each of `scenarios`, seconds.
+pub fn plan_time(scenarios: &[Scenario]) -> f64 {
+    scenarios
+        .iter()
+        .map(|sc| {
+            let started = std::time::Instant::now();
+            let plan = surveil_core::sim::plan(sc);
+            let t = started.elapsed().as_secs_f64();
+            drop(plan);
+            t
+        })
+        .fold(0.0, f64::max)
 }
 
 /// stress-10k, with `uavs` UAVs where given.

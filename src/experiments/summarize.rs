@@ -23,11 +23,15 @@ pub const GROUP_KEYS: [&str; 7] = [
 ];
 
 /// The metrics of the table: key, heading.
-pub const METRICS: [(&str, &str); 8] = [
+pub const METRICS: [(&str, &str); 12] = [
     ("coverage_final", "coverage"),
     ("time_to_90_s", "time to 90 % (s)"),
     ("sensed_area_mean_m2", "sensed area (m²)"),
     ("age_mean_time_avg_s", "mean age (s)"),
+    ("age_bound_s", "mean age bound (s)"),
+    ("age_vs_bound", "mean age / bound"),
+    ("unseen_max_s", "longest unseen (s)"),
+    ("revisit_gap_vs_bound", "longest unseen / bound"),
     ("min_separation_m", "min separation (m)"),
     ("min_clearance_m", "min clearance (m)"),
     ("collisions", "collisions"),

@@ -37,6 +37,8 @@ pub fn scheme(s: Scheme) -> Rgba {
         Scheme::Composite => [40, 160, 70, 255],
         Scheme::CellBased => [220, 150, 20, 255],
         Scheme::AgeSeeking => [150, 70, 180, 255],
+        Scheme::Loop => [230, 90, 160, 255],
+        Scheme::Lawnmower => [120, 90, 40, 255],
         Scheme::External => [20, 170, 170, 255],
     }
 }
@@ -63,6 +65,10 @@ pub const INCIDENT: Rgba = [235, 80, 235, 255];
 pub const NO_FLY: Rgba = [255, 120, 30, 255];
 /// Obstacles' outlines.
 pub const OBSTACLE: Rgba = [230, 50, 50, 255];
+/// A loop's planned path (docs/MODEL.md §4d), shared by its UAVs.
+pub const PLAN: Rgba = [235, 235, 235, 150];
+/// The least mean age any strategy could have (docs/MODEL.md §9c), under the mean age.
+pub const BOUND: Rgba = [170, 170, 170, 255];
 /// Obstacles currently sensed.
 pub const SENSED: Rgba = [255, 160, 0, 255];
 /// The ROI's outline.

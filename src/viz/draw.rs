@@ -101,6 +101,15 @@ impl Logger {
 
     /// The goal (or, `per_uav`, each UAV's own on the target side) and the side.
     pub(super) fn log_goal(&mut self, f: &Frame, per_uav: bool) -> Result<(), VizError> {
+        if f.plan.is_some() && !f.targets.is_empty() {
+            // A plan's goals: each UAV's point a look-ahead along its path.
+            let points = rerun::Points2D::new(f.targets.iter().map(|&g| to_point(g)))
+                .with_colors(f.ids.iter().map(|&id| colors::uav(id)))
+                .with_radii([rerun::Radius::new_ui_points(3.0)]);
+            self.rec
+                .log(self.p.at("world/goal"), &points.with_draw_order(50.0))?;
+            return Ok(());
+        }
         if !f.group_goals.is_empty() {
             return self.log_group_goals(f);
         }
@@ -192,6 +201,7 @@ impl Logger {
             ("metrics/coverage", f.coverage),
             ("metrics/sensed_area_m2", f.sensed_area),
             ("metrics/age_mean_s", f.age_mean),
+            ("metrics/age_bound_s", f.age_bound),
             ("metrics/separation_m", f.separation),
             ("metrics/clearance_m", f.clearance),
         ];

@@ -55,7 +55,10 @@ impl Paths {
 /// the sensing disks too, and says so in `events` at t = 0; a scenario with
 /// groups logs `world/groups/K` (LineStrips2D, group K's region) and
 /// `metrics/groups/K/coverage` (Scalars, at each heatmap), and draws each
-/// group's goal and target side in `world/goal`; `compare` adds `summary`
+/// group's goal and target side in `world/goal`; a planned scheme (`loop`,
+/// `lawnmower`, docs/MODEL.md §4d) logs `world/plan` (LineStrips2D, each
+/// path flown now) and `world/plan/strips` (LineStrips2D, the lawnmower's
+/// strips), again when a loss or a join lays the plan again; `compare` adds `summary`
 /// (TextDocument) at the top; a scenario at altitude adds [`ENTITIES_3D`]
 /// (and `world3d/buildings`, Mesh3D, where it has buildings or walls).
 pub const ENTITIES: &[(&str, &str)] = &[
@@ -82,6 +85,7 @@ pub const ENTITIES: &[(&str, &str)] = &[
     ("metrics/coverage", "Scalars"),
     ("metrics/sensed_area_m2", "Scalars"),
     ("metrics/age_mean_s", "Scalars"),
+    ("metrics/age_bound_s", "Scalars"),
     ("metrics/separation_m", "Scalars"),
     ("metrics/clearance_m", "Scalars"),
     ("events", "TextLog"),
@@ -135,10 +139,12 @@ fn plots(p: &Paths, window: Window) -> Vec<Node> {
             "Mean age (s)",
             vec![
                 p.at("metrics/age_mean_s"),
+                p.at("metrics/age_bound_s"),
                 p.at("metrics/incidents/age_mean_s/**"),
             ],
             window,
-        ),
+        )
+        .with_legend(Corner2D::RightTop),
         Node::time_series(
             "Separation & clearance (m)",
             vec![p.at("metrics/separation_m"), p.at("metrics/clearance_m")],

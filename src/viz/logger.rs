@@ -15,10 +15,11 @@ use surveil_core::swarm::sensing::ObstacleSensing;
 use surveil_core::world::{Roi, Side};
 
 /// The metric series: path under the root, and name.
-const SERIES: [(&str, &str); 5] = [
+const SERIES: [(&str, &str); 6] = [
     ("metrics/coverage", "coverage (fraction)"),
     ("metrics/sensed_area_m2", "real-time sensed area (m²)"),
     ("metrics/age_mean_s", "mean cell age (s)"),
+    ("metrics/age_bound_s", "least mean age, any strategy (s)"),
     ("metrics/separation_m", "min separation (m)"),
     ("metrics/clearance_m", "min obstacle clearance (m)"),
 ];
@@ -81,6 +82,8 @@ pub(super) struct Drawn {
     pub(super) lost: Vec<(usize, [f32; 2], f64)>,
     /// Incidents marked on the plots so far.
     pub(super) incidents: usize,
+    /// The version of the plan last drawn (docs/MODEL.md §4d).
+    pub(super) plan_version: Option<u64>,
 }
 
 impl Logger {
@@ -205,7 +208,14 @@ impl Logger {
         );
         rec.log_static(p.at("world/forces"), &rerun::TextDocument::new(doc))?;
         for (path, name) in SERIES {
-            rec.log_static(p.at(path), &rerun::SeriesLines::new().with_names([name]))?;
+            let line = rerun::SeriesLines::new().with_names([name]);
+            // The bound drawn apart from the age it bounds: thin and grey.
+            let line = if path == "metrics/age_bound_s" {
+                line.with_colors([colors::BOUND]).with_widths([1.0])
+            } else {
+                line
+            };
+            rec.log_static(p.at(path), &line)?;
         }
         if self.opts.focus.is_some() {
             super::focus::log_static(rec, p)?;
@@ -329,6 +339,7 @@ impl Logger {
             self.log_forces(&pos, &f.forces)?;
         }
         self.log_goal(f, per_uav)?;
+        self.log_plan(f)?;
         if !f.targets.is_empty() && !self.sampling.large && !per_uav {
             // The cell-based planner: each UAV's target cell centre, in its colour.
             self.rec.log(

@@ -16,6 +16,7 @@ pub mod heatmap;
 pub mod layout;
 pub mod logger;
 pub mod options;
+mod plan;
 pub mod serve;
 pub mod stream;
 pub mod trails;

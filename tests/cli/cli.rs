@@ -37,6 +37,8 @@ fn run_no_viz_writes_metrics_json_and_timeseries_csv() {
         "turns per UAV",
         "min separation",
         "collisions",
+        "mean age (time avg) / bound",
+        "longest unseen / bound",
     ] {
         assert!(stdout.contains(row), "summary lacks {row}: {stdout}");
     }
@@ -58,6 +60,11 @@ fn run_no_viz_writes_metrics_json_and_timeseries_csv() {
         "age_max_s",
         "revisit_gap_max_s",
         "revisit_gap_p95_s",
+        "unseen_max_s",
+        "age_bound_s",
+        "age_vs_bound",
+        "revisit_gap_bound_s",
+        "revisit_gap_vs_bound",
         "turns_90_per_uav",
         "turns_180_per_uav",
         "min_separation_m",
@@ -88,7 +95,7 @@ fn run_no_viz_writes_metrics_json_and_timeseries_csv() {
     let mut lines = csv.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "t_s,coverage,sensed_area_m2,age_mean_s,age_max_s,min_separation_m,min_clearance_m"
+        "t_s,coverage,sensed_area_m2,age_mean_s,age_max_s,min_separation_m,min_clearance_m,age_bound_s"
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
@@ -100,6 +107,15 @@ fn run_no_viz_writes_metrics_json_and_timeseries_csv() {
         rows.windows(2).all(|w| w[1][1] >= w[0][1]),
         "coverage never falls"
     );
+    // The bound (docs/MODEL.md §9c): under the mean age at every row, and
+    // the JSON's ratio is the mean age over it.
+    assert!(rows.iter().all(|r| r[7] > 0.0 && r[7] <= r[3]), "{rows:?}");
+    let (age, bound) = (
+        m["age_mean_time_avg_s"].as_f64().unwrap(),
+        m["age_bound_s"].as_f64().unwrap(),
+    );
+    assert!(bound > 0.0 && age >= bound, "{age} vs {bound}");
+    assert_eq!(m["age_vs_bound"].as_f64().unwrap(), age / bound);
     assert!(
         !dir.join("surveil.rrd").exists(),
         "--no-viz writes no recording"

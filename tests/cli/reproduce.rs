@@ -165,9 +165,19 @@ fn beyond_the_article(dir: &std::path::Path, report: &str) {
             .skip(1)
             .map(|l| l.split(',').map(str::to_string).collect())
             .collect();
-        assert_eq!(rows.len(), 2 * 2 * 3, "{csv}");
+        assert_eq!(rows.len(), 2 * 2 * 4, "{csv}");
         let mean = |cell: &str| -> f64 { cell.split(" ± ").next().unwrap().parse().unwrap() };
-        for (metric, lower_wins) in [("mean age (s)", true), ("coverage", false)] {
+        // No scheme's mean age is under the bound (docs/MODEL.md §9c).
+        for r in rows.iter().filter(|r| r[2] == "mean age / bound") {
+            for cell in &r[3..] {
+                assert!(mean(cell) >= 1.0, "{r:?}");
+            }
+        }
+        for (metric, lower_wins) in [
+            ("mean age (s)", true),
+            ("mean age / bound", true),
+            ("coverage", false),
+        ] {
             let wins = rows
                 .iter()
                 .filter(|r| r[2] == metric)

@@ -270,3 +270,73 @@ fn the_sbatch_script_flies_the_shards_and_merge_and_summarize_read_them() {
     let png = std::fs::read(dir.join("plots/coverage_final-vs-speed_mps.png")).unwrap();
     assert!(png.starts_with(b"\x89PNG") && png.len() > 10_000);
 }
+
+#[test]
+fn the_leaderboard_reads_a_sweeps_shards_merged() {
+    // Two shards of a small grid, merged, read by the leaderboard: the same
+    // table as the leaderboard flying the grid itself.
+    let dir = common::tmp("leaderboard-shards");
+    let grid = "scenarios = [\"paper-two-obstacles\"]\nschemes = [\"composite\", \"loop\"]\n\
+                uavs = [3]\nseeds = [1, 2]\nduration = 600.0\n";
+    std::fs::write(dir.join("grid.toml"), grid).unwrap();
+    for k in ["1/2", "2/2"] {
+        let out = format!("s{}.jsonl", &k[..1]);
+        let args = [
+            "sweep",
+            "--grid",
+            "grid.toml",
+            "--shard",
+            k,
+            "-q",
+            "--out",
+            &out,
+        ];
+        assert!(common::output(&dir, &args).status.success());
+    }
+    let args = [
+        "merge",
+        "s1.jsonl",
+        "s2.jsonl",
+        "--out",
+        "all.jsonl",
+        "--grid",
+        "grid.toml",
+    ];
+    assert!(common::output(&dir, &args).status.success());
+    let out = common::output(&dir, &["leaderboard", "all.jsonl", "--out", "read", "-q"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let flown = common::output(
+        &dir,
+        &["leaderboard", "--grid", "grid.toml", "--out", "flown", "-q"],
+    );
+    assert!(
+        flown.status.success(),
+        "{}",
+        String::from_utf8_lossy(&flown.stderr)
+    );
+    let table = |d: &str| {
+        let text = std::fs::read_to_string(dir.join(d).join("BENCHMARK.md")).unwrap();
+        // Everything after the heading and the line that says how the runs came.
+        text.lines().skip(3).collect::<Vec<_>>().join("\n")
+    };
+    let read = table("read");
+    assert_eq!(read, table("flown"));
+    assert!(
+        read.contains("| loop | paper-two-obstacles | 3 | 70 | 2 |"),
+        "{read}"
+    );
+    assert!(
+        read.contains("| composite | paper-two-obstacles | 3 | 70 | 2 |"),
+        "{read}"
+    );
+    let head = std::fs::read_to_string(dir.join("read/BENCHMARK.md")).unwrap();
+    assert!(
+        head.contains("4 runs;") && head.contains("0 run(s) with a mean age under its bound"),
+        "{head}"
+    );
+    assert!(dir.join("read/leaderboard.png").exists() && dir.join("read/leaderboard.csv").exists());
+}

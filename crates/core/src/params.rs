@@ -7,5 +7,6 @@ pub use crate::scenario::starts::StartLayout;
 pub use crate::swarm::cell_based::CellParams;
 pub use crate::swarm::dynamics::DynamicsParams;
 pub use crate::swarm::fields::{FieldParams, FormationLaw, MAX_REACH};
+pub use crate::swarm::pattern::PatternParams;
 pub use crate::swarm::schedule::{FirstTarget, GoalRule, Intervals, ScheduleParams};
 pub use crate::swarm::sensing::{ObstacleSensing, SensingParams};

@@ -61,7 +61,7 @@ pub fn non_negative(key: &str, v: f64) -> Result<f64, Invalid> {
 }
 
 /// `v`, if `lo < v ≤ hi`.
-pub fn in_range(key: &str, v: f64, lo: f64, hi: f64) -> Result<f64, Invalid> {
+pub fn in_open_closed(key: &str, v: f64, lo: f64, hi: f64) -> Result<f64, Invalid> {
     finite(key, v)?;
     if v > lo && v <= hi {
         Ok(v)
@@ -74,7 +74,7 @@ pub fn in_range(key: &str, v: f64, lo: f64, hi: f64) -> Result<f64, Invalid> {
 }
 
 /// `v`, if `lo ≤ v ≤ hi`.
-pub fn within(key: &str, v: f64, lo: f64, hi: f64) -> Result<f64, Invalid> {
+pub fn in_closed(key: &str, v: f64, lo: f64, hi: f64) -> Result<f64, Invalid> {
     finite(key, v)?;
     if (lo..=hi).contains(&v) {
         Ok(v)
@@ -131,8 +131,11 @@ mod tests {
             "must be a finite number, got NaN"
         );
         assert!(non_negative("a", 0.0).is_ok() && non_negative("a", -1.0).is_err());
-        assert!(in_range("a", 1.0, 0.0, 1.0).is_ok() && in_range("a", 0.0, 0.0, 1.0).is_err());
-        assert!(within("a", 0.0, 0.0, 1.0).is_ok() && within("a", 1.5, 0.0, 1.0).is_err());
+        assert!(
+            in_open_closed("a", 1.0, 0.0, 1.0).is_ok()
+                && in_open_closed("a", 0.0, 0.0, 1.0).is_err()
+        );
+        assert!(in_closed("a", 0.0, 0.0, 1.0).is_ok() && in_closed("a", 1.5, 0.0, 1.0).is_err());
         assert_eq!(whole_steps("a", 0.3, 0.1), Ok(3));
         assert_eq!(
             whole_steps("a", 0.25, 0.1).unwrap_err().why,

@@ -62,6 +62,7 @@ fn main() {
         Command::Calibrate(args) => calibrate::calibrate(&args, &stop),
         Command::Merge(args) => merge::merge(&args),
         Command::Summarize(args) => summarize::summarize(&args),
+        Command::Leaderboard(args) => leaderboard::leaderboard(&args, &stop),
         Command::Scenarios { dump } => scenarios::scenarios(dump.as_deref()),
         Command::Validate { files } => validate::validate(&files),
     };

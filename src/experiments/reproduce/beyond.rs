@@ -20,12 +20,18 @@ struct Metric {
     digits: usize,
 }
 
-const METRICS: [Metric; 3] = [
+const METRICS: [Metric; 4] = [
     Metric {
         name: "mean age (s)",
         get: |s| s.cover.age_mean_time_avg_s,
         less_is_better: true,
         digits: 0,
+    },
+    Metric {
+        name: "mean age / bound",
+        get: |s| s.cover.age_vs_bound.unwrap_or(f64::NAN),
+        less_is_better: true,
+        digits: 2,
     },
     Metric {
         name: "revisit gap p95 (s)",
@@ -51,7 +57,7 @@ pub(super) fn section(dir: &Path, name: &str, r: &Results) -> Result<String, Rep
     let mut head = vec!["layout", "UAVs", "metric"];
     head.extend(schemes.iter().map(|s| s.name()));
     let mut table = Table::new(&head);
-    let mut wins = [0usize; 3];
+    let mut wins = [0usize; METRICS.len()];
     let mut cases = 0;
     let (mut collisions, mut flown) = (0, 0);
     for (layout, label) in LAYOUTS {
@@ -107,5 +113,7 @@ pub(super) const INTRO: &str = "## Beyond the article: age-seeking\n\n\
     at its target side, or the leg lasted τ_tf) the swarm goes to the side, other than the one it \
     flew to, whose band of the age map (a quarter of the ROI deep) is oldest, at the oldest third \
     of it. Both layouts, 3 and 6 UAVs, Rc 70 m, the profile's speed; the article's schemes are \
-    their Figure 8 runs. Mean age: the time average of the map's mean age. Its runs are not part \
+    their Figure 8 runs. Mean age: the time average of the map's mean age; over the bound: \
+    its ratio to the least mean age any strategy could reach on the paths flown \
+    (docs/MODEL.md §9c). Its runs are not part \
     of the claims above (the safety claim counts the article's schemes only).\n\n";

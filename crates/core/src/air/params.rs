@@ -1,7 +1,7 @@
 //! The 3D sections of a scenario file as written (docs/MODEL.md §9b):
 //! `[altitude]`, `[camera]` and `[terrain]`, each with its `validate()`.
 
-use crate::rules::{Invalid, in_range, non_negative, positive};
+use crate::rules::{Invalid, in_open_closed, non_negative, positive};
 use crate::world::relief::Relief;
 
 /// `[altitude]`: the band the UAVs fly in and how fast they climb
@@ -98,9 +98,9 @@ impl AltitudeParams {
                 format!("the ceiling {max_alt} m is below the floor min_agl_m = {min_agl} m"),
             ));
         }
-        in_range("max_alt_m", max_alt, 0.0, 20_000.0)?;
+        in_open_closed("max_alt_m", max_alt, 0.0, 20_000.0)?;
         let max_climb = match self.max_climb_mps {
-            Some(c) => in_range("max_climb_mps", positive("max_climb_mps", c)?, 0.0, v_c)?,
+            Some(c) => in_open_closed("max_climb_mps", positive("max_climb_mps", c)?, 0.0, v_c)?,
             None => CLIMB_FRACTION * v_c,
         };
         let gain = positive("gain_per_s", self.gain_per_s)?;
@@ -115,7 +115,7 @@ impl AltitudeParams {
             ));
         }
         let lookahead = match self.lookahead_s {
-            Some(t) => Some(in_range(
+            Some(t) => Some(in_open_closed(
                 "lookahead_s",
                 non_negative("lookahead_s", t)?,
                 0.0,
@@ -182,7 +182,7 @@ impl CameraParams {
                 format!("{rc_max} m is smaller than a coverage cell ({cell} m)"),
             ));
         }
-        in_range("rc_max_m", rc_max, 0.0, max_reach)?;
+        in_open_closed("rc_max_m", rc_max, 0.0, max_reach)?;
         Ok(Camera {
             half_angle: half.to_radians(),
             rc_max,
@@ -247,7 +247,7 @@ impl TerrainParams {
                 .map_err(|e| Invalid::new("dem", format!("`{path}`: {e}")))?;
             return Ok(grid.clone());
         }
-        let height = in_range(
+        let height = in_open_closed(
             "height_m",
             non_negative("height_m", self.height_m)?,
             0.0,

@@ -1,7 +1,7 @@
 //! The `validate()` of the metrics' sections: `[metrics]` and `[events]`.
 
 use super::{EventParams, MetricParams};
-use crate::rules::{Invalid, in_range, non_negative, positive, whole_steps};
+use crate::rules::{Invalid, in_open_closed, non_negative, positive, whole_steps};
 
 impl MetricParams {
     /// Checks the section for steps of `dt` s (a sample every whole number of them).
@@ -10,7 +10,7 @@ impl MetricParams {
         whole_steps("sample_every_s", sample_every, dt)?;
         positive("age_threshold_s", self.age_threshold_s)?;
         positive("collide_distance_m", self.collide_distance_m)?;
-        in_range("turn_rate_fraction", self.turn_rate_fraction, 0.0, 1.0)?;
+        in_open_closed("turn_rate_fraction", self.turn_rate_fraction, 0.0, 1.0)?;
         non_negative("turn_merge_s", self.turn_merge_s)?;
         non_negative("no_fly_grace_s", self.no_fly_grace_s)?;
         positive("incident_window_s", self.incident_window_s)?;
@@ -51,7 +51,7 @@ impl EventParams {
                 format!("must be at least 2, got {}", self.oscillation_flips),
             ));
         }
-        in_range(
+        in_open_closed(
             "oscillation_min_bank_fraction",
             self.oscillation_min_bank_fraction,
             0.0,

@@ -1,6 +1,7 @@
 //! Run metrics beyond coverage: the turn counter, the safety monitor (and a
 //! 3D run's record of heights), and the run summary written as the metrics JSON.
 
+mod bound;
 mod checks;
 pub mod clearance;
 pub mod event_kind;
@@ -11,6 +12,7 @@ pub mod separation;
 pub mod summary;
 pub mod turns;
 
+pub use bound::{Bound, SweepLedger};
 pub use event_kind::EventKind;
 pub use events::EventParams;
 pub use heights::{AirMetrics, AirMonitor};

@@ -104,6 +104,20 @@ pub struct CoverMetrics {
     pub revisit_gap_max_s: f64,
     /// 95th percentile of the revisit gaps, s (0 with none).
     pub revisit_gap_p95_s: f64,
+    /// The longest any surveyable cell went unseen, the open gaps (before
+    /// its first visit, after its last) counted: the age map's peak over
+    /// the steps, s.
+    pub unseen_max_s: f64,
+    /// The least time-averaged mean age any strategy could reach flying
+    /// the paths flown (docs/MODEL.md §9c), s.
+    pub age_bound_s: f64,
+    /// `age_mean_time_avg_s / age_bound_s` (≥ 1; `null` with no bound).
+    pub age_vs_bound: Option<f64>,
+    /// The least [`unseen_max_s`](Self::unseen_max_s) any strategy could
+    /// reach flying the paths flown (docs/MODEL.md §9c), s.
+    pub revisit_gap_bound_s: f64,
+    /// `unseen_max_s / revisit_gap_bound_s` (≥ 1; `null` with no bound).
+    pub revisit_gap_vs_bound: Option<f64>,
 }
 
 /// The ~90° and ~180° turns of each UAV (docs/MODEL.md §5).
@@ -243,11 +257,14 @@ pub struct TimeSample {
     pub min_separation_m: f64,
     /// Smallest signed obstacle clearance at this moment, m (∞ with none).
     pub min_clearance_m: f64,
+    /// The least mean age any strategy could have now, on the paths flown
+    /// so far (docs/MODEL.md §9c), s.
+    pub age_bound_s: f64,
 }
 
 impl TimeSample {
     /// The columns of the `--timeseries` CSV, in order.
-    pub const COLUMNS: [&'static str; 7] = [
+    pub const COLUMNS: [&'static str; 8] = [
         "t_s",
         "coverage",
         "sensed_area_m2",
@@ -255,10 +272,11 @@ impl TimeSample {
         "age_max_s",
         "min_separation_m",
         "min_clearance_m",
+        "age_bound_s",
     ];
 
     /// The values of [`Self::COLUMNS`], in order.
-    pub fn values(&self) -> [f64; 7] {
+    pub fn values(&self) -> [f64; 8] {
         [
             self.t_s,
             self.coverage,
@@ -267,6 +285,7 @@ impl TimeSample {
             self.age_max_s,
             self.min_separation_m,
             self.min_clearance_m,
+            self.age_bound_s,
         ]
     }
 }

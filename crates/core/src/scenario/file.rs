@@ -61,6 +61,9 @@ pub struct ScenarioFile {
     /// The cell-based baseline's constants.
     #[serde(default)]
     pub cells: CellParams,
+    /// How the planned patterns are laid and flown.
+    #[serde(default)]
+    pub pattern: crate::swarm::pattern::PatternParams,
     /// Thresholds of the coverage and safety metrics.
     #[serde(default)]
     pub metrics: MetricParams,

@@ -69,6 +69,7 @@ pub struct Scenario {
     pub(crate) fields: FieldParams,
     pub(crate) schedule: ScheduleParams,
     pub(crate) cells: CellParams,
+    pub(crate) pattern: crate::swarm::pattern::PatternParams,
     pub(crate) metrics: MetricParams,
     pub(crate) events: EventParams,
     pub(crate) incidents: Vec<Incident>,
@@ -169,6 +170,10 @@ impl Scenario {
     /// The cell-based planner.
     pub fn cells(&self) -> &CellParams {
         &self.cells
+    }
+    /// How the planned patterns are laid and flown (docs/MODEL.md §4d).
+    pub fn pattern(&self) -> &crate::swarm::pattern::PatternParams {
+        &self.pattern
     }
 
     /// Metrics thresholds.

@@ -7,8 +7,8 @@ use super::{ScenarioError, ScenarioFile};
 
 /// The sections a profile may set: the model's parameters, not a scenario's
 /// world (its ROI, obstacles, starts and incidents stay the scenario's).
-pub const SECTIONS: [&str; 7] = [
-    "swarm", "sensing", "fields", "schedule", "cells", "metrics", "events",
+pub const SECTIONS: [&str; 8] = [
+    "swarm", "sensing", "fields", "schedule", "cells", "pattern", "metrics", "events",
 ];
 
 /// The profile whose keys a scenario flies wherever its own text leaves them

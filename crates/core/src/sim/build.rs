@@ -105,7 +105,11 @@ impl Simulation {
                 )
             })
             .collect();
-        let states = sc.starts.clone();
+        let pattern = super::pattern::planner(&sc, &groups);
+        let mut states = sc.starts.clone();
+        if let Some(p) = &pattern {
+            super::pattern::starts(p, &mut states, sc.dynamics.cruise_speed);
+        }
         let n = states.len();
         let group_of: Vec<usize> = (0..n).map(|id| group_of(&groups, id)).collect();
         let coverage = opts.coverage.then(|| CoverageGrid::new(&sc.world));
@@ -126,8 +130,11 @@ impl Simulation {
             }
             _ => None,
         };
+        // The first leg of each schedule, but of a plan's (its UAVs fly
+        // their paths, not the schedule's side).
         let first: Vec<Event> = schedules
             .iter()
+            .filter(|s| !crate::swarm::pattern::is_planned(s.scheme()))
             .map(|s| {
                 let sw = GoalSwitch {
                     t: 0.0,
@@ -148,6 +155,7 @@ impl Simulation {
             Some(p) => (0..n).map(|i| p.goal(i, schedules[0].goal())).collect(),
             None => own_goals(&schedules, &group_of, &mut rng),
         };
+        let states0 = states.clone();
         let mut sim = Self {
             index: ObstacleIndex::new(&sc.world.obstacles),
             model: Model {
@@ -167,6 +175,9 @@ impl Simulation {
                 groups,
                 group_of,
                 planner,
+                pattern,
+                gains: Vec::new(),
+                plan_view: None,
                 goals,
             },
             stage0: StageRecord {
@@ -213,7 +224,7 @@ impl Simulation {
             air: sc
                 .air
                 .as_ref()
-                .map(|a| super::air::AirState::new(a, &sc.starts)),
+                .map(|a| super::air::AirState::new(a, &states0)),
             sc,
         };
         sim.prepare_next_step();

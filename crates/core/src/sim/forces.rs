@@ -82,6 +82,9 @@ pub(super) struct FieldEnv<'a> {
     /// In 3D, every UAV's height at the step's start (the collision field's
     /// 3D distance); empty in 2D.
     pub(super) alts: &'a [f64],
+    /// Each slot's goal magnitude over k_a where it follows a plan (no
+    /// formation field), `None` where it flies its scheme; empty: none.
+    pub(super) gains: &'a [Option<f64>],
 }
 
 /// The groups of a swarm in several (docs/MODEL.md §4c).
@@ -121,7 +124,13 @@ impl<'a> FieldEnv<'a> {
             no_obstacle_field: sc.scheme == Scheme::CellBased && !sc.cells.obstacle_avoidance,
             exec,
             alts: &[],
+            gains: &[],
         }
+    }
+
+    /// The fields with each planned slot's goal magnitude (docs/MODEL.md §4d).
+    pub(super) fn with_gains(self, gains: &'a [Option<f64>]) -> Self {
+        Self { gains, ..self }
     }
 
     /// The fields of UAVs at heights `alts` (3D; empty in 2D).
@@ -195,7 +204,14 @@ impl<'a> FieldEnv<'a> {
             (None, Some(side)) => world.roi.project_to_side(side, p),
             (None, None) => self.goals.get(i).copied().unwrap_or(self.goal),
         };
-        f.goal = goal_field(p, goal, fields.goal_gain, fields.goal_near_m);
+        match self.gains.get(i).copied().flatten() {
+            Some(gain) => {
+                // A plan spaces its UAVs: no pull toward each other.
+                f.goal = goal_field(p, goal, gain * fields.goal_gain, fields.goal_near_m);
+                f.formation = DVec2::ZERO;
+            }
+            None => f.goal = goal_field(p, goal, fields.goal_gain, fields.goal_near_m),
+        }
         if self.no_repulsion {
             f.collision = DVec2::ZERO;
         }

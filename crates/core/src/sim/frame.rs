@@ -91,6 +91,9 @@ pub struct Frame {
     pub sensed_area: f64,
     /// Mean cell age, s.
     pub age_mean: f64,
+    /// The least mean age any strategy could have now on the paths flown
+    /// (docs/MODEL.md §9c), s.
+    pub age_bound: f64,
     /// Current minimum separation, m (∞ with one UAV).
     pub separation: f64,
     /// Current minimum clearance, m (∞ with no obstacle).
@@ -101,6 +104,23 @@ pub struct Frame {
     pub alts: Vec<f64>,
     /// In 3D with a camera, each footprint's radius, m (else empty).
     pub footprints: Vec<f64>,
+    /// The planned patterns now (docs/MODEL.md §4d; `None` without one):
+    /// shared between frames until the plan is laid again.
+    pub plan: Option<std::sync::Arc<PlanView>>,
+}
+
+/// The planned patterns as drawn (docs/MODEL.md §4d).
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct PlanView {
+    /// [`PatternPlanner::version`](crate::swarm::pattern::PatternPlanner::version)
+    /// when it was made: a new one when a loss or a join lays a plan again.
+    pub version: u64,
+    /// Each path flown now, closed, with the UAV that flies it alone (a
+    /// lawnmower's) or `None` (a loop's, shared).
+    pub paths: Vec<(Option<usize>, Vec<DVec2>)>,
+    /// Each lawnmower UAV's strip: (id, `[x0, y0, x1, y1]`).
+    pub strips: Vec<(usize, [f64; 4])>,
 }
 
 /// Options that change what a simulation keeps, not what it computes.
@@ -193,11 +213,13 @@ impl super::Simulation {
             coverage: cov.map_or(0.0, CoverageGrid::coverage),
             sensed_area: cov.map_or(0.0, CoverageGrid::sensed_area),
             age_mean: cov.map_or(0.0, |g| g.mean_age(sc.dt)),
+            age_bound: self.stats.cover.age_bound_now(sc.dt),
             separation: self.stats.safety.separation.now,
             clearance: self.clearance_now(),
             grid,
             alts: self.alts().to_vec(),
             footprints: self.footprints().to_vec(),
+            plan: self.model.plan_view.clone(),
         };
         self.log.sent = self.log.events.len();
         frame

@@ -56,6 +56,7 @@ impl Simulation {
             return (kind, None);
         };
         let at = self.model.states[slot].pos();
+        self.pattern_lose(uav);
         let m = &mut self.model;
         m.states.remove(slot);
         m.ids.remove(slot);
@@ -68,6 +69,10 @@ impl Simulation {
         if slot < m.goals.len() {
             m.goals.remove(slot);
         }
+        if slot < m.gains.len() {
+            m.gains.remove(slot);
+        }
+
         self.stage0.forces.remove(slot);
         let w = &mut self.work;
         w.bank.remove(slot);
@@ -99,6 +104,10 @@ impl Simulation {
         if !m.goals.is_empty() {
             m.goals.push(m.schedules[g].goal());
         }
+        if !m.gains.is_empty() {
+            m.gains.push(None);
+        }
+
         self.stage0.forces.push(Forces::default());
         let w = &mut self.work;
         w.bank.push(0.0);
@@ -114,6 +123,7 @@ impl Simulation {
         self.stats.joined += 1;
         self.work.near.pairs.invalidate();
         self.model.refresh_all = true;
+        self.pattern_join(uav, g, start);
         EventKind::UavJoined { uav }
     }
 

@@ -10,6 +10,7 @@ pub mod exec;
 mod forces;
 mod frame;
 mod incidents;
+mod pattern;
 mod phases;
 mod pipeline;
 mod state;
@@ -17,7 +18,8 @@ mod steering;
 mod summary;
 
 pub use exec::{Executor, Parcel, Producer, Serial, Task};
-pub use frame::{Event, Frame, GridSnapshot, Nearest, SimOptions};
+pub use frame::{Event, Frame, GridSnapshot, Nearest, PlanView, SimOptions};
+pub use pattern::{plan, planned_speed, predicted_age};
 pub use steering::SteerError;
 
 use crate::coverage::{AgeStats, CoverageGrid};
@@ -184,7 +186,8 @@ impl Simulation {
             &self.model.goals,
             &*self.exec,
         )
-        .at_heights(self.air.as_ref().map_or(&[], |a| &a.alts));
+        .at_heights(self.air.as_ref().map_or(&[], |a| &a.alts))
+        .with_gains(&self.model.gains);
         let first = &self.stage0.forces;
         let evaluations = &mut self.stage0.evaluations;
         let safety = &mut self.stats.safety;
@@ -284,6 +287,9 @@ impl Simulation {
             return;
         };
         if cameras {
+            let air = self.air.as_ref();
+            let radius = air.map_or(0.0, |a| a.footprints.iter().copied().fold(0.0, f64::max));
+            self.stats.cover.sweep(grid, &self.work.positions, radius);
             self.stats.cover.add_step(grid, self.model.step, h);
         } else {
             let exec = &*self.exec;
@@ -321,6 +327,7 @@ impl Simulation {
     /// fields at the current states.
     fn prepare_next_step(&mut self) {
         self.apply_incidents();
+        self.steer_pattern();
         if !self.finished() {
             let t = self.time();
             let mut centroids = std::mem::take(&mut self.work.centroids);
@@ -394,7 +401,8 @@ impl Simulation {
             &self.model.goals,
             &*self.exec,
         )
-        .at_heights(self.air.as_ref().map_or(&[], |a| &a.alts));
+        .at_heights(self.air.as_ref().map_or(&[], |a| &a.alts))
+        .with_gains(&self.model.gains);
         let positions = &mut self.work.positions;
         positions.clear();
         positions.extend(states.iter().map(UavState::pos));
@@ -451,6 +459,7 @@ impl Simulation {
             age_max_s: grid.map_or(0.0, |g| g.age_max(self.sc.dt)),
             min_separation_m: self.stats.safety.separation.now,
             min_clearance_m: self.clearance_now(),
+            age_bound_s: self.stats.cover.age_bound_now(self.sc.dt),
         }
     }
 

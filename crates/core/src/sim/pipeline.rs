@@ -10,6 +10,7 @@
 use super::Simulation;
 use super::phases::Phases;
 use crate::coverage::{CoverageGrid, Task};
+use crate::metrics::SweepLedger;
 use crate::swarm::neighbours::ALL_PAIRS_MAX;
 use crate::swarm::schedule::Scheme;
 use glam::DVec2;
@@ -30,6 +31,11 @@ pub(super) struct CoverSums {
     pub(super) time_to_90: Option<f64>,
     /// The run cut at each incident.
     pub(super) phases: Phases,
+    /// What the footprints could have swept (docs/MODEL.md §9c), from the
+    /// first stamp on.
+    pub(super) sweep: Option<SweepLedger>,
+    /// The age map's largest age over the steps, s.
+    pub(super) age_peak: f64,
 }
 
 impl CoverSums {
@@ -58,7 +64,21 @@ impl CoverSums {
         // Validation bounds a run to MAX_STEPS < u32::MAX steps.
         let stamp = u32::try_from(step).unwrap_or(u32::MAX - 1);
         grid.stamp_with(stamp, positions, rc, parts, run);
+        self.sweep(grid, positions, rc);
         self.add_step(grid, step, h);
+    }
+
+    /// Adds the step's positions and largest footprint radius to the
+    /// ledger of what the footprints could have swept.
+    pub(super) fn sweep(&mut self, grid: &CoverageGrid, positions: &[DVec2], radius: f64) {
+        self.sweep
+            .get_or_insert_with(|| SweepLedger::new(grid.cell(), grid.surveyable()))
+            .observe(positions, radius);
+    }
+
+    /// The least mean age any strategy could have at the last step, s.
+    pub(super) fn age_bound_now(&self, h: f64) -> f64 {
+        self.sweep.as_ref().map_or(0.0, |s| s.age_now(h))
     }
 
     /// Adds the step just stamped into `grid` to the averages.
@@ -66,6 +86,7 @@ impl CoverSums {
         let (area, age) = (grid.sensed_area(), grid.mean_age(h));
         self.sensed_area_sum += area;
         self.age_mean_sum += age;
+        self.age_peak = self.age_peak.max(grid.age_max(h));
         self.phases.observe(area, age);
         if self.time_to_90.is_none() && grid.coverage() >= 0.9 {
             self.time_to_90 = Some(step as f64 * h);
@@ -90,7 +111,7 @@ struct Batch {
     /// (index into the run's samples, step) of the samples left to fill.
     samples: Vec<(usize, u64)>,
     /// The grid figures of each of `samples`, once stamped.
-    filled: Vec<(usize, [f64; 4])>,
+    filled: Vec<(usize, [f64; 5])>,
 }
 
 impl Batch {
@@ -109,6 +130,7 @@ impl Batch {
                     grid.sensed_area(),
                     grid.mean_age(h),
                     grid.age_max(h),
+                    sums.age_bound_now(h),
                 ];
                 self.filled.push((index, figures));
             }
@@ -157,10 +179,11 @@ impl Simulation {
             };
             exec.pipeline(PIPELINE_DEPTH, &mut produce, &mut consume);
         }
-        for (index, [coverage, area, age_mean, age_max]) in filled {
+        for (index, [coverage, area, age_mean, age_max, bound]) in filled {
             let s = &mut self.stats.samples[index];
             (s.coverage, s.sensed_area_m2, s.age_mean_s, s.age_max_s) =
                 (coverage, area, age_mean, age_max);
+            s.age_bound_s = bound;
         }
         self.stats.pipelined_steps += stamped;
         self.stats.coverage = Some(grid);

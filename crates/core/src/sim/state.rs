@@ -43,6 +43,14 @@ pub(super) struct Model {
     pub(super) group_of: Vec<usize>,
     pub(super) group_sizes: Vec<usize>,
     pub(super) planner: Option<CellPlanner>,
+    /// The planned patterns (docs/MODEL.md §4d), where a group flies one.
+    pub(super) pattern: Option<crate::swarm::pattern::PatternPlanner>,
+    /// Each slot's goal magnitude as a multiple of k_a where it follows a
+    /// plan (its formation field off), `None` where it flies its scheme;
+    /// empty without a plan.
+    pub(super) gains: Vec<Option<f64>>,
+    /// The plan as the frames hand it out, made anew when its version moves.
+    pub(super) plan_view: Option<std::sync::Arc<super::frame::PlanView>>,
     /// Each UAV's own goal (the planner's targets, the per-UAV rule's, the
     /// caller's), or empty: each group's goal for its UAVs.
     pub(super) goals: Vec<DVec2>,

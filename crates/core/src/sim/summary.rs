@@ -24,6 +24,13 @@ impl Simulation {
             *events.entry(e.kind.name().to_string()).or_insert(0) += 1;
         }
         let finite = |v: f64| v.is_finite().then_some(v);
+        let bound = self
+            .stats
+            .cover
+            .sweep
+            .as_ref()
+            .map_or_else(Default::default, |s| s.bound(sc.dt));
+        let ratio = |v: f64, b: f64| (b > 0.0).then(|| v / b);
         let air = self.air.as_ref().map(|a| &a.monitor);
         let clearance = air.map_or(f64::INFINITY, |m| m.min_clearance);
         Summary {
@@ -47,6 +54,11 @@ impl Simulation {
                 age_old_fraction: ages.old_fraction,
                 revisit_gap_max_s: grid.map_or(0.0, |g| g.gap_max(sc.dt)),
                 revisit_gap_p95_s: grid.map_or(0.0, |g| g.gap_p95(sc.dt)),
+                unseen_max_s: self.stats.cover.age_peak,
+                age_bound_s: bound.age_mean_s,
+                age_vs_bound: ratio(self.stats.cover.age_mean_sum / steps, bound.age_mean_s),
+                revisit_gap_bound_s: bound.unseen_max_s,
+                revisit_gap_vs_bound: ratio(self.stats.cover.age_peak, bound.unseen_max_s),
             },
             turns: TurnMetrics {
                 turns_90_per_uav: turns.iter().map(|c| c.turns_90).collect(),

@@ -82,6 +82,8 @@ pub struct CellPlanner {
     tau_age: f64,
     picks: u64,
     drops: u64,
+    /// Each cell's age at the last update (scratch, kept between steps).
+    ages: Vec<f64>,
 }
 
 impl CellPlanner {
@@ -147,6 +149,7 @@ impl CellPlanner {
             tau_age,
             picks: 0,
             drops: 0,
+            ages: Vec::new(),
         }
     }
 
@@ -215,12 +218,24 @@ impl CellPlanner {
                 }
             }
         }
+        // Each open cell's age, once for every UAV that picks this step.
+        let mut ages = std::mem::take(&mut self.ages);
+        ages.clear();
+        if self.targets.iter().any(Option::is_none) {
+            ages.extend((0..self.centres.len()).map(|c| {
+                if self.open[c] {
+                    self.age(c, grid, dt)
+                } else {
+                    0.0
+                }
+            }));
+        }
         for (i, &p) in positions.iter().enumerate() {
             if self.targets[i].is_some() {
                 continue;
             }
             let mut best: Option<(f64, usize)> = None;
-            for c in 0..self.centres.len() {
+            for (c, &age) in ages.iter().enumerate() {
                 if !self.open[c]
                     || self.barred_until[c] > t
                     || !self.params.shared_targets
@@ -232,7 +247,7 @@ impl CellPlanner {
                     continue;
                 }
                 let d = p.distance(self.centres[c]);
-                let score = self.age(c, grid, dt) - self.params.distance_weight * d / self.speed;
+                let score = age - self.params.distance_weight * d / self.speed;
                 if best.is_none_or(|(s, _)| score > s) {
                     best = Some((score, c));
                 }
@@ -248,6 +263,7 @@ impl CellPlanner {
                 self.picks += 1;
             }
         }
+        self.ages = ages;
     }
 
     /// Forgets UAV `slot` (lost): its target is free again.

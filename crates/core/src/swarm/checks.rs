@@ -9,7 +9,7 @@ use super::dynamics::DynamicsParams;
 use super::fields::{FieldParams, MAX_REACH};
 use super::schedule::{Intervals, ScheduleParams, Scheme};
 use super::sensing::SensingParams;
-use crate::rules::{Invalid, finite, in_range, non_negative, positive, tidy};
+use crate::rules::{Invalid, finite, in_open_closed, non_negative, positive, tidy};
 
 /// The most lanes of the `sweep` goal rule (a lane a cell wide on a 10 km ROI).
 const MAX_SWEEP_LANES: u32 = 1000;
@@ -45,7 +45,7 @@ impl SensingParams {
             self.obstacle_range_turn_radii,
             dynamics,
         )?;
-        in_range(
+        in_open_closed(
             "obstacle_half_angle_deg",
             self.obstacle_half_angle_deg,
             0.0,
@@ -284,7 +284,7 @@ impl ScheduleParams {
             finite("fixed_goal", x)?;
             finite("fixed_goal", y)?;
         }
-        in_range("age_band_fraction", self.age_band_fraction, 0.0, 0.5)?;
+        in_open_closed("age_band_fraction", self.age_band_fraction, 0.0, 0.5)?;
         if !(1..=MAX_SWEEP_LANES).contains(&self.sweep_lanes) {
             return Err(Invalid::new(
                 "sweep_lanes",
@@ -312,7 +312,7 @@ impl CellParams {
             }
         }
         non_negative("distance_weight", self.distance_weight)?;
-        in_range("cover_fraction", self.cover_fraction, 0.0, 1.0)?;
+        in_open_closed("cover_fraction", self.cover_fraction, 0.0, 1.0)?;
         positive("timeout_factor", self.timeout_factor)?;
         non_negative("timeout_slack_s", self.timeout_slack_s)?;
         Ok(*self)

@@ -1,7 +1,8 @@
 //! The swarm core, the model of docs/MODEL.md §2–4 and §6: UAV state, the four
 //! potential fields, bank-to-turn dynamics with a joint RK4 step, the
 //! alterable-field schedule and its schemes, the forward sensor, the neighbour
-//! grid and pair list of large swarms and the cell-based planner. Each file owns the
+//! grid and pair list of large swarms, the cell-based planner and the planned
+//! patterns' geometry. Each file owns the
 //! parameters of what it computes, with docs/MODEL.md's values as their `Default`.
 
 pub(crate) mod age_seeking;
@@ -13,6 +14,7 @@ pub mod groups;
 pub(crate) mod incidents;
 pub(crate) mod large_swarm;
 pub(crate) mod neighbours;
+pub mod pattern;
 pub mod schedule;
 pub mod sensing;
 #[cfg(test)]

@@ -3,6 +3,7 @@
 
 mod air;
 mod architecture;
+mod bound;
 mod cell_based;
 mod choices;
 mod common;
@@ -14,6 +15,7 @@ mod incidents;
 mod large_swarms;
 mod layouts;
 mod paper_runs;
+mod patterns;
 mod properties;
 mod schemes;
 mod steering;

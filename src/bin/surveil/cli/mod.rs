@@ -4,7 +4,9 @@
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
+mod lines;
 mod studies;
+pub use lines::{LeaderboardArgs, MergeArgs, SummarizeArgs};
 pub use studies::{BenchArgs, CalibrateArgs, Executor as BenchExecutor, SensitivityArgs, SizeArgs};
 
 /// Persistent surveillance by a UAV swarm under an alterable artificial potential
@@ -47,6 +49,14 @@ pub enum Command {
     /// group of runs that differ only in the seed, as Markdown (stdout) and
     /// CSV, and PNG plots of a metric against an axis, one line per scheme.
     Summarize(SummarizeArgs),
+    /// Every strategy on one scale: fly the leaderboard's grid (8 strategies
+    /// × 4 scenarios × Rc 70, 100 × 3, 6 UAVs × 5 seeds, through the sweep
+    /// queue) or read a sweep's lines, and write BENCHMARK.md (each group's
+    /// mean age and p95 gap beside the bound no strategy can beat), its CSV
+    /// and a figure. To shard it: `surveil sweep --grid
+    /// scenarios/studies/leaderboard.toml --shard K/N` (or `--sbatch N`),
+    /// `surveil merge`, then `surveil leaderboard MERGED.jsonl`.
+    Leaderboard(LeaderboardArgs),
     /// Find the smallest number of UAVs that meets a target for a scenario and
     /// scheme (over several seeds): grows N, then bisects; prints the table,
     /// writes it as CSV and a PNG curve with the target line.
@@ -263,6 +273,17 @@ pub struct FlightArgs {
     /// when recording).
     #[arg(long, value_name = "FILE.geojson")]
     pub export_paths: Option<PathBuf>,
+    /// Write each UAV's planned pattern (schemes loop and lawnmower) as
+    /// missions ground stations load, before flying: DIR/uav-ID.plan
+    /// (QGroundControl) and DIR/uav-ID.waypoints (QGC WPL 110, for Mission
+    /// Planner and MAVProxy), each waypoint in longitude and latitude, then
+    /// a jump back to the first; the scenario needs a `[place]`.
+    #[arg(long, value_name = "DIR")]
+    pub export_mission: Option<PathBuf>,
+    /// The missions' height above home, m [default: a 3D scenario's cruise
+    /// height, else 100].
+    #[arg(long, value_name = "M", requires = "export_mission")]
+    pub mission_alt: Option<f64>,
     /// Sim seconds between logged frames (the physics step never changes)
     /// [default: 2; 10 above 1000 UAVs, 30 above 20,000].
     #[arg(long, value_name = "SECONDS")]
@@ -398,36 +419,4 @@ pub struct ReproduceArgs {
     /// No progress on stderr.
     #[arg(long, short)]
     pub quiet: bool,
-}
-
-#[derive(Debug, Clone, Args)]
-pub struct MergeArgs {
-    /// The shards' JSON lines.
-    #[arg(required = true, value_name = "FILE.jsonl")]
-    pub files: Vec<PathBuf>,
-    /// The merged lines, in grid order (written only when no run is missing).
-    #[arg(long, value_name = "FILE.jsonl")]
-    pub out: PathBuf,
-    /// The sweep's grid, to find runs missing at its end too.
-    #[arg(long, value_name = "FILE.toml")]
-    pub grid: Option<PathBuf>,
-    /// How many shards the sweep was split into, to name the --shard of a missing run.
-    #[arg(long, value_name = "N")]
-    pub shards: Option<usize>,
-}
-
-#[derive(Debug, Clone, Args)]
-pub struct SummarizeArgs {
-    /// A sweep's JSON lines (one file, or several).
-    #[arg(required = true, value_name = "FILE.jsonl")]
-    pub files: Vec<PathBuf>,
-    /// Also write the table as CSV.
-    #[arg(long, value_name = "FILE.csv")]
-    pub csv: Option<PathBuf>,
-    /// Plot METRIC against AXIS (keys of the lines), e.g. coverage_final:speed_mps; repeatable.
-    #[arg(long, value_name = "METRIC:AXIS")]
-    pub plot: Vec<String>,
-    /// Folder for the plots (METRIC-vs-AXIS.png).
-    #[arg(long, value_name = "DIR", default_value = ".")]
-    pub plot_dir: PathBuf,
 }

@@ -7,6 +7,8 @@ use crate::output::{Stop, say, write_atomic};
 use anyhow::{Result, bail};
 use surveil::experiments::bench;
 use surveil::experiments::performance::{self as report, Target};
+use surveil_core::Scheme;
+use surveil_core::scenario::builtin;
 use surveil_core::sim::exec;
 
 /// `surveil bench`.
@@ -156,6 +158,17 @@ fn targets(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
         best = best.min(started.elapsed().as_secs_f64());
     }
     let mut measured = vec![(Target::PaperRun, best)];
+    // Laying the plans: both patterns on both paper layouts, then
+    // stress-10k's hundred groups as lawnmowers.
+    let mut paper = Vec::new();
+    for name in ["paper-two-obstacles", "paper-five-obstacles"] {
+        for scheme in [Scheme::Loop, Scheme::Lawnmower] {
+            paper.push(builtin::scenario(name)?.with_scheme(scheme)?);
+        }
+    }
+    measured.push((Target::PlanPaper, report::plan_time(&paper)));
+    let stress = report::stress(None)?.with_scheme(Scheme::Lawnmower)?;
+    measured.push((Target::PlanStress, report::plan_time(&[stress])));
     let mut cost = Vec::new();
     for target in Target::STRESS {
         if stop.any() {

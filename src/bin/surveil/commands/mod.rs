@@ -3,7 +3,9 @@
 pub mod bench;
 pub mod calibrate;
 pub mod compare;
+pub mod leaderboard;
 pub mod merge;
+pub mod mission;
 pub mod reproduce;
 pub mod run;
 pub mod scenarios;

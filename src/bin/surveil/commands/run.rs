@@ -63,6 +63,12 @@ fn fly(
         })?),
         None => None,
     };
+    if let Some(dir) = &args.export_mission {
+        let n = super::mission::export(sc, dir, args.mission_alt)?;
+        if !args.quiet {
+            say!("{n} missions written to {}", dir.display());
+        }
+    }
     let recording = Recording::open(
         &args.sinks,
         "surveil",
@@ -143,6 +149,14 @@ pub fn csv(samples: &[TimeSample]) -> String {
     t.csv()
 }
 
+/// A measure beside the least any strategy could reach (docs/MODEL.md §9c).
+fn bounded(v: f64, bound: f64, ratio: Option<f64>) -> String {
+    match ratio {
+        Some(r) => format!("{v:.0} s / {bound:.0} s ({r:.2}×)"),
+        None => format!("{v:.0} s / —"),
+    }
+}
+
 fn opt(v: Option<f64>, unit: &str) -> String {
     v.map_or("—".into(), |v| format!("{v:.1} {unit}"))
 }
@@ -169,6 +183,22 @@ pub fn print_summary(s: &Summary) {
             format!("{:.0} m²", s.cover.sensed_area_mean_m2),
         ),
         ("mean age (end)", format!("{:.0} s", s.cover.age_mean_s)),
+        (
+            "mean age (time avg) / bound",
+            bounded(
+                s.cover.age_mean_time_avg_s,
+                s.cover.age_bound_s,
+                s.cover.age_vs_bound,
+            ),
+        ),
+        (
+            "longest unseen / bound",
+            bounded(
+                s.cover.unseen_max_s,
+                s.cover.revisit_gap_bound_s,
+                s.cover.revisit_gap_vs_bound,
+            ),
+        ),
         (
             "revisit gap max / p95",
             format!(

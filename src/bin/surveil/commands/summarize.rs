@@ -5,10 +5,10 @@ use crate::output::{say, write_atomic};
 use anyhow::{Context, Result, bail};
 use surveil::experiments::summarize;
 
-/// `surveil summarize`.
-pub fn summarize(args: &SummarizeArgs) -> Result<i32> {
+/// The runs of a sweep's JSON-lines `files`, in order (at least one).
+pub fn read_lines(files: &[std::path::PathBuf]) -> Result<Vec<serde_json::Value>> {
     let mut runs = Vec::new();
-    for f in &args.files {
+    for f in files {
         let text =
             std::fs::read_to_string(f).with_context(|| format!("cannot read {}", f.display()))?;
         for (i, l) in text
@@ -24,6 +24,12 @@ pub fn summarize(args: &SummarizeArgs) -> Result<i32> {
     if runs.is_empty() {
         bail!("the files hold no runs");
     }
+    Ok(runs)
+}
+
+/// `surveil summarize`.
+pub fn summarize(args: &SummarizeArgs) -> Result<i32> {
+    let runs = read_lines(&args.files)?;
     let groups = summarize::groups(&runs);
     say!("{}", summarize::markdown(&groups).trim_end());
     if let Some(path) = &args.csv {

@@ -96,6 +96,7 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         .cells
         .validate(roi.cell)
         .map_err(check.under("cells"))?;
+    let pattern = file.pattern.validate().map_err(check.under("pattern"))?;
     let metrics = file.metrics.validate(dt).map_err(check.under("metrics"))?;
     let events = (file.events)
         .validate(fields.safe_radius_m, file.fields.safe_radius_m)
@@ -154,6 +155,7 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         fields,
         schedule: file.schedule.clone(),
         cells,
+        pattern,
         metrics,
         events,
         incidents: checked.incidents,

@@ -46,19 +46,25 @@ impl Check<'_> {
     }
 
     /// `lo < v ≤ hi`.
-    pub(super) fn in_range(
+    pub(super) fn in_open_closed(
         &self,
         key: &str,
         v: f64,
         lo: f64,
         hi: f64,
     ) -> Result<f64, ScenarioError> {
-        self.rule(rules::in_range(key, v, lo, hi))
+        self.rule(rules::in_open_closed(key, v, lo, hi))
     }
 
     /// `lo ≤ v ≤ hi`.
-    pub(super) fn within(&self, key: &str, v: f64, lo: f64, hi: f64) -> Result<f64, ScenarioError> {
-        self.rule(rules::within(key, v, lo, hi))
+    pub(super) fn in_closed(
+        &self,
+        key: &str,
+        v: f64,
+        lo: f64,
+        hi: f64,
+    ) -> Result<f64, ScenarioError> {
+        self.rule(rules::in_closed(key, v, lo, hi))
     }
 
     /// `v` is a whole number of steps `dt` (within rounding), at least one.

@@ -24,8 +24,8 @@ pub(super) fn dynamics(
             format!("must be greater than 0, got {cruise}"),
         ));
     }
-    let cruise = check.within("swarm.speed_mps", cruise, lo, hi)?;
-    let min = check.in_range("swarm.min_speed_fraction", s.min_speed_fraction, 0.0, 1.0)?;
+    let cruise = check.in_closed("swarm.speed_mps", cruise, lo, hi)?;
+    let min = check.in_open_closed("swarm.min_speed_fraction", s.min_speed_fraction, 0.0, 1.0)?;
     let max = check.finite("swarm.max_speed_fraction", s.max_speed_fraction)?;
     if !(1.0..=10.0).contains(&max) {
         return Err(check.err(
@@ -33,7 +33,7 @@ pub(super) fn dynamics(
             format!("must be from 1 to 10, got {max}"),
         ));
     }
-    let bank = check.in_range("swarm.bank_max_deg", s.bank_max_deg, 0.0, 80.0)?;
+    let bank = check.in_open_closed("swarm.bank_max_deg", s.bank_max_deg, 0.0, 80.0)?;
     let gravity = check.positive("swarm.gravity_mps2", s.gravity_mps2)?;
     let k_v = check.non_negative("swarm.speed_gain_per_s", s.speed_gain_per_s)?;
     Ok(DynamicsParams::new(cruise, [min, max], bank, k_v, gravity))

@@ -37,6 +37,13 @@ pub enum Scheme {
     /// to the side whose band of the age map is oldest, at the oldest third of
     /// it; a decision when the swarm arrives or the leg has lasted τ_tf.
     AgeSeeking,
+    /// Beyond the article (docs/MODEL.md §4d): one closed tour over the
+    /// region, passes a footprint apart, the UAVs evenly spaced along it,
+    /// each aiming a look-ahead along it.
+    Loop,
+    /// Beyond the article (docs/MODEL.md §4d): the region cut into strips of
+    /// equal area, one per UAV, each swept back and forth.
+    Lawnmower,
     /// The goal is set by the caller between steps (the Python package, a
     /// replayed action log); until it is, the opposite side's midpoint.
     External,
@@ -235,9 +242,12 @@ impl ScheduleParams {
             Scheme::ToAndFro => self.to_and_fro_goal,
             Scheme::Quarter => self.quarter_goal,
             Scheme::Composite => self.composite_goal,
-            Scheme::Fixed | Scheme::CellBased | Scheme::AgeSeeking | Scheme::External => {
-                GoalRule::Midpoint
-            }
+            Scheme::Fixed
+            | Scheme::CellBased
+            | Scheme::AgeSeeking
+            | Scheme::Loop
+            | Scheme::Lawnmower
+            | Scheme::External => GoalRule::Midpoint,
         }
     }
 }
@@ -246,7 +256,11 @@ impl Intervals {
     /// The shortest interval of `scheme` (∞ for the schemes that never switch).
     pub fn shortest(&self, scheme: Scheme) -> f64 {
         match scheme {
-            Scheme::Fixed | Scheme::CellBased | Scheme::External => f64::INFINITY,
+            Scheme::Fixed
+            | Scheme::CellBased
+            | Scheme::Loop
+            | Scheme::Lawnmower
+            | Scheme::External => f64::INFINITY,
             Scheme::ToAndFro | Scheme::AgeSeeking => self.to_and_fro,
             Scheme::Quarter => self.quarter,
             Scheme::Composite => self.composite.iter().copied().fold(f64::INFINITY, f64::min),
@@ -333,8 +347,12 @@ impl Schedule {
             FirstTarget::Far => [c, d, a, b],
         };
         let cycle = match scheme {
-            // The cell-based planner sets per-UAV goals; its schedule never switches.
-            Scheme::Fixed | Scheme::CellBased | Scheme::External => vec![leg(c, f64::INFINITY)],
+            // The planners set per-UAV goals; their schedule never switches.
+            Scheme::Fixed
+            | Scheme::CellBased
+            | Scheme::Loop
+            | Scheme::Lawnmower
+            | Scheme::External => vec![leg(c, f64::INFINITY)],
             // Nothing is known at the start: the first leg crosses the ROI.
             Scheme::AgeSeeking => vec![leg(c, t.to_and_fro)],
             Scheme::ToAndFro => vec![leg(c, t.to_and_fro), leg(a, t.to_and_fro)],
@@ -358,7 +376,14 @@ impl Schedule {
             rule: p.goal_rule(scheme),
             switch_on_arrival: scheme == Scheme::AgeSeeking
                 || p.switch_on_arrival
-                    && !matches!(scheme, Scheme::Fixed | Scheme::CellBased | Scheme::External),
+                    && !matches!(
+                        scheme,
+                        Scheme::Fixed
+                            | Scheme::CellBased
+                            | Scheme::Loop
+                            | Scheme::Lawnmower
+                            | Scheme::External
+                    ),
             arrive_distance: p.arrive_distance_m,
             cycle,
             region,
