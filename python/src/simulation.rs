@@ -184,12 +184,23 @@ impl Simulation {
         let states = sim.states();
         let alts = sim.alts();
         let ground = sim.scenario().air().map(|a| &a.terrain);
-        let flat: Vec<f64> = match ground {
-            None => states
+        let flat: Vec<f64> = match (ground, sim.airframes(), sim.scenario().endurance()) {
+            (None, Some(frames), Some(e)) => {
+                let usable = e.params.usable_j();
+                states
+                    .iter()
+                    .zip(sim.uav_ids())
+                    .flat_map(|(s, &id)| {
+                        let f = &frames[id];
+                        [s.v, s.theta, s.x, s.y, f.energy_j / usable, phase_code(f.phase)]
+                    })
+                    .collect()
+            }
+            (None, _, _) => states
                 .iter()
                 .flat_map(|s| [s.v, s.theta, s.x, s.y])
                 .collect(),
-            Some(t) => states
+            (Some(t), _, _) => states
                 .iter()
                 .zip(alts)
                 .flat_map(|(s, &z)| [s.v, s.theta, s.x, s.y, z, z - t.height_at(s.pos())])
@@ -201,11 +212,16 @@ impl Simulation {
     }
 
     /// The names of :meth:`state`'s columns: ``("v", "theta", "x", "y")``,
-    /// and ``"z", "agl"`` after them at altitude.
+    /// and ``"z", "agl"`` after them at altitude; with ``[energy]``,
+    /// ``"energy"`` (the share of the usable store left) and ``"state"``
+    /// (0 on station, 1 outbound, 2 returning, 3 holding over a full base).
     #[getter]
     fn state_columns(&self) -> Vec<&'static str> {
-        if self.sim().scenario().air().is_some() {
+        let sc = self.sim().scenario();
+        if sc.air().is_some() {
             vec!["v", "theta", "x", "y", "z", "agl"]
+        } else if sc.endurance().is_some() {
+            vec!["v", "theta", "x", "y", "energy", "state"]
         } else {
             vec!["v", "theta", "x", "y"]
         }
@@ -389,4 +405,17 @@ pub(crate) fn replay_json<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'p
         Ok(sim.summary().to_json())
     });
     json_to_py(py, &json.map_err(|e| fail(&e))?)
+}
+
+/// :meth:`Simulation.state`'s ``state`` column of a flying airframe.
+fn phase_code(phase: surveil_core::sim::Phase) -> f64 {
+    use surveil_core::sim::Phase;
+    match phase {
+        Phase::Mission => 0.0,
+        Phase::Outbound => 1.0,
+        Phase::Returning => 2.0,
+        Phase::Holding => 3.0,
+        // Not in the air: never a flying row.
+        _ => f64::NAN,
+    }
 }

@@ -37,6 +37,8 @@ pub enum Target {
     PlanPaper,
     /// Laying stress-10k's hundred groups as lawnmowers, seconds.
     PlanStress,
+    /// A day of `watch-24h` (docs/MODEL.md §9d) as a whole process, seconds.
+    WatchDay,
 }
 
 impl Target {
@@ -92,6 +94,9 @@ impl Target {
                 "laying a paper layout's plan (loop or lawnmower, both layouts, the slowest)"
             }
             Target::PlanStress => "laying stress-10k's 100 groups as lawnmowers (10,000 strips)",
+            Target::WatchDay => {
+                "a day of watch-24h (a fleet of 10 with batteries and a base), whole process: `surveil run watch-24h --no-viz -q`"
+            }
         }
     }
 
@@ -128,6 +133,7 @@ impl Target {
             Target::AirCostRatio => (format!("{figure:.2}×"), "≤ 2.5×", figure <= 2.5),
             Target::PlanPaper => (format!("{:.1} ms", figure * 1e3), "≤ 50 ms", figure <= 0.05),
             Target::PlanStress => (format!("{figure:.2} s"), "≤ 2 s", figure <= 2.0),
+            Target::WatchDay => (format!("{figure:.2} s"), "≤ 5 s", figure <= 5.0),
         }
     }
 }

@@ -34,9 +34,11 @@ pub enum Metric {
     RevisitP95,
     /// Fraction of cells older than τ_age at the end.
     OldFraction,
+    /// The share of the time with `on_station` UAVs over the ROI (`[energy]`).
+    OnStation,
 }
 
-const METRICS: [(&str, Metric, &str); 7] = [
+const METRICS: [(&str, Metric, &str); 8] = [
     (
         "coverage",
         Metric::Coverage,
@@ -71,6 +73,11 @@ const METRICS: [(&str, Metric, &str); 7] = [
         "old_fraction",
         Metric::OldFraction,
         "fraction of cells older than τ_age at the end",
+    ),
+    (
+        "on_station",
+        Metric::OnStation,
+        "share of the time with on_station UAVs over the ROI (scenarios with [energy])",
     ),
 ];
 
@@ -208,6 +215,10 @@ impl Target {
             (Metric::AgeMax, None) => s.cover.age_max_s,
             (Metric::RevisitP95, _) => s.cover.revisit_gap_p95_s,
             (Metric::OldFraction, _) => s.cover.age_old_fraction,
+            (Metric::OnStation, _) => s
+                .endurance
+                .as_ref()
+                .map_or(f64::NAN, |e| e.on_station_fraction),
         }
     }
 
@@ -288,11 +299,15 @@ pub enum SizeError {
 }
 
 impl Sizing {
-    /// The scenario with `n` UAVs and seed `seed`; a target read at `@T`
-    /// before the scenario's end flies to `T` only.
+    /// The scenario with `n` UAVs (with `[energy]`: a fleet of `n`
+    /// airframes, as many in the air at the start as the file says) and seed
+    /// `seed`; a target read at `@T` before the scenario's end flies to `T` only.
     pub fn scenario(&self, n: u32, seed: u64) -> Result<Scenario, ScenarioError> {
         let mut f = self.file.clone();
-        f.swarm.uavs = Some(n);
+        match &mut f.energy {
+            Some(e) => e.fleet = Some(n as usize),
+            None => f.swarm.uavs = Some(n),
+        }
         f.seed = seed;
         if let Some(t) = self.target.at
             && t < f.duration_s
@@ -318,7 +333,7 @@ impl Sizing {
         surveil_core::sim::exec::run_indexed(scenarios.len(), threads, stop, &|k| {
             let mut sim = Simulation::new(&scenarios[k]);
             let Ok(_) = drive(&mut sim, &mut Drive::headless(stop), &mut NoFrames);
-            let v = self.target.read(&sim.summary(), sim.samples());
+            let v = self.value(&sim);
             if let Ok(mut values) = values.lock() {
                 values[k] = v;
             }
@@ -327,6 +342,31 @@ impl Sizing {
             return Err(SizeError::Interrupted);
         }
         Ok(self.row(n, values.into_inner().unwrap_or_default()))
+    }
+
+    /// The target's metric in a finished run; with `[energy]`, a run in
+    /// which any UAV's store ran out in the air misses every target (NaN).
+    pub fn value(&self, sim: &Simulation) -> f64 {
+        let s = sim.summary();
+        if s.endurance.as_ref().is_some_and(|e| e.energy_exhausted > 0) {
+            return f64::NAN;
+        }
+        self.target.read(&s, sim.samples())
+    }
+
+    /// With `[energy]`, the least fleet of docs/MODEL.md §9d's bound,
+    /// `on_station (E + t_turn) / (E − 2 t_transit)`.
+    pub fn fleet_bound(&self) -> Option<f64> {
+        let sc = self
+            .scenario(self.min, self.seeds.first().copied().unwrap_or(1))
+            .ok()?;
+        let e = sc.endurance()?;
+        let transit = e
+            .bases
+            .iter()
+            .map(|b| sc.world().roi.distance(b.at()))
+            .fold(f64::INFINITY, f64::min);
+        e.fleet_bound(transit, sc.dynamics().cruise_speed, sc.dynamics().gravity)
     }
 
     /// A row of N from its values.

@@ -6,7 +6,7 @@ use super::colors;
 use super::layout::Paths;
 use super::options::LARGE_SWARM;
 use rerun::RecordingStream;
-use surveil_core::metrics::EventKind;
+use surveil_core::metrics::{EventKind, Sortie};
 use surveil_core::sim::{Event, Frame};
 
 /// Levels of the text log.
@@ -25,6 +25,11 @@ pub fn color(kind: &EventKind) -> [u8; 4] {
         EventKind::ZoneOn { .. } | EventKind::ZoneOff { .. } | EventKind::ZoneExit { .. } => {
             colors::NO_FLY
         }
+        EventKind::Sortie { what, .. } => match what {
+            Sortie::Exhausted => [255, 40, 40, 255],
+            Sortie::Holding => [255, 170, 0, 255],
+            _ => super::fleet::BASE,
+        },
         // A kind newer than this viewer code: grey.
         _ => [200, 200, 200, 255],
     }
@@ -111,6 +116,23 @@ pub fn describe(e: &Event, obstacles: &[String]) -> (&'static str, String) {
                 name(*zone)
             ),
         ),
+        EventKind::Sortie { uav, what } => {
+            let (level, text) = match what {
+                Sortie::LowEnergy => (Level::INFO, "runs low: a spare is called"),
+                Sortie::Returning => (
+                    Level::INFO,
+                    "turns home (its store at the return threshold)",
+                ),
+                Sortie::Holding => (Level::WARN, "holds over a full base"),
+                Sortie::Landed => (Level::INFO, "lands"),
+                Sortie::TurnedAround => (Level::INFO, "is turned around, ready"),
+                Sortie::Launched => (Level::INFO, "launches"),
+                Sortie::OnStation => (Level::INFO, "is on station over the ROI"),
+                Sortie::Exhausted => (Level::ERROR, "ENERGY EXHAUSTED in the air: lost"),
+                _ => (Level::INFO, what.name()),
+            };
+            (level, format!("t = {t:.1} s: UAV {uav} {text}"))
+        }
         other => (Level::INFO, format!("t = {t:.1} s: {}", other.name())),
     }
 }
@@ -130,6 +152,7 @@ pub fn label(kind: &EventKind) -> String {
         EventKind::ZoneOn { .. } => "no-fly zone".into(),
         EventKind::ZoneOff { .. } => "zone lifted".into(),
         EventKind::ZoneExit { uav, .. } => format!("{uav} out"),
+        EventKind::Sortie { uav, what } => format!("{uav} {}", what.name().replace('_', " ")),
         other => other.name().to_string(),
     }
 }

@@ -157,9 +157,19 @@ fn plots(p: &Paths, window: Window) -> Vec<Node> {
 
 fn framed(name: &str, contents: Vec<String>, sc: &Scenario) -> Node {
     let (w, h) = (sc.world().roi.width, sc.world().roi.height);
-    let m = 0.04 * w.max(h);
-    // The world is drawn y-flipped: the view's y range is [-H, 0], with a margin.
-    Node::spatial2d(name, contents, [[-m, w + m], [-h - m, m]])
+    // The ROI, and a fleet's bases where they lie outside it.
+    let (mut x, mut y) = ([0.0_f64, w], [0.0_f64, h]);
+    for b in sc.endurance().map_or(&[][..], |e| &e.bases[..]) {
+        (x[0], x[1]) = (x[0].min(b.x_m), x[1].max(b.x_m));
+        (y[0], y[1]) = (y[0].min(b.y_m), y[1].max(b.y_m));
+    }
+    let m = 0.04 * (x[1] - x[0]).max(y[1] - y[0]);
+    // The world is drawn y-flipped: the view's y range is [-y1, -y0], with a margin.
+    Node::spatial2d(
+        name,
+        contents,
+        [[x[0] - m, x[1] + m], [-y[1] - m, -y[0] + m]],
+    )
 }
 
 /// A 2D view of one world as it is now: the swarm, its recent trails, the
@@ -229,6 +239,30 @@ pub fn send_run_blueprint(
             Node::time_series("Coverage by group", vec![p.at("metrics/groups/**")], window),
         );
         heights.insert(1, 1.0);
+    }
+    if sc.endurance().is_some() {
+        // A fleet with endurance: who is on station, and every UAV's store.
+        plots.insert(
+            3,
+            Node::time_series(
+                "UAVs on station",
+                vec![
+                    p.at("metrics/fleet/on_station"),
+                    p.at("metrics/fleet/on_station_target"),
+                ],
+                window,
+            ),
+        );
+        plots.insert(
+            4,
+            Node::time_series(
+                "Energy left (share)",
+                vec![p.at("metrics/fleet/energy/**")],
+                window,
+            ),
+        );
+        heights.insert(3, 0.8);
+        heights.insert(4, 1.0);
     }
     let right = Node::vertical(plots, heights);
     let world = Node::tabs(vec![

@@ -40,6 +40,8 @@ pub struct Logger {
     pub(super) groups: Option<super::groups::GroupView>,
     /// The 3D view of a scenario that flies at altitude.
     pub(super) air3d: Option<super::air3d::Air3d>,
+    /// A fleet with endurance (none without `[energy]`).
+    pub(super) fleet: Option<super::fleet::FleetDraw>,
 }
 
 /// The run's fixed scene, as the logger draws it.
@@ -146,6 +148,7 @@ impl Logger {
             air3d: sc
                 .air()
                 .map(|a| super::air3d::Air3d::new(sc, a, tracked_n, opts.trail_window)),
+            fleet: super::fleet::FleetDraw::new(sc),
         };
         logger.log_static(sc)?;
         // What a large swarm's recording leaves out, said at its start.
@@ -220,6 +223,9 @@ impl Logger {
         if self.opts.focus.is_some() {
             super::focus::log_static(rec, p)?;
         }
+        if let Some(fleet) = &self.fleet {
+            fleet.log_static(rec, p)?;
+        }
         if let Some(g) = &self.groups {
             g.log_static(rec, p)?;
         }
@@ -273,7 +279,7 @@ impl Logger {
             })])
             .with_draw_order(40.0);
         if !self.sampling.large {
-            points = points.with_labels(f.ids.iter().map(|id| format!("UAV {id}")));
+            points = points.with_labels(super::fleet::uav_labels(f));
         }
         rec.log(p.at("world/uavs"), &points)?;
         let tracked = &self.sampling.tracked;
@@ -340,6 +346,9 @@ impl Logger {
         }
         self.log_goal(f, per_uav)?;
         self.log_plan(f)?;
+        if let Some(fleet) = &mut self.fleet {
+            fleet.log(&self.rec, &self.p, f)?;
+        }
         if !f.targets.is_empty() && !self.sampling.large && !per_uav {
             // The cell-based planner: each UAV's target cell centre, in its colour.
             self.rec.log(

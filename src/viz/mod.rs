@@ -9,6 +9,7 @@ pub mod blueprint;
 pub mod colors;
 pub mod draw;
 pub mod events;
+pub mod fleet;
 pub mod focus;
 pub mod forces;
 pub mod groups;

@@ -179,3 +179,64 @@ fn shards_of_the_scan_pick_the_same_and_a_missing_one_is_named() {
         .unwrap();
     assert!(String::from_utf8_lossy(&out.stderr).contains("`coverage=0.9` is not a target"));
 }
+
+/// With `[energy]` N is the fleet: `size` searches airframes from the UAVs
+/// in the air up, counts a run whose stores ran out as a miss, and prints
+/// docs/MODEL.md §9d's analytic bound beside the pick.
+#[test]
+fn with_energy_it_sizes_the_fleet_and_prints_the_analytic_bound() {
+    let dir = common::tmp("size-energy");
+    // Two hours of watch-24h with 40 Wh packs (sorties of about 20 minutes),
+    // 10-minute recharges and chargers enough for them.
+    let dump = common::surveil(&dir, &["scenarios", "--dump", "watch-24h"]).stdout;
+    let text = String::from_utf8_lossy(&dump)
+        .replace("duration_s = 86400.0", "duration_s = 7200.0")
+        .replace("battery_wh = 148.0", "battery_wh = 40.0")
+        .replace("turnaround_s = 1800.0", "turnaround_s = 600.0")
+        .replace("slots = 4 ", "slots = 8 ");
+    assert!(
+        text.contains("battery_wh = 40.0")
+            && text.contains("duration_s = 7200.0")
+            && text.contains("slots = 8 ")
+    );
+    std::fs::write(dir.join("watch.toml"), text).unwrap();
+    let out = common::surveil(
+        &dir,
+        &[
+            "size",
+            "watch.toml",
+            "--target",
+            "on_station>=0.95",
+            "--seeds",
+            "1",
+            "-q",
+            "--out",
+            "out",
+        ],
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let pick = picked(&stdout);
+    let bound_line = stdout
+        .lines()
+        .find(|l| l.starts_with("The analytic bound"))
+        .unwrap_or_else(|| panic!("{stdout}"));
+    let bound: f64 = bound_line
+        .split("at least ")
+        .nth(1)
+        .and_then(|r| r.split(',').next())
+        .and_then(|x| x.parse().ok())
+        .unwrap_or_else(|| panic!("{bound_line}"));
+    // Six start in the air and none is spare at six: the pick is more,
+    // and never beats the bound.
+    assert!(pick > 6 && f64::from(pick) >= bound, "{stdout}");
+    let csv = std::fs::read_to_string(dir.join("out/size.csv")).unwrap();
+    let below: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .filter(|l| l.starts_with(&format!("{},", pick - 1)))
+        .collect();
+    assert!(
+        !below.is_empty() && below.iter().all(|l| l.ends_with(",false")),
+        "{pick} airframes met it but the row below should not: {csv}"
+    );
+}

@@ -56,9 +56,12 @@ ROW_HIGH = np.array([POSITION_RANGE[1]] * 2 + [1.0, 1.0, SPEED_RANGE[1], 1.0])
 
 
 def flying_rows(sim: Simulation, speed: float, roi) -> np.ndarray:
-    """Each flying UAV's row ``x / W, y / H, cos θ, sin θ, v / v_c, 1``,
-    in the order of ``sim.uav_ids``, clipped to :data:`ROW_LOW`..:data:`ROW_HIGH`."""
+    """Each flying UAV's row ``x / W, y / H, cos θ, sin θ, v / v_c, flies``,
+    in the order of ``sim.uav_ids``, clipped to :data:`ROW_LOW`..:data:`ROW_HIGH`.
+    ``flies`` is 1, but 0 for a UAV that is away with ``[energy]``
+    (outbound, returning or holding over its base: not on station)."""
     s = sim.state()
+    columns = sim.state_columns
     w, h = roi
     rows = np.empty((len(s), 6))
     rows[:, 0] = s[:, 2] / w
@@ -67,6 +70,8 @@ def flying_rows(sim: Simulation, speed: float, roi) -> np.ndarray:
     rows[:, 3] = np.sin(s[:, 1])
     rows[:, 4] = s[:, 0] / speed
     rows[:, 5] = 1.0
+    if "state" in columns:
+        rows[:, 5] = (s[:, columns.index("state")] == 0.0).astype(float)
     return np.clip(rows, ROW_LOW, ROW_HIGH, out=rows)
 
 

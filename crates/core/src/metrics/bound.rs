@@ -33,10 +33,17 @@ pub struct SweepLedger {
     cells: usize,
     /// The largest footprint radius flown so far, m.
     radius: f64,
-    /// Tracks begun (UAVs at the first step, and each later slot added).
+    /// Tracks begun (UAVs at the first step, and each later one that joins
+    /// or launches).
     tracks: usize,
-    /// The positions at the last step, slot by slot.
-    prev: Vec<DVec2>,
+    /// The UAVs at each step, and the tracks begun by each step (cumulative).
+    alive: Vec<u64>,
+    begun: Vec<u64>,
+    /// Each UAV's last position, by id, and the step it was seen at (0: never).
+    last: Vec<DVec2>,
+    seen_at: Vec<u64>,
+    /// Steps observed.
+    step: u64,
     /// Σ|d| over the swarm's chords up to each step (index k − 1 for step k).
     length: Vec<f64>,
     /// Σ(|dx| + |dy|) likewise.
@@ -53,29 +60,40 @@ impl SweepLedger {
         }
     }
 
-    /// Adds one step: the positions (slot by slot, as stamped) and the
-    /// largest footprint radius among them. A slot beyond the last step's
-    /// begins a track; the pairing of slots need not follow the UAVs (any
-    /// polyline through a track's positions bounds what it saw).
-    pub fn observe(&mut self, positions: &[DVec2], radius: f64) {
+    /// Adds one step's positions (`ids[k]` the UAV at `positions[k]`;
+    /// empty: `k`) and its largest footprint radius: the chord of each UAV
+    /// that flew the step before too, and a new track for each that did not
+    /// (a start, a join, a launch). A UAV is followed by its id, so that a
+    /// slot that leaves (a loss, a landing) moves no one else's chord.
+    pub fn observe(&mut self, positions: &[DVec2], ids: &[usize], radius: f64) {
         self.radius = self.radius.max(radius);
         let (mut len, mut taxi) = (
             self.length.last().copied().unwrap_or(0.0),
             self.taxi.last().copied().unwrap_or(0.0),
         );
-        for (p, q) in positions.iter().zip(&self.prev) {
-            let d = *p - *q;
-            len += d.length();
-            taxi += d.x.abs() + d.y.abs();
+        self.step += 1;
+        for (k, p) in positions.iter().enumerate() {
+            let id = ids.get(k).copied().unwrap_or(k);
+            if id >= self.last.len() {
+                self.last.resize(id + 1, DVec2::ZERO);
+                self.seen_at.resize(id + 1, 0);
+            }
+            if self.step > 1 && self.seen_at[id] == self.step - 1 {
+                let d = *p - self.last[id];
+                len += d.length();
+                taxi += d.x.abs() + d.y.abs();
+            } else {
+                self.tracks += 1;
+            }
+            self.last[id] = *p;
+            self.seen_at[id] = self.step;
         }
-        self.tracks += positions.len().saturating_sub(self.prev.len());
-        self.prev.clear();
-        self.prev.extend_from_slice(positions);
         self.length.push(len);
         self.taxi.push(taxi);
+        self.alive.push(positions.len() as u64);
+        self.begun.push(self.tracks as u64);
     }
 
-    /// Steps observed.
     fn steps(&self) -> usize {
         self.length.len()
     }
@@ -85,22 +103,30 @@ impl SweepLedger {
     fn reach(&self, k: usize, j: usize) -> f64 {
         let at = |v: &[f64], k: usize| v[k - 1];
         self.reach_of(
+            self.tracks_in(k, j),
             at(&self.length, k) - at(&self.length, k - j),
             at(&self.taxi, k) - at(&self.taxi, k - j),
         )
     }
 
-    /// The fraction of the surveyable cells a window could reach whose
-    /// chords sum to `length` (Σ|d|) and `taxi` (Σ(|dx| + |dy|)).
-    fn reach_of(&self, length: f64, taxi: f64) -> f64 {
-        let swept = 2.0 * self.radius * length + self.cell * taxi;
-        (self.start_area() + swept) / self.area()
+    /// The tracks that fly some step of `k − j ..= k`: those at its first
+    /// step, and those begun after it (a join, a launch).
+    fn tracks_in(&self, k: usize, j: usize) -> f64 {
+        let first = k - j - 1;
+        (self.alive[first] + self.begun[k - 1] - self.begun[first]) as f64
     }
 
-    /// area(B) for every track: what the tracks see with no chord flown, m².
-    fn start_area(&self) -> f64 {
+    /// The fraction of the surveyable cells a window of `tracks` tracks
+    /// could reach whose chords sum to `length` (Σ|d|) and `taxi` (Σ(|dx| + |dy|)).
+    fn reach_of(&self, tracks: f64, length: f64, taxi: f64) -> f64 {
+        let swept = 2.0 * self.radius * length + self.cell * taxi;
+        (self.start_area(tracks) + swept) / self.area()
+    }
+
+    /// area(B) for each of `tracks`: what they see with no chord flown, m².
+    fn start_area(&self, tracks: f64) -> f64 {
         let (s, r) = (self.cell, self.radius);
-        self.tracks as f64 * (std::f64::consts::PI * r * r + 4.0 * r * s + s * s)
+        tracks * (std::f64::consts::PI * r * r + 4.0 * r * s + s * s)
     }
 
     /// The surveyable area M s², m².
@@ -156,11 +182,24 @@ impl SweepLedger {
             p
         };
         let (pl, pt) = (prefix(&self.length), prefix(&self.taxi));
+        let whole = |v: &[u64]| {
+            let mut p = Vec::with_capacity(v.len() + 1);
+            p.push(0u64);
+            for &x in v {
+                p.push(p[p.len() - 1] + x);
+            }
+            p
+        };
+        let (pa, pb) = (whole(&self.alive), whole(&self.begun));
         let (s, r, area) = (self.cell, self.radius, self.area());
-        let start = self.start_area() / area;
         let mut sum = 0.0;
         for j in 0..k {
             let n = (k - j) as f64;
+            // The tracks of the n windows of lag j, on average (tracks_in's
+            // count summed over them): the UAVs at each window's first step
+            // and those begun after it.
+            let tracks = (pa[k - j] + (pb[k] - pb[j]) - pb[k - j]) as f64 / n;
+            let start = self.start_area(tracks) / area;
             // The mean reach over the n windows of lag j (reach_of's
             // formula, in the order the snapshots were pinned in):
             // Σ_{m=j+1}^{k} X_m − Σ_{m=1}^{k−j} X_m, for X the two sums.

@@ -2,6 +2,47 @@
 
 use crate::swarm::schedule::GoalSwitch;
 
+/// A step in a UAV's sortie (docs/MODEL.md §9d): from the warning that its
+/// store runs low to its next launch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Sortie {
+    /// Its time left on station fell to what a spare needs to replace it:
+    /// the spare is called.
+    LowEnergy,
+    /// Its store fell to what flying home needs plus the reserve: it turns
+    /// for its base.
+    Returning,
+    /// It reached a full base and loiters over it for a charger.
+    Holding,
+    /// It landed (it leaves the flying swarm).
+    Landed,
+    /// Its turnaround (recharge or swap) is done: it is ready.
+    TurnedAround,
+    /// It took off from its base toward the ROI.
+    Launched,
+    /// It reached the ROI: it counts on station.
+    OnStation,
+    /// Its store ran out in the air: a failure, it is lost.
+    Exhausted,
+}
+
+impl Sortie {
+    /// The event's name in the log and the metrics JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Sortie::LowEnergy => "low_energy",
+            Sortie::Returning => "returning",
+            Sortie::Holding => "holding",
+            Sortie::Landed => "landed",
+            Sortie::TurnedAround => "turned_around",
+            Sortie::Launched => "launched",
+            Sortie::OnStation => "on_station",
+            Sortie::Exhausted => "energy_exhausted",
+        }
+    }
+}
+
 /// What happened, for the event log.
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
@@ -92,6 +133,13 @@ pub enum EventKind {
         /// How long it took, s.
         after: f64,
     },
+    /// A step of a UAV's sortie (`[energy]`, docs/MODEL.md §9d).
+    Sortie {
+        /// The UAV.
+        uav: usize,
+        /// Which step.
+        what: Sortie,
+    },
 }
 
 impl EventKind {
@@ -111,6 +159,7 @@ impl EventKind {
             EventKind::ZoneOn { .. } => "no_fly_on",
             EventKind::ZoneOff { .. } => "no_fly_off",
             EventKind::ZoneExit { .. } => "no_fly_exit",
+            EventKind::Sortie { what, .. } => what.name(),
         }
     }
 }
@@ -179,7 +228,8 @@ impl EventKind {
             | EventKind::TerrainContact { uav, .. }
             | EventKind::UavLost { uav }
             | EventKind::UavJoined { uav }
-            | EventKind::ZoneExit { uav, .. } => (Some(uav), None),
+            | EventKind::ZoneExit { uav, .. }
+            | EventKind::Sortie { uav, .. } => (Some(uav), None),
         }
     }
 }

@@ -26,6 +26,10 @@ pub struct Summary {
     /// §9b.4; absent for a 2D scenario).
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
     pub air: Option<crate::metrics::AirMetrics>,
+    /// A fleet's watch with endurance (docs/MODEL.md §9d; absent without
+    /// `[energy]`).
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub endurance: Option<EnduranceMetrics>,
     /// Events by kind.
     pub events: BTreeMap<String, u64>,
     /// UAVs lost during the run (incidents).
@@ -45,6 +49,36 @@ pub struct Summary {
     pub timing: Timing,
     /// The run was stopped before its end (Ctrl-C).
     pub interrupted: bool,
+}
+
+/// What a fleet with endurance kept up (docs/MODEL.md §9d).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
+pub struct EnduranceMetrics {
+    /// Airframes in all.
+    pub fleet: usize,
+    /// UAVs wanted over the ROI.
+    pub on_station_target: usize,
+    /// The share of the steps with at least `on_station_target` UAVs on
+    /// mission over the ROI.
+    pub on_station_fraction: f64,
+    /// The fewest UAVs on mission over the ROI after any step.
+    pub on_station_min: usize,
+    /// Launches from the bases.
+    pub sorties: u64,
+    /// The energy drawn by every airframe, Wh.
+    pub energy_used_wh: f64,
+    /// UAVs whose store ran out in the air (a failure).
+    pub energy_exhausted: u64,
+    /// UAVs that turned home and were replaced on station.
+    pub handovers: u64,
+    /// The map's mean age when a replacement came on station less when the
+    /// UAV it replaced turned home, averaged over the handovers, s.
+    pub handover_age_cost_s: Option<f64>,
+    /// A full store's flight at cruise down to the reserve, s (E of the bound).
+    pub endurance_s: f64,
+    /// The analytic least fleet, `on_station (E + t_turn) / (E − 2 t_transit)`.
+    pub fleet_bound: Option<f64>,
 }
 
 /// One group's region and its cells at the end (docs/MODEL.md §4c).

@@ -27,6 +27,8 @@ pub const BUILTIN: &[(&str, &str)] = builtin![
     "city",
     "debug-ridge",
     "paper-two-obstacles-3d",
+    "watch-24h",
+    "watch-two-bases",
 ];
 
 /// The TOML text of a built-in scenario.

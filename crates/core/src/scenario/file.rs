@@ -97,6 +97,14 @@ pub struct ScenarioFile {
     /// A 3D scenario's downward camera (default: the 2D disk of Rc).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub camera: Option<crate::air::CameraParams>,
+    /// Endurance (docs/MODEL.md §9d): its presence gives every UAV a store
+    /// that runs down, flown home to a base of `bases` (default: UAVs fly
+    /// forever, as in the article).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub energy: Option<crate::swarm::energy::EnergyParams>,
+    /// Where UAVs land and turn around (with `[energy]`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub bases: Vec<crate::swarm::energy::BaseParams>,
 }
 
 /// `[split]`: the ROI tiled into `groups` equal rectangles (rows × columns,

@@ -76,6 +76,7 @@ pub struct Scenario {
     pub(crate) groups: Vec<Group>,
     pub(crate) place: Option<crate::world::geo::LocalFrame>,
     pub(crate) air: Option<crate::air::Air>,
+    pub(crate) endurance: Option<crate::swarm::energy::Endurance>,
 }
 
 impl Scenario {
@@ -104,6 +105,12 @@ impl Scenario {
     /// The third dimension (docs/MODEL.md §9b), or none: a 2D scenario.
     pub fn air(&self) -> Option<&crate::air::Air> {
         self.air.as_ref()
+    }
+
+    /// Its endurance (`[energy]`, `[[bases]]`, docs/MODEL.md §9d), or none:
+    /// UAVs that fly forever.
+    pub fn endurance(&self) -> Option<&crate::swarm::energy::Endurance> {
+        self.endurance.as_ref()
     }
 
     /// Where on the Earth its metres lie (`[place]`), if it says.
@@ -259,6 +266,7 @@ impl Scenario {
                 _ => None,
             })
             .fold(self.starts.len(), usize::max)
+            .max(self.endurance.as_ref().map_or(0, |e| e.fleet))
     }
 
     /// The groups as flown: the declared ones, or one group of every UAV

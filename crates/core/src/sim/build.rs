@@ -179,6 +179,11 @@ impl Simulation {
                 gains: Vec::new(),
                 plan_view: None,
                 goals,
+                homes: if sc.endurance.is_some() {
+                    vec![None; n]
+                } else {
+                    Vec::new()
+                },
             },
             stage0: StageRecord {
                 sensed: Sensed::default(),
@@ -221,6 +226,18 @@ impl Simulation {
                 found: Vec::new(),
             },
             exec: Arc::new(Serial),
+            watch: sc.endurance.as_ref().map(|e| {
+                super::endurance::Watch::new(
+                    e,
+                    &sc.world.roi,
+                    &states0,
+                    (
+                        sc.dynamics.gravity,
+                        sc.dynamics.cruise_speed,
+                        sc.fields.safe_radius_m,
+                    ),
+                )
+            }),
             air: sc
                 .air
                 .as_ref()

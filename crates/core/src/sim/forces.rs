@@ -85,6 +85,10 @@ pub(super) struct FieldEnv<'a> {
     /// Each slot's goal magnitude over k_a where it follows a plan (no
     /// formation field), `None` where it flies its scheme; empty: none.
     pub(super) gains: &'a [Option<f64>],
+    /// Each slot's own transit goal (docs/MODEL.md §9d: its base where it
+    /// flies home, the ROI's centre where it flies out; no formation field),
+    /// `None` where it flies its scheme; empty: none.
+    pub(super) homes: &'a [Option<DVec2>],
 }
 
 /// The groups of a swarm in several (docs/MODEL.md §4c).
@@ -125,12 +129,18 @@ impl<'a> FieldEnv<'a> {
             exec,
             alts: &[],
             gains: &[],
+            homes: &[],
         }
     }
 
     /// The fields with each planned slot's goal magnitude (docs/MODEL.md §4d).
     pub(super) fn with_gains(self, gains: &'a [Option<f64>]) -> Self {
         Self { gains, ..self }
+    }
+
+    /// The fields with each slot's transit goal (docs/MODEL.md §9d).
+    pub(super) fn with_homes(self, homes: &'a [Option<DVec2>]) -> Self {
+        Self { homes, ..self }
     }
 
     /// The fields of UAVs at heights `alts` (3D; empty in 2D).
@@ -204,13 +214,19 @@ impl<'a> FieldEnv<'a> {
             (None, Some(side)) => world.roi.project_to_side(side, p),
             (None, None) => self.goals.get(i).copied().unwrap_or(self.goal),
         };
-        match self.gains.get(i).copied().flatten() {
-            Some(gain) => {
-                // A plan spaces its UAVs: no pull toward each other.
-                f.goal = goal_field(p, goal, gain * fields.goal_gain, fields.goal_near_m);
-                f.formation = DVec2::ZERO;
+        if let Some(home) = self.homes.get(i).copied().flatten() {
+            // In transit (home, or out to the ROI): its own goal, the swarm's pull off.
+            f.goal = goal_field(p, home, fields.goal_gain, fields.goal_near_m);
+            f.formation = DVec2::ZERO;
+        } else {
+            match self.gains.get(i).copied().flatten() {
+                Some(gain) => {
+                    // A plan spaces its UAVs: no pull toward each other.
+                    f.goal = goal_field(p, goal, gain * fields.goal_gain, fields.goal_near_m);
+                    f.formation = DVec2::ZERO;
+                }
+                None => f.goal = goal_field(p, goal, fields.goal_gain, fields.goal_near_m),
             }
-            None => f.goal = goal_field(p, goal, fields.goal_gain, fields.goal_near_m),
         }
         if self.no_repulsion {
             f.collision = DVec2::ZERO;

@@ -107,6 +107,24 @@ pub struct Frame {
     /// The planned patterns now (docs/MODEL.md §4d; `None` without one):
     /// shared between frames until the plan is laid again.
     pub plan: Option<std::sync::Arc<PlanView>>,
+    /// The fleet's watch (`[energy]`, docs/MODEL.md §9d; `None` without).
+    pub fleet: Option<FleetView>,
+}
+
+/// A fleet with endurance as drawn (docs/MODEL.md §9d).
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct FleetView {
+    /// Each flying UAV's share of its usable store left, in `states`' order.
+    pub energy: Vec<f64>,
+    /// Each flying UAV's power in the last step, W.
+    pub power: Vec<f64>,
+    /// Each flying UAV's phase (`on mission`, `outbound`, `returning`, `holding`).
+    pub phase: Vec<&'static str>,
+    /// UAVs on mission over the ROI now, and the number wanted.
+    pub on_station: (usize, usize),
+    /// Airframes on the ground at each base: (turning around, ready).
+    pub grounded: Vec<(usize, usize)>,
 }
 
 /// The planned patterns as drawn (docs/MODEL.md §4d).
@@ -220,6 +238,7 @@ impl super::Simulation {
             alts: self.alts().to_vec(),
             footprints: self.footprints().to_vec(),
             plan: self.model.plan_view.clone(),
+            fleet: self.fleet_view(),
         };
         self.log.sent = self.log.events.len();
         frame

@@ -53,9 +53,25 @@ impl Simulation {
         let kind = EventKind::UavLost { uav };
         // Validation only loses UAVs that fly.
         let Some(slot) = self.model.ids.iter().position(|&id| id == uav) else {
+            // With [energy], an airframe on the ground is lost there: a spare fewer.
+            if self.watch.as_mut().is_some_and(|w| w.lost(uav)) {
+                self.stats.lost += 1;
+            }
             return (kind, None);
         };
         let at = self.model.states[slot].pos();
+        self.remove_slot(slot);
+        self.stats.lost += 1;
+        if let Some(w) = &mut self.watch {
+            w.lost(uav);
+        }
+        (kind, Some(at))
+    }
+
+    /// The UAV in `slot` leaves the flying swarm (lost, or landed): its
+    /// slot goes from every per-UAV record.
+    pub(super) fn remove_slot(&mut self, slot: usize) {
+        let uav = self.model.ids[slot];
         self.pattern_lose(uav);
         let m = &mut self.model;
         m.states.remove(slot);
@@ -72,7 +88,14 @@ impl Simulation {
         if slot < m.gains.len() {
             m.gains.remove(slot);
         }
-
+        if slot < m.homes.len() {
+            m.homes.remove(slot);
+        }
+        if let Some(w) = &mut self.watch
+            && slot < w.power.len()
+        {
+            w.power.remove(slot);
+        }
         self.stage0.forces.remove(slot);
         let w = &mut self.work;
         w.bank.remove(slot);
@@ -85,13 +108,19 @@ impl Simulation {
             a.remove_slot(slot);
         }
         self.log.debug.remove_slot(slot);
-        self.stats.lost += 1;
         self.work.near.pairs.invalidate();
-        (kind, Some(at))
     }
 
     /// UAV `uav` joins at `start` as the last slot.
     fn join(&mut self, uav: usize, start: crate::swarm::UavState) -> EventKind {
+        self.add_slot(uav, start);
+        self.stats.joined += 1;
+        EventKind::UavJoined { uav }
+    }
+
+    /// UAV `uav` joins the flying swarm at `start` (an incident's join, or
+    /// a launch) as the last slot.
+    pub(super) fn add_slot(&mut self, uav: usize, start: crate::swarm::UavState) {
         let m = &mut self.model;
         m.states.push(start);
         m.ids.push(uav);
@@ -107,7 +136,10 @@ impl Simulation {
         if !m.gains.is_empty() {
             m.gains.push(None);
         }
-
+        if let Some(w) = &mut self.watch {
+            m.homes.push(None);
+            w.power.push(0.0);
+        }
         self.stage0.forces.push(Forces::default());
         let w = &mut self.work;
         w.bank.push(0.0);
@@ -120,11 +152,9 @@ impl Simulation {
             a.add_slot(air, &start);
         }
         self.log.debug.add_slot();
-        self.stats.joined += 1;
         self.work.near.pairs.invalidate();
         self.model.refresh_all = true;
         self.pattern_join(uav, g, start);
-        EventKind::UavJoined { uav }
     }
 
     /// Zone `k` appears (`on`) or goes away; the event is placed at its centre.

@@ -6,6 +6,7 @@
 pub mod actions;
 mod air;
 mod build;
+mod endurance;
 pub mod exec;
 mod forces;
 mod frame;
@@ -17,8 +18,9 @@ mod state;
 mod steering;
 mod summary;
 
+pub use endurance::{Airframe, Phase};
 pub use exec::{Executor, Parcel, Producer, Serial, Task};
-pub use frame::{Event, Frame, GridSnapshot, Nearest, PlanView, SimOptions};
+pub use frame::{Event, FleetView, Frame, GridSnapshot, Nearest, PlanView, SimOptions};
 pub use pattern::{plan, planned_speed, predicted_age};
 pub use steering::SteerError;
 
@@ -49,6 +51,8 @@ pub struct Simulation {
     exec: Arc<dyn Executor>,
     /// A 3D run's heights and records (none in 2D).
     air: Option<air::AirState>,
+    /// The fleet's stores and sorties (none without `[energy]`).
+    watch: Option<endurance::Watch>,
 }
 
 impl Simulation {
@@ -158,6 +162,7 @@ impl Simulation {
         self.climb();
         self.model.step += 1;
         self.observe_turns();
+        self.draw_energy();
         self.observe_positions();
     }
 
@@ -187,7 +192,8 @@ impl Simulation {
             &*self.exec,
         )
         .at_heights(self.air.as_ref().map_or(&[], |a| &a.alts))
-        .with_gains(&self.model.gains);
+        .with_gains(&self.model.gains)
+        .with_homes(&self.model.homes);
         let first = &self.stage0.forces;
         let evaluations = &mut self.stage0.evaluations;
         let safety = &mut self.stats.safety;
@@ -289,7 +295,10 @@ impl Simulation {
         if cameras {
             let air = self.air.as_ref();
             let radius = air.map_or(0.0, |a| a.footprints.iter().copied().fold(0.0, f64::max));
-            self.stats.cover.sweep(grid, &self.work.positions, radius);
+            let ids = &self.model.ids;
+            self.stats
+                .cover
+                .sweep(grid, &self.work.positions, ids, radius);
             self.stats.cover.add_step(grid, self.model.step, h);
         } else {
             let exec = &*self.exec;
@@ -297,7 +306,7 @@ impl Simulation {
                 grid,
                 self.model.step,
                 h,
-                &self.work.positions,
+                (&self.work.positions, &self.model.ids),
                 self.sc.sensing.rc_m,
                 parts,
                 &|jobs| {
@@ -326,6 +335,7 @@ impl Simulation {
     /// (not past the end of the run), the obstacles each UAV senses, and the
     /// fields at the current states.
     fn prepare_next_step(&mut self) {
+        self.keep_watch();
         self.apply_incidents();
         self.steer_pattern();
         if !self.finished() {
@@ -402,7 +412,8 @@ impl Simulation {
             &*self.exec,
         )
         .at_heights(self.air.as_ref().map_or(&[], |a| &a.alts))
-        .with_gains(&self.model.gains);
+        .with_gains(&self.model.gains)
+        .with_homes(&self.model.homes);
         let positions = &mut self.work.positions;
         positions.clear();
         positions.extend(states.iter().map(UavState::pos));

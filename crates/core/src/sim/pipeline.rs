@@ -56,7 +56,7 @@ impl CoverSums {
         grid: &mut CoverageGrid,
         step: u64,
         h: f64,
-        positions: &[DVec2],
+        (positions, ids): (&[DVec2], &[usize]),
         rc: f64,
         parts: usize,
         run: &dyn Fn(&mut [Task<'_>]),
@@ -64,16 +64,22 @@ impl CoverSums {
         // Validation bounds a run to MAX_STEPS < u32::MAX steps.
         let stamp = u32::try_from(step).unwrap_or(u32::MAX - 1);
         grid.stamp_with(stamp, positions, rc, parts, run);
-        self.sweep(grid, positions, rc);
+        self.sweep(grid, positions, ids, rc);
         self.add_step(grid, step, h);
     }
 
     /// Adds the step's positions and largest footprint radius to the
     /// ledger of what the footprints could have swept.
-    pub(super) fn sweep(&mut self, grid: &CoverageGrid, positions: &[DVec2], radius: f64) {
+    pub(super) fn sweep(
+        &mut self,
+        grid: &CoverageGrid,
+        positions: &[DVec2],
+        ids: &[usize],
+        radius: f64,
+    ) {
         self.sweep
             .get_or_insert_with(|| SweepLedger::new(grid.cell(), grid.surveyable()))
-            .observe(positions, radius);
+            .observe(positions, ids, radius);
     }
 
     /// The least mean age any strategy could have at the last step, s.
@@ -108,6 +114,8 @@ struct Batch {
     /// (step, end of its positions in `positions`).
     steps: Vec<(u64, usize)>,
     positions: Vec<DVec2>,
+    /// The UAV of each slot, the same for every step of the batch.
+    ids: Vec<usize>,
     /// (index into the run's samples, step) of the samples left to fill.
     samples: Vec<(usize, u64)>,
     /// The grid figures of each of `samples`, once stamped.
@@ -122,7 +130,8 @@ impl Batch {
         let mut from = 0;
         let mut due = self.samples.iter().peekable();
         for &(step, to) in &self.steps {
-            sums.stamp(grid, step, h, &self.positions[from..to], rc, 1, &serial);
+            let at = (&self.positions[from..to], &self.ids[..]);
+            sums.stamp(grid, step, h, at, rc, 1, &serial);
             from = to;
             while let Some(&(index, _)) = due.next_if(|&&(_, at)| at == step) {
                 let figures = [
@@ -199,7 +208,8 @@ impl Simulation {
     /// Whether the grid may lag the dynamics by a batch: two threads to run
     /// on, a grid, a swarm stepped on one thread, and nothing that reads the
     /// grid while flying (the cell-based planner, age-seeking, an incident
-    /// still to come, which cuts a phase at the grid's coverage).
+    /// still to come, which cuts a phase at the grid's coverage, the watch
+    /// of a fleet with endurance, which reads the map's age at handovers).
     fn pipelines(&self) -> bool {
         let m = &self.model;
         self.exec.threads() >= 2
@@ -209,12 +219,17 @@ impl Simulation {
             && m.planner.is_none()
             && m.schedules.iter().all(|s| s.scheme() != Scheme::AgeSeeking)
             && m.next_incident >= self.sc.incidents.len()
+            && self.watch.is_none()
     }
 
     /// One step with the grid away (in the other job): the step's positions
     /// and any time sample it takes wait in `batch` for the grid.
     fn step_deferred(&mut self, batch: &mut Batch) {
         self.fly();
+        if batch.ids.is_empty() {
+            // No UAV leaves or joins while batches fly (`pipelines`).
+            batch.ids.clone_from(&self.model.ids);
+        }
         batch.positions.extend_from_slice(&self.work.positions);
         batch.steps.push((self.model.step, batch.positions.len()));
         let taken = self.stats.samples.len();

@@ -54,6 +54,10 @@ pub(super) struct Model {
     /// Each UAV's own goal (the planner's targets, the per-UAV rule's, the
     /// caller's), or empty: each group's goal for its UAVs.
     pub(super) goals: Vec<DVec2>,
+    /// Each slot's transit goal (`[energy]`: its base where it flies home,
+    /// the ROI's centre where it flies out), `None` where it flies its
+    /// scheme; empty without `[energy]`.
+    pub(super) homes: Vec<Option<DVec2>>,
 }
 
 /// What the first RK4 stage of the coming step sees, computed at the end of

@@ -75,6 +75,10 @@ impl Simulation {
                 max_step_turn_ratio: self.stats.safety.max_step_turn_ratio,
             },
             air: air.map(crate::metrics::AirMonitor::metrics),
+            endurance: self
+                .watch
+                .as_ref()
+                .map(|w| w.metrics(sc.dynamics.cruise_speed, sc.dynamics.gravity)),
             events,
             uavs_lost: self.stats.lost,
             uavs_joined: self.stats.joined,

@@ -9,6 +9,7 @@ pub(crate) mod age_seeking;
 pub(crate) mod cell_based;
 mod checks;
 pub mod dynamics;
+pub mod energy;
 pub mod fields;
 pub mod groups;
 pub(crate) mod incidents;

@@ -133,6 +133,13 @@ impl Roi {
     pub fn contains(&self, p: DVec2) -> bool {
         p.x >= 0.0 && p.y >= 0.0 && p.x <= self.width && p.y <= self.height
     }
+
+    /// The distance from `p` to the rectangle, m (0 inside it).
+    pub fn distance(&self, p: DVec2) -> f64 {
+        let dx = (-p.x).max(p.x - self.width).max(0.0);
+        let dy = (-p.y).max(p.y - self.height).max(0.0);
+        dx.hypot(dy)
+    }
 }
 
 /// A rectangle of the ROI that a group of UAVs keeps under watch

@@ -9,6 +9,7 @@ mod choices;
 mod common;
 mod determinism;
 mod dynamics;
+mod endurance;
 mod events;
 mod groups;
 mod incidents;

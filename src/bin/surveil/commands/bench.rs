@@ -142,22 +142,33 @@ fn pace(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
 fn targets(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
     // The paper run, the whole process as a user starts it.
     let exe = std::env::current_exe()?;
-    let mut best = f64::INFINITY;
-    for _ in 0..report::PAPER_RUN_TRIES {
-        if stop.any() {
-            return Ok(None);
+    let process = |args: &[&str], tries: usize| -> Result<Option<f64>> {
+        let mut best = f64::INFINITY;
+        for _ in 0..tries {
+            if stop.any() {
+                return Ok(None);
+            }
+            let started = std::time::Instant::now();
+            let status = std::process::Command::new(&exe)
+                .args(args)
+                .stdout(std::process::Stdio::null())
+                .status()?;
+            if !status.success() {
+                bail!("`surveil {}` failed: {status}", args.join(" "));
+            }
+            best = best.min(started.elapsed().as_secs_f64());
         }
-        let started = std::time::Instant::now();
-        let status = std::process::Command::new(&exe)
-            .args(["run", "--no-viz", "-q"])
-            .stdout(std::process::Stdio::null())
-            .status()?;
-        if !status.success() {
-            bail!("`surveil run --no-viz -q` failed: {status}");
-        }
-        best = best.min(started.elapsed().as_secs_f64());
-    }
+        Ok(Some(best))
+    };
+    let Some(best) = process(&["run", "--no-viz", "-q"], report::PAPER_RUN_TRIES)? else {
+        return Ok(None);
+    };
     let mut measured = vec![(Target::PaperRun, best)];
+    // A day's watch with endurance (docs/MODEL.md §9d), once.
+    let Some(day) = process(&["run", "watch-24h", "--no-viz", "-q"], 1)? else {
+        return Ok(None);
+    };
+    measured.push((Target::WatchDay, day));
     // Laying the plans: both patterns on both paper layouts, then
     // stress-10k's hundred groups as lawnmowers.
     let mut paper = Vec::new();

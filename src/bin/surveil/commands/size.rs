@@ -38,14 +38,23 @@ pub fn size(args: &SizeArgs, stop: &Stop) -> Result<i32> {
         Err(_) => parse_seeds(&args.seeds)?,
     };
     let name = args.scenario.as_deref().unwrap_or(builtin::DEFAULT);
+    let file = load::with_overrides(name, &args.overrides)?;
+    // With [energy], N is the fleet: never fewer than start in the air.
+    let min = match &file.energy {
+        Some(_) => {
+            let sc = surveil_core::Scenario::from_file(&file, name)?;
+            args.min_uavs.max(sc.uavs() as u32)
+        }
+        None => args.min_uavs,
+    };
     let sizing = Sizing {
-        file: load::with_overrides(name, &args.overrides)?,
+        file,
         source: name.to_string(),
         target: args.target,
         seeds,
         share: args.share,
-        min: args.min_uavs,
-        max: args.max_uavs,
+        min,
+        max: args.max_uavs.max(min),
     };
     if args.threads == Some(0) {
         bail!("--threads must be at least 1");
@@ -124,7 +133,7 @@ fn scan_shard(
             &mut surveil_core::driver::Drive::headless(&|| stop.any()),
             &mut surveil_core::driver::NoFrames,
         );
-        let v = sizing.target.read(&sim.summary(), sim.samples());
+        let v = sizing.value(&sim);
         if let Ok(mut out) = out.lock() {
             out[k] = Some(v);
         }
@@ -193,6 +202,12 @@ fn report(sizing: &Sizing, found: &Found, args: &SizeArgs) -> Result<()> {
     let r = size_report::report(sizing, found);
     say!("{}", r.table.markdown().trim_end());
     say!("\n{} ({} runs).", r.why, found.runs);
+    if let Some(b) = sizing.fleet_bound() {
+        say!(
+            "The analytic bound (docs/MODEL.md §9d): a fleet of at least {b:.2}, so {} airframes.",
+            b.ceil()
+        );
+    }
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
     write_atomic(&args.out.join("size.csv"), &r.csv.csv())?;

@@ -47,7 +47,7 @@ fn periodic_sweep(width: f64, n: usize, v: f64, h: f64, steps: u32) -> (f64, f64
             wrapped.push(DVec2::new(x.rem_euclid(width), 75.0));
         }
         grid.stamp(k, &wrapped, RC);
-        ledger.observe(&unwrapped, RC);
+        ledger.observe(&unwrapped, &[], RC);
         sum += grid.mean_age(h);
         peak = peak.max(grid.age_max(h));
     }
@@ -87,7 +87,7 @@ fn a_steady_sweep_gives_the_closed_form() {
     let mut ledger = SweepLedger::new(s, cells);
     let steps = 60_000;
     for k in 1..=steps {
-        ledger.observe(&[DVec2::new(v * h * f64::from(k), 0.0)], r);
+        ledger.observe(&[DVec2::new(v * h * f64::from(k), 0.0)], &[], r);
     }
     let area = cells as f64 * s * s;
     let c = (std::f64::consts::PI * r * r + 4.0 * r * s + s * s) / area;
@@ -109,7 +109,7 @@ fn the_bound_follows_the_speed_flown_not_the_cruise() {
     let run = |v: f64| {
         let mut l = SweepLedger::new(10.0, 20_000);
         for k in 1..=100_000 {
-            l.observe(&[DVec2::new(v * 0.1 * f64::from(k), 0.0)], 70.0);
+            l.observe(&[DVec2::new(v * 0.1 * f64::from(k), 0.0)], &[], 70.0);
         }
         l.bound(0.1).age_mean_s
     };
@@ -121,12 +121,12 @@ fn the_bound_follows_the_speed_flown_not_the_cruise() {
 fn a_slot_added_begins_a_track_and_none_observed_bounds_nothing() {
     let mut l = SweepLedger::new(10.0, 100);
     assert_eq!(l.bound(0.1), Bound::default());
-    l.observe(&[DVec2::ZERO], 70.0);
-    l.observe(&[DVec2::ZERO, DVec2::new(500.0, 0.0)], 70.0);
+    l.observe(&[DVec2::ZERO], &[], 70.0);
+    l.observe(&[DVec2::ZERO, DVec2::new(500.0, 0.0)], &[], 70.0);
     assert_eq!(l.tracks, 2);
     // The new slot's position is no chord: nothing was flown.
     assert_eq!(l.length, vec![0.0, 0.0]);
     // A slot dropped ends nothing and adds no track.
-    l.observe(&[DVec2::new(3.0, 4.0)], 70.0);
+    l.observe(&[DVec2::new(3.0, 4.0)], &[], 70.0);
     assert_eq!((l.tracks, l.length[2]), (2, 5.0));
 }

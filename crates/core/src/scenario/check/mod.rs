@@ -25,6 +25,7 @@
 //! [`MAX_VERTICES`]: super::MAX_VERTICES
 
 mod air;
+mod endurance;
 mod groups;
 mod incidents;
 mod rules;
@@ -141,6 +142,7 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         dt,
         sensing.rc_m,
     )?;
+    let endurance = endurance::endurance(&check, file, &world, &dynamics, starts.len(), &air)?;
     Ok(Scenario {
         name: file.name.clone(),
         description: file.description.clone(),
@@ -162,5 +164,6 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         groups,
         place,
         air,
+        endurance,
     })
 }
