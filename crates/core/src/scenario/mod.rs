@@ -291,27 +291,11 @@ impl Scenario {
     }
 }
 
-/// The keys a JSON value writes, as TOML (every leaf `true`, nulls left out):
-/// what [`Profile::under`](profile::Profile::under) needs to know.
-fn shape(v: &serde_json::Value) -> Option<toml::Value> {
-    use serde_json::Value as J;
-    match v {
-        J::Null => None,
-        J::Object(map) => Some(toml::Value::Table(
-            map.iter()
-                .filter_map(|(k, v)| shape(v).map(|v| (k.clone(), v)))
-                .collect(),
-        )),
-        J::Array(items) => Some(toml::Value::Array(items.iter().filter_map(shape).collect())),
-        _ => Some(toml::Value::Boolean(true)),
-    }
-}
-
 impl ScenarioFile {
     /// Parses TOML text into the file form (types and unknown keys checked,
-    /// values not yet). A key the text leaves out takes the default profile's
-    /// value ([`profile::DEFAULT`], docs/MODEL.md §9a) if it sets one, else
-    /// the code's default (the first reconstruction).
+    /// values not yet). A key the text leaves out takes its section's
+    /// `Default`: the values flown by default, the fitted ones of
+    /// docs/MODEL.md §9a where the fit moved one.
     pub fn from_toml(text: &str, source_name: &str) -> Result<Self, ScenarioError> {
         if text.trim().is_empty() {
             return Err(ScenarioError::Parse {
@@ -320,13 +304,11 @@ impl ScenarioFile {
             });
         }
         let parse_err = |e: toml::de::Error| ScenarioError::from_toml(&e, text, source_name);
-        let file: Self = toml::from_str(text).map_err(parse_err)?;
-        let written: toml::Table = toml::from_str(text).map_err(parse_err)?;
-        profile::Profile::default_profile().under(&written, file)
+        toml::from_str(text).map_err(parse_err)
     }
 
     /// Parses a JSON object (a Python dict's `json.dumps`) into the file
-    /// form, the default profile under the keys it leaves out, as
+    /// form, the defaults under the keys it leaves out, as
     /// [`from_toml`](Self::from_toml) does for text.
     ///
     /// Its errors name the key they are at (`swarm.speed_mps`), never a
@@ -341,12 +323,9 @@ impl ScenarioFile {
         let mut de = serde_json::Deserializer::from_str(json);
         let file: Self = serde_path_to_error::deserialize(&mut de)
             .map_err(|e| error::at_json_path(&e, source_name))?;
-        let value: serde_json::Value = serde_json::from_str(json).map_err(parse_err)?;
-        let written = match shape(&value) {
-            Some(toml::Value::Table(t)) => t,
-            _ => toml::Table::new(),
-        };
-        profile::Profile::default_profile().under(&written, file)
+        // Checked as JSON too: the deserializer above reads a value at a time.
+        let _: serde_json::Value = serde_json::from_str(json).map_err(parse_err)?;
+        Ok(file)
     }
 
     /// The file as TOML text.

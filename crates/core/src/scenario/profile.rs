@@ -11,8 +11,8 @@ pub const SECTIONS: [&str; 8] = [
     "swarm", "sensing", "fields", "schedule", "cells", "pattern", "metrics", "events",
 ];
 
-/// The profile whose keys a scenario flies wherever its own text leaves them
-/// out (docs/MODEL.md §9a): the fitted `article`.
+/// The fitted profile (docs/MODEL.md §9a): the values every section's
+/// `Default` holds, so a scenario flies them wherever it leaves a key out.
 pub const DEFAULT: &str = "article";
 
 /// (name, TOML text) of every built-in profile.
@@ -26,6 +26,18 @@ pub const BUILTIN: &[(&str, &str)] = &[
         include_str!("../../scenarios/params/article.toml"),
     ),
 ];
+
+/// The file form of a scenario with no key written, under the first
+/// reconstruction (`reconstruction.toml`): the values the model's unit tests
+/// pin docs/MODEL.md §2–§6's equations at.
+#[cfg(test)]
+pub(crate) fn reconstruction() -> ScenarioFile {
+    let plain = ScenarioFile::from_toml("name = \"t\"", "t").expect("a plain file");
+    let p = Profile::builtin("reconstruction")
+        .expect("built in")
+        .expect("parses");
+    p.apply(&plain).expect("applies")
+}
 
 /// A parsed profile.
 #[derive(Debug, Clone, PartialEq)]
@@ -87,87 +99,6 @@ impl Profile {
             .map(|(n, text)| Self::from_toml(text, n))
     }
 
-    /// `file`, parsed from `text`, with the profile's keys wherever the text
-    /// leaves them out: in its model sections, and in the `[schedule]` of each
-    /// of its `[[groups]]` that writes one.
-    pub fn under(
-        &self,
-        text: &toml::Table,
-        file: ScenarioFile,
-    ) -> Result<ScenarioFile, ScenarioError> {
-        let err = |message: String| ScenarioError::Parse {
-            source_name: format!("{} under the profile {}", file.name, self.source),
-            message,
-        };
-        let written = |table: &toml::Table, section: &str, key: &str| {
-            table
-                .get(section)
-                .and_then(toml::Value::as_table)
-                .is_some_and(|t| t.contains_key(key))
-        };
-        let mut base = toml::Table::try_from(&file).map_err(|e| err(e.to_string()))?;
-        let mut changed = false;
-        for (section, keys) in &self.table {
-            let Some(keys) = keys.as_table() else {
-                continue;
-            };
-            for (k, v) in keys {
-                if written(text, section, k) {
-                    continue;
-                }
-                if let Some(into) = base.get_mut(section).and_then(toml::Value::as_table_mut) {
-                    into.insert(k.clone(), v.clone());
-                    changed = true;
-                }
-            }
-        }
-        if let (Some(keys), Some(groups), Some(written_groups)) = (
-            self.table.get("schedule").and_then(toml::Value::as_table),
-            base.get_mut("groups").and_then(toml::Value::as_array_mut),
-            text.get("groups").and_then(toml::Value::as_array),
-        ) {
-            for (group, written_group) in groups.iter_mut().zip(written_groups) {
-                let (Some(group), Some(written_group)) =
-                    (group.as_table_mut(), written_group.as_table())
-                else {
-                    continue;
-                };
-                let Some(into) = group
-                    .get_mut("schedule")
-                    .and_then(toml::Value::as_table_mut)
-                else {
-                    continue;
-                };
-                for (k, v) in keys {
-                    if !written(written_group, "schedule", k) {
-                        into.insert(k.clone(), v.clone());
-                        changed = true;
-                    }
-                }
-            }
-        }
-        if !changed {
-            return Ok(file);
-        }
-        base.try_into()
-            .map_err(|e: toml::de::Error| err(super::error::one_paragraph(&e.to_string())))
-    }
-
-    /// The default profile ([`DEFAULT`]), as compiled in.
-    pub fn default_profile() -> Self {
-        let text = BUILTIN
-            .iter()
-            .find(|(n, _)| *n == DEFAULT)
-            .map_or("", |(_, t)| *t);
-        // Compiled in and checked by `the_default_profile_parses_and_names_every_key`;
-        // parsed here without the check against the default scenario, which
-        // is itself read under this profile.
-        Self {
-            source: DEFAULT.to_string(),
-            table: toml::from_str(text).unwrap_or_default(),
-        }
-    }
-
     /// `file` with the profile's keys in place of its own.
     pub fn apply(&self, file: &ScenarioFile) -> Result<ScenarioFile, ScenarioError> {
         let err = |message: String| ScenarioError::Parse {
@@ -208,25 +139,25 @@ mod tests {
     }
 
     #[test]
-    fn the_reconstruction_profile_is_the_codes_defaults_and_covers_the_default_profile() {
-        let p = Profile::builtin("reconstruction").unwrap().unwrap();
-        // Every key it sets holds the code's own default (`ScenarioFile`'s
-        // serde defaults, what a file gets without any profile).
+    fn the_article_profile_is_the_codes_defaults_and_reconstruction_covers_it() {
+        // Every key the fitted profile sets holds the code's own default
+        // (what a file gets without any profile): `--params article` names
+        // them and changes nothing.
+        let d = Profile::builtin(DEFAULT).unwrap().unwrap();
         let plain: ScenarioFile = toml::from_str("name = \"t\"").unwrap();
-        let code = toml::Table::try_from(plain).unwrap();
-        for (section, key) in keys(&p) {
+        let code = toml::Table::try_from(&plain).unwrap();
+        assert!(!keys(&d).is_empty());
+        for (section, key) in keys(&d) {
             assert_eq!(
-                p.table()[&section][&key],
+                d.table()[&section][&key],
                 code[&section][&key],
                 "{section}.{key}"
             );
         }
-        // It names every key the default profile sets, so that
-        // `--params reconstruction` flies the code's defaults whatever the
-        // default profile is: each built-in under it equals its text read
-        // without the default profile.
-        let d = Profile::builtin(DEFAULT).unwrap().unwrap();
-        let all = keys(&p);
+        // The first reconstruction names every key the fit set (so that
+        // `--params reconstruction` flies it whatever the defaults are).
+        let r = Profile::builtin("reconstruction").unwrap().unwrap();
+        let all = keys(&r);
         for k in keys(&d) {
             assert!(
                 all.contains(&k),
@@ -235,57 +166,39 @@ mod tests {
                 k.1
             );
         }
-        for (name, text) in builtin::BUILTIN {
-            let plain: ScenarioFile = toml::from_str(text).unwrap();
-            assert_eq!(
-                p.apply(&builtin::file(name).unwrap()).unwrap(),
-                plain,
-                "{name}"
-            );
-        }
+        assert_eq!(reconstruction().swarm.speed_mps, 10.0);
     }
 
     #[test]
-    fn the_default_profile_fills_what_a_scenario_leaves_out() {
-        let d = Profile::builtin(DEFAULT).unwrap().unwrap();
-        assert!(!keys(&d).is_empty());
-        // Every built-in flies it wherever its text leaves a key out (the
-        // stress missions write their own speed).
-        for (name, text) in builtin::BUILTIN {
-            let written: toml::Table = toml::from_str(text).unwrap();
-            let f = toml::Table::try_from(builtin::file(name).unwrap()).unwrap();
-            for (section, key) in keys(&d) {
-                let mine = written
-                    .get(&section)
-                    .and_then(|t| t.as_table())
-                    .is_some_and(|t| t.contains_key(&key));
-                if !mine {
-                    assert_eq!(
-                        f[&section][&key],
-                        d.table()[&section][&key],
-                        "{name}: {section}.{key}"
-                    );
-                }
-            }
-        }
-        let stress = builtin::file("stress-10k").unwrap();
-        assert_eq!(stress.swarm.speed_mps, 10.0);
-        assert_eq!(stress.fields.safe_radius_turn_radii, 8.5);
-        // Its cruise speed, unless a scenario writes its own, in the scenario
-        // or in a group's schedule section.
-        let want = d.table()["swarm"]["speed_mps"].as_float().unwrap();
-        assert_ne!(
-            want, 10.0,
-            "the default profile should not be the reconstruction's speed"
+    fn every_sections_default_is_what_a_scenario_without_its_keys_flies() {
+        use crate::metrics::{EventParams, MetricParams};
+        use crate::swarm::cell_based::CellParams;
+        use crate::swarm::dynamics::DynamicsParams;
+        use crate::swarm::fields::FieldParams;
+        use crate::swarm::schedule::ScheduleParams;
+        use crate::swarm::sensing::SensingParams;
+        let plain = ScenarioFile::from_toml("name = \"t\"\n", "t.toml").unwrap();
+        assert_eq!(plain.sensing, SensingParams::default());
+        assert_eq!(plain.fields, FieldParams::default());
+        assert_eq!(plain.schedule, ScheduleParams::default());
+        assert_eq!(plain.cells, CellParams::default());
+        assert_eq!(
+            plain.pattern,
+            crate::swarm::pattern::PatternParams::default()
         );
-        let left_out = ScenarioFile::from_toml("name = \"t\"\n", "t.toml").unwrap();
-        assert_eq!(left_out.swarm.speed_mps, want);
+        assert_eq!(plain.metrics, MetricParams::default());
+        assert_eq!(plain.events, EventParams::default());
+        assert_eq!(plain.swarm, crate::scenario::file::SwarmFile::default());
+        // The scenario flies them: its dynamics are `DynamicsParams`'s
+        // default, at the fitted cruise.
+        let sc = crate::Scenario::from_file(&plain, "t.toml").unwrap();
+        assert_eq!(*sc.dynamics(), DynamicsParams::default());
+        assert_eq!(sc.dynamics().cruise_speed, 14.8);
+        // A key written is the file's; a group's own [schedule] takes the
+        // defaults for the keys it leaves out.
         let mine =
             ScenarioFile::from_toml("name = \"t\"\n[swarm]\nspeed_mps = 7.0\n", "t.toml").unwrap();
         assert_eq!(mine.swarm.speed_mps, 7.0);
-        let tf = d.table()["schedule"]["to_and_fro_crossings"]
-            .as_float()
-            .unwrap();
         let groups = ScenarioFile::from_toml(
             "name = \"g\"\n[[groups]]\nuavs = 2\n[groups.schedule]\nquarter_s = 300.0\n\
              [[groups]]\nuavs = 2\n[groups.schedule]\nto_and_fro_crossings = 2.0\n",
@@ -294,12 +207,13 @@ mod tests {
         .unwrap();
         let s0 = groups.groups[0].schedule.as_ref().unwrap();
         let s1 = groups.groups[1].schedule.as_ref().unwrap();
+        let tf = ScheduleParams::default().to_and_fro_crossings;
         assert_eq!((s0.quarter_s, s0.to_and_fro_crossings), (Some(300.0), tf));
         assert_eq!(s1.to_and_fro_crossings, 2.0);
         // A dict (JSON) is read the same way.
         let json =
             ScenarioFile::from_json(r#"{"name": "j", "swarm": {"uavs": 3}}"#, "dict").unwrap();
-        assert_eq!(json.swarm.speed_mps, want);
+        assert_eq!(json.swarm.speed_mps, 14.8);
         let json = ScenarioFile::from_json(
             r#"{"name": "j", "dt_s": null, "swarm": {"speed_mps": 7.0}}"#,
             "dict",

@@ -51,10 +51,12 @@ impl Default for CellParams {
             cover_fraction: 0.5,
             timeout_factor: 2.0,
             timeout_slack_s: 60.0,
-            uav_repulsion: true,
-            repick_every_step: false,
-            shared_targets: false,
-            obstacle_avoidance: true,
+            // The fitted values (docs/MODEL.md §9a); the first
+            // reconstruction's are scenarios/params/reconstruction.toml.
+            uav_repulsion: false,
+            repick_every_step: true,
+            shared_targets: true,
+            obstacle_avoidance: false,
         }
     }
 }

@@ -23,6 +23,9 @@ pub struct DynamicsParams {
     pub gravity: f64,
 }
 
+/// The cruise speed flown by default, m/s: the fitted value (docs/MODEL.md
+/// §9a; the first reconstruction's 10 m/s is scenarios/params/reconstruction.toml).
+pub const CRUISE_SPEED: f64 = 14.8;
 /// docs/MODEL.md's speed bounds as fractions of the cruise speed.
 pub const SPEED_FRACTIONS: [f64; 2] = [0.6, 1.4];
 /// docs/MODEL.md's largest bank angle γ_max, degrees.
@@ -32,7 +35,7 @@ pub const DEFAULT_STEP: f64 = 0.1;
 
 impl Default for DynamicsParams {
     fn default() -> Self {
-        Self::new(10.0, SPEED_FRACTIONS, BANK_MAX_DEG, 4.0, 9.81)
+        Self::new(CRUISE_SPEED, SPEED_FRACTIONS, BANK_MAX_DEG, 4.0, 9.81)
     }
 }
 
@@ -214,12 +217,20 @@ mod tests {
     use super::*;
     use std::f64::consts::PI;
 
+    /// The first reconstruction's cruise, 10 m/s (the figures below are its).
     fn params() -> DynamicsParams {
-        DynamicsParams::default()
+        DynamicsParams::new(10.0, SPEED_FRACTIONS, BANK_MAX_DEG, 4.0, 9.81)
     }
 
     #[test]
     fn defaults_are_model_section_2() {
+        // The cruise flown by default is the fitted one (docs/MODEL.md §9a),
+        // in §2's bounds.
+        let d = DynamicsParams::default();
+        assert_eq!(
+            d,
+            DynamicsParams::new(14.8, SPEED_FRACTIONS, BANK_MAX_DEG, 4.0, 9.81)
+        );
         let p = params();
         assert_eq!(
             (p.cruise_speed, p.min_speed, p.max_speed),

@@ -66,17 +66,19 @@ pub struct FieldParams {
 
 impl Default for FieldParams {
     fn default() -> Self {
+        // The fitted values (docs/MODEL.md §9a) where the fit moved one;
+        // scenarios/params/reconstruction.toml holds the first reconstruction's.
         Self {
-            goal_gain: 2.0,
+            goal_gain: 2.44,
             obstacle_gain: 1.0e6,
             obstacle_cap: 50.0,
             obstacle_min_distance_m: 0.1,
             collision_gain: 2.0e6,
             safe_radius_m: 150.0,
-            safe_radius_turn_radii: 0.0,
+            safe_radius_turn_radii: 8.5,
             collision_cap: 50.0,
-            formation_gain: 0.004,
-            formation_radius_m: 400.0,
+            formation_gain: 0.00125,
+            formation_radius_m: 579.0,
             formation_range_m: None,
             formation_refresh_m: 10.0,
             formation_law: FormationLaw::Pull,
@@ -377,8 +379,9 @@ fn pair_sums<const D3: bool>(
 mod tests {
     use super::*;
 
+    /// The first reconstruction's gains and radii (the values below are theirs).
     fn params() -> FieldParams {
-        FieldParams::default()
+        crate::scenario::profile::reconstruction().fields
     }
 
     /// docs/MODEL.md §3's collision term written from its words, for comparison.

@@ -203,7 +203,7 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
         let k = FieldParams {
             formation_range_m: Some(1.0e5),
-            ..FieldParams::default()
+            ..crate::scenario::profile::reconstruction().fields
         };
         let pos: Vec<DVec2> = (0..200)
             .map(|_| DVec2::new(rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)))
@@ -246,7 +246,7 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
         let k = FieldParams {
             formation_range_m: Some(1.0e5),
-            ..FieldParams::default()
+            ..crate::scenario::profile::reconstruction().fields
         };
         let pos: Vec<DVec2> = (0..300)
             .map(|_| DVec2::new(rng.random_range(0.0..3000.0), rng.random_range(0.0..3000.0)))
@@ -280,7 +280,7 @@ mod tests {
         // A short range: only neighbours within it pull, divided by their number.
         let k = FieldParams {
             formation_range_m: Some(600.0),
-            ..FieldParams::default()
+            ..crate::scenario::profile::reconstruction().fields
         };
         let pos = [DVec2::ZERO, DVec2::new(500.0, 0.0), DVec2::new(-700.0, 0.0)];
         let mut out = vec![Forces::default(); 3];

@@ -59,7 +59,8 @@ impl Default for SensingParams {
         Self {
             rc_m: 70.0,
             obstacle_range_m: 150.0,
-            obstacle_range_turn_radii: 0.0,
+            // The fitted value (docs/MODEL.md §9a); the first reconstruction's is 0.
+            obstacle_range_turn_radii: 8.5,
             obstacle_half_angle_deg: 60.0,
             obstacle_sensing: ObstacleSensing::Sector,
         }

@@ -118,9 +118,9 @@ pub struct Overrides {
     /// A parameter profile: a TOML file of model sections ([schedule],
     /// [fields], …) whose keys replace the scenario's, or a built-in profile's
     /// name; the other flags apply on top of it. Without it a scenario flies
-    /// the fitted `article` profile wherever it leaves a key out;
-    /// `reconstruction` flies the first reconstruction of the article's
-    /// lost choices.
+    /// the defaults, the fitted `article` profile's values, wherever it
+    /// leaves a key out; `reconstruction` flies the first reconstruction of
+    /// the article's lost choices.
     #[arg(long, value_name = "FILE|NAME")]
     pub params: Option<String>,
     /// Scheme: fixed, to-and-fro, quarter, composite, cell-based, age-seeking

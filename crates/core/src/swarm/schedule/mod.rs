@@ -186,13 +186,16 @@ impl Default for ScheduleParams {
         Self {
             to_and_fro_s: None,
             quarter_s: None,
-            to_and_fro_crossings: TO_AND_FRO_CROSSINGS,
-            quarter_crossings: QUARTER_CROSSINGS,
-            composite_quarter_crossings: QUARTER_CROSSINGS,
-            composite_to_and_fro_crossings: TO_AND_FRO_CROSSINGS,
-            to_and_fro_goal: GoalRule::Midpoint,
-            quarter_goal: GoalRule::Midpoint,
-            composite_goal: GoalRule::SharedRandom,
+            // The fitted values (docs/MODEL.md §9a); the first
+            // reconstruction's (TO_AND_FRO_CROSSINGS, QUARTER_CROSSINGS, the
+            // midpoint and shared-random goals) are scenarios/params/reconstruction.toml.
+            to_and_fro_crossings: 4.58,
+            quarter_crossings: 1.72,
+            composite_quarter_crossings: 1.4,
+            composite_to_and_fro_crossings: 4.43,
+            to_and_fro_goal: GoalRule::PerUav,
+            quarter_goal: GoalRule::PerUav,
+            composite_goal: GoalRule::PerUav,
             first_target: FirstTarget::Neighbour,
             sweep_lanes: 4,
             age_band_fraction: 0.25,

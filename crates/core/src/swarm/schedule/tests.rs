@@ -5,8 +5,9 @@ use crate::world::Roi;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
+/// The first reconstruction's intervals and goal rules (the figures below are theirs).
 fn params() -> ScheduleParams {
-    ScheduleParams::default()
+    crate::scenario::profile::reconstruction().schedule
 }
 
 /// The schedule of `scheme` under `p` for a swarm entering the whole ROI from the west.
