@@ -313,6 +313,12 @@ impl Simulation {
         )
     }
 
+    /// The time series so far as the ``--timeseries`` CSV text (a row every
+    /// ``metrics.sample_every_s``, the same file the command line writes).
+    fn timeseries_csv(&self) -> String {
+        surveil_core::TimeSample::csv(self.sim().samples())
+    }
+
     /// The events from the ``since``-th on, each a dict: ``t``, ``step``,
     /// ``kind`` (the metrics' event names), ``uavs``, ``at``, and for a
     /// switch its ``side`` and ``goal``.

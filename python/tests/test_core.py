@@ -98,6 +98,20 @@ class ScenarioTests(unittest.TestCase):
 
 
 class SimulationTests(unittest.TestCase):
+    def test_the_time_series_is_the_file_the_cli_writes(self):
+        # The contract of docs/ARCHITECTURE.md §5.2 is written by the core:
+        # Python's text is the CLI's --timeseries file, byte for byte.
+        d = tmpdir()
+        sim = surveil.Simulation(surveil.Scenario("paper-five-obstacles", duration=300), seed=3)
+        while not sim.finished:
+            sim.step(500)
+        cli("run", "paper-five-obstacles", "--duration", "300", "--seed", "3", "--no-viz", "-q",
+            "--timeseries", str(d / "t.csv"))
+        text = sim.timeseries_csv()
+        self.assertEqual(text, (d / "t.csv").read_text())
+        self.assertTrue(text.startswith("t_s,coverage,"), text[:80])
+        self.assertEqual(len(text.splitlines()), 1 + 300 // 10, text[-200:])
+
     def test_the_same_scenario_and_seed_give_the_cli_metrics(self):
         d = tmpdir()
         for scheme in ("composite", "age-seeking", "cell-based"):

@@ -40,6 +40,8 @@ pub fn scheme(s: Scheme) -> Rgba {
         Scheme::Loop => [230, 90, 160, 255],
         Scheme::Lawnmower => [120, 90, 40, 255],
         Scheme::External => [20, 170, 170, 255],
+        // A scheme newer than this viewer code.
+        _ => [200, 200, 200, 255],
     }
 }
 

@@ -77,6 +77,7 @@ impl Factor {
 
 /// Why a design cannot be sampled.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum DesignError {
     /// Levels must be even and at least 2.
     #[error("levels = {0}: the grid needs an even number of levels, at least 2")]

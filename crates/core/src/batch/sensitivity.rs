@@ -55,6 +55,7 @@ pub struct StudyFile {
 /// How a study measures the parameters' effects.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
 pub enum Method {
     /// Morris screening: elementary effects along trajectories.
     #[default]
@@ -143,6 +144,7 @@ impl MetricFile {
 
 /// Why a study cannot be set up.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum StudyError {
     /// The design is not one.
     #[error(transparent)]

@@ -11,6 +11,7 @@ use std::time::Duration;
 
 /// Simulated seconds per wall-clock second.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum Pace {
     /// As fast as the machine goes.
     Max,

@@ -322,6 +322,28 @@ impl TimeSample {
             self.age_bound_s,
         ]
     }
+
+    /// The `--timeseries` CSV of `samples` (docs/ARCHITECTURE.md §5.2): the
+    /// header of [`Self::COLUMNS`], then a row per sample; infinities (no
+    /// pair, no obstacle) are empty fields. The binary and Python write it.
+    pub fn csv(samples: &[TimeSample]) -> String {
+        use std::fmt::Write;
+        let mut out = Self::COLUMNS.join(",");
+        out.push('\n');
+        for s in samples {
+            for (k, v) in s.values().iter().enumerate() {
+                if k > 0 {
+                    out.push(',');
+                }
+                if v.is_finite() {
+                    // Writing into a String cannot fail.
+                    let _ = write!(out, "{v}");
+                }
+            }
+            out.push('\n');
+        }
+        out
+    }
 }
 
 impl Summary {

@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 /// and each kind takes its own keys (any other is refused by the parser).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[non_exhaustive]
 pub enum IncidentFile {
     /// UAV `uav` leaves the mission at `at_s`.
     Lose {

@@ -1,7 +1,7 @@
 //! Parameter profiles: a TOML file of the model's sections (`[schedule]`,
 //! `[fields]`, …) whose keys override any scenario's, so that one set of
 //! reconstructed choices can be flown on every scenario (`--params FILE`).
-//! The built-in profiles are the files of `scenarios/params/`.
+//! The built-in profiles are the files of `crates/core/scenarios/params/`.
 
 use super::{ScenarioError, ScenarioFile};
 

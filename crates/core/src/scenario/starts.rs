@@ -20,6 +20,7 @@ use glam::DVec2;
     strum::VariantArray,
 )]
 #[strum(serialize_all = "kebab-case")]
+#[non_exhaustive]
 pub enum StartLayout {
     /// The line abreast of docs/MODEL.md §7 along the entry side.
     Line,

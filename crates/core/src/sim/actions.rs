@@ -17,6 +17,7 @@ pub const FORMAT: u32 = 1;
 /// One order of a caller.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "order", rename_all = "kebab-case")]
+#[non_exhaustive]
 pub enum Order {
     /// The swarm's goal: a point of the ROI.
     Goal {
@@ -81,6 +82,7 @@ pub struct ActionLog {
 
 /// Why a log could not be read or flown.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum LogError {
     /// A line is not what the format says.
     #[error("line {line}: {message}")]

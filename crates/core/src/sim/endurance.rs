@@ -12,6 +12,7 @@ use glam::DVec2;
 
 /// Where an airframe is in its sortie.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum Phase {
     /// Over the ROI, flying its scheme.
     Mission,

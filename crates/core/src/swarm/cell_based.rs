@@ -52,7 +52,7 @@ impl Default for CellParams {
             timeout_factor: 2.0,
             timeout_slack_s: 60.0,
             // The fitted values (docs/MODEL.md §9a); the first
-            // reconstruction's are scenarios/params/reconstruction.toml.
+            // reconstruction's are crates/core/scenarios/params/reconstruction.toml.
             uav_repulsion: false,
             repick_every_step: true,
             shared_targets: true,

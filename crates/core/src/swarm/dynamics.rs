@@ -24,7 +24,7 @@ pub struct DynamicsParams {
 }
 
 /// The cruise speed flown by default, m/s: the fitted value (docs/MODEL.md
-/// §9a; the first reconstruction's 10 m/s is scenarios/params/reconstruction.toml).
+/// §9a; the first reconstruction's 10 m/s is crates/core/scenarios/params/reconstruction.toml).
 pub const CRUISE_SPEED: f64 = 14.8;
 /// docs/MODEL.md's speed bounds as fractions of the cruise speed.
 pub const SPEED_FRACTIONS: [f64; 2] = [0.6, 1.4];

@@ -67,7 +67,7 @@ pub struct FieldParams {
 impl Default for FieldParams {
     fn default() -> Self {
         // The fitted values (docs/MODEL.md §9a) where the fit moved one;
-        // scenarios/params/reconstruction.toml holds the first reconstruction's.
+        // crates/core/scenarios/params/reconstruction.toml holds the first reconstruction's.
         Self {
             goal_gain: 2.44,
             obstacle_gain: 1.0e6,
@@ -102,6 +102,7 @@ impl Default for FieldParams {
     strum::VariantArray,
 )]
 #[strum(serialize_all = "kebab-case")]
+#[non_exhaustive]
 pub enum FormationLaw {
     /// Attraction beyond R_f only: `k_f (d − R_f)` for `d > R_f`.
     Pull,

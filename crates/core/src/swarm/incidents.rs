@@ -7,6 +7,7 @@ use super::UavState;
 
 /// What happens.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum IncidentKind {
     /// UAV `uav` leaves (shot down, battery, link loss): it no longer flies,
     /// senses, stamps coverage or acts in the others' fields.

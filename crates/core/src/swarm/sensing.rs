@@ -20,6 +20,7 @@ use crate::world::{Obstacle, ObstacleIndex};
     strum::VariantArray,
 )]
 #[strum(serialize_all = "kebab-case")]
+#[non_exhaustive]
 pub enum ObstacleSensing {
     /// The paper's sector: radius R_sensing, half angle α_s about the heading.
     Sector,

@@ -10,6 +10,7 @@ use parry2d_f64::transformation::hertel_mehlhorn;
 
 /// Why a polygon cannot be an obstacle.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum PolygonError {
     /// Fewer than three vertices.
     #[error("a polygon needs at least 3 vertices, this one has {0}")]

@@ -10,6 +10,7 @@ use rand_chacha::ChaCha8Rng;
     Debug, Clone, Copy, PartialEq, Eq, strum::Display, strum::IntoStaticStr, strum::VariantArray,
 )]
 #[strum(serialize_all = "kebab-case")]
+#[non_exhaustive]
 pub enum Relief {
     /// Level ground at 0 m.
     Flat,

@@ -8,7 +8,6 @@ use crate::sinks::Recording;
 use anyhow::{Result, anyhow, bail};
 use std::sync::Arc;
 use surveil::Scenario;
-use surveil::experiments::table::Table;
 use surveil::session::{self, RunOptions};
 use surveil::viz::{VizOptions, default_log_every};
 use surveil_core::driver::{Control, Pace};
@@ -113,7 +112,7 @@ fn fly(
         write_atomic(path, &(out.summary.to_json() + "\n"))?;
     }
     if let Some(path) = &args.timeseries {
-        write_atomic(path, &csv(&out.samples))?;
+        write_atomic(path, &TimeSample::csv(&out.samples))?;
     }
     if let (Some(path), Some(frame)) = (&args.export_paths, &place) {
         write_atomic(path, &(tracks_geojson(frame, &out.tracks) + "\n"))?;
@@ -131,22 +130,6 @@ fn fly(
         return Ok(stop.code());
     }
     Ok(recording.serve_until_stopped(stop, 0))
-}
-
-/// The time series as CSV text; infinities (no pair, no obstacle) are
-/// written as empty fields.
-pub fn csv(samples: &[TimeSample]) -> String {
-    let mut t = Table::new(&TimeSample::COLUMNS);
-    for row in samples {
-        t.row(row.values().map(|v| {
-            if v.is_finite() {
-                v.to_string()
-            } else {
-                String::new()
-            }
-        }));
-    }
-    t.csv()
 }
 
 /// A measure beside the least any strategy could reach (docs/MODEL.md §9c).

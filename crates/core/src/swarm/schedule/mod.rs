@@ -21,6 +21,7 @@ use rand::Rng;
     strum::VariantArray,
 )]
 #[strum(serialize_all = "kebab-case")]
+#[non_exhaustive]
 pub enum Scheme {
     /// The conventional field: one goal, the opposite side's midpoint.
     Fixed,
@@ -69,6 +70,7 @@ impl crate::named::Named for Scheme {
     strum::VariantArray,
 )]
 #[strum(serialize_all = "kebab-case")]
+#[non_exhaustive]
 pub enum GoalRule {
     /// One goal for the swarm: the side's midpoint.
     Midpoint,
@@ -108,6 +110,7 @@ impl crate::named::Named for GoalRule {
     strum::VariantArray,
 )]
 #[strum(serialize_all = "kebab-case")]
+#[non_exhaustive]
 pub enum FirstTarget {
     /// Side b, the entry side's counter-clockwise neighbour (the quarter
     /// scheme's own example).
@@ -188,7 +191,7 @@ impl Default for ScheduleParams {
             quarter_s: None,
             // The fitted values (docs/MODEL.md §9a); the first
             // reconstruction's (TO_AND_FRO_CROSSINGS, QUARTER_CROSSINGS, the
-            // midpoint and shared-random goals) are scenarios/params/reconstruction.toml.
+            // midpoint and shared-random goals) are crates/core/scenarios/params/reconstruction.toml.
             to_and_fro_crossings: 4.58,
             quarter_crossings: 1.72,
             composite_quarter_crossings: 1.4,
