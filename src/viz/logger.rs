@@ -226,6 +226,7 @@ impl Logger {
         if let Some(fleet) = &self.fleet {
             fleet.log_static(rec, p)?;
         }
+        super::wind::log_static(rec, p, sc)?;
         if let Some(g) = &self.groups {
             g.log_static(rec, p)?;
         }

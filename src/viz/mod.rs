@@ -21,6 +21,7 @@ mod plan;
 pub mod serve;
 pub mod stream;
 pub mod trails;
+pub mod wind;
 
 pub use base::VizError;
 pub use logger::Logger;

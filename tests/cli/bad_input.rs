@@ -24,8 +24,13 @@ const CASES: &[(&str, &str, &str)] = &[
     ),
     (
         "unknown section",
+        "name = \"t\"\n[weather]\nrain = 3\n",
+        "unknown field `weather`",
+    ),
+    (
+        "unknown key of a known section",
         "name = \"t\"\n[wind]\nspeed = 3\n",
-        "unknown field `wind`",
+        "unknown field `speed`, expected one of `speed_mps`, `from_deg`, `estimate_error`",
     ),
     (
         "wrong type",

@@ -726,3 +726,53 @@ fn a_run_at_altitude_adds_its_3d_view_and_a_2d_run_does_not() {
     let (_, flat) = record(&short_run(), VizOptions::default(), 1);
     assert!(inventory(flat).keys().all(|p| !p.starts_with("world3d")));
 }
+
+#[test]
+fn a_fleet_draws_its_bases_and_plots_and_a_wind_its_arrows() {
+    // Forty minutes of watch-24h: handovers happen, the bases change.
+    let sc = common::scenario("watch-24h", |f| f.duration_s = 2400.0);
+    let (_, msgs) = record(&sc, VizOptions::default(), 1);
+    let inv = inventory(msgs);
+    check_layout(&inv);
+    for (path, archetype) in surveil::viz::fleet::ENTITIES_FLEET {
+        let found = inv
+            .iter()
+            .filter(|(p, _)| p.as_str() == *path || p.starts_with(&format!("{path}/")))
+            .any(|(_, (archetypes, _))| archetypes.iter().any(|a| a == archetype));
+        assert!(
+            found,
+            "{path} ({archetype}) was not logged; got {:?}",
+            inv.keys()
+        );
+    }
+    // Each airframe that flew has its energy series; the bases are drawn
+    // again only when what stands on the ground changes.
+    let energy = inv
+        .keys()
+        .filter(|p| p.starts_with("metrics/fleet/energy/"))
+        .count();
+    assert!(energy > 6, "{energy} energy series");
+    let bases = inv["world/bases"].1;
+    assert!(bases > 2 && bases < 200, "world/bases logged {bases} times");
+    assert!(inv.keys().all(|p| p != surveil::viz::wind::ENTITY.0));
+    // A wind's arrows, logged once; still air draws none.
+    let windy = common::scenario("paper-two-obstacles", |f| {
+        f.duration_s = 60.0;
+        f.wind = Some(surveil_core::swarm::wind::WindParams {
+            speed_mps: 4.0,
+            ..Default::default()
+        });
+    });
+    let inv = inventory(record(&windy, VizOptions::default(), 1).1);
+    let (path, archetype) = surveil::viz::wind::ENTITY;
+    assert!(
+        inv[path].0.iter().any(|a| a == archetype),
+        "{:?}",
+        inv[path]
+    );
+    assert!(
+        inventory(record(&short_run(), VizOptions::default(), 1).1)
+            .keys()
+            .all(|p| p != path && !p.starts_with("world/bases"))
+    );
+}

@@ -105,6 +105,10 @@ pub struct ScenarioFile {
     /// Where UAVs land and turn around (with `[energy]`).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub bases: Vec<crate::swarm::energy::BaseParams>,
+    /// A steady wind (docs/MODEL.md §9e; default: still air, as in the
+    /// article): the UAVs fly through the air and drift with it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wind: Option<crate::swarm::wind::WindParams>,
 }
 
 /// `[split]`: the ROI tiled into `groups` equal rectangles (rows × columns,

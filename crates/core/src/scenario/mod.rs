@@ -77,6 +77,7 @@ pub struct Scenario {
     pub(crate) place: Option<crate::world::geo::LocalFrame>,
     pub(crate) air: Option<crate::air::Air>,
     pub(crate) endurance: Option<crate::swarm::energy::Endurance>,
+    pub(crate) wind: Option<crate::swarm::wind::WindParams>,
 }
 
 impl Scenario {
@@ -105,6 +106,11 @@ impl Scenario {
     /// The third dimension (docs/MODEL.md §9b), or none: a 2D scenario.
     pub fn air(&self) -> Option<&crate::air::Air> {
         self.air.as_ref()
+    }
+
+    /// Its steady wind (`[wind]`, docs/MODEL.md §9e), or none: still air.
+    pub fn wind(&self) -> Option<&crate::swarm::wind::WindParams> {
+        self.wind.as_ref()
     }
 
     /// Its endurance (`[energy]`, `[[bases]]`, docs/MODEL.md §9d), or none:

@@ -184,10 +184,17 @@ impl super::Simulation {
                     })
             })
             .collect();
+        let wind = sc.wind.map(|w| w.estimate());
         let bank = states
             .iter()
             .zip(forces)
-            .map(|(s, f)| derivative(s, f.total(), &sc.dynamics).1.tan_bank.atan())
+            .map(|(s, f)| {
+                let f = match wind {
+                    None => f.total(),
+                    Some(w) => crate::swarm::wind::steer(f.total(), s.v, w),
+                };
+                derivative(s, f, &sc.dynamics).1.tan_bank.atan()
+            })
             .collect();
         let grid = if with_grid {
             self.stats.coverage.as_ref().map(|g| GridSnapshot {

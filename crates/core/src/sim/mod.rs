@@ -198,12 +198,13 @@ impl Simulation {
         let evaluations = &mut self.stage0.evaluations;
         let safety = &mut self.stats.safety;
         let tan_max = sc.dynamics.tan_bank_max;
+        let wind = sc.wind.map(|w| w.estimate());
         rk4_step(
             &mut self.model.states,
             sc.dt,
             &sc.dynamics,
             rk4,
-            |stage, positions, _, out| {
+            |stage, positions, states, out| {
                 let source = if stage == 0 {
                     first
                 } else {
@@ -211,8 +212,19 @@ impl Simulation {
                     *evaluations += 1;
                     &*forces
                 };
-                for (o, f) in out.iter_mut().zip(source) {
-                    *o = f.total();
+                match wind {
+                    None => {
+                        for (o, f) in out.iter_mut().zip(source) {
+                            *o = f.total();
+                        }
+                    }
+                    // The fields ask for a ground track; the wind triangle
+                    // (the UAV's estimate of the wind) turns it into a heading.
+                    Some(w) => {
+                        for ((o, f), s) in out.iter_mut().zip(source).zip(states) {
+                            *o = crate::swarm::wind::steer(f.total(), s.v, w);
+                        }
+                    }
                 }
             },
             |stage, i, info| {

@@ -21,6 +21,9 @@ pub struct DynamicsParams {
     pub speed_gain: f64,
     /// g, m/s².
     pub gravity: f64,
+    /// The steady wind over the ground, m/s (docs/MODEL.md §9e; zero in
+    /// still air): the ground velocity is the air velocity plus it.
+    pub wind: DVec2,
 }
 
 /// The cruise speed flown by default, m/s: the fitted value (docs/MODEL.md
@@ -50,6 +53,7 @@ impl DynamicsParams {
             tan_bank_max: bank_max_deg.to_radians().tan(),
             speed_gain: k_v,
             gravity: g,
+            wind: DVec2::ZERO,
         }
     }
 
@@ -138,8 +142,10 @@ pub fn derivative(s: &UavState, f: DVec2, p: &DynamicsParams) -> (UavState, Stag
         UavState {
             v: vdot,
             theta: theta_dot,
-            x: vs * cos,
-            y: vs * sin,
+            // Air-relative flight: the ground velocity is the air velocity
+            // plus the wind (0 in still air: the same sums, bit for bit).
+            x: vs * cos + p.wind.x,
+            y: vs * sin + p.wind.y,
         },
         info,
     )

@@ -20,3 +20,4 @@ mod patterns;
 mod properties;
 mod schemes;
 mod steering;
+mod wind;

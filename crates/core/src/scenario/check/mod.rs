@@ -45,7 +45,24 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
     let scheme = file.scheme;
     let duration = check.positive("duration_s", file.duration_s)?;
     let roi = world::roi(&check, file)?;
-    let dynamics = swarm::dynamics(&check, file)?;
+    let mut dynamics = swarm::dynamics(&check, file)?;
+    let wind = match &file.wind {
+        Some(w) => {
+            let w = w
+                .validate(dynamics.min_speed)
+                .map_err(check.under("wind"))?;
+            if file.altitude.is_some() {
+                return Err(check.err(
+                    "wind",
+                    "wind is flown in 2D only so far: a 3D scenario (with [altitude]) cannot have a \
+                     [wind] section (its shear law is not modelled yet)",
+                ));
+            }
+            dynamics.wind = w.vector();
+            Some(w)
+        }
+        None => None,
+    };
     let dt = match file.dt_s {
         Some(dt) => {
             let dt = check.positive("dt_s", dt)?;
@@ -165,5 +182,6 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         place,
         air,
         endurance,
+        wind,
     })
 }

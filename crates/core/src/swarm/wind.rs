@@ -1,0 +1,140 @@
+//! Steady wind (docs/MODEL.md §9e, *beyond* the article): the `[wind]`
+//! section, the wind vector, and the wind triangle that turns the ground
+//! track the fields ask for into the heading a UAV flies through the air.
+
+use crate::rules::{Invalid, finite, non_negative};
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+/// `[wind]`: a steady wind, its speed and the direction it blows from, as
+/// ArduPilot's simulator sets them (`SIM_WIND_SPD`, `SIM_WIND_DIR`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WindParams {
+    /// The wind's speed, m/s.
+    pub speed_mps: f64,
+    /// The direction it blows from, degrees clockwise from north (+y): 270
+    /// is a west wind, blowing toward +x.
+    pub from_deg: f64,
+    /// The UAVs' estimate of the wind is `(1 + estimate_error) ·` the wind
+    /// (0: perfect; −1: no estimate, the fields' track flown as a heading).
+    pub estimate_error: f64,
+}
+
+impl Default for WindParams {
+    fn default() -> Self {
+        Self {
+            speed_mps: 0.0,
+            from_deg: 270.0,
+            estimate_error: 0.0,
+        }
+    }
+}
+
+impl WindParams {
+    /// Checks the section; `v_min` is the slowest airspeed flown: a wind at
+    /// least that fast would leave a UAV no heading that holds every track.
+    pub fn validate(&self, v_min: f64) -> Result<Self, Invalid> {
+        non_negative("speed_mps", self.speed_mps)?;
+        finite("from_deg", self.from_deg)?;
+        finite("estimate_error", self.estimate_error)?;
+        if self.speed_mps >= v_min {
+            return Err(Invalid::new(
+                "speed_mps",
+                format!(
+                    "a wind of {} m/s is at least the slowest airspeed flown ({v_min:.2} m/s): \
+                     a UAV could not hold every ground track",
+                    self.speed_mps
+                ),
+            ));
+        }
+        if !(-1.0..=1.0).contains(&self.estimate_error) {
+            return Err(Invalid::new(
+                "estimate_error",
+                format!("must be from −1 to 1, got {}", self.estimate_error),
+            ));
+        }
+        Ok(*self)
+    }
+
+    /// The wind's velocity over the ground, m/s (x east, y north).
+    pub fn vector(&self) -> DVec2 {
+        let from = self.from_deg.to_radians();
+        // Blowing from `from` (clockwise from north) toward the opposite side.
+        -self.speed_mps * DVec2::new(from.sin(), from.cos())
+    }
+
+    /// What the UAVs estimate it to be, m/s.
+    pub fn estimate(&self) -> DVec2 {
+        (1.0 + self.estimate_error) * self.vector()
+    }
+}
+
+/// The field `f` turned by the wind triangle: the same magnitude, pointing
+/// along the heading whose air velocity (airspeed `v`) plus the estimated
+/// wind `w` lies along `f`, the ground track the fields ask for. A
+/// crosswind above `v` (never, for a checked wind) is met with the heading
+/// into it.
+#[inline]
+pub fn steer(f: DVec2, v: f64, w: DVec2) -> DVec2 {
+    let m = f.length();
+    if m == 0.0 || v <= 0.0 {
+        return f;
+    }
+    let u = f / m;
+    // The crosswind across the track, cancelled by flying into it:
+    // v sin(ψ − χ) = −w·n, n the track's left normal.
+    let cross = w.dot(u.perp());
+    let off = (-cross / v).clamp(-1.0, 1.0).asin();
+    let (s, c) = off.sin_cos();
+    m * DVec2::new(u.x * c - u.y * s, u.x * s + u.y * c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_west_wind_blows_toward_east() {
+        let w = WindParams {
+            speed_mps: 5.0,
+            from_deg: 270.0,
+            estimate_error: 0.0,
+        };
+        assert!((w.vector() - DVec2::new(5.0, 0.0)).length() < 1e-12);
+        let n = WindParams { from_deg: 0.0, ..w };
+        assert!((n.vector() - DVec2::new(0.0, -5.0)).length() < 1e-12);
+    }
+
+    #[test]
+    fn the_heading_steered_makes_the_ground_velocity_lie_along_the_field() {
+        let v = 15.0;
+        for (f, w) in [
+            (DVec2::new(1.0, 0.0), DVec2::new(0.0, 6.0)),
+            (DVec2::new(0.3, -2.0), DVec2::new(-4.0, 3.0)),
+            (DVec2::new(-1.0, 1.0), DVec2::new(7.0, 0.0)),
+        ] {
+            let h = steer(f, v, w);
+            assert!((h.length() - f.length()).abs() < 1e-12);
+            let ground = v * h.normalize() + w;
+            // The ground velocity is parallel to f (no cross component).
+            assert!(
+                ground.perp_dot(f).abs() < 1e-9 * f.length() * ground.length(),
+                "{f} {w}"
+            );
+        }
+        // No wind: the field as it is.
+        let same = steer(DVec2::new(2.0, 1.0), v, DVec2::ZERO);
+        assert!((same - DVec2::new(2.0, 1.0)).length() < 1e-15);
+    }
+
+    #[test]
+    fn a_wind_as_fast_as_the_slowest_airspeed_is_refused() {
+        let w = WindParams {
+            speed_mps: 9.0,
+            ..WindParams::default()
+        };
+        assert_eq!(w.validate(8.88).unwrap_err().key, "speed_mps");
+        assert!(w.validate(9.5).is_ok());
+    }
+}
