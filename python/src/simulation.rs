@@ -192,7 +192,14 @@ impl Simulation {
                     .zip(sim.uav_ids())
                     .flat_map(|(s, &id)| {
                         let f = &frames[id];
-                        [s.v, s.theta, s.x, s.y, f.energy_j / usable, phase_code(f.phase)]
+                        [
+                            s.v,
+                            s.theta,
+                            s.x,
+                            s.y,
+                            f.energy_j / usable,
+                            phase_code(f.phase),
+                        ]
                     })
                     .collect()
             }

@@ -39,6 +39,9 @@ pub enum Target {
     PlanStress,
     /// A day of `watch-24h` (docs/MODEL.md §9d) as a whole process, seconds.
     WatchDay,
+    /// The paper run's wall time per UAV-step in a 5 m/s wind with moderate
+    /// turbulence (docs/MODEL.md §9e) over still air's, one thread.
+    WindCost,
 }
 
 impl Target {
@@ -97,6 +100,9 @@ impl Target {
             Target::WatchDay => {
                 "a day of watch-24h (a fleet of 10 with batteries and a base), whole process: `surveil run watch-24h --no-viz -q`"
             }
+            Target::WindCost => {
+                "the paper run in a 5 m/s wind with moderate Dryden turbulence over still air, µs per UAV-step, 1 thread (no links yet)"
+            }
         }
     }
 
@@ -134,6 +140,7 @@ impl Target {
             Target::PlanPaper => (format!("{:.1} ms", figure * 1e3), "≤ 50 ms", figure <= 0.05),
             Target::PlanStress => (format!("{figure:.2} s"), "≤ 2 s", figure <= 2.0),
             Target::WatchDay => (format!("{figure:.2} s"), "≤ 5 s", figure <= 5.0),
+            Target::WindCost => (format!("{figure:.2}×"), "≤ 1.5×", figure <= 1.5),
         }
     }
 }

@@ -184,6 +184,21 @@ impl Simulation {
                 } else {
                     Vec::new()
                 },
+                gusts: match sc.wind {
+                    Some(w) if w.turbulence != crate::swarm::turbulence::Severity::None => (0..sc
+                        .uav_ids())
+                        .map(|id| {
+                            crate::swarm::turbulence::Gusts::new(
+                                &w.gusts(),
+                                sc.seed,
+                                id,
+                                sc.dynamics.cruise_speed,
+                                sc.dt,
+                            )
+                        })
+                        .collect(),
+                    _ => Vec::new(),
+                },
             },
             stage0: StageRecord {
                 sensed: Sensed::default(),

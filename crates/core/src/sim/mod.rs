@@ -29,7 +29,7 @@ use crate::metrics::{EventKind, TimeSample};
 use crate::scenario::Scenario;
 use crate::swarm::UavState;
 use crate::swarm::cell_based::CellPlanner;
-use crate::swarm::dynamics::rk4_step;
+use crate::swarm::dynamics::rk4_step_drifting;
 use crate::swarm::neighbours::ALL_PAIRS_MAX;
 use crate::swarm::schedule::{GoalRule, Schedule, Scheme};
 use crate::swarm::sensing::Sight;
@@ -177,9 +177,20 @@ impl Simulation {
             prev,
             saturated,
             bank,
+            drift,
             ..
         } = &mut self.work;
         prev.copy_from_slice(&self.model.states);
+        // Each UAV's gust over the step, from its own generator (by id).
+        drift.clear();
+        if !self.model.gusts.is_empty() {
+            let (gusts, ids) = (&mut self.model.gusts, &self.model.ids);
+            drift.extend(
+                prev.iter()
+                    .zip(ids)
+                    .map(|(s, &id)| gusts[id].vector(s.theta)),
+            );
+        }
         // Large swarms keep the first stage's formation field through the step.
         forces.copy_from_slice(&self.stage0.forces);
         let env = FieldEnv::new(
@@ -199,10 +210,11 @@ impl Simulation {
         let safety = &mut self.stats.safety;
         let tan_max = sc.dynamics.tan_bank_max;
         let wind = sc.wind.map(|w| w.estimate());
-        rk4_step(
+        rk4_step_drifting(
             &mut self.model.states,
             sc.dt,
             &sc.dynamics,
+            drift,
             rk4,
             |stage, positions, states, out| {
                 let source = if stage == 0 {

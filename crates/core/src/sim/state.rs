@@ -58,6 +58,9 @@ pub(super) struct Model {
     /// the ROI's centre where it flies out), `None` where it flies its
     /// scheme; empty without `[energy]`.
     pub(super) homes: Vec<Option<DVec2>>,
+    /// Each UAV's gust generator, by id (docs/MODEL.md §9e; empty without
+    /// turbulence).
+    pub(super) gusts: Vec<crate::swarm::turbulence::Gusts>,
 }
 
 /// What the first RK4 stage of the coming step sees, computed at the end of
@@ -90,6 +93,8 @@ pub(super) struct Work {
     pub(super) to_goal: Vec<f64>,
     /// Each group's centroid at the step's end.
     pub(super) centroids: Vec<Option<DVec2>>,
+    /// Each slot's gust over the step (empty without turbulence).
+    pub(super) drift: Vec<DVec2>,
 }
 
 /// The metric accumulators: coverage, turns, safety, time averages, samples.

@@ -171,6 +171,21 @@ pub fn rk4_step(
     h: f64,
     p: &DynamicsParams,
     scratch: &mut Rk4Scratch,
+    field: impl FnMut(usize, &[DVec2], &[UavState], &mut [DVec2]),
+    on_stage: impl FnMut(usize, usize, &StageInfo),
+) {
+    rk4_step_drifting(states, h, p, &[], scratch, field, on_stage);
+}
+
+/// [`rk4_step`] with each UAV carried by its own `drift[i]` (m/s, held over
+/// the step) beside the wind: a gust (docs/MODEL.md §9e). An empty `drift`
+/// carries none.
+pub fn rk4_step_drifting(
+    states: &mut [UavState],
+    h: f64,
+    p: &DynamicsParams,
+    drift: &[DVec2],
+    scratch: &mut Rk4Scratch,
     mut field: impl FnMut(usize, &[DVec2], &[UavState], &mut [DVec2]),
     mut on_stage: impl FnMut(usize, usize, &StageInfo),
 ) {
@@ -200,7 +215,10 @@ pub fn rk4_step(
             &mut scratch.fields,
         );
         for i in 0..n {
-            let (d, info) = derivative(&scratch.stage[i], scratch.fields[i], p);
+            let (mut d, info) = derivative(&scratch.stage[i], scratch.fields[i], p);
+            if let Some(g) = drift.get(i) {
+                (d.x, d.y) = (d.x + g.x, d.y + g.y);
+            }
             scratch.k[stage][i] = d;
             on_stage(stage, i, &info);
         }

@@ -20,6 +20,7 @@ pub mod schedule;
 pub mod sensing;
 #[cfg(test)]
 mod tests;
+pub mod turbulence;
 pub mod wind;
 
 pub use neighbours::ALL_PAIRS_MAX;

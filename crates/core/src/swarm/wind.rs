@@ -19,6 +19,11 @@ pub struct WindParams {
     /// The UAVs' estimate of the wind is `(1 + estimate_error) ·` the wind
     /// (0: perfect; −1: no estimate, the fields' track flown as a heading).
     pub estimate_error: f64,
+    /// Dryden turbulence on top (MIL-F-8785C): `none`, `light`, `moderate`,
+    /// `severe`; each UAV its own seeded gusts, unknown to its guidance.
+    pub turbulence: crate::swarm::turbulence::Severity,
+    /// The height the turbulence's scales and intensities are taken at, m.
+    pub turbulence_height_m: f64,
 }
 
 impl Default for WindParams {
@@ -27,6 +32,8 @@ impl Default for WindParams {
             speed_mps: 0.0,
             from_deg: 270.0,
             estimate_error: 0.0,
+            turbulence: crate::swarm::turbulence::Severity::None,
+            turbulence_height_m: 60.0,
         }
     }
 }
@@ -54,7 +61,18 @@ impl WindParams {
                 format!("must be from −1 to 1, got {}", self.estimate_error),
             ));
         }
+        self.gusts()
+            .validate()
+            .map_err(|e| Invalid::new("turbulence_height_m", e.why))?;
         Ok(*self)
+    }
+
+    /// The turbulence it carries.
+    pub fn gusts(&self) -> crate::swarm::turbulence::TurbulenceParams {
+        crate::swarm::turbulence::TurbulenceParams {
+            severity: self.turbulence,
+            height_m: self.turbulence_height_m,
+        }
     }
 
     /// The wind's velocity over the ground, m/s (x east, y north).
@@ -98,8 +116,7 @@ mod tests {
     fn a_west_wind_blows_toward_east() {
         let w = WindParams {
             speed_mps: 5.0,
-            from_deg: 270.0,
-            estimate_error: 0.0,
+            ..WindParams::default()
         };
         assert!((w.vector() - DVec2::new(5.0, 0.0)).length() < 1e-12);
         let n = WindParams { from_deg: 0.0, ..w };

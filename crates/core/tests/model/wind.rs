@@ -112,6 +112,7 @@ fn crossing(estimate_error: f64) -> f64 {
             speed_mps: 5.0,
             from_deg: 180.0,
             estimate_error,
+            ..WindParams::default()
         });
     });
     let wind = sc.dynamics().wind;
@@ -146,7 +147,7 @@ fn a_paper_run_flies_in_a_wind_and_still_air_is_left_alone() {
         f.wind = Some(WindParams {
             speed_mps: 5.0,
             from_deg: 300.0,
-            estimate_error: 0.0,
+            ..WindParams::default()
         });
     });
     assert!((sc.dynamics().wind.length() - 5.0).abs() < 1e-12);
@@ -182,4 +183,43 @@ fn bad_wind_is_refused_at_its_line() {
             .unwrap_err()
             .to_string();
     assert!(e.contains("2D only"), "{e}");
+}
+
+#[test]
+fn turbulence_is_seeded_per_uav_and_changes_the_flight() {
+    let run = |severity, seed| {
+        let sc = common::scenario("paper-two-obstacles", |f| {
+            f.duration_s = 600.0;
+            f.seed = seed;
+            f.wind = Some(WindParams {
+                speed_mps: 5.0,
+                turbulence: severity,
+                ..WindParams::default()
+            });
+        });
+        let mut sim = Simulation::new(&sc);
+        sim.run_to_end();
+        let json = serde_json::to_value(sim.summary()).unwrap();
+        (
+            sim.states().to_vec(),
+            surveil_core::metrics::without_timing(json),
+        )
+    };
+    use surveil_core::swarm::turbulence::Severity;
+    let a = run(Severity::Moderate, 1);
+    assert_eq!(
+        a,
+        run(Severity::Moderate, 1),
+        "the same seed, the same gusts"
+    );
+    let calm = run(Severity::None, 1);
+    assert_ne!(a.0, calm.0, "moderate turbulence moves the UAVs");
+    // The positions differ, but not by a wild walk: gusts of σ ≈ 2.4 m/s.
+    let moved =
+        a.0.iter()
+            .zip(&calm.0)
+            .map(|(x, y)| x.pos().distance(y.pos()))
+            .fold(0.0, f64::max);
+    assert!(moved > 1.0, "{moved}");
+    assert_ne!(a.0, run(Severity::Moderate, 2).0);
 }

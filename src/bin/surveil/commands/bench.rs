@@ -180,6 +180,17 @@ fn targets(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
     measured.push((Target::PlanPaper, report::plan_time(&paper)));
     let stress = report::stress(None)?.with_scheme(Scheme::Lawnmower)?;
     measured.push((Target::PlanStress, report::plan_time(&[stress])));
+    // Wind and turbulence against still air, the same paper run on one thread.
+    let still = builtin::scenario("paper-two-obstacles")?;
+    let mut file = builtin::file("paper-two-obstacles")?;
+    file.wind = Some(surveil_core::swarm::wind::WindParams {
+        speed_mps: 5.0,
+        turbulence: surveil_core::swarm::turbulence::Severity::Moderate,
+        ..Default::default()
+    });
+    let windy = surveil_core::Scenario::from_file(&file, "paper-two-obstacles in wind")?;
+    let cost = |sc| bench::measure(sc, true, 1, args.seconds, 10).us_per_uav_step();
+    measured.push((Target::WindCost, cost(&windy) / cost(&still)));
     let mut cost = Vec::new();
     for target in Target::STRESS {
         if stop.any() {
