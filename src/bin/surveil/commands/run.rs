@@ -219,4 +219,34 @@ pub fn print_summary(s: &Summary) {
     for (k, v) in rows {
         say!("  {k:<28} {v}");
     }
+    // A fleet with endurance (docs/MODEL.md §9d).
+    if let Some(e) = &s.endurance {
+        let fleet = [
+            (
+                "on station (share / least)",
+                format!(
+                    "{:.1} % with ≥ {} / {}",
+                    100.0 * e.on_station_fraction,
+                    e.on_station_target,
+                    e.on_station_min
+                ),
+            ),
+            (
+                "fleet / analytic bound",
+                format!(
+                    "{} / {}",
+                    e.fleet,
+                    e.fleet_bound.map_or("—".into(), |b| format!("{b:.2}"))
+                ),
+            ),
+            (
+                "sorties / exhausted",
+                format!("{} / {}", e.sorties, e.energy_exhausted),
+            ),
+            ("energy used", format!("{:.0} Wh", e.energy_used_wh)),
+        ];
+        for (k, v) in fleet {
+            say!("  {k:<28} {v}");
+        }
+    }
 }
