@@ -232,10 +232,6 @@ impl Watch {
 
     /// The endurance part of the summary.
     pub(super) fn metrics(&self, dv: f64, g: f64) -> crate::metrics::EnduranceMetrics {
-        // The bound's transit: from the nearest base to the ROI's edge.
-        let transit = (self.spec.bases.iter())
-            .map(|b| self.roi.distance(b.at()))
-            .fold(f64::INFINITY, f64::min);
         crate::metrics::EnduranceMetrics {
             fleet: self.spec.fleet,
             on_station_target: self.spec.on_station,
@@ -253,7 +249,7 @@ impl Watch {
             handover_age_cost_s: (self.handovers > 0)
                 .then(|| self.handover_cost_sum / self.handovers as f64),
             endurance_s: self.spec.endurance_s(dv, g),
-            fleet_bound: self.spec.fleet_bound(transit, dv, g),
+            fleet_bound: self.spec.fleet_bound(&self.roi, dv, g),
         }
     }
 }

@@ -280,13 +280,20 @@ impl Endurance {
         self.params.usable_j() * (1.0 - self.params.reserve_fraction) / p
     }
 
+    /// The base nearest `roi` and its distance to the ROI's edge, m.
+    pub fn nearest_base(&self, roi: &crate::world::Roi) -> (usize, f64) {
+        (self.bases.iter().enumerate())
+            .map(|(k, b)| (k, roi.distance(b.at())))
+            .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a })
+    }
+
     /// docs/MODEL.md §9d's lower bound on the fleet that keeps `on_station`
-    /// over the ROI: `on_station · (E + t_turn) / (E − 2·t_transit)`, with
-    /// `t_transit` from the nearest base to the ROI at cruise `v` (`None`
-    /// where a sortie cannot reach the ROI and come back).
-    pub fn fleet_bound(&self, transit_m: f64, v: f64, gravity: f64) -> Option<f64> {
+    /// over `roi`: `on_station · (E + t_turn) / (E − 2·t_transit)`, with
+    /// `t_transit` from the nearest base to the ROI's edge at cruise `v`
+    /// (`None` where a sortie cannot reach the ROI and come back).
+    pub fn fleet_bound(&self, roi: &crate::world::Roi, v: f64, gravity: f64) -> Option<f64> {
         let e = self.endurance_s(v, gravity);
-        let transit = transit_m / v;
+        let transit = self.nearest_base(roi).1 / v;
         let turn = self
             .bases
             .iter()

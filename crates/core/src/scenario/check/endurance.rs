@@ -113,12 +113,7 @@ pub(super) fn endurance(
     // A sortie must reach the ROI from its nearest base and come back.
     let v = dynamics.cruise_speed;
     let range_m = endurance.endurance_s(v, dynamics.gravity) * v;
-    let (k, transit) = endurance
-        .bases
-        .iter()
-        .enumerate()
-        .map(|(k, b)| (k, world.roi.distance(b.at())))
-        .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+    let (k, transit) = endurance.nearest_base(&world.roi);
     if range_m <= 2.0 * transit {
         return Err(check.err(
             "energy.battery_wh",
