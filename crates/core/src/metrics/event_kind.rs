@@ -140,6 +140,16 @@ pub enum EventKind {
         /// Which step.
         what: Sortie,
     },
+    /// A UAV lost its link with a neighbour, or regained it (`[comms]`,
+    /// docs/MODEL.md §9f).
+    Link {
+        /// The UAV that stopped (or started again) hearing.
+        a: usize,
+        /// The neighbour it hears from.
+        b: usize,
+        /// Lost (false: regained).
+        lost: bool,
+    },
 }
 
 impl EventKind {
@@ -160,6 +170,8 @@ impl EventKind {
             EventKind::ZoneOff { .. } => "no_fly_off",
             EventKind::ZoneExit { .. } => "no_fly_exit",
             EventKind::Sortie { what, .. } => what.name(),
+            EventKind::Link { lost: true, .. } => "link_lost",
+            EventKind::Link { lost: false, .. } => "link_regained",
         }
     }
 }
@@ -218,9 +230,9 @@ impl EventKind {
             EventKind::SchemeSwitch(_) | EventKind::ZoneOn { .. } | EventKind::ZoneOff { .. } => {
                 (None, None)
             }
-            EventKind::Collision { a, b, .. } | EventKind::NearMiss { a, b, .. } => {
-                (Some(a), Some(b))
-            }
+            EventKind::Collision { a, b, .. }
+            | EventKind::NearMiss { a, b, .. }
+            | EventKind::Link { a, b, .. } => (Some(a), Some(b)),
             EventKind::Stuck { uav, .. }
             | EventKind::Escape { uav, .. }
             | EventKind::Oscillation { uav, .. }

@@ -17,7 +17,9 @@ pub use event_kind::{EventKind, Sortie};
 pub use events::EventParams;
 pub use heights::{AirMetrics, AirMonitor};
 pub use safety::SafetyMonitor;
-pub use summary::{EnduranceMetrics, Summary, TIMING_KEYS, TimeSample, without_timing};
+pub use summary::{
+    CommsMetrics, EnduranceMetrics, Summary, TIMING_KEYS, TimeSample, without_timing,
+};
 pub use turns::TurnCounter;
 
 /// `[metrics]`: thresholds of the metrics (docs/MODEL.md §5), as the

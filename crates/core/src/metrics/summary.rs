@@ -30,6 +30,10 @@ pub struct Summary {
     /// `[energy]`).
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
     pub endurance: Option<EnduranceMetrics>,
+    /// What the links between the UAVs did (docs/MODEL.md §9f; absent
+    /// without `[comms]`).
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub comms: Option<CommsMetrics>,
     /// Events by kind.
     pub events: BTreeMap<String, u64>,
     /// UAVs lost during the run (incidents).
@@ -79,6 +83,33 @@ pub struct EnduranceMetrics {
     pub endurance_s: f64,
     /// The analytic least fleet, `on_station (E + t_turn) / (E − 2 t_transit)`.
     pub fleet_bound: Option<f64>,
+}
+
+/// What the links between the UAVs did (docs/MODEL.md §9f).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
+pub struct CommsMetrics {
+    /// Messages sent to a receiver in range (lost ones too).
+    pub messages_sent: u64,
+    /// Messages received.
+    pub messages_received: u64,
+    /// Links lost (a neighbour silent past the timeout), and regained.
+    pub links_lost: u64,
+    /// See `links_lost`.
+    pub links_regained: u64,
+    /// The mean distance between where a UAV believed a neighbour was and
+    /// where it was, over every step and linked pair, m.
+    pub estimate_error_mean_m: Option<f64>,
+    /// The largest such distance, m.
+    pub estimate_error_max_m: f64,
+    /// At each near miss, the age of the staler of the two messages its UAVs
+    /// held of each other: the mean and the largest, s (none without a near
+    /// miss between linked UAVs).
+    pub near_miss_message_age_mean_s: Option<f64>,
+    /// See `near_miss_message_age_mean_s`.
+    pub near_miss_message_age_max_s: Option<f64>,
+    /// Near misses where one of the two had no link to the other.
+    pub near_misses_unlinked: u64,
 }
 
 /// One group's region and its cells at the end (docs/MODEL.md §4c).

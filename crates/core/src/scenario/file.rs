@@ -109,6 +109,10 @@ pub struct ScenarioFile {
     /// article): the UAVs fly through the air and drift with it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wind: Option<crate::swarm::wind::WindParams>,
+    /// Links between the UAVs (docs/MODEL.md §9f; default: every UAV knows
+    /// every other's exact position, as in the article).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub comms: Option<crate::swarm::comms::CommsParams>,
 }
 
 /// `[split]`: the ROI tiled into `groups` equal rectangles (rows × columns,

@@ -78,6 +78,7 @@ pub struct Scenario {
     pub(crate) air: Option<crate::air::Air>,
     pub(crate) endurance: Option<crate::swarm::energy::Endurance>,
     pub(crate) wind: Option<crate::swarm::wind::WindParams>,
+    pub(crate) comms: Option<crate::swarm::comms::CommsParams>,
 }
 
 impl Scenario {
@@ -111,6 +112,12 @@ impl Scenario {
     /// Its steady wind (`[wind]`, docs/MODEL.md §9e), or none: still air.
     pub fn wind(&self) -> Option<&crate::swarm::wind::WindParams> {
         self.wind.as_ref()
+    }
+
+    /// Its links (`[comms]`, docs/MODEL.md §9f), or none: every UAV knows
+    /// every other's exact position.
+    pub fn comms(&self) -> Option<&crate::swarm::comms::CommsParams> {
+        self.comms.as_ref()
     }
 
     /// Its endurance (`[energy]`, `[[bases]]`, docs/MODEL.md §9d), or none:

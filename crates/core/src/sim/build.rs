@@ -199,6 +199,10 @@ impl Simulation {
                         .collect(),
                     _ => Vec::new(),
                 },
+                links: sc
+                    .comms
+                    .as_ref()
+                    .map(|c| crate::swarm::comms::Links::new(c, sc.dt, sc.seed)),
             },
             stage0: StageRecord {
                 sensed: Sensed::default(),
@@ -233,6 +237,7 @@ impl Simulation {
                 pipelined_steps: 0,
                 sample_steps: ((sc.metrics.sample_every_s / sc.dt).round() as u64).max(1),
                 samples: Vec::new(),
+                near_ages: Default::default(),
             },
             log: EventLog {
                 debug: DebugMonitor::new(n, sc.events),

@@ -5,6 +5,7 @@
 
 use super::Executor;
 use crate::scenario::Scenario;
+use crate::swarm::believed::believed_fields;
 use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields_at};
 use crate::swarm::large_swarm::{
     PairList, collision_from_pairs, formation_near, formation_near_within,
@@ -89,6 +90,10 @@ pub(super) struct FieldEnv<'a> {
     /// flies home, the ROI's centre where it flies out; no formation field),
     /// `None` where it flies its scheme; empty: none.
     pub(super) homes: &'a [Option<DVec2>],
+    /// With `[comms]` (docs/MODEL.md §9f): where each slot believes each
+    /// other is, as an offset from its position (`n × n`, `None`: unknown),
+    /// held over the step; empty: every UAV knows every other exactly.
+    pub(super) beliefs: &'a [Option<DVec2>],
 }
 
 /// The groups of a swarm in several (docs/MODEL.md §4c).
@@ -130,6 +135,7 @@ impl<'a> FieldEnv<'a> {
             alts: &[],
             gains: &[],
             homes: &[],
+            beliefs: &[],
         }
     }
 
@@ -141,6 +147,11 @@ impl<'a> FieldEnv<'a> {
     /// The fields with each slot's transit goal (docs/MODEL.md §9d).
     pub(super) fn with_homes(self, homes: &'a [Option<DVec2>]) -> Self {
         Self { homes, ..self }
+    }
+
+    /// The fields as each slot's beliefs of the others give them (§9f).
+    pub(super) fn with_beliefs(self, beliefs: &'a [Option<DVec2>]) -> Self {
+        Self { beliefs, ..self }
     }
 
     /// The fields of UAVs at heights `alts` (3D; empty in 2D).
@@ -164,7 +175,11 @@ impl<'a> FieldEnv<'a> {
         let params = &self.sc.fields;
         if positions.len() <= ALL_PAIRS_MAX {
             let groups = self.grouped.as_ref().map(|g| (g.group_of, g.sizes));
-            swarm_fields_at(positions, self.alts, groups, params, out);
+            if self.beliefs.len() == positions.len() * positions.len() && !self.beliefs.is_empty() {
+                believed_fields(positions, self.beliefs, groups, params, out);
+            } else {
+                swarm_fields_at(positions, self.alts, groups, params, out);
+            }
             for (i, f) in out.iter_mut().enumerate() {
                 self.point_fields(i, positions[i], f);
             }

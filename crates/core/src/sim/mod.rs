@@ -11,6 +11,7 @@ pub mod exec;
 mod forces;
 mod frame;
 mod incidents;
+mod links;
 mod pattern;
 mod phases;
 mod pipeline;
@@ -178,8 +179,10 @@ impl Simulation {
             saturated,
             bank,
             drift,
+            beliefs,
             ..
         } = &mut self.work;
+        let beliefs = &beliefs[..];
         prev.copy_from_slice(&self.model.states);
         // Each UAV's gust over the step, from its own generator (by id).
         drift.clear();
@@ -204,7 +207,8 @@ impl Simulation {
         )
         .at_heights(self.air.as_ref().map_or(&[], |a| &a.alts))
         .with_gains(&self.model.gains)
-        .with_homes(&self.model.homes);
+        .with_homes(&self.model.homes)
+        .with_beliefs(beliefs);
         let first = &self.stage0.forces;
         let evaluations = &mut self.stage0.evaluations;
         let safety = &mut self.stats.safety;
@@ -303,6 +307,7 @@ impl Simulation {
         log.debug
             .observe(t, positions, &self.work.bank, to_goal, &mut log.found);
         self.observe_air();
+        self.observe_near_misses();
         let log = &mut self.log;
         log.record_found(t, self.model.step, &self.work.positions, &self.model.ids);
     }
@@ -412,6 +417,7 @@ impl Simulation {
     /// each UAV senses and the fields.
     fn refresh_stage0(&mut self) {
         self.air_targets();
+        self.exchange_links();
         let sc = &self.sc;
         let states = &self.model.states;
         let parts = self.chunks(states.len());
@@ -437,7 +443,8 @@ impl Simulation {
         )
         .at_heights(self.air.as_ref().map_or(&[], |a| &a.alts))
         .with_gains(&self.model.gains)
-        .with_homes(&self.model.homes);
+        .with_homes(&self.model.homes)
+        .with_beliefs(&self.work.beliefs);
         let positions = &mut self.work.positions;
         positions.clear();
         positions.extend(states.iter().map(UavState::pos));

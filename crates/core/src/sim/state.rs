@@ -61,6 +61,8 @@ pub(super) struct Model {
     /// Each UAV's gust generator, by id (docs/MODEL.md §9e; empty without
     /// turbulence).
     pub(super) gusts: Vec<crate::swarm::turbulence::Gusts>,
+    /// The links between the UAVs (docs/MODEL.md §9f; none without `[comms]`).
+    pub(super) links: Option<crate::swarm::comms::Links>,
 }
 
 /// What the first RK4 stage of the coming step sees, computed at the end of
@@ -95,6 +97,11 @@ pub(super) struct Work {
     pub(super) centroids: Vec<Option<DVec2>>,
     /// Each slot's gust over the step (empty without turbulence).
     pub(super) drift: Vec<DVec2>,
+    /// Each slot's belief of each other's position as an offset from it
+    /// (`[comms]`; empty without).
+    pub(super) beliefs: Vec<Option<DVec2>>,
+    /// Each slot's ground velocity (`[comms]` scratch).
+    pub(super) vels: Vec<DVec2>,
 }
 
 /// The metric accumulators: coverage, turns, safety, time averages, samples.
@@ -115,6 +122,8 @@ pub(super) struct Stats {
     /// Steps between time-series samples.
     pub(super) sample_steps: u64,
     pub(super) samples: Vec<TimeSample>,
+    /// The message ages at near misses (`[comms]`).
+    pub(super) near_ages: super::links::NearMissAges,
 }
 
 /// The event log and the monitors that feed it.

@@ -79,6 +79,7 @@ impl Simulation {
                 .watch
                 .as_ref()
                 .map(|w| w.metrics(sc.dynamics.cruise_speed, sc.dynamics.gravity)),
+            comms: self.comms_metrics(),
             events,
             uavs_lost: self.stats.lost,
             uavs_joined: self.stats.joined,

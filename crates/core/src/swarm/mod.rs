@@ -6,8 +6,10 @@
 //! parameters of what it computes, with docs/MODEL.md's values as their `Default`.
 
 pub(crate) mod age_seeking;
+pub mod believed;
 pub(crate) mod cell_based;
 mod checks;
+pub mod comms;
 pub mod dynamics;
 pub mod energy;
 pub mod fields;

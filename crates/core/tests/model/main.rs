@@ -7,6 +7,7 @@ mod bound;
 mod cell_based;
 mod choices;
 mod common;
+mod comms;
 mod determinism;
 mod dynamics;
 mod endurance;

@@ -160,6 +160,10 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         sensing.rc_m,
     )?;
     let endurance = endurance::endurance(&check, file, &world, &dynamics, starts.len(), &air)?;
+    let joins = (checked.incidents.iter())
+        .filter(|i| matches!(i.kind, crate::swarm::incidents::IncidentKind::Join { .. }))
+        .count();
+    let comms = comms(&check, file, starts.len() + joins)?;
     Ok(Scenario {
         name: file.name.clone(),
         description: file.description.clone(),
@@ -183,5 +187,36 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         air,
         endurance,
         wind,
+        comms,
     })
+}
+
+/// `[comms]` (docs/MODEL.md §9f), for a swarm of at most `uavs` at once.
+fn comms(
+    check: &Check,
+    file: &ScenarioFile,
+    uavs: usize,
+) -> Result<Option<crate::swarm::comms::CommsParams>, ScenarioError> {
+    let Some(c) = &file.comms else {
+        return Ok(None);
+    };
+    let c = c.validate().map_err(check.under("comms"))?;
+    if file.altitude.is_some() {
+        return Err(check.err(
+            "comms",
+            "links are flown in 2D only so far: a 3D scenario (with [altitude]) cannot have a \
+             [comms] section",
+        ));
+    }
+    let most = crate::swarm::ALL_PAIRS_MAX;
+    if uavs > most {
+        return Err(check.err(
+            "comms",
+            format!(
+                "links are flown for at most {most} UAVs at once (each UAV's belief of every \
+                 other is kept), and this swarm has up to {uavs}"
+            ),
+        ));
+    }
+    Ok(Some(c))
 }
