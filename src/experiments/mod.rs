@@ -7,6 +7,7 @@
 pub mod bench;
 pub mod calibrate;
 pub mod compare;
+pub mod envelope;
 pub mod leaderboard;
 pub mod merge;
 pub mod performance;

@@ -20,7 +20,7 @@ pub struct Series {
     pub line: bool,
 }
 
-fn fonts() {
+pub(super) fn fonts() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         let font: &'static [u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");

@@ -30,6 +30,8 @@ pub fn color(kind: &EventKind) -> [u8; 4] {
             Sortie::Holding => [255, 170, 0, 255],
             _ => super::fleet::BASE,
         },
+        EventKind::Link { lost: true, .. } => [255, 170, 0, 255],
+        EventKind::Link { lost: false, .. } => [80, 220, 120, 255],
         // A kind newer than this viewer code: grey.
         _ => [200, 200, 200, 255],
     }
@@ -133,6 +135,14 @@ pub fn describe(e: &Event, obstacles: &[String]) -> (&'static str, String) {
             };
             (level, format!("t = {t:.1} s: UAV {uav} {text}"))
         }
+        EventKind::Link { a, b, lost: true } => (
+            Level::WARN,
+            format!("t = {t:.1} s: link lost: UAV {a} no longer hears UAV {b}"),
+        ),
+        EventKind::Link { a, b, lost: false } => (
+            Level::INFO,
+            format!("t = {t:.1} s: link regained: UAV {a} hears UAV {b} again"),
+        ),
         other => (Level::INFO, format!("t = {t:.1} s: {}", other.name())),
     }
 }
@@ -153,6 +163,9 @@ pub fn label(kind: &EventKind) -> String {
         EventKind::ZoneOff { .. } => "zone lifted".into(),
         EventKind::ZoneExit { uav, .. } => format!("{uav} out"),
         EventKind::Sortie { uav, what } => format!("{uav} {}", what.name().replace('_', " ")),
+        EventKind::Link { a, b, lost } => {
+            format!("{a}–{b} {}", if *lost { "lost" } else { "back" })
+        }
         other => other.name().to_string(),
     }
 }

@@ -79,5 +79,57 @@ pub fn log(
     for (path, v) in series {
         rec.log(p.at(path), &rerun::Scalars::single(v))?;
     }
+    log_ghosts(rec, p, f, k)
+}
+
+/// The entities of the focused UAV's beliefs (`[comms]`, docs/MODEL.md §9f).
+pub const GHOSTS: [(&str, &str); 2] = [
+    ("world/focus/ghosts", "Points2D"),
+    ("world/focus/stale", "LineStrips2D"),
+];
+
+/// Where the UAV in slot `k` believes each neighbour it hears from is (a
+/// hollow ghost labelled with the message's age) and a line from each ghost
+/// to the neighbour's true position: a near miss on stale news shows as a
+/// long line.
+fn log_ghosts(rec: &RecordingStream, p: &Paths, f: &Frame, k: usize) -> Result<(), VizError> {
+    let Some(links) = &f.links else {
+        return Ok(());
+    };
+    let n = f.states.len();
+    let (mut at, mut labels, mut lines) = (Vec::new(), Vec::new(), Vec::new());
+    for j in (0..n).filter(|&j| j != k) {
+        let (Some(b), Some(truth)) = (
+            links.believed.get(k * n + j).copied().flatten(),
+            f.states.get(j),
+        ) else {
+            continue;
+        };
+        let age = links.age.get(k * n + j).copied().flatten().unwrap_or(0.0);
+        at.push([b.x as f32, b.y as f32]);
+        labels.push(format!(
+            "UAV {} as {} knows it ({age:.1} s old)",
+            f.ids[j], f.ids[k]
+        ));
+        lines.push(vec![
+            [b.x as f32, b.y as f32],
+            [truth.x as f32, truth.y as f32],
+        ]);
+    }
+    rec.log(
+        p.at(GHOSTS[0].0),
+        &rerun::Points2D::new(at)
+            .with_colors([[255, 255, 255, 110]])
+            .with_radii([rerun::Radius::new_ui_points(7.0)])
+            .with_labels(labels)
+            .with_draw_order(54.0),
+    )?;
+    rec.log(
+        p.at(GHOSTS[1].0),
+        &rerun::LineStrips2D::new(lines)
+            .with_colors([[255, 120, 120, 200]])
+            .with_radii([rerun::Radius::new_ui_points(1.0)])
+            .with_draw_order(53.0),
+    )?;
     Ok(())
 }

@@ -283,6 +283,9 @@ impl Logger {
             points = points.with_labels(super::fleet::uav_labels(f));
         }
         rec.log(p.at("world/uavs"), &points)?;
+        if !self.sampling.large {
+            super::wind::log_velocities(rec, p, f)?;
+        }
         let tracked = &self.sampling.tracked;
         self.trails.push(
             f.t,

@@ -8,6 +8,7 @@ mod calibrate;
 mod cli;
 mod common;
 mod compare;
+mod envelope;
 mod forces;
 mod incidents;
 mod pace;

@@ -63,6 +63,7 @@ fn main() {
         Command::Merge(args) => merge::merge(&args),
         Command::Summarize(args) => summarize::summarize(&args),
         Command::Leaderboard(args) => leaderboard::leaderboard(&args, &stop),
+        Command::Envelope(args) => envelope::envelope(&args, &stop),
         Command::Scenarios { dump } => scenarios::scenarios(dump.as_deref()),
         Command::Validate { files } => validate::validate(&files),
     };

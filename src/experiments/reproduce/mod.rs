@@ -257,6 +257,9 @@ pub fn reproduce(
     for (f, r) in flown.iter().zip(&results) {
         report += &beyond::section(&dir.join(&f.name), &f.name, r)?;
     }
+    let quick = (plan.seeds == 1).then_some(plan.duration);
+    let envelope = crate::experiments::envelope::reproduce_grid(quick);
+    report += &crate::experiments::envelope::reproduce_section(dir, &envelope, threads, stop)?;
     if !sbs.nowhere.is_empty() {
         report += &findings();
     }

@@ -1,8 +1,10 @@
 //! `surveil sweep`: a grid of runs over scenarios, schemes, UAV counts, speeds,
-//! Rc and seeds, run in parallel, one JSON line per run.
+//! Rc, the air and the links (wind, turbulence, loss, latency) and seeds, run
+//! in parallel, one JSON line per run.
 //!
 //! The grid is expanded in a fixed nested order (scenario, scheme, uavs, speed,
-//! rc, seed, the last varying fastest) and each run has its index in it.
+//! rc, wind, turbulence, loss, latency, seed, the last varying fastest) and
+//! each run has its index in it.
 //! `--shard K/N` keeps the runs whose index is `K-1` modulo `N`, so shards are
 //! disjoint and together make the whole grid. Lines are written in index
 //! order whatever the thread count, and every run is the same simulation it
@@ -34,6 +36,16 @@ pub struct Grid {
     pub speeds: Vec<f64>,
     /// Downward sensor radii, m.
     pub rc: Vec<f64>,
+    /// Steady wind speeds, m/s (docs/MODEL.md §9e; the scenario's `[wind]`
+    /// with this speed, or a west wind).
+    pub wind: Vec<f64>,
+    /// Turbulence severities (§9e; with `wind` or the scenario's own).
+    pub turbulence: Vec<crate::swarm::turbulence::Severity>,
+    /// Packet-loss probabilities of the links (docs/MODEL.md §9f; the
+    /// scenario's `[comms]` with this loss, or a perfect link's).
+    pub loss: Vec<f64>,
+    /// Link latencies, s (§9f).
+    pub latency: Vec<f64>,
     /// Seeds.
     pub seeds: Vec<u64>,
     /// Simulated time of every run, s (default: each scenario's).
@@ -113,6 +125,10 @@ impl Grid {
             self.uavs.len().max(1),
             self.speeds.len().max(1),
             self.rc.len().max(1),
+            self.wind.len().max(1),
+            self.turbulence.len().max(1),
+            self.loss.len().max(1),
+            self.latency.len().max(1),
             self.seeds.len().max(1),
         ]
         .iter()
@@ -135,15 +151,33 @@ impl Grid {
         let mut runs = Vec::new();
         for source in &scenarios {
             let base = load(source)?;
+            let air = iproduct!(
+                axis(&self.wind),
+                axis(&self.turbulence),
+                axis(&self.loss),
+                axis(&self.latency)
+            )
+            .collect::<Vec<_>>();
             let axes = iproduct!(
                 axis(&self.schemes),
                 axis(&self.uavs),
                 axis(&self.speeds),
                 axis(&self.rc),
+                air.iter().copied(),
                 axis(&self.seeds)
             );
-            for (scheme, uavs, speed, rc, seed) in axes {
+            for (scheme, uavs, speed, rc, (wind, turbulence, loss, latency), seed) in axes {
                 let mut file = base.clone();
+                if wind.is_some() || turbulence.is_some() {
+                    let w = file.wind.get_or_insert_with(Default::default);
+                    w.speed_mps = wind.unwrap_or(w.speed_mps);
+                    w.turbulence = turbulence.unwrap_or(w.turbulence);
+                }
+                if loss.is_some() || latency.is_some() {
+                    let c = file.comms.get_or_insert_with(Default::default);
+                    c.loss = loss.unwrap_or(c.loss);
+                    c.latency_s = latency.unwrap_or(c.latency_s);
+                }
                 if let Some(s) = scheme {
                     file.scheme = s;
                 }
@@ -250,7 +284,41 @@ mod tests {
             seeds: vec![1, 2, 3],
             duration: Some(60.0),
             params: None,
+            ..Grid::default()
         }
+    }
+
+    #[test]
+    fn the_air_and_link_axes_set_each_runs_wind_and_comms() {
+        use crate::swarm::turbulence::Severity;
+        let g = Grid {
+            scenarios: vec!["paper-two-obstacles".into()],
+            wind: vec![0.0, 6.0],
+            turbulence: vec![Severity::Light, Severity::Severe],
+            loss: vec![0.5],
+            latency: vec![0.0, 2.0],
+            seeds: vec![1, 2],
+            ..Grid::default()
+        };
+        let runs = g.expand(builtin::file, builtin::DEFAULT).unwrap();
+        assert_eq!((runs.len(), g.count()), (16, 16));
+        let at = |k: usize| {
+            let f = &runs[k].file;
+            let (w, c) = (f.wind.unwrap(), f.comms.unwrap());
+            (w.speed_mps, w.turbulence, c.loss, c.latency_s, f.seed)
+        };
+        assert_eq!(at(0), (0.0, Severity::Light, 0.5, 0.0, 1));
+        assert_eq!(at(1), (0.0, Severity::Light, 0.5, 0.0, 2));
+        assert_eq!(at(2), (0.0, Severity::Light, 0.5, 2.0, 1));
+        assert_eq!(at(4), (0.0, Severity::Severe, 0.5, 0.0, 1));
+        assert_eq!(at(15), (6.0, Severity::Severe, 0.5, 2.0, 2));
+        // Without those axes a scenario keeps its still air and exact links.
+        let plain = grid().expand(builtin::file, builtin::DEFAULT).unwrap();
+        assert!(
+            plain
+                .iter()
+                .all(|r| r.file.wind.is_none() && r.file.comms.is_none())
+        );
     }
 
     #[test]

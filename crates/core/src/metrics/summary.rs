@@ -146,6 +146,18 @@ pub struct RunId {
     pub rc_m: f64,
     /// Cruise speed, m/s.
     pub speed_mps: f64,
+    /// The steady wind's speed, m/s (with `[wind]` only, docs/MODEL.md §9e).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wind_mps: Option<f64>,
+    /// The turbulence's severity (with `[wind]` only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub turbulence: Option<String>,
+    /// The links' packet loss (with `[comms]` only, docs/MODEL.md §9f).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub loss: Option<f64>,
+    /// The links' latency, s (with `[comms]` only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub latency_s: Option<f64>,
 }
 
 /// What the swarm saw: coverage, sensed area, the age map, revisit gaps (docs/MODEL.md §5).

@@ -109,6 +109,24 @@ pub struct Frame {
     pub plan: Option<std::sync::Arc<PlanView>>,
     /// The fleet's watch (`[energy]`, docs/MODEL.md §9d; `None` without).
     pub fleet: Option<FleetView>,
+    /// Each UAV's velocity over the ground, m/s: its air velocity plus the
+    /// wind and its last gust (`[wind]`, §9e; empty in still air, where it
+    /// is the air velocity).
+    pub ground_velocity: Vec<DVec2>,
+    /// What each UAV believes of the others (`[comms]`, §9f; `None` without).
+    pub links: Option<LinksView>,
+}
+
+/// What each UAV knows of each other at a frame (docs/MODEL.md §9f), slot
+/// by slot: `believed[i·n + j]` is where UAV `i` places UAV `j` now and
+/// `age[i·n + j]` the age of the message that told it, `None` without a link.
+#[derive(Debug, Clone, PartialEq, Default)]
+#[non_exhaustive]
+pub struct LinksView {
+    /// Believed positions, m.
+    pub believed: Vec<Option<DVec2>>,
+    /// Message ages, s.
+    pub age: Vec<Option<f64>>,
 }
 
 /// A fleet with endurance as drawn (docs/MODEL.md §9d).
@@ -246,6 +264,8 @@ impl super::Simulation {
             footprints: self.footprints().to_vec(),
             plan: self.model.plan_view.clone(),
             fleet: self.fleet_view(),
+            ground_velocity: self.ground_velocities(),
+            links: self.links_view(),
         };
         self.log.sent = self.log.events.len();
         frame

@@ -72,6 +72,38 @@ impl Simulation {
         }
     }
 
+    /// Each UAV's ground velocity now (in a wind; empty in still air).
+    pub(super) fn ground_velocities(&self) -> Vec<DVec2> {
+        if self.sc.wind.is_none() {
+            return Vec::new();
+        }
+        let wind = self.sc.dynamics.wind;
+        let drift = &self.work.drift;
+        (self.model.states.iter().enumerate())
+            .map(|(i, s)| {
+                s.v * DVec2::from_angle(s.theta) + wind + drift.get(i).copied().unwrap_or_default()
+            })
+            .collect()
+    }
+
+    /// What each UAV believes of the others now, for a frame.
+    pub(super) fn links_view(&self) -> Option<super::frame::LinksView> {
+        let links = self.model.links.as_ref()?;
+        let (ids, states) = (&self.model.ids, &self.model.states);
+        let n = ids.len();
+        let t = self.time();
+        let offsets = &self.work.beliefs;
+        let mut view = super::frame::LinksView::default();
+        for (i, &to) in ids.iter().enumerate() {
+            for (j, &from) in ids.iter().enumerate() {
+                let off = offsets.get(i * n + j).copied().flatten();
+                view.believed.push(off.map(|o| states[j].pos() + o));
+                view.age.push(off.and(links.message_age(to, from, t)));
+            }
+        }
+        Some(view)
+    }
+
     /// What the links did over the run.
     pub(super) fn comms_metrics(&self) -> Option<CommsMetrics> {
         let totals = self.model.links.as_ref()?.totals();

@@ -21,7 +21,7 @@ mod summary;
 
 pub use endurance::{Airframe, Phase};
 pub use exec::{Executor, Parcel, Producer, Serial, Task};
-pub use frame::{Event, FleetView, Frame, GridSnapshot, Nearest, PlanView, SimOptions};
+pub use frame::{Event, FleetView, Frame, GridSnapshot, LinksView, Nearest, PlanView, SimOptions};
 pub use pattern::{plan, planned_speed, predicted_age};
 pub use steering::SteerError;
 

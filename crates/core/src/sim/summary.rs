@@ -43,6 +43,10 @@ impl Simulation {
                 dt_s: sc.dt,
                 rc_m: sc.sensing.rc_m,
                 speed_mps: sc.dynamics.cruise_speed,
+                wind_mps: sc.wind.map(|w| w.speed_mps),
+                turbulence: sc.wind.map(|w| w.turbulence.name().to_string()),
+                loss: sc.comms.map(|c| c.loss),
+                latency_s: sc.comms.map(|c| c.latency_s),
             },
             cover: CoverMetrics {
                 coverage_final: grid.map_or(0.0, CoverageGrid::coverage),

@@ -40,6 +40,16 @@ pub enum Severity {
 }
 
 impl Severity {
+    /// Its name, as scenario files spell it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Severity::None => "none",
+            Severity::Light => "light",
+            Severity::Moderate => "moderate",
+            Severity::Severe => "severe",
+        }
+    }
+
     /// The wind at 20 ft of the severity, m/s (MIL-F-8785C, Figure 11).
     pub fn w20_mps(self) -> f64 {
         const KNOT: f64 = 0.514_444;

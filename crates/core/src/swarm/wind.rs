@@ -39,17 +39,19 @@ impl Default for WindParams {
 }
 
 impl WindParams {
-    /// Checks the section; `v_min` is the slowest airspeed flown: a wind at
-    /// least that fast would leave a UAV no heading that holds every track.
-    pub fn validate(&self, v_min: f64) -> Result<Self, Invalid> {
+    /// Checks the section; `v_c` is the cruise airspeed: a wind at least
+    /// that fast would leave a UAV at cruise no heading that holds every
+    /// track. (Slower, where the speed hold slows it, a crosswind above the
+    /// airspeed is met heading into it: [`steer`].)
+    pub fn validate(&self, v_c: f64) -> Result<Self, Invalid> {
         non_negative("speed_mps", self.speed_mps)?;
         finite("from_deg", self.from_deg)?;
         finite("estimate_error", self.estimate_error)?;
-        if self.speed_mps >= v_min {
+        if self.speed_mps >= v_c {
             return Err(Invalid::new(
                 "speed_mps",
                 format!(
-                    "a wind of {} m/s is at least the slowest airspeed flown ({v_min:.2} m/s): \
+                    "a wind of {} m/s is at least the cruise airspeed ({v_c:.2} m/s): \
                      a UAV could not hold every ground track",
                     self.speed_mps
                 ),
@@ -91,8 +93,8 @@ impl WindParams {
 /// The field `f` turned by the wind triangle: the same magnitude, pointing
 /// along the heading whose air velocity (airspeed `v`) plus the estimated
 /// wind `w` lies along `f`, the ground track the fields ask for. A
-/// crosswind above `v` (never, for a checked wind) is met with the heading
-/// into it.
+/// crosswind above `v` (a UAV slowed below a checked wind's speed) is met
+/// with the heading square into it.
 #[inline]
 pub fn steer(f: DVec2, v: f64, w: DVec2) -> DVec2 {
     let m = f.length();
@@ -146,12 +148,12 @@ mod tests {
     }
 
     #[test]
-    fn a_wind_as_fast_as_the_slowest_airspeed_is_refused() {
+    fn a_wind_as_fast_as_the_cruise_airspeed_is_refused() {
         let w = WindParams {
-            speed_mps: 9.0,
+            speed_mps: 14.8,
             ..WindParams::default()
         };
-        assert_eq!(w.validate(8.88).unwrap_err().key, "speed_mps");
-        assert!(w.validate(9.5).is_ok());
+        assert_eq!(w.validate(14.8).unwrap_err().key, "speed_mps");
+        assert!(w.validate(15.0).is_ok());
     }
 }

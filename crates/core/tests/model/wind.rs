@@ -164,12 +164,12 @@ fn bad_wind_is_refused_at_its_line() {
     let text = surveil_core::scenario::builtin::text("paper-two-obstacles").unwrap();
     let with = |extra: &str| format!("{text}\n[wind]\n{extra}\n");
     let line = |t: &str, key: &str| 1 + t.lines().position(|l| l.starts_with(key)).unwrap();
-    let t = with("speed_mps = 12.0");
+    let t = with("speed_mps = 15.0");
     let e = surveil_core::Scenario::from_toml(&t, "w.toml")
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("wind.speed_mps") && e.contains(&format!(":{}", line(&t, "speed_mps = 12"))),
+        e.contains("wind.speed_mps") && e.contains(&format!(":{}", line(&t, "speed_mps = 15"))),
         "{e}"
     );
     let t = with("estimate_error = 2.0");

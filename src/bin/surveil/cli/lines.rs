@@ -47,6 +47,30 @@ pub struct LeaderboardArgs {
     pub quiet: bool,
 }
 
+/// `surveil envelope`.
+#[derive(Debug, Clone, Args)]
+pub struct EnvelopeArgs {
+    /// A sweep's JSON lines to read instead of flying (shards merged by `surveil merge`).
+    #[arg(value_name = "FILE.jsonl")]
+    pub files: Vec<PathBuf>,
+    /// The grid to fly [default: scenarios/studies/envelope.toml, built in].
+    #[arg(long, value_name = "FILE.toml", conflicts_with = "files")]
+    pub grid: Option<PathBuf>,
+    /// The folder for ENVELOPE.md, envelope.csv, envelope.png and (when
+    /// flown) runs.jsonl.
+    #[arg(long, value_name = "DIR", default_value = "envelope")]
+    pub out: PathBuf,
+    /// One seed and 1200 s per run: a look in under a minute.
+    #[arg(long, conflicts_with = "files")]
+    pub quick: bool,
+    /// Worker threads [default: every core].
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// No progress bar.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
 #[derive(Debug, Clone, Args)]
 pub struct SummarizeArgs {
     /// A sweep's JSON lines (one file, or several).

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 mod lines;
 mod studies;
-pub use lines::{LeaderboardArgs, MergeArgs, SummarizeArgs};
+pub use lines::{EnvelopeArgs, LeaderboardArgs, MergeArgs, SummarizeArgs};
 pub use studies::{BenchArgs, CalibrateArgs, Executor as BenchExecutor, SensitivityArgs, SizeArgs};
 
 /// Persistent surveillance by a UAV swarm under an alterable artificial potential
@@ -57,6 +57,15 @@ pub enum Command {
     /// scenarios/studies/leaderboard.toml --shard K/N` (or `--sbatch N`),
     /// `surveil merge`, then `surveil leaderboard MERGED.jsonl`.
     Leaderboard(LeaderboardArgs),
+    /// Where the claim of collision-free paths stops holding: fly the
+    /// article's three schemes over wind (0–12 m/s), turbulence (light,
+    /// moderate, severe), packet loss (0–50 %) and latency (0–2 s), five
+    /// seeds a cell (the sweep queue), or read a sweep's lines; write
+    /// ENVELOPE.md (each scheme's mildest failing cell), envelope.csv and a
+    /// heatmap. To shard it: `surveil sweep --grid
+    /// scenarios/studies/envelope.toml --shard K/N` (or `--sbatch N`),
+    /// `surveil merge`, then `surveil envelope MERGED.jsonl`.
+    Envelope(EnvelopeArgs),
     /// Find the smallest number of UAVs that meets a target for a scenario and
     /// scheme (over several seeds): grows N, then bisects; prints the table,
     /// writes it as CSV and a PNG curve with the target line.

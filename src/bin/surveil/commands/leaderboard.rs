@@ -4,11 +4,10 @@
 use super::summarize::read_lines;
 use super::sweep::load_grid;
 use crate::cli::LeaderboardArgs;
-use crate::load;
 use crate::output::{Stop, say, write_atomic};
 use anyhow::{Context, Result, anyhow, bail};
 use surveil::experiments::leaderboard::{figure, learned, learned_section, report};
-use surveil::experiments::sweep::{self, Grid};
+use surveil::experiments::sweep::Grid;
 
 /// The built-in grid: scenarios/studies/leaderboard.toml.
 const GRID: &str = include_str!("../../../../scenarios/studies/leaderboard.toml");
@@ -29,36 +28,6 @@ fn grid(args: &LeaderboardArgs) -> Result<Grid> {
     Ok(grid)
 }
 
-/// Flies the grid through the sweep queue on `threads`, every run in grid order.
-fn fly(args: &LeaderboardArgs, threads: usize, stop: &Stop) -> Result<Vec<serde_json::Value>> {
-    let grid = grid(args)?;
-    if grid.count() > sweep::MAX_RUNS {
-        bail!(
-            "the grid holds {} runs, more than {}",
-            grid.count(),
-            sweep::MAX_RUNS
-        );
-    }
-    let runs = sweep::check_all(&load::grid_runs(&grid)?)?;
-    let pb = crate::output::runs_bar("leaderboard", runs.len(), args.quiet);
-    let mut lines = Vec::with_capacity(runs.len());
-    let mut on_line = |line: &sweep::SweepLine| {
-        lines.push(serde_json::to_value(line).unwrap_or_default());
-        pb.inc(1);
-    };
-    let done = sweep::fly(&runs, threads, &|| stop.any(), &mut on_line);
-    pb.finish_and_clear();
-    if done < runs.len() {
-        bail!(
-            "stopped after {done} of {} runs: nothing written",
-            runs.len()
-        );
-    }
-    let text: String = lines.iter().map(|l| format!("{l}\n")).collect();
-    write_atomic(&args.out.join("runs.jsonl"), &text)?;
-    Ok(lines)
-}
-
 /// `surveil leaderboard`.
 pub fn leaderboard(args: &LeaderboardArgs, stop: &Stop) -> Result<i32> {
     std::fs::create_dir_all(&args.out)
@@ -69,7 +38,14 @@ pub fn leaderboard(args: &LeaderboardArgs, stop: &Stop) -> Result<i32> {
     let threads = super::threads(args.threads.unwrap_or(0));
     let t = std::time::Instant::now();
     let lines = if args.files.is_empty() {
-        fly(args, threads, stop)?
+        super::sweep::fly_lines(
+            &grid(args)?,
+            "leaderboard",
+            threads,
+            args.quiet,
+            &args.out,
+            stop,
+        )?
     } else {
         read_lines(&args.files)?
     };

@@ -190,3 +190,42 @@ fn sbatch(args: &SweepArgs, mut grid: Grid, shards: usize, runs: usize) -> Resul
     );
     Ok(0)
 }
+
+/// Flies `grid` through the sweep queue on `threads` (a progress bar named
+/// `what` unless `quiet`), every run in grid order, and writes the lines
+/// to `out/runs.jsonl`; nothing is written if it is stopped.
+pub fn fly_lines(
+    grid: &Grid,
+    what: &str,
+    threads: usize,
+    quiet: bool,
+    out: &std::path::Path,
+    stop: &crate::output::Stop,
+) -> Result<Vec<serde_json::Value>> {
+    use surveil::experiments::sweep;
+    if grid.count() > sweep::MAX_RUNS {
+        anyhow::bail!(
+            "the grid holds {} runs, more than {}",
+            grid.count(),
+            sweep::MAX_RUNS
+        );
+    }
+    let runs = sweep::check_all(&crate::load::grid_runs(grid)?)?;
+    let pb = crate::output::runs_bar(what, runs.len(), quiet);
+    let mut lines = Vec::with_capacity(runs.len());
+    let mut on_line = |line: &sweep::SweepLine| {
+        lines.push(serde_json::to_value(line).unwrap_or_default());
+        pb.inc(1);
+    };
+    let done = sweep::fly(&runs, threads, &|| stop.any(), &mut on_line);
+    pb.finish_and_clear();
+    if done < runs.len() {
+        anyhow::bail!(
+            "stopped after {done} of {} runs: nothing written",
+            runs.len()
+        );
+    }
+    let text: String = lines.iter().map(|l| format!("{l}\n")).collect();
+    crate::output::write_atomic(&out.join("runs.jsonl"), &text)?;
+    Ok(lines)
+}

@@ -49,7 +49,7 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
     let wind = match &file.wind {
         Some(w) => {
             let w = w
-                .validate(dynamics.min_speed)
+                .validate(dynamics.cruise_speed)
                 .map_err(check.under("wind"))?;
             if file.altitude.is_some() {
                 return Err(check.err(

@@ -1,0 +1,547 @@
+//! `surveil envelope`: where the article's claim of collision-free paths
+//! stops holding once the air and the radios are real (docs/MODEL.md §9e,
+//! §9f). A sweep's lines grouped into cells of (scheme, wind, turbulence,
+//! loss, latency); each cell's collisions, incursions, near misses, least
+//! separation and coverage over its seeds; the mildest failing cell of each
+//! scheme, a table of failing cells by wind and turbulence, and a heatmap.
+
+use super::sweep::{self, Grid};
+use super::table::Table;
+use plotters::prelude::*;
+use serde_json::Value;
+use std::collections::BTreeMap;
+use std::path::Path;
+use surveil_core::scenario::builtin;
+use surveil_core::swarm::turbulence::Severity;
+
+/// The built-in grid: the three schemes over wind, turbulence, loss and
+/// latency, five seeds in each cell.
+pub const GRID: &str = include_str!("../../scenarios/studies/envelope.toml");
+
+/// The article's three schemes, in the tables' order.
+pub const SCHEMES: [&str; 3] = ["to-and-fro", "quarter", "composite"];
+
+/// The turbulence severities, mildest first.
+const SEVERITIES: [&str; 4] = ["none", "light", "moderate", "severe"];
+
+/// One cell of the envelope: its axes' values (wind and loss in thousandths,
+/// latency in milliseconds, so that they order and compare exactly).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Key {
+    /// Index into [`SCHEMES`] (or past it for another scheme).
+    pub scheme: usize,
+    /// Wind, mm/s.
+    pub wind: i64,
+    /// Index into the severities, mildest first.
+    pub turbulence: usize,
+    /// Loss, in thousandths.
+    pub loss: i64,
+    /// Latency, ms.
+    pub latency: i64,
+}
+
+/// What the runs of one cell did.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Cell {
+    /// Runs (seeds).
+    pub runs: usize,
+    /// Σ collisions and Σ incursions.
+    pub collisions: u64,
+    /// See `collisions`.
+    pub incursions: u64,
+    /// Σ near misses.
+    pub near_misses: u64,
+    /// The least separation of any run, m.
+    pub min_separation: f64,
+    /// The mean final coverage.
+    pub coverage: f64,
+}
+
+impl Cell {
+    /// A collision or an incursion in any of its runs.
+    pub fn fails(&self) -> bool {
+        self.collisions + self.incursions > 0
+    }
+}
+
+/// The envelope read from a sweep's lines.
+#[derive(Debug, Clone, Default)]
+pub struct Envelope {
+    /// Every cell.
+    pub cells: BTreeMap<Key, Cell>,
+    /// The levels of each axis seen, ascending (wind mm/s, severity index,
+    /// loss ‰, latency ms).
+    pub winds: Vec<i64>,
+    /// See `winds`.
+    pub severities: Vec<usize>,
+    /// See `winds`.
+    pub losses: Vec<i64>,
+    /// See `winds`.
+    pub latencies: Vec<i64>,
+    /// The scheme names by index.
+    pub schemes: Vec<String>,
+}
+
+fn num(v: &Value, key: &str) -> Option<f64> {
+    v.get(key).and_then(Value::as_f64)
+}
+
+fn milli(x: f64) -> i64 {
+    (x * 1000.0).round() as i64
+}
+
+/// Groups `lines` into cells.
+pub fn read(lines: &[Value]) -> Envelope {
+    let mut e = Envelope {
+        schemes: SCHEMES.iter().map(|s| s.to_string()).collect(),
+        ..Envelope::default()
+    };
+    for v in lines {
+        let scheme = v.get("scheme").and_then(Value::as_str).unwrap_or("?");
+        let s = match e.schemes.iter().position(|n| n == scheme) {
+            Some(k) => k,
+            None => {
+                e.schemes.push(scheme.to_string());
+                e.schemes.len() - 1
+            }
+        };
+        let turbulence = v
+            .get("turbulence")
+            .and_then(Value::as_str)
+            .unwrap_or("none");
+        let key = Key {
+            scheme: s,
+            wind: milli(num(v, "wind_mps").unwrap_or(0.0)),
+            turbulence: SEVERITIES
+                .iter()
+                .position(|&n| n == turbulence)
+                .unwrap_or(0),
+            loss: milli(num(v, "loss").unwrap_or(0.0)),
+            latency: milli(num(v, "latency_s").unwrap_or(0.0)),
+        };
+        let c = e.cells.entry(key).or_insert_with(|| Cell {
+            min_separation: f64::INFINITY,
+            ..Cell::default()
+        });
+        let count = |k: &str| v.get(k).and_then(Value::as_u64).unwrap_or(0);
+        c.runs += 1;
+        c.collisions += count("collisions");
+        c.incursions += count("incursions");
+        c.near_misses += v
+            .get("events")
+            .and_then(|ev| ev.get("near_miss"))
+            .and_then(Value::as_u64)
+            .unwrap_or(0);
+        c.min_separation = c
+            .min_separation
+            .min(num(v, "min_separation_m").unwrap_or(f64::INFINITY));
+        c.coverage += num(v, "coverage_final").unwrap_or(0.0);
+    }
+    for c in e.cells.values_mut() {
+        c.coverage /= c.runs.max(1) as f64;
+    }
+    let levels = |f: fn(&Key) -> i64| {
+        let mut v: Vec<i64> = e.cells.keys().map(f).collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    };
+    e.winds = levels(|k| k.wind);
+    e.severities = levels(|k| k.turbulence as i64)
+        .into_iter()
+        .map(|x| x as usize)
+        .collect();
+    e.losses = levels(|k| k.loss);
+    e.latencies = levels(|k| k.latency);
+    e
+}
+
+impl Envelope {
+    /// How harsh a cell is: each axis's rank over its levels, as a fraction
+    /// of its range, summed (0: the mildest cell of the grid).
+    pub fn harshness(&self, k: &Key) -> f64 {
+        fn rank<T: PartialEq>(levels: &[T], x: &T) -> f64 {
+            let i = levels.iter().position(|l| l == x).unwrap_or(0);
+            if levels.len() > 1 {
+                i as f64 / (levels.len() - 1) as f64
+            } else {
+                0.0
+            }
+        }
+        rank(&self.winds, &k.wind)
+            + rank(&self.severities, &k.turbulence)
+            + rank(&self.losses, &k.loss)
+            + rank(&self.latencies, &k.latency)
+    }
+
+    /// Each scheme's mildest failing cell (by [`harshness`](Self::harshness),
+    /// ties in axis order), or `None` where every cell held.
+    pub fn first_failing(&self) -> Vec<(String, Option<(Key, Cell)>)> {
+        self.first_where(Cell::fails)
+    }
+
+    /// Each scheme's mildest cell where `fails` holds.
+    fn first_where(&self, fails: fn(&Cell) -> bool) -> Vec<(String, Option<(Key, Cell)>)> {
+        (0..self.schemes.len())
+            .filter(|&s| self.cells.keys().any(|k| k.scheme == s))
+            .map(|s| {
+                let first = self
+                    .cells
+                    .iter()
+                    .filter(|(k, c)| k.scheme == s && fails(c))
+                    .min_by(|a, b| self.harshness(a.0).total_cmp(&self.harshness(b.0)));
+                (self.schemes[s].clone(), first.map(|(k, c)| (*k, c.clone())))
+            })
+            .collect()
+    }
+
+    /// The table of each scheme's mildest failing cell, then its mildest
+    /// cell with a collision and its mildest with an incursion.
+    pub fn first_failing_table(&self) -> String {
+        let mut t = Table::new(&[
+            "scheme",
+            "first",
+            "wind (m/s)",
+            "turbulence",
+            "loss",
+            "latency (s)",
+            "runs",
+            "collisions",
+            "incursions",
+            "near misses",
+            "least separation (m)",
+            "coverage",
+        ]);
+        let kinds: [(&str, fn(&Cell) -> bool); 3] = [
+            ("failure", Cell::fails),
+            ("collision", |c| c.collisions > 0),
+            ("incursion", |c| c.incursions > 0),
+        ];
+        let mut rows = Vec::new();
+        for (what, pred) in kinds {
+            for (s, (name, first)) in self.first_where(pred).into_iter().enumerate() {
+                rows.push((s, what, name, first));
+            }
+        }
+        rows.sort_by_key(|r| r.0);
+        for (_, what, name, first) in rows {
+            match first {
+                Some((k, c)) => t.row([
+                    name,
+                    what.to_string(),
+                    format!("{}", k.wind as f64 / 1000.0),
+                    SEVERITIES[k.turbulence].to_string(),
+                    format!("{}", k.loss as f64 / 1000.0),
+                    format!("{}", k.latency as f64 / 1000.0),
+                    c.runs.to_string(),
+                    c.collisions.to_string(),
+                    c.incursions.to_string(),
+                    c.near_misses.to_string(),
+                    format!("{:.1}", c.min_separation),
+                    format!("{:.3}", c.coverage),
+                ]),
+                None => t.row([
+                    name,
+                    what.to_string(),
+                    "none".into(),
+                    "".into(),
+                    "".into(),
+                    "".into(),
+                    "".into(),
+                    "0".into(),
+                    "0".into(),
+                    "".into(),
+                    "".into(),
+                    "".into(),
+                ]),
+            }
+        }
+        t.markdown()
+    }
+
+    /// Failing cells of the loss × latency grid, by scheme, turbulence and wind.
+    pub fn by_wind_table(&self) -> String {
+        let mut head = vec!["scheme".to_string(), "turbulence".to_string()];
+        head.extend(
+            self.winds
+                .iter()
+                .map(|w| format!("{} m/s", *w as f64 / 1000.0)),
+        );
+        let head: Vec<&str> = head.iter().map(String::as_str).collect();
+        let mut t = Table::new(&head);
+        for (s, name) in self.schemes.iter().enumerate() {
+            for &sev in &self.severities {
+                if !self
+                    .cells
+                    .keys()
+                    .any(|k| k.scheme == s && k.turbulence == sev)
+                {
+                    continue;
+                }
+                let mut row = vec![name.clone(), SEVERITIES[sev].to_string()];
+                for &w in &self.winds {
+                    let here: Vec<&Cell> = self
+                        .cells
+                        .iter()
+                        .filter(|(k, _)| k.scheme == s && k.turbulence == sev && k.wind == w)
+                        .map(|(_, c)| c)
+                        .collect();
+                    let failing = here.iter().filter(|c| c.fails()).count();
+                    row.push(format!("{failing}/{}", here.len()));
+                }
+                t.row(row);
+            }
+        }
+        t.markdown()
+    }
+
+    /// Every cell as CSV.
+    pub fn csv(&self) -> String {
+        let mut t = Table::new(&[
+            "scheme",
+            "wind_mps",
+            "turbulence",
+            "loss",
+            "latency_s",
+            "runs",
+            "collisions",
+            "incursions",
+            "near_misses",
+            "min_separation_m",
+            "coverage",
+        ]);
+        for (k, c) in &self.cells {
+            t.row([
+                self.schemes[k.scheme].clone(),
+                format!("{}", k.wind as f64 / 1000.0),
+                SEVERITIES[k.turbulence].to_string(),
+                format!("{}", k.loss as f64 / 1000.0),
+                format!("{}", k.latency as f64 / 1000.0),
+                c.runs.to_string(),
+                c.collisions.to_string(),
+                c.incursions.to_string(),
+                c.near_misses.to_string(),
+                format!("{:.3}", c.min_separation),
+                format!("{:.4}", c.coverage),
+            ]);
+        }
+        t.csv()
+    }
+
+    /// The Markdown of the envelope: the first failing cells, the failing
+    /// cells by wind, and what a cell is.
+    pub fn markdown(&self) -> String {
+        let runs: usize = self.cells.values().map(|c| c.runs).sum();
+        format!(
+            "{} cells, {runs} runs. A cell fails if any of its runs has a collision \
+             (two UAVs within d_collide) or an incursion (a UAV inside an obstacle). \
+             The mildest failing cell of a scheme is the one whose axes' ranks, each as \
+             a fraction of its range, sum least.\n\n\
+             ### The mildest failing cell of each scheme\n\nFirst the mildest cell with \
+             either, then the mildest with a collision, and with an incursion.\n\n{}\n\
+             ### Failing cells of the loss × latency grid, by wind\n\n{}",
+            self.cells.len(),
+            self.first_failing_table(),
+            self.by_wind_table()
+        )
+    }
+}
+
+/// The heatmap: a panel per scheme (columns) and turbulence (rows); in
+/// each, wind across and the (loss, latency) pairs down, each square the
+/// cell's collisions and incursions per run (green: none; red: more).
+pub fn heatmap(path: &Path, e: &Envelope) -> Result<(), String> {
+    super::plots::fonts();
+    let err = |x: &dyn std::fmt::Display| format!("{}: {x}", path.display());
+    let schemes: Vec<usize> = (0..e.schemes.len())
+        .filter(|&s| e.cells.keys().any(|k| k.scheme == s))
+        .collect();
+    let (cols, rows) = (schemes.len().max(1), e.severities.len().max(1));
+    let root =
+        BitMapBackend::new(path, (440 * cols as u32, 360 * rows as u32 + 50)).into_drawing_area();
+    root.fill(&WHITE).map_err(|x| err(&x))?;
+    let (title, body) = root.split_vertically(50);
+    title
+        .titled(
+            "Collisions + incursions per run (green: none), by wind, loss and latency",
+            ("sans-serif", 24),
+        )
+        .map_err(|x| err(&x))?;
+    let panels = body.split_evenly((rows, cols));
+    let pairs: Vec<(i64, i64)> = e
+        .losses
+        .iter()
+        .flat_map(|&l| e.latencies.iter().map(move |&t| (l, t)))
+        .collect();
+    let worst = e
+        .cells
+        .values()
+        .map(|c| (c.collisions + c.incursions) as f64 / c.runs.max(1) as f64)
+        .fold(0.0f64, f64::max)
+        .max(1.0);
+    for (r, &sev) in e.severities.iter().enumerate() {
+        for (c, &s) in schemes.iter().enumerate() {
+            let area = &panels[r * cols + c];
+            let nx = e.winds.len().max(1);
+            let ny = pairs.len().max(1);
+            let mut chart = ChartBuilder::on(area)
+                .caption(
+                    format!("{}, {} turbulence", e.schemes[s], SEVERITIES[sev]),
+                    ("sans-serif", 17),
+                )
+                .margin(8)
+                .x_label_area_size(34)
+                .y_label_area_size(86)
+                // A segmented 0..n holds n + 1 segments: one per level.
+                .build_cartesian_2d(
+                    (0..nx.max(2) - 1).into_segmented(),
+                    (0..ny.max(2) - 1).into_segmented(),
+                )
+                .map_err(|x| err(&x))?;
+            let winds = e.winds.clone();
+            let labels = pairs.clone();
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .x_labels(nx)
+                .y_labels(ny)
+                .x_label_formatter(&|x| match x {
+                    SegmentValue::CenterOf(i) => winds
+                        .get(*i)
+                        .map_or(String::new(), |w| format!("{}", *w as f64 / 1000.0)),
+                    _ => String::new(),
+                })
+                .y_label_formatter(&|y| match y {
+                    SegmentValue::CenterOf(j) => labels.get(*j).map_or(String::new(), |(l, t)| {
+                        format!("{:.0}% {}s", *l as f64 / 10.0, *t as f64 / 1000.0)
+                    }),
+                    _ => String::new(),
+                })
+                .x_desc("wind (m/s)")
+                .y_desc("loss, latency")
+                .label_style(("sans-serif", 12))
+                .axis_desc_style(("sans-serif", 13))
+                .draw()
+                .map_err(|x| err(&x))?;
+            let squares = e.winds.iter().enumerate().flat_map(|(i, &w)| {
+                pairs.iter().enumerate().filter_map(move |(j, &(l, t))| {
+                    let k = Key {
+                        scheme: s,
+                        wind: w,
+                        turbulence: sev,
+                        loss: l,
+                        latency: t,
+                    };
+                    let cell = e.cells.get(&k)?;
+                    let bad = (cell.collisions + cell.incursions) as f64 / cell.runs.max(1) as f64;
+                    let color = if bad == 0.0 {
+                        RGBColor(120, 190, 120)
+                    } else {
+                        let f = (bad / worst).sqrt();
+                        RGBColor(230, (170.0 * (1.0 - f)) as u8 + 40, 60)
+                    };
+                    use SegmentValue::Exact;
+                    Some(Rectangle::new(
+                        [(Exact(i), Exact(j)), (Exact(i + 1), Exact(j + 1))],
+                        color.filled(),
+                    ))
+                })
+            });
+            chart.draw_series(squares).map_err(|x| err(&x))?;
+        }
+    }
+    root.present().map_err(|x| err(&x))?;
+    Ok(())
+}
+
+/// The grid `reproduce` flies: the built-in one, or for `--quick` its
+/// corners (still air and 12 m/s, severe turbulence, perfect and the worst
+/// links) for one seed of `quick_s` s.
+pub fn reproduce_grid(quick_s: Option<f64>) -> Grid {
+    let mut g: Grid = toml::from_str(GRID).unwrap_or_default();
+    if let Some(d) = quick_s {
+        g.wind = vec![0.0, 12.0];
+        g.turbulence = vec![Severity::Severe];
+        g.loss = vec![0.0, 0.5];
+        g.latency = vec![0.0, 2.0];
+        g.seeds.truncate(1);
+        g.duration = Some(d);
+    }
+    g
+}
+
+/// Flies `grid` (built-in scenarios, the defaults) on `threads`, writes
+/// envelope.csv and envelope.png into `dir` and returns REPORT.md's section.
+pub fn reproduce_section(
+    dir: &Path,
+    grid: &Grid,
+    threads: usize,
+    stop: &(dyn Fn() -> bool + Sync),
+) -> Result<String, super::reproduce::ReproduceError> {
+    use super::reproduce::ReproduceError;
+    let runs = sweep::check_all(&grid.expand(builtin::file, builtin::DEFAULT)?)?;
+    let mut lines = Vec::with_capacity(runs.len());
+    let mut on_line =
+        |l: &sweep::SweepLine| lines.push(serde_json::to_value(l).unwrap_or_default());
+    if sweep::fly(&runs, threads, stop, &mut on_line) < runs.len() {
+        return Err(ReproduceError::Interrupted);
+    }
+    let e = read(&lines);
+    let csv = dir.join("envelope.csv");
+    std::fs::write(&csv, e.csv()).map_err(|x| ReproduceError::Write(csv, x))?;
+    heatmap(&dir.join("envelope.png"), &e).map_err(ReproduceError::Plot)?;
+    Ok(format!(
+        "## The envelope of the claim (beyond the article)\n\n\
+         The article claims collision-free paths for its three schemes in still air with every \
+         UAV knowing every other's position. Here they fly the default scenario under the \
+         fitted defaults in a west wind, Dryden turbulence (docs/MODEL.md §9e) and over lossy, \
+         delayed links (§9f): `surveil envelope` flies the same grid on its own. {}\n\n\
+         ![The envelope](envelope.png)\n\n",
+        e.markdown()
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    fn line(scheme: &str, wind: f64, turb: &str, loss: f64, lat: f64, coll: u64) -> Value {
+        json!({"scheme": scheme, "wind_mps": wind, "turbulence": turb, "loss": loss,
+               "latency_s": lat, "collisions": coll, "incursions": 0,
+               "events": {"near_miss": coll * 2}, "min_separation_m": 40.0 - coll as f64,
+               "coverage_final": 0.9})
+    }
+
+    #[test]
+    fn the_mildest_failing_cell_is_found_and_a_safe_scheme_has_none() {
+        let mut lines = Vec::new();
+        for w in [0.0, 6.0, 12.0] {
+            for loss in [0.0, 0.5] {
+                for lat in [0.0, 2.0] {
+                    // Quarter fails at 12 m/s, or at 6 m/s with the worst links.
+                    let bad = w == 12.0 || (w == 6.0 && loss == 0.5 && lat == 2.0);
+                    lines.push(line("quarter", w, "light", loss, lat, u64::from(bad)));
+                    lines.push(line("composite", w, "light", loss, lat, 0));
+                }
+            }
+        }
+        let e = read(&lines);
+        assert_eq!(e.winds, vec![0, 6000, 12000]);
+        let first = e.first_failing();
+        assert_eq!(first.len(), 2);
+        let (name, q) = &first[0];
+        assert_eq!(name, "quarter");
+        let (k, c) = q.as_ref().unwrap();
+        // 12 m/s with perfect links (rank 1) is milder than 6 m/s with the worst (0.5 + 1 + 1).
+        assert_eq!((k.wind, k.loss, k.latency), (12000, 0, 0));
+        assert_eq!((c.collisions, c.near_misses), (1, 2));
+        assert!(first[1].1.is_none());
+        let md = e.markdown();
+        assert!(md.contains("| quarter | failure | 12 |"), "{md}");
+        assert!(md.contains("| quarter | collision | 12 |"), "{md}");
+        assert!(md.contains("| quarter | incursion | none |"), "{md}");
+        assert!(md.contains("| composite | failure | none |"), "{md}");
+        assert!(md.contains("| quarter | light | 0/4 | 1/4 | 4/4 |"), "{md}");
+    }
+}
