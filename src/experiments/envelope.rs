@@ -5,14 +5,11 @@
 //! separation and coverage over its seeds; the mildest failing cell of each
 //! scheme, a table of failing cells by wind and turbulence, and a heatmap.
 
-use super::sweep::{self, Grid};
 use super::table::Table;
 use plotters::prelude::*;
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::Path;
-use surveil_core::scenario::builtin;
-use surveil_core::swarm::turbulence::Severity;
 
 /// The built-in grid: the three schemes over wind, turbulence, loss and
 /// latency, five seeds in each cell.
@@ -39,6 +36,9 @@ pub struct Key {
     /// Latency, ms.
     pub latency: i64,
 }
+
+/// What makes a cell fail, for [`Envelope::first_failing_table`].
+type Fails = fn(&Cell) -> bool;
 
 /// What the runs of one cell did.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -181,7 +181,7 @@ impl Envelope {
     }
 
     /// Each scheme's mildest cell where `fails` holds.
-    fn first_where(&self, fails: fn(&Cell) -> bool) -> Vec<(String, Option<(Key, Cell)>)> {
+    fn first_where(&self, fails: Fails) -> Vec<(String, Option<(Key, Cell)>)> {
         (0..self.schemes.len())
             .filter(|&s| self.cells.keys().any(|k| k.scheme == s))
             .map(|s| {
@@ -212,7 +212,7 @@ impl Envelope {
             "least separation (m)",
             "coverage",
         ]);
-        let kinds: [(&str, fn(&Cell) -> bool); 3] = [
+        let kinds: [(&str, Fails); 3] = [
             ("failure", Cell::fails),
             ("collision", |c| c.collisions > 0),
             ("incursion", |c| c.incursions > 0),
@@ -452,53 +452,6 @@ pub fn heatmap(path: &Path, e: &Envelope) -> Result<(), String> {
     }
     root.present().map_err(|x| err(&x))?;
     Ok(())
-}
-
-/// The grid `reproduce` flies: the built-in one, or for `--quick` its
-/// corners (still air and 12 m/s, severe turbulence, perfect and the worst
-/// links) for one seed of `quick_s` s.
-pub fn reproduce_grid(quick_s: Option<f64>) -> Grid {
-    let mut g: Grid = toml::from_str(GRID).unwrap_or_default();
-    if let Some(d) = quick_s {
-        g.wind = vec![0.0, 12.0];
-        g.turbulence = vec![Severity::Severe];
-        g.loss = vec![0.0, 0.5];
-        g.latency = vec![0.0, 2.0];
-        g.seeds.truncate(1);
-        g.duration = Some(d);
-    }
-    g
-}
-
-/// Flies `grid` (built-in scenarios, the defaults) on `threads`, writes
-/// envelope.csv and envelope.png into `dir` and returns REPORT.md's section.
-pub fn reproduce_section(
-    dir: &Path,
-    grid: &Grid,
-    threads: usize,
-    stop: &(dyn Fn() -> bool + Sync),
-) -> Result<String, super::reproduce::ReproduceError> {
-    use super::reproduce::ReproduceError;
-    let runs = sweep::check_all(&grid.expand(builtin::file, builtin::DEFAULT)?)?;
-    let mut lines = Vec::with_capacity(runs.len());
-    let mut on_line =
-        |l: &sweep::SweepLine| lines.push(serde_json::to_value(l).unwrap_or_default());
-    if sweep::fly(&runs, threads, stop, &mut on_line) < runs.len() {
-        return Err(ReproduceError::Interrupted);
-    }
-    let e = read(&lines);
-    let csv = dir.join("envelope.csv");
-    std::fs::write(&csv, e.csv()).map_err(|x| ReproduceError::Write(csv, x))?;
-    heatmap(&dir.join("envelope.png"), &e).map_err(ReproduceError::Plot)?;
-    Ok(format!(
-        "## The envelope of the claim (beyond the article)\n\n\
-         The article claims collision-free paths for its three schemes in still air with every \
-         UAV knowing every other's position. Here they fly the default scenario under the \
-         fitted defaults in a west wind, Dryden turbulence (docs/MODEL.md §9e) and over lossy, \
-         delayed links (§9f): `surveil envelope` flies the same grid on its own. {}\n\n\
-         ![The envelope](envelope.png)\n\n",
-        e.markdown()
-    ))
 }
 
 #[cfg(test)]

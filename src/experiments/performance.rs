@@ -40,7 +40,8 @@ pub enum Target {
     /// A day of `watch-24h` (docs/MODEL.md §9d) as a whole process, seconds.
     WatchDay,
     /// The paper run's wall time per UAV-step in a 5 m/s wind with moderate
-    /// turbulence (docs/MODEL.md §9e) over still air's, one thread.
+    /// turbulence (docs/MODEL.md §9e) and links with 10 % loss and 0.2 s of
+    /// latency (§9f) over still air's with exact neighbours, one thread.
     WindCost,
 }
 
@@ -101,7 +102,7 @@ impl Target {
                 "a day of watch-24h (a fleet of 10 with batteries and a base), whole process: `surveil run watch-24h --no-viz -q`"
             }
             Target::WindCost => {
-                "the paper run in a 5 m/s wind with moderate Dryden turbulence over still air, µs per UAV-step, 1 thread (no links yet)"
+                "the paper run in a 5 m/s wind, moderate Dryden turbulence and links (10 % loss, 0.2 s) over still air and exact neighbours, µs per UAV-step, 1 thread"
             }
         }
     }

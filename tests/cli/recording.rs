@@ -770,9 +770,28 @@ fn a_fleet_draws_its_bases_and_plots_and_a_wind_its_arrows() {
         "{:?}",
         inv[path]
     );
-    assert!(
-        inventory(record(&short_run(), VizOptions::default(), 1).1)
-            .keys()
-            .all(|p| p != path && !p.starts_with("world/bases"))
-    );
+    for (path, archetype) in surveil::viz::wind::VELOCITY {
+        assert!(inv[path].0.iter().any(|a| a == archetype), "{path}");
+        assert!(inv[path].1 > 20, "{path}: logged {} times", inv[path].1);
+    }
+    let still = inventory(record(&short_run(), VizOptions::default(), 1).1);
+    assert!(still.keys().all(|p| p != path
+        && !p.starts_with("world/bases")
+        && !p.starts_with("world/velocity")
+        && !p.starts_with("world/focus/ghosts")));
+    // Links: the focused UAV's ghosts and the lines to the truth, each frame.
+    let stale = common::scenario("debug-stale-links", |f| f.duration_s = 30.0);
+    let focused = VizOptions {
+        focus: Some(0),
+        ..VizOptions::default()
+    };
+    let inv = inventory(record(&stale, focused, 1).1);
+    for (path, archetype) in surveil::viz::focus::GHOSTS {
+        assert!(
+            inv.get(path)
+                .is_some_and(|e| e.0.iter().any(|a| a == archetype) && e.1 > 10),
+            "{path}: {:?}",
+            inv.get(path)
+        );
+    }
 }

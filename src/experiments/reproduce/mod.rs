@@ -12,6 +12,7 @@
 
 mod beyond;
 mod claims;
+mod envelope;
 mod figures;
 mod fitted;
 mod runs;
@@ -258,8 +259,7 @@ pub fn reproduce(
         report += &beyond::section(&dir.join(&f.name), &f.name, r)?;
     }
     let quick = (plan.seeds == 1).then_some(plan.duration);
-    let envelope = crate::experiments::envelope::reproduce_grid(quick);
-    report += &crate::experiments::envelope::reproduce_section(dir, &envelope, threads, stop)?;
+    report += &envelope::section(dir, &envelope::grid(quick), threads, stop)?;
     if !sbs.nowhere.is_empty() {
         report += &findings();
     }

@@ -29,6 +29,7 @@ pub const BUILTIN: &[(&str, &str)] = builtin![
     "paper-two-obstacles-3d",
     "watch-24h",
     "watch-two-bases",
+    "debug-stale-links",
 ];
 
 /// The TOML text of a built-in scenario.

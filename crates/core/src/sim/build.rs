@@ -199,6 +199,14 @@ impl Simulation {
                         .collect(),
                     _ => Vec::new(),
                 },
+                discrete: match sc.wind.and_then(|w| w.discrete()) {
+                    Some(g) => (0..sc.uav_ids())
+                        .map(|id| {
+                            crate::swarm::gust::Gust::new(&g, sc.seed, id, sc.dynamics.cruise_speed)
+                        })
+                        .collect(),
+                    None => Vec::new(),
+                },
                 links: sc
                     .comms
                     .as_ref()

@@ -203,13 +203,18 @@ impl super::Simulation {
             })
             .collect();
         let wind = sc.wind.map(|w| w.estimate());
+        let shear = &self.work.shear;
         let bank = states
             .iter()
             .zip(forces)
-            .map(|(s, f)| {
+            .enumerate()
+            .map(|(k, (s, f))| {
                 let f = match wind {
                     None => f.total(),
-                    Some(w) => crate::swarm::wind::steer(f.total(), s.v, w),
+                    Some(w) => {
+                        let w = shear.get(k).map_or(w, |&f| f * w);
+                        crate::swarm::wind::steer(f.total(), s.v, w)
+                    }
                 };
                 derivative(s, f, &sc.dynamics).1.tan_bank.atan()
             })

@@ -180,6 +180,7 @@ impl Simulation {
             bank,
             drift,
             beliefs,
+            shear,
             ..
         } = &mut self.work;
         let beliefs = &beliefs[..];
@@ -193,6 +194,33 @@ impl Simulation {
                     .zip(ids)
                     .map(|(s, &id)| gusts[id].vector(s.theta)),
             );
+        }
+        // In 3D, the wind at each UAV's height above the ground (§9e's
+        // shear): the difference from the reference wind drifts it, and its
+        // guidance estimates the wind where it flies.
+        shear.clear();
+        if let (Some(w), Some(air), Some(st)) = (&sc.wind, &sc.air, &self.air)
+            && w.shear != crate::swarm::wind::Shear::None
+        {
+            shear.extend(
+                prev.iter()
+                    .zip(&st.alts)
+                    .map(|(s, &z)| w.factor(z - air.terrain.height_at(s.pos()))),
+            );
+            drift.resize(prev.len(), DVec2::ZERO);
+            for (d, &f) in drift.iter_mut().zip(shear.iter()) {
+                *d += (f - 1.0) * sc.dynamics.wind;
+            }
+        }
+        let shear = &shear[..];
+        // Discrete gusts on top, each UAV's own, at the step's start.
+        if !self.model.discrete.is_empty() {
+            let t = self.model.step as f64 * sc.dt;
+            let (gusts, ids) = (&mut self.model.discrete, &self.model.ids);
+            drift.resize(ids.len(), DVec2::ZERO);
+            for (d, &id) in drift.iter_mut().zip(ids) {
+                *d += gusts[id].at(t);
+            }
         }
         // Large swarms keep the first stage's formation field through the step.
         forces.copy_from_slice(&self.stage0.forces);
@@ -237,7 +265,8 @@ impl Simulation {
                     // The fields ask for a ground track; the wind triangle
                     // (the UAV's estimate of the wind) turns it into a heading.
                     Some(w) => {
-                        for ((o, f), s) in out.iter_mut().zip(source).zip(states) {
+                        for (k, ((o, f), s)) in out.iter_mut().zip(source).zip(states).enumerate() {
+                            let w = shear.get(k).map_or(w, |&f| f * w);
                             *o = crate::swarm::wind::steer(f.total(), s.v, w);
                         }
                     }

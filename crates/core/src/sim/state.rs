@@ -61,6 +61,8 @@ pub(super) struct Model {
     /// Each UAV's gust generator, by id (docs/MODEL.md §9e; empty without
     /// turbulence).
     pub(super) gusts: Vec<crate::swarm::turbulence::Gusts>,
+    /// Each UAV's discrete gusts, by id (§9e; empty without).
+    pub(super) discrete: Vec<crate::swarm::gust::Gust>,
     /// The links between the UAVs (docs/MODEL.md §9f; none without `[comms]`).
     pub(super) links: Option<crate::swarm::comms::Links>,
 }
@@ -100,6 +102,9 @@ pub(super) struct Work {
     /// Each slot's belief of each other's position as an offset from it
     /// (`[comms]`; empty without).
     pub(super) beliefs: Vec<Option<DVec2>>,
+    /// Each slot's wind over the reference wind at its height (a 3D
+    /// `[wind]` with a shear law; empty without).
+    pub(super) shear: Vec<f64>,
     /// Each slot's ground velocity (`[comms]` scratch).
     pub(super) vels: Vec<DVec2>,
 }

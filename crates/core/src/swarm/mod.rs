@@ -14,6 +14,7 @@ pub mod dynamics;
 pub mod energy;
 pub mod fields;
 pub mod groups;
+pub mod gust;
 pub(crate) mod incidents;
 pub(crate) mod large_swarm;
 pub(crate) mod neighbours;

@@ -2,7 +2,7 @@
 //! section, the wind vector, and the wind triangle that turns the ground
 //! track the fields ask for into the heading a UAV flies through the air.
 
-use crate::rules::{Invalid, finite, non_negative};
+use crate::rules::{Invalid, finite, in_closed, non_negative, positive};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
@@ -24,6 +24,37 @@ pub struct WindParams {
     pub turbulence: crate::swarm::turbulence::Severity,
     /// The height the turbulence's scales and intensities are taken at, m.
     pub turbulence_height_m: f64,
+    /// Discrete "1 − cosine" gusts (MIL-F-8785C §3.7.4): their peak V_m,
+    /// m/s (0: none).
+    pub gust_mps: f64,
+    /// Their length d_m, m (up over d_m of air flown, down over the next).
+    pub gust_length_m: f64,
+    /// The mean time between two gusts met by one UAV, s.
+    pub gust_every_s: f64,
+    /// How the wind grows with the height above the ground, in 3D:
+    /// `none` (the same at every height), `power` or `log`.
+    pub shear: Shear,
+    /// The power law's exponent α (1/7: neutral air over open ground).
+    pub shear_exponent: f64,
+    /// The log law's roughness length z₀, m (0.03: open flat terrain).
+    pub roughness_m: f64,
+    /// The height `speed_mps` is measured at, m above the ground (10: the
+    /// meteorological standard's anemometer height).
+    pub reference_height_m: f64,
+}
+
+/// The wind's growth with height (docs/MODEL.md §9e).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
+pub enum Shear {
+    /// The same wind at every height.
+    #[default]
+    None,
+    /// `w(z) = w_ref (z / z_ref)^α`.
+    Power,
+    /// `w(z) = w_ref ln(z / z₀) / ln(z_ref / z₀)` (0 at and below z₀).
+    Log,
 }
 
 impl Default for WindParams {
@@ -34,6 +65,15 @@ impl Default for WindParams {
             estimate_error: 0.0,
             turbulence: crate::swarm::turbulence::Severity::None,
             turbulence_height_m: 60.0,
+            // The gust length of Simulink's Discrete Wind Gust Model
+            // (MIL-F-8785C) along x; gusts are off unless `gust_mps` is set.
+            gust_mps: 0.0,
+            gust_length_m: 120.0,
+            gust_every_s: 60.0,
+            shear: Shear::None,
+            shear_exponent: 1.0 / 7.0,
+            roughness_m: 0.03,
+            reference_height_m: 10.0,
         }
     }
 }
@@ -66,7 +106,48 @@ impl WindParams {
         self.gusts()
             .validate()
             .map_err(|e| Invalid::new("turbulence_height_m", e.why))?;
+        non_negative("gust_mps", self.gust_mps)?;
+        positive("gust_length_m", self.gust_length_m)?;
+        positive("gust_every_s", self.gust_every_s)?;
+        in_closed("shear_exponent", self.shear_exponent, 0.0, 1.0)?;
+        positive("roughness_m", self.roughness_m)?;
+        positive("reference_height_m", self.reference_height_m)?;
+        if self.reference_height_m <= self.roughness_m {
+            return Err(Invalid::new(
+                "reference_height_m",
+                format!(
+                    "{} m is not above the roughness length ({} m)",
+                    self.reference_height_m, self.roughness_m
+                ),
+            ));
+        }
         Ok(*self)
+    }
+
+    /// The wind at `agl` m above the ground over the wind at the reference
+    /// height: 1 without shear.
+    pub fn factor(&self, agl: f64) -> f64 {
+        let z = agl.max(0.0);
+        match self.shear {
+            Shear::None => 1.0,
+            Shear::Power => (z / self.reference_height_m).powf(self.shear_exponent),
+            Shear::Log => {
+                if z <= self.roughness_m {
+                    0.0
+                } else {
+                    (z / self.roughness_m).ln() / (self.reference_height_m / self.roughness_m).ln()
+                }
+            }
+        }
+    }
+
+    /// Its discrete gusts, if it has any.
+    pub fn discrete(&self) -> Option<crate::swarm::gust::GustParams> {
+        (self.gust_mps > 0.0).then_some(crate::swarm::gust::GustParams {
+            peak_mps: self.gust_mps,
+            length_m: self.gust_length_m,
+            every_s: self.gust_every_s,
+        })
     }
 
     /// The turbulence it carries.
@@ -113,6 +194,34 @@ pub fn steer(f: DVec2, v: f64, w: DVec2) -> DVec2 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_shear_laws_grow_the_wind_with_height() {
+        let w = |shear| WindParams {
+            speed_mps: 5.0,
+            shear,
+            ..WindParams::default()
+        };
+        assert_eq!(w(Shear::None).factor(80.0), 1.0);
+        let p = w(Shear::Power);
+        assert!((p.factor(10.0) - 1.0).abs() < 1e-15);
+        assert!((p.factor(80.0) - 8f64.powf(1.0 / 7.0)).abs() < 1e-12);
+        assert_eq!(p.factor(-5.0), 0.0);
+        let l = w(Shear::Log);
+        assert!((l.factor(10.0) - 1.0).abs() < 1e-12);
+        let expect = (80.0f64 / 0.03).ln() / (10.0f64 / 0.03).ln();
+        assert!(
+            (l.factor(80.0) - expect).abs() < 1e-12,
+            "{}",
+            l.factor(80.0)
+        );
+        assert_eq!(l.factor(0.01), 0.0);
+        let bad = WindParams {
+            reference_height_m: 0.01,
+            ..l
+        };
+        assert_eq!(bad.validate(15.0).unwrap_err().key, "reference_height_m");
+    }
 
     #[test]
     fn a_west_wind_blows_toward_east() {

@@ -21,6 +21,8 @@ fn json(m: &surveil_core::Summary) -> serde_json::Value {
         "near_miss_message_age_mean_s",
         "near_miss_message_age_max_s",
         "near_misses_unlinked",
+        "loss",
+        "latency_s",
     ] {
         o.remove(k);
     }
@@ -170,4 +172,15 @@ fn the_schemes_stay_apart_in_wind_turbulence_loss_and_latency() {
             m.safety
         );
     }
+}
+
+#[test]
+fn debug_stale_links_meets_on_old_news_and_fresh_news_keeps_them_apart() {
+    let stale = run("debug-stale-links", |_| {});
+    let c = stale.comms.clone().unwrap();
+    assert!(stale.safety.collisions >= 1, "{:?}", stale.safety);
+    assert!(c.near_miss_message_age_max_s.unwrap() > 20.0, "{c:?}");
+    let fresh = run("debug-stale-links", |f| f.comms = None);
+    assert_eq!(fresh.safety.collisions, 0, "{:?}", fresh.safety);
+    assert!(fresh.comms.is_none());
 }

@@ -177,12 +177,84 @@ fn bad_wind_is_refused_at_its_line() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("wind.estimate_error"), "{e}");
+    let e = surveil_core::Scenario::from_toml(&with("speed_mps = 3.0\nshear = \"log\""), "w.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("wind.shear") && e.contains("needs heights"),
+        "{e}"
+    );
+    // In 3D the wind at the ceiling must stay below the cruise airspeed.
     let t3 = surveil_core::scenario::builtin::text("hills").unwrap();
+    let hills = |extra: &str| format!("{t3}\n[wind]\n{extra}\n");
     let e =
-        surveil_core::Scenario::from_toml(&format!("{t3}\n[wind]\nspeed_mps = 3.0\n"), "h.toml")
+        surveil_core::Scenario::from_toml(&hills("speed_mps = 11.0\nshear = \"power\""), "h.toml")
             .unwrap_err()
             .to_string();
-    assert!(e.contains("2D only"), "{e}");
+    assert!(
+        e.contains("wind.speed_mps") && e.contains("at the ceiling"),
+        "{e}"
+    );
+    assert!(surveil_core::Scenario::from_toml(&hills("speed_mps = 9.0"), "h.toml").is_ok());
+}
+
+#[test]
+fn in_3d_a_sheared_wind_carries_each_uav_by_the_wind_at_its_height() {
+    use surveil_core::swarm::wind::Shear;
+    for shear in [Shear::Power, Shear::Log] {
+        let sc = common::scenario("hills", |f| {
+            f.duration_s = 120.0;
+            f.wind = Some(WindParams {
+                speed_mps: 4.0,
+                shear,
+                ..WindParams::default()
+            });
+        });
+        let (w, air) = (*sc.wind().unwrap(), sc.air().unwrap().clone());
+        let mut sim = Simulation::new(&sc);
+        let mut checked = 0;
+        while !sim.finished() {
+            sim.step();
+            let f = sim.frame(false);
+            for ((s, g), &z) in f.states.iter().zip(&f.ground_velocity).zip(&f.alts) {
+                let agl = z - air.terrain.height_at(s.pos());
+                let carried = *g - s.v * DVec2::from_angle(s.theta);
+                let expect = w.vector() * w.factor(agl);
+                assert!(
+                    (carried - expect).length() < 0.01,
+                    "{shear:?} at {agl:.1} m: {carried} vs {expect}"
+                );
+                assert!(w.factor(agl) > 1.2, "{agl} m above the ground");
+                checked += 1;
+            }
+        }
+        assert!(checked > 1000);
+        assert!(sim.summary().cover.coverage_final > 0.05);
+    }
+}
+
+#[test]
+fn discrete_gusts_push_the_uavs_and_repeat_with_the_seed() {
+    let run = |gust_mps, seed| {
+        let sc = common::scenario("paper-two-obstacles", |f| {
+            f.duration_s = 600.0;
+            f.seed = seed;
+            f.wind = Some(WindParams {
+                speed_mps: 2.0,
+                gust_mps,
+                gust_every_s: 30.0,
+                ..WindParams::default()
+            });
+        });
+        let mut sim = Simulation::new(&sc);
+        sim.run_to_end();
+        sim.states().to_vec()
+    };
+    let calm = run(0.0, 1);
+    let gusty = run(4.0, 1);
+    assert_ne!(calm, gusty);
+    assert_eq!(gusty, run(4.0, 1));
+    assert_ne!(gusty, run(4.0, 2));
 }
 
 #[test]

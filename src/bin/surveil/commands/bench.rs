@@ -180,7 +180,8 @@ fn targets(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
     measured.push((Target::PlanPaper, report::plan_time(&paper)));
     let stress = report::stress(None)?.with_scheme(Scheme::Lawnmower)?;
     measured.push((Target::PlanStress, report::plan_time(&[stress])));
-    // Wind and turbulence against still air, the same paper run on one thread.
+    // Wind, turbulence and lossy, delayed links against still air and exact
+    // neighbours, the same paper run on one thread.
     let still = builtin::scenario("paper-two-obstacles")?;
     let mut file = builtin::file("paper-two-obstacles")?;
     file.wind = Some(surveil_core::swarm::wind::WindParams {
@@ -188,7 +189,12 @@ fn targets(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
         turbulence: surveil_core::swarm::turbulence::Severity::Moderate,
         ..Default::default()
     });
-    let windy = surveil_core::Scenario::from_file(&file, "paper-two-obstacles in wind")?;
+    file.comms = Some(surveil_core::swarm::comms::CommsParams {
+        loss: 0.1,
+        latency_s: 0.2,
+        ..Default::default()
+    });
+    let windy = surveil_core::Scenario::from_file(&file, "paper-two-obstacles in wind, linked")?;
     let cost = |sc| bench::measure(sc, true, 1, args.seconds, 10).us_per_uav_step();
     measured.push((Target::WindCost, cost(&windy) / cost(&still)));
     let mut cost = Vec::new();

@@ -51,11 +51,10 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
             let w = w
                 .validate(dynamics.cruise_speed)
                 .map_err(check.under("wind"))?;
-            if file.altitude.is_some() {
+            if file.altitude.is_none() && w.shear != crate::swarm::wind::Shear::None {
                 return Err(check.err(
-                    "wind",
-                    "wind is flown in 2D only so far: a 3D scenario (with [altitude]) cannot have a \
-                     [wind] section (its shear law is not modelled yet)",
+                    "wind.shear",
+                    "a shear law needs heights: only a 3D scenario (with [altitude]) has them",
                 ));
             }
             dynamics.wind = w.vector();
@@ -159,6 +158,20 @@ pub(super) fn scenario(file: &ScenarioFile, source: &str) -> Result<Scenario, Sc
         dt,
         sensing.rc_m,
     )?;
+    if let (Some(w), Some(a)) = (&wind, &air) {
+        // The strongest wind any UAV can meet: at the ceiling over the lowest ground.
+        let top = w.speed_mps * w.factor(a.altitude.max_alt - a.terrain.min_height());
+        if top >= dynamics.cruise_speed {
+            return Err(check.err(
+                "wind.speed_mps",
+                format!(
+                    "the wind grows to {top:.2} m/s at the ceiling, at least the cruise airspeed \
+                     ({:.2} m/s): a UAV could not hold every ground track",
+                    dynamics.cruise_speed
+                ),
+            ));
+        }
+    }
     let endurance = endurance::endurance(&check, file, &world, &dynamics, starts.len(), &air)?;
     let joins = (checked.incidents.iter())
         .filter(|i| matches!(i.kind, crate::swarm::incidents::IncidentKind::Join { .. }))
