@@ -33,8 +33,12 @@ impl Simulation {
             let gust = w.drift.get(i).copied().unwrap_or(DVec2::ZERO);
             s.v * DVec2::from_angle(s.theta) + wind + gust
         }));
+        let claims: Vec<Option<usize>> = match &m.planner {
+            Some(p) => (0..m.ids.len()).map(|i| p.target(i)).collect(),
+            None => Vec::new(),
+        };
         let mut changes = Vec::new();
-        let fresh = links.exchange(m.step, &m.ids, &w.positions, &w.vels, &mut changes);
+        let fresh = links.exchange(m.step, &m.ids, &w.positions, &w.vels, &claims, &mut changes);
         let t = m.step as f64 * self.sc.dt;
         links.offsets(t, &m.ids, &w.positions, &mut w.beliefs, fresh);
         self.model.links = Some(links);

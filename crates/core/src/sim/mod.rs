@@ -373,7 +373,19 @@ impl Simulation {
             );
         }
         if let Some(planner) = &mut self.model.planner {
-            planner.update(t, &self.work.positions, grid, h);
+            // With links, a UAV knows the others' claims by their messages.
+            let (links, ids) = (&self.model.links, &self.model.ids);
+            let heard = |i: usize, c: usize| {
+                links.as_ref().is_some_and(|l| {
+                    ids.iter()
+                        .enumerate()
+                        .any(|(j, &from)| j != i && l.claim(ids[i], from) == Some(c))
+                })
+            };
+            let claimed: Option<&dyn Fn(usize, usize) -> bool> = links
+                .is_some()
+                .then_some(&heard as &dyn Fn(usize, usize) -> bool);
+            planner.update_knowing(t, &self.work.positions, grid, h, claimed);
             let fallback = self.model.schedules[0].goal();
             for (i, g) in self.model.goals.iter_mut().enumerate() {
                 *g = planner.goal(i, fallback);

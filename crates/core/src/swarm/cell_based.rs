@@ -203,6 +203,20 @@ impl CellPlanner {
     /// Updates the targets at time `t` (after the grid was stamped): finishes,
     /// drops and re-picks them in UAV index order.
     pub fn update(&mut self, t: f64, positions: &[DVec2], grid: &CoverageGrid, dt: f64) {
+        self.update_knowing(t, positions, grid, dt, None);
+    }
+
+    /// [`update`](Self::update) where, without `shared_targets`, UAV `i`
+    /// keeps off the cells `claimed(i, c)` says another UAV told it it
+    /// targets (`[comms]`, docs/MODEL.md §9f), not the planner's own list.
+    pub fn update_knowing(
+        &mut self,
+        t: f64,
+        positions: &[DVec2],
+        grid: &CoverageGrid,
+        dt: f64,
+        claimed: Option<&dyn Fn(usize, usize) -> bool>,
+    ) {
         let reach = 0.5 * self.size.x.min(self.size.y);
         if self.params.repick_every_step {
             self.targets.iter_mut().for_each(|tg| *tg = None);
@@ -238,13 +252,16 @@ impl CellPlanner {
             }
             let mut best: Option<(f64, usize)> = None;
             for (c, &age) in ages.iter().enumerate() {
+                let taken = || match claimed {
+                    Some(claimed) => claimed(i, c),
+                    None => self
+                        .targets
+                        .iter()
+                        .any(|tg| tg.is_some_and(|tg| tg.cell == c)),
+                };
                 if !self.open[c]
                     || self.barred_until[c] > t
-                    || !self.params.shared_targets
-                        && self
-                            .targets
-                            .iter()
-                            .any(|tg| tg.is_some_and(|tg| tg.cell == c))
+                    || !self.params.shared_targets && taken()
                 {
                     continue;
                 }

@@ -108,6 +108,8 @@ pub struct Heard {
     pub vel: DVec2,
     /// When it was sent, s.
     pub sent: f64,
+    /// The cell-based planner's target cell the sender had then (its claim).
+    pub claim: Option<usize>,
 }
 
 impl Heard {
@@ -243,6 +245,7 @@ impl Links {
         ids: &[usize],
         positions: &[DVec2],
         vels: &[DVec2],
+        claims: &[Option<usize>],
         changes: &mut Vec<LinkChange>,
     ) -> bool {
         if self.last == Some(step) {
@@ -278,6 +281,7 @@ impl Links {
                         pos: positions[j] + noise,
                         vel: vels[j],
                         sent: t,
+                        claim: claims.get(j).copied().flatten(),
                     };
                     let due = step + self.delay;
                     self.flight.push_back(Flight {
@@ -336,6 +340,14 @@ impl Links {
         self.up[k].then(|| self.heard[k].map(|h| h.at(t))).flatten()
     }
 
+    /// The cell `from` last told `to` it targets, if the link is up.
+    pub fn claim(&self, to: usize, from: usize) -> Option<usize> {
+        let k = self.index(to, from)?;
+        self.up[k]
+            .then(|| self.heard[k].and_then(|h| h.claim))
+            .flatten()
+    }
+
     /// The age at `t` of the last message `to` holds from `from`, s (none if
     /// it never heard one or the link is lost).
     pub fn message_age(&self, to: usize, from: usize, t: f64) -> Option<f64> {
@@ -390,7 +402,7 @@ mod tests {
         let ids: Vec<usize> = (0..p.len()).collect();
         let v = vec![DVec2::new(10.0, 0.0); p.len()];
         let mut c = Vec::new();
-        l.exchange(step, &ids, p, &v, &mut c);
+        l.exchange(step, &ids, p, &v, &[Some(7), None], &mut c);
         c
     }
 
@@ -402,6 +414,7 @@ mod tests {
         let mut out = Vec::new();
         l.offsets(0.0, &[0, 1], &p, &mut out, true);
         assert_eq!(out, vec![None, Some(DVec2::ZERO), Some(DVec2::ZERO), None]);
+        assert_eq!((l.claim(1, 0), l.claim(0, 1)), (Some(7), None));
     }
 
     #[test]

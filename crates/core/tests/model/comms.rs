@@ -184,3 +184,41 @@ fn debug_stale_links_meets_on_old_news_and_fresh_news_keeps_them_apart() {
     assert_eq!(fresh.safety.collisions, 0, "{:?}", fresh.safety);
     assert!(fresh.comms.is_none());
 }
+
+/// Steps of a cell-based run (targets not shared) at which two UAVs
+/// targeted the same cell.
+fn shared_target_steps(comms: Option<CommsParams>) -> usize {
+    let sc = common::scenario("paper-two-obstacles", |f| {
+        f.scheme = surveil_core::Scheme::CellBased;
+        f.duration_s = 600.0;
+        f.cells.shared_targets = false;
+        f.comms = comms;
+    });
+    let mut sim = Simulation::new(&sc);
+    let mut shared = 0;
+    while !sim.finished() {
+        sim.step();
+        let p = sim.planner().unwrap();
+        let mut cells: Vec<usize> = (0..sim.states().len())
+            .filter_map(|i| p.target(i))
+            .collect();
+        let n = cells.len();
+        cells.sort_unstable();
+        cells.dedup();
+        shared += usize::from(cells.len() < n);
+    }
+    shared
+}
+
+#[test]
+fn the_cell_based_planners_claims_travel_by_the_links() {
+    assert_eq!(shared_target_steps(None), 0);
+    let deaf = shared_target_steps(Some(CommsParams {
+        loss: 1.0,
+        ..CommsParams::default()
+    }));
+    assert!(deaf > 100, "{deaf} steps with a cell targeted twice");
+    // Heard every step, a claim is at most a step old: rarely two on one cell.
+    let heard = shared_target_steps(Some(CommsParams::default()));
+    assert!(heard * 10 < deaf, "{heard} against {deaf}");
+}
