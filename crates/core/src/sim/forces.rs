@@ -91,9 +91,9 @@ pub(super) struct FieldEnv<'a> {
     /// `None` where it flies its scheme; empty: none.
     pub(super) homes: &'a [Option<DVec2>],
     /// With `[comms]` (docs/MODEL.md §9f): where each slot believes each
-    /// other is, as an offset from its position (`n × n`, `None`: unknown),
+    /// other is, as an offset from its position (`n × n`, NaN: unknown),
     /// held over the step; empty: every UAV knows every other exactly.
-    pub(super) beliefs: &'a [Option<DVec2>],
+    pub(super) beliefs: &'a [DVec2],
 }
 
 /// The groups of a swarm in several (docs/MODEL.md §4c).
@@ -150,7 +150,7 @@ impl<'a> FieldEnv<'a> {
     }
 
     /// The fields as each slot's beliefs of the others give them (§9f).
-    pub(super) fn with_beliefs(self, beliefs: &'a [Option<DVec2>]) -> Self {
+    pub(super) fn with_beliefs(self, beliefs: &'a [DVec2]) -> Self {
         Self { beliefs, ..self }
     }
 

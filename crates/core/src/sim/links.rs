@@ -100,7 +100,7 @@ impl Simulation {
         let mut view = super::frame::LinksView::default();
         for (i, &to) in ids.iter().enumerate() {
             for (j, &from) in ids.iter().enumerate() {
-                let off = offsets.get(i * n + j).copied().flatten();
+                let off = offsets.get(i * n + j).copied().filter(|o| !o.is_nan());
                 view.believed.push(off.map(|o| states[j].pos() + o));
                 view.age.push(off.and(links.message_age(to, from, t)));
             }

@@ -100,8 +100,8 @@ pub(super) struct Work {
     /// Each slot's gust over the step (empty without turbulence).
     pub(super) drift: Vec<DVec2>,
     /// Each slot's belief of each other's position as an offset from it
-    /// (`[comms]`; empty without).
-    pub(super) beliefs: Vec<Option<DVec2>>,
+    /// (`[comms]`; NaN: unknown; empty without).
+    pub(super) beliefs: Vec<DVec2>,
     /// Each slot's wind over the reference wind at its height (a 3D
     /// `[wind]` with a shear law; empty without).
     pub(super) shear: Vec<f64>,

@@ -10,13 +10,14 @@ use glam::DVec2;
 
 /// The collision and formation fields of every UAV at `positions` (all
 /// pairs, 2D) when UAV `i` places UAV `j` at `positions[j] + offsets[i·n + j]`
-/// and ignores it where that is `None`. `group`/`sizes` as in
+/// and ignores it where that is NaN (no comparison of a NaN distance holds:
+/// the pair adds nothing, with no branch of its own). `group`/`sizes` as in
 /// [`swarm_fields_at`](super::fields::swarm_fields_at): the formation term
 /// within a group, divided by its size less one (the size known from the
 /// plan, not from what was heard: nothing divides by a missing neighbour).
 pub fn believed_fields(
     positions: &[DVec2],
-    offsets: &[Option<DVec2>],
+    offsets: &[DVec2],
     groups: Option<(&[usize], &[usize])>,
     params: &FieldParams,
     out: &mut [Forces],
@@ -28,11 +29,12 @@ pub fn believed_fields(
     for (i, f) in out.iter_mut().enumerate().take(n) {
         let pi = positions[i];
         let (mut collision, mut formation) = (DVec2::ZERO, DVec2::ZERO);
-        for j in 0..n {
-            let Some(off) = offsets[i * n + j].filter(|_| j != i) else {
+        let row = &offsets[i * n..(i + 1) * n];
+        for (j, (&pj, &off)) in positions.iter().zip(row).enumerate() {
+            if j == i {
                 continue;
-            };
-            let pj = positions[j] + off;
+            }
+            let pj = pj + off;
             // The order of the all-pairs sums: for j < i their `-=` of the
             // pair's term from j's side, for j > i their `+=`.
             let d2 = pi.distance_squared(pj);
@@ -68,7 +70,7 @@ mod tests {
         let p = crate::scenario::profile::reconstruction().fields;
         let pos = swarm();
         let n = pos.len();
-        let exact = vec![Some(DVec2::ZERO); n * n];
+        let exact = vec![DVec2::ZERO; n * n];
         let (mut a, mut b) = (vec![Forces::default(); n], vec![Forces::default(); n]);
         swarm_fields_at(&pos, &[], None, &p, &mut a);
         believed_fields(&pos, &exact, None, &p, &mut b);
@@ -86,16 +88,16 @@ mod tests {
         let pos = swarm();
         let n = pos.len();
         let mut out = vec![Forces::default(); n];
-        believed_fields(&pos, &vec![None; n * n], None, &p, &mut out);
+        believed_fields(&pos, &vec![DVec2::NAN; n * n], None, &p, &mut out);
         assert!(
             out.iter()
                 .all(|f| f.collision == DVec2::ZERO && f.formation == DVec2::ZERO)
         );
         // A neighbour believed where it is not moves the field.
-        let mut shifted = vec![Some(DVec2::ZERO); n * n];
-        shifted[n + 2] = Some(DVec2::new(30.0, 0.0));
+        let mut shifted = vec![DVec2::ZERO; n * n];
+        shifted[n + 2] = DVec2::new(30.0, 0.0);
         let (mut a, mut b) = (vec![Forces::default(); n], vec![Forces::default(); n]);
-        believed_fields(&pos, &vec![Some(DVec2::ZERO); n * n], None, &p, &mut a);
+        believed_fields(&pos, &vec![DVec2::ZERO; n * n], None, &p, &mut a);
         believed_fields(&pos, &shifted, None, &p, &mut b);
         assert_ne!(a[1], b[1]);
         assert_eq!(a[2], b[2]);

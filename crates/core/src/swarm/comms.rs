@@ -362,20 +362,20 @@ impl Links {
     }
 
     /// Each slot's belief of each other's position at `t` as an offset from
-    /// its true position (`out[i·n + j]`, `None` where `i` knows nothing of
-    /// `j`), for the UAVs `ids` at `positions`; with `tally`, the errors go
-    /// into the totals (once a step).
+    /// its true position (`out[i·n + j]`, NaN where `i` knows nothing of `j`,
+    /// and on the diagonal), for the UAVs `ids` at `positions`; with `tally`,
+    /// the errors go into the totals (once a step).
     pub fn offsets(
         &mut self,
         t: f64,
         ids: &[usize],
         positions: &[DVec2],
-        out: &mut Vec<Option<DVec2>>,
+        out: &mut Vec<DVec2>,
         tally: bool,
     ) {
         let n = ids.len();
         out.clear();
-        out.resize(n * n, None);
+        out.resize(n * n, DVec2::NAN);
         for (i, &to) in ids.iter().enumerate() {
             for (j, &from) in ids.iter().enumerate() {
                 let Some(est) = self.estimate(to, from, t) else {
@@ -388,7 +388,7 @@ impl Links {
                     self.totals.error_count += 1;
                     self.totals.error_max = self.totals.error_max.max(e);
                 }
-                out[i * n + j] = Some(off);
+                out[i * n + j] = off;
             }
         }
     }
@@ -413,7 +413,8 @@ mod tests {
         assert!(exchange(&mut l, 0, &p).is_empty());
         let mut out = Vec::new();
         l.offsets(0.0, &[0, 1], &p, &mut out, true);
-        assert_eq!(out, vec![None, Some(DVec2::ZERO), Some(DVec2::ZERO), None]);
+        assert!(out[0].is_nan() && out[3].is_nan());
+        assert_eq!((out[1], out[2]), (DVec2::ZERO, DVec2::ZERO));
         assert_eq!((l.claim(1, 0), l.claim(0, 1)), (Some(7), None));
     }
 

@@ -184,10 +184,12 @@ pub fn steer(f: DVec2, v: f64, w: DVec2) -> DVec2 {
     }
     let u = f / m;
     // The crosswind across the track, cancelled by flying into it:
-    // v sin(ψ − χ) = −w·n, n the track's left normal.
+    // v sin(ψ − χ) = −w·n, n the track's left normal; the turn from the
+    // track to the heading has that sine and a cosine ≥ 0 (|ψ − χ| ≤ 90°),
+    // so no angle is taken.
     let cross = w.dot(u.perp());
-    let off = (-cross / v).clamp(-1.0, 1.0).asin();
-    let (s, c) = off.sin_cos();
+    let s = (-cross / v).clamp(-1.0, 1.0);
+    let c = (1.0 - s * s).sqrt();
     m * DVec2::new(u.x * c - u.y * s, u.x * s + u.y * c)
 }
 
