@@ -7,8 +7,9 @@ use super::Executor;
 use crate::scenario::Scenario;
 use crate::swarm::believed::believed_fields;
 use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields_at};
+use crate::swarm::group_cells::GroupCells;
 use crate::swarm::large_swarm::{
-    PairList, collision_from_pairs, formation_near, formation_near_within,
+    PairList, collision_from_pairs, formation_near, formation_near_grouped,
 };
 use crate::swarm::neighbours::{ALL_PAIRS_MAX, NeighbourGrid};
 use crate::swarm::schedule::Schedule;
@@ -57,6 +58,8 @@ pub(super) struct Neighbours {
     /// Steps a pair list serves, and the most a UAV flies in one step (m).
     pub(super) pair_steps: u64,
     pub(super) per_step: f64,
+    /// With groups: each group's UAVs in the grid's cells (rebuilt with it).
+    pub(super) groups: GroupCells,
 }
 
 /// What the fields of one RK4 stage are computed from.
@@ -188,22 +191,23 @@ impl<'a> FieldEnv<'a> {
         let first_stage = !matches!(refresh, Refresh::None);
         if first_stage {
             near.grid.rebuild(positions, params.safe_radius_m);
+            if let Some(g) = &self.grouped {
+                (near.groups).rebuild(&near.grid, positions, g.group_of, g.sizes.len());
+            }
             let (safe, per_step, steps) = (params.safe_radius_m, near.per_step, near.pair_steps);
             near.pairs
                 .prepare(&near.grid, positions, safe, per_step, steps);
         }
         collision_from_pairs(positions, &near.pairs, self.alts, params, out);
-        let grid = &near.grid;
+        let (grid, cells) = (&near.grid, &near.groups);
         self.exec.for_chunks(out, &|first, chunk| {
             if first_stage {
                 let due = |i| refresh.due(i);
                 match &self.grouped {
                     None => formation_near(positions, params, grid, first, chunk, due),
-                    Some(g) => {
-                        formation_near_within(positions, params, grid, first, chunk, due, |i, j| {
-                            g.group_of[i] == g.group_of[j]
-                        })
-                    }
+                    Some(g) => formation_near_grouped(
+                        positions, params, grid, cells, g.group_of, first, chunk, due,
+                    ),
                 }
             }
             for (o, f) in chunk.iter_mut().enumerate() {

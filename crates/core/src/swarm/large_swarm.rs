@@ -3,6 +3,7 @@
 //! the neighbour grid. Both call the pair terms of [`super::fields`].
 
 use super::fields::{FieldParams, Forces, capped, collision_pair, formation_pair};
+use super::group_cells::GroupCells;
 #[cfg(doc)]
 use super::neighbours::ALL_PAIRS_MAX;
 use super::neighbours::NeighbourGrid;
@@ -187,10 +188,84 @@ pub fn formation_near_within(
     }
 }
 
+/// [`formation_near_within`] for a swarm in groups, same-group pairs only,
+/// walking each group's UAVs alone (`cells`, built over `grid`): the same
+/// pairs in the same order, so the same bits, without the other groups'.
+#[allow(clippy::too_many_arguments)]
+pub fn formation_near_grouped(
+    positions: &[DVec2],
+    params: &FieldParams,
+    grid: &NeighbourGrid,
+    cells: &GroupCells,
+    group_of: &[usize],
+    first: usize,
+    out: &mut [Forces],
+    due: impl Fn(usize) -> bool,
+) {
+    let r_f2 = params.formation_from2();
+    let range = params.formation_range();
+    let range2 = range * range;
+    for (offset, f) in out.iter_mut().enumerate() {
+        let i = first + offset;
+        if !due(i) {
+            continue;
+        }
+        let pi = positions[i];
+        let mut formation = DVec2::ZERO;
+        // Counts UAV i itself (d = 0), taken off below.
+        let mut m = 0u32;
+        cells.for_each_run(grid, group_of[i], pi, range, |_, near| {
+            for &pj in near {
+                let d2 = pi.distance_squared(pj);
+                if d2 <= range2 {
+                    m += 1;
+                    if d2 > r_f2 {
+                        formation += formation_pair(pj - pi, d2, params);
+                    }
+                }
+            }
+        });
+        let m = m.saturating_sub(1);
+        f.formation = if m > 0 {
+            formation / f64::from(m)
+        } else {
+            DVec2::ZERO
+        };
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::swarm::fields::swarm_fields;
+
+    #[test]
+    fn the_grouped_walk_gives_the_filtered_walks_bits() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let k = crate::scenario::profile::reconstruction().fields;
+        let pos: Vec<DVec2> = (0..400)
+            .map(|_| DVec2::new(rng.random_range(0.0..4000.0), rng.random_range(0.0..4000.0)))
+            .collect();
+        let group_of: Vec<usize> = (0..400).map(|i| (i * 7 + i / 13) % 9).collect();
+        let mut grid = NeighbourGrid::default();
+        grid.rebuild(&pos, k.safe_radius_m);
+        let mut cells = GroupCells::default();
+        cells.rebuild(&grid, &pos, &group_of, 9);
+        let (mut a, mut b) = (vec![Forces::default(); 400], vec![Forces::default(); 400]);
+        formation_near_within(
+            &pos,
+            &k,
+            &grid,
+            0,
+            &mut a,
+            |_| true,
+            |i, j| group_of[i] == group_of[j],
+        );
+        formation_near_grouped(&pos, &k, &grid, &cells, &group_of, 0, &mut b, |_| true);
+        assert_eq!(a, b);
+        assert!(a.iter().filter(|f| f.formation != DVec2::ZERO).count() > 300);
+    }
 
     fn close(a: DVec2, b: DVec2) -> bool {
         (a - b).length() <= 1e-9 * (1.0 + b.length())

@@ -13,6 +13,7 @@ pub mod comms;
 pub mod dynamics;
 pub mod energy;
 pub mod fields;
+pub mod group_cells;
 pub mod groups;
 pub mod gust;
 pub(crate) mod incidents;

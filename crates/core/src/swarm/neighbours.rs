@@ -81,6 +81,24 @@ impl NeighbourGrid {
         }
     }
 
+    /// The cell of each UAV the grid was built from (row-major index).
+    pub(crate) fn cells(&self) -> &[u32] {
+        &self.cell_of
+    }
+
+    /// The cells [`for_each_run`](Self::for_each_run) visits about `p` for
+    /// `r`: per row `cy` of `lo.1..=hi.1`, the cells `cy·nx + lo.0 ..= cy·nx
+    /// + hi.0`; and `nx`. `None` for an empty grid.
+    pub(crate) fn runs(&self, p: DVec2, r: f64) -> Option<((usize, usize), (usize, usize), usize)> {
+        (self.nx > 0).then(|| {
+            (
+                self.coords(p - DVec2::splat(r)),
+                self.coords(p + DVec2::splat(r)),
+                self.nx,
+            )
+        })
+    }
+
     #[inline]
     fn coords(&self, p: DVec2) -> (usize, usize) {
         let q = (p - self.origin) / self.cell;
