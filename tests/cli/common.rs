@@ -3,9 +3,7 @@
 //! plus the core tests' helpers (built-in scenarios edited, the ground track).
 #![allow(dead_code)]
 
-#[path = "../../crates/core/tests/model/common.rs"]
-mod model;
-pub use model::*;
+pub use surveil_testkit::scenarios::*;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -2,6 +2,7 @@
 //! drives the built binary and the Rerun logging.
 
 mod altitude;
+mod architecture;
 mod bad_input;
 mod bounded;
 mod calibrate;
