@@ -181,6 +181,29 @@ impl Default for RoiFile {
     }
 }
 
+impl RoiFile {
+    /// Checks the section: the ROI and its cell, of at most
+    /// [`MAX_CELLS`](super::MAX_CELLS) cells (4 bytes each).
+    pub fn validate(&self) -> Result<(crate::world::Roi, Side, f64), crate::rules::Invalid> {
+        use crate::rules::{Invalid, positive};
+        let width = positive("width_m", self.width_m)?;
+        let height = positive("height_m", self.height_m)?;
+        let cell = positive("cell_m", self.cell_m)?;
+        let cells = (width / cell).ceil() * (height / cell).ceil();
+        if cells > super::MAX_CELLS as f64 {
+            return Err(Invalid::new(
+                "cell_m",
+                format!(
+                    "the coverage grid would have {cells:.0} cells, more than the limit of {} \
+                     (4 bytes each): use larger cells or a smaller ROI",
+                    super::MAX_CELLS
+                ),
+            ));
+        }
+        Ok((crate::world::Roi { width, height }, self.entry_side, cell))
+    }
+}
+
 /// `[swarm]`: number of UAVs and their bank-to-turn dynamics.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]

@@ -2,7 +2,7 @@
 
 use super::rules::Check;
 use crate::scenario::file::ScenarioFile;
-use crate::scenario::{MAX_CELLS, MAX_OBSTACLES, MAX_VERTICES, ScenarioError};
+use crate::scenario::{MAX_OBSTACLES, MAX_VERTICES, ScenarioError};
 use crate::world::{Obstacle, Roi, Side};
 
 /// The checked `[roi]`.
@@ -13,26 +13,8 @@ pub(super) struct RoiPart {
 }
 
 pub(super) fn roi(check: &Check, file: &ScenarioFile) -> Result<RoiPart, ScenarioError> {
-    let r = &file.roi;
-    let width = check.positive("roi.width_m", r.width_m)?;
-    let height = check.positive("roi.height_m", r.height_m)?;
-    let entry = r.entry_side;
-    let cell = check.positive("roi.cell_m", r.cell_m)?;
-    let cells = (width / cell).ceil() * (height / cell).ceil();
-    if cells > MAX_CELLS as f64 {
-        return Err(check.err(
-            "roi.cell_m",
-            format!(
-                "the coverage grid would have {cells:.0} cells, more than the limit of {MAX_CELLS} \
-                 (4 bytes each): use larger cells or a smaller ROI"
-            ),
-        ));
-    }
-    Ok(RoiPart {
-        roi: Roi { width, height },
-        entry,
-        cell,
-    })
+    let (roi, entry, cell) = file.roi.validate().map_err(check.under("roi"))?;
+    Ok(RoiPart { roi, entry, cell })
 }
 
 pub(super) fn obstacles(
