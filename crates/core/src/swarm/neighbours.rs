@@ -13,6 +13,10 @@ use glam::DVec2;
 /// them; above it they go through a `NeighbourGrid`.
 pub const ALL_PAIRS_MAX: usize = 64;
 
+/// The cells a query visits: the lowest and highest (column, row), and the
+/// grid's columns.
+pub(crate) type Runs = ((usize, usize), (usize, usize), usize);
+
 /// The swarm's positions sorted into square cells.
 #[derive(Debug, Clone, Default)]
 pub struct NeighbourGrid {
@@ -89,7 +93,7 @@ impl NeighbourGrid {
     /// The cells [`for_each_run`](Self::for_each_run) visits about `p` for
     /// `r`: per row `cy` of `lo.1..=hi.1`, the cells `cy·nx + lo.0 ..= cy·nx
     /// + hi.0`; and `nx`. `None` for an empty grid.
-    pub(crate) fn runs(&self, p: DVec2, r: f64) -> Option<((usize, usize), (usize, usize), usize)> {
+    pub(crate) fn runs(&self, p: DVec2, r: f64) -> Option<Runs> {
         (self.nx > 0).then(|| {
             (
                 self.coords(p - DVec2::splat(r)),
