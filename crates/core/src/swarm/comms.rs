@@ -33,7 +33,8 @@ pub struct CommsParams {
     /// The standard deviation of the noise on each received position, per axis, m.
     pub position_noise_m: f64,
     /// A neighbour not heard from for this long is dropped from the fields:
-    /// the link is lost, s (none: three broadcast intervals plus the latency).
+    /// the link is lost, s (none: the latency plus three broadcast intervals,
+    /// and at least 1 s, so that a lossy link does not flap).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub timeout_s: Option<f64>,
 }
@@ -93,7 +94,7 @@ impl CommsParams {
     /// The age past which a neighbour's last message is dropped, s.
     pub fn timeout(&self, dt: f64) -> f64 {
         self.timeout_s.unwrap_or_else(|| {
-            3.0 * self.every_steps(dt) as f64 * dt + self.delay_steps(dt) as f64 * dt
+            (3.0 * self.every_steps(dt) as f64 * dt).max(1.0) + self.delay_steps(dt) as f64 * dt
         })
     }
 }
@@ -465,9 +466,18 @@ mod tests {
     fn a_silent_link_is_lost_after_its_timeout_and_regained() {
         let p = CommsParams {
             range_m: Some(100.0),
+            timeout_s: Some(0.3),
             ..CommsParams::default()
         };
         assert!((p.timeout(0.1) - 0.3).abs() < 1e-12);
+        // Unset: three intervals and the latency, at least 1 s of silence.
+        let slow = CommsParams {
+            rate_hz: Some(0.5),
+            latency_s: 0.2,
+            ..CommsParams::default()
+        };
+        assert!((slow.timeout(0.1) - 6.2).abs() < 1e-9);
+        assert!((CommsParams::default().timeout(0.1) - 1.0).abs() < 1e-12);
         let mut l = Links::new(&p, 0.1, 1);
         let near = [DVec2::ZERO, DVec2::new(50.0, 0.0)];
         let far = [DVec2::ZERO, DVec2::new(500.0, 0.0)];
