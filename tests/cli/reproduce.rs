@@ -140,6 +140,22 @@ fn quick_reproduce_writes_every_figure_csv_and_the_report() {
     // The losses happen at a quarter of the run: 75 s of --quick's 300.
     assert!(report.contains("lose 1 or 2 at 75 s"), "{report}");
     beyond_the_article(&dir, &report);
+    // The envelope of the claim: --quick flies its corners (3 schemes, still
+    // air and 12 m/s, severe turbulence, perfect and the worst links).
+    let at = report
+        .find("## The envelope of the claim (beyond the article)")
+        .unwrap_or_else(|| panic!("no envelope: {report}"));
+    let envelope = &report[at..];
+    assert!(envelope.contains("24 cells, 24 runs."), "{envelope}");
+    for scheme in ["to-and-fro", "quarter", "composite"] {
+        assert!(
+            envelope.contains(&format!("| {scheme} | failure |")),
+            "{envelope}"
+        );
+    }
+    let csv = std::fs::read_to_string(dir.join("envelope.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 24, "{csv}");
+    assert!(dir.join("envelope.png").exists());
 }
 
 /// The age-seeking section: a table per profile (also its CSV), and a
