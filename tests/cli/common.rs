@@ -58,6 +58,36 @@ pub fn output(dir: &Path, args: &[&str]) -> Output {
     cmd(dir, args).output().expect("the binary starts")
 }
 
+/// Writes `grid` as `dir/grid.toml`, flies it as two shards and merges
+/// them into `dir/all.jsonl` (each step must succeed).
+pub fn sweep_shards_merged(dir: &Path, grid: &str) {
+    std::fs::write(dir.join("grid.toml"), grid).unwrap();
+    for k in ["1/2", "2/2"] {
+        let out = format!("s{}.jsonl", &k[..1]);
+        let args = [
+            "sweep",
+            "--grid",
+            "grid.toml",
+            "--shard",
+            k,
+            "-q",
+            "--out",
+            &out,
+        ];
+        assert!(output(dir, &args).status.success(), "shard {k}");
+    }
+    let args = [
+        "merge",
+        "s1.jsonl",
+        "s2.jsonl",
+        "--out",
+        "all.jsonl",
+        "--grid",
+        "grid.toml",
+    ];
+    assert!(output(dir, &args).status.success(), "merge");
+}
+
 /// Runs the binary with `args` in `dir` and asserts that it succeeded
 /// (assert_cmd's failure shows the command, its code and both streams).
 pub fn surveil(dir: &Path, args: &[&str]) -> Output {

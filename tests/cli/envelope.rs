@@ -10,31 +10,7 @@ fn the_envelope_reads_a_sweeps_shards_merged_as_it_flies_them() {
     let grid = "scenarios = [\"paper-two-obstacles\"]\nschemes = [\"quarter\"]\n\
                 wind = [0.0, 12.0]\nturbulence = [\"severe\"]\nloss = [0.0, 0.5]\n\
                 latency = [2.0]\nseeds = [1, 2]\nduration = 600.0\n";
-    std::fs::write(dir.join("grid.toml"), grid).unwrap();
-    for k in ["1/2", "2/2"] {
-        let out = format!("s{}.jsonl", &k[..1]);
-        let args = [
-            "sweep",
-            "--grid",
-            "grid.toml",
-            "--shard",
-            k,
-            "-q",
-            "--out",
-            &out,
-        ];
-        assert!(common::output(&dir, &args).status.success());
-    }
-    let args = [
-        "merge",
-        "s1.jsonl",
-        "s2.jsonl",
-        "--out",
-        "all.jsonl",
-        "--grid",
-        "grid.toml",
-    ];
-    assert!(common::output(&dir, &args).status.success());
+    common::sweep_shards_merged(&dir, grid);
     let lines = std::fs::read_to_string(dir.join("all.jsonl")).unwrap();
     let first: serde_json::Value = serde_json::from_str(lines.lines().next().unwrap()).unwrap();
     assert_eq!(

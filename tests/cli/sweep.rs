@@ -278,31 +278,7 @@ fn the_leaderboard_reads_a_sweeps_shards_merged() {
     let dir = common::tmp("leaderboard-shards");
     let grid = "scenarios = [\"paper-two-obstacles\"]\nschemes = [\"composite\", \"loop\"]\n\
                 uavs = [3]\nseeds = [1, 2]\nduration = 600.0\n";
-    std::fs::write(dir.join("grid.toml"), grid).unwrap();
-    for k in ["1/2", "2/2"] {
-        let out = format!("s{}.jsonl", &k[..1]);
-        let args = [
-            "sweep",
-            "--grid",
-            "grid.toml",
-            "--shard",
-            k,
-            "-q",
-            "--out",
-            &out,
-        ];
-        assert!(common::output(&dir, &args).status.success());
-    }
-    let args = [
-        "merge",
-        "s1.jsonl",
-        "s2.jsonl",
-        "--out",
-        "all.jsonl",
-        "--grid",
-        "grid.toml",
-    ];
-    assert!(common::output(&dir, &args).status.success());
+    common::sweep_shards_merged(&dir, grid);
     let out = common::output(&dir, &["leaderboard", "all.jsonl", "--out", "read", "-q"]);
     assert!(
         out.status.success(),

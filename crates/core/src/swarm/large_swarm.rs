@@ -157,35 +157,11 @@ pub fn formation_near_within(
     due: impl Fn(usize) -> bool,
     same: impl Fn(usize, usize) -> bool,
 ) {
-    let r_f2 = params.formation_from2();
-    let range2 = params.formation_range() * params.formation_range();
-    for (offset, f) in out.iter_mut().enumerate() {
-        let i = first + offset;
-        if !due(i) {
-            continue;
-        }
-        let pi = positions[i];
-        let mut formation = DVec2::ZERO;
-        // Counts UAV i itself (d = 0), taken off below.
-        let mut m = 0u32;
-        grid.for_each_run(pi, params.formation_range(), |items, near| {
-            for (&j, &pj) in items.iter().zip(near) {
-                let d2 = pi.distance_squared(pj);
-                if d2 <= range2 && same(i, j as usize) {
-                    m += 1;
-                    if d2 > r_f2 {
-                        formation += formation_pair(pj - pi, d2, params);
-                    }
-                }
-            }
-        });
-        let m = m.saturating_sub(1);
-        f.formation = if m > 0 {
-            formation / f64::from(m)
-        } else {
-            DVec2::ZERO
-        };
-    }
+    let range = params.formation_range();
+    let runs = |_: usize, pi: DVec2, f: &mut dyn FnMut(&[u32], &[DVec2])| {
+        grid.for_each_run(pi, range, |items, near| f(items, near));
+    };
+    formation_over_runs(positions, params, first, out, due, same, runs);
 }
 
 /// [`formation_near_within`] for a swarm in groups, same-group pairs only,
@@ -202,9 +178,27 @@ pub fn formation_near_grouped(
     out: &mut [Forces],
     due: impl Fn(usize) -> bool,
 ) {
-    let r_f2 = params.formation_from2();
     let range = params.formation_range();
-    let range2 = range * range;
+    let runs = |i: usize, pi: DVec2, f: &mut dyn FnMut(&[u32], &[DVec2])| {
+        cells.for_each_run(grid, group_of[i], pi, range, |items, near| f(items, near));
+    };
+    formation_over_runs(positions, params, first, out, due, |_, _| true, runs);
+}
+
+/// The formation field of each due UAV `i` of `out` (slot `first` on), from
+/// the UAVs `j` with `same(i, j)` within the formation range among those
+/// `runs(i, p_i, f)` hands to `f`, run by run, divided by their number.
+fn formation_over_runs(
+    positions: &[DVec2],
+    params: &FieldParams,
+    first: usize,
+    out: &mut [Forces],
+    due: impl Fn(usize) -> bool,
+    same: impl Fn(usize, usize) -> bool,
+    runs: impl Fn(usize, DVec2, &mut dyn FnMut(&[u32], &[DVec2])),
+) {
+    let r_f2 = params.formation_from2();
+    let range2 = params.formation_range() * params.formation_range();
     for (offset, f) in out.iter_mut().enumerate() {
         let i = first + offset;
         if !due(i) {
@@ -214,10 +208,10 @@ pub fn formation_near_grouped(
         let mut formation = DVec2::ZERO;
         // Counts UAV i itself (d = 0), taken off below.
         let mut m = 0u32;
-        cells.for_each_run(grid, group_of[i], pi, range, |_, near| {
-            for &pj in near {
+        runs(i, pi, &mut |items, near| {
+            for (&j, &pj) in items.iter().zip(near) {
                 let d2 = pi.distance_squared(pj);
-                if d2 <= range2 {
+                if d2 <= range2 && same(i, j as usize) {
                     m += 1;
                     if d2 > r_f2 {
                         formation += formation_pair(pj - pi, d2, params);

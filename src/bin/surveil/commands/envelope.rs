@@ -3,28 +3,14 @@
 //! or read from a sweep's lines; ENVELOPE.md, envelope.csv, envelope.png.
 
 use super::summarize::read_lines;
-use super::sweep::{fly_lines, load_grid};
+use super::sweep::{fly_lines, study_grid};
 use crate::cli::EnvelopeArgs;
 use crate::output::{Stop, say, write_atomic};
 use anyhow::{Context, Result, anyhow, bail};
 use surveil::experiments::envelope::{GRID, heatmap, read};
-use surveil::experiments::sweep::Grid;
 
 /// `--quick`: one seed, 1200 s.
 const QUICK_S: f64 = 1200.0;
-
-/// The grid to fly: `--grid`, else the built-in one; `--quick` cut down.
-fn grid(args: &EnvelopeArgs) -> Result<Grid> {
-    let mut grid = match &args.grid {
-        Some(path) => load_grid(path)?,
-        None => toml::from_str(GRID).map_err(|e| anyhow!("the built-in grid: {e}"))?,
-    };
-    if args.quick {
-        grid.seeds.truncate(1);
-        grid.duration = Some(QUICK_S);
-    }
-    Ok(grid)
-}
 
 /// `surveil envelope`.
 pub fn envelope(args: &EnvelopeArgs, stop: &Stop) -> Result<i32> {
@@ -37,7 +23,7 @@ pub fn envelope(args: &EnvelopeArgs, stop: &Stop) -> Result<i32> {
     let t = std::time::Instant::now();
     let lines = if args.files.is_empty() {
         fly_lines(
-            &grid(args)?,
+            &study_grid(args.grid.as_deref(), GRID, args.quick, QUICK_S)?,
             "envelope",
             threads,
             args.quiet,

@@ -2,31 +2,17 @@
 //! flown through the sweep queue or read from a sweep's lines.
 
 use super::summarize::read_lines;
-use super::sweep::load_grid;
+use super::sweep::study_grid;
 use crate::cli::LeaderboardArgs;
 use crate::output::{Stop, say, write_atomic};
 use anyhow::{Context, Result, anyhow, bail};
 use surveil::experiments::leaderboard::{figure, learned, learned_section, report};
-use surveil::experiments::sweep::Grid;
 
 /// The built-in grid: scenarios/studies/leaderboard.toml.
 const GRID: &str = include_str!("../../../../scenarios/studies/leaderboard.toml");
 
 /// `--quick`: one seed, 1200 s.
 const QUICK_S: f64 = 1200.0;
-
-/// The grid to fly: `--grid`, else the built-in one; `--quick` cut down.
-fn grid(args: &LeaderboardArgs) -> Result<Grid> {
-    let mut grid = match &args.grid {
-        Some(path) => load_grid(path)?,
-        None => toml::from_str(GRID).map_err(|e| anyhow!("the built-in grid: {e}"))?,
-    };
-    if args.quick {
-        grid.seeds.truncate(1);
-        grid.duration = Some(QUICK_S);
-    }
-    Ok(grid)
-}
 
 /// `surveil leaderboard`.
 pub fn leaderboard(args: &LeaderboardArgs, stop: &Stop) -> Result<i32> {
@@ -39,7 +25,7 @@ pub fn leaderboard(args: &LeaderboardArgs, stop: &Stop) -> Result<i32> {
     let t = std::time::Instant::now();
     let lines = if args.files.is_empty() {
         super::sweep::fly_lines(
-            &grid(args)?,
+            &study_grid(args.grid.as_deref(), GRID, args.quick, QUICK_S)?,
             "leaderboard",
             threads,
             args.quiet,

@@ -229,3 +229,22 @@ pub fn fly_lines(
     crate::output::write_atomic(&out.join("runs.jsonl"), &text)?;
     Ok(lines)
 }
+
+/// A study's grid: the `--grid` file, else the `builtin` text; with
+/// `--quick`, one seed and `quick_s` s a run.
+pub fn study_grid(
+    path: Option<&std::path::Path>,
+    builtin: &str,
+    quick: bool,
+    quick_s: f64,
+) -> Result<Grid> {
+    let mut grid = match path {
+        Some(path) => load_grid(path)?,
+        None => toml::from_str(builtin).map_err(|e| anyhow::anyhow!("the built-in grid: {e}"))?,
+    };
+    if quick {
+        grid.seeds.truncate(1);
+        grid.duration = Some(quick_s);
+    }
+    Ok(grid)
+}
