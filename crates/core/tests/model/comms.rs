@@ -222,3 +222,23 @@ fn the_cell_based_planners_claims_travel_by_the_links() {
     let heard = shared_target_steps(Some(CommsParams::default()));
     assert!(heard * 10 < deaf, "{heard} against {deaf}");
 }
+
+#[test]
+fn a_range_limited_run_logs_its_links_lost_and_regained() {
+    let m = run("paper-two-obstacles", |f| {
+        f.duration_s = 1200.0;
+        f.comms = Some(CommsParams {
+            range_m: Some(400.0),
+            ..CommsParams::default()
+        });
+    });
+    let c = m.comms.clone().unwrap();
+    let count = |k: &str| m.events.get(k).copied().unwrap_or(0);
+    assert!(c.links_lost > 0 && c.links_regained > 0, "{c:?}");
+    assert_eq!(
+        (count("link_lost"), count("link_regained")),
+        (c.links_lost, c.links_regained)
+    );
+    // Out of range, fewer messages arrive than were due in a full swarm.
+    assert!(c.messages_sent < 6 * 5 * 12_001, "{c:?}");
+}
