@@ -43,6 +43,10 @@ pub enum Target {
     /// turbulence (docs/MODEL.md §9e) and links with 10 % loss and 0.2 s of
     /// latency (§9f) over still air's with exact neighbours, one thread.
     WindCost,
+    /// The throughput table's 10,000 UAVs on every core over one thread.
+    GainTenThousand,
+    /// The throughput table's 100,000 UAVs on every core over one thread.
+    GainHundredThousand,
 }
 
 impl Target {
@@ -65,6 +69,17 @@ impl Target {
                 surveil_core::scenario::builtin::scenario("stress-100k"),
                 None,
             )),
+            _ => None,
+        }
+    }
+
+    /// The swarm size of a gain target (`None` for the others): the
+    /// throughput table's scenario of that size, timed on one thread and on
+    /// every core.
+    pub fn gain_uavs(self) -> Option<usize> {
+        match self {
+            Target::GainTenThousand => Some(10_000),
+            Target::GainHundredThousand => Some(100_000),
             _ => None,
         }
     }
@@ -104,17 +119,23 @@ impl Target {
             Target::WindCost => {
                 "the paper run in a 5 m/s wind, moderate Dryden turbulence and links (10 % loss, 0.2 s) over still air and exact neighbours, µs per UAV-step, 1 thread"
             }
+            Target::GainTenThousand => {
+                "10,000 UAVs (the throughput table's), every core over 1 thread, coverage on"
+            }
+            Target::GainHundredThousand => {
+                "100,000 UAVs (the throughput table's), every core over 1 thread, coverage on"
+            }
         }
     }
 
     /// The figure as the table prints it, the target, and whether it is met.
     fn judge(self, figure: f64) -> (String, &'static str, bool) {
         match self {
-            Target::PaperRun => (format!("{figure:.3} s"), "≤ 0.1 s", figure <= 0.1),
+            Target::PaperRun => (format!("{figure:.3} s"), "≤ 0.06 s", figure <= 0.06),
             Target::Thousand => (
                 format!("{:.2} M UAV-steps/s", figure / 1e6),
-                "≥ 1.2 M UAV-steps/s",
-                figure >= 1.2e6,
+                "≥ 2.5 M UAV-steps/s",
+                figure >= 2.5e6,
             ),
             Target::TenThousand => (
                 format!("{figure:.1}× real time"),
@@ -123,8 +144,8 @@ impl Target {
             ),
             Target::HundredThousand => (
                 format!("{figure:.2}× real time"),
-                "≥ 1× real time",
-                figure >= 1.0,
+                "≥ 3× real time",
+                figure >= 3.0,
             ),
             Target::HundredThousandMemory => (
                 format!("{:.2} GB", figure / 1e9),
@@ -134,14 +155,17 @@ impl Target {
             Target::CostRatio => (format!("{figure:.2}×"), "≤ 1.5×", figure <= 1.5),
             Target::HillsThousand => (
                 format!("{:.2} M UAV-steps/s", figure / 1e6),
-                "≥ 0.5 M UAV-steps/s",
-                figure >= 0.5e6,
+                "≥ 1.2 M UAV-steps/s",
+                figure >= 1.2e6,
             ),
             Target::AirCostRatio => (format!("{figure:.2}×"), "≤ 2.5×", figure <= 2.5),
             Target::PlanPaper => (format!("{:.1} ms", figure * 1e3), "≤ 50 ms", figure <= 0.05),
             Target::PlanStress => (format!("{figure:.2} s"), "≤ 2 s", figure <= 2.0),
             Target::WatchDay => (format!("{figure:.2} s"), "≤ 5 s", figure <= 5.0),
             Target::WindCost => (format!("{figure:.2}×"), "≤ 1.5×", figure <= 1.5),
+            Target::GainTenThousand | Target::GainHundredThousand => {
+                (format!("{figure:.2}×"), "≥ 1.8×", figure >= 1.8)
+            }
         }
     }
 }
@@ -327,6 +351,27 @@ pub fn pace_section(rows: &[PaceRow], scenario: &str, seconds: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_targets_are_the_speed_issues_thresholds() {
+        // Each target just met and just missed (issue "speed, third round").
+        let cases = [
+            (Target::PaperRun, 0.06, 0.061),
+            (Target::Thousand, 2.5e6, 2.49e6),
+            (Target::HillsThousand, 1.2e6, 1.19e6),
+            (Target::HundredThousand, 3.0, 2.99),
+            (Target::GainTenThousand, 1.8, 1.79),
+            (Target::GainHundredThousand, 1.8, 1.79),
+        ];
+        for (target, met, missed) in cases {
+            assert!(target.judge(met).2, "{target:?} at {met}");
+            assert!(!target.judge(missed).2, "{target:?} at {missed}");
+        }
+        let table = targets_section(&[(Target::GainTenThousand, 1.62)], 2.0);
+        assert!(table.contains("| 1.62× | ≥ 1.8× | **no** |"), "{table}");
+        assert_eq!(Target::GainHundredThousand.gain_uavs(), Some(100_000));
+        assert_eq!(Target::PaperRun.gain_uavs(), None);
+    }
 
     #[test]
     fn the_python_section_is_kept_to_the_next_heading() {

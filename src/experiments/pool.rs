@@ -1,5 +1,7 @@
-//! A rayon thread pool as the simulation's executor: the alternative to the
-//! core's scoped [`Threads`](surveil_core::sim::exec::Threads) that
+//! A rayon thread pool as the simulation's executor, every chunk on its
+//! workers while the caller waits: the alternative to the core's
+//! [`Threads`](surveil_core::sim::exec::Threads) (the caller runs a chunk
+//! itself, beside parked workers) that
 //! `surveil bench --executor rayon` measures (docs/PERFORMANCE.md, "How the
 //! threads were chosen"). The same chunks, the same jobs: the results are the
 //! same bits on either.

@@ -8,6 +8,7 @@
 //! chosen".
 
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, OnceLock};
 
 pub use crate::coverage::Task;
 use crate::swarm::fields::Forces;
@@ -97,11 +98,16 @@ pub fn resolve(requested: usize) -> (usize, bool) {
     }
 }
 
-/// Runs chunks on a fixed number of threads.
-#[derive(Debug, Clone, Copy)]
+/// Runs chunks on a fixed number of threads: the calling thread and a pool
+/// of `n − 1` parked workers, made at the first split and kept (a parked
+/// worker wakes in microseconds, a scoped spawn costs tens: docs/PERFORMANCE.md,
+/// "How the threads were chosen"). Where the pool cannot be made, scoped
+/// threads run the chunks instead.
+#[derive(Debug, Clone)]
 pub struct Threads {
     n: usize,
     min_chunk: usize,
+    workers: Arc<OnceLock<Option<rayon_core::ThreadPool>>>,
 }
 
 impl Threads {
@@ -117,6 +123,59 @@ impl Threads {
         Self {
             n: resolve(n).0,
             min_chunk: min_chunk.max(1),
+            workers: Arc::default(),
+        }
+    }
+
+    /// The same threads with a scoped thread spawned for each chunk beside
+    /// the calling one and no pool: the way before the pool, kept for
+    /// `surveil bench --executor scoped` to measure against.
+    pub fn scoped(self) -> Self {
+        Self {
+            workers: Arc::new(OnceLock::from(None)),
+            ..self
+        }
+    }
+
+    /// The pool of `n − 1` workers beside the calling thread (`None` when
+    /// it could not be made).
+    fn workers(&self) -> Option<&rayon_core::ThreadPool> {
+        self.workers
+            .get_or_init(|| {
+                rayon_core::ThreadPoolBuilder::new()
+                    .num_threads(self.n.saturating_sub(1).max(1))
+                    .thread_name(|k| format!("surveil-step-{k}"))
+                    .build()
+                    .ok()
+            })
+            .as_ref()
+    }
+
+    /// Runs `mine` here and each of `rest` on a worker (or a scoped thread),
+    /// returning when all are done.
+    fn beside<T: Send>(
+        &self,
+        rest: impl Iterator<Item = T>,
+        mine: Option<T>,
+        run: &(dyn Fn(T) + Sync),
+    ) {
+        match self.workers() {
+            Some(pool) => pool.in_place_scope(|s| {
+                for item in rest {
+                    s.spawn(move |_| run(item));
+                }
+                if let Some(item) = mine {
+                    run(item);
+                }
+            }),
+            None => std::thread::scope(|s| {
+                for item in rest {
+                    s.spawn(move || run(item));
+                }
+                if let Some(item) = mine {
+                    run(item);
+                }
+            }),
         }
     }
 }
@@ -135,16 +194,9 @@ impl Executor for Threads {
             f(0, out);
             return;
         };
-        std::thread::scope(|s| {
-            let mut chunks = out.chunks_mut(chunk).enumerate();
-            let mine = chunks.next();
-            for (k, c) in chunks {
-                s.spawn(move || f(k * chunk, c));
-            }
-            if let Some((k, c)) = mine {
-                f(k * chunk, c);
-            }
-        });
+        let mut chunks = out.chunks_mut(chunk).enumerate();
+        let mine = chunks.next();
+        self.beside(chunks, mine, &|(k, c)| f(k * chunk, c));
     }
 
     fn pipeline(
@@ -157,8 +209,9 @@ impl Executor for Threads {
             produce(&mut |parcel| consume(parcel));
             return;
         }
-        // One consumer thread for the whole call, fed through a bounded
-        // queue: the producer waits only when it is `depth` parcels ahead.
+        // One consumer thread for the whole call (its own, not a worker: the
+        // producer's steps split onto the workers meanwhile), fed through a
+        // bounded queue: the producer waits only when it is `depth` parcels ahead.
         let (tx, rx) = crossbeam_channel::bounded::<Parcel>(depth.max(1));
         std::thread::scope(|s| {
             s.spawn(move || rx.into_iter().for_each(&mut *consume));
@@ -177,15 +230,10 @@ impl Executor for Threads {
             return;
         }
         let per = jobs.len().div_ceil(threads);
-        std::thread::scope(|s| {
-            let mut groups = jobs.chunks_mut(per);
-            let mine = groups.next();
-            for group in groups {
-                s.spawn(move || group.iter_mut().for_each(|job| job()));
-            }
-            if let Some(group) = mine {
-                group.iter_mut().for_each(|job| job());
-            }
+        let mut groups = jobs.chunks_mut(per);
+        let mine = groups.next();
+        self.beside(groups, mine, &|group: &mut [Task<'_>]| {
+            group.iter_mut().for_each(|job| job())
         });
     }
 }

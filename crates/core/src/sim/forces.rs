@@ -6,10 +6,12 @@
 use super::Executor;
 use crate::scenario::Scenario;
 use crate::swarm::believed::believed_fields;
+use crate::swarm::dynamics::Split;
 use crate::swarm::fields::{Forces, goal_field, obstacle_field, swarm_fields_at};
 use crate::swarm::group_cells::GroupCells;
 use crate::swarm::large_swarm::{
-    PairList, collision_from_pairs, formation_near, formation_near_grouped,
+    PairList, collision_from_pairs, formation_near, formation_near_grouped, gather_collisions,
+    pair_terms,
 };
 use crate::swarm::neighbours::{ALL_PAIRS_MAX, NeighbourGrid};
 use crate::swarm::schedule::Schedule;
@@ -194,13 +196,31 @@ impl<'a> FieldEnv<'a> {
             if let Some(g) = &self.grouped {
                 (near.groups).rebuild(&near.grid, positions, g.group_of, g.sizes.len());
             }
-            let (safe, per_step, steps) = (params.safe_radius_m, near.per_step, near.pair_steps);
+            let reach = (params.safe_radius_m, near.per_step, near.pair_steps);
+            let exec = self.exec;
+            let split = Split {
+                parts: exec.chunks(positions.len()),
+                run: &|jobs| exec.run_jobs(jobs),
+            };
             near.pairs
-                .prepare(&near.grid, positions, safe, per_step, steps);
+                .prepare_split(&near.grid, positions, reach, split);
         }
-        collision_from_pairs(positions, &near.pairs, self.alts, params, out);
-        let (grid, cells) = (&near.grid, &near.groups);
+        // Split between threads, the collision sums too: each pair's term,
+        // then each UAV's sum of its own (the same bits as one loop).
+        let split = self.exec.chunk_len(out.len()).is_some();
+        if split {
+            let parts = self.exec.chunks(out.len());
+            let exec = self.exec;
+            let run = |jobs: &mut [crate::coverage::Task<'_>]| exec.run_jobs(jobs);
+            pair_terms(positions, &mut near.pairs, self.alts, params, parts, &run);
+        } else {
+            collision_from_pairs(positions, &near.pairs, self.alts, params, out);
+        }
+        let (grid, cells, pairs) = (&near.grid, &near.groups, &near.pairs);
         self.exec.for_chunks(out, &|first, chunk| {
+            if split {
+                gather_collisions(pairs, params, first, chunk);
+            }
             if first_stage {
                 let due = |i| refresh.due(i);
                 match &self.grouped {

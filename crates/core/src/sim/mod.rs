@@ -30,7 +30,7 @@ use crate::metrics::{EventKind, TimeSample};
 use crate::scenario::Scenario;
 use crate::swarm::UavState;
 use crate::swarm::cell_based::CellPlanner;
-use crate::swarm::dynamics::rk4_step_drifting;
+use crate::swarm::dynamics::{Split, rk4_step_drifting};
 use crate::swarm::neighbours::ALL_PAIRS_MAX;
 use crate::swarm::schedule::{GoalRule, Schedule, Scheme};
 use crate::swarm::sensing::Sight;
@@ -242,12 +242,19 @@ impl Simulation {
         let safety = &mut self.stats.safety;
         let tan_max = sc.dynamics.tan_bank_max;
         let wind = sc.wind.map(|w| w.estimate());
+        let exec = &*self.exec;
+        let n = self.model.states.len();
+        let split = Split {
+            parts: if n > ALL_PAIRS_MAX { exec.chunks(n) } else { 1 },
+            run: &|jobs| exec.run_jobs(jobs),
+        };
         rk4_step_drifting(
             &mut self.model.states,
             sc.dt,
             &sc.dynamics,
             drift,
             rk4,
+            split,
             |stage, positions, states, out| {
                 let source = if stage == 0 {
                     first

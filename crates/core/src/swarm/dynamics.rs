@@ -2,6 +2,7 @@
 //! and the joint RK4 step over the whole swarm.
 
 use super::UavState;
+use crate::coverage::Task;
 use crate::world::wrap_angle;
 use glam::DVec2;
 
@@ -158,6 +159,34 @@ pub struct Rk4Scratch {
     stage: Vec<UavState>,
     positions: Vec<DVec2>,
     fields: Vec<DVec2>,
+    infos: Vec<StageInfo>,
+}
+
+/// How the per-UAV work of a step is cut: into `parts` chunks of UAVs,
+/// handed as jobs to `run`, which may run them at once (on the simulation's
+/// executor). The chunks write disjoint UAVs, so the result is the same
+/// bits for any `parts`.
+#[derive(Clone, Copy)]
+pub struct Split<'a> {
+    /// How many chunks (1: the whole swarm in one).
+    pub parts: usize,
+    /// Runs the chunks' jobs, each once, in any order, possibly at once.
+    pub run: &'a dyn Fn(&mut [Task<'_>]),
+}
+
+/// Runs every job on the calling thread, in order.
+fn run_here(jobs: &mut [Task<'_>]) {
+    jobs.iter_mut().for_each(|job| job());
+}
+
+impl Split<'static> {
+    /// The whole swarm in one chunk, on the calling thread.
+    pub fn serial() -> Self {
+        Split {
+            parts: 1,
+            run: &run_here,
+        }
+    }
 }
 
 /// One classical RK4 step of the whole swarm at once: every UAV's k1, then every
@@ -174,18 +203,25 @@ pub fn rk4_step(
     field: impl FnMut(usize, &[DVec2], &[UavState], &mut [DVec2]),
     on_stage: impl FnMut(usize, usize, &StageInfo),
 ) {
-    rk4_step_drifting(states, h, p, &[], scratch, field, on_stage);
+    rk4_step_drifting(states, h, p, &[], scratch, Split::serial(), field, on_stage);
 }
+
+/// The RK4 stages' weights: stage `s` starts from `states + h W[s] k[s − 1]`.
+const W: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
 
 /// [`rk4_step`] with each UAV carried by its own `drift[i]` (m/s, held over
 /// the step) beside the wind: a gust (docs/MODEL.md §9e). An empty `drift`
-/// carries none.
+/// carries none. Each stage's derivatives (and the next stage's states, or
+/// the step's sum) are computed in `split`'s chunks; `on_stage` sees them in
+/// order afterwards.
+#[allow(clippy::too_many_arguments)]
 pub fn rk4_step_drifting(
     states: &mut [UavState],
     h: f64,
     p: &DynamicsParams,
     drift: &[DVec2],
     scratch: &mut Rk4Scratch,
+    split: Split<'_>,
     mut field: impl FnMut(usize, &[DVec2], &[UavState], &mut [DVec2]),
     mut on_stage: impl FnMut(usize, usize, &StageInfo),
 ) {
@@ -195,44 +231,80 @@ pub fn rk4_step_drifting(
     }
     scratch.stage.clear();
     scratch.stage.extend_from_slice(states);
-    scratch.positions.resize(n, DVec2::ZERO);
+    scratch.positions.clear();
+    scratch.positions.extend(states.iter().map(UavState::pos));
     scratch.fields.resize(n, DVec2::ZERO);
-    const W: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
-    for (stage, w) in W.iter().enumerate() {
-        if stage > 0 {
-            let prev = stage - 1;
-            for (i, s) in states.iter().enumerate() {
-                scratch.stage[i] = s.add_scaled(&scratch.k[prev][i], h * w);
-            }
-        }
-        for i in 0..n {
-            scratch.positions[i] = scratch.stage[i].pos();
-        }
+    scratch.infos.resize(n, StageInfo::default());
+    let parts = split.parts.clamp(1, n.max(1));
+    let len = n.div_ceil(parts).max(1);
+    for stage in 0..W.len() {
         field(
             stage,
             &scratch.positions,
             &scratch.stage,
             &mut scratch.fields,
         );
-        for i in 0..n {
-            let (mut d, info) = derivative(&scratch.stage[i], scratch.fields[i], p);
-            if let Some(g) = drift.get(i) {
-                (d.x, d.y) = (d.x + g.x, d.y + g.y);
+        let Rk4Scratch {
+            k,
+            stage: at,
+            positions,
+            fields,
+            infos,
+        } = scratch;
+        let (done, rest) = k.split_at_mut(stage);
+        let (k_now, done, fields) = (&mut rest[0], &*done, &*fields);
+        // UAVs `first..` of a chunk: this stage's derivative, then the next
+        // stage's state (or, after the last, the step's sum).
+        let chunk = |first: usize,
+                     states: &mut [UavState],
+                     at: &mut [UavState],
+                     positions: &mut [DVec2],
+                     k_now: &mut [UavState],
+                     infos: &mut [StageInfo]| {
+            for o in 0..k_now.len() {
+                let i = first + o;
+                let (mut d, info) = derivative(&at[o], fields[i], p);
+                if let Some(g) = drift.get(i) {
+                    (d.x, d.y) = (d.x + g.x, d.y + g.y);
+                }
+                k_now[o] = d;
+                infos[o] = info;
+                if let Some(&w) = W.get(stage + 1) {
+                    at[o] = states[o].add_scaled(&d, h * w);
+                    positions[o] = at[o].pos();
+                } else {
+                    let (k1, k2, k3) = (&done[0][i], &done[1][i], &done[2][i]);
+                    let s = &mut states[o];
+                    let sum =
+                        |a: f64, b: f64, c: f64, d: f64| (a + 2.0 * b + 2.0 * c + d) * (h / 6.0);
+                    s.v += sum(k1.v, k2.v, k3.v, d.v);
+                    s.theta += sum(k1.theta, k2.theta, k3.theta, d.theta);
+                    s.x += sum(k1.x, k2.x, k3.x, d.x);
+                    s.y += sum(k1.y, k2.y, k3.y, d.y);
+                    s.v = s.v.clamp(p.min_speed, p.max_speed);
+                    s.theta = wrap_angle(s.theta);
+                }
             }
-            scratch.k[stage][i] = d;
-            on_stage(stage, i, &info);
+        };
+        if parts == 1 {
+            chunk(0, states, at, positions, k_now, infos);
+        } else {
+            let chunk = &chunk;
+            let mut jobs: Vec<_> = states
+                .chunks_mut(len)
+                .zip(at.chunks_mut(len))
+                .zip(positions.chunks_mut(len))
+                .zip(k_now.chunks_mut(len))
+                .zip(infos.chunks_mut(len))
+                .enumerate()
+                .map(|(c, ((((s, a), q), d), f))| move || chunk(c * len, s, a, q, d, f))
+                .collect();
+            let mut tasks: Vec<Task<'_>> = jobs.iter_mut().map(|j| j as Task<'_>).collect();
+            (split.run)(&mut tasks);
         }
-    }
-    let [k1, k2, k3, k4] = &scratch.k;
-    for i in 0..n {
-        let s = &mut states[i];
-        let sum = |a: f64, b: f64, c: f64, d: f64| (a + 2.0 * b + 2.0 * c + d) * (h / 6.0);
-        s.v += sum(k1[i].v, k2[i].v, k3[i].v, k4[i].v);
-        s.theta += sum(k1[i].theta, k2[i].theta, k3[i].theta, k4[i].theta);
-        s.x += sum(k1[i].x, k2[i].x, k3[i].x, k4[i].x);
-        s.y += sum(k1[i].y, k2[i].y, k3[i].y, k4[i].y);
-        s.v = s.v.clamp(p.min_speed, p.max_speed);
-        s.theta = wrap_angle(s.theta);
+        for (i, info) in infos.iter().enumerate() {
+            on_stage(stage, i, info);
+        }
     }
 }
 
@@ -389,6 +461,65 @@ mod tests {
         assert!(
             (12.0..20.0).contains(&ratio),
             "error ratio {ratio} ({e1} / {e2})"
+        );
+    }
+
+    #[test]
+    fn a_split_step_gives_the_whole_steps_bits() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
+        let p = params();
+        let start: Vec<UavState> = (0..37)
+            .map(|_| UavState {
+                v: rng.random_range(6.0..14.0),
+                theta: rng.random_range(-PI..PI),
+                x: rng.random_range(0.0..500.0),
+                y: rng.random_range(0.0..500.0),
+            })
+            .collect();
+        let drift: Vec<DVec2> = (0..37).map(|i| DVec2::new(0.1 * i as f64, -0.2)).collect();
+        // A field of the stage's positions and states: toward the centroid, across the heading.
+        let field = |_: usize, pos: &[DVec2], st: &[UavState], out: &mut [DVec2]| {
+            let c = pos.iter().sum::<DVec2>() / pos.len() as f64;
+            for ((o, q), s) in out.iter_mut().zip(pos).zip(st) {
+                *o = (c - *q) * 0.05 + DVec2::from_angle(s.theta).perp() * 2.0;
+            }
+        };
+        let fly = |split: Split<'_>| {
+            let (mut states, mut scratch, mut seen) =
+                (start.clone(), Rk4Scratch::default(), vec![]);
+            for _ in 0..50 {
+                rk4_step_drifting(
+                    &mut states,
+                    0.1,
+                    &p,
+                    &drift,
+                    &mut scratch,
+                    split,
+                    field,
+                    |stage, i, info| seen.push((stage, i, info.tan_bank.to_bits())),
+                );
+            }
+            (states, seen)
+        };
+        let reversed = |jobs: &mut [Task<'_>]| jobs.iter_mut().rev().for_each(|job| job());
+        let whole = fly(Split::serial());
+        for parts in [2, 5, 37, 100] {
+            assert_eq!(
+                whole,
+                fly(Split {
+                    parts,
+                    run: &reversed
+                }),
+                "{parts} parts"
+            );
+        }
+        assert!(
+            whole
+                .0
+                .iter()
+                .zip(&start)
+                .all(|(a, b)| a.pos().distance(b.pos()) > 10.0)
         );
     }
 }

@@ -2,6 +2,7 @@
 //! collision field from a Verlet list of close pairs, the formation field over
 //! the neighbour grid. Both call the pair terms of [`super::fields`].
 
+use super::dynamics::Split;
 use super::fields::{FieldParams, Forces, capped, collision_pair, formation_pair};
 use super::group_cells::GroupCells;
 #[cfg(doc)]
@@ -25,7 +26,47 @@ pub struct PairList {
     /// Steps the list stays valid for, and steps it has served.
     valid: u64,
     used: u64,
-    scratch: Vec<(usize, usize, f64)>,
+    /// Each chunk's pairs of a rebuild.
+    scratch: Vec<Vec<(usize, usize, f64)>>,
+    /// For a split stage ([`pair_terms`], [`gather_collisions`]): whether
+    /// `from`/`into` describe the pairs now, and each pair's collision term.
+    by_uav: Option<ByUav>,
+    terms: Vec<DVec2>,
+}
+
+/// Each UAV's pairs, for gathering its collision field alone: the pairs
+/// `(u, b)` are `from[u]..from[u + 1]` (the list is sorted), the pairs
+/// `(a, u)` the indices `into[into_at[u]..into_at[u + 1]]`, ascending.
+#[derive(Debug, Clone, Default)]
+struct ByUav {
+    from: Vec<u32>,
+    into_at: Vec<u32>,
+    into: Vec<u32>,
+}
+
+impl ByUav {
+    fn new(pairs: &[(u32, u32)], n: usize) -> Self {
+        let (mut from, mut into_at) = (vec![0u32; n + 1], vec![0u32; n + 1]);
+        for &(a, b) in pairs {
+            from[a as usize + 1] += 1;
+            into_at[b as usize + 1] += 1;
+        }
+        for u in 0..n {
+            from[u + 1] += from[u];
+            into_at[u + 1] += into_at[u];
+        }
+        let mut next = into_at.clone();
+        let mut into = vec![0u32; pairs.len()];
+        for (k, &(_, b)) in pairs.iter().enumerate() {
+            into[next[b as usize] as usize] = k as u32;
+            next[b as usize] += 1;
+        }
+        Self {
+            from,
+            into_at,
+            into,
+        }
+    }
 }
 
 impl PairList {
@@ -33,6 +74,7 @@ impl PairList {
     /// over `grid`, built on those positions, when it is older than its
     /// skin allows, was built for another swarm, or was invalidated), and counts the step.
     /// `valid_steps` steps of at most `per_step` metres each follow a rebuild.
+    #[cfg(test)]
     pub fn prepare(
         &mut self,
         grid: &NeighbourGrid,
@@ -41,18 +83,53 @@ impl PairList {
         per_step: f64,
         valid_steps: u64,
     ) {
+        let reach = (safe_radius, per_step, valid_steps);
+        self.prepare_split(grid, positions, reach, Split::serial());
+    }
+
+    /// [`prepare`](Self::prepare) (`reach`: the safe radius, the metres of a
+    /// step, the steps a list serves) with a rebuild's search cut into
+    /// `split`'s chunks of first UAVs: the same list.
+    pub fn prepare_split(
+        &mut self,
+        grid: &NeighbourGrid,
+        positions: &[DVec2],
+        (safe_radius, per_step, valid_steps): (f64, f64, u64),
+        split: Split<'_>,
+    ) {
         if self.used >= self.valid || self.uavs != positions.len() {
             let skin = 2.0 * per_step * valid_steps as f64;
             // A margin far above rounding: no pair is lost to the last bit.
             let reach = (safe_radius + skin) * (1.0 + 1e-9);
-            grid.pairs_within(positions, reach, &mut self.scratch);
+            let n = positions.len();
+            let parts = split.parts.clamp(1, n.max(1));
+            self.scratch.resize_with(parts, Vec::new);
+            let len = n.div_ceil(parts).max(1);
+            let mut jobs: Vec<_> = self
+                .scratch
+                .iter_mut()
+                .enumerate()
+                .map(|(k, out)| {
+                    move || {
+                        out.clear();
+                        let from = (k * len).min(n)..((k + 1) * len).min(n);
+                        grid.pairs_from(positions, reach, from, out);
+                    }
+                })
+                .collect();
+            crate::coverage::run_each(split.run, &mut jobs);
             self.pairs.clear();
-            self.pairs
-                .extend(self.scratch.iter().map(|&(a, b, _)| (a as u32, b as u32)));
+            self.pairs.extend(
+                self.scratch
+                    .iter()
+                    .flatten()
+                    .map(|&(a, b, _)| (a as u32, b as u32)),
+            );
             self.uavs = positions.len();
             self.radius = safe_radius;
             self.valid = valid_steps.max(1);
             self.used = 0;
+            self.by_uav = None;
         }
         self.used += 1;
     }
@@ -60,6 +137,7 @@ impl PairList {
     /// Forgets the list (the UAVs' slots changed): the next step rebuilds it.
     pub fn invalidate(&mut self) {
         self.uavs = usize::MAX;
+        self.by_uav = None;
     }
 
     /// The pairs, `(a, b)` with `a < b`, ascending, and the distance `r`
@@ -87,43 +165,98 @@ pub fn collision_from_pairs(
     params: &FieldParams,
     out: &mut [Forces],
 ) {
-    if alts.is_empty() {
-        pair_collisions::<false>(positions, list, alts, params, out);
-    } else {
-        pair_collisions::<true>(positions, list, alts, params, out);
-    }
-}
-
-/// [`collision_from_pairs`]; with `D3`, the distance counts the heights `alts`.
-#[inline(always)]
-fn pair_collisions<const D3: bool>(
-    positions: &[DVec2],
-    list: &PairList,
-    alts: &[f64],
-    params: &FieldParams,
-    out: &mut [Forces],
-) {
     for f in out.iter_mut() {
         f.collision = DVec2::ZERO;
     }
     let r_safe2 = params.safe_radius_m * params.safe_radius_m;
     for &(a, b) in &list.pairs {
         let (a, b) = (a as usize, b as usize);
-        let (pa, pb) = (positions[a], positions[b]);
-        let d2 = pa.distance_squared(pb);
-        let d2 = if D3 {
-            d2 + super::fields::lift2(alts, a, b)
-        } else {
-            d2
-        };
-        if d2 < r_safe2 && d2 > 1e-18 {
-            let c = collision_pair(pa - pb, d2, params);
+        if let Some(c) = pair_term(positions, alts, a, b, r_safe2, params) {
             out[a].collision += c;
             out[b].collision -= c;
         }
     }
     for f in out.iter_mut() {
         f.collision = capped(f.collision, params.collision_cap);
+    }
+}
+
+/// The collision term of the pair `(a, b)` on `a` (its opposite on `b`),
+/// when they are within R_safe (`r_safe2` = R_safe²); in 3D (`alts` not
+/// empty) the distance counts the heights.
+#[inline(always)]
+fn pair_term(
+    positions: &[DVec2],
+    alts: &[f64],
+    a: usize,
+    b: usize,
+    r_safe2: f64,
+    params: &FieldParams,
+) -> Option<DVec2> {
+    let (pa, pb) = (positions[a], positions[b]);
+    let d2 = pa.distance_squared(pb) + super::fields::lift2(alts, a, b);
+    (d2 < r_safe2 && d2 > 1e-18).then(|| collision_pair(pa - pb, d2, params))
+}
+
+/// [`collision_from_pairs`] cut in two, for a stage split between threads:
+/// first every pair's term, in `parts` chunks of pairs handed to `run`
+/// (this), then each UAV's sum of its own pairs' terms, in the same order
+/// ([`gather_collisions`], over any chunks of UAVs): the same bits.
+pub fn pair_terms(
+    positions: &[DVec2],
+    list: &mut PairList,
+    alts: &[f64],
+    params: &FieldParams,
+    parts: usize,
+    run: &dyn Fn(&mut [crate::coverage::Task<'_>]),
+) {
+    if list.by_uav.is_none() {
+        list.by_uav = Some(ByUav::new(&list.pairs, list.uavs.min(positions.len())));
+    }
+    let r_safe2 = params.safe_radius_m * params.safe_radius_m;
+    list.terms.resize(list.pairs.len(), DVec2::ZERO);
+    let len = list.pairs.len().div_ceil(parts.max(1)).max(1);
+    let mut jobs: Vec<_> = list
+        .terms
+        .chunks_mut(len)
+        .zip(list.pairs.chunks(len))
+        .map(|(terms, pairs)| {
+            move || {
+                for (t, &(a, b)) in terms.iter_mut().zip(pairs) {
+                    // Zero: not within R_safe (a term within it never is).
+                    *t = pair_term(positions, alts, a as usize, b as usize, r_safe2, params)
+                        .unwrap_or(DVec2::ZERO);
+                }
+            }
+        })
+        .collect();
+    crate::coverage::run_each(run, &mut jobs);
+}
+
+/// The collision field of UAVs `first..first + out.len()` from the terms
+/// [`pair_terms`] left in `list`: each UAV's pairs in the list's order
+/// (those where it is second, then those where it is first), capped, as
+/// [`collision_from_pairs`] sums them. Writes `out[i].collision`.
+pub fn gather_collisions(list: &PairList, params: &FieldParams, first: usize, out: &mut [Forces]) {
+    let Some(by) = &list.by_uav else {
+        return;
+    };
+    let terms = &list.terms;
+    for (o, f) in out.iter_mut().enumerate() {
+        let u = first + o;
+        let mut c = DVec2::ZERO;
+        for &k in &by.into[by.into_at[u] as usize..by.into_at[u + 1] as usize] {
+            let t = terms[k as usize];
+            if t != DVec2::ZERO {
+                c -= t;
+            }
+        }
+        for t in &terms[by.from[u] as usize..by.from[u + 1] as usize] {
+            if *t != DVec2::ZERO {
+                c += *t;
+            }
+        }
+        f.collision = capped(c, params.collision_cap);
     }
 }
 
@@ -357,6 +490,52 @@ mod tests {
         formation_near(&pos, &k, &grid, 0, &mut out, |_| true);
         assert!(close(out[0].formation, DVec2::new(0.4, 0.0)));
         assert_eq!(out[2].formation, DVec2::ZERO);
+    }
+
+    #[test]
+    fn the_split_list_and_sums_give_the_one_loops_bits() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let k = FieldParams::default();
+        // 500 UAVs in 800 m: many pairs within R_safe.
+        let pos: Vec<DVec2> = (0..500)
+            .map(|_| DVec2::new(rng.random_range(0.0..800.0), rng.random_range(0.0..800.0)))
+            .collect();
+        let mut grid = NeighbourGrid::default();
+        grid.rebuild(&pos, k.safe_radius_m);
+        let (mut one, mut split) = (PairList::default(), PairList::default());
+        one.prepare(&grid, &pos, k.safe_radius_m, 1.4, 5);
+        // Seven chunks of first UAVs, run in reverse: the same list.
+        let reversed = |jobs: &mut [crate::coverage::Task<'_>]| {
+            jobs.iter_mut().rev().for_each(|job| job());
+        };
+        let cut = |parts| Split {
+            parts,
+            run: &reversed,
+        };
+        split.prepare_split(&grid, &pos, (k.safe_radius_m, 1.4, 5), cut(7));
+        assert_eq!(one.pairs, split.pairs);
+        let mut scattered = vec![Forces::default(); pos.len()];
+        collision_from_pairs(&pos, &one, &[], &k, &mut scattered);
+        let pushed = scattered
+            .iter()
+            .filter(|f| f.collision != DVec2::ZERO)
+            .count();
+        assert!(pushed > 100, "{pushed}");
+        // The terms in five chunks, the sums in three uneven ones.
+        pair_terms(&pos, &mut split, &[], &k, 5, &reversed);
+        let mut gathered = vec![Forces::default(); pos.len()];
+        let (a, rest) = gathered.split_at_mut(13);
+        let (b, c) = rest.split_at_mut(300);
+        gather_collisions(&split, &k, 313, c);
+        gather_collisions(&split, &k, 0, a);
+        gather_collisions(&split, &k, 13, b);
+        for (s, g) in scattered.iter().zip(&gathered) {
+            assert_eq!(
+                s.collision.to_array().map(f64::to_bits),
+                g.collision.to_array().map(f64::to_bits)
+            );
+        }
     }
 
     #[test]

@@ -156,8 +156,20 @@ impl NeighbourGrid {
     /// order of `(a, b)`: the order of the brute-force double loop.
     pub fn pairs_within(&self, positions: &[DVec2], r: f64, out: &mut Vec<(usize, usize, f64)>) {
         out.clear();
+        self.pairs_from(positions, r, 0..positions.len(), out);
+    }
+
+    /// The pairs of [`pairs_within`](Self::pairs_within) whose first UAV is
+    /// in `from`, in the same order, appended to `out`.
+    pub fn pairs_from(
+        &self,
+        positions: &[DVec2],
+        r: f64,
+        from: std::ops::Range<usize>,
+        out: &mut Vec<(usize, usize, f64)>,
+    ) {
         let mut row = Vec::new();
-        for (a, &pa) in positions.iter().enumerate() {
+        for (a, &pa) in positions.iter().enumerate().take(from.end).skip(from.start) {
             row.clear();
             self.for_each_near(pa, r, |b, _, d2| {
                 if b > a {

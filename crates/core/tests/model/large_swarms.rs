@@ -17,19 +17,28 @@ fn stress_scenario(n: usize, edit: impl FnOnce(&mut ScenarioFile)) -> Scenario {
 fn parallel_and_serial_steps_are_identical_after_1000_steps() {
     let sc = stress_scenario(400, |_| {});
     let mut serial = Simulation::with_options(&sc, SimOptions { coverage: true });
-    let mut threaded = Simulation::with_options(&sc, SimOptions { coverage: true });
-    // Chunks of 100 UAVs, so that 400 really run on three threads.
-    let exec = Threads::with_min_chunk(3, 100);
-    assert_eq!(surveil_core::sim::Executor::chunks(&exec, 400), 3);
-    threaded.set_executor(Arc::new(exec));
+    // Chunks of 100 UAVs, so that 400 really run on three threads: on the
+    // pool's workers, and on a scoped thread per chunk.
+    let pooled = Threads::with_min_chunk(3, 100);
+    assert_eq!(surveil_core::sim::Executor::chunks(&pooled, 400), 3);
+    let mut threaded: Vec<Simulation> = [pooled.clone(), pooled.scoped()]
+        .into_iter()
+        .map(|exec| {
+            let mut sim = Simulation::with_options(&sc, SimOptions { coverage: true });
+            sim.set_executor(Arc::new(exec));
+            sim
+        })
+        .collect();
     for _ in 0..1000 {
         serial.step();
-        threaded.step();
+        threaded.iter_mut().for_each(Simulation::step);
     }
-    assert_eq!(serial.states(), threaded.states());
-    let (a, b) = (serial.summary(), threaded.summary());
-    assert_eq!(a.to_json(), b.to_json());
-    assert_eq!(serial.events().len(), threaded.events().len());
+    let a = serial.summary();
+    for sim in &threaded {
+        assert_eq!(serial.states(), sim.states());
+        assert_eq!(a.to_json(), sim.summary().to_json());
+        assert_eq!(serial.events().len(), sim.events().len());
+    }
     // The swarm really moved and interacted, so the comparison meant something.
     assert!(a.cover.coverage_final > 0.1);
     assert!(a.safety.min_separation_m.unwrap() < 150.0);

@@ -87,8 +87,9 @@ pub struct BenchArgs {
     /// Only with (on) or without (off) coverage [default: both].
     #[arg(long, value_enum)]
     pub coverage: Option<OnOff>,
-    /// What runs the step's chunks: the core's scoped threads, or a rayon
-    /// pool (to compare the two; docs/PERFORMANCE.md).
+    /// What runs the step's chunks: the core's threads (the caller and parked
+    /// workers), a scoped thread spawned per chunk, or a rayon pool (to compare
+    /// them; docs/PERFORMANCE.md).
     #[arg(long, value_enum, default_value_t = Executor::Threads)]
     pub executor: Executor,
     /// Least wall time per row, s (with --pace: the wall time of each paced run).
@@ -100,9 +101,12 @@ pub struct BenchArgs {
     #[arg(long, value_delimiter = ',', value_name = "X,..")]
     pub pace: Vec<f64>,
     /// Measure the speed targets instead: the paper run as a whole process
-    /// (`surveil run --no-viz`, best of 5), stress-10k with 1000 UAVs on one
-    /// thread, stress-10k and stress-100k on all cores (each for --seconds),
-    /// stress-100k's peak memory and its cost per UAV-step over stress-10k's.
+    /// (`surveil run --no-viz`, best of 5), a day of watch-24h, laying the
+    /// plans, the cost of wind and links, stress-10k with 1000 UAVs on one
+    /// thread (in 2D and over hills), stress-10k and stress-100k on all cores
+    /// (each for --seconds), stress-100k's peak memory and its cost per
+    /// UAV-step over stress-10k's, and every core's gain over one thread at
+    /// 10,000 and 100,000 UAVs.
     #[arg(long, conflicts_with = "pace")]
     pub targets: bool,
     /// Measure all three (the targets, the sizes, the paces 10, 30, 100 unless
@@ -170,8 +174,10 @@ fn parse_target(s: &str) -> Result<surveil::experiments::size::Target, String> {
 /// `bench --executor`: what runs the step's chunks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Executor {
-    /// The core's scoped threads (what every command uses).
+    /// The core's threads: the calling one and parked workers (what every command uses).
     Threads,
-    /// A rayon pool of the same size.
+    /// A scoped thread spawned per chunk beside the calling one (the core's way before its pool).
+    Scoped,
+    /// A rayon pool of the same size running every chunk while the caller waits.
     Rayon,
 }

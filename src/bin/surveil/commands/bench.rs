@@ -92,6 +92,9 @@ fn sizes(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
                     crate::cli::BenchExecutor::Threads => {
                         std::sync::Arc::new(surveil_core::sim::exec::Threads::new(t))
                     }
+                    crate::cli::BenchExecutor::Scoped => {
+                        std::sync::Arc::new(surveil_core::sim::exec::Threads::new(t).scoped())
+                    }
                     crate::cli::BenchExecutor::Rayon => {
                         std::sync::Arc::new(surveil::experiments::pool::Pool::new(t)?)
                     }
@@ -231,6 +234,25 @@ fn targets(args: &BenchArgs, stop: &Stop) -> Result<Option<String>> {
             // The 10,000- and the 100,000-UAV rows, both on every core.
             measured.push((Target::CostRatio, cost[3] / cost[2]));
         }
+    }
+    // A second core's gain at 10,000 and 100,000 UAVs: one thread, then
+    // every core, one after the other on the same simulation's scenario.
+    for target in [Target::GainTenThousand, Target::GainHundredThousand] {
+        let Some(n) = target.gain_uavs() else {
+            continue;
+        };
+        let sc = bench::scenario(n)?;
+        let mut rate = [0.0; 2];
+        for (r, t) in rate.iter_mut().zip([1, exec::available()]) {
+            if stop.any() {
+                return Ok(None);
+            }
+            *r = bench::measure(&sc, true, t, args.seconds, 10).uav_steps_per_s();
+            if !args.quiet {
+                eprintln!("  {n} UAVs, {t} thread(s): {:.2} M UAV-steps/s", *r / 1e6);
+            }
+        }
+        measured.push((target, rate[1] / rate[0]));
     }
     Ok(Some(report::targets_section(&measured, args.seconds)))
 }
