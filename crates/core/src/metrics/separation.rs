@@ -106,17 +106,26 @@ impl Separation {
             }
             min_d2.sqrt()
         } else {
-            if let Some((list, _)) = candidates.filter(|&(_, within)| reach <= within) {
+            // The closest pair of the list, when it is within the distance
+            // the list covers: then no pair outside it is closer (2D; in 3D
+            // the widening search below stays horizontal, as it was).
+            let mut listed = f64::INFINITY;
+            if let Some((list, within)) = candidates.filter(|&(_, within)| reach <= within) {
                 let r2 = reach * reach;
                 self.pairs.clear();
+                let mut closest = f64::INFINITY;
                 self.pairs.extend(list.iter().filter_map(|&(a, b)| {
                     let (a, b) = (a as usize, b as usize);
                     let mut d2 = positions[a].distance_squared(positions[b]);
                     if d3 {
                         d2 += lift(a, b);
                     }
+                    closest = closest.min(d2);
                     (d2 <= r2).then_some((a, b, d2))
                 }));
+                if !d3 && closest <= within * within {
+                    listed = closest;
+                }
             } else {
                 self.grid.rebuild(positions, reach);
                 self.grid.pairs_within(positions, reach, &mut self.pairs);
@@ -131,6 +140,8 @@ impl Separation {
             let near = self.pairs.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
             if near.is_finite() {
                 near.sqrt()
+            } else if listed.is_finite() {
+                listed.sqrt()
             } else {
                 // No pair within reach: the exact, widening search (it
                 // builds its own grid).
@@ -166,5 +177,36 @@ impl Separation {
         std::mem::swap(&mut self.near, &mut self.near_next);
         self.now = separation;
         self.min = self.min.min(self.now);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_closest_pair_comes_from_the_list_only_within_the_distance_it_covers() {
+        // 100 UAVs on a line 40 m apart, one pair 31.5 m apart: no pair within
+        // the 10 m of a near miss, the closest within the list's 35 m.
+        let mut positions: Vec<DVec2> =
+            (0..100).map(|i| DVec2::new(40.0 * i as f64, 0.0)).collect();
+        positions[51].x = positions[50].x + 31.5;
+        let (mut grid, mut all) = (NeighbourGrid::default(), Vec::new());
+        grid.rebuild(&positions, 35.0);
+        grid.pairs_within(&positions, 35.0, &mut all);
+        let list: Vec<(u32, u32)> = all.iter().map(|&(a, b, _)| (a as u32, b as u32)).collect();
+        assert_eq!(list, [(50, 51)]);
+        let exact = min_separation(&mut NeighbourGrid::default(), &positions, 20.0);
+        let mut events = Vec::new();
+        let mut s = Separation::new(2.0, 10.0);
+        s.observe(&positions, &[], Some((&list, 35.0)), &mut events);
+        assert_eq!(s.now.to_bits(), exact.to_bits());
+        assert!((s.now - 31.5).abs() < 1e-9);
+        // A list that misses the closest pair, claiming less than it: the
+        // widening search still finds the 31.5 m (not the list's 40 m).
+        let short = [(10u32, 11u32)];
+        s.observe(&positions, &[], Some((&short, 30.0)), &mut events);
+        assert_eq!(s.now.to_bits(), exact.to_bits());
+        assert!(events.is_empty());
     }
 }
