@@ -167,11 +167,11 @@ pub struct Rk4Scratch {
 /// executor). The chunks write disjoint UAVs, so the result is the same
 /// bits for any `parts`.
 #[derive(Clone, Copy)]
-pub struct Split<'a> {
+pub(crate) struct Split<'a> {
     /// How many chunks (1: the whole swarm in one).
-    pub parts: usize,
+    pub(crate) parts: usize,
     /// Runs the chunks' jobs, each once, in any order, possibly at once.
-    pub run: &'a dyn Fn(&mut [Task<'_>]),
+    pub(crate) run: &'a dyn Fn(&mut [Task<'_>]),
 }
 
 /// Runs every job on the calling thread, in order.
@@ -181,7 +181,7 @@ fn run_here(jobs: &mut [Task<'_>]) {
 
 impl Split<'static> {
     /// The whole swarm in one chunk, on the calling thread.
-    pub fn serial() -> Self {
+    pub(crate) fn serial() -> Self {
         Split {
             parts: 1,
             run: &run_here,
@@ -215,7 +215,7 @@ const W: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
 /// the step's sum) are computed in `split`'s chunks; `on_stage` sees them in
 /// order afterwards.
 #[allow(clippy::too_many_arguments)]
-pub fn rk4_step_drifting(
+pub(crate) fn rk4_step_drifting(
     states: &mut [UavState],
     h: f64,
     p: &DynamicsParams,
