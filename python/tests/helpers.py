@@ -3,8 +3,10 @@ folders, and metrics without the wall-clock keys."""
 
 from __future__ import annotations
 
+import atexit
 import json
 import os
+import shutil
 import subprocess
 import tempfile
 from pathlib import Path
@@ -29,8 +31,21 @@ def untimed(m: dict) -> dict:
     return {k: v for k, v in m.items() if k not in TIMING}
 
 
+_made: list[Path] = []
+
+
 def tmpdir() -> Path:
-    return Path(tempfile.mkdtemp(prefix="surveil-py-"))
+    """A scratch directory, removed when the tests end (kept with SURVEIL_KEEP_TMP=1)."""
+    d = Path(tempfile.mkdtemp(prefix="surveil-py-"))
+    _made.append(d)
+    return d
+
+
+@atexit.register
+def _remove_scratch() -> None:
+    if os.environ.get("SURVEIL_KEEP_TMP") != "1":
+        for d in _made:
+            shutil.rmtree(d, ignore_errors=True)
 
 
 def read_json(path: Path) -> dict:

@@ -23,9 +23,11 @@ const settle = Number(settleArg ?? 15) * 1000;
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 fs.mkdirSync(outDir, { recursive: true });
 
+// The browser's profile: a directory of its own, removed when it closes.
+const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'surveil-chromium-'));
 const browser = await puppeteer.launch({
   executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-  userDataDir: fs.mkdtempSync(path.join(os.tmpdir(), 'surveil-chromium-')),
+  userDataDir: profile,
   args: [
     '--headless=new', '--no-sandbox', '--disable-dev-shm-usage',
     // Software WebGL2; WebGPU off (the viewer crashes on it here).
@@ -62,6 +64,7 @@ try {
   verdict.differ = !a.equals(b);
 } finally {
   await browser.close();
+  fs.rmSync(profile, { recursive: true, force: true });
 }
 console.log(JSON.stringify(verdict));
 // A blank 1600×1000 page compresses to a few kB; the viewer with data is far larger.
