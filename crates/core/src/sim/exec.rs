@@ -79,9 +79,9 @@ impl Executor for Serial {
 pub const MAX_THREADS: usize = 256;
 
 /// Chunks of at least this many UAVs, so that a chunk outweighs its dispatch
-/// (a scoped spawn costs tens of microseconds: with chunks of 128 a second
-/// thread slows 1,000 UAVs down, while it speeds 10,000 up).
-pub const MIN_CHUNK: usize = 1024;
+/// (on the pool, chunks of 150–250 UAVs ran slower on two threads than on
+/// one, chunks of 300–500 faster: docs/PERFORMANCE.md).
+pub const MIN_CHUNK: usize = 384;
 
 /// The machine's cores (1 when it cannot tell).
 pub fn available() -> usize {
@@ -271,7 +271,9 @@ mod tests {
     #[test]
     fn small_swarms_stay_on_one_thread_and_large_ones_split() {
         let t = Threads::new(2);
-        assert_eq!(t.chunks(1000), 1);
+        assert_eq!(t.chunks(700), 1);
+        assert_eq!(t.chunks(1000), 2);
+        assert_eq!(t.chunks(2 * MIN_CHUNK - 1), 1);
         assert_eq!(t.chunks(2 * MIN_CHUNK), 2);
         assert_eq!(t.chunks(10_000), 2);
         assert_eq!(Threads::with_min_chunk(8, 100).chunks(350), 3);
