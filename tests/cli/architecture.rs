@@ -4,7 +4,7 @@
 //! rungs below it. The graph reader is surveil-testkit's `modules`.
 
 use std::path::{Path, PathBuf};
-use surveil_testkit::modules::{Crate, above_rung, cycles};
+use surveil_testkit::modules::{Crate, above_rung, assert_no_cycles};
 
 /// The root crate's rungs above the core, lowest first.
 const EDGES: [&str; 3] = ["viz", "session", "experiments"];
@@ -20,19 +20,13 @@ fn edges() -> Crate {
 
 #[test]
 fn the_library_has_no_module_cycles() {
-    let g = edges().graph();
-    assert!(g.len() > 25, "found only {} modules", g.len());
-    let found = cycles(&g);
-    assert!(found.is_empty(), "module cycles in the root: {found:?}");
+    assert_no_cycles(&edges().graph(), 25, "the root");
 }
 
 #[test]
 fn the_binary_has_no_module_cycles() {
     let root = repo("src/bin/surveil");
-    let g = Crate::read(&root, "main.rs").graph();
-    assert!(g.len() > 8, "found only {} modules", g.len());
-    let found = cycles(&g);
-    assert!(found.is_empty(), "module cycles in the binary: {found:?}");
+    assert_no_cycles(&Crate::read(&root, "main.rs").graph(), 8, "the binary");
 }
 
 #[test]

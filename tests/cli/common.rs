@@ -88,6 +88,30 @@ pub fn sweep_shards_merged(dir: &Path, grid: &str) {
     assert!(output(dir, &args).status.success(), "merge");
 }
 
+/// Runs the study `command` twice in `dir`: reading `all.jsonl` into
+/// `read/` and flying `grid.toml` into `flown/`; asserts both succeeded and
+/// that `doc` in each is the same after its heading and the line that says
+/// how the runs came; returns that body.
+pub fn read_as_flown(dir: &Path, command: &str, doc: &str) -> String {
+    let read: &[&str] = &[command, "all.jsonl", "--out", "read", "-q"];
+    let flown: &[&str] = &[command, "--grid", "grid.toml", "--out", "flown", "-q"];
+    for args in [read, flown] {
+        let out = output(dir, args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let body = |d: &str| {
+        let text = std::fs::read_to_string(dir.join(d).join(doc)).unwrap();
+        text.lines().skip(3).collect::<Vec<_>>().join("\n")
+    };
+    let read = body("read");
+    assert_eq!(read, body("flown"));
+    read
+}
+
 /// Runs the binary with `args` in `dir` and asserts that it succeeded
 /// (assert_cmd's failure shows the command, its code and both streams).
 pub fn surveil(dir: &Path, args: &[&str]) -> Output {

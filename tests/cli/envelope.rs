@@ -28,28 +28,7 @@ fn the_envelope_reads_a_sweeps_shards_merged_as_it_flies_them() {
         )
     );
     assert!(first["messages_sent"].as_u64().unwrap() > 0);
-    let out = common::output(&dir, &["envelope", "all.jsonl", "--out", "read", "-q"]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let flown = common::output(
-        &dir,
-        &["envelope", "--grid", "grid.toml", "--out", "flown", "-q"],
-    );
-    assert!(
-        flown.status.success(),
-        "{}",
-        String::from_utf8_lossy(&flown.stderr)
-    );
-    let body = |d: &str| {
-        let text = std::fs::read_to_string(dir.join(d).join("ENVELOPE.md")).unwrap();
-        // After the heading and the line that says how the runs came.
-        text.lines().skip(3).collect::<Vec<_>>().join("\n")
-    };
-    let read = body("read");
-    assert_eq!(read, body("flown"));
+    let read = common::read_as_flown(&dir, "envelope", "ENVELOPE.md");
     assert!(read.contains("4 cells, 8 runs."), "{read}");
     assert!(
         read.contains("| scheme | turbulence | 0 m/s | 12 m/s |"),

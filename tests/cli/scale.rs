@@ -46,6 +46,34 @@ fn bench_prints_its_table_and_rejects_bad_sizes() {
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--sizes"));
 }
 
+/// `bench --executor` runs the same swarm on each executor: the pool, a
+/// scoped thread per chunk, and a rayon pool, each split in two (800 UAVs).
+#[test]
+fn bench_measures_every_executor() {
+    for executor in ["threads", "scoped", "rayon"] {
+        let out = std::process::Command::new(common::bin())
+            .args([
+                "bench",
+                "--sizes",
+                "800",
+                "--threads",
+                "2",
+                "--coverage",
+                "on",
+            ])
+            .args(["--seconds", "0.05", "--executor", executor, "-q"])
+            .output()
+            .unwrap();
+        let table = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success(),
+            "{executor}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(table.contains("| 800 | on | 2 |"), "{executor}: {table}");
+    }
+}
+
 /// `stress-10k` flies as a mission of groups: with 1,000 UAVs its 100 groups
 /// of 10 fly 300 s with no collision and no incursion, and every group's
 /// square is being covered (the whole 10,000: docs/PERFORMANCE.md's run).

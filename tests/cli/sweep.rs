@@ -279,28 +279,7 @@ fn the_leaderboard_reads_a_sweeps_shards_merged() {
     let grid = "scenarios = [\"paper-two-obstacles\"]\nschemes = [\"composite\", \"loop\"]\n\
                 uavs = [3]\nseeds = [1, 2]\nduration = 600.0\n";
     common::sweep_shards_merged(&dir, grid);
-    let out = common::output(&dir, &["leaderboard", "all.jsonl", "--out", "read", "-q"]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let flown = common::output(
-        &dir,
-        &["leaderboard", "--grid", "grid.toml", "--out", "flown", "-q"],
-    );
-    assert!(
-        flown.status.success(),
-        "{}",
-        String::from_utf8_lossy(&flown.stderr)
-    );
-    let table = |d: &str| {
-        let text = std::fs::read_to_string(dir.join(d).join("BENCHMARK.md")).unwrap();
-        // Everything after the heading and the line that says how the runs came.
-        text.lines().skip(3).collect::<Vec<_>>().join("\n")
-    };
-    let read = table("read");
-    assert_eq!(read, table("flown"));
+    let read = common::read_as_flown(&dir, "leaderboard", "BENCHMARK.md");
     assert!(
         read.contains("| loop | paper-two-obstacles | 3 | 70 | 2 |"),
         "{read}"

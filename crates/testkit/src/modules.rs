@@ -308,6 +308,14 @@ pub fn cycles(g: &Graph) -> Vec<Vec<String>> {
     t.found
 }
 
+/// Asserts that the module graph `g` of `what` was read (more than `min`
+/// modules) and has no cycle.
+pub fn assert_no_cycles(g: &Graph, min: usize, what: &str) {
+    assert!(g.len() > min, "found only {} modules", g.len());
+    let found = cycles(g);
+    assert!(found.is_empty(), "module cycles in {what}: {found:?}");
+}
+
 /// The imports of a rung of `ladder` above its own (or of a module off it).
 pub fn above_rung(g: &Graph, ladder: &[&str]) -> Vec<String> {
     let rung = |m: &[String]| {

@@ -211,10 +211,7 @@ impl super::Simulation {
             .map(|(k, (s, f))| {
                 let f = match wind {
                     None => f.total(),
-                    Some(w) => {
-                        let w = shear.get(k).map_or(w, |&f| f * w);
-                        crate::swarm::wind::steer(f.total(), s.v, w)
-                    }
+                    Some(w) => crate::swarm::wind::steer_at(f.total(), s.v, w, shear, k),
                 };
                 derivative(s, f, &sc.dynamics).1.tan_bank.atan()
             })

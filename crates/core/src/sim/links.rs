@@ -26,13 +26,10 @@ impl Simulation {
         let wind = self.sc.dynamics.wind;
         w.positions.clear();
         w.positions.extend(m.states.iter().map(|s| s.pos()));
+        // What its navigation gives it: the velocity over the ground, gusts
+        // of the last step included.
         w.vels.clear();
-        w.vels.extend(m.states.iter().enumerate().map(|(i, s)| {
-            // What its navigation gives it: the velocity over the ground,
-            // gusts of the last step included.
-            let gust = w.drift.get(i).copied().unwrap_or(DVec2::ZERO);
-            s.v * DVec2::from_angle(s.theta) + wind + gust
-        }));
+        w.vels.extend(ground_velocities(&m.states, wind, &w.drift));
         let claims: Vec<Option<usize>> = match &m.planner {
             Some(p) => (0..m.ids.len()).map(|i| p.target(i)).collect(),
             None => Vec::new(),
@@ -82,12 +79,7 @@ impl Simulation {
             return Vec::new();
         }
         let wind = self.sc.dynamics.wind;
-        let drift = &self.work.drift;
-        (self.model.states.iter().enumerate())
-            .map(|(i, s)| {
-                s.v * DVec2::from_angle(s.theta) + wind + drift.get(i).copied().unwrap_or_default()
-            })
-            .collect()
+        ground_velocities(&self.model.states, wind, &self.work.drift).collect()
     }
 
     /// What each UAV believes of the others now, for a frame.
@@ -125,4 +117,16 @@ impl Simulation {
             near_misses_unlinked: ages.unlinked,
         })
     }
+}
+
+/// Each UAV's velocity over the ground: its air velocity, the `wind` and
+/// its own `drift` of the last step (none past its end).
+fn ground_velocities<'a>(
+    states: &'a [crate::swarm::UavState],
+    wind: DVec2,
+    drift: &'a [DVec2],
+) -> impl Iterator<Item = DVec2> + 'a {
+    states.iter().enumerate().map(move |(i, s)| {
+        s.v * DVec2::from_angle(s.theta) + wind + drift.get(i).copied().unwrap_or(DVec2::ZERO)
+    })
 }

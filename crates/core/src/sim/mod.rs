@@ -273,8 +273,7 @@ impl Simulation {
                     // (the UAV's estimate of the wind) turns it into a heading.
                     Some(w) => {
                         for (k, ((o, f), s)) in out.iter_mut().zip(source).zip(states).enumerate() {
-                            let w = shear.get(k).map_or(w, |&f| f * w);
-                            *o = crate::swarm::wind::steer(f.total(), s.v, w);
+                            *o = crate::swarm::wind::steer_at(f.total(), s.v, w, shear, k);
                         }
                     }
                 }
@@ -380,19 +379,20 @@ impl Simulation {
             );
         }
         if let Some(planner) = &mut self.model.planner {
-            // With links, a UAV knows the others' claims by their messages.
-            let (links, ids) = (&self.model.links, &self.model.ids);
-            let heard = |i: usize, c: usize| {
-                links.as_ref().is_some_and(|l| {
-                    ids.iter()
-                        .enumerate()
-                        .any(|(j, &from)| j != i && l.claim(ids[i], from) == Some(c))
-                })
-            };
-            let claimed: Option<&dyn Fn(usize, usize) -> bool> = links
-                .is_some()
-                .then_some(&heard as &dyn Fn(usize, usize) -> bool);
-            planner.update_knowing(t, &self.work.positions, grid, h, claimed);
+            // With links, a UAV knows the others' claims by their messages:
+            // each slot's heard claims, gathered once for the update.
+            let ids = &self.model.ids;
+            let heard: Option<Vec<Vec<usize>>> = self.model.links.as_ref().map(|l| {
+                (ids.iter().enumerate())
+                    .map(|(i, &to)| {
+                        (ids.iter().enumerate())
+                            .filter(|&(j, _)| j != i)
+                            .filter_map(|(_, &from)| l.claim(to, from))
+                            .collect()
+                    })
+                    .collect()
+            });
+            planner.update_knowing(t, &self.work.positions, grid, h, heard.as_deref());
             let fallback = self.model.schedules[0].goal();
             for (i, g) in self.model.goals.iter_mut().enumerate() {
                 *g = planner.goal(i, fallback);

@@ -207,15 +207,15 @@ impl CellPlanner {
     }
 
     /// [`update`](Self::update) where, without `shared_targets`, UAV `i`
-    /// keeps off the cells `claimed(i, c)` says another UAV told it it
-    /// targets (`[comms]`, docs/MODEL.md §9f), not the planner's own list.
+    /// keeps off the cells `claimed[i]` that the other UAVs told it they
+    /// target (`[comms]`, docs/MODEL.md §9f), not the planner's own list.
     pub fn update_knowing(
         &mut self,
         t: f64,
         positions: &[DVec2],
         grid: &CoverageGrid,
         dt: f64,
-        claimed: Option<&dyn Fn(usize, usize) -> bool>,
+        claimed: Option<&[Vec<usize>]>,
     ) {
         let reach = 0.5 * self.size.x.min(self.size.y);
         if self.params.repick_every_step {
@@ -253,7 +253,7 @@ impl CellPlanner {
             let mut best: Option<(f64, usize)> = None;
             for (c, &age) in ages.iter().enumerate() {
                 let taken = || match claimed {
-                    Some(claimed) => claimed(i, c),
+                    Some(claimed) => claimed.get(i).is_some_and(|heard| heard.contains(&c)),
                     None => self
                         .targets
                         .iter()

@@ -193,6 +193,13 @@ pub fn steer(f: DVec2, v: f64, w: DVec2) -> DVec2 {
     m * DVec2::new(u.x * c - u.y * s, u.x * s + u.y * c)
 }
 
+/// [`steer`] for slot `k`, whose estimate of the wind is `w` grown by its
+/// shear factor `shear[k]` (docs/MODEL.md §9e; `shear` empty: `w` itself).
+#[inline]
+pub fn steer_at(f: DVec2, v: f64, w: DVec2, shear: &[f64], k: usize) -> DVec2 {
+    steer(f, v, shear.get(k).map_or(w, |&s| s * w))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -8,7 +8,7 @@
 //! crate. The graph reader is surveil-testkit's `modules`.
 
 use std::path::Path;
-use surveil_testkit::modules::{Crate, above_rung, code, cycles};
+use surveil_testkit::modules::{Crate, above_rung, assert_no_cycles, code, cycles};
 
 /// The core's rungs, lowest first.
 const CORE: [&str; 12] = [
@@ -22,10 +22,7 @@ fn lib() -> Crate {
 
 #[test]
 fn the_core_has_no_module_cycles() {
-    let g = lib().graph();
-    assert!(g.len() > 40, "found only {} modules", g.len());
-    let found = cycles(&g);
-    assert!(found.is_empty(), "module cycles in the core: {found:?}");
+    assert_no_cycles(&lib().graph(), 40, "the core");
 }
 
 #[test]

@@ -1,11 +1,10 @@
 //! `surveil leaderboard`: every strategy on one scale (docs/BENCHMARK.md),
 //! flown through the sweep queue or read from a sweep's lines.
 
-use super::summarize::read_lines;
-use super::sweep::study_grid;
+use super::sweep::{Study, study_lines};
 use crate::cli::LeaderboardArgs;
 use crate::output::{Stop, say, write_atomic};
-use anyhow::{Context, Result, anyhow, bail};
+use anyhow::{Result, anyhow, bail};
 use surveil::experiments::leaderboard::{figure, learned, learned_section, report};
 
 /// The built-in grid: scenarios/studies/leaderboard.toml.
@@ -16,35 +15,22 @@ const QUICK_S: f64 = 1200.0;
 
 /// `surveil leaderboard`.
 pub fn leaderboard(args: &LeaderboardArgs, stop: &Stop) -> Result<i32> {
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("cannot create {}", args.out.display()))?;
-    if args.threads == Some(0) {
-        bail!("--threads must be at least 1");
-    }
-    let threads = super::threads(args.threads.unwrap_or(0));
-    let t = std::time::Instant::now();
-    let lines = if args.files.is_empty() {
-        super::sweep::fly_lines(
-            &study_grid(args.grid.as_deref(), GRID, args.quick, QUICK_S)?,
-            "leaderboard",
-            threads,
-            args.quiet,
-            &args.out,
-            stop,
-        )?
-    } else {
-        read_lines(&args.files)?
+    let study = Study {
+        name: "leaderboard",
+        files: &args.files,
+        grid: args.grid.as_deref(),
+        builtin: GRID,
+        quick: args.quick,
+        quick_s: QUICK_S,
+        threads: args.threads,
+        quiet: args.quiet,
+        out: &args.out,
     };
+    let (lines, came) = study_lines(&study, stop)?;
     let r = report(&lines);
-    let source = if args.files.is_empty() {
-        format!(
-            "Flown by `surveil leaderboard{}` in {:.0} s on {} thread(s).",
-            if args.quick { " --quick" } else { "" },
-            t.elapsed().as_secs_f64(),
-            threads
-        )
-    } else {
-        format!("Read from {} run(s) of a sweep.", r.runs)
+    let source = match came.flown_by(&study) {
+        Some(flown) => format!("{flown}."),
+        None => format!("Read from {} run(s) of a sweep.", r.runs),
     };
     let learned = match std::fs::read_to_string(&args.learning) {
         Ok(text) => learned_section(&learned(&text), &lines),

@@ -194,7 +194,7 @@ fn sbatch(args: &SweepArgs, mut grid: Grid, shards: usize, runs: usize) -> Resul
 /// Flies `grid` through the sweep queue on `threads` (a progress bar named
 /// `what` unless `quiet`), every run in grid order, and writes the lines
 /// to `out/runs.jsonl`; nothing is written if it is stopped.
-pub fn fly_lines(
+fn fly_lines(
     grid: &Grid,
     what: &str,
     threads: usize,
@@ -232,7 +232,7 @@ pub fn fly_lines(
 
 /// A study's grid: the `--grid` file, else the `builtin` text; with
 /// `--quick`, one seed and `quick_s` s a run.
-pub fn study_grid(
+fn study_grid(
     path: Option<&std::path::Path>,
     builtin: &str,
     quick: bool,
@@ -247,4 +247,64 @@ pub fn study_grid(
         grid.duration = Some(quick_s);
     }
     Ok(grid)
+}
+
+/// What a study command (`leaderboard`, `envelope`) reads: the sweep lines
+/// given, or else its grid (the `--grid` file, or `builtin`), flown.
+pub struct Study<'a> {
+    /// The command's name, for its progress bar and its source line.
+    pub name: &'a str,
+    pub files: &'a [std::path::PathBuf],
+    pub grid: Option<&'a std::path::Path>,
+    pub builtin: &'a str,
+    pub quick: bool,
+    /// `--quick`'s seconds a run.
+    pub quick_s: f64,
+    pub threads: Option<usize>,
+    pub quiet: bool,
+    /// Where the flown lines go (`runs.jsonl`), made if missing.
+    pub out: &'a std::path::Path,
+}
+
+/// How a study's runs came: flown (in `seconds`, on `threads`), or read.
+pub enum Came {
+    Flown { seconds: f64, threads: usize },
+    Read,
+}
+
+impl Came {
+    /// "Flown by `surveil NAME[ --quick]` in S s on T thread(s)", without a
+    /// full stop; `None` for lines read.
+    pub fn flown_by(&self, study: &Study<'_>) -> Option<String> {
+        match *self {
+            Came::Flown { seconds, threads } => Some(format!(
+                "Flown by `surveil {}{}` in {seconds:.0} s on {threads} thread(s)",
+                study.name,
+                if study.quick { " --quick" } else { "" },
+            )),
+            Came::Read => None,
+        }
+    }
+}
+
+/// A study's lines: `study.out` made, the lines read, or its grid flown on
+/// `--threads` (every core by default).
+pub fn study_lines(
+    study: &Study<'_>,
+    stop: &crate::output::Stop,
+) -> Result<(Vec<serde_json::Value>, Came)> {
+    std::fs::create_dir_all(study.out)
+        .with_context(|| format!("cannot create {}", study.out.display()))?;
+    if study.threads == Some(0) {
+        anyhow::bail!("--threads must be at least 1");
+    }
+    if !study.files.is_empty() {
+        return Ok((super::summarize::read_lines(study.files)?, Came::Read));
+    }
+    let threads = super::threads(study.threads.unwrap_or(0));
+    let t = std::time::Instant::now();
+    let grid = study_grid(study.grid, study.builtin, study.quick, study.quick_s)?;
+    let lines = fly_lines(&grid, study.name, threads, study.quiet, study.out, stop)?;
+    let seconds = t.elapsed().as_secs_f64();
+    Ok((lines, Came::Flown { seconds, threads }))
 }
